@@ -1,0 +1,122 @@
+cmake_minimum_required(VERSION 3.20)
+project(noc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NOC_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(NOC_BUILD_BENCHES "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+
+find_package(OpenCL REQUIRED)
+find_package(Freetype REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 (absent without OpenCV's -dev
+# package), so OIIO is found through pkg-config instead.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+set(NOC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# --- kernels/*.cl embedded into the binary -------------------------------------------------
+file(GLOB NOC_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl)
+list(SORT NOC_KERNEL_SOURCES)
+set(NOC_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/kernel_sources.cpp)
+string(REPLACE ";" "|" NOC_KERNEL_LIST "${NOC_KERNEL_SOURCES}")
+add_custom_command(
+  OUTPUT ${NOC_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${NOC_EMBEDDED} "-DSOURCES=${NOC_KERNEL_LIST}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+  DEPENDS ${NOC_KERNEL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
+  COMMENT "Embedding OpenCL kernels" VERBATIM)
+
+# --- noc::core: OpenCL runtime, geometry, exact SDF, render path (needs only OpenCL) -------
+add_library(noc_core
+  src/core/errors.cpp
+  src/core/cl_runtime.cpp
+  src/core/kernel_sources.cpp
+  src/core/segment_math.cpp
+  src/core/shape.cpp
+  src/core/shape_preprocess.cpp
+  src/core/glyph_fit.cpp
+  src/core/sdf_reference.cpp
+  src/core/sdf_sampler.cpp
+  src/core/render_path.cpp
+  src/core/coverage_reference.cpp
+  ${NOC_EMBEDDED})
+add_library(noc::core ALIAS noc_core)
+set_target_properties(noc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME noc_core)
+target_include_directories(noc_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/core/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(noc_core PUBLIC
+  CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110 CL_HPP_ENABLE_EXCEPTIONS)
+target_link_libraries(noc_core PUBLIC OpenCL::OpenCL)
+target_compile_options(noc_core PRIVATE ${NOC_WARNINGS})
+
+# --- noc::font: FreeType outlines ----------------------------------------------------------
+add_library(noc_font src/font/font_loader.cpp src/font/prepared_glyph.cpp)
+add_library(noc::font ALIAS noc_font)
+set_target_properties(noc_font PROPERTIES EXPORT_NAME font OUTPUT_NAME noc_font)
+target_include_directories(noc_font PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/font/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(noc_font PUBLIC noc_core PRIVATE Freetype::Freetype)
+target_compile_options(noc_font PRIVATE ${NOC_WARNINGS})
+
+# --- noc::image: OpenImageIO output --------------------------------------------------------
+add_library(noc_image src/image/image_io.cpp)
+add_library(noc::image ALIAS noc_image)
+set_target_properties(noc_image PROPERTIES EXPORT_NAME image OUTPUT_NAME noc_image)
+target_include_directories(noc_image PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/image/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(noc_image PUBLIC noc_core PRIVATE PkgConfig::OIIO)
+target_compile_options(noc_image PRIVATE ${NOC_WARNINGS})
+
+# --- the noc command-line tool -------------------------------------------------------------
+add_executable(noc
+  src/cli/main.cpp
+  src/cli/char_set.cpp
+  src/cli/cmd_devices.cpp
+  src/cli/cmd_sdf.cpp)
+target_include_directories(noc PRIVATE src/cli)
+target_link_libraries(noc PRIVATE noc_core noc_font noc_image)
+target_compile_options(noc PRIVATE ${NOC_WARNINGS})
+
+# Where tests and benchmarks find data, and where PoCL keeps its kernel cache during tests.
+set(NOC_FONT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fonts)
+set(NOC_CFF_TEST_FONT /usr/share/fonts/opentype/freefont/FreeSans.otf CACHE FILEPATH
+    "A CFF-flavoured OpenType font for the cubic-outline tests (Debian: fonts-freefont-otf)")
+set(NOC_POCL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/pocl-cache)
+
+if(NOC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NOC_BUILD_BENCHES)
+  add_subdirectory(benches)
+endif()
+
+# --- install and find_package(noc) ---------------------------------------------------------
+install(TARGETS noc_core noc_font noc_image EXPORT nocTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/core/include/ src/font/include/ src/image/include/
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT nocTargets NAMESPACE noc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/nocConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/nocConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nocConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nocConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/nocConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)

@@ -1,0 +1,43 @@
+// The one alpha-test + blend path of SPEC §5 that every renderer uses. Twin of
+// render_alpha_reference() in src/core/render_path.cpp.
+//
+// A texture is S×S normalised-SDF texels, top row first. An output pixel (x, y) of a W×H image
+// samples the texture at the matching point of the unit square with bilinear filtering,
+// texel-centre convention and clamp to edge; k = output pixels per texel.
+
+__attribute__((always_inline)) float noc_opacity(float sdf, float threshold, float spread, float k) {
+    return clamp((sdf - threshold) * 2.0f * spread * k + 0.5f, 0.0f, 1.0f);
+}
+
+__attribute__((always_inline)) float noc_blend(float fore, float back, float o) {
+    return fore * o + back * (1.0f - o);
+}
+
+__constant sampler_t noc_linear_normalized =
+    CLK_NORMALIZED_COORDS_TRUE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_LINEAR;
+// PoCL picks the wrong layer of an image2d_array_t with normalised coordinates
+// (POCL-NOTES §5): arrays are sampled in pixel coordinates.
+__constant sampler_t noc_linear_pixels =
+    CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_LINEAR;
+
+__kernel void render_alpha_image2d(read_only image2d_t tex, uint out_w, uint out_h,
+                                   float threshold, float spread, float k, float fore, float back,
+                                   __global float* out) {
+    uint x = get_global_id(0), y = get_global_id(1);
+    if (x >= out_w || y >= out_h) return;
+    float2 uv = (float2)(((float)x + 0.5f) / (float)out_w, ((float)y + 0.5f) / (float)out_h);
+    float sdf = read_imagef(tex, noc_linear_normalized, uv).x;
+    out[y * out_w + x] = noc_blend(fore, back, noc_opacity(sdf, threshold, spread, k));
+}
+
+__kernel void render_alpha_image2d_array(read_only image2d_array_t tex, int layer, uint out_w,
+                                         uint out_h, float threshold, float spread, float k,
+                                         float fore, float back, __global float* out) {
+    uint x = get_global_id(0), y = get_global_id(1);
+    if (x >= out_w || y >= out_h) return;
+    float tw = (float)get_image_width(tex), th = (float)get_image_height(tex);
+    float4 c = (float4)(((float)x + 0.5f) / (float)out_w * tw, ((float)y + 0.5f) / (float)out_h * th,
+                        (float)layer, 0.0f);
+    float sdf = read_imagef(tex, noc_linear_pixels, c).x;
+    out[y * out_w + x] = noc_blend(fore, back, noc_opacity(sdf, threshold, spread, k));
+}

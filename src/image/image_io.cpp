@@ -1,0 +1,106 @@
+#include "noc/image_io.hpp"
+
+#include "noc/errors.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+namespace noc {
+
+namespace {
+
+std::string temp_name(const std::string& path) {
+    static std::atomic<unsigned> counter{0};
+    std::filesystem::path p(path);
+    std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                       std::to_string(counter++) + p.extension().string();
+    return (p.parent_path() / name).string();
+}
+
+void check(const std::string& path, int width, int height, int channels) {
+    if (width < 1 || height < 1 || channels < 1 || channels > 4 || width > 1 << 16 ||
+        height > 1 << 16)
+        throw Error(ErrorKind::Image, path + ": bad image dimensions " + std::to_string(width) +
+                                          "x" + std::to_string(height) + "x" +
+                                          std::to_string(channels));
+}
+
+void write(const std::string& path, const char* format, OIIO::TypeDesc type, const void* data,
+           OIIO::TypeDesc data_type, int width, int height, int channels) {
+    check(path, width, height, channels);
+    std::string tmp = temp_name(path);
+    auto out = OIIO::ImageOutput::create(format);
+    if (!out) throw Error(ErrorKind::Image, path + ": no OpenImageIO writer for " + format);
+    OIIO::ImageSpec spec(width, height, channels, type);
+    if (std::string(format) == "openexr") spec.attribute("compression", "zip");
+    if (!out->open(tmp, spec))
+        throw Error(ErrorKind::Image, path + ": cannot create: " + out->geterror());
+    bool ok = out->write_image(data_type, data);
+    std::string err = ok ? "" : out->geterror();
+    if (!out->close() && ok) {
+        ok = false;
+        err = out->geterror();
+    }
+    std::error_code ec;
+    if (!ok) {
+        std::filesystem::remove(tmp, ec);
+        throw Error(ErrorKind::Image, path + ": write failed: " + err);
+    }
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw Error(ErrorKind::Image, path + ": cannot move the finished file into place: " +
+                                          ec.message());
+    }
+}
+
+} // namespace
+
+void write_png(const std::string& path, const float* pixels, int width, int height, int channels,
+               PngDepth depth) {
+    check(path, width, height, channels);
+    // Quantise here (round to nearest) so the file's meaning does not depend on OIIO's rule.
+    std::size_t n = static_cast<std::size_t>(width) * height * channels;
+    auto q = [&](float v, float max) {
+        float c = std::isfinite(v) ? std::fmin(std::fmax(v, 0.0f), 1.0f) : 0.0f;
+        return std::lround(c * max);
+    };
+    if (depth == PngDepth::Bits16) {
+        std::vector<std::uint16_t> buf(n);
+        for (std::size_t i = 0; i < n; ++i) buf[i] = static_cast<std::uint16_t>(q(pixels[i], 65535));
+        write(path, "png", OIIO::TypeDesc::UINT16, buf.data(), OIIO::TypeDesc::UINT16, width,
+              height, channels);
+    } else {
+        std::vector<std::uint8_t> buf(n);
+        for (std::size_t i = 0; i < n; ++i) buf[i] = static_cast<std::uint8_t>(q(pixels[i], 255));
+        write(path, "png", OIIO::TypeDesc::UINT8, buf.data(), OIIO::TypeDesc::UINT8, width, height,
+              channels);
+    }
+}
+
+void write_exr(const std::string& path, const float* pixels, int width, int height, int channels) {
+    write(path, "openexr", OIIO::TypeDesc::FLOAT, pixels, OIIO::TypeDesc::FLOAT, width, height,
+          channels);
+}
+
+ImageData read_image(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw Error(ErrorKind::Image, path + ": cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    check(path, spec.width, spec.height, spec.nchannels);
+    ImageData img;
+    img.width = spec.width;
+    img.height = spec.height;
+    img.channels = spec.nchannels;
+    img.pixels.resize(static_cast<std::size_t>(img.width) * img.height * img.channels);
+    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+        throw Error(ErrorKind::Image, path + ": read failed: " + in->geterror());
+    in->close();
+    return img;
+}
+
+} // namespace noc
