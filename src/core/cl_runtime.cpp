@@ -188,13 +188,6 @@ std::size_t Runtime::programs_built() const {
 }
 
 cl::Program Runtime::program(const std::vector<std::string>& sources, const std::string& options) {
-    std::string key;
-    for (const std::string& s : sources) key += s + "\n";
-    key += "|" + options;
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    auto it = state_->programs.find(key);
-    if (it != state_->programs.end()) return it->second;
-
     std::string names;
     std::string text;
     for (const std::string& s : sources) {
@@ -203,11 +196,20 @@ cl::Program Runtime::program(const std::vector<std::string>& sources, const std:
         text += kernel_source(s);
         text += "\n";
     }
+    return program_from_source(names, text, options);
+}
+
+cl::Program Runtime::program_from_source(const std::string& label, const std::string& text,
+                                         const std::string& options) {
+    std::string key = text + "\n|" + options;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    auto it = state_->programs.find(key);
+    if (it != state_->programs.end()) return it->second;
     cl::Program prog;
     try {
         prog = cl::Program(state_->context, text);
     } catch (const cl::Error& e) {
-        rethrow_cl(e, "creating program " + names);
+        rethrow_cl(e, "creating program " + label);
     }
     try {
         prog.build({state_->device}, options.c_str());
@@ -218,7 +220,7 @@ cl::Program Runtime::program(const std::vector<std::string>& sources, const std:
         } catch (const cl::Error&) {
             log = "(no build log available)";
         }
-        throw Error(ErrorKind::KernelBuild, "building OpenCL program " + names + " for " +
+        throw Error(ErrorKind::KernelBuild, "building OpenCL program " + label + " for " +
                                                 state_->info.name + " failed with " +
                                                 cl_error_name(e.err()) + " (options: '" + options +
                                                 "'); build log:\n" + trim(log));

@@ -55,6 +55,9 @@ class Runtime {
     // Builds (once per Runtime and option string) a program from the concatenation of the
     // named embedded kernel files. Build failures throw ErrorKind::KernelBuild with the log.
     cl::Program program(const std::vector<std::string>& sources, const std::string& options = {});
+    // The same for OpenCL C text that is not embedded; `label` names it in errors.
+    cl::Program program_from_source(const std::string& label, const std::string& text,
+                                    const std::string& options = {});
     cl::Kernel kernel(const std::vector<std::string>& sources, const std::string& name,
                       const std::string& options = {});
     // Number of programs actually compiled so far (for tests of the cache).

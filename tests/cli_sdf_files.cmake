@@ -1,0 +1,15 @@
+# Runs `noc sdf` and checks that every promised file exists.
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND "${NOC}" sdf "${FONT}" --chars "a-c" --out "${OUT}" --render 128
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "noc sdf failed (${rc}): ${out}${err}")
+endif()
+get_filename_component(stem "${FONT}" NAME_WE)
+foreach(cp U+0061 U+0062 U+0063)
+  foreach(ext .png .exr .render.png .vector.png)
+    if(NOT EXISTS "${OUT}/${stem}/${cp}${ext}")
+      message(FATAL_ERROR "missing ${OUT}/${stem}/${cp}${ext}")
+    endif()
+  endforeach()
+endforeach()
