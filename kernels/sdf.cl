@@ -108,16 +108,29 @@ __attribute__((always_inline)) float noc_dist2_quad(float2 p0, float2 p1, float2
 // Signed distance (texels, positive inside) from p to glyph g's filled region's boundary.
 __attribute__((always_inline)) float noc_signed_distance(__global const float8* segs, uint begin,
                                                          uint end, uint fill, float2 p) {
+    // Seed the bound with the nearest start point of a visible piece (a point on the boundary),
+    // so the box test below culls from the first piece on.
     float best = INFINITY;
+    for (uint i = begin; i < end; ++i) {
+        float8 s = segs[i];
+        float2 e = s.s01 - p;
+        if (as_uint(s.s6) & NOC_SEG_VISIBLE) best = fmin(best, dot(e, e));
+    }
     int w = 0;
     for (uint i = begin; i < end; ++i) {
         float8 s = segs[i];
         uint flags = as_uint(s.s6);
         w += noc_winding(s, flags, p);
         if (flags & NOC_SEG_VISIBLE) {
-            float d2 = (flags & NOC_SEG_QUADRATIC) ? noc_dist2_quad(s.s01, s.s23, s.s45, p)
-                                                   : noc_dist2_line(s.s01, s.s45, p);
-            best = fmin(best, d2);
+            // The curve lies in its control points' box: skip it when the box is farther than
+            // the best distance so far (an exact bound, so results are unchanged).
+            float2 lo = fmin(fmin(s.s01, s.s23), s.s45), hi = fmax(fmax(s.s01, s.s23), s.s45);
+            float2 out = fmax(fmax(lo - p, p - hi), 0.0f);
+            if (dot(out, out) <= best) {
+                float d2 = (flags & NOC_SEG_QUADRATIC) ? noc_dist2_quad(s.s01, s.s23, s.s45, p)
+                                                       : noc_dist2_line(s.s01, s.s45, p);
+                best = fmin(best, d2);
+            }
         }
     }
     int inside = fill ? (w & 1) : (w != 0);

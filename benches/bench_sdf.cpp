@@ -1,0 +1,86 @@
+// Exact-SDF throughput: every A-Z a-z 0-9 glyph of the five data-set fonts at 64×64 texel
+// centres, on the OpenCL device (one launch for all glyphs) and with the C++ double-precision
+// reference on one thread.
+//
+//   bench_sdf [--device D] [--runs N] [--reference-runs N]
+#include "bench_util.hpp"
+#include "noc/prepared_glyph.hpp"
+#include "noc/sdf_sampler.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+using namespace noc;
+
+int main(int argc, char** argv) {
+    std::string device;
+    int runs = 7, ref_runs = 1;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--runs")) runs = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--reference-runs")) ref_runs = std::max(1, std::atoi(argv[i + 1]));
+    }
+    try {
+        const char* fonts[] = {"Arimo-Regular.ttf", "EBGaramond-Regular.ttf",
+                               "CarterOne-Regular.ttf", "DancingScript-Regular.ttf",
+                               "Creepster-Regular.ttf"};
+        std::vector<PreparedGlyph> glyphs;
+        double t0 = bench::now_s();
+        for (const char* f : fonts) {
+            FontFace font(std::string(NOC_FONT_DIR) + "/" + f);
+            for (char32_t c : {U'A', U'a', U'0'})
+                for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
+                    glyphs.push_back(prepare_glyph(font, x));
+        }
+        double prep_s = bench::now_s() - t0;
+        std::size_t segments = 0;
+        std::vector<const PreparedShape*> shapes;
+        for (const PreparedGlyph& g : glyphs) {
+            shapes.push_back(&g.shape);
+            segments += g.shape.segments.size();
+        }
+        const int size = 64;
+        double texels = double(glyphs.size()) * size * size;
+
+        Runtime rt(device);
+        SdfSampler sampler(rt);
+        DeviceShapes dev = sampler.upload(shapes);
+        sampler.sample_grids(dev, size); // warm-up: program build, first launch
+        std::vector<double> dev_s;
+        for (int r = 0; r < runs; ++r) {
+            double a = bench::now_s();
+            sampler.sample_grids(dev, size);
+            dev_s.push_back(bench::now_s() - a);
+        }
+        std::vector<double> ref_s;
+        for (int r = 0; r < ref_runs; ++r) {
+            double a = bench::now_s();
+            for (const PreparedGlyph& g : glyphs) reference_sdf_grid(g.shape, size, 4.0);
+            ref_s.push_back(bench::now_s() - a);
+        }
+        double dm = bench::median(dev_s), rm = bench::median(ref_s);
+        std::printf("exact SDF: %zu glyphs (5 fonts x 62), %dx%d texel centres, %zu segments "
+                    "(%.1f per glyph)\n",
+                    glyphs.size(), size, size, segments, double(segments) / double(glyphs.size()));
+        std::printf("host outline preparation (load, fit, split, classify): %.3f s\n", prep_s);
+        std::printf("device: %s (%s)\n\n", rt.info().name.c_str(), rt.info().platform.c_str());
+        std::printf("| path                         | runs | median s | min s   | max s   | "
+                    "Mtexel/s | vs reference |\n");
+        std::printf("|------------------------------|------|----------|---------|---------|"
+                    "----------|--------------|\n");
+        std::printf("| OpenCL sdf_grid (one launch) | %4d | %8.4f | %7.4f | %7.4f | %8.2f | "
+                    "%11.1fx |\n",
+                    runs, dm, bench::minimum(dev_s), bench::maximum(dev_s), texels / dm / 1e6,
+                    rm / dm);
+        std::printf("| C++ reference, 1 thread      | %4d | %8.4f | %7.4f | %7.4f | %8.2f | "
+                    "%11.1fx |\n",
+                    ref_runs, rm, bench::minimum(ref_s), bench::maximum(ref_s), texels / rm / 1e6,
+                    1.0);
+        std::printf("\n(device times include the read-back of d, sdf and mask)\n");
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_sdf: %s\n", e.what());
+        return 1;
+    }
+}
