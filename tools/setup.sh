@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs noc's build dependencies (Debian 12 packages, by name) when any is missing, then
+# configures and builds noc in ./build (Release). Sourced by tools/noc-demo and tools/noc-test.
+set -euo pipefail
+NOC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+NOC_BUILD="${NOC_BUILD:-$NOC_ROOT/build}"
+
+NOC_PACKAGES=(build-essential cmake pkg-config
+  opencl-headers opencl-clhpp-headers ocl-icd-opencl-dev pocl-opencl-icd
+  libfreetype-dev libopenimageio-dev libharfbuzz-dev catch2
+  fonts-freefont-otf) # FreeSans.otf: the CFF (cubic) font the tests load
+
+missing=()
+for p in "${NOC_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "noc setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$NOC_ROOT" -B "$NOC_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$NOC_BUILD" -j"$(nproc)"
