@@ -16,6 +16,7 @@ include(GNUInstallDirs)
 
 find_package(OpenCL REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(ZLIB REQUIRED)
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 (absent without OpenCV's -dev
 # package), so OIIO is found through pkg-config instead.
 find_package(PkgConfig REQUIRED)
@@ -48,6 +49,13 @@ add_library(noc_core
   src/core/sdf_sampler.cpp
   src/core/render_path.cpp
   src/core/coverage_reference.cpp
+  src/core/model_config.cpp
+  src/core/cache_buffer_layout.cpp
+  src/core/model_reference.cpp
+  src/core/model_init.cpp
+  src/core/sample_pool.cpp
+  src/core/trainer.cpp
+  src/core/model_kernels.cpp
   ${NOC_EMBEDDED})
 add_library(noc::core ALIAS noc_core)
 set_target_properties(noc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME noc_core)
@@ -55,7 +63,8 @@ target_include_directories(noc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/core/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(noc_core PUBLIC
-  CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110 CL_HPP_ENABLE_EXCEPTIONS)
+  CL_TARGET_OPENCL_VERSION=300 CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110
+  CL_HPP_ENABLE_EXCEPTIONS)
 target_link_libraries(noc_core PUBLIC OpenCL::OpenCL)
 target_compile_options(noc_core PRIVATE ${NOC_WARNINGS})
 
@@ -68,6 +77,16 @@ target_include_directories(noc_font PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(noc_font PUBLIC noc_core PRIVATE Freetype::Freetype)
 target_compile_options(noc_font PRIVATE ${NOC_WARNINGS})
+
+# --- noc::pack: the .nocpack file (zlib for CRC-32) -----------------------------------------
+add_library(noc_pack src/pack/nocpack.cpp)
+add_library(noc::pack ALIAS noc_pack)
+set_target_properties(noc_pack PROPERTIES EXPORT_NAME pack OUTPUT_NAME noc_pack)
+target_include_directories(noc_pack PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/pack/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(noc_pack PUBLIC noc_core PRIVATE ZLIB::ZLIB)
+target_compile_options(noc_pack PRIVATE ${NOC_WARNINGS})
 
 # --- noc::image: OpenImageIO output --------------------------------------------------------
 add_library(noc_image src/image/image_io.cpp)
@@ -86,7 +105,7 @@ add_executable(noc
   src/cli/cmd_devices.cpp
   src/cli/cmd_sdf.cpp)
 target_include_directories(noc PRIVATE src/cli)
-target_link_libraries(noc PRIVATE noc_core noc_font noc_image)
+target_link_libraries(noc PRIVATE noc_core noc_font noc_pack noc_image)
 target_compile_options(noc PRIVATE ${NOC_WARNINGS})
 
 # Where tests and benchmarks find data, and where PoCL keeps its kernel cache during tests.
@@ -104,11 +123,11 @@ if(NOC_BUILD_BENCHES)
 endif()
 
 # --- install and find_package(noc) ---------------------------------------------------------
-install(TARGETS noc_core noc_font noc_image EXPORT nocTargets
+install(TARGETS noc_core noc_font noc_pack noc_image EXPORT nocTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/core/include/ src/font/include/ src/image/include/
+install(DIRECTORY src/core/include/ src/font/include/ src/pack/include/ src/image/include/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT nocTargets NAMESPACE noc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
 include(CMakePackageConfigHelpers)

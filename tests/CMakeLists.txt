@@ -14,9 +14,12 @@ add_executable(noc_tests
   test_coverage_reference.cpp
   test_image_io.cpp
   test_char_set.cpp
+  test_nocpack.cpp
+  test_model_layout.cpp
+  test_model_kernels.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/char_set.cpp)
 target_include_directories(noc_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_image Catch2::Catch2)
+target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_pack noc_image Catch2::Catch2)
 target_compile_definitions(noc_tests PRIVATE
   NOC_FONT_DIR="${NOC_FONT_DIR}" NOC_CFF_TEST_FONT="${NOC_CFF_TEST_FONT}")
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})

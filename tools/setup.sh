@@ -7,7 +7,7 @@ NOC_BUILD="${NOC_BUILD:-$NOC_ROOT/build}"
 
 NOC_PACKAGES=(build-essential cmake pkg-config
   opencl-headers opencl-clhpp-headers ocl-icd-opencl-dev pocl-opencl-icd
-  libfreetype-dev libopenimageio-dev libharfbuzz-dev catch2
+  libfreetype-dev zlib1g-dev libopenimageio-dev libharfbuzz-dev catch2
   fonts-freefont-otf) # FreeSans.otf: the CFF (cubic) font the tests load
 
 missing=()

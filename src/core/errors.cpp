@@ -16,6 +16,7 @@ const char* error_kind_name(ErrorKind kind) {
     case ErrorKind::KernelBuild: return "kernel build failed";
     case ErrorKind::NoDevice: return "no OpenCL device";
     case ErrorKind::Image: return "image error";
+    case ErrorKind::PackFormat: return "bad pack file";
     case ErrorKind::Io: return "I/O error";
     }
     return "error";

@@ -17,6 +17,7 @@ enum class ErrorKind {
     KernelBuild,     // an OpenCL program failed to build (message holds the build log)
     NoDevice,        // no OpenCL device, or none matching the selection
     Image,           // reading or writing an image failed
+    PackFormat,      // a .nocpack file that is truncated, corrupt, hostile or of another version
     Io,              // other file-system errors
 };
 

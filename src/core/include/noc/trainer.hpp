@@ -1,0 +1,65 @@
+#pragma once
+// Batched training of one NOC per glyph (SPEC §3) on an OpenCL device: the parameters of G
+// glyphs live in one buffer in the cache buffer layout, and each step is one train_step and
+// one adam_step launch for all G. Seeded and repeatable on a given device; a glyph's model
+// does not depend on the other glyphs of its batch.
+#include "noc/cache_buffer_layout.hpp"
+#include "noc/cl_runtime.hpp"
+#include "noc/model_reference.hpp"
+#include "noc/sample_pool.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace noc {
+
+struct TrainSettings {
+    int iterations = 3000;
+    int batch = 16384;     // samples per glyph per step; a multiple of 32
+    double lr = 1e-2;
+    double lr_decay = 0.1; // multiplied in every decay_every steps
+    int decay_every = 1000;
+    AdamSettings adam;
+    double huber_beta = 1.0;       // smooth L1 beta (PyTorch's default)
+    std::uint64_t seed = 1;
+    double frac_centres = 0.25;    // of each batch, from the band texel centres
+    double frac_near = 0.5;        // from the near-outline section; the rest from the band
+    PoolSettings pool;
+    int report_every = 100;        // steps between progress reports (each one syncs)
+    void validate() const;
+};
+
+struct TrainProgress {
+    int iteration = 0; // steps done
+    int iterations = 0;
+    double loss = 0;   // mean over glyphs of the last step's batch loss
+    double elapsed_s = 0;
+    double samples_per_s = 0;
+    double glyphs_per_s = 0; // glyphs fully trained per second at this pace
+    double eta_s = 0;
+};
+
+struct TrainResult {
+    CacheBufferLayout layout;       // N = glyphs
+    std::vector<float> params;      // in `layout`
+    std::vector<SdfGrid> exact;     // exact S×S grids (masks, references)
+    std::vector<double> last_loss;  // per glyph, last step
+    double seconds = 0;             // training loop only
+};
+
+class Trainer {
+  public:
+    Trainer(Runtime& runtime, const ModelConfig& config, const TrainSettings& settings);
+
+    // keys[g] (the codepoint) seeds glyph g together with settings.seed.
+    TrainResult train(const std::vector<const PreparedShape*>& shapes,
+                      const std::vector<std::uint32_t>& keys, int size = 64, double spread = 4.0,
+                      const std::function<void(const TrainProgress&)>& progress = {});
+
+  private:
+    Runtime* runtime_;
+    ModelConfig config_;
+    TrainSettings settings_;
+};
+
+} // namespace noc
