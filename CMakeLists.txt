@@ -56,6 +56,7 @@ add_library(noc_core
   src/core/sample_pool.cpp
   src/core/trainer.cpp
   src/core/model_kernels.cpp
+  src/core/model_error.cpp
   ${NOC_EMBEDDED})
 add_library(noc::core ALIAS noc_core)
 set_target_properties(noc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME noc_core)

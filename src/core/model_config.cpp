@@ -43,7 +43,9 @@ void ModelConfig::validate() const {
     if (inputs() > 64) bad("levels * features must be at most 64");
     if (base_resolution < 1 || base_resolution > 4096) bad("base resolution must be in 1..4096");
     if (!(per_level_scale >= 1.0 && per_level_scale <= 4.0)) bad("per-level scale must be in 1..4");
-    if (resolution(levels - 1) > 65535) bad("finest level resolution exceeds 65535");
+    // In double before any cast to int: a huge base * scale^levels would overflow it.
+    if (base_resolution * std::pow(per_level_scale, levels - 1) > 65535.0)
+        bad("finest level resolution exceeds 65535");
     if (log2_table_size < 4 || log2_table_size > 24) bad("log2 table size must be in 4..24");
     if (hidden < 16 || hidden > 256 || hidden % 16 != 0)
         bad("hidden width must be a multiple of 16 in 16..256");
