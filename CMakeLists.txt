@@ -104,7 +104,9 @@ add_executable(noc
   src/cli/main.cpp
   src/cli/char_set.cpp
   src/cli/cmd_devices.cpp
-  src/cli/cmd_sdf.cpp)
+  src/cli/cmd_sdf.cpp
+  src/cli/cmd_bake.cpp
+  src/cli/progress.cpp)
 target_include_directories(noc PRIVATE src/cli)
 target_link_libraries(noc PRIVATE noc_core noc_font noc_pack noc_image)
 target_compile_options(noc PRIVATE ${NOC_WARNINGS})

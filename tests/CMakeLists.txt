@@ -17,6 +17,7 @@ add_executable(noc_tests
   test_nocpack.cpp
   test_model_layout.cpp
   test_model_kernels.cpp
+  test_trainer.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/char_set.cpp)
 target_include_directories(noc_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_pack noc_image Catch2::Catch2)
@@ -42,5 +43,9 @@ set_tests_properties(cli.missing_glyph PROPERTIES PASS_REGULAR_EXPRESSION "no gl
 add_test(NAME cli.sdf_writes_files COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-sdf -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sdf_files.cmake)
+add_test(NAME cli.bake_info_infer COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/DancingScript-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-bake -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bake.cmake)
 set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph cli.sdf_writes_files
+  cli.bake_info_infer
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")

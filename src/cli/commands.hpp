@@ -2,4 +2,7 @@
 namespace noc::cli {
 int cmd_devices(int argc, char** argv);
 int cmd_sdf(int argc, char** argv);
+int cmd_bake(int argc, char** argv);
+int cmd_info(int argc, char** argv);
+int cmd_infer(int argc, char** argv);
 } // namespace noc::cli

@@ -17,6 +17,12 @@ const char* kUsage =
     "  devices                       list OpenCL platforms and devices\n"
     "  sdf FONT... --chars CHARS --out DIR [--size 64] [--render 512] [--face N] [--device D]\n"
     "                                exact SDF textures (and renders) of glyphs\n"
+    "  bake FONT --chars CHARS -o FILE.nocpack [--iterations 3000] [--batch 16384] [--seed N]\n"
+    "       [--group N] [--face N] [--device D]\n"
+    "                                train one neural outline cache per glyph into a pack\n"
+    "  info FILE.nocpack [--glyphs]  what a pack holds\n"
+    "  infer FILE.nocpack --out DIR [--device D]\n"
+    "                                every glyph's inferred 64x64 texture (PNG 16-bit, EXR)\n"
     "\n"
     "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
     "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
@@ -33,6 +39,9 @@ int main(int argc, char** argv) {
     try {
         if (cmd == "devices") return noc::cli::cmd_devices(argc, argv);
         if (cmd == "sdf") return noc::cli::cmd_sdf(argc, argv);
+        if (cmd == "bake") return noc::cli::cmd_bake(argc, argv);
+        if (cmd == "info") return noc::cli::cmd_info(argc, argv);
+        if (cmd == "infer") return noc::cli::cmd_infer(argc, argv);
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const noc::Error& e) {

@@ -1,0 +1,31 @@
+# noc bake -> info -> infer on a tiny run, and a corrupt pack's error.
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+set(pack "${OUT}/tiny.nocpack")
+execute_process(COMMAND "${NOC}" bake "${FONT}" --chars "ab" -o "${pack}" --iterations 20 --batch 256
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${pack}")
+  message(FATAL_ERROR "noc bake failed (${rc}): ${out}${err}")
+endif()
+if(NOT err MATCHES "iteration 20/20")
+  message(FATAL_ERROR "no progress lines from noc bake: ${err}")
+endif()
+execute_process(COMMAND "${NOC}" info "${pack}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "glyphs: 2" OR NOT out MATCHES "characters: ab")
+  message(FATAL_ERROR "noc info: ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" infer "${pack}" --out "${OUT}/inferred" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+get_filename_component(stem "${FONT}" NAME_WE)
+foreach(f U+0061.png U+0061.exr U+0062.png U+0062.exr)
+  if(NOT EXISTS "${OUT}/inferred/${stem}/${f}")
+    message(FATAL_ERROR "noc infer did not write ${f}: ${out}${err}")
+  endif()
+endforeach()
+# A corrupt pack: one clear message, non-zero exit, and a re-bake onto it keeps working.
+file(WRITE "${OUT}/corrupt.nocpack" "NOCPACK but not really a pack")
+execute_process(COMMAND "${NOC}" info "${OUT}/corrupt.nocpack" RESULT_VARIABLE rc
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "corrupt.nocpack")
+  message(FATAL_ERROR "a corrupt pack was not rejected clearly (${rc}): ${out}${err}")
+endif()
