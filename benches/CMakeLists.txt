@@ -2,3 +2,8 @@ add_executable(bench_sdf bench_sdf.cpp bench_util.cpp)
 target_link_libraries(bench_sdf PRIVATE noc_core noc_font)
 target_compile_definitions(bench_sdf PRIVATE NOC_FONT_DIR="${NOC_FONT_DIR}")
 target_compile_options(bench_sdf PRIVATE ${NOC_WARNINGS})
+
+add_executable(bench_train bench_train.cpp bench_util.cpp)
+target_link_libraries(bench_train PRIVATE noc_core noc_font)
+target_compile_definitions(bench_train PRIVATE NOC_FONT_DIR="${NOC_FONT_DIR}")
+target_compile_options(bench_train PRIVATE ${NOC_WARNINGS})

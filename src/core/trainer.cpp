@@ -63,6 +63,9 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     std::vector<float> losses(static_cast<std::size_t>(G) * kTrainChunks);
     result.last_loss.assign(G, 0.0);
     auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     try {
         cl::Context ctx = rt.context();
         cl::CommandQueue& q = rt.queue();
@@ -110,6 +113,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
         std::size_t adam_global = (params.size() + adam_local - 1) / adam_local * adam_local;
 
         const int iters = settings_.iterations;
+        q.finish(); // uploads done: time the training loop only
+        t0 = std::chrono::steady_clock::now();
         for (int t = 0; t < iters; ++t) {
             step_k.setArg(7, static_cast<cl_uint>(t));
             q.enqueueNDRangeKernel(step_k, cl::NullRange, cl::NDRange(kTrainChunks, G),
@@ -135,7 +140,7 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                     p.iteration = t + 1;
                     p.iterations = iters;
                     p.loss = mean;
-                    p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    p.elapsed_s = elapsed();
                     double per_step = p.elapsed_s / (t + 1);
                     p.samples_per_s = double(batch) * G / per_step;
                     p.glyphs_per_s = G / (per_step * iters);
@@ -148,7 +153,7 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     } catch (const cl::Error& e) {
         rethrow_cl(e, "training " + std::to_string(G) + " glyph models");
     }
-    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.seconds = elapsed();
     result.params = std::move(params);
     return result;
 }

@@ -1,0 +1,103 @@
+// Training throughput on the device: samples/s, ms per iteration and achieved GFLOP/s of the
+// batched train step (+ Adam), for batch 4096 and 16384 and G = 1, 8 and 62 glyphs at once,
+// and the projected wall time of a 62-glyph bake with the paper's settings (3000 iterations,
+// batch 16384); --full-bake measures that bake instead of projecting it.
+//
+//   bench_train [--device D] [--iterations N] [--repeats N] [--full-bake]
+#include "bench_util.hpp"
+#include "noc/prepared_glyph.hpp"
+#include "noc/trainer.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+using namespace noc;
+
+namespace {
+// FLOPs per sample: forward 2*in*out per layer; backward 2*in*out for the weight gradient and
+// 2*in*out for the input gradient; plus the encoding (bilinear gather and scatter).
+double flops_per_sample(const ModelConfig& c) {
+    double macs = 0;
+    for (int l = 0; l < c.layer_count(); ++l) macs += double(c.layer_in(l)) * c.layer_out(l);
+    double encoding = 2.0 * c.levels * c.features * 4 * 2;
+    return 6.0 * macs + encoding;
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string device;
+    int iterations = 10, repeats = 3;
+    bool full = false;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--device") && i + 1 < argc) device = argv[++i];
+        else if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc) iterations = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--full-bake")) full = true;
+    }
+    try {
+        FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
+        std::vector<PreparedGlyph> glyphs;
+        for (char32_t c : {U'A', U'a', U'0'})
+            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x) glyphs.push_back(prepare_glyph(font, x));
+        Runtime rt(device);
+        ModelConfig config;
+        double fps = flops_per_sample(config);
+        std::printf("training throughput, model: %s\n", config.describe().c_str());
+        std::printf("device: %s (%s); %d timed iterations per run, median of %d runs\n\n",
+                    rt.info().name.c_str(), rt.info().platform.c_str(), iterations, repeats);
+        std::printf("| batch | G  | ms/iteration | Msamples/s | GFLOP/s | vs G=1 |\n");
+        std::printf("|-------|----|--------------|------------|---------|--------|\n");
+        double ms_62_16k = 0;
+        for (int batch : {4096, 16384}) {
+            double base = 0;
+            for (int G : {1, 8, 62}) {
+                std::vector<const PreparedShape*> shapes;
+                std::vector<std::uint32_t> keys;
+                for (int g = 0; g < G; ++g) {
+                    shapes.push_back(&glyphs[static_cast<std::size_t>(g)].shape);
+                    keys.push_back(glyphs[static_cast<std::size_t>(g)].outline.codepoint);
+                }
+                TrainSettings s;
+                s.batch = batch;
+                s.report_every = 1000000;
+                s.iterations = 2; // warm-up: program build, first launches
+                Trainer(rt, config, s).train(shapes, keys);
+                s.iterations = iterations;
+                std::vector<double> per_it;
+                for (int r = 0; r < repeats; ++r) {
+                    TrainResult res = Trainer(rt, config, s).train(shapes, keys);
+                    per_it.push_back(res.seconds / iterations);
+                }
+                double t = bench::median(per_it);
+                double sps = double(batch) * G / t;
+                if (G == 1) base = sps;
+                if (G == 62 && batch == 16384) ms_62_16k = t * 1e3;
+                std::printf("| %5d | %2d | %12.2f | %10.3f | %7.1f | %5.2fx |\n", batch, G, t * 1e3,
+                            sps / 1e6, sps * fps / 1e9, sps / base);
+                std::fflush(stdout);
+            }
+        }
+        std::printf("\nFLOPs per sample (forward + backward): %.0f\n", fps);
+        std::printf("projected 62-glyph bake, 3000 iterations at batch 16384, all 62 at once: %.1f min "
+                    "(training loop only)\n", ms_62_16k * 3000 / 60000);
+        if (full) {
+            std::vector<const PreparedShape*> shapes;
+            std::vector<std::uint32_t> keys;
+            for (const PreparedGlyph& g : glyphs) {
+                shapes.push_back(&g.shape);
+                keys.push_back(g.outline.codepoint);
+            }
+            TrainSettings s;
+            s.report_every = 1000000;
+            double a = bench::now_s();
+            TrainResult r = Trainer(rt, config, s).train(shapes, keys);
+            std::printf("measured 62-glyph bake: %.1f min wall (%.1f min training loop)\n",
+                        (bench::now_s() - a) / 60, r.seconds / 60);
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_train: %s\n", e.what());
+        return 1;
+    }
+}
