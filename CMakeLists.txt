@@ -39,6 +39,7 @@ add_custom_command(
 # --- noc::core: OpenCL runtime, geometry, exact SDF, render path (needs only OpenCL) -------
 add_library(noc_core
   src/core/errors.cpp
+  src/core/atomic_file.cpp
   src/core/cl_runtime.cpp
   src/core/kernel_sources.cpp
   src/core/segment_math.cpp

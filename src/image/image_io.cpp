@@ -1,25 +1,16 @@
 #include "noc/image_io.hpp"
 
+#include "noc/atomic_file.hpp"
 #include "noc/errors.hpp"
 
 #include <OpenImageIO/imageio.h>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 namespace noc {
 
 namespace {
-
-std::string temp_name(const std::string& path) {
-    static std::atomic<unsigned> counter{0};
-    std::filesystem::path p(path);
-    std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter++) + p.extension().string();
-    return (p.parent_path() / name).string();
-}
 
 void check(const std::string& path, int width, int height, int channels) {
     if (width < 1 || height < 1 || channels < 1 || channels > 4 || width > 1 << 16 ||
@@ -32,7 +23,7 @@ void check(const std::string& path, int width, int height, int channels) {
 void write(const std::string& path, const char* format, OIIO::TypeDesc type, const void* data,
            OIIO::TypeDesc data_type, int width, int height, int channels) {
     check(path, width, height, channels);
-    std::string tmp = temp_name(path);
+    std::string tmp = temporary_path_beside(path);
     auto out = OIIO::ImageOutput::create(format);
     if (!out) throw Error(ErrorKind::Image, path + ": no OpenImageIO writer for " + format);
     OIIO::ImageSpec spec(width, height, channels, type);
@@ -50,12 +41,7 @@ void write(const std::string& path, const char* format, OIIO::TypeDesc type, con
         std::filesystem::remove(tmp, ec);
         throw Error(ErrorKind::Image, path + ": write failed: " + err);
     }
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw Error(ErrorKind::Image, path + ": cannot move the finished file into place: " +
-                                          ec.message());
-    }
+    move_into_place(tmp, path, ErrorKind::Image);
 }
 
 } // namespace

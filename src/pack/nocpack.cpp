@@ -29,21 +29,19 @@
 // by the file is allocated, and every payload byte is covered by its section's CRC.
 #include "noc/nocpack.hpp"
 
+#include "noc/atomic_file.hpp"
 #include "noc/cache_buffer_layout.hpp"
 #include "noc/errors.hpp"
 
 #include <zlib.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <unistd.h>
 
 namespace noc {
 
@@ -219,14 +217,6 @@ struct Reader {
     }
 };
 
-std::string temp_name(const std::string& path) {
-    static std::atomic<unsigned> counter{0};
-    std::filesystem::path p(path);
-    std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                       std::to_string(counter++) + p.extension().string();
-    return (p.parent_path() / name).string();
-}
-
 std::string hex(std::uint64_t v) {
     char buf[24];
     std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
@@ -332,30 +322,7 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
             std::memcpy(h + offsets[s], payload[s].data(), payload[s].size());
     }
 
-    // Write a temporary next to the target and rename it into place, so a failure at any point
-    // leaves an existing file as it was.
-    Fail io{ErrorKind::Io, path};
-    std::string tmp = temp_name(path);
-    std::error_code ec;
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) io("cannot create temporary file " + tmp + ": " + std::strerror(errno));
-        out.write(reinterpret_cast<const char*>(file.data()),
-                  static_cast<std::streamsize>(file.size()));
-        out.flush();
-        bool ok = static_cast<bool>(out);
-        out.close();
-        if (!ok || out.fail()) {
-            std::filesystem::remove(tmp, ec);
-            io("write failed");
-        }
-    }
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) {
-        std::string why = ec.message();
-        std::filesystem::remove(tmp, ec);
-        io("cannot move the finished file into place: " + why);
-    }
+    write_file_atomically(path, file.data(), file.size());
 }
 
 NocPack read_nocpack(const std::string& path) {
