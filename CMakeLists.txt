@@ -58,6 +58,10 @@ add_library(noc_core
   src/core/trainer.cpp
   src/core/model_kernels.cpp
   src/core/model_error.cpp
+  src/core/metrics.cpp
+  src/core/texture_pool.cpp
+  src/core/cache_buffer.cpp
+  src/core/batch_fused_inference.cpp
   ${NOC_EMBEDDED})
 add_library(noc::core ALIAS noc_core)
 set_target_properties(noc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME noc_core)

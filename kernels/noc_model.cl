@@ -79,40 +79,60 @@ __attribute__((always_inline)) float noc_hsum16(float16 v) {
     return c.x + c.y;
 }
 
-// Forward over a tile. x: inputs [NOC_TILE][NOC_INPUTS]; act: post-ReLU activations of the
-// hidden layers [NOC_HIDDEN_LAYERS][NOC_TILE][NOC_HIDDEN]; out: [NOC_TILE].
+// Forward over a tile, reading layer l's block at W + off[l] (weights [in][out], then biases)
+// from the address space SPACE: generated for __global (CBL, training and inference) and
+// __local (weights staged per work-group on GPUs). x: inputs [NOC_TILE][NOC_INPUTS]; act:
+// post-ReLU activations of the hidden layers [NOC_HIDDEN_LAYERS][NOC_TILE][NOC_HIDDEN]; out:
+// [NOC_TILE].
+#define NOC_DEFINE_MLP_FORWARD(NAME, SPACE)                                                        \
+    __attribute__((always_inline)) void NAME(SPACE const float* Wbase, const uint* off,            \
+                                             const float* x, float* act, float* out) {             \
+        for (int l = 0; l < NOC_HIDDEN_LAYERS; ++l) {                                              \
+            int in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;                                             \
+            const float* a = l == 0 ? x : act + (l - 1) * NOC_TILE * NOC_HIDDEN;                   \
+            SPACE const float* W = Wbase + off[l];                                                 \
+            SPACE const float* B = W + in * NOC_HIDDEN;                                            \
+            float16 acc[NOC_TILE][NOC_NV];                                                         \
+            for (int v = 0; v < NOC_NV; ++v) {                                                     \
+                float16 b = vload16(v, B);                                                         \
+                for (int t = 0; t < NOC_TILE; ++t) acc[t][v] = b;                                  \
+            }                                                                                      \
+            for (int k = 0; k < in; ++k)                                                           \
+                for (int v = 0; v < NOC_NV; ++v) {                                                 \
+                    float16 w = vload16(v, W + k * NOC_HIDDEN);                                    \
+                    for (int t = 0; t < NOC_TILE; ++t)                                             \
+                        acc[t][v] = fma((float16)(a[t * in + k]), w, acc[t][v]);                   \
+                }                                                                                  \
+            float* o = act + l * NOC_TILE * NOC_HIDDEN;                                            \
+            for (int t = 0; t < NOC_TILE; ++t)                                                     \
+                for (int v = 0; v < NOC_NV; ++v)                                                   \
+                    vstore16(fmax(acc[t][v], (float16)(0.0f)), v, o + t * NOC_HIDDEN);             \
+        }                                                                                          \
+        SPACE const float* W = Wbase + off[NOC_HIDDEN_LAYERS];                                     \
+        const float* a = act + (NOC_HIDDEN_LAYERS - 1) * NOC_TILE * NOC_HIDDEN;                    \
+        for (int t = 0; t < NOC_TILE; ++t) {                                                       \
+            float16 s = (float16)(0.0f);                                                           \
+            for (int v = 0; v < NOC_NV; ++v)                                                       \
+                s = fma(vload16(v, a + t * NOC_HIDDEN), vload16(v, W), s);                         \
+            out[t] = noc_hsum16(s) + W[NOC_HIDDEN];                                                \
+        }                                                                                          \
+    }
+
+NOC_DEFINE_MLP_FORWARD(noc_mlp_forward_global, __global)
+NOC_DEFINE_MLP_FORWARD(noc_mlp_forward_local, __local)
+
+// The layer offsets of `model` in a CBL buffer.
+__attribute__((always_inline)) void noc_layer_offsets(__global const uint* dir, uint model,
+                                                      uint* off) {
+    for (int l = 0; l < NOC_LAYERS; ++l) off[l] = noc_block(dir, NOC_LEVELS + l, model);
+}
+
 __attribute__((always_inline)) void noc_mlp_forward(__global const float* P,
                                                     __global const uint* dir, uint model,
                                                     const float* x, float* act, float* out) {
-    for (int l = 0; l < NOC_HIDDEN_LAYERS; ++l) {
-        int in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
-        const float* a = l == 0 ? x : act + (l - 1) * NOC_TILE * NOC_HIDDEN;
-        __global const float* W = P + noc_block(dir, NOC_LEVELS + l, model);
-        __global const float* B = W + in * NOC_HIDDEN;
-        float16 acc[NOC_TILE][NOC_NV];
-        for (int v = 0; v < NOC_NV; ++v) {
-            float16 b = vload16(v, B);
-            for (int t = 0; t < NOC_TILE; ++t) acc[t][v] = b;
-        }
-        for (int k = 0; k < in; ++k)
-            for (int v = 0; v < NOC_NV; ++v) {
-                float16 w = vload16(v, W + k * NOC_HIDDEN);
-                for (int t = 0; t < NOC_TILE; ++t)
-                    acc[t][v] = fma((float16)(a[t * in + k]), w, acc[t][v]);
-            }
-        float* o = act + l * NOC_TILE * NOC_HIDDEN;
-        for (int t = 0; t < NOC_TILE; ++t)
-            for (int v = 0; v < NOC_NV; ++v)
-                vstore16(fmax(acc[t][v], (float16)(0.0f)), v, o + t * NOC_HIDDEN);
-    }
-    __global const float* W = P + noc_block(dir, NOC_LEVELS + NOC_HIDDEN_LAYERS, model);
-    const float* a = act + (NOC_HIDDEN_LAYERS - 1) * NOC_TILE * NOC_HIDDEN;
-    for (int t = 0; t < NOC_TILE; ++t) {
-        float16 s = (float16)(0.0f);
-        for (int v = 0; v < NOC_NV; ++v)
-            s = fma(vload16(v, a + t * NOC_HIDDEN), vload16(v, W), s);
-        out[t] = noc_hsum16(s) + W[NOC_HIDDEN];
-    }
+    uint off[NOC_LAYERS];
+    noc_layer_offsets(dir, model, off);
+    noc_mlp_forward_global(P, off, x, act, out);
 }
 
 // Backward over a tile: dout [NOC_TILE] is d(loss)/d(output). Weight and bias gradients are

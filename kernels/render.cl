@@ -41,3 +41,28 @@ __kernel void render_alpha_image2d_array(read_only image2d_array_t tex, int laye
     float sdf = read_imagef(tex, noc_linear_pixels, c).x;
     out[y * out_w + x] = noc_blend(fore, back, noc_opacity(sdf, threshold, spread, k));
 }
+
+// The buffer backend of the texture pool: slot `slot` of a page of size×size float textures,
+// bilinear by hand with the same conventions as the sampler (texel centres, clamp to edge).
+__attribute__((always_inline)) float noc_sample_buffer(__global const float* tex, int size, float u,
+                                                       float v) {
+    float x = u * (float)size - 0.5f, y = v * (float)size - 0.5f;
+    float fx0 = floor(x), fy0 = floor(y);
+    float fx = x - fx0, fy = y - fy0;
+    int x0 = clamp((int)fx0, 0, size - 1), x1 = clamp((int)fx0 + 1, 0, size - 1);
+    int y0 = clamp((int)fy0, 0, size - 1), y1 = clamp((int)fy0 + 1, 0, size - 1);
+    float a = tex[y0 * size + x0], b = tex[y0 * size + x1];
+    float c = tex[y1 * size + x0], d = tex[y1 * size + x1];
+    return (1.0f - fy) * ((1.0f - fx) * a + fx * b) + fy * ((1.0f - fx) * c + fx * d);
+}
+
+__kernel void render_alpha_buffer(__global const float* page, uint slot, uint size, uint out_w,
+                                  uint out_h, float threshold, float spread, float k, float fore,
+                                  float back, __global float* out) {
+    uint x = get_global_id(0), y = get_global_id(1);
+    if (x >= out_w || y >= out_h) return;
+    __global const float* tex = page + (size_t)slot * size * size;
+    float sdf = noc_sample_buffer(tex, (int)size, ((float)x + 0.5f) / (float)out_w,
+                                  ((float)y + 0.5f) / (float)out_h);
+    out[y * out_w + x] = noc_blend(fore, back, noc_opacity(sdf, threshold, spread, k));
+}

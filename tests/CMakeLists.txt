@@ -18,6 +18,8 @@ add_executable(noc_tests
   test_model_layout.cpp
   test_model_kernels.cpp
   test_trainer.cpp
+  test_metrics.cpp
+  test_bfi.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/char_set.cpp)
 target_include_directories(noc_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_pack noc_image Catch2::Catch2)

@@ -60,6 +60,9 @@ std::string ModelConfig::to_defines() const {
       << " -DNOC_HIDDEN_LAYERS=" << hidden_layers << " -DNOC_TABLE_SIZE=" << (1u << log2_table_size)
       << " -DNOC_RES_LIST=";
     for (int l = 0; l < levels; ++l) o << (l ? "," : "") << resolution(l);
+    std::uint32_t layer_floats = 0;
+    for (int l = 0; l < layer_count(); ++l) layer_floats += layer_params(l);
+    o << " -DNOC_LAYER_FLOATS=" << layer_floats;
     o << " -DNOC_DENSE_LIST=";
     for (int l = 0; l < levels; ++l) o << (l ? "," : "") << (dense(l) ? 1 : 0);
     return o.str();

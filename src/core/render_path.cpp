@@ -39,6 +39,48 @@ RenderPath::RenderPath(Runtime& runtime) : runtime_(&runtime) {
                     "device " + runtime.info().name + " has no image support");
     image2d_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_image2d");
     array_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_image2d_array");
+    buffer_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_buffer");
+}
+
+void RenderPath::render_slot(const TexturePool& pool, PoolSlot slot, cl::Buffer& out, int out_w,
+                             int out_h, const RenderSettings& s) {
+    if (pool.backend() == PoolBackend::Image) {
+        render(pool.image_page(slot.page), pool.size(), static_cast<int>(slot.slot), out, out_w,
+               out_h, s);
+        return;
+    }
+    try {
+        cl::Kernel& k = buffer_kernel_;
+        k.setArg(0, pool.buffer_page(slot.page));
+        k.setArg(1, static_cast<cl_uint>(slot.slot));
+        k.setArg(2, static_cast<cl_uint>(pool.size()));
+        k.setArg(3, static_cast<cl_uint>(out_w));
+        k.setArg(4, static_cast<cl_uint>(out_h));
+        k.setArg(5, s.threshold);
+        k.setArg(6, s.spread);
+        k.setArg(7, render_pixels_per_texel(s, pool.size(), out_w, out_h));
+        k.setArg(8, s.foreground);
+        k.setArg(9, s.background);
+        k.setArg(10, out);
+        runtime_->queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(out_w, out_h),
+                                               cl::NullRange);
+    } catch (const cl::Error& e) {
+        rethrow_cl(e, "render_alpha_buffer");
+    }
+}
+
+std::vector<float> RenderPath::render_slot(const TexturePool& pool, PoolSlot slot, int out_w,
+                                           int out_h, const RenderSettings& s) {
+    std::vector<float> result(static_cast<std::size_t>(out_w) * out_h);
+    try {
+        cl::Buffer out(runtime_->context(), CL_MEM_WRITE_ONLY, result.size() * sizeof(float));
+        render_slot(pool, slot, out, out_w, out_h, s);
+        runtime_->queue().enqueueReadBuffer(out, CL_TRUE, 0, result.size() * sizeof(float),
+                                            result.data());
+    } catch (const cl::Error& e) {
+        rethrow_cl(e, "rendering a texture pool slot");
+    }
+    return result;
 }
 
 void RenderPath::render(const cl::Image2D& texture, int tex_size, cl::Buffer& out, int out_w,

@@ -2,6 +2,7 @@
 // Host side of kernels/render.cl (SPEC §5: bilinear, texel centres, clamp to edge; opacity
 // o = clamp((sdf - t_o) 2 r k + 0.5, 0, 1); blend(fore, back, o)), and its C++ twin.
 #include "noc/cl_runtime.hpp"
+#include "noc/texture_pool.hpp"
 
 #include <vector>
 
@@ -38,10 +39,18 @@ class RenderPath {
     void render(const cl::Image2DArray& texture, int tex_size, int layer, cl::Buffer& out,
                 int out_w, int out_h, const RenderSettings& settings);
 
+    // A texture of the pool, through its backend: hardware sampling of an image2d_array layer,
+    // or manual bilinear from a buffer page. Returns out_w×out_h floats, top row first.
+    std::vector<float> render_slot(const TexturePool& pool, PoolSlot slot, int out_w, int out_h,
+                                   const RenderSettings& settings = {});
+    void render_slot(const TexturePool& pool, PoolSlot slot, cl::Buffer& out, int out_w, int out_h,
+                     const RenderSettings& settings);
+
   private:
     Runtime* runtime_;
     cl::Kernel image2d_kernel_;
     cl::Kernel array_kernel_;
+    cl::Kernel buffer_kernel_;
 };
 
 // The plain C++ twin (double precision bilinear), same conventions.

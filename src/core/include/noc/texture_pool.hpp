@@ -1,0 +1,59 @@
+#pragma once
+// The texture pool (SPEC §4): pages of S×S single-channel float textures, allocated once and
+// reused; each glyph owns a (page, slot). Two backends behind one interface:
+//  - Image:  each page is an image2d_array_t (CL_R, CL_FLOAT), slot = layer, sampled by the
+//            hardware (the default on GPUs);
+//  - Buffer: each page is a float buffer of slots×S×S, sampled with manual bilinear (the
+//            default on CPU devices, where PoCL emulates images ~10× slower).
+#include "noc/cl_runtime.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace noc {
+
+enum class PoolBackend { Image, Buffer };
+
+const char* pool_backend_name(PoolBackend b);
+PoolBackend default_pool_backend(const DeviceInfo& device);
+// Parses "image" / "buffer" / "auto" (the device default); throws InvalidArgument.
+PoolBackend parse_pool_backend(const std::string& name, const DeviceInfo& device);
+
+struct PoolSlot {
+    std::uint32_t page = 0, slot = 0;
+};
+
+class TexturePool {
+  public:
+    // slots_per_page 0: the device's image-array limit for images (≤ 2048), 2048 for buffers;
+    // always capped so a page fits the device's largest allocation.
+    TexturePool(Runtime& runtime, int size, PoolBackend backend, std::uint32_t slots_per_page = 0);
+
+    int size() const { return size_; }
+    PoolBackend backend() const { return backend_; }
+    std::uint32_t slots_per_page() const { return slots_per_page_; }
+    std::size_t pages() const { return backend_ == PoolBackend::Image ? images_.size() : buffers_.size(); }
+    std::size_t bytes() const;
+
+    // Assigns the next `count` slots, adding pages as needed (pages are kept across clear()).
+    std::vector<PoolSlot> allocate(std::uint32_t count);
+    void clear() { used_ = 0; }
+
+    const cl::Image2DArray& image_page(std::size_t page) const;
+    const cl::Buffer& buffer_page(std::size_t page) const;
+
+    // One texture, S×S floats, top row first (a blocking read; for tests and file output).
+    std::vector<float> read(PoolSlot slot) const;
+
+  private:
+    void add_page();
+    Runtime* runtime_;
+    int size_;
+    PoolBackend backend_;
+    std::uint32_t slots_per_page_;
+    std::uint64_t used_ = 0;
+    std::vector<cl::Image2DArray> images_;
+    std::vector<cl::Buffer> buffers_;
+};
+
+} // namespace noc
