@@ -111,6 +111,8 @@ add_executable(noc
   src/cli/cmd_devices.cpp
   src/cli/cmd_sdf.cpp
   src/cli/cmd_bake.cpp
+  src/cli/bake_job.cpp
+  src/cli/cmd_eval.cpp
   src/cli/progress.cpp)
 target_include_directories(noc PRIVATE src/cli)
 target_link_libraries(noc PRIVATE noc_core noc_font noc_pack noc_image)

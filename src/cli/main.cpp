@@ -23,6 +23,9 @@ const char* kUsage =
     "  info FILE.nocpack [--glyphs]  what a pack holds\n"
     "  infer FILE.nocpack --out DIR [--device D]\n"
     "                                every glyph's inferred 64x64 texture (PNG 16-bit, EXR)\n"
+    "  eval --fonts FONT... --out DIR [--packs PACK...] [--chars A-Za-z0-9] [--iterations N]\n"
+    "       [--infer-size 64] [--backend auto|image|buffer] [--word Neuro]\n"
+    "                                offline evaluation (the paper's Table 1) with metrics.json\n"
     "\n"
     "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
     "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
@@ -42,6 +45,7 @@ int main(int argc, char** argv) {
         if (cmd == "bake") return noc::cli::cmd_bake(argc, argv);
         if (cmd == "info") return noc::cli::cmd_info(argc, argv);
         if (cmd == "infer") return noc::cli::cmd_infer(argc, argv);
+        if (cmd == "eval") return noc::cli::cmd_eval(argc, argv);
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const noc::Error& e) {

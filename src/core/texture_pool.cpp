@@ -102,3 +102,25 @@ std::vector<float> TexturePool::read(PoolSlot s) const {
 }
 
 } // namespace noc
+
+namespace noc {
+
+void TexturePool::write(PoolSlot s, const std::vector<float>& tex) {
+    if (tex.size() != std::size_t(size_) * size_)
+        throw Error(ErrorKind::InvalidArgument, "texture pool: write of a texture of the wrong size");
+    try {
+        if (backend_ == PoolBackend::Image) {
+            cl::array<cl::size_type, 3> origin{0, 0, s.slot}, region{cl::size_type(size_), cl::size_type(size_), 1};
+            runtime_->queue().enqueueWriteImage(image_page(s.page), CL_TRUE, origin, region, 0, 0,
+                                                tex.data());
+        } else {
+            runtime_->queue().enqueueWriteBuffer(buffer_page(s.page), CL_TRUE,
+                                                 std::size_t(s.slot) * tex.size() * 4,
+                                                 tex.size() * 4, tex.data());
+        }
+    } catch (const cl::Error& e) {
+        rethrow_cl(e, "writing texture pool slot " + std::to_string(s.page) + ":" + std::to_string(s.slot));
+    }
+}
+
+} // namespace noc

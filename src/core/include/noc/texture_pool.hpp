@@ -44,6 +44,8 @@ class TexturePool {
 
     // One texture, S×S floats, top row first (a blocking read; for tests and file output).
     std::vector<float> read(PoolSlot slot) const;
+    // Uploads one texture into a slot (references, edits); blocking.
+    void write(PoolSlot slot, const std::vector<float>& texture);
 
   private:
     void add_page();
