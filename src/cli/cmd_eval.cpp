@@ -198,6 +198,7 @@ int cmd_eval(int argc, char** argv) {
     }
     // Scoring and the vector reference on the host, spread over the cores.
     std::vector<GlyphScore> scores(N);
+    std::vector<QualityScores> gap(N); // cache reference vs vector reference: the SDF's own limit
     unsigned threads = std::max(1u, std::thread::hardware_concurrency());
     std::vector<std::future<void>> jobs;
     for (unsigned t = 0; t < threads; ++t)
@@ -209,6 +210,7 @@ int cmd_eval(int argc, char** argv) {
                 scores[i].codepoint = runs[it.run].glyphs[it.glyph].outline.codepoint;
                 scores[i].cache = score_images(cand[i], cref[i], kRender, kRender);
                 scores[i].vector = score_images(cand[i], vref[i], kRender, kRender);
+                gap[i] = score_images(cref[i], vref[i], kRender, kRender);
             }
         }));
     for (auto& j : jobs) j.get();
@@ -227,7 +229,8 @@ int cmd_eval(int argc, char** argv) {
         write_png(base + ".residual.png", res.data(), kRender, kRender, 1, PngDepth::Bits16);
     }
     std::map<std::string, Mean> font_cache, font_vector;
-    Mean all_cache, all_vector;
+    Mean all_cache, all_vector, all_gap;
+    for (const QualityScores& q : gap) all_gap.add(q);
     for (const GlyphScore& s : scores) {
         font_cache[s.font].add(s.cache);
         font_vector[s.font].add(s.vector);
@@ -270,7 +273,10 @@ int cmd_eval(int argc, char** argv) {
     put_scores(j, all_cache.get());
     j.key("vector");
     put_scores(j, all_vector.get());
-    j.end_object().end_object();
+    j.end_object();
+    j.key("cache_reference_vs_vector");
+    put_scores(j, all_gap.get());
+    j.end_object();
     std::string json = j.str() + "\n";
     fs::create_directories(out_dir);
     write_file_atomically((fs::path(out_dir) / "metrics.json").string(), json.data(), json.size());
@@ -284,6 +290,9 @@ int cmd_eval(int argc, char** argv) {
     };
     for (const FontRun& r : runs) row(r.stem, font_cache[r.stem].get(), font_vector[r.stem].get());
     row("Overall", all_cache.get(), all_vector.get());
+    QualityScores g = all_gap.get();
+    std::printf("\nthe exact SDF at these texel centres (cache reference) against the vector reference: "
+                "PSNR %.2f dB, SSIM %.4f, PxRMSE %.4f x1e-3\n", g.psnr, g.ssim, g.rmse * 1e3);
 
     // Figure 3: a word with one glyph per font, its renders over its residual maps (x10).
     std::u32string word;

@@ -1,0 +1,132 @@
+// Batch-fused inference vs the serial baseline (one launch per model) for N = 500, 5,000 and
+// 50,000 models (copies of 62 glyph masks with seeded parameters: speed does not depend on the
+// values), with texels/s counted over all texels, achieved GFLOP/s over the band texels the
+// network runs on, the device's measured FMA peak, memory, and what the mask saves.
+//
+//   bench_bfi [--device D] [--sizes 500,5000,50000] [--repeats N] [--backend auto|image|buffer]
+#include "bench_util.hpp"
+#include "noc/batch_fused_inference.hpp"
+#include "noc/model_init.hpp"
+#include "noc/model_reference.hpp"
+#include "noc/prepared_glyph.hpp"
+#include "noc/sdf_sampler.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+using namespace noc;
+
+namespace {
+
+double peak_gflops(Runtime& rt) {
+    cl::Kernel k = rt.kernel({"peak_flops.cl"}, "peak_fma");
+    const std::size_t items = 4096;
+    const cl_uint iters = 20000;
+    cl::Buffer out(rt.context(), CL_MEM_WRITE_ONLY, items * 4);
+    k.setArg(0, iters);
+    k.setArg(1, 0.999f);
+    k.setArg(2, 1e-3f);
+    k.setArg(3, out);
+    std::vector<double> t;
+    for (int r = 0; r < 4; ++r) {
+        double a = bench::now_s();
+        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(items), cl::NDRange(16));
+        rt.queue().finish();
+        if (r > 0) t.push_back(bench::now_s() - a);
+    }
+    return double(items) * iters * 256 / bench::median(t) / 1e9;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::string device, backend_name, sizes = "500,5000,50000";
+    int repeats = 3;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--backend")) backend_name = argv[i + 1];
+    }
+    try {
+        Runtime rt(device);
+        PoolBackend backend = parse_pool_backend(backend_name, rt.info());
+        ModelConfig config;
+        const int S = 64;
+        // 62 glyph masks (Arimo A-Z a-z 0-9) and 62 parameter sets, repeated.
+        FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
+        std::vector<PreparedGlyph> glyphs;
+        for (char32_t c : {U'A', U'a', U'0'})
+            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x) glyphs.push_back(prepare_glyph(font, x));
+        std::vector<const PreparedShape*> shapes;
+        for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+        SdfSampler sampler(rt);
+        std::vector<SdfGrid> grids = sampler.sample_grids(sampler.upload(shapes), S);
+        std::vector<std::vector<float>> params;
+        for (std::size_t g = 0; g < glyphs.size(); ++g) {
+            std::vector<float> p = init_model(config, 7 + g);
+            SplitMix64 r(g);
+            for (std::size_t k = 0; k < packed_grid_offset(config, config.levels); ++k)
+                p[k] = static_cast<float>(2 * r.uniform() - 1);
+            params.push_back(p);
+        }
+        double macs = 0;
+        for (int l = 0; l < config.layer_count(); ++l) macs += double(config.layer_in(l)) * config.layer_out(l);
+        double flop_per_texel = 2 * macs + 2.0 * config.levels * config.features * 4;
+        double peak = peak_gflops(rt);
+        BfiOptions opt = default_bfi_options(rt.info());
+        std::printf("batch-fused inference, model: %s\n", config.describe().c_str());
+        std::printf("device: %s (%s); pool backend %s; %s weights; work-group %zu; median of %d runs\n",
+                    rt.info().name.c_str(), rt.info().platform.c_str(), pool_backend_name(backend),
+                    opt.stage_local ? "local-staged" : "global", opt.local_size, repeats);
+        std::printf("measured FMA peak (8 float16 chains per work-item): %.1f GFLOP/s\n", peak);
+        std::printf("FLOP per band texel (encoding + MLP): %.0f\n\n", flop_per_texel);
+        std::printf("| N | band share | BFI s | serial s | serial/BFI | Mtexel/s (all) | GFLOP/s | "
+                    "%% of peak | no-mask BFI s | mask saves | cache MiB | pool MiB |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        std::stringstream ss(sizes);
+        std::string tok;
+        while (std::getline(ss, tok, ',')) {
+            std::uint32_t N = static_cast<std::uint32_t>(std::stoul(tok));
+            std::vector<std::uint8_t> masks;
+            masks.reserve(std::size_t(N) * S * S);
+            for (std::uint32_t i = 0; i < N; ++i) {
+                const auto& m = grids[i % grids.size()].mask;
+                masks.insert(masks.end(), m.begin(), m.end());
+            }
+            CacheBuffer cache(rt, config, N, [&](std::uint32_t i) -> const std::vector<float>& {
+                return params[i % params.size()];
+            });
+            TexturePool pool(rt, S, backend);
+            std::vector<PoolSlot> slots = pool.allocate(N);
+            BatchFusedInference bfi(rt, config, backend, opt);
+            BfiPlan plan = bfi.plan(cache, masks, S, slots);
+            BfiOptions all = opt;
+            all.infer_all = true;
+            BatchFusedInference bfi_all(rt, config, backend, all);
+            BfiPlan plan_all = bfi_all.plan(cache, masks, S, slots);
+            auto time = [&](BatchFusedInference& b, const BfiPlan& p, bool serial) {
+                b.run(p, cache, pool, serial); // warm-up
+                std::vector<double> t;
+                for (int r = 0; r < repeats; ++r) t.push_back(b.run(p, cache, pool, serial).seconds);
+                return bench::median(t);
+            };
+            double tf = time(bfi, plan, false);
+            double ts = time(bfi, plan, true);
+            double ta = time(bfi_all, plan_all, false);
+            double band = double(plan.band_texels), total = double(plan.total_texels);
+            double gflops = band * flop_per_texel / tf / 1e9;
+            std::printf("| %u | %.1f%% | %.3f | %.3f | %.2fx | %.1f | %.1f | %.0f%% | %.3f | %.2fx | %.0f | %.0f |\n",
+                        N, 100 * band / total, tf, ts, ts / tf, total / tf / 1e6, gflops,
+                        100 * gflops / peak, ta, ta / tf, double(cache.bytes()) / (1 << 20),
+                        double(pool.bytes()) / (1 << 20));
+            std::fflush(stdout);
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_bfi: %s\n", e.what());
+        return 1;
+    }
+}
