@@ -62,6 +62,8 @@ add_library(noc_core
   src/core/texture_pool.cpp
   src/core/cache_buffer.cpp
   src/core/batch_fused_inference.cpp
+  src/core/scene.cpp
+  src/core/rasterizer.cpp
   ${NOC_EMBEDDED})
 add_library(noc::core ALIAS noc_core)
 set_target_properties(noc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME noc_core)

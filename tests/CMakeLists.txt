@@ -20,6 +20,7 @@ add_executable(noc_tests
   test_trainer.cpp
   test_metrics.cpp
   test_bfi.cpp
+  test_rasterizer.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/char_set.cpp)
 target_include_directories(noc_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_pack noc_image Catch2::Catch2)

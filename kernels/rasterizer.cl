@@ -1,0 +1,142 @@
+// Tiled compute rasterizer for glyph instances (SPEC §5): instances are binned into screen
+// tiles with a per-tile count and prefix sum, each tile's list is put in depth order, and
+// every pixel composites the instances of its tile far to near ("over", premultiplied), so
+// the result is that of a depth-tested, blended draw and independent of binning order.
+//
+// Instance i: geo0 = (centre x, centre y, half side in pixels, depth), geo1 = (cos, sin,
+// unused, unused) of its rotation, colour = straight RGBA in [0, 1], slot = its texture's slot
+// in the pool page. Texture row 0 is the glyph's top; screen y points down.
+//
+// Build options: NOC_POOL_IMAGE (1: pool page is an image2d_array_t; 0: float buffer),
+// NOC_FRAME_IMAGE (1: write_only image2d_t frame; 0: packed RGBA8 uint buffer), NOC_TILE_PX.
+
+#ifndef NOC_TILE_PX
+#define NOC_TILE_PX 32
+#endif
+
+__attribute__((always_inline)) int4 noc_instance_tiles(float4 g0, float4 g1, uint tiles_x,
+                                                       uint tiles_y) {
+    float e = g0.z * (fabs(g1.x) + fabs(g1.y)); // half extent of the rotated square
+    float x0 = g0.x - e, x1 = g0.x + e, y0 = g0.y - e, y1 = g0.y + e;
+    int tx0 = max((int)floor(x0 / NOC_TILE_PX), 0), ty0 = max((int)floor(y0 / NOC_TILE_PX), 0);
+    int tx1 = min((int)floor(x1 / NOC_TILE_PX), (int)tiles_x - 1);
+    int ty1 = min((int)floor(y1 / NOC_TILE_PX), (int)tiles_y - 1);
+    return (int4)(tx0, ty0, tx1, ty1); // empty when tx1 < tx0 or ty1 < ty0 (off screen)
+}
+
+__kernel void bin_count(__global const float4* geo0, __global const float4* geo1, uint n,
+                        uint tiles_x, uint tiles_y, volatile __global uint* tile_counts) {
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    int4 t = noc_instance_tiles(geo0[i], geo1[i], tiles_x, tiles_y);
+    for (int y = t.y; y <= t.w; ++y)
+        for (int x = t.x; x <= t.z; ++x) atomic_inc(&tile_counts[y * tiles_x + x]);
+}
+
+// Exclusive prefix sum of the tile counts (a few thousand tiles: one work-item is enough);
+// offsets[tiles] receives the total.
+__kernel void scan_tiles(__global const uint* counts, uint tiles, __global uint* offsets) {
+    if (get_global_id(0) != 0) return;
+    uint s = 0;
+    for (uint t = 0; t < tiles; ++t) {
+        offsets[t] = s;
+        s += counts[t];
+    }
+    offsets[tiles] = s;
+}
+
+__kernel void bin_scatter(__global const float4* geo0, __global const float4* geo1, uint n,
+                          uint tiles_x, uint tiles_y, __global const uint* offsets,
+                          volatile __global uint* fill, __global uint* list) {
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    int4 t = noc_instance_tiles(geo0[i], geo1[i], tiles_x, tiles_y);
+    for (int y = t.y; y <= t.w; ++y)
+        for (int x = t.x; x <= t.z; ++x) {
+            uint tile = y * tiles_x + x;
+            list[offsets[tile] + atomic_inc(&fill[tile])] = i;
+        }
+}
+
+// Far first (larger depth), then by instance index: a strict order, so the sorted list does
+// not depend on the order the atomics placed it in.
+__attribute__((always_inline)) int noc_before(__global const float4* geo0, uint a, uint b) {
+    float da = geo0[a].w, db = geo0[b].w;
+    return da > db || (da == db && a < b);
+}
+
+// One work-item per tile: shell sort of its list into compositing order.
+__kernel void sort_tiles(__global const float4* geo0, __global const uint* offsets, uint tiles,
+                         __global uint* list) {
+    uint t = get_global_id(0);
+    if (t >= tiles) return;
+    uint begin = offsets[t], n = offsets[t + 1] - begin;
+    __global uint* l = list + begin;
+    for (uint gap = n / 2; gap > 0; gap /= 2)
+        for (uint i = gap; i < n; ++i) {
+            uint v = l[i];
+            uint j = i;
+            while (j >= gap && noc_before(geo0, v, l[j - gap])) {
+                l[j] = l[j - gap];
+                j -= gap;
+            }
+            l[j] = v;
+        }
+}
+
+#if NOC_POOL_IMAGE
+#define NOC_POOL_ARG read_only image2d_array_t pool
+__constant sampler_t noc_raster_sampler =
+    CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_LINEAR;
+__attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint slot, uint size, float u,
+                                                     float v) {
+    return read_imagef(pool, noc_raster_sampler,
+                       (float4)(u * (float)size, v * (float)size, (float)slot, 0.0f)).x;
+}
+#else
+#define NOC_POOL_ARG __global const float* pool
+__attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint slot, uint size, float u,
+                                                     float v) {
+    return noc_sample_buffer(pool + (size_t)slot * size * size, (int)size, u, v);
+}
+#endif
+
+#if NOC_FRAME_IMAGE
+#define NOC_FRAME_ARG write_only image2d_t frame
+#else
+#define NOC_FRAME_ARG __global uint* frame
+#endif
+
+__kernel void shade(__global const uint* list, __global const uint* offsets, uint tiles_x,
+                    __global const float4* geo0, __global const float4* geo1,
+                    __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
+                    uint size, float threshold, float spread, float4 background, uint width,
+                    uint height, NOC_FRAME_ARG) {
+    uint x = get_global_id(0), y = get_global_id(1);
+    if (x >= width || y >= height) return;
+    uint tile = (y / NOC_TILE_PX) * tiles_x + x / NOC_TILE_PX;
+    float2 p = (float2)((float)x + 0.5f, (float)y + 0.5f);
+    float4 c = background; // premultiplied
+    for (uint k = offsets[tile]; k < offsets[tile + 1]; ++k) {
+        uint i = list[k];
+        float4 g0 = geo0[i], g1 = geo1[i];
+        float2 d = p - g0.xy;
+        // Rotate into the instance's frame; the texture spans [-half, half]^2 there.
+        float lx = g1.x * d.x + g1.y * d.y, ly = -g1.y * d.x + g1.x * d.y;
+        float u = lx / (2.0f * g0.z) + 0.5f, v = ly / (2.0f * g0.z) + 0.5f;
+        if (u < 0.0f || u >= 1.0f || v < 0.0f || v >= 1.0f) continue;
+        float sdf = noc_pool_sample(pool, slot[i], size, u, v);
+        float kpx = 2.0f * g0.z / (float)size; // on-screen pixels per texel
+        float o = noc_opacity(sdf, threshold, spread, kpx);
+        float4 col = color[i];
+        float a = col.w * o;
+        float4 src = (float4)(col.xyz * a, a);
+        c = src + (1.0f - a) * c;
+    }
+#if NOC_FRAME_IMAGE
+    write_imagef(frame, (int2)((int)x, (int)y), c);
+#else
+    uint4 q = convert_uint4_sat_rte(clamp(c, 0.0f, 1.0f) * 255.0f);
+    frame[y * width + x] = q.x | (q.y << 8) | (q.z << 16) | (q.w << 24);
+#endif
+}

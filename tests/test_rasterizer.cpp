@@ -1,0 +1,170 @@
+// The tiled rasterizer against its C++ twin, depth order and blending, edges and extremes.
+#include "test_helpers.hpp"
+
+#include "noc/prepared_glyph.hpp"
+#include "noc/rasterizer.hpp"
+#include "noc/sdf_sampler.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+using namespace noc;
+
+namespace {
+
+std::vector<std::vector<float>> glyph_textures() {
+    FontFace font(test::font_path("CarterOne-Regular.ttf"));
+    std::vector<PreparedGlyph> g;
+    for (char32_t c : {U'A', U'g', U'8', U'O'}) g.push_back(prepare_glyph(font, c));
+    std::vector<const PreparedShape*> shapes;
+    for (const PreparedGlyph& x : g) shapes.push_back(&x.shape);
+    SdfSampler sampler(test::runtime());
+    std::vector<std::vector<float>> out;
+    for (const SdfGrid& grid : sampler.sample_grids(sampler.upload(shapes), 64)) out.push_back(grid.sdf);
+    return out;
+}
+
+struct Setup {
+    TexturePool pool;
+    std::vector<PoolSlot> slots;
+    Setup(PoolBackend b, const std::vector<std::vector<float>>& tex)
+        : pool(test::runtime(), 64, b) {
+        slots = pool.allocate(static_cast<std::uint32_t>(tex.size()));
+        for (std::size_t i = 0; i < tex.size(); ++i) pool.write(slots[i], tex[i]);
+    }
+};
+
+int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    REQUIRE(a.size() == b.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            worst = std::max(worst, std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
+    return worst;
+}
+
+std::vector<std::uint32_t> render(const Scene& sc, PoolBackend pb, FrameBackend fb,
+                                  const std::vector<std::vector<float>>& tex) {
+    Setup s(pb, tex);
+    Rasterizer r(test::runtime(), pb, fb);
+    r.set_scene(sc, s.slots);
+    r.render(s.pool);
+    return r.read_frame();
+}
+
+} // namespace
+
+TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    SceneSettings ss;
+    ss.instances = 40;
+    ss.width = 240;
+    ss.height = 150;
+    ss.min_size = 12;
+    ss.max_size = 90;
+    ss.seed = 5;
+    Scene sc = generate_scene(ss, 4);
+    sc.background[0] = 0.1f, sc.background[1] = 0.2f, sc.background[2] = 0.3f;
+    for (std::size_t i = 0; i < sc.instances.size(); i += 3) sc.instances[i].color[3] = 0.6f;
+    std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
+    for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image})
+        for (FrameBackend fb : {FrameBackend::Buffer, FrameBackend::Image}) {
+            INFO(pool_backend_name(pb) << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer")
+                                       << " frame");
+            int tol = test::runtime().info().is_gpu && pb == PoolBackend::Image ? 8 : 1;
+            CHECK(max_channel_diff(render(sc, pb, fb, tex), ref) <= tol);
+        }
+}
+
+TEST_CASE("depth decides the order, not submission", "[raster]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    Scene sc;
+    sc.width = 128;
+    sc.height = 128;
+    GlyphInstance far, near;
+    far.texture = near.texture = 3; // 'O' of Carter One: a solid ring
+    far.x = near.x = 64, far.y = near.y = 64;
+    far.size = near.size = 120;
+    far.depth = 0.8f, near.depth = 0.2f;
+    far.color[0] = 1, far.color[1] = 0, far.color[2] = 0, far.color[3] = 1;   // opaque red
+    near.color[0] = 0, near.color[1] = 0, near.color[2] = 1, near.color[3] = 0.5f; // half blue
+    sc.instances = {far, near};
+    std::vector<std::uint32_t> a = render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex);
+    sc.instances = {near, far};
+    std::vector<std::uint32_t> b = render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex);
+    CHECK(a == b);
+    // Find a pixel deep inside the ring: blue at half over opaque red.
+    int hits = 0;
+    for (std::uint32_t px : a)
+        if ((px & 255) > 120 && (px & 255) < 136 && ((px >> 16) & 255) > 120 && ((px >> 16) & 255) < 136)
+            ++hits;
+    CHECK(hits > 500);
+    CHECK(a == render_scene_reference(sc, tex, 64));
+    // With the far instance in front instead, the pixels are pure red.
+    sc.instances[1].depth = 0.1f; // `far` (now second) comes nearest
+    std::vector<std::uint32_t> c = render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex);
+    int red = 0;
+    for (std::uint32_t px : c) red += (px & 255) == 255 && ((px >> 16) & 255) == 0;
+    CHECK(red > 500);
+}
+
+TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    Scene sc;
+    sc.width = 100;
+    sc.height = 70;
+    auto add = [&](float x, float y, float size, float rot) {
+        GlyphInstance g;
+        g.texture = static_cast<std::uint32_t>(sc.instances.size() % 4);
+        g.x = x, g.y = y, g.size = size, g.rotation = rot, g.depth = float(sc.instances.size());
+        sc.instances.push_back(g);
+    };
+    add(-500, 30, 40, 0);     // entirely off screen
+    add(0, 0, 50, 0.3f);      // over the top-left corner
+    add(100, 35, 60, -1.0f);  // over the right edge
+    add(50, 70, 45, 2.5f);    // over the bottom edge
+    add(50, 35, 30, 3.14159f); // upside down in the middle
+    std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
+    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex), ref) <= 1);
+    CHECK(max_channel_diff(render(sc, PoolBackend::Image, FrameBackend::Image, tex), ref) <= 1);
+}
+
+TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    Scene empty;
+    empty.width = 64;
+    empty.height = 32;
+    empty.background[0] = 1.0f, empty.background[1] = 0.5f, empty.background[2] = 0.0f;
+    for (std::uint32_t px : render(empty, PoolBackend::Buffer, FrameBackend::Buffer, tex))
+        REQUIRE(px == (255u | (128u << 8) | (0u << 16) | (255u << 24)));
+
+    SceneSettings ss;
+    ss.instances = 100000;
+    Scene big = generate_scene(ss, 4);
+    Setup s(PoolBackend::Buffer, tex);
+    Rasterizer r(test::runtime(), PoolBackend::Buffer, FrameBackend::Buffer);
+    r.set_scene(big, s.slots);
+    RasterTimings t = r.render(s.pool);
+    std::vector<std::uint32_t> f1 = r.read_frame();
+    CHECK(t.pairs >= 100000);
+    r.render(s.pool);
+    CHECK(r.read_frame() == f1); // deterministic despite atomics in binning
+    std::size_t lit = 0;
+    for (std::uint32_t px : f1) lit += (px & 0xFFFFFF) != 0;
+    CHECK(lit > f1.size() / 2); // 100k glyphs cover most of the frame
+    // A crop of the frame equals the reference on the instances that touch it.
+    Scene crop;
+    crop.width = 48, crop.height = 40;
+    for (const GlyphInstance& g : big.instances)
+        if (g.x > 700 - 64 && g.x < 748 + 64 && g.y > 500 - 64 && g.y < 540 + 64) {
+            GlyphInstance c = g;
+            c.x -= 700, c.y -= 500;
+            crop.instances.push_back(c);
+        }
+    std::vector<std::uint32_t> ref = render_scene_reference(crop, tex, 64);
+    std::vector<std::uint32_t> part;
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 48; ++x) part.push_back(f1[std::size_t(500 + y) * 1920 + 700 + x]);
+    CHECK(max_channel_diff(part, ref) <= 1);
+}
