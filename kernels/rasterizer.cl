@@ -140,3 +140,82 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
     frame[y * width + x] = q.x | (q.y << 8) | (q.z << 16) | (q.w << 24);
 #endif
 }
+
+#if !NOC_POOL_IMAGE && !NOC_FRAME_IMAGE
+// The CPU shape of `shade`: one work-item per span of 16 pixels of a row, the math vectorised
+// across the span with float16 (PoCL does not vectorise loops across work-items), instances
+// rejected per span by their bounding box before any vector work. Same arithmetic per pixel.
+__kernel void shade_span(__global const uint* list, __global const uint* offsets, uint tiles_x,
+                         __global const float4* geo0, __global const float4* geo1,
+                         __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
+                         uint size, float threshold, float spread, float4 background, uint width,
+                         uint height, NOC_FRAME_ARG) {
+    uint x0 = get_global_id(0) * 16, y = get_global_id(1);
+    if (x0 >= width || y >= height) return;
+    uint tile = (y / NOC_TILE_PX) * tiles_x + x0 / NOC_TILE_PX;
+    const float16 lane = (float16)(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f, 8.0f, 9.0f,
+                                   10.0f, 11.0f, 12.0f, 13.0f, 14.0f, 15.0f);
+    float16 px = (float)x0 + 0.5f + lane;
+    float py = (float)y + 0.5f;
+    float16 cr = (float16)(background.x), cg = (float16)(background.y),
+            cb = (float16)(background.z), ca = (float16)(background.w);
+    for (uint k = offsets[tile]; k < offsets[tile + 1]; ++k) {
+        uint i = list[k];
+        float4 g0 = geo0[i], g1 = geo1[i];
+        float e = g0.z * (fabs(g1.x) + fabs(g1.y));
+        if (py < g0.y - e || py > g0.y + e || (float)x0 + 16.0f < g0.x - e || (float)x0 > g0.x + e)
+            continue;
+        float16 dx = px - g0.x;
+        float dy = py - g0.y;
+        float inv = 0.5f / g0.z; // (2 half)^-1: texture units per pixel
+        float16 u = (g1.x * dx + g1.y * dy) * inv + 0.5f;
+        float16 v = (-g1.y * dx + g1.x * dy) * inv + 0.5f;
+        int16 inside = isgreaterequal(u, (float16)(0.0f)) & isless(u, (float16)(1.0f)) &
+                       isgreaterequal(v, (float16)(0.0f)) & isless(v, (float16)(1.0f));
+        if (!any(inside)) continue;
+        // Bilinear, texel centres, clamp to edge: indices in vector form, then 4 gathers a lane.
+        float16 fx = u * (float)size - 0.5f, fy = v * (float)size - 0.5f;
+        float16 fx0 = floor(fx), fy0 = floor(fy);
+        float16 wx = fx - fx0, wy = fy - fy0;
+        int16 ix0 = clamp(convert_int16(fx0), 0, (int)size - 1);
+        int16 ix1 = clamp(convert_int16(fx0) + 1, 0, (int)size - 1);
+        int16 iy0 = clamp(convert_int16(fy0), 0, (int)size - 1);
+        int16 iy1 = clamp(convert_int16(fy0) + 1, 0, (int)size - 1);
+        __global const float* tex = pool + (size_t)slot[i] * size * size;
+        int a00[16], a10[16], a01[16], a11[16];
+        vstore16(iy0 * (int)size + ix0, 0, a00);
+        vstore16(iy0 * (int)size + ix1, 0, a10);
+        vstore16(iy1 * (int)size + ix0, 0, a01);
+        vstore16(iy1 * (int)size + ix1, 0, a11);
+        float t00[16], t10[16], t01[16], t11[16];
+        for (int l = 0; l < 16; ++l) {
+            t00[l] = tex[a00[l]];
+            t10[l] = tex[a10[l]];
+            t01[l] = tex[a01[l]];
+            t11[l] = tex[a11[l]];
+        }
+        float16 sdf = (1.0f - wy) * ((1.0f - wx) * vload16(0, t00) + wx * vload16(0, t10)) +
+                      wy * ((1.0f - wx) * vload16(0, t01) + wx * vload16(0, t11));
+        float kpx = 2.0f * g0.z / (float)size;
+        float16 o = clamp((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 0.0f, 1.0f);
+        o = select((float16)(0.0f), o, inside);
+        float4 col = color[i];
+        float16 a = col.w * o;
+        cr = col.x * a + (1.0f - a) * cr;
+        cg = col.y * a + (1.0f - a) * cg;
+        cb = col.z * a + (1.0f - a) * cb;
+        ca = a + (1.0f - a) * ca;
+    }
+    uint16 q = convert_uint16_sat_rte(clamp(cr, 0.0f, 1.0f) * 255.0f) |
+               (convert_uint16_sat_rte(clamp(cg, 0.0f, 1.0f) * 255.0f) << 8) |
+               (convert_uint16_sat_rte(clamp(cb, 0.0f, 1.0f) * 255.0f) << 16) |
+               (convert_uint16_sat_rte(clamp(ca, 0.0f, 1.0f) * 255.0f) << 24);
+    if (x0 + 16 <= width) {
+        vstore16(q, 0, frame + y * width + x0);
+    } else {
+        uint qs[16];
+        vstore16(q, 0, qs);
+        for (uint l = 0; x0 + l < width; ++l) frame[y * width + x0 + l] = qs[l];
+    }
+}
+#endif

@@ -45,9 +45,10 @@ int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std:
 }
 
 std::vector<std::uint32_t> render(const Scene& sc, PoolBackend pb, FrameBackend fb,
-                                  const std::vector<std::vector<float>>& tex) {
+                                  const std::vector<std::vector<float>>& tex,
+                                  ShadeShape shape = ShadeShape::Pixel) {
     Setup s(pb, tex);
-    Rasterizer r(test::runtime(), pb, fb);
+    Rasterizer r(test::runtime(), pb, fb, shape);
     r.set_scene(sc, s.slots);
     r.render(s.pool);
     return r.read_frame();
@@ -75,6 +76,9 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
             int tol = test::runtime().info().is_gpu && pb == PoolBackend::Image ? 8 : 1;
             CHECK(max_channel_diff(render(sc, pb, fb, tex), ref) <= tol);
         }
+    // The CPU shape (16-pixel spans) computes the same pixels.
+    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span),
+                           ref) <= 1);
 }
 
 TEST_CASE("depth decides the order, not submission", "[raster]") {
@@ -128,6 +132,8 @@ TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster]") {
     std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
     CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex), ref) <= 1);
     CHECK(max_channel_diff(render(sc, PoolBackend::Image, FrameBackend::Image, tex), ref) <= 1);
+    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span),
+                           ref) <= 1);
 }
 
 TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster]") {
@@ -143,7 +149,7 @@ TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster
     ss.instances = 100000;
     Scene big = generate_scene(ss, 4);
     Setup s(PoolBackend::Buffer, tex);
-    Rasterizer r(test::runtime(), PoolBackend::Buffer, FrameBackend::Buffer);
+    Rasterizer r(test::runtime(), PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Span);
     r.set_scene(big, s.slots);
     RasterTimings t = r.render(s.pool);
     std::vector<std::uint32_t> f1 = r.read_frame();

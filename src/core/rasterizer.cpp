@@ -13,8 +13,23 @@ FrameBackend default_frame_backend(const DeviceInfo& d) {
     return d.is_gpu && d.image_support ? FrameBackend::Image : FrameBackend::Buffer;
 }
 
+ShadeShape default_shade_shape(const DeviceInfo& d, PoolBackend pool, FrameBackend frame) {
+    return !d.is_gpu && pool == PoolBackend::Buffer && frame == FrameBackend::Buffer
+               ? ShadeShape::Span
+               : ShadeShape::Pixel;
+}
+
 Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame_backend)
-    : runtime_(&rt), pool_backend_(pool_backend), frame_backend_(frame_backend) {
+    : Rasterizer(rt, pool_backend, frame_backend,
+                 default_shade_shape(rt.info(), pool_backend, frame_backend)) {}
+
+Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame_backend,
+                       ShadeShape shape)
+    : runtime_(&rt), pool_backend_(pool_backend), frame_backend_(frame_backend), shape_(shape) {
+    if (shape == ShadeShape::Span &&
+        (pool_backend != PoolBackend::Buffer || frame_backend != FrameBackend::Buffer))
+        throw Error(ErrorKind::InvalidArgument,
+                    "rasterizer: the span shading shape needs the buffer pool and buffer frame");
     std::string opts = std::string("-DNOC_TILE_PX=") + std::to_string(kRasterTile) +
                        " -DNOC_POOL_IMAGE=" + (pool_backend == PoolBackend::Image ? "1" : "0") +
                        " -DNOC_FRAME_IMAGE=" + (frame_backend == FrameBackend::Image ? "1" : "0");
@@ -24,7 +39,7 @@ Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame
         scan_ = cl::Kernel(prog, "scan_tiles");
         scatter_ = cl::Kernel(prog, "bin_scatter");
         sort_ = cl::Kernel(prog, "sort_tiles");
-        shade_ = cl::Kernel(prog, "shade");
+        shade_ = cl::Kernel(prog, shape == ShadeShape::Span ? "shade_span" : "shade");
     } catch (const cl::Error& e) {
         rethrow_cl(e, "creating the rasterizer kernels");
     }
@@ -143,9 +158,14 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
             shade_.setArg(a++, frame_image_);
         else
             shade_.setArg(a++, frame_buffer_);
-        q.enqueueNDRangeKernel(shade_, cl::NullRange,
-                               cl::NDRange(round(width_, kRasterTile), round(height_, 8)),
-                               cl::NDRange(kRasterTile, 8), nullptr, &shade_ev);
+        if (shape_ == ShadeShape::Span)
+            q.enqueueNDRangeKernel(shade_, cl::NullRange,
+                                   cl::NDRange(round((width_ + 15) / 16, 2), round(height_, 8)),
+                                   cl::NDRange(2, 8), nullptr, &shade_ev);
+        else
+            q.enqueueNDRangeKernel(shade_, cl::NullRange,
+                                   cl::NDRange(round(width_, kRasterTile), round(height_, 8)),
+                                   cl::NDRange(kRasterTile, 8), nullptr, &shade_ev);
         shade_ev.wait();
         auto ns = [](const cl::Event& e) {
             return 1e-9 * double(e.getProfilingInfo<CL_PROFILING_COMMAND_END>() -

@@ -15,6 +15,11 @@ namespace noc {
 enum class FrameBackend { Image, Buffer };
 FrameBackend default_frame_backend(const DeviceInfo& device);
 
+// The shading kernel's shape: a work-item per pixel (GPUs), or per 16-pixel span with explicit
+// float16 vectors (CPU devices; needs the buffer pool and the buffer frame).
+enum class ShadeShape { Pixel, Span };
+ShadeShape default_shade_shape(const DeviceInfo& device, PoolBackend pool, FrameBackend frame);
+
 struct RasterTimings {
     double bin_s = 0;   // counting, prefix sum, scatter and per-tile depth sort
     double shade_s = 0; // pixels
@@ -27,6 +32,8 @@ constexpr int kRasterTile = 32;
 class Rasterizer {
   public:
     Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend);
+    Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend,
+               ShadeShape shape);
 
     // Uploads the instances; texture_slots[t] is where scene texture t lives in the pool (all on
     // one page). Sizes the binning buffers for this scene.
@@ -40,6 +47,7 @@ class Rasterizer {
     Runtime* runtime_;
     PoolBackend pool_backend_;
     FrameBackend frame_backend_;
+    ShadeShape shape_;
     cl::Kernel count_, scan_, scatter_, sort_, shade_;
     int width_ = 0, height_ = 0;
     std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0, page_ = 0;

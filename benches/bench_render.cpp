@@ -1,0 +1,108 @@
+// The real-time scene (the paper's Table 2): 500, 5,000 and 50,000 glyph instances in a
+// 1920×1080 frame, on-screen sizes log-uniform in [8, 64] px with random rotations and depths.
+// Prints the warm-up (BFI of the textures), frame times (median, min, max over the frames)
+// and FPS, the binning vs shading split, pixels shaded per second and bytes moved.
+//
+//   bench_render [--device D] [--frames 50] [--counts 500,5000,50000] [--min-size 8]
+//                [--max-size 64] [--pack FILE.nocpack]
+#include "bench_util.hpp"
+#include "noc/batch_fused_inference.hpp"
+#include "noc/model_init.hpp"
+#include "noc/model_reference.hpp"
+#include "noc/prepared_glyph.hpp"
+#include "noc/rasterizer.hpp"
+#include "noc/sdf_sampler.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+
+using namespace noc;
+
+int main(int argc, char** argv) {
+    std::string device, counts = "500,5000,50000";
+    int frames = 50;
+    float min_size = 8, max_size = 64;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--frames")) frames = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--counts")) counts = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--min-size")) min_size = std::stof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--max-size")) max_size = std::stof(argv[i + 1]);
+    }
+    try {
+        Runtime rt(device);
+        PoolBackend pb = default_pool_backend(rt.info());
+        FrameBackend fb = default_frame_backend(rt.info());
+        ModelConfig config;
+        const int S = 64;
+        // 62 glyph models (Arimo masks, seeded parameters): the warm-up infers them by BFI.
+        FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
+        std::vector<PreparedGlyph> glyphs;
+        for (char32_t c : {U'A', U'a', U'0'})
+            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x) glyphs.push_back(prepare_glyph(font, x));
+        std::vector<const PreparedShape*> shapes;
+        for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+        SdfSampler sampler(rt);
+        std::vector<std::uint8_t> masks;
+        for (const SdfGrid& g : sampler.sample_grids(sampler.upload(shapes), S))
+            masks.insert(masks.end(), g.mask.begin(), g.mask.end());
+        std::vector<std::vector<float>> params;
+        for (std::size_t g = 0; g < glyphs.size(); ++g) params.push_back(init_model(config, g));
+        const std::uint32_t T = static_cast<std::uint32_t>(glyphs.size());
+        CacheBuffer cache(rt, config, T, [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
+        TexturePool pool(rt, S, pb);
+        std::vector<PoolSlot> slots = pool.allocate(T);
+        BatchFusedInference bfi(rt, config, pb, default_bfi_options(rt.info()));
+        BfiPlan plan = bfi.plan(cache, masks, S, slots);
+        bfi.run(plan, cache, pool); // program build and first launch
+        double warm = bfi.run(plan, cache, pool).seconds;
+        Rasterizer raster(rt, pb, fb);
+        std::printf("real-time scene 1920x1080, sizes log-uniform %.0f-%.0f px, random rotations and depths\n",
+                    min_size, max_size);
+        std::printf("device: %s (%s); pool %s, frame %s; %d frames per row\n", rt.info().name.c_str(),
+                    rt.info().platform.c_str(), pool_backend_name(pb),
+                    fb == FrameBackend::Image ? "image2d" : "buffer", frames);
+        std::printf("warm-up: batch-fused inference of %u textures: %.2f ms\n\n", T, warm * 1e3);
+        std::printf("| instances | frame ms (median) | min | max | FPS | binning | shading | "
+                    "pairs | covered px | Mpx shaded/s | MB moved/frame |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+        std::stringstream ss(counts);
+        std::string tok;
+        while (std::getline(ss, tok, ',')) {
+            SceneSettings s;
+            s.instances = static_cast<std::uint32_t>(std::stoul(tok));
+            s.min_size = min_size;
+            s.max_size = max_size;
+            Scene sc = generate_scene(s, T);
+            raster.set_scene(sc, slots);
+            raster.render(pool); // warm
+            std::vector<double> ft, bin, shade;
+            std::uint64_t pairs = 0;
+            for (int f = 0; f < frames; ++f) {
+                RasterTimings t = raster.render(pool);
+                ft.push_back(t.total_s);
+                bin.push_back(t.bin_s);
+                shade.push_back(t.shade_s);
+                pairs = t.pairs;
+            }
+            double covered = 0; // pixels inside instance squares, clipped roughly to the frame
+            for (const GlyphInstance& g : sc.instances) covered += double(g.size) * g.size;
+            double fm = bench::median(ft), bm = bench::median(bin), sm = bench::median(shade);
+            // Bytes: frame writes, per-pixel list reads, instance data, texel reads (4 per px).
+            double bytes = 1920.0 * 1080 * 4 + double(pairs) * kRasterTile * kRasterTile * 4 +
+                           covered * 16 + double(s.instances) * 52;
+            std::printf("| %u | %.2f | %.2f | %.2f | %.1f | %.0f%% | %.0f%% | %llu | %.1fM | %.0f | %.0f |\n",
+                        s.instances, fm * 1e3, bench::minimum(ft) * 1e3, bench::maximum(ft) * 1e3,
+                        1 / fm, 100 * bm / (bm + sm), 100 * sm / (bm + sm),
+                        static_cast<unsigned long long>(pairs), covered / 1e6,
+                        1920.0 * 1080 / sm / 1e6, bytes / 1e6);
+            std::fflush(stdout);
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_render: %s\n", e.what());
+        return 1;
+    }
+}
