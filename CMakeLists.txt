@@ -96,6 +96,17 @@ target_include_directories(noc_pack PUBLIC
 target_link_libraries(noc_pack PUBLIC noc_core PRIVATE ZLIB::ZLIB)
 target_compile_options(noc_pack PRIVATE ${NOC_WARNINGS})
 
+# --- noc::text: HarfBuzz shaping into glyph instances ------------------------------------------
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+add_library(noc_text src/text/text_layout.cpp)
+add_library(noc::text ALIAS noc_text)
+set_target_properties(noc_text PROPERTIES EXPORT_NAME text OUTPUT_NAME noc_text)
+target_include_directories(noc_text PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/text/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(noc_text PUBLIC noc_core noc_pack PRIVATE PkgConfig::HARFBUZZ)
+target_compile_options(noc_text PRIVATE ${NOC_WARNINGS})
+
 # --- noc::image: OpenImageIO output --------------------------------------------------------
 add_library(noc_image src/image/image_io.cpp)
 add_library(noc::image ALIAS noc_image)
@@ -115,9 +126,11 @@ add_executable(noc
   src/cli/cmd_bake.cpp
   src/cli/bake_job.cpp
   src/cli/cmd_eval.cpp
+  src/cli/cmd_render.cpp
   src/cli/progress.cpp)
 target_include_directories(noc PRIVATE src/cli)
-target_link_libraries(noc PRIVATE noc_core noc_font noc_pack noc_image)
+target_link_libraries(noc PRIVATE noc_core noc_font noc_pack noc_text noc_image)
+target_compile_definitions(noc PRIVATE NOC_FONT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fonts")
 target_compile_options(noc PRIVATE ${NOC_WARNINGS})
 
 # Where tests and benchmarks find data, and where PoCL keeps its kernel cache during tests.
@@ -135,11 +148,11 @@ if(NOC_BUILD_BENCHES)
 endif()
 
 # --- install and find_package(noc) ---------------------------------------------------------
-install(TARGETS noc_core noc_font noc_pack noc_image EXPORT nocTargets
+install(TARGETS noc_core noc_font noc_pack noc_text noc_image EXPORT nocTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/core/include/ src/font/include/ src/pack/include/ src/image/include/
+install(DIRECTORY src/core/include/ src/font/include/ src/pack/include/ src/text/include/ src/image/include/
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT nocTargets NAMESPACE noc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
 include(CMakePackageConfigHelpers)

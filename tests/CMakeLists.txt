@@ -21,9 +21,10 @@ add_executable(noc_tests
   test_metrics.cpp
   test_bfi.cpp
   test_rasterizer.cpp
+  test_text_layout.cpp
   ${PROJECT_SOURCE_DIR}/src/cli/char_set.cpp)
 target_include_directories(noc_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_pack noc_image Catch2::Catch2)
+target_link_libraries(noc_tests PRIVATE noc_core noc_font noc_pack noc_text noc_image Catch2::Catch2)
 target_compile_definitions(noc_tests PRIVATE
   NOC_FONT_DIR="${NOC_FONT_DIR}" NOC_CFF_TEST_FONT="${NOC_CFF_TEST_FONT}")
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})

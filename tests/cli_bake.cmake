@@ -29,3 +29,19 @@ execute_process(COMMAND "${NOC}" info "${OUT}/corrupt.nocpack" RESULT_VARIABLE r
 if(rc EQUAL 0 OR NOT err MATCHES "corrupt.nocpack")
   message(FATAL_ERROR "a corrupt pack was not rejected clearly (${rc}): ${out}${err}")
 endif()
+# The real-time renderer on the tiny pack: text and a scene.
+execute_process(COMMAND "${NOC}" render "${pack}" --text "ab ba" --size 48 --color "#FFCC00"
+                        -o "${OUT}/text.png" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/text.png")
+  message(FATAL_ERROR "noc render failed (${rc}): ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" scene --packs "${pack}" --instances 300 --width 320 --height 200
+                        -o "${OUT}/scene.png" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/scene.png")
+  message(FATAL_ERROR "noc scene failed (${rc}): ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" render "${pack}" --text "abc" -o "${OUT}/missing.png"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "has no glyph")
+  message(FATAL_ERROR "a character missing from the pack was not reported: ${out}${err}")
+endif()

@@ -26,6 +26,11 @@ const char* kUsage =
     "  eval --fonts FONT... --out DIR [--packs PACK...] [--chars A-Za-z0-9] [--iterations N]\n"
     "       [--infer-size 64] [--backend auto|image|buffer] [--word Neuro]\n"
     "                                offline evaluation (the paper's Table 1) with metrics.json\n"
+    "  render PACK... --text TEXT -o OUT.png [--size 64] [--color #RRGGBB] [--background ...]\n"
+    "       [--font FILE] [--features -liga,...]\n"
+    "                                text shaped with HarfBuzz, through the real-time renderer\n"
+    "  scene --packs PACK... --instances N -o OUT.png [--seed S] [--min-size 8] [--max-size 64]\n"
+    "                                a benchmark scene of N random glyph instances at 1080p\n"
     "\n"
     "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
     "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
@@ -46,6 +51,8 @@ int main(int argc, char** argv) {
         if (cmd == "info") return noc::cli::cmd_info(argc, argv);
         if (cmd == "infer") return noc::cli::cmd_infer(argc, argv);
         if (cmd == "eval") return noc::cli::cmd_eval(argc, argv);
+        if (cmd == "render") return noc::cli::cmd_render(argc, argv);
+        if (cmd == "scene") return noc::cli::cmd_scene(argc, argv);
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const noc::Error& e) {
