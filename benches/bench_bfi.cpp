@@ -45,10 +45,14 @@ int main(int argc, char** argv) {
     std::string device, backend_name, sizes = "500,5000,50000";
     int repeats = 3;
     for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--repeats")) repeats = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--backend")) backend_name = argv[i + 1];
+        if (!std::strcmp(argv[i], "--device"))
+            device = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--sizes"))
+            sizes = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--repeats"))
+            repeats = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--backend"))
+            backend_name = argv[i + 1];
     }
     try {
         Runtime rt(device);
@@ -59,9 +63,11 @@ int main(int argc, char** argv) {
         FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
         std::vector<PreparedGlyph> glyphs;
         for (char32_t c : {U'A', U'a', U'0'})
-            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x) glyphs.push_back(prepare_glyph(font, x));
+            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
+                glyphs.push_back(prepare_glyph(font, x));
         std::vector<const PreparedShape*> shapes;
-        for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+        for (const PreparedGlyph& g : glyphs)
+            shapes.push_back(&g.shape);
         SdfSampler sampler(rt);
         std::vector<SdfGrid> grids = sampler.sample_grids(sampler.upload(shapes), S);
         std::vector<std::vector<float>> params;
@@ -73,14 +79,16 @@ int main(int argc, char** argv) {
             params.push_back(p);
         }
         double macs = 0;
-        for (int l = 0; l < config.layer_count(); ++l) macs += double(config.layer_in(l)) * config.layer_out(l);
+        for (int l = 0; l < config.layer_count(); ++l)
+            macs += double(config.layer_in(l)) * config.layer_out(l);
         double flop_per_texel = 2 * macs + 2.0 * config.levels * config.features * 4;
         double peak = peak_gflops(rt);
         BfiOptions opt = default_bfi_options(rt.info());
         std::printf("batch-fused inference, model: %s\n", config.describe().c_str());
-        std::printf("device: %s (%s); pool backend %s; %s weights; work-group %zu; median of %d runs\n",
-                    rt.info().name.c_str(), rt.info().platform.c_str(), pool_backend_name(backend),
-                    opt.stage_local ? "local-staged" : "global", opt.local_size, repeats);
+        std::printf(
+            "device: %s (%s); pool backend %s; %s weights; work-group %zu; median of %d runs\n",
+            rt.info().name.c_str(), rt.info().platform.c_str(), pool_backend_name(backend),
+            opt.stage_local ? "local-staged" : "global", opt.local_size, repeats);
         std::printf("measured FMA peak (8 float16 chains per work-item): %.1f GFLOP/s\n", peak);
         std::printf("FLOP per band texel (encoding + MLP): %.0f\n\n", flop_per_texel);
         std::printf("| N | band share | BFI s | serial s | serial/BFI | Mtexel/s (all) | GFLOP/s | "
@@ -110,7 +118,8 @@ int main(int argc, char** argv) {
             auto time = [&](BatchFusedInference& b, const BfiPlan& p, bool serial) {
                 b.run(p, cache, pool, serial); // warm-up
                 std::vector<double> t;
-                for (int r = 0; r < repeats; ++r) t.push_back(b.run(p, cache, pool, serial).seconds);
+                for (int r = 0; r < repeats; ++r)
+                    t.push_back(b.run(p, cache, pool, serial).seconds);
                 return bench::median(t);
             };
             double tf = time(bfi, plan, false);
@@ -118,7 +127,8 @@ int main(int argc, char** argv) {
             double ta = time(bfi_all, plan_all, false);
             double band = double(plan.band_texels), total = double(plan.total_texels);
             double gflops = band * flop_per_texel / tf / 1e9;
-            std::printf("| %u | %.1f%% | %.3f | %.3f | %.2fx | %.1f | %.1f | %.0f%% | %.3f | %.2fx | %.0f | %.0f |\n",
+            std::printf("| %u | %.1f%% | %.3f | %.3f | %.2fx | %.1f | %.1f | %.0f%% | %.3f | %.2fx "
+                        "| %.0f | %.0f |\n",
                         N, 100 * band / total, tf, ts, ts / tf, total / tf / 1e6, gflops,
                         100 * gflops / peak, ta, ta / tf, double(cache.bytes()) / (1 << 20),
                         double(pool.bytes()) / (1 << 20));

@@ -25,11 +25,16 @@ int main(int argc, char** argv) {
     int frames = 50;
     float min_size = 8, max_size = 64;
     for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--frames")) frames = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--counts")) counts = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--min-size")) min_size = std::stof(argv[i + 1]);
-        else if (!std::strcmp(argv[i], "--max-size")) max_size = std::stof(argv[i + 1]);
+        if (!std::strcmp(argv[i], "--device"))
+            device = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--frames"))
+            frames = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--counts"))
+            counts = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--min-size"))
+            min_size = std::stof(argv[i + 1]);
+        else if (!std::strcmp(argv[i], "--max-size"))
+            max_size = std::stof(argv[i + 1]);
     }
     try {
         Runtime rt(device);
@@ -41,17 +46,21 @@ int main(int argc, char** argv) {
         FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
         std::vector<PreparedGlyph> glyphs;
         for (char32_t c : {U'A', U'a', U'0'})
-            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x) glyphs.push_back(prepare_glyph(font, x));
+            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
+                glyphs.push_back(prepare_glyph(font, x));
         std::vector<const PreparedShape*> shapes;
-        for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+        for (const PreparedGlyph& g : glyphs)
+            shapes.push_back(&g.shape);
         SdfSampler sampler(rt);
         std::vector<std::uint8_t> masks;
         for (const SdfGrid& g : sampler.sample_grids(sampler.upload(shapes), S))
             masks.insert(masks.end(), g.mask.begin(), g.mask.end());
         std::vector<std::vector<float>> params;
-        for (std::size_t g = 0; g < glyphs.size(); ++g) params.push_back(init_model(config, g));
+        for (std::size_t g = 0; g < glyphs.size(); ++g)
+            params.push_back(init_model(config, g));
         const std::uint32_t T = static_cast<std::uint32_t>(glyphs.size());
-        CacheBuffer cache(rt, config, T, [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
+        CacheBuffer cache(rt, config, T,
+                          [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
         TexturePool pool(rt, S, pb);
         std::vector<PoolSlot> slots = pool.allocate(T);
         BatchFusedInference bfi(rt, config, pb, default_bfi_options(rt.info()));
@@ -59,10 +68,11 @@ int main(int argc, char** argv) {
         bfi.run(plan, cache, pool); // program build and first launch
         double warm = bfi.run(plan, cache, pool).seconds;
         Rasterizer raster(rt, pb, fb);
-        std::printf("real-time scene 1920x1080, sizes log-uniform %.0f-%.0f px, random rotations and depths\n",
+        std::printf("real-time scene 1920x1080, sizes log-uniform %.0f-%.0f px, random rotations "
+                    "and depths\n",
                     min_size, max_size);
-        std::printf("device: %s (%s); pool %s, frame %s; %d frames per row\n", rt.info().name.c_str(),
-                    rt.info().platform.c_str(), pool_backend_name(pb),
+        std::printf("device: %s (%s); pool %s, frame %s; %d frames per row\n",
+                    rt.info().name.c_str(), rt.info().platform.c_str(), pool_backend_name(pb),
                     fb == FrameBackend::Image ? "image2d" : "buffer", frames);
         std::printf("warm-up: batch-fused inference of %u textures: %.2f ms\n\n", T, warm * 1e3);
         std::printf("| instances | frame ms (median) | min | max | FPS | binning | shading | "
@@ -88,12 +98,14 @@ int main(int argc, char** argv) {
                 pairs = t.pairs;
             }
             double covered = 0; // pixels inside instance squares, clipped roughly to the frame
-            for (const GlyphInstance& g : sc.instances) covered += double(g.size) * g.size;
+            for (const GlyphInstance& g : sc.instances)
+                covered += double(g.size) * g.size;
             double fm = bench::median(ft), bm = bench::median(bin), sm = bench::median(shade);
             // Bytes: frame writes, per-pixel list reads, instance data, texel reads (4 per px).
             double bytes = 1920.0 * 1080 * 4 + double(pairs) * kRasterTile * kRasterTile * 4 +
                            covered * 16 + double(s.instances) * 52;
-            std::printf("| %u | %.2f | %.2f | %.2f | %.1f | %.0f%% | %.0f%% | %llu | %.1fM | %.0f | %.0f |\n",
+            std::printf("| %u | %.2f | %.2f | %.2f | %.1f | %.0f%% | %.0f%% | %llu | %.1fM | %.0f "
+                        "| %.0f |\n",
                         s.instances, fm * 1e3, bench::minimum(ft) * 1e3, bench::maximum(ft) * 1e3,
                         1 / fm, 100 * bm / (bm + sm), 100 * sm / (bm + sm),
                         static_cast<unsigned long long>(pairs), covered / 1e6,

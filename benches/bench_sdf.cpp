@@ -17,9 +17,12 @@ int main(int argc, char** argv) {
     std::string device;
     int runs = 7, ref_runs = 1;
     for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--device")) device = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--runs")) runs = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--reference-runs")) ref_runs = std::max(1, std::atoi(argv[i + 1]));
+        if (!std::strcmp(argv[i], "--device"))
+            device = argv[i + 1];
+        else if (!std::strcmp(argv[i], "--runs"))
+            runs = std::max(1, std::atoi(argv[i + 1]));
+        else if (!std::strcmp(argv[i], "--reference-runs"))
+            ref_runs = std::max(1, std::atoi(argv[i + 1]));
     }
     try {
         const char* fonts[] = {"Arimo-Regular.ttf", "EBGaramond-Regular.ttf",
@@ -56,7 +59,8 @@ int main(int argc, char** argv) {
         std::vector<double> ref_s;
         for (int r = 0; r < ref_runs; ++r) {
             double a = bench::now_s();
-            for (const PreparedGlyph& g : glyphs) reference_sdf_grid(g.shape, size, 4.0);
+            for (const PreparedGlyph& g : glyphs)
+                reference_sdf_grid(g.shape, size, 4.0);
             ref_s.push_back(bench::now_s() - a);
         }
         double dm = bench::median(dev_s), rm = bench::median(ref_s);

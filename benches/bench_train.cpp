@@ -19,7 +19,8 @@ namespace {
 // 2*in*out for the input gradient; plus the encoding (bilinear gather and scatter).
 double flops_per_sample(const ModelConfig& c) {
     double macs = 0;
-    for (int l = 0; l < c.layer_count(); ++l) macs += double(c.layer_in(l)) * c.layer_out(l);
+    for (int l = 0; l < c.layer_count(); ++l)
+        macs += double(c.layer_in(l)) * c.layer_out(l);
     double encoding = 2.0 * c.levels * c.features * 4 * 2;
     return 6.0 * macs + encoding;
 }
@@ -30,16 +31,21 @@ int main(int argc, char** argv) {
     int iterations = 10, repeats = 3;
     bool full = false;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--device") && i + 1 < argc) device = argv[++i];
-        else if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc) iterations = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--full-bake")) full = true;
+        if (!std::strcmp(argv[i], "--device") && i + 1 < argc)
+            device = argv[++i];
+        else if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc)
+            iterations = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+            repeats = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--full-bake"))
+            full = true;
     }
     try {
         FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
         std::vector<PreparedGlyph> glyphs;
         for (char32_t c : {U'A', U'a', U'0'})
-            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x) glyphs.push_back(prepare_glyph(font, x));
+            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
+                glyphs.push_back(prepare_glyph(font, x));
         Runtime rt(device);
         ModelConfig config;
         double fps = flops_per_sample(config);
@@ -79,8 +85,10 @@ int main(int argc, char** argv) {
             }
         }
         std::printf("\nFLOPs per sample (forward + backward): %.0f\n", fps);
-        std::printf("projected 62-glyph bake, 3000 iterations at batch 16384, all 62 at once: %.1f min "
-                    "(training loop only)\n", ms_62_16k * 3000 / 60000);
+        std::printf(
+            "projected 62-glyph bake, 3000 iterations at batch 16384, all 62 at once: %.1f min "
+            "(training loop only)\n",
+            ms_62_16k * 3000 / 60000);
         if (full) {
             std::vector<const PreparedShape*> shapes;
             std::vector<std::uint32_t> keys;

@@ -28,13 +28,15 @@ struct Models {
 
 Models mixed_models(int count) {
     Models m;
-    FontFace a(test::font_path("Arimo-Regular.ttf")), b(test::font_path("DancingScript-Regular.ttf"));
+    FontFace a(test::font_path("Arimo-Regular.ttf")),
+        b(test::font_path("DancingScript-Regular.ttf"));
     std::vector<PreparedGlyph> glyphs;
     const char32_t chars[] = {U'A', U'g', U'8', U'W', U'e', U'Q'};
     for (int i = 0; i < count; ++i)
         glyphs.push_back(prepare_glyph(i % 2 ? b : a, chars[i % 6]));
     std::vector<const PreparedShape*> shapes;
-    for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+    for (const PreparedGlyph& g : glyphs)
+        shapes.push_back(&g.shape);
     SdfSampler sampler(test::runtime());
     for (const SdfGrid& g : sampler.sample_grids(sampler.upload(shapes), m.size))
         m.masks.insert(m.masks.end(), g.mask.begin(), g.mask.end());
@@ -48,7 +50,6 @@ Models mixed_models(int count) {
     return m;
 }
 
-
 } // namespace
 
 TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
@@ -56,13 +57,15 @@ TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
     Runtime& rt = test::runtime();
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {
         for (bool stage_local : {false, true}) {
-            INFO(pool_backend_name(backend) << (stage_local ? ", local staging" : ", global weights"));
+            INFO(pool_backend_name(backend)
+                 << (stage_local ? ", local staging" : ", global weights"));
             BfiOptions opt = default_bfi_options(rt.info());
             opt.stage_local = stage_local;
             // A tiny group limit splits the cache into several groups: that must not show.
-            CacheBuffer cache(rt, m.config, 6, [&](std::uint32_t i) -> const std::vector<float>& {
-                return m.params[i];
-            }, 2 * CacheBufferLayout(m.config, 1).total_bytes());
+            CacheBuffer cache(
+                rt, m.config, 6,
+                [&](std::uint32_t i) -> const std::vector<float>& { return m.params[i]; },
+                2 * CacheBufferLayout(m.config, 1).total_bytes());
             REQUIRE(cache.groups().size() == 3);
             TexturePool fused(rt, m.size, backend), serial(rt, m.size, backend);
             std::vector<PoolSlot> slots = fused.allocate(6);
@@ -76,7 +79,8 @@ TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
             std::size_t n = std::size_t(m.size) * m.size;
             for (std::size_t i = 0; i < 6; ++i) {
                 std::vector<float> f = fused.read(slots[i]), s = serial.read(slots[i]);
-                std::vector<std::uint8_t> mask(m.masks.begin() + i * n, m.masks.begin() + (i + 1) * n);
+                std::vector<std::uint8_t> mask(m.masks.begin() + i * n,
+                                               m.masks.begin() + (i + 1) * n);
                 std::vector<float> r = reference_texture(m.config, m.params[i], mask, m.size);
                 CHECK(f == s); // same kernels, same math
                 double worst = 0;
@@ -114,7 +118,8 @@ TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][p
     Runtime& rt = test::runtime();
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {
         INFO(pool_backend_name(backend));
-        CacheBuffer cache(rt, c, N, [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
+        CacheBuffer cache(rt, c, N,
+                          [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
         TexturePool pool(rt, size, backend);
         REQUIRE(pool.slots_per_page() <= 2048);
         std::vector<PoolSlot> slots = pool.allocate(N);
@@ -137,7 +142,8 @@ TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][p
 TEST_CASE("both pool backends give the same renders", "[bfi][pool][render]") {
     Models m = mixed_models(2);
     Runtime& rt = test::runtime();
-    CacheBuffer cache(rt, m.config, 2, [&](std::uint32_t i) -> const std::vector<float>& { return m.params[i]; });
+    CacheBuffer cache(rt, m.config, 2,
+                      [&](std::uint32_t i) -> const std::vector<float>& { return m.params[i]; });
     RenderPath path(rt);
     std::vector<std::vector<float>> renders;
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {

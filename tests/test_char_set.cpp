@@ -18,8 +18,8 @@ TEST_CASE("the chars option accepts UTF-8 and ranges", "[cli]") {
 }
 
 TEST_CASE("the chars option rejects malformed input", "[cli][errors]") {
-    CHECK_THROWS_AS(parse_char_set("\xC3"), noc::Error);        // truncated
-    CHECK_THROWS_AS(parse_char_set("\xC0\x80"), noc::Error);    // overlong
+    CHECK_THROWS_AS(parse_char_set("\xC3"), noc::Error);         // truncated
+    CHECK_THROWS_AS(parse_char_set("\xC0\x80"), noc::Error);     // overlong
     CHECK_THROWS_AS(parse_char_set("\xED\xA0\x80"), noc::Error); // surrogate
     CHECK_THROWS_AS(parse_char_set("z-a"), noc::Error);
 }

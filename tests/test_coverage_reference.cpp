@@ -8,7 +8,9 @@
 using namespace noc;
 
 namespace {
-double total(const std::vector<float>& img) { return std::accumulate(img.begin(), img.end(), 0.0); }
+double total(const std::vector<float>& img) {
+    return std::accumulate(img.begin(), img.end(), 0.0);
+}
 } // namespace
 
 TEST_CASE("coverage of a square with fractional edges", "[coverage]") {

@@ -99,7 +99,8 @@ TEST_CASE("CFF (.otf) fonts give cubic segments", "[font][cff]") {
     GlyphOutline g = font.load_char(U'S');
     int cubics = 0;
     for (const Contour& c : g.shape.contours)
-        for (const Segment& s : c.segments) cubics += s.kind == SegmentKind::Cubic;
+        for (const Segment& s : c.segments)
+            cubics += s.kind == SegmentKind::Cubic;
     CHECK(cubics > 4);
     check_closed(g.shape);
 }

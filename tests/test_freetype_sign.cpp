@@ -20,7 +20,8 @@ TEST_CASE("SDF sign agrees with FT_Outline_Get_Bitmap", "[sdf][kernel][freetype]
         std::string path = f.find('/') == std::string::npos ? test::font_path(f) : f;
         FontFace font(path);
         std::vector<PreparedGlyph> glyphs;
-        for (char32_t c : test::dataset_chars()) glyphs.push_back(prepare_glyph(font, c));
+        for (char32_t c : test::dataset_chars())
+            glyphs.push_back(prepare_glyph(font, c));
         std::vector<const PreparedShape*> shapes;
         std::vector<Vec2> pts;
         std::vector<std::uint32_t> owner;

@@ -7,7 +7,9 @@ Runtime& runtime() {
     return rt;
 }
 
-std::string font_path(const std::string& file) { return std::string(NOC_FONT_DIR) + "/" + file; }
+std::string font_path(const std::string& file) {
+    return std::string(NOC_FONT_DIR) + "/" + file;
+}
 
 const std::vector<std::string>& dataset_fonts() {
     static const std::vector<std::string> fonts = {
@@ -18,9 +20,12 @@ const std::vector<std::string>& dataset_fonts() {
 
 std::vector<char32_t> dataset_chars() {
     std::vector<char32_t> c;
-    for (char32_t x = 'A'; x <= 'Z'; ++x) c.push_back(x);
-    for (char32_t x = 'a'; x <= 'z'; ++x) c.push_back(x);
-    for (char32_t x = '0'; x <= '9'; ++x) c.push_back(x);
+    for (char32_t x = 'A'; x <= 'Z'; ++x)
+        c.push_back(x);
+    for (char32_t x = 'a'; x <= 'z'; ++x)
+        c.push_back(x);
+    for (char32_t x = '0'; x <= '9'; ++x)
+        c.push_back(x);
     return c;
 }
 

@@ -18,7 +18,8 @@ fs::path temp_dir() {
 }
 std::vector<float> ramp(int w, int h) {
     std::vector<float> v(static_cast<std::size_t>(w) * h);
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(i) / static_cast<float>(v.size() - 1);
+    for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] = static_cast<float>(i) / static_cast<float>(v.size() - 1);
     return v;
 }
 } // namespace
@@ -62,7 +63,8 @@ TEST_CASE("a failed write keeps the previous file and leaves no temporary", "[im
 
     CHECK(fs::file_size(target) == before);
     int files = 0;
-    for (const auto& e : fs::directory_iterator(d)) files += e.is_regular_file();
+    for (const auto& e : fs::directory_iterator(d))
+        files += e.is_regular_file();
     CHECK(files == 1); // no temporaries left behind
     CHECK_THROWS_WITH(read_image((d / "missing.png").string()), Catch::Contains("missing.png"));
 }

@@ -38,7 +38,8 @@ struct Fixture {
         return cl::Buffer(test::runtime().context(), f | CL_MEM_COPY_HOST_PTR, bytes,
                           const_cast<void*>(data));
     }
-    template <typename T> cl::Buffer buffer(const std::vector<T>& v, cl_mem_flags f = CL_MEM_READ_ONLY) {
+    template <typename T>
+    cl::Buffer buffer(const std::vector<T>& v, cl_mem_flags f = CL_MEM_READ_ONLY) {
         return buffer(v.data(), v.size() * sizeof(T), f);
     }
     template <typename T> std::vector<T> read(const cl::Buffer& b, std::size_t n) {
@@ -51,11 +52,14 @@ struct Fixture {
 std::vector<float> random_positions(int n, unsigned seed) {
     SplitMix64 r(seed);
     std::vector<float> p(2 * static_cast<std::size_t>(n));
-    for (float& v : p) v = static_cast<float>(r.uniform());
+    for (float& v : p)
+        v = static_cast<float>(r.uniform());
     return p;
 }
 
-double rel(double a, double b) { return std::fabs(a - b) / std::max(1.0, std::fabs(b)); }
+double rel(double a, double b) {
+    return std::fabs(a - b) / std::max(1.0, std::fabs(b));
+}
 
 ModelConfig hashed_config() {
     ModelConfig c;
@@ -71,7 +75,8 @@ TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][k
         const int n = 512;
         std::vector<float> pos = random_positions(n, 4);
         pos[0] = 0.0f, pos[1] = 1.0f, pos[2] = 1.0f, pos[3] = 0.5f; // edges of the square
-        cl::Buffer bp = f.buffer(f.params), bd = f.buffer(f.layout.directory()), bpos = f.buffer(pos);
+        cl::Buffer bp = f.buffer(f.params), bd = f.buffer(f.layout.directory()),
+                   bpos = f.buffer(pos);
         cl::Buffer benc(test::runtime().context(), CL_MEM_WRITE_ONLY, n * c.inputs() * 4);
         cl::Kernel k(f.program, "test_encode");
         k.setArg(0, bp), k.setArg(1, bd), k.setArg(2, cl_uint(1)), k.setArg(3, bpos),
@@ -96,17 +101,20 @@ TEST_CASE("encoding backward kernel scatters like the reference", "[model][kerne
         std::vector<float> pos = random_positions(n, 5);
         std::vector<float> denc(std::size_t(n) * c.inputs());
         SplitMix64 r(6);
-        for (float& v : denc) v = static_cast<float>(2 * r.uniform() - 1);
+        for (float& v : denc)
+            v = static_cast<float>(2 * r.uniform() - 1);
         std::vector<float> zero(g1.total_floats(), 0.0f);
         cl::Buffer bg = f.buffer(zero, CL_MEM_READ_WRITE), bgd = f.buffer(g1.directory()),
                    bpos = f.buffer(pos), bde = f.buffer(denc);
         cl::Kernel k(f.program, "test_encode_backward");
-        k.setArg(0, bg), k.setArg(1, bgd), k.setArg(2, bpos), k.setArg(3, bde), k.setArg(4, cl_uint(n));
+        k.setArg(0, bg), k.setArg(1, bgd), k.setArg(2, bpos), k.setArg(3, bde),
+            k.setArg(4, cl_uint(n));
         test::runtime().queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(1));
         std::vector<float> got = g1.gather_model(0, f.read<float>(bg, g1.total_floats()));
         std::vector<double> want(c.total_params(), 0.0);
         for (int i = 0; i < n; ++i) {
-            std::vector<double> d(denc.begin() + i * c.inputs(), denc.begin() + (i + 1) * c.inputs());
+            std::vector<double> d(denc.begin() + i * c.inputs(),
+                                  denc.begin() + (i + 1) * c.inputs());
             ref_encode_backward(c, {pos[2 * i], pos[2 * i + 1]}, d, want);
         }
         double worst = 0;
@@ -122,23 +130,28 @@ TEST_CASE("MLP forward and backward kernels match the reference", "[model][kerne
     const int tiles = 16, n = tiles * kModelTile;
     SplitMix64 r(8);
     std::vector<float> x(std::size_t(n) * c.inputs()), dy(n);
-    for (float& v : x) v = static_cast<float>(2 * r.uniform() - 1);
-    for (float& v : dy) v = static_cast<float>(2 * r.uniform() - 1);
+    for (float& v : x)
+        v = static_cast<float>(2 * r.uniform() - 1);
+    for (float& v : dy)
+        v = static_cast<float>(2 * r.uniform() - 1);
     cl::Buffer bp = f.buffer(f.params), bd = f.buffer(f.layout.directory()), bx = f.buffer(x),
                bdy = f.buffer(dy);
     cl::Context ctx = test::runtime().context();
     cl::Buffer by(ctx, CL_MEM_WRITE_ONLY, n * 4), bdx(ctx, CL_MEM_WRITE_ONLY, x.size() * 4);
     cl::Kernel fk(f.program, "test_mlp_forward");
-    fk.setArg(0, bp), fk.setArg(1, bd), fk.setArg(2, cl_uint(1)), fk.setArg(3, bx), fk.setArg(4, by);
-    test::runtime().queue().enqueueNDRangeKernel(fk, cl::NullRange, cl::NDRange(tiles), cl::NDRange(1));
+    fk.setArg(0, bp), fk.setArg(1, bd), fk.setArg(2, cl_uint(1)), fk.setArg(3, bx),
+        fk.setArg(4, by);
+    test::runtime().queue().enqueueNDRangeKernel(fk, cl::NullRange, cl::NDRange(tiles),
+                                                 cl::NDRange(1));
     std::vector<float> y = f.read<float>(by, n);
 
     CacheBufferLayout g1(c, 1);
     std::vector<float> zero(g1.total_floats(), 0.0f);
     cl::Buffer bg = f.buffer(zero, CL_MEM_READ_WRITE), bgd = f.buffer(g1.directory());
     cl::Kernel bk(f.program, "test_mlp_backward");
-    bk.setArg(0, bp), bk.setArg(1, bd), bk.setArg(2, cl_uint(1)), bk.setArg(3, bg), bk.setArg(4, bgd),
-        bk.setArg(5, bx), bk.setArg(6, bdy), bk.setArg(7, cl_uint(tiles)), bk.setArg(8, bdx);
+    bk.setArg(0, bp), bk.setArg(1, bd), bk.setArg(2, cl_uint(1)), bk.setArg(3, bg),
+        bk.setArg(4, bgd), bk.setArg(5, bx), bk.setArg(6, bdy), bk.setArg(7, cl_uint(tiles)),
+        bk.setArg(8, bdx);
     test::runtime().queue().enqueueNDRangeKernel(bk, cl::NullRange, cl::NDRange(1));
     std::vector<float> dx = f.read<float>(bdx, x.size());
     std::vector<float> grad = g1.gather_model(0, f.read<float>(bg, g1.total_floats()));
@@ -197,8 +210,10 @@ TEST_CASE("reference backward pass matches central finite differences", "[model]
         for (int l = 0; l < c.layer_count(); ++l) {
             std::size_t o = packed_layer_offset(c, l);
             std::size_t wcount = std::size_t(c.layer_in(l)) * c.layer_out(l);
-            for (std::size_t k = 0; k < 12; ++k) check.push_back(o + (k * 37) % wcount); // weights
-            for (int k = 0; k < std::min(4, c.layer_out(l)); ++k) check.push_back(o + wcount + k); // biases
+            for (std::size_t k = 0; k < 12; ++k)
+                check.push_back(o + (k * 37) % wcount); // weights
+            for (int k = 0; k < std::min(4, c.layer_out(l)); ++k)
+                check.push_back(o + wcount + k); // biases
         }
         int bad = 0;
         for (std::size_t i : check) {
@@ -226,7 +241,8 @@ TEST_CASE("smooth L1 kernel matches the reference", "[model][kernel]") {
     cl::Buffer be = f.buffer(e), bl(ctx, CL_MEM_WRITE_ONLY, e.size() * 4),
                bgr(ctx, CL_MEM_WRITE_ONLY, e.size() * 4);
     cl::Kernel k(f.program, "test_smooth_l1");
-    k.setArg(0, be), k.setArg(1, beta), k.setArg(2, cl_uint(e.size())), k.setArg(3, bl), k.setArg(4, bgr);
+    k.setArg(0, be), k.setArg(1, beta), k.setArg(2, cl_uint(e.size())), k.setArg(3, bl),
+        k.setArg(4, bgr);
     test::runtime().queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(e.size()));
     std::vector<float> l = f.read<float>(bl, e.size()), g = f.read<float>(bgr, e.size());
     for (std::size_t i = 0; i < e.size(); ++i) {
@@ -255,8 +271,10 @@ TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
         p[g] = init_model(c, g);
         m[g].resize(p[g].size());
         v[g].resize(p[g].size());
-        for (float& x : m[g]) x = static_cast<float>(0.01 * (2 * r.uniform() - 1));
-        for (float& x : v[g]) x = static_cast<float>(1e-4 * r.uniform());
+        for (float& x : m[g])
+            x = static_cast<float>(0.01 * (2 * r.uniform() - 1));
+        for (float& x : v[g])
+            x = static_cast<float>(1e-4 * r.uniform());
         grad[g].assign(p[g].size(), 0.0);
         layout.scatter_model(g, p[g], P);
         layout.scatter_model(g, m[g], M);
@@ -284,10 +302,11 @@ TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
     const double lr = 1e-2;
     AdamSettings s;
     cl::Kernel k(model_program(rt, c), "adam_step");
-    k.setArg(0, bp), k.setArg(1, bm), k.setArg(2, bv), k.setArg(3, bg), k.setArg(4, bd), k.setArg(5, bgd),
-        k.setArg(6, cl_uint(dir.size() / 3)), k.setArg(7, cl_uint(G)), k.setArg(8, float(lr)),
-        k.setArg(9, float(s.beta1)), k.setArg(10, float(s.beta2)), k.setArg(11, float(s.eps)),
-        k.setArg(12, float(1 - std::pow(s.beta1, t))), k.setArg(13, float(1 - std::pow(s.beta2, t)));
+    k.setArg(0, bp), k.setArg(1, bm), k.setArg(2, bv), k.setArg(3, bg), k.setArg(4, bd),
+        k.setArg(5, bgd), k.setArg(6, cl_uint(dir.size() / 3)), k.setArg(7, cl_uint(G)),
+        k.setArg(8, float(lr)), k.setArg(9, float(s.beta1)), k.setArg(10, float(s.beta2)),
+        k.setArg(11, float(s.eps)), k.setArg(12, float(1 - std::pow(s.beta1, t))),
+        k.setArg(13, float(1 - std::pow(s.beta2, t)));
     rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(P.size()));
     rt.queue().enqueueReadBuffer(bp, CL_TRUE, 0, P.size() * 4, P.data());
     rt.queue().enqueueReadBuffer(bm, CL_TRUE, 0, M.size() * 4, M.data());
@@ -308,5 +327,6 @@ TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
     CHECK(wp <= 1e-5);
     CHECK(wm <= 1e-6);
     CHECK(wv <= 1e-6);
-    for (float x : Gr) REQUIRE(x == 0.0f); // partials are cleared for the next step
+    for (float x : Gr)
+        REQUIRE(x == 0.0f); // partials are cleared for the next step
 }

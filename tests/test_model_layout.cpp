@@ -13,10 +13,11 @@ TEST_CASE("the default model is the paper's", "[model]") {
     CHECK(c.resolution(1) == 24);
     CHECK(c.resolution(2) == 36);
     CHECK(c.resolution(3) == 54);
-    for (int l = 0; l < 4; ++l) CHECK(c.dense(l)); // 55^2 = 3025 <= 2^14
+    for (int l = 0; l < 4; ++l)
+        CHECK(c.dense(l)); // 55^2 = 3025 <= 2^14
     CHECK(c.inputs() == 8);
-    CHECK(c.total_params() == (17 * 17 + 25 * 25 + 37 * 37 + 55 * 55) * 2 + (8 * 64 + 64) +
-                                  (64 * 64 + 64) + (64 + 1));
+    CHECK(c.total_params() ==
+          (17 * 17 + 25 * 25 + 37 * 37 + 55 * 55) * 2 + (8 * 64 + 64) + (64 * 64 + 64) + (64 + 1));
     ModelConfig small = c;
     small.log2_table_size = 9; // 512 entries: levels 1.. are hashed
     CHECK(small.dense(0));
@@ -51,7 +52,8 @@ TEST_CASE("cache buffer layout: components of all models, 256-byte strides", "[m
         models.push_back(init_model(c, 100 + m));
         l.scatter_model(m, models.back(), buf);
     }
-    for (std::uint32_t m = 0; m < 5; ++m) CHECK(l.gather_model(m, buf) == models[m]);
+    for (std::uint32_t m = 0; m < 5; ++m)
+        CHECK(l.gather_model(m, buf) == models[m]);
     std::vector<std::uint32_t> dir = l.directory();
     REQUIRE(dir.size() == 3 * comps.size());
     CHECK(dir[3 * 4 + 1] == comps[4].stride);

@@ -58,10 +58,12 @@ NocPack sample_pack() {
     std::mt19937 rng(1234);
     std::uniform_int_distribution<int> state(0, 2);
     p.masks.resize(3u * 64 * 64);
-    for (std::uint8_t& m : p.masks) m = static_cast<std::uint8_t>(state(rng));
+    for (std::uint8_t& m : p.masks)
+        m = static_cast<std::uint8_t>(state(rng));
     std::uniform_real_distribution<float> value(-2.0f, 2.0f);
     p.params.resize(CacheBufferLayout(p.config, 3).total_floats());
-    for (float& v : p.params) v = value(rng);
+    for (float& v : p.params)
+        v = value(rng);
     p.params[1] = -0.0f; // the sign of zero must survive too
     p.params[2] = std::numeric_limits<float>::denorm_min();
     return p;
@@ -80,19 +82,23 @@ void write_bytes(const fs::path& path, const Bytes& b) {
 
 std::uint32_t get_u32(const Bytes& b, std::size_t at) {
     std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(b.at(at + i)) << (8 * i);
+    for (int i = 0; i < 4; ++i)
+        v |= static_cast<std::uint32_t>(b.at(at + i)) << (8 * i);
     return v;
 }
 std::uint64_t get_u64(const Bytes& b, std::size_t at) {
     std::uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(b.at(at + i)) << (8 * i);
+    for (int i = 0; i < 8; ++i)
+        v |= static_cast<std::uint64_t>(b.at(at + i)) << (8 * i);
     return v;
 }
 void put_u32(Bytes& b, std::size_t at, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) b.at(at + i) = static_cast<std::uint8_t>(v >> (8 * i));
+    for (int i = 0; i < 4; ++i)
+        b.at(at + i) = static_cast<std::uint8_t>(v >> (8 * i));
 }
 void put_u64(Bytes& b, std::size_t at, std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) b.at(at + i) = static_cast<std::uint8_t>(v >> (8 * i));
+    for (int i = 0; i < 8; ++i)
+        b.at(at + i) = static_cast<std::uint8_t>(v >> (8 * i));
 }
 void put_f64(Bytes& b, std::size_t at, double v) {
     std::uint64_t u;
@@ -112,7 +118,8 @@ std::uint32_t crc32_of(const std::uint8_t* p, std::size_t n) {
     std::uint32_t c = 0xFFFFFFFFu;
     for (std::size_t i = 0; i < n; ++i) {
         c ^= p[i];
-        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+        for (int k = 0; k < 8; ++k)
+            c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
     }
     return ~c;
 }
@@ -155,8 +162,8 @@ void check_rejected(const fs::path& file, const std::string& mentions = "") {
 // Writes `b` to a file, patched by `patch` and with its checksums fixed, and checks it is
 // rejected.
 template <class Patch>
-void check_patched(const fs::path& dir, const Bytes& good, const std::string& mentions,
-                   Patch patch, bool fix = true) {
+void check_patched(const fs::path& dir, const Bytes& good, const std::string& mentions, Patch patch,
+                   bool fix = true) {
     Bytes b = good;
     patch(b);
     if (fix) fix_crcs(b);
@@ -191,8 +198,7 @@ void check_equal(const NocPack& a, const NocPack& b) {
     CHECK(a.masks == b.masks);
     REQUIRE(a.params.size() == b.params.size());
     if (!a.params.empty())
-        CHECK(std::memcmp(a.params.data(), b.params.data(), a.params.size() * sizeof(float)) ==
-              0);
+        CHECK(std::memcmp(a.params.data(), b.params.data(), a.params.size() * sizeof(float)) == 0);
 }
 
 // A valid file's bytes, written by write_nocpack.
@@ -269,24 +275,28 @@ TEST_CASE("nocpack: a flipped byte is caught by a checksum", "[nocpack]") {
     Bytes good = good_bytes(d);
     const char* tags[] = {"CONF", "GLYP", "MASK", "PARM"};
     for (int s = 0; s < 4; ++s) {
-        for (std::size_t at : {std::size_t{0}, section_length(good, s) / 2,
-                               section_length(good, s) - 1}) {
+        for (std::size_t at :
+             {std::size_t{0}, section_length(good, s) / 2, section_length(good, s) - 1}) {
             INFO("section " << tags[s] << " byte " << at);
-            check_patched(d, good, std::string("section ") + tags[s] + ": checksum mismatch",
-                          [&](Bytes& b) { b[section_offset(good, s) + at] ^= 0x10; }, false);
+            check_patched(
+                d, good, std::string("section ") + tags[s] + ": checksum mismatch",
+                [&](Bytes& b) { b[section_offset(good, s) + at] ^= 0x10; }, false);
         }
     }
     // (Version and header size are checked before the CRC: they say how to read the rest.)
     for (std::size_t at : {16, 20, 24, 28, 40, 63}) {
         INFO("header byte " << at);
-        check_patched(d, good, "checksum", [&](Bytes& b) { b[at] ^= 0x01; }, false);
+        check_patched(
+            d, good, "checksum", [&](Bytes& b) { b[at] ^= 0x01; }, false);
     }
     // The table's CRC fields, and any byte of the table, are checked too.
-    check_patched(d, good, "section MASK: checksum mismatch",
-                  [](Bytes& b) { b[kTable + kEntry * kMask + 24] ^= 0x80; }, false);
+    check_patched(
+        d, good, "section MASK: checksum mismatch",
+        [](Bytes& b) { b[kTable + kEntry * kMask + 24] ^= 0x80; }, false);
     for (std::size_t at = kTable; at < kTable + 4 * kEntry; ++at) {
         INFO("table byte " << at);
-        check_patched(d, good, "", [&](Bytes& b) { b[at] ^= 0x04; }, false);
+        check_patched(
+            d, good, "", [&](Bytes& b) { b[at] ^= 0x04; }, false);
     }
     // A padding byte between sections.
     check_patched(d, good, "padding", [&](Bytes& b) { b[section_offset(good, kGlyp) - 1] = 1; });
@@ -333,11 +343,10 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
                 put_u64(b, e + 8, 0xFFFFFFFFFFFFFF00ull);
                 put_u64(b, e + 16, 0x200); // offset + length wraps around to a small number
             });
-            check_patched(d, good, "past the end",
-                          [=](Bytes& b) {
-                              put_u64(b, e + 8, b.size());
-                              put_u64(b, e + 16, 1);
-                          });
+            check_patched(d, good, "past the end", [=](Bytes& b) {
+                put_u64(b, e + 8, b.size());
+                put_u64(b, e + 16, 1);
+            });
         }
         check_patched(d, good, "overlaps", [=](Bytes& b) { put_u64(b, kTable + 8, 0); });
         check_patched(d, good, "overlaps",
@@ -394,8 +403,7 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
         check_patched(d, good, "mask", [=](Bytes& b) { b[mask + 1000] = 7; });
         check_patched(d, good, "mask",
                       [=](Bytes& b) { b[mask + section_length(good, kMask) - 1] = 3; });
-        check_patched(d, good, "not finite",
-                      [=](Bytes& b) { put_u32(b, parm + 40, 0x7FC00000u); });
+        check_patched(d, good, "not finite", [=](Bytes& b) { put_u32(b, parm + 40, 0x7FC00000u); });
         check_patched(d, good, "not finite",
                       [=](Bytes& b) { put_u32(b, b.size() - 4, 0xFF800000u); });
         // One float short, the file and table consistent with it.
@@ -476,8 +484,7 @@ TEST_CASE("nocpack: write_nocpack rejects inconsistent packs", "[nocpack]") {
     CHECK_FALSE(fs::exists(file));
 }
 
-TEST_CASE("nocpack: a failed write keeps the previous file and leaves no temporary",
-          "[nocpack]") {
+TEST_CASE("nocpack: a failed write keeps the previous file and leaves no temporary", "[nocpack]") {
     fs::path d = temp_dir("atomic");
     NocPack a = sample_pack();
     std::string target = (d / "keep.nocpack").string();

@@ -16,12 +16,15 @@ namespace {
 std::vector<std::vector<float>> glyph_textures() {
     FontFace font(test::font_path("CarterOne-Regular.ttf"));
     std::vector<PreparedGlyph> g;
-    for (char32_t c : {U'A', U'g', U'8', U'O'}) g.push_back(prepare_glyph(font, c));
+    for (char32_t c : {U'A', U'g', U'8', U'O'})
+        g.push_back(prepare_glyph(font, c));
     std::vector<const PreparedShape*> shapes;
-    for (const PreparedGlyph& x : g) shapes.push_back(&x.shape);
+    for (const PreparedGlyph& x : g)
+        shapes.push_back(&x.shape);
     SdfSampler sampler(test::runtime());
     std::vector<std::vector<float>> out;
-    for (const SdfGrid& grid : sampler.sample_grids(sampler.upload(shapes), 64)) out.push_back(grid.sdf);
+    for (const SdfGrid& grid : sampler.sample_grids(sampler.upload(shapes), 64))
+        out.push_back(grid.sdf);
     return out;
 }
 
@@ -31,7 +34,8 @@ struct Setup {
     Setup(PoolBackend b, const std::vector<std::vector<float>>& tex)
         : pool(test::runtime(), 64, b) {
         slots = pool.allocate(static_cast<std::uint32_t>(tex.size()));
-        for (std::size_t i = 0; i < tex.size(); ++i) pool.write(slots[i], tex[i]);
+        for (std::size_t i = 0; i < tex.size(); ++i)
+            pool.write(slots[i], tex[i]);
     }
 };
 
@@ -40,7 +44,8 @@ int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std:
     int worst = 0;
     for (std::size_t i = 0; i < a.size(); ++i)
         for (int c = 0; c < 4; ++c)
-            worst = std::max(worst, std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
+            worst = std::max(worst,
+                             std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
     return worst;
 }
 
@@ -67,18 +72,20 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
     ss.seed = 5;
     Scene sc = generate_scene(ss, 4);
     sc.background[0] = 0.1f, sc.background[1] = 0.2f, sc.background[2] = 0.3f;
-    for (std::size_t i = 0; i < sc.instances.size(); i += 3) sc.instances[i].color[3] = 0.6f;
+    for (std::size_t i = 0; i < sc.instances.size(); i += 3)
+        sc.instances[i].color[3] = 0.6f;
     std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
     for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image})
         for (FrameBackend fb : {FrameBackend::Buffer, FrameBackend::Image}) {
-            INFO(pool_backend_name(pb) << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer")
-                                       << " frame");
+            INFO(pool_backend_name(pb)
+                 << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer") << " frame");
             int tol = test::runtime().info().is_gpu && pb == PoolBackend::Image ? 8 : 1;
             CHECK(max_channel_diff(render(sc, pb, fb, tex), ref) <= tol);
         }
     // The CPU shape (16-pixel spans) computes the same pixels.
-    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span),
-                           ref) <= 1);
+    CHECK(max_channel_diff(
+              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
+          1);
 }
 
 TEST_CASE("depth decides the order, not submission", "[raster]") {
@@ -91,7 +98,7 @@ TEST_CASE("depth decides the order, not submission", "[raster]") {
     far.x = near.x = 64, far.y = near.y = 64;
     far.size = near.size = 120;
     far.depth = 0.8f, near.depth = 0.2f;
-    far.color[0] = 1, far.color[1] = 0, far.color[2] = 0, far.color[3] = 1;   // opaque red
+    far.color[0] = 1, far.color[1] = 0, far.color[2] = 0, far.color[3] = 1;        // opaque red
     near.color[0] = 0, near.color[1] = 0, near.color[2] = 1, near.color[3] = 0.5f; // half blue
     sc.instances = {far, near};
     std::vector<std::uint32_t> a = render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex);
@@ -101,7 +108,8 @@ TEST_CASE("depth decides the order, not submission", "[raster]") {
     // Find a pixel deep inside the ring: blue at half over opaque red.
     int hits = 0;
     for (std::uint32_t px : a)
-        if ((px & 255) > 120 && (px & 255) < 136 && ((px >> 16) & 255) > 120 && ((px >> 16) & 255) < 136)
+        if ((px & 255) > 120 && (px & 255) < 136 && ((px >> 16) & 255) > 120 &&
+            ((px >> 16) & 255) < 136)
             ++hits;
     CHECK(hits > 500);
     CHECK(a == render_scene_reference(sc, tex, 64));
@@ -109,7 +117,8 @@ TEST_CASE("depth decides the order, not submission", "[raster]") {
     sc.instances[1].depth = 0.1f; // `far` (now second) comes nearest
     std::vector<std::uint32_t> c = render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex);
     int red = 0;
-    for (std::uint32_t px : c) red += (px & 255) == 255 && ((px >> 16) & 255) == 0;
+    for (std::uint32_t px : c)
+        red += (px & 255) == 255 && ((px >> 16) & 255) == 0;
     CHECK(red > 500);
 }
 
@@ -124,16 +133,17 @@ TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster]") {
         g.x = x, g.y = y, g.size = size, g.rotation = rot, g.depth = float(sc.instances.size());
         sc.instances.push_back(g);
     };
-    add(-500, 30, 40, 0);     // entirely off screen
-    add(0, 0, 50, 0.3f);      // over the top-left corner
-    add(100, 35, 60, -1.0f);  // over the right edge
-    add(50, 70, 45, 2.5f);    // over the bottom edge
+    add(-500, 30, 40, 0);      // entirely off screen
+    add(0, 0, 50, 0.3f);       // over the top-left corner
+    add(100, 35, 60, -1.0f);   // over the right edge
+    add(50, 70, 45, 2.5f);     // over the bottom edge
     add(50, 35, 30, 3.14159f); // upside down in the middle
     std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
     CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex), ref) <= 1);
     CHECK(max_channel_diff(render(sc, PoolBackend::Image, FrameBackend::Image, tex), ref) <= 1);
-    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span),
-                           ref) <= 1);
+    CHECK(max_channel_diff(
+              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
+          1);
 }
 
 TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster]") {
@@ -157,7 +167,8 @@ TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster
     r.render(s.pool);
     CHECK(r.read_frame() == f1); // deterministic despite atomics in binning
     std::size_t lit = 0;
-    for (std::uint32_t px : f1) lit += (px & 0xFFFFFF) != 0;
+    for (std::uint32_t px : f1)
+        lit += (px & 0xFFFFFF) != 0;
     CHECK(lit > f1.size() / 2); // 100k glyphs cover most of the frame
     // A crop of the frame equals the reference on the instances that touch it.
     Scene crop;
@@ -171,6 +182,7 @@ TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster
     std::vector<std::uint32_t> ref = render_scene_reference(crop, tex, 64);
     std::vector<std::uint32_t> part;
     for (int y = 0; y < 40; ++y)
-        for (int x = 0; x < 48; ++x) part.push_back(f1[std::size_t(500 + y) * 1920 + 700 + x]);
+        for (int x = 0; x < 48; ++x)
+            part.push_back(f1[std::size_t(500 + y) * 1920 + 700 + x]);
     CHECK(max_channel_diff(part, ref) <= 1);
 }

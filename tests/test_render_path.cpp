@@ -22,12 +22,15 @@ std::vector<float> glyph_texture(char32_t c, const std::string& font_file) {
 }
 
 // Hardware texture filtering on GPUs uses ~8-bit interpolation weights; PoCL filters in float.
-double tolerance() { return test::runtime().info().is_gpu ? 0.05 : 2e-4; }
+double tolerance() {
+    return test::runtime().info().is_gpu ? 0.05 : 2e-4;
+}
 
 double max_diff(const std::vector<float>& a, const std::vector<float>& b) {
     REQUIRE(a.size() == b.size());
     double m = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, double(std::fabs(a[i] - b[i])));
+    for (std::size_t i = 0; i < a.size(); ++i)
+        m = std::max(m, double(std::fabs(a[i] - b[i])));
     return m;
 }
 
@@ -49,7 +52,8 @@ TEST_CASE("render reference follows SPEC §5", "[render]") {
     // sampling with texel centres and clamp to edge is checkable by hand.
     std::vector<float> tex(4 * 4);
     for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) tex[r * 4 + c] = 0.25f * static_cast<float>(c) + 0.125f;
+        for (int c = 0; c < 4; ++c)
+            tex[r * 4 + c] = 0.25f * static_cast<float>(c) + 0.125f;
     RenderSettings s;
     s.pixels_per_texel = 1.0f / 16.0f; // o = (sdf - 0.5) * 0.5 + 0.5, never clipped here
     std::vector<float> out = render_alpha_reference(tex, 4, 8, 1, s);

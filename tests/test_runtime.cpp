@@ -21,7 +21,8 @@ TEST_CASE("devices are listed and the default is selectable", "[runtime]") {
     CHECK(by_index.index == 0);
     // A case-insensitive substring of the device name selects it.
     std::string part = devices[0].name.substr(0, 4);
-    for (char& c : part) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (char& c : part)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     CHECK(select_device(part).index == 0);
 }
 
@@ -68,7 +69,8 @@ TEST_CASE("unknown embedded sources and OpenCL errors are named", "[runtime][err
     try {
         throw_cl_error("clEnqueueNDRangeKernel", -54, "sdf_grid");
     } catch (const Error& e) {
-        CHECK(std::string(e.what()) ==
-              "OpenCL call clEnqueueNDRangeKernel failed with CL_INVALID_WORK_GROUP_SIZE (sdf_grid)");
+        CHECK(
+            std::string(e.what()) ==
+            "OpenCL call clEnqueueNDRangeKernel failed with CL_INVALID_WORK_GROUP_SIZE (sdf_grid)");
     }
 }

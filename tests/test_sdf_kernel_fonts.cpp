@@ -22,9 +22,11 @@ struct Worst {
 Worst compare_font(const std::string& path, const std::vector<char32_t>& chars) {
     FontFace font(path);
     std::vector<PreparedGlyph> glyphs;
-    for (char32_t c : chars) glyphs.push_back(prepare_glyph(font, c));
+    for (char32_t c : chars)
+        glyphs.push_back(prepare_glyph(font, c));
     std::vector<const PreparedShape*> shapes;
-    for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+    for (const PreparedGlyph& g : glyphs)
+        shapes.push_back(&g.shape);
 
     SdfSampler sampler(test::runtime());
     DeviceShapes dev = sampler.upload(shapes);

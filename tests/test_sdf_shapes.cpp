@@ -31,7 +31,8 @@ std::vector<Vec2> random_points(int n, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0, 64);
     std::vector<Vec2> p(n);
-    for (Vec2& v : p) v = {u(rng), u(rng)};
+    for (Vec2& v : p)
+        v = {u(rng), u(rng)};
     return p;
 }
 
@@ -46,7 +47,8 @@ SdfSamples kernel_samples(const PreparedShape& s, const std::vector<Vec2>& point
 template <typename F> void check_against(const PreparedShape& s, F expected, double tol_ref) {
     std::vector<Vec2> pts = random_points(4000, 11);
     for (int r = 0; r < 64; ++r)
-        for (int c = 0; c < 64; ++c) pts.push_back(texel_centre(c, r, 64));
+        for (int c = 0; c < 64; ++c)
+            pts.push_back(texel_centre(c, r, 64));
     SdfSamples k = kernel_samples(s, pts);
     double worst_ref = 0, worst_k = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -68,7 +70,8 @@ TEST_CASE("a square has the exact box distance", "[sdf][shapes]") {
     CHECK(signed_distance(p, {32, 32}) == Approx(16));
     CHECK(signed_distance(p, {0, 32}) == Approx(-16));
     CHECK(signed_distance(p, {8, 8}) == Approx(-std::sqrt(128.0)));
-    check_against(p, [](Vec2 q) { return box_sdf(q, 16, 16, 48, 48); }, 1e-9);
+    check_against(
+        p, [](Vec2 q) { return box_sdf(q, 16, 16, 48, 48); }, 1e-9);
 }
 
 TEST_CASE("two overlapping squares are one seamless region", "[sdf][shapes][overlap]") {
@@ -78,9 +81,11 @@ TEST_CASE("two overlapping squares are one seamless region", "[sdf][shapes][over
     PreparedShape p = prepare_shape(s);
     // The union polygon, drawn as one contour, is the truth.
     Shape u;
-    add_polygon(u, {{10, 10}, {40, 10}, {40, 25}, {55, 25}, {55, 55}, {25, 55}, {25, 40}, {10, 40}});
+    add_polygon(u,
+                {{10, 10}, {40, 10}, {40, 25}, {55, 25}, {55, 55}, {25, 55}, {25, 40}, {10, 40}});
     PreparedShape pu = prepare_shape(u);
-    check_against(p, [&](Vec2 q) { return signed_distance(pu, q); }, 1e-9);
+    check_against(
+        p, [&](Vec2 q) { return signed_distance(pu, q); }, 1e-9);
     // On and next to the hidden edges inside the overlap, the distance is to the outer
     // boundary (a seam would give ~0 there).
     std::vector<Vec2> seam = {{39.5, 32}, {40.0, 32}, {32, 25.0}, {25.0, 30}};
@@ -98,7 +103,8 @@ TEST_CASE("squares sharing an edge leave no seam", "[sdf][shapes][overlap]") {
     add_polygon(s, rect(10, 20, 32, 44));
     add_polygon(s, rect(32, 20, 54, 44));
     PreparedShape p = prepare_shape(s);
-    check_against(p, [](Vec2 q) { return box_sdf(q, 10, 20, 54, 44); }, 1e-9);
+    check_against(
+        p, [](Vec2 q) { return box_sdf(q, 10, 20, 54, 44); }, 1e-9);
 }
 
 TEST_CASE("a square with a square hole", "[sdf][shapes]") {
@@ -165,8 +171,8 @@ TEST_CASE("the mask follows SPEC §2", "[sdf][mask]") {
     int counts[3] = {0, 0, 0};
     for (std::size_t i = 0; i < g.d.size(); ++i) {
         double d = g.d[i];
-        MaskState expect = d <= -5 ? MaskState::Exterior
-                                   : (d >= 5 ? MaskState::Interior : MaskState::Band);
+        MaskState expect =
+            d <= -5 ? MaskState::Exterior : (d >= 5 ? MaskState::Interior : MaskState::Band);
         CHECK(g.mask[i] == static_cast<std::uint8_t>(expect));
         CHECK(g.sdf[i] == Approx(std::clamp(0.5 + d / 8.0, 0.0, 1.0)).margin(1e-6));
         counts[g.mask[i]]++;

@@ -42,7 +42,8 @@ TEST_CASE("cubics become quadratics within the tolerance", "[geometry]") {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-10, 10);
     for (int trial = 0; trial < 20; ++trial) {
-        Segment c = make_cubic({u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)});
+        Segment c =
+            make_cubic({u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)});
         double tol = 1e-3;
         std::vector<Segment> q = cubic_to_quadratics(c, tol);
         REQUIRE(!q.empty());

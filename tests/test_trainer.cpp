@@ -17,7 +17,8 @@ struct Glyphs {
     std::vector<std::uint32_t> keys;
     Glyphs(const std::string& font_file, const std::u32string& chars) {
         FontFace font(test::font_path(font_file));
-        for (char32_t c : chars) glyphs.push_back(prepare_glyph(font, c));
+        for (char32_t c : chars)
+            glyphs.push_back(prepare_glyph(font, c));
         for (const PreparedGlyph& g : glyphs) {
             shapes.push_back(&g.shape);
             keys.push_back(g.outline.codepoint);
@@ -76,7 +77,8 @@ TEST_CASE("training is repeatable and independent of the batch of glyphs", "[tra
     CHECK(batched.params == again.params);
     for (std::size_t i = 0; i < g.shapes.size(); ++i) {
         TrainResult single = trainer.train({g.shapes[i]}, {g.keys[i]});
-        std::vector<float> a = batched.layout.gather_model(static_cast<std::uint32_t>(i), batched.params);
+        std::vector<float> a =
+            batched.layout.gather_model(static_cast<std::uint32_t>(i), batched.params);
         std::vector<float> b = single.layout.gather_model(0, single.params);
         CHECK(a == b); // bit-identical
     }

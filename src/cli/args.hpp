@@ -19,7 +19,8 @@ class Args {
          const std::set<std::string>& flags) {
         for (int i = first; i < argc; ++i) {
             std::string a = argv[i];
-            if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && std::isdigit((unsigned char)a[1]))) {
+            if (a.size() > 1 && a[0] == '-' &&
+                !(a.size() > 1 && std::isdigit((unsigned char)a[1]))) {
                 std::string name = a, value;
                 bool has_value = false;
                 auto eq = a.find('=');
@@ -61,9 +62,11 @@ class Args {
         std::string v = get(name);
         char* end = nullptr;
         long x = std::strtol(v.c_str(), &end, 10);
-        if (v.empty() || *end != '\0') fail("option " + name + " expects an integer, got '" + v + "'");
+        if (v.empty() || *end != '\0')
+            fail("option " + name + " expects an integer, got '" + v + "'");
         if (x < lo || x > hi)
-            fail("option " + name + " must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+            fail("option " + name + " must be in " + std::to_string(lo) + ".." +
+                 std::to_string(hi));
         return x;
     }
     [[noreturn]] static void fail(const std::string& msg) {

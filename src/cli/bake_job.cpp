@@ -57,11 +57,12 @@ BakeOutput bake_font(Runtime& rt, const FontFace& font, const std::vector<Prepar
             keys.push_back(glyphs[g].outline.codepoint);
         }
         std::string label = "bake " + font.stem();
-        if (step < N) label += " [" + std::to_string(first + 1) + "-" + std::to_string(last) + "/" +
-                               std::to_string(N) + "]";
+        if (step < N)
+            label += " [" + std::to_string(first + 1) + "-" + std::to_string(last) + "/" +
+                     std::to_string(N) + "]";
         ProgressReporter reporter(label);
-        TrainResult r = trainer.train(shapes, keys, kDefaultTextureSize, kDefaultSpread,
-                                      std::ref(reporter));
+        TrainResult r =
+            trainer.train(shapes, keys, kDefaultTextureSize, kDefaultSpread, std::ref(reporter));
         reporter.finish();
         b.train_seconds += r.seconds;
         for (std::uint32_t g = first; g < last; ++g) {
@@ -70,8 +71,8 @@ BakeOutput bake_font(Runtime& rt, const FontFace& font, const std::vector<Prepar
             pack.masks.insert(pack.masks.end(), grid.mask.begin(), grid.mask.end());
         }
         if (measure_errors) {
-            std::vector<ModelErrorReport> rep = measure_model_error(
-                rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
+            std::vector<ModelErrorReport> rep =
+                measure_model_error(rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
             b.errors.insert(b.errors.end(), rep.begin(), rep.end());
         }
     }

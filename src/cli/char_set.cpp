@@ -11,9 +11,8 @@ std::vector<char32_t> decode_utf8(const std::string& s) {
     std::vector<char32_t> out;
     std::size_t i = 0;
     auto bad = [&](const char* why) {
-        throw Error(ErrorKind::InvalidArgument,
-                    std::string("malformed UTF-8 in --chars at byte ") + std::to_string(i) + ": " +
-                        why);
+        throw Error(ErrorKind::InvalidArgument, std::string("malformed UTF-8 in --chars at byte ") +
+                                                    std::to_string(i) + ": " + why);
     };
     while (i < s.size()) {
         unsigned char c = static_cast<unsigned char>(s[i]);
@@ -49,7 +48,8 @@ std::vector<char32_t> parse_char_set(const std::string& spec) {
                 throw Error(ErrorKind::InvalidArgument, "--chars: range end before its start");
             if (b - a > 0x10000)
                 throw Error(ErrorKind::InvalidArgument, "--chars: range of more than 65536 chars");
-            for (char32_t c = a; c <= b; ++c) add(c);
+            for (char32_t c = a; c <= b; ++c)
+                add(c);
             i += 2;
             continue;
         }

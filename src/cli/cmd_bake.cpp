@@ -1,16 +1,16 @@
 // noc bake / info / infer: train one NOC per glyph into a .nocpack, describe a pack, and infer
 // a pack's textures.
 #include "args.hpp"
-#include "char_set.hpp"
 #include "bake_job.hpp"
+#include "char_set.hpp"
 #include "commands.hpp"
-#include "progress.hpp"
 #include "noc/image_io.hpp"
 #include "noc/model_error.hpp"
 #include "noc/model_kernels.hpp"
 #include "noc/nocpack.hpp"
 #include "noc/prepared_glyph.hpp"
 #include "noc/trainer.hpp"
+#include "progress.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -39,7 +39,8 @@ int cmd_bake(int argc, char** argv) {
 
     FontFace font(args.positional()[0], face);
     std::vector<PreparedGlyph> glyphs;
-    for (char32_t c : chars) glyphs.push_back(prepare_glyph(font, c));
+    for (char32_t c : chars)
+        glyphs.push_back(prepare_glyph(font, c));
 
     Runtime rt(args.get("--device"));
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
@@ -76,20 +77,23 @@ int cmd_info(int argc, char** argv) {
     std::printf("  model: %s\n", p.config.describe().c_str());
     std::printf("  cache buffer: %zu components, %.2f MiB\n", layout.components().size(),
                 double(layout.total_bytes()) / (1 << 20));
-    for (const auto& kv : p.settings) std::printf("  %s: %s\n", kv.first.c_str(), kv.second.c_str());
+    for (const auto& kv : p.settings)
+        std::printf("  %s: %s\n", kv.first.c_str(), kv.second.c_str());
     std::string cps;
     for (const PackGlyph& g : p.glyphs) {
         char32_t c = g.codepoint;
-        if (c >= 0x20 && c < 0x7F) cps += static_cast<char>(c);
-        else cps += "[" + codepoint_label(c) + "]";
+        if (c >= 0x20 && c < 0x7F)
+            cps += static_cast<char>(c);
+        else
+            cps += "[" + codepoint_label(c) + "]";
     }
     std::printf("  characters: %s\n", cps.c_str());
     if (args.flag("--glyphs"))
         for (const PackGlyph& g : p.glyphs)
             std::printf("  %s glyph %u: advance %g, bearing (%g, %g), size %gx%g, fit scale %g "
                         "offset (%g, %g)\n",
-                        codepoint_label(g.codepoint).c_str(), g.glyph_index, g.advance,
-                        g.bearing_x, g.bearing_y, g.width, g.height, g.fit_scale, g.fit_offset_x,
+                        codepoint_label(g.codepoint).c_str(), g.glyph_index, g.advance, g.bearing_x,
+                        g.bearing_y, g.width, g.height, g.fit_scale, g.fit_offset_x,
                         g.fit_offset_y);
     return 0;
 }

@@ -29,8 +29,9 @@ int cmd_devices(int argc, char** argv) {
                     static_cast<unsigned long long>(d.global_mem >> 20),
                     static_cast<unsigned long long>(d.max_alloc >> 20));
         if (d.image_support)
-            std::printf("       images: yes, image2d up to %zux%zu, image2d_array up to %zu layers\n",
-                        d.image2d_max_width, d.image2d_max_height, d.image_max_array_size);
+            std::printf(
+                "       images: yes, image2d up to %zux%zu, image2d_array up to %zu layers\n",
+                d.image2d_max_width, d.image2d_max_height, d.image_max_array_size);
         else
             std::printf("       images: no\n");
     }

@@ -45,9 +45,7 @@ struct GlyphScore {
 struct Mean {
     double psnr = 0, ssim = 0, rmse = 0;
     int n = 0;
-    void add(const QualityScores& q) {
-        psnr += q.psnr, ssim += q.ssim, rmse += q.rmse, ++n;
-    }
+    void add(const QualityScores& q) { psnr += q.psnr, ssim += q.ssim, rmse += q.rmse, ++n; }
     QualityScores get() const {
         QualityScores q;
         if (n) q.psnr = psnr / n, q.ssim = ssim / n, q.rmse = rmse / n;
@@ -56,7 +54,14 @@ struct Mean {
 };
 
 void put_scores(JsonWriter& j, const QualityScores& q) {
-    j.begin_object().key("psnr").value(q.psnr).key("ssim").value(q.ssim).key("rmse").value(q.rmse).end_object();
+    j.begin_object()
+        .key("psnr")
+        .value(q.psnr)
+        .key("ssim")
+        .value(q.ssim)
+        .key("rmse")
+        .value(q.rmse)
+        .end_object();
 }
 
 } // namespace
@@ -67,8 +72,10 @@ int cmd_eval(int argc, char** argv) {
                "--infer-size", "--device", "--backend", "--word"},
               {});
     std::vector<std::string> fonts = args.all("--fonts");
-    for (const std::string& p : args.positional()) fonts.push_back(p); // shell-expanded globs
-    if (fonts.empty()) Args::fail("noc eval: --fonts FONT... is required (the outlines are the references)");
+    for (const std::string& p : args.positional())
+        fonts.push_back(p); // shell-expanded globs
+    if (fonts.empty())
+        Args::fail("noc eval: --fonts FONT... is required (the outlines are the references)");
     if (!args.has("--out")) Args::fail("noc eval: --out DIR is required");
     std::vector<char32_t> chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
     int infer = static_cast<int>(args.get_int("--infer-size", kDefaultTextureSize, 8, 2048));
@@ -96,7 +103,8 @@ int cmd_eval(int argc, char** argv) {
         FontFace font(path);
         FontRun run;
         run.stem = font.stem();
-        for (char32_t c : chars) run.glyphs.push_back(prepare_glyph(font, c));
+        for (char32_t c : chars)
+            run.glyphs.push_back(prepare_glyph(font, c));
         auto it = packs.find(run.stem);
         if (it != packs.end()) {
             run.pack = it->second;
@@ -114,18 +122,20 @@ int cmd_eval(int argc, char** argv) {
     // Which model of which pack serves each evaluated glyph.
     struct Item {
         std::size_t run;
-        std::size_t glyph;     // in run.glyphs
-        std::uint32_t model;   // in run.pack
+        std::size_t glyph;   // in run.glyphs
+        std::uint32_t model; // in run.pack
     };
     std::vector<Item> items;
     for (std::size_t r = 0; r < runs.size(); ++r) {
         const NocPack& pk = runs[r].pack;
         if (r > 0 && pk.config != runs[0].pack.config)
-            throw Error(ErrorKind::InvalidArgument, "noc eval: the packs use different model configurations");
+            throw Error(ErrorKind::InvalidArgument,
+                        "noc eval: the packs use different model configurations");
         for (std::size_t g = 0; g < runs[r].glyphs.size(); ++g) {
             char32_t c = runs[r].glyphs[g].outline.codepoint;
             std::uint32_t m = 0;
-            while (m < pk.glyphs.size() && pk.glyphs[m].codepoint != c) ++m;
+            while (m < pk.glyphs.size() && pk.glyphs[m].codepoint != c)
+                ++m;
             if (m == pk.glyphs.size())
                 throw Error(ErrorKind::InvalidArgument, "noc eval: the pack of " + runs[r].stem +
                                                             " has no " + codepoint_label(c));
@@ -147,7 +157,8 @@ int cmd_eval(int argc, char** argv) {
         layouts.emplace_back(config, static_cast<std::uint32_t>(r.pack.glyphs.size()));
     std::vector<float> scratch;
     CacheBuffer cache(rt, config, N, [&](std::uint32_t i) -> const std::vector<float>& {
-        scratch = layouts[items[i].run].gather_model(items[i].model, runs[items[i].run].pack.params);
+        scratch =
+            layouts[items[i].run].gather_model(items[i].model, runs[items[i].run].pack.params);
         return scratch;
     });
     std::vector<std::uint8_t> masks;
@@ -163,15 +174,17 @@ int cmd_eval(int argc, char** argv) {
     BatchFusedInference bfi(rt, config, backend, default_bfi_options(rt.info()));
     BfiPlan plan = bfi.plan(cache, masks, infer, slots);
     BfiStats st = bfi.run(plan, cache, pool);
-    std::printf("batch-fused inference: %u models, %llu band texels of %llu, %.3f s (%zu launches)\n",
-                N, static_cast<unsigned long long>(plan.band_texels),
-                static_cast<unsigned long long>(plan.total_texels), st.seconds, st.launches);
+    std::printf(
+        "batch-fused inference: %u models, %llu band texels of %llu, %.3f s (%zu launches)\n", N,
+        static_cast<unsigned long long>(plan.band_texels),
+        static_cast<unsigned long long>(plan.total_texels), st.seconds, st.launches);
 
     // Cache references: exact sdf at the same texel centres, into the pool beside the
     // candidates, rendered through the same path.
     SdfSampler sampler(rt);
     std::vector<const PreparedShape*> shapes;
-    for (const Item& it : items) shapes.push_back(&runs[it.run].glyphs[it.glyph].shape);
+    for (const Item& it : items)
+        shapes.push_back(&runs[it.run].glyphs[it.glyph].shape);
     std::vector<PreparedShape> scaled;
     if (infer != S) {
         double f = double(infer) / S;
@@ -181,12 +194,14 @@ int cmd_eval(int argc, char** argv) {
                 seg.p0 = f * seg.p0, seg.p1 = f * seg.p1, seg.p2 = f * seg.p2;
             scaled.push_back(std::move(c));
         }
-        for (std::size_t i = 0; i < shapes.size(); ++i) shapes[i] = &scaled[i];
+        for (std::size_t i = 0; i < shapes.size(); ++i)
+            shapes[i] = &scaled[i];
     }
     // Spread in texels of the inference grid keeps sdf in the units of the trained model.
     double spread = kDefaultSpread * infer / S;
     std::vector<SdfGrid> exact = sampler.sample_grids(sampler.upload(shapes), infer, spread);
-    for (std::uint32_t i = 0; i < N; ++i) pool.write(ref_slots[i], exact[i].sdf);
+    for (std::uint32_t i = 0; i < N; ++i)
+        pool.write(ref_slots[i], exact[i].sdf);
 
     RenderPath path(rt);
     RenderSettings rs;
@@ -205,7 +220,8 @@ int cmd_eval(int argc, char** argv) {
         jobs.push_back(std::async(std::launch::async, [&, t] {
             for (std::uint32_t i = t; i < N; i += threads) {
                 const Item& it = items[i];
-                vref[i] = coverage_reference(runs[it.run].glyphs[it.glyph].shape, S, kRender, kRender);
+                vref[i] =
+                    coverage_reference(runs[it.run].glyphs[it.glyph].shape, S, kRender, kRender);
                 scores[i].font = runs[it.run].stem;
                 scores[i].codepoint = runs[it.run].glyphs[it.glyph].outline.codepoint;
                 scores[i].cache = score_images(cand[i], cref[i], kRender, kRender);
@@ -213,7 +229,8 @@ int cmd_eval(int argc, char** argv) {
                 gap[i] = score_images(cref[i], vref[i], kRender, kRender);
             }
         }));
-    for (auto& j : jobs) j.get();
+    for (auto& j : jobs)
+        j.get();
 
     // Files.
     namespace fs = std::filesystem;
@@ -221,16 +238,19 @@ int cmd_eval(int argc, char** argv) {
         fs::path dir = fs::path(out_dir) / scores[i].font;
         std::error_code ec;
         fs::create_directories(dir, ec);
-        if (ec) throw Error(ErrorKind::Io, dir.string() + ": cannot create directory: " + ec.message());
+        if (ec)
+            throw Error(ErrorKind::Io, dir.string() + ": cannot create directory: " + ec.message());
         std::string base = (dir / codepoint_label(scores[i].codepoint)).string();
         write_png(base + ".png", cand[i].data(), kRender, kRender, 1, PngDepth::Bits16);
         std::vector<float> res(cand[i].size());
-        for (std::size_t k = 0; k < res.size(); ++k) res[k] = std::fabs(cand[i][k] - cref[i][k]);
+        for (std::size_t k = 0; k < res.size(); ++k)
+            res[k] = std::fabs(cand[i][k] - cref[i][k]);
         write_png(base + ".residual.png", res.data(), kRender, kRender, 1, PngDepth::Bits16);
     }
     std::map<std::string, Mean> font_cache, font_vector;
     Mean all_cache, all_vector, all_gap;
-    for (const QualityScores& q : gap) all_gap.add(q);
+    for (const QualityScores& q : gap)
+        all_gap.add(q);
     for (const GlyphScore& s : scores) {
         font_cache[s.font].add(s.cache);
         font_vector[s.font].add(s.vector);
@@ -240,19 +260,30 @@ int cmd_eval(int argc, char** argv) {
     JsonWriter j;
     j.begin_object().key("device").value(rt.info().name);
     j.key("settings").begin_object();
-    j.key("infer_size").value(static_cast<long long>(infer)).key("render_size").value(static_cast<long long>(kRender));
-    j.key("texture_size").value(static_cast<long long>(S)).key("backend").value(pool_backend_name(backend));
+    j.key("infer_size")
+        .value(static_cast<long long>(infer))
+        .key("render_size")
+        .value(static_cast<long long>(kRender));
+    j.key("texture_size")
+        .value(static_cast<long long>(S))
+        .key("backend")
+        .value(pool_backend_name(backend));
     j.key("model").value(config.describe());
     j.key("packs").begin_object();
     for (const FontRun& r : runs) {
         j.key(r.stem).begin_object();
-        for (const auto& kv : r.pack.settings) j.key(kv.first).value(kv.second);
+        for (const auto& kv : r.pack.settings)
+            j.key(kv.first).value(kv.second);
         j.end_object();
     }
     j.end_object().end_object();
     j.key("glyphs").begin_array();
     for (const GlyphScore& s : scores) {
-        j.begin_object().key("font").value(s.font).key("codepoint").value(static_cast<long long>(s.codepoint));
+        j.begin_object()
+            .key("font")
+            .value(s.font)
+            .key("codepoint")
+            .value(static_cast<long long>(s.codepoint));
         j.key("cache");
         put_scores(j, s.cache);
         j.key("vector");
@@ -288,15 +319,19 @@ int cmd_eval(int argc, char** argv) {
         std::printf("| %s | %.2f | %.4f | %.4f | %.2f | %.4f | %.4f |\n", name.c_str(), c.psnr,
                     c.ssim, c.rmse * 1e3, v.psnr, v.ssim, v.rmse * 1e3);
     };
-    for (const FontRun& r : runs) row(r.stem, font_cache[r.stem].get(), font_vector[r.stem].get());
+    for (const FontRun& r : runs)
+        row(r.stem, font_cache[r.stem].get(), font_vector[r.stem].get());
     row("Overall", all_cache.get(), all_vector.get());
     QualityScores g = all_gap.get();
-    std::printf("\nthe exact SDF at these texel centres (cache reference) against the vector reference: "
-                "PSNR %.2f dB, SSIM %.4f, PxRMSE %.4f x1e-3\n", g.psnr, g.ssim, g.rmse * 1e3);
+    std::printf(
+        "\nthe exact SDF at these texel centres (cache reference) against the vector reference: "
+        "PSNR %.2f dB, SSIM %.4f, PxRMSE %.4f x1e-3\n",
+        g.psnr, g.ssim, g.rmse * 1e3);
 
     // Figure 3: a word with one glyph per font, its renders over its residual maps (x10).
     std::u32string word;
-    for (char32_t c : decode_utf8(args.get("--word", "Neuro"))) word += c;
+    for (char32_t c : decode_utf8(args.get("--word", "Neuro")))
+        word += c;
     std::vector<int> picks;
     for (std::size_t k = 0; k < word.size(); ++k) {
         std::size_t r = k % runs.size();
@@ -320,7 +355,8 @@ int cmd_eval(int argc, char** argv) {
                     fig[std::size_t(y + kRender) * W + k * kRender + x] =
                         std::min(1.0f, 10.0f * std::fabs(cand[i][src] - cref[i][src]));
                 }
-        write_png((fs::path(out_dir) / "figure3.png").string(), fig.data(), W, H, 1, PngDepth::Bits8);
+        write_png((fs::path(out_dir) / "figure3.png").string(), fig.data(), W, H, 1,
+                  PngDepth::Bits8);
     }
     std::printf("\nwrote %s/metrics.json, renders and residuals per glyph, and figure3.png\n",
                 out_dir.c_str());

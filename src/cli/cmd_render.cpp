@@ -46,12 +46,17 @@ struct Loaded {
 
 Loaded load_packs(const std::vector<std::string>& paths) {
     Loaded l;
-    for (const std::string& p : paths) l.packs.push_back(read_nocpack(p));
+    for (const std::string& p : paths)
+        l.packs.push_back(read_nocpack(p));
     for (std::uint32_t p = 0; p < l.packs.size(); ++p) {
-        if (l.packs[p].config != l.packs[0].config || l.packs[p].texture_size != l.packs[0].texture_size)
-            throw Error(ErrorKind::InvalidArgument, paths[p] + ": a different model configuration "
-                                                              "than " + paths[0]);
-        for (std::uint32_t g = 0; g < l.packs[p].glyphs.size(); ++g) l.textures.push_back({p, g});
+        if (l.packs[p].config != l.packs[0].config ||
+            l.packs[p].texture_size != l.packs[0].texture_size)
+            throw Error(ErrorKind::InvalidArgument, paths[p] +
+                                                        ": a different model configuration "
+                                                        "than " +
+                                                        paths[0]);
+        for (std::uint32_t g = 0; g < l.packs[p].glyphs.size(); ++g)
+            l.textures.push_back({p, g});
     }
     return l;
 }
@@ -81,14 +86,17 @@ std::vector<PoolSlot> infer_into(Runtime& rt, const Loaded& l, TexturePool& pool
                                                     " glyphs do not fit one texture pool page (" +
                                                     std::to_string(pool.slots_per_page()) + ")");
     BatchFusedInference bfi(rt, first.config, pool.backend(), default_bfi_options(rt.info()));
-    *seconds = bfi.run(bfi.plan(cache, masks, static_cast<int>(first.texture_size), slots), cache, pool).seconds;
+    *seconds =
+        bfi.run(bfi.plan(cache, masks, static_cast<int>(first.texture_size), slots), cache, pool)
+            .seconds;
     return slots;
 }
 
 void write_frame(const std::string& path, const std::vector<std::uint32_t>& frame, int w, int h) {
     std::vector<float> rgba(frame.size() * 4);
     for (std::size_t i = 0; i < frame.size(); ++i)
-        for (int c = 0; c < 4; ++c) rgba[4 * i + c] = float((frame[i] >> (8 * c)) & 255) / 255.0f;
+        for (int c = 0; c < 4; ++c)
+            rgba[4 * i + c] = float((frame[i] >> (8 * c)) & 255) / 255.0f;
     write_png(path, rgba.data(), w, h, 4, PngDepth::Bits8);
 }
 
@@ -125,7 +133,8 @@ int cmd_render(int argc, char** argv) {
 
     Loaded l = load_packs(args.positional());
     const NocPack& pk = l.packs[0];
-    std::string font = args.has("--font") ? args.get("--font") : find_font(args.positional()[0], pk.font_name);
+    std::string font =
+        args.has("--font") ? args.get("--font") : find_font(args.positional()[0], pk.font_name);
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
     for (const NocPack& p : l.packs)
         if (p.font_name != pk.font_name)
@@ -134,10 +143,12 @@ int cmd_render(int argc, char** argv) {
     // Shape against the union of the packs: texture t is glyph g of pack p.
     NocPack all = pk;
     all.glyphs.clear();
-    for (const auto& t : l.textures) all.glyphs.push_back(l.packs[t.first].glyphs[t.second]);
+    for (const auto& t : l.textures)
+        all.glyphs.push_back(l.packs[t.first].glyphs[t.second]);
     TextLayout lay = layout_text(font, face, all, args.get("--text"), style);
     if (lay.instances.empty()) Args::fail("noc render: the text has no visible glyph");
-    double w = std::ceil(lay.x1 - lay.x0) + 2 * padding, h = std::ceil(lay.y1 - lay.y0) + 2 * padding;
+    double w = std::ceil(lay.x1 - lay.x0) + 2 * padding,
+           h = std::ceil(lay.y1 - lay.y0) + 2 * padding;
     if (w > 16384 || h > 16384) Args::fail("noc render: the text is larger than 16384 pixels");
     sc.width = static_cast<int>(w);
     sc.height = static_cast<int>(h);
@@ -152,7 +163,8 @@ int cmd_render(int argc, char** argv) {
     TexturePool pool(rt, static_cast<int>(pk.texture_size), pb);
     double warm = 0;
     std::vector<PoolSlot> slots = infer_into(rt, l, pool, &warm);
-    Rasterizer raster(rt, pb, pb == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
+    Rasterizer raster(rt, pb,
+                      pb == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
     raster.set_scene(sc, slots);
     RasterTimings t = raster.render(pool, 0.5f, static_cast<float>(pk.spread));
     write_frame(out, raster.read_frame(), sc.width, sc.height);
@@ -168,7 +180,8 @@ int cmd_scene(int argc, char** argv) {
                "--height", "-o", "--out", "--device", "--backend", "--frames"},
               {"--no-rotation"});
     std::vector<std::string> packs = args.all("--packs");
-    for (const std::string& p : args.positional()) packs.push_back(p);
+    for (const std::string& p : args.positional())
+        packs.push_back(p);
     if (packs.empty()) Args::fail("noc scene: --packs PACK... is required");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
     if (out.empty()) Args::fail("noc scene: -o FILE.png is required");
@@ -188,10 +201,12 @@ int cmd_scene(int argc, char** argv) {
     TexturePool pool(rt, static_cast<int>(l.packs[0].texture_size), pb);
     double warm = 0;
     std::vector<PoolSlot> slots = infer_into(rt, l, pool, &warm);
-    Rasterizer raster(rt, pb, pb == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
+    Rasterizer raster(rt, pb,
+                      pb == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
     raster.set_scene(sc, slots);
     RasterTimings t;
-    for (int f = 0; f < frames; ++f) t = raster.render(pool, 0.5f, static_cast<float>(l.packs[0].spread));
+    for (int f = 0; f < frames; ++f)
+        t = raster.render(pool, 0.5f, static_cast<float>(l.packs[0].spread));
     write_frame(out, raster.read_frame(), sc.width, sc.height);
     std::printf("device: %s\n%u instances of %zu glyphs, %dx%d -> %s\nwarm-up (BFI) %.1f ms; last "
                 "frame %.1f ms (binning %.1f ms, shading %.1f ms)\n",

@@ -36,7 +36,8 @@ int cmd_sdf(int argc, char** argv) {
     for (const std::string& path : args.positional()) {
         FontFace font(path, face);
         FontJob job{font.stem(), {}};
-        for (char32_t c : chars) job.glyphs.push_back(prepare_glyph(font, c, size));
+        for (char32_t c : chars)
+            job.glyphs.push_back(prepare_glyph(font, c, size));
         jobs.push_back(std::move(job));
     }
 
@@ -49,12 +50,14 @@ int cmd_sdf(int argc, char** argv) {
     for (const FontJob& job : jobs) {
         auto t0 = std::chrono::steady_clock::now();
         std::vector<const PreparedShape*> shapes;
-        for (const PreparedGlyph& g : job.glyphs) shapes.push_back(&g.shape);
+        for (const PreparedGlyph& g : job.glyphs)
+            shapes.push_back(&g.shape);
         std::vector<SdfGrid> grids = sampler.sample_grids(sampler.upload(shapes), size);
         std::filesystem::path dir = std::filesystem::path(out_dir) / job.stem;
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
-        if (ec) throw Error(ErrorKind::Io, dir.string() + ": cannot create directory: " + ec.message());
+        if (ec)
+            throw Error(ErrorKind::Io, dir.string() + ": cannot create directory: " + ec.message());
         for (std::size_t i = 0; i < job.glyphs.size(); ++i) {
             const PreparedGlyph& g = job.glyphs[i];
             std::string base = (dir / codepoint_label(g.outline.codepoint)).string();

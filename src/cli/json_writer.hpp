@@ -9,10 +9,28 @@ namespace noc::cli {
 
 class JsonWriter {
   public:
-    JsonWriter& begin_object() { value_prefix(); out_ += '{'; first_.push_back(true); return *this; }
-    JsonWriter& end_object() { out_ += '}'; first_.pop_back(); return *this; }
-    JsonWriter& begin_array() { value_prefix(); out_ += '['; first_.push_back(true); return *this; }
-    JsonWriter& end_array() { out_ += ']'; first_.pop_back(); return *this; }
+    JsonWriter& begin_object() {
+        value_prefix();
+        out_ += '{';
+        first_.push_back(true);
+        return *this;
+    }
+    JsonWriter& end_object() {
+        out_ += '}';
+        first_.pop_back();
+        return *this;
+    }
+    JsonWriter& begin_array() {
+        value_prefix();
+        out_ += '[';
+        first_.push_back(true);
+        return *this;
+    }
+    JsonWriter& end_array() {
+        out_ += ']';
+        first_.pop_back();
+        return *this;
+    }
     JsonWriter& key(const std::string& k) {
         comma();
         string_literal(k);
@@ -20,7 +38,11 @@ class JsonWriter {
         after_key_ = true;
         return *this;
     }
-    JsonWriter& value(const std::string& s) { value_prefix(); string_literal(s); return *this; }
+    JsonWriter& value(const std::string& s) {
+        value_prefix();
+        string_literal(s);
+        return *this;
+    }
     JsonWriter& value(const char* s) { return value(std::string(s)); }
     JsonWriter& value(double v) {
         value_prefix();
@@ -33,7 +55,11 @@ class JsonWriter {
         out_ += buf;
         return *this;
     }
-    JsonWriter& value(long long v) { value_prefix(); out_ += std::to_string(v); return *this; }
+    JsonWriter& value(long long v) {
+        value_prefix();
+        out_ += std::to_string(v);
+        return *this;
+    }
     const std::string& str() const { return out_; }
 
   private:

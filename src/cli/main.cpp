@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const noc::Error& e) {
-        std::fprintf(stderr, "noc %s: error (%s): %s\n", cmd.c_str(), noc::error_kind_name(e.kind()),
-                     e.what());
+        std::fprintf(stderr, "noc %s: error (%s): %s\n", cmd.c_str(),
+                     noc::error_kind_name(e.kind()), e.what());
         return e.kind() == noc::ErrorKind::InvalidArgument ? 2 : 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "noc %s: error: %s\n", cmd.c_str(), e.what());

@@ -28,8 +28,8 @@ void ProgressReporter::operator()(const TrainProgress& p) {
         std::string bar(static_cast<std::size_t>(filled), '#');
         bar.resize(width, '.');
         std::fprintf(stderr, "\r%s [%s] %d/%d loss %.3e  %.2f glyphs/s  %.2f Msamples/s  ETA %s  ",
-                     label_.c_str(), bar.c_str(), p.iteration, p.iterations, p.loss,
-                     p.glyphs_per_s, p.samples_per_s / 1e6, format_duration(p.eta_s).c_str());
+                     label_.c_str(), bar.c_str(), p.iteration, p.iterations, p.loss, p.glyphs_per_s,
+                     p.samples_per_s / 1e6, format_duration(p.eta_s).c_str());
         std::fflush(stderr);
         drawn_ = true;
         return;

@@ -31,8 +31,8 @@ void write_file_atomically(const std::string& path, const void* data, std::size_
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out)
-            throw Error(ErrorKind::Io,
-                        path + ": cannot create temporary file " + tmp + ": " + std::strerror(errno));
+            throw Error(ErrorKind::Io, path + ": cannot create temporary file " + tmp + ": " +
+                                           std::strerror(errno));
         out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
         out.flush();
         bool ok = static_cast<bool>(out);

@@ -60,7 +60,8 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
         fills.push_back({{m, slots[m].slot}});
         std::size_t first_band = band.size();
         for (std::size_t i = 0; i < n; ++i)
-            if (options_.infer_all || masks[m * n + i] == static_cast<std::uint8_t>(MaskState::Band))
+            if (options_.infer_all ||
+                masks[m * n + i] == static_cast<std::uint8_t>(MaskState::Band))
                 band.push_back(static_cast<cl_uint>(i));
         std::size_t count = band.size() - first_band;
         for (std::size_t k = 0; k < count; k += kModelTile)
@@ -68,7 +69,8 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
                                 static_cast<cl_uint>(std::min<std::size_t>(kModelTile, count - k)),
                                 slots[m].slot}});
         // Pad so a work-group never spans two models (local staging reads one model).
-        while ((entries.size() - one.first_entry) % L) entries.push_back({{local, 0, 0, 0}});
+        while ((entries.size() - one.first_entry) % L)
+            entries.push_back({{local, 0, 0, 0}});
         one.entries = static_cast<std::uint32_t>(entries.size()) - one.first_entry;
         p.band_texels += count;
         p.serial.push_back(one);
@@ -103,7 +105,8 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
 BfiStats BatchFusedInference::run(const BfiPlan& p, const CacheBuffer& cache, TexturePool& pool,
                                   bool serial) {
     if (pool.size() != p.size || pool.backend() != backend_)
-        throw Error(ErrorKind::InvalidArgument, "BFI: the pool's size or backend differs from the plan");
+        throw Error(ErrorKind::InvalidArgument,
+                    "BFI: the pool's size or backend differs from the plan");
     BfiStats st;
     cl::CommandQueue& q = runtime_->queue();
     auto t0 = std::chrono::steady_clock::now();

@@ -9,7 +9,9 @@ namespace noc {
 
 namespace {
 constexpr std::uint32_t kAlignFloats = kCblAlignBytes / 4;
-std::uint32_t align(std::uint32_t n) { return (n + kAlignFloats - 1) / kAlignFloats * kAlignFloats; }
+std::uint32_t align(std::uint32_t n) {
+    return (n + kAlignFloats - 1) / kAlignFloats * kAlignFloats;
+}
 } // namespace
 
 CacheBufferLayout::CacheBufferLayout(const ModelConfig& config, std::uint32_t models)
@@ -24,8 +26,10 @@ CacheBufferLayout::CacheBufferLayout(const ModelConfig& config, std::uint32_t mo
         offset += static_cast<std::uint64_t>(c.stride) * models;
         components_.push_back(c);
     };
-    for (int l = 0; l < config.levels; ++l) add(config.grid_params(l));
-    for (int l = 0; l < config.layer_count(); ++l) add(config.layer_params(l));
+    for (int l = 0; l < config.levels; ++l)
+        add(config.grid_params(l));
+    for (int l = 0; l < config.layer_count(); ++l)
+        add(config.layer_params(l));
     total_ = offset;
 }
 
@@ -51,7 +55,8 @@ void CacheBufferLayout::scatter_model(std::uint32_t model, const std::vector<flo
     std::size_t src = 0;
     for (const CblComponent& c : components_) {
         std::copy_n(packed.begin() + static_cast<std::ptrdiff_t>(src), c.size,
-                    buffer.begin() + static_cast<std::ptrdiff_t>(c.offset + std::uint64_t(model) * c.stride));
+                    buffer.begin() +
+                        static_cast<std::ptrdiff_t>(c.offset + std::uint64_t(model) * c.stride));
         src += c.size;
     }
 }
@@ -63,7 +68,8 @@ std::vector<float> CacheBufferLayout::gather_model(std::uint32_t model,
     std::vector<float> packed;
     packed.reserve(config_.total_params());
     for (const CblComponent& c : components_) {
-        auto first = buffer.begin() + static_cast<std::ptrdiff_t>(c.offset + std::uint64_t(model) * c.stride);
+        auto first = buffer.begin() +
+                     static_cast<std::ptrdiff_t>(c.offset + std::uint64_t(model) * c.stride);
         packed.insert(packed.end(), first, first + c.size);
     }
     return packed;
@@ -71,9 +77,8 @@ std::vector<float> CacheBufferLayout::gather_model(std::uint32_t model,
 
 std::vector<std::uint32_t> CacheBufferLayout::directory() const {
     if (total_ > std::numeric_limits<std::uint32_t>::max())
-        throw Error(ErrorKind::InvalidArgument,
-                    "cache buffer of " + std::to_string(total_) +
-                        " floats is too large for one group: split it");
+        throw Error(ErrorKind::InvalidArgument, "cache buffer of " + std::to_string(total_) +
+                                                    " floats is too large for one group: split it");
     std::vector<std::uint32_t> d;
     for (const CblComponent& c : components_) {
         d.push_back(static_cast<std::uint32_t>(c.offset));

@@ -23,7 +23,8 @@ std::string trim(std::string s) {
     while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back()))))
         s.pop_back();
     std::size_t i = 0;
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])))
+        ++i;
     return s.substr(i);
 }
 
@@ -115,8 +116,8 @@ Enumerated select(const std::string& spec_in) {
             if (e.info.is_cpu) return e;
         return all.front();
     }
-    bool numeric = std::all_of(spec.begin(), spec.end(),
-                               [](unsigned char c) { return std::isdigit(c) != 0; });
+    bool numeric =
+        std::all_of(spec.begin(), spec.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
     if (numeric) {
         unsigned long idx = std::strtoul(spec.c_str(), nullptr, 10);
         if (idx < all.size()) return all[idx];
@@ -142,14 +143,17 @@ std::string DeviceInfo::type_name() const {
 std::vector<DeviceInfo> list_devices() {
     std::vector<DeviceInfo> out;
     try {
-        for (Enumerated& e : enumerate()) out.push_back(e.info);
+        for (Enumerated& e : enumerate())
+            out.push_back(e.info);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "enumerating OpenCL devices");
     }
     return out;
 }
 
-DeviceInfo select_device(const std::string& spec) { return select(spec).info; }
+DeviceInfo select_device(const std::string& spec) {
+    return select(spec).info;
+}
 
 void rethrow_cl(const cl::Error& e, const std::string& context) {
     throw_cl_error(e.what() ? e.what() : "?", e.err(), context);
@@ -177,10 +181,18 @@ Runtime::Runtime(const std::string& device_spec) : state_(std::make_shared<State
     }
 }
 
-const DeviceInfo& Runtime::info() const { return state_->info; }
-const cl::Device& Runtime::device() const { return state_->device; }
-const cl::Context& Runtime::context() const { return state_->context; }
-cl::CommandQueue& Runtime::queue() const { return state_->queue; }
+const DeviceInfo& Runtime::info() const {
+    return state_->info;
+}
+const cl::Device& Runtime::device() const {
+    return state_->device;
+}
+const cl::Context& Runtime::context() const {
+    return state_->context;
+}
+cl::CommandQueue& Runtime::queue() const {
+    return state_->queue;
+}
 
 std::size_t Runtime::programs_built() const {
     std::lock_guard<std::mutex> lock(state_->mutex);

@@ -24,7 +24,8 @@ void add_interval(std::vector<double>& row, double a, double b, double weight) {
         return;
     }
     row[ia] += (ia + 1 - a) * weight;
-    for (int i = ia + 1; i < ib; ++i) row[i] += weight;
+    for (int i = ia + 1; i < ib; ++i)
+        row[i] += weight;
     if (ib < w) row[ib] += (b - ib) * weight;
 }
 

@@ -6,18 +6,30 @@ namespace noc {
 
 const char* error_kind_name(ErrorKind kind) {
     switch (kind) {
-    case ErrorKind::InvalidArgument: return "invalid argument";
-    case ErrorKind::FileNotFound: return "file not found";
-    case ErrorKind::NotAFont: return "not a font";
-    case ErrorKind::FaceIndex: return "face index out of range";
-    case ErrorKind::MissingGlyph: return "missing glyph";
-    case ErrorKind::FontData: return "font data error";
-    case ErrorKind::OpenCL: return "OpenCL error";
-    case ErrorKind::KernelBuild: return "kernel build failed";
-    case ErrorKind::NoDevice: return "no OpenCL device";
-    case ErrorKind::Image: return "image error";
-    case ErrorKind::PackFormat: return "bad pack file";
-    case ErrorKind::Io: return "I/O error";
+    case ErrorKind::InvalidArgument:
+        return "invalid argument";
+    case ErrorKind::FileNotFound:
+        return "file not found";
+    case ErrorKind::NotAFont:
+        return "not a font";
+    case ErrorKind::FaceIndex:
+        return "face index out of range";
+    case ErrorKind::MissingGlyph:
+        return "missing glyph";
+    case ErrorKind::FontData:
+        return "font data error";
+    case ErrorKind::OpenCL:
+        return "OpenCL error";
+    case ErrorKind::KernelBuild:
+        return "kernel build failed";
+    case ErrorKind::NoDevice:
+        return "no OpenCL device";
+    case ErrorKind::Image:
+        return "image error";
+    case ErrorKind::PackFormat:
+        return "bad pack file";
+    case ErrorKind::Io:
+        return "I/O error";
     }
     return "error";
 }
@@ -25,7 +37,8 @@ const char* error_kind_name(ErrorKind kind) {
 std::string cl_error_name(int code) {
     switch (code) {
 #define NOC_CL_CASE(name)                                                                          \
-    case name: return #name;
+    case name:                                                                                     \
+        return #name;
         NOC_CL_CASE(CL_SUCCESS)
         NOC_CL_CASE(CL_DEVICE_NOT_FOUND)
         NOC_CL_CASE(CL_DEVICE_NOT_AVAILABLE)
@@ -90,8 +103,10 @@ std::string cl_error_name(int code) {
         NOC_CL_CASE(CL_INVALID_SPEC_ID)
         NOC_CL_CASE(CL_MAX_SIZE_RESTRICTION_EXCEEDED)
 #undef NOC_CL_CASE
-    case -1001: return "CL_PLATFORM_NOT_FOUND_KHR";
-    default: return "CL_ERROR(" + std::to_string(code) + ")";
+    case -1001:
+        return "CL_PLATFORM_NOT_FOUND_KHR";
+    default:
+        return "CL_ERROR(" + std::to_string(code) + ")";
     }
 }
 

@@ -49,7 +49,8 @@ Shape transform_shape(const Shape& shape, const GlyphFit& fit) {
     Shape out = shape;
     for (Contour& c : out.contours)
         for (Segment& s : c.segments)
-            for (int i = 0; i <= s.degree(); ++i) s.p[i] = fit.to_texel(s.p[i]);
+            for (int i = 0; i <= s.degree(); ++i)
+                s.p[i] = fit.to_texel(s.p[i]);
     return out;
 }
 

@@ -39,13 +39,16 @@ double ssim(const std::vector<float>& a, const std::vector<float>& b, int w, int
     if (w < 2 * R + 1 || h < 2 * R + 1)
         throw Error(ErrorKind::InvalidArgument, "ssim: images must be at least 11×11");
     double g[2 * R + 1], sum = 0;
-    for (int i = -R; i <= R; ++i) sum += g[i + R] = std::exp(-(i * i) / (2 * 1.5 * 1.5));
-    for (double& v : g) v /= sum;
+    for (int i = -R; i <= R; ++i)
+        sum += g[i + R] = std::exp(-(i * i) / (2 * 1.5 * 1.5));
+    for (double& v : g)
+        v /= sum;
     const double C1 = 0.01 * 0.01, C2 = 0.03 * 0.03;
     // Separable filtering of x, y, x², y², xy: rows first into temporaries.
     const int ow = w - 2 * R;
     std::vector<double> t[5];
-    for (auto& v : t) v.assign(static_cast<std::size_t>(ow) * h, 0.0);
+    for (auto& v : t)
+        v.assign(static_cast<std::size_t>(ow) * h, 0.0);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < ow; ++x) {
             double s[5] = {0, 0, 0, 0, 0};
@@ -58,7 +61,8 @@ double ssim(const std::vector<float>& a, const std::vector<float>& b, int w, int
                 s[3] += g[k] * q * q;
                 s[4] += g[k] * p * q;
             }
-            for (int c = 0; c < 5; ++c) t[c][static_cast<std::size_t>(y) * ow + x] = s[c];
+            for (int c = 0; c < 5; ++c)
+                t[c][static_cast<std::size_t>(y) * ow + x] = s[c];
         }
     double total = 0;
     const int oh = h - 2 * R;
@@ -66,11 +70,12 @@ double ssim(const std::vector<float>& a, const std::vector<float>& b, int w, int
         for (int x = 0; x < ow; ++x) {
             double s[5] = {0, 0, 0, 0, 0};
             for (int k = 0; k < 2 * R + 1; ++k)
-                for (int c = 0; c < 5; ++c) s[c] += g[k] * t[c][static_cast<std::size_t>(y + k) * ow + x];
+                for (int c = 0; c < 5; ++c)
+                    s[c] += g[k] * t[c][static_cast<std::size_t>(y + k) * ow + x];
             double mx = s[0], my = s[1];
             double vx = s[2] - mx * mx, vy = s[3] - my * my, cxy = s[4] - mx * my;
-            total += ((2 * mx * my + C1) * (2 * cxy + C2)) /
-                     ((mx * mx + my * my + C1) * (vx + vy + C2));
+            total +=
+                ((2 * mx * my + C1) * (2 * cxy + C2)) / ((mx * mx + my * my + C1) * (vx + vy + C2));
         }
     return total / (double(ow) * oh);
 }

@@ -21,16 +21,22 @@ std::uint32_t ModelConfig::entries(int level) const {
     return dense(level) ? side * side : (1u << log2_table_size);
 }
 
-int ModelConfig::layer_in(int layer) const { return layer == 0 ? inputs() : hidden; }
-int ModelConfig::layer_out(int layer) const { return layer == hidden_layers ? 1 : hidden; }
+int ModelConfig::layer_in(int layer) const {
+    return layer == 0 ? inputs() : hidden;
+}
+int ModelConfig::layer_out(int layer) const {
+    return layer == hidden_layers ? 1 : hidden;
+}
 std::uint32_t ModelConfig::layer_params(int layer) const {
     return static_cast<std::uint32_t>(layer_in(layer) * layer_out(layer) + layer_out(layer));
 }
 
 std::uint32_t ModelConfig::total_params() const {
     std::uint32_t n = 0;
-    for (int l = 0; l < levels; ++l) n += grid_params(l);
-    for (int l = 0; l < layer_count(); ++l) n += layer_params(l);
+    for (int l = 0; l < levels; ++l)
+        n += grid_params(l);
+    for (int l = 0; l < layer_count(); ++l)
+        n += layer_params(l);
     return n;
 }
 
@@ -55,25 +61,29 @@ void ModelConfig::validate() const {
 std::string ModelConfig::to_defines() const {
     validate();
     std::ostringstream o;
-    o << "-DNOC_LEVELS=" << levels << " -DNOC_FEATURES=" << features
-      << " -DNOC_INPUTS=" << inputs() << " -DNOC_HIDDEN=" << hidden
-      << " -DNOC_HIDDEN_LAYERS=" << hidden_layers << " -DNOC_TABLE_SIZE=" << (1u << log2_table_size)
-      << " -DNOC_RES_LIST=";
-    for (int l = 0; l < levels; ++l) o << (l ? "," : "") << resolution(l);
+    o << "-DNOC_LEVELS=" << levels << " -DNOC_FEATURES=" << features << " -DNOC_INPUTS=" << inputs()
+      << " -DNOC_HIDDEN=" << hidden << " -DNOC_HIDDEN_LAYERS=" << hidden_layers
+      << " -DNOC_TABLE_SIZE=" << (1u << log2_table_size) << " -DNOC_RES_LIST=";
+    for (int l = 0; l < levels; ++l)
+        o << (l ? "," : "") << resolution(l);
     std::uint32_t layer_floats = 0;
-    for (int l = 0; l < layer_count(); ++l) layer_floats += layer_params(l);
+    for (int l = 0; l < layer_count(); ++l)
+        layer_floats += layer_params(l);
     o << " -DNOC_LAYER_FLOATS=" << layer_floats;
     o << " -DNOC_DENSE_LIST=";
-    for (int l = 0; l < levels; ++l) o << (l ? "," : "") << (dense(l) ? 1 : 0);
+    for (int l = 0; l < levels; ++l)
+        o << (l ? "," : "") << (dense(l) ? 1 : 0);
     return o.str();
 }
 
 std::string ModelConfig::describe() const {
     std::ostringstream o;
     o << "grid " << levels << " levels x " << features << " features, resolutions";
-    for (int l = 0; l < levels; ++l) o << " " << resolution(l) << (dense(l) ? "" : "(hashed)");
+    for (int l = 0; l < levels; ++l)
+        o << " " << resolution(l) << (dense(l) ? "" : "(hashed)");
     o << ", table 2^" << log2_table_size << "; MLP " << inputs();
-    for (int l = 0; l < hidden_layers; ++l) o << "->" << hidden;
+    for (int l = 0; l < hidden_layers; ++l)
+        o << "->" << hidden;
     o << "->1 ReLU; " << total_params() << " parameters";
     return o.str();
 }

@@ -43,7 +43,8 @@ std::vector<ModelErrorReport> measure_model_error(Runtime& rt, const CacheBuffer
         throw Error(ErrorKind::InvalidArgument, "measure_model_error: inconsistent inputs");
     int S = exact[0].size;
     std::vector<std::uint8_t> masks;
-    for (const SdfGrid& g : exact) masks.insert(masks.end(), g.mask.begin(), g.mask.end());
+    for (const SdfGrid& g : exact)
+        masks.insert(masks.end(), g.mask.begin(), g.mask.end());
     std::vector<float> tex = infer_textures(rt, layout, params, masks, S);
     std::size_t n = static_cast<std::size_t>(S) * S;
     std::vector<ModelErrorReport> out(shapes.size());
@@ -61,8 +62,8 @@ std::vector<ModelErrorReport> measure_model_error(Runtime& rt, const CacheBuffer
         std::vector<float> model = layout.gather_model(static_cast<std::uint32_t>(g), params);
         SplitMix64 rng(seed + g);
         for (int k = 0; k < random_per_glyph && !band.empty(); ++k) {
-            std::uint32_t t = band[std::min(band.size() - 1,
-                                            static_cast<std::size_t>(rng.uniform() * double(band.size())))];
+            std::uint32_t t = band[std::min(
+                band.size() - 1, static_cast<std::size_t>(rng.uniform() * double(band.size())))];
             int row = static_cast<int>(t) / S, col = static_cast<int>(t) % S;
             Vec2 p{col + rng.uniform(), S - row - 1 + rng.uniform()};
             double d = signed_distance(*shapes[g], p);

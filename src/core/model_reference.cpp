@@ -7,13 +7,15 @@ namespace noc {
 
 std::size_t packed_grid_offset(const ModelConfig& c, int level) {
     std::size_t o = 0;
-    for (int l = 0; l < level; ++l) o += c.grid_params(l);
+    for (int l = 0; l < level; ++l)
+        o += c.grid_params(l);
     return o;
 }
 
 std::size_t packed_layer_offset(const ModelConfig& c, int layer) {
     std::size_t o = packed_grid_offset(c, c.levels);
-    for (int l = 0; l < layer; ++l) o += c.layer_params(l);
+    for (int l = 0; l < layer; ++l)
+        o += c.layer_params(l);
     return o;
 }
 
@@ -88,7 +90,8 @@ double ref_mlp_forward(const ModelConfig& c, const std::vector<float>& params,
         std::vector<double> y(static_cast<std::size_t>(out));
         for (int j = 0; j < out; ++j) {
             double s = params[B + j];
-            for (int k = 0; k < in; ++k) s += a[k] * params[W + std::size_t(k) * out + j];
+            for (int k = 0; k < in; ++k)
+                s += a[k] * params[W + std::size_t(k) * out + j];
             y[j] = l < c.hidden_layers ? std::max(s, 0.0) : s;
         }
         a = y;
@@ -115,7 +118,8 @@ std::vector<double> ref_mlp_backward(const ModelConfig& c, const std::vector<flo
             }
         }
         if (l == 0) return da;
-        for (int k = 0; k < in; ++k) da[k] = a[k] > 0 ? da[k] : 0.0; // ReLU
+        for (int k = 0; k < in; ++k)
+            da[k] = a[k] > 0 ? da[k] : 0.0; // ReLU
         d = da;
     }
     return {};

@@ -64,16 +64,17 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     for (std::uint32_t i = 0; i < instances_; ++i) {
         const GlyphInstance& g = scene.instances[i];
         if (g.texture >= slots.size())
-            throw Error(ErrorKind::InvalidArgument, "rasterizer: instance " + std::to_string(i) +
-                                                        " names texture " + std::to_string(g.texture) +
-                                                        " of " + std::to_string(slots.size()));
+            throw Error(ErrorKind::InvalidArgument,
+                        "rasterizer: instance " + std::to_string(i) + " names texture " +
+                            std::to_string(g.texture) + " of " + std::to_string(slots.size()));
         if (slots[g.texture].page != page_)
             throw Error(ErrorKind::InvalidArgument,
                         "rasterizer: a scene's textures must share one pool page");
-        if (!(g.size > 0) || !std::isfinite(g.x) || !std::isfinite(g.y) || !std::isfinite(g.depth) ||
-            !std::isfinite(g.rotation) || g.size > 1e6f)
-            throw Error(ErrorKind::InvalidArgument, "rasterizer: instance " + std::to_string(i) +
-                                                        " has a non-finite or non-positive transform");
+        if (!(g.size > 0) || !std::isfinite(g.x) || !std::isfinite(g.y) ||
+            !std::isfinite(g.depth) || !std::isfinite(g.rotation) || g.size > 1e6f)
+            throw Error(ErrorKind::InvalidArgument,
+                        "rasterizer: instance " + std::to_string(i) +
+                            " has a non-finite or non-positive transform");
         float c = std::cos(g.rotation), s = std::sin(g.rotation);
         g0[i] = {{g.x, g.y, 0.5f * g.size, g.depth}};
         g1[i] = {{c, s, 0, 0}};
@@ -82,13 +83,15 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
         // Upper bound of the tiles it can cover (the kernels clip to the screen).
         double e = 0.5 * g.size * (std::fabs(c) + std::fabs(s));
         double span = std::min<double>(2 * e / kRasterTile + 2, std::max(tiles_x_, tiles_y_));
-        pairs += static_cast<std::uint64_t>(std::min<double>(span, tiles_x_) * std::min<double>(span, tiles_y_));
+        pairs += static_cast<std::uint64_t>(std::min<double>(span, tiles_x_) *
+                                            std::min<double>(span, tiles_y_));
     }
     std::uint32_t tiles = tiles_x_ * tiles_y_;
     try {
         cl::Context ctx = runtime_->context();
         auto up = [&](auto& v) {
-            return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]), v.data());
+            return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]),
+                              v.data());
         };
         geo0_ = up(g0);
         geo1_ = up(g1);
@@ -99,8 +102,8 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
         tile_offsets_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, (tiles + 1) * 4);
         list_ = cl::Buffer(ctx, CL_MEM_READ_WRITE, std::max<std::uint64_t>(pairs, 1) * 4);
         if (frame_backend_ == FrameBackend::Image)
-            frame_image_ = cl::Image2D(ctx, CL_MEM_WRITE_ONLY, cl::ImageFormat(CL_RGBA, CL_UNORM_INT8),
-                                       width_, height_);
+            frame_image_ = cl::Image2D(ctx, CL_MEM_WRITE_ONLY,
+                                       cl::ImageFormat(CL_RGBA, CL_UNORM_INT8), width_, height_);
         else
             frame_buffer_ = cl::Buffer(ctx, CL_MEM_WRITE_ONLY, std::size_t(width_) * height_ * 4);
     } catch (const cl::Error& e) {
@@ -124,14 +127,18 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
         std::size_t ni = round(std::max<std::uint32_t>(instances_, 1), 64);
         count_.setArg(0, geo0_), count_.setArg(1, geo1_), count_.setArg(2, instances_),
             count_.setArg(3, tiles_x_), count_.setArg(4, tiles_y_), count_.setArg(5, tile_counts_);
-        q.enqueueNDRangeKernel(count_, cl::NullRange, cl::NDRange(ni), cl::NDRange(64), nullptr, &bin[0]);
+        q.enqueueNDRangeKernel(count_, cl::NullRange, cl::NDRange(ni), cl::NDRange(64), nullptr,
+                               &bin[0]);
         scan_.setArg(0, tile_counts_), scan_.setArg(1, tiles), scan_.setArg(2, tile_offsets_);
-        q.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(1), cl::NDRange(1), nullptr, &bin[1]);
+        q.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(1), cl::NDRange(1), nullptr,
+                               &bin[1]);
         scatter_.setArg(0, geo0_), scatter_.setArg(1, geo1_), scatter_.setArg(2, instances_),
-            scatter_.setArg(3, tiles_x_), scatter_.setArg(4, tiles_y_), scatter_.setArg(5, tile_offsets_),
-            scatter_.setArg(6, fill_), scatter_.setArg(7, list_);
-        q.enqueueNDRangeKernel(scatter_, cl::NullRange, cl::NDRange(ni), cl::NDRange(64), nullptr, &bin[2]);
-        sort_.setArg(0, geo0_), sort_.setArg(1, tile_offsets_), sort_.setArg(2, tiles), sort_.setArg(3, list_);
+            scatter_.setArg(3, tiles_x_), scatter_.setArg(4, tiles_y_),
+            scatter_.setArg(5, tile_offsets_), scatter_.setArg(6, fill_), scatter_.setArg(7, list_);
+        q.enqueueNDRangeKernel(scatter_, cl::NullRange, cl::NDRange(ni), cl::NDRange(64), nullptr,
+                               &bin[2]);
+        sort_.setArg(0, geo0_), sort_.setArg(1, tile_offsets_), sort_.setArg(2, tiles),
+            sort_.setArg(3, list_);
         q.enqueueNDRangeKernel(sort_, cl::NullRange, cl::NDRange(round(tiles, 16)), cl::NDRange(16),
                                nullptr, &bin[3]);
         int a = 0;
@@ -150,7 +157,8 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
         shade_.setArg(a++, threshold);
         shade_.setArg(a++, spread);
         float bg_a = background_[3];
-        cl_float4 bg = {{background_[0] * bg_a, background_[1] * bg_a, background_[2] * bg_a, bg_a}};
+        cl_float4 bg = {
+            {background_[0] * bg_a, background_[1] * bg_a, background_[2] * bg_a, bg_a}};
         shade_.setArg(a++, bg);
         shade_.setArg(a++, static_cast<cl_uint>(width_));
         shade_.setArg(a++, static_cast<cl_uint>(height_));
@@ -171,7 +179,8 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
             return 1e-9 * double(e.getProfilingInfo<CL_PROFILING_COMMAND_END>() -
                                  e.getProfilingInfo<CL_PROFILING_COMMAND_START>());
         };
-        for (const cl::Event& e : bin) t.bin_s += ns(e);
+        for (const cl::Event& e : bin)
+            t.bin_s += ns(e);
         t.shade_s = ns(shade_ev);
         cl_uint total = 0;
         q.enqueueReadBuffer(tile_offsets_, CL_TRUE, tiles * 4, 4, &total);
@@ -187,10 +196,13 @@ std::vector<std::uint32_t> Rasterizer::read_frame() {
     std::vector<std::uint32_t> out(std::size_t(width_) * height_);
     try {
         if (frame_backend_ == FrameBackend::Image) {
-            cl::array<cl::size_type, 3> origin{0, 0, 0}, region{cl::size_type(width_), cl::size_type(height_), 1};
-            runtime_->queue().enqueueReadImage(frame_image_, CL_TRUE, origin, region, 0, 0, out.data());
+            cl::array<cl::size_type, 3> origin{0, 0, 0},
+                region{cl::size_type(width_), cl::size_type(height_), 1};
+            runtime_->queue().enqueueReadImage(frame_image_, CL_TRUE, origin, region, 0, 0,
+                                               out.data());
         } else {
-            runtime_->queue().enqueueReadBuffer(frame_buffer_, CL_TRUE, 0, out.size() * 4, out.data());
+            runtime_->queue().enqueueReadBuffer(frame_buffer_, CL_TRUE, 0, out.size() * 4,
+                                                out.data());
         }
     } catch (const cl::Error& e) {
         rethrow_cl(e, "reading the frame");
@@ -228,18 +240,21 @@ std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
                 const GlyphInstance& g = sc.instances[i];
                 double dx = x + 0.5 - g.x, dy = y + 0.5 - g.y;
                 double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
-                double u = (cs * dx + sn * dy) / g.size + 0.5, v = (-sn * dx + cs * dy) / g.size + 0.5;
+                double u = (cs * dx + sn * dy) / g.size + 0.5,
+                       v = (-sn * dx + cs * dy) / g.size + 0.5;
                 if (u < 0 || u >= 1 || v < 0 || v >= 1) continue;
                 double sdf = sample(textures.at(g.texture), u, v);
                 double k = double(g.size) / size;
                 double o = std::clamp((sdf - threshold) * 2 * spread * k + 0.5, 0.0, 1.0);
                 double a = g.color[3] * o;
-                for (int ch = 0; ch < 3; ++ch) c[ch] = g.color[ch] * a + (1 - a) * c[ch];
+                for (int ch = 0; ch < 3; ++ch)
+                    c[ch] = g.color[ch] * a + (1 - a) * c[ch];
                 c[3] = a + (1 - a) * c[3];
             }
             std::uint32_t px = 0;
             for (int ch = 0; ch < 4; ++ch)
-                px |= static_cast<std::uint32_t>(std::lround(std::clamp(c[ch], 0.0, 1.0) * 255)) << (8 * ch);
+                px |= static_cast<std::uint32_t>(std::lround(std::clamp(c[ch], 0.0, 1.0) * 255))
+                      << (8 * ch);
             out[std::size_t(y) * sc.width + x] = px;
         }
     return out;

@@ -15,8 +15,7 @@ void check_sizes(std::size_t texels, int tex_size, int out_w, int out_h) {
         out_h > 65536)
         throw Error(ErrorKind::InvalidArgument, "render: texture size " + std::to_string(tex_size) +
                                                     " or output size " + std::to_string(out_w) +
-                                                    "x" + std::to_string(out_h) +
-                                                    " out of range");
+                                                    "x" + std::to_string(out_h) + " out of range");
     if (texels != static_cast<std::size_t>(tex_size) * tex_size)
         throw Error(ErrorKind::InvalidArgument, "render: texture holds " + std::to_string(texels) +
                                                     " texels, expected " +

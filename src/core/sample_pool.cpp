@@ -71,7 +71,8 @@ SamplePool build_sample_pool(SdfSampler& sampler, const DeviceShapes& device_sha
             if (grid.mask[i] == static_cast<std::uint8_t>(MaskState::Band)) band.push_back(i);
         if (!band.empty())
             for (int i = 0; i < settings.band; ++i) {
-                std::uint32_t t = band[static_cast<std::size_t>(rng.uniform() * static_cast<double>(band.size()))];
+                std::uint32_t t = band[static_cast<std::size_t>(rng.uniform() *
+                                                                static_cast<double>(band.size()))];
                 int row = static_cast<int>(t) / S, col = static_cast<int>(t) % S;
                 pts.push_back({col + rng.uniform(), S - row - 1 + rng.uniform()});
                 owner.push_back(static_cast<std::uint32_t>(g));
@@ -102,8 +103,8 @@ SamplePool build_sample_pool(SdfSampler& sampler, const DeviceShapes& device_sha
             push(pts[i], exact.sdf[i]);
             ++nn;
         }
-        for (std::uint32_t i = first[g] + count_near[g]; i < first[g] + count_near[g] + count_band[g];
-             ++i) {
+        for (std::uint32_t i = first[g] + count_near[g];
+             i < first[g] + count_near[g] + count_band[g]; ++i) {
             push(pts[i], exact.sdf[i]);
             ++nb;
         }

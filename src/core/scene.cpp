@@ -25,7 +25,8 @@ Scene generate_scene(const SceneSettings& s, std::uint32_t textures) {
         g.size = static_cast<float>(std::exp(lmin + (lmax - lmin) * r.uniform()));
         g.rotation = s.rotate ? static_cast<float>((r.uniform() - 0.5) * 2 * M_PI) : 0.0f;
         g.depth = static_cast<float>(r.uniform());
-        for (int k = 0; k < 3; ++k) g.color[k] = static_cast<float>(0.2 + 0.8 * r.uniform());
+        for (int k = 0; k < 3; ++k)
+            g.color[k] = static_cast<float>(0.2 + 0.8 * r.uniform());
         g.color[3] = 1.0f;
     }
     return sc;

@@ -98,7 +98,8 @@ double segment_distance(const PreparedSegment& s, Vec2 p) {
     if (k3 > 1e-12 * dot(A, A)) {
         double r[3];
         int m = solve_cubic_normed(k2 / k3, k1 / k3, k0 / k3, r);
-        for (int i = 0; i < m; ++i) cand[n++] = r[i];
+        for (int i = 0; i < m; ++i)
+            cand[n++] = r[i];
     }
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i) {

@@ -13,7 +13,9 @@ constexpr std::uint32_t kQuadratic = 1u, kVisible = 2u;
 // An explicit work-group size: left to itself PoCL picks thousands of work-items per group,
 // whose per-item state can overflow its worker threads' stacks.
 constexpr std::size_t kLocal = 64;
-std::size_t round_up(std::size_t n, std::size_t m) { return (n + m - 1) / m * m; }
+std::size_t round_up(std::size_t n, std::size_t m) {
+    return (n + m - 1) / m * m;
+}
 
 // The data is copied at creation (CL_MEM_COPY_HOST_PTR), so `host` may go away at once.
 template <typename T> cl::Buffer make_buffer(Runtime& rt, const std::vector<T>& host) {
@@ -32,8 +34,14 @@ std::vector<float> pack_segments(const PreparedShape& shape) {
         std::uint32_t flags = (s.quadratic ? kQuadratic : 0u) | (s.visible ? kVisible : 0u);
         float f;
         std::memcpy(&f, &flags, sizeof f);
-        const float v[8] = {float(s.p0.x), float(s.p0.y), float(s.p1.x), float(s.p1.y),
-                            float(s.p2.x), float(s.p2.y), f,             0.0f};
+        const float v[8] = {float(s.p0.x),
+                            float(s.p0.y),
+                            float(s.p1.x),
+                            float(s.p1.y),
+                            float(s.p2.x),
+                            float(s.p2.y),
+                            f,
+                            0.0f};
         out.insert(out.end(), v, v + 8);
     }
     return out;
@@ -111,7 +119,8 @@ SdfSamples SdfSampler::sample_points(const DeviceShapes& shapes, const std::vect
         k.setArg(8, bs);
         k.setArg(9, bm);
         cl::CommandQueue& q = runtime_->queue();
-        q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(round_up(n, kLocal)), cl::NDRange(kLocal));
+        q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(round_up(n, kLocal)),
+                               cl::NDRange(kLocal));
         q.enqueueReadBuffer(bd, CL_FALSE, 0, n * sizeof(float), out.d.data());
         q.enqueueReadBuffer(bs, CL_FALSE, 0, n * sizeof(float), out.sdf.data());
         q.enqueueReadBuffer(bm, CL_TRUE, 0, n, out.mask.data());
@@ -146,7 +155,7 @@ std::vector<SdfGrid> SdfSampler::sample_grids(const DeviceShapes& shapes, int si
         k.setArg(7, bm);
         cl::CommandQueue& q = runtime_->queue();
         q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(round_up(per, kLocal), shapes.glyphs),
-                                cl::NDRange(kLocal, 1));
+                               cl::NDRange(kLocal, 1));
         q.enqueueReadBuffer(bd, CL_FALSE, 0, n * sizeof(float), d.data());
         q.enqueueReadBuffer(bs, CL_FALSE, 0, n * sizeof(float), s.data());
         q.enqueueReadBuffer(bm, CL_TRUE, 0, n, m.data());

@@ -6,18 +6,23 @@ namespace noc {
 
 namespace {
 
-Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + t * (b - a); }
+Vec2 lerp(Vec2 a, Vec2 b, double t) {
+    return a + t * (b - a);
+}
 
 // de Casteljau split at t; returns the left (lo) or right part.
 Segment split(const Segment& s, double t, bool left) {
     int n = s.degree();
     Vec2 pts[4][4];
-    for (int i = 0; i <= n; ++i) pts[0][i] = s.p[i];
+    for (int i = 0; i <= n; ++i)
+        pts[0][i] = s.p[i];
     for (int r = 1; r <= n; ++r)
-        for (int i = 0; i <= n - r; ++i) pts[r][i] = lerp(pts[r - 1][i], pts[r - 1][i + 1], t);
+        for (int i = 0; i <= n - r; ++i)
+            pts[r][i] = lerp(pts[r - 1][i], pts[r - 1][i + 1], t);
     Segment out;
     out.kind = s.kind;
-    for (int i = 0; i <= n; ++i) out.p[i] = left ? pts[i][0] : pts[n - i][i];
+    for (int i = 0; i <= n; ++i)
+        out.p[i] = left ? pts[i][0] : pts[n - i][i];
     return out;
 }
 
@@ -43,8 +48,10 @@ void add_roots_of_quadratic(double a, double b, double c, double* roots, int& n)
 Vec2 segment_point(const Segment& s, double t) {
     double u = 1 - t;
     switch (s.kind) {
-    case SegmentKind::Line: return lerp(s.p[0], s.p[1], t);
-    case SegmentKind::Quadratic: return (u * u) * s.p[0] + (2 * u * t) * s.p[1] + (t * t) * s.p[2];
+    case SegmentKind::Line:
+        return lerp(s.p[0], s.p[1], t);
+    case SegmentKind::Quadratic:
+        return (u * u) * s.p[0] + (2 * u * t) * s.p[1] + (t * t) * s.p[2];
     case SegmentKind::Cubic:
         return (u * u * u) * s.p[0] + (3 * u * u * t) * s.p[1] + (3 * u * t * t) * s.p[2] +
                (t * t * t) * s.p[3];
@@ -55,8 +62,10 @@ Vec2 segment_point(const Segment& s, double t) {
 Vec2 segment_derivative(const Segment& s, double t) {
     double u = 1 - t;
     switch (s.kind) {
-    case SegmentKind::Line: return s.p[1] - s.p[0];
-    case SegmentKind::Quadratic: return (2 * u) * (s.p[1] - s.p[0]) + (2 * t) * (s.p[2] - s.p[1]);
+    case SegmentKind::Line:
+        return s.p[1] - s.p[0];
+    case SegmentKind::Quadratic:
+        return (2 * u) * (s.p[1] - s.p[0]) + (2 * t) * (s.p[2] - s.p[1]);
     case SegmentKind::Cubic:
         return (3 * u * u) * (s.p[1] - s.p[0]) + (6 * u * t) * (s.p[2] - s.p[1]) +
                (3 * t * t) * (s.p[3] - s.p[2]);
@@ -91,7 +100,8 @@ void add_segment_bounds(const Segment& s, Bounds& b) {
             double cc = c(1) - c(0);
             add_roots_of_quadratic(a, bb, cc, roots, n);
         }
-        for (int i = 0; i < n; ++i) b.add(segment_point(s, roots[i]));
+        for (int i = 0; i < n; ++i)
+            b.add(segment_point(s, roots[i]));
     }
 }
 
@@ -105,8 +115,7 @@ std::vector<Segment> cubic_to_quadratics(const Segment& cubic, double tolerance)
     // The third difference shrinks as 1/n^3 for n uniform pieces.
     double e = cubic_to_quadratic_error_bound(cubic);
     int n = 1;
-    if (tolerance > 0 && e > tolerance)
-        n = static_cast<int>(std::ceil(std::cbrt(e / tolerance)));
+    if (tolerance > 0 && e > tolerance) n = static_cast<int>(std::ceil(std::cbrt(e / tolerance)));
     if (n > 4096) n = 4096;
     std::vector<Segment> out;
     out.reserve(static_cast<std::size_t>(n));

@@ -6,11 +6,14 @@
 
 namespace noc {
 
-bool Shape::empty() const { return segment_count() == 0; }
+bool Shape::empty() const {
+    return segment_count() == 0;
+}
 
 std::size_t Shape::segment_count() const {
     std::size_t n = 0;
-    for (const Contour& c : contours) n += c.segments.size();
+    for (const Contour& c : contours)
+        n += c.segments.size();
     return n;
 }
 
@@ -30,7 +33,8 @@ void Bounds::add(Vec2 p) {
 Bounds exact_bounds(const Shape& shape) {
     Bounds b;
     for (const Contour& c : shape.contours)
-        for (const Segment& s : c.segments) add_segment_bounds(s, b);
+        for (const Segment& s : c.segments)
+            add_segment_bounds(s, b);
     return b;
 }
 

@@ -23,7 +23,9 @@ struct Piece {
     Segment seg; // Line or Quadratic
 };
 
-double length2(Vec2 v) { return dot(v, v); }
+double length2(Vec2 v) {
+    return dot(v, v);
+}
 
 bool degenerate_quadratic_is_line(const Segment& q) {
     Vec2 chord = q.p[2] - q.p[0];
@@ -69,7 +71,8 @@ void push_piece(std::vector<Piece>& out, const Segment& s) {
 
 Bounds hull(const Segment& s) {
     Bounds b;
-    for (int i = 0; i <= s.degree(); ++i) b.add(s.p[i]);
+    for (int i = 0; i <= s.degree(); ++i)
+        b.add(s.p[i]);
     return b;
 }
 
@@ -211,7 +214,8 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
     // 2. Where pieces cross (or touch, or overlap), collect the parameters to split at.
     std::vector<std::vector<double>> cuts(pieces.size());
     std::vector<Bounds> hulls(pieces.size());
-    for (std::size_t i = 0; i < pieces.size(); ++i) hulls[i] = hull(pieces[i].seg);
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+        hulls[i] = hull(pieces[i].seg);
     for (std::size_t i = 0; i < pieces.size(); ++i)
         for (std::size_t j = i + 1; j < pieces.size(); ++j) {
             if (!overlaps(hulls[i], hulls[j], tol)) continue;
@@ -237,7 +241,8 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
         split.push_back(segment_subrange(pieces[i].seg, prev, 1));
     }
     out.segments.reserve(split.size());
-    for (const Segment& s : split) out.segments.push_back(to_prepared(s));
+    for (const Segment& s : split)
+        out.segments.push_back(to_prepared(s));
 
     // 4. A piece is on the filled region's boundary when the fill differs on its two sides.
     double eps = 1e-7 * size;

@@ -6,7 +6,9 @@
 
 namespace noc {
 
-const char* pool_backend_name(PoolBackend b) { return b == PoolBackend::Image ? "image" : "buffer"; }
+const char* pool_backend_name(PoolBackend b) {
+    return b == PoolBackend::Image ? "image" : "buffer";
+}
 
 PoolBackend default_pool_backend(const DeviceInfo& d) {
     return d.is_gpu && d.image_support && d.image_max_array_size > 0 ? PoolBackend::Image
@@ -31,12 +33,16 @@ TexturePool::TexturePool(Runtime& rt, int size, PoolBackend backend, std::uint32
                     "texture pool: device " + d.name + " has no image2d_array support");
     if (backend == PoolBackend::Image && (static_cast<std::size_t>(size) > d.image2d_max_width ||
                                           static_cast<std::size_t>(size) > d.image2d_max_height))
-        throw Error(ErrorKind::InvalidArgument, "texture pool: size exceeds the device's image limit");
-    std::uint64_t limit = backend == PoolBackend::Image ? std::min<std::uint64_t>(d.image_max_array_size, 2048) : 2048;
+        throw Error(ErrorKind::InvalidArgument,
+                    "texture pool: size exceeds the device's image limit");
+    std::uint64_t limit = backend == PoolBackend::Image
+                              ? std::min<std::uint64_t>(d.image_max_array_size, 2048)
+                              : 2048;
     if (slots == 0) slots = static_cast<std::uint32_t>(limit);
     slots = static_cast<std::uint32_t>(std::min<std::uint64_t>(slots, limit));
     std::uint64_t per = std::uint64_t(size) * size * 4;
-    slots = static_cast<std::uint32_t>(std::min<std::uint64_t>(slots, std::max<std::uint64_t>(1, d.max_alloc / per)));
+    slots = static_cast<std::uint32_t>(
+        std::min<std::uint64_t>(slots, std::max<std::uint64_t>(1, d.max_alloc / per)));
     slots_per_page_ = std::max<std::uint32_t>(slots, 1);
 }
 
@@ -47,8 +53,9 @@ std::size_t TexturePool::bytes() const {
 void TexturePool::add_page() {
     try {
         if (backend_ == PoolBackend::Image)
-            images_.emplace_back(runtime_->context(), CL_MEM_READ_WRITE, cl::ImageFormat(CL_R, CL_FLOAT),
-                                 slots_per_page_, size_, size_, 0, 0);
+            images_.emplace_back(runtime_->context(), CL_MEM_READ_WRITE,
+                                 cl::ImageFormat(CL_R, CL_FLOAT), slots_per_page_, size_, size_, 0,
+                                 0);
         else
             buffers_.emplace_back(runtime_->context(), CL_MEM_READ_WRITE,
                                   std::size_t(slots_per_page_) * size_ * size_ * 4);
@@ -65,7 +72,8 @@ std::vector<PoolSlot> TexturePool::allocate(std::uint32_t count) {
     for (std::uint32_t i = 0; i < count; ++i, ++used_) {
         PoolSlot s{static_cast<std::uint32_t>(used_ / slots_per_page_),
                    static_cast<std::uint32_t>(used_ % slots_per_page_)};
-        while (s.page >= pages()) add_page();
+        while (s.page >= pages())
+            add_page();
         out.push_back(s);
     }
     return out;
@@ -73,13 +81,15 @@ std::vector<PoolSlot> TexturePool::allocate(std::uint32_t count) {
 
 const cl::Image2DArray& TexturePool::image_page(std::size_t page) const {
     if (backend_ != PoolBackend::Image || page >= images_.size())
-        throw Error(ErrorKind::InvalidArgument, "texture pool: no image page " + std::to_string(page));
+        throw Error(ErrorKind::InvalidArgument,
+                    "texture pool: no image page " + std::to_string(page));
     return images_[page];
 }
 
 const cl::Buffer& TexturePool::buffer_page(std::size_t page) const {
     if (backend_ != PoolBackend::Buffer || page >= buffers_.size())
-        throw Error(ErrorKind::InvalidArgument, "texture pool: no buffer page " + std::to_string(page));
+        throw Error(ErrorKind::InvalidArgument,
+                    "texture pool: no buffer page " + std::to_string(page));
     return buffers_[page];
 }
 
@@ -87,7 +97,8 @@ std::vector<float> TexturePool::read(PoolSlot s) const {
     std::vector<float> out(std::size_t(size_) * size_);
     try {
         if (backend_ == PoolBackend::Image) {
-            cl::array<cl::size_type, 3> origin{0, 0, s.slot}, region{cl::size_type(size_), cl::size_type(size_), 1};
+            cl::array<cl::size_type, 3> origin{0, 0, s.slot},
+                region{cl::size_type(size_), cl::size_type(size_), 1};
             runtime_->queue().enqueueReadImage(image_page(s.page), CL_TRUE, origin, region, 0, 0,
                                                out.data());
         } else {
@@ -96,7 +107,8 @@ std::vector<float> TexturePool::read(PoolSlot s) const {
                                                 out.size() * 4, out.data());
         }
     } catch (const cl::Error& e) {
-        rethrow_cl(e, "reading texture pool slot " + std::to_string(s.page) + ":" + std::to_string(s.slot));
+        rethrow_cl(e, "reading texture pool slot " + std::to_string(s.page) + ":" +
+                          std::to_string(s.slot));
     }
     return out;
 }
@@ -107,10 +119,12 @@ namespace noc {
 
 void TexturePool::write(PoolSlot s, const std::vector<float>& tex) {
     if (tex.size() != std::size_t(size_) * size_)
-        throw Error(ErrorKind::InvalidArgument, "texture pool: write of a texture of the wrong size");
+        throw Error(ErrorKind::InvalidArgument,
+                    "texture pool: write of a texture of the wrong size");
     try {
         if (backend_ == PoolBackend::Image) {
-            cl::array<cl::size_type, 3> origin{0, 0, s.slot}, region{cl::size_type(size_), cl::size_type(size_), 1};
+            cl::array<cl::size_type, 3> origin{0, 0, s.slot},
+                region{cl::size_type(size_), cl::size_type(size_), 1};
             runtime_->queue().enqueueWriteImage(image_page(s.page), CL_TRUE, origin, region, 0, 0,
                                                 tex.data());
         } else {
@@ -119,7 +133,8 @@ void TexturePool::write(PoolSlot s, const std::vector<float>& tex) {
                                                  tex.size() * 4, tex.data());
         }
     } catch (const cl::Error& e) {
-        rethrow_cl(e, "writing texture pool slot " + std::to_string(s.page) + ":" + std::to_string(s.slot));
+        rethrow_cl(e, "writing texture pool slot " + std::to_string(s.page) + ":" +
+                          std::to_string(s.slot));
     }
 }
 

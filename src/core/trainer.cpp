@@ -10,7 +10,9 @@
 namespace noc {
 
 void TrainSettings::validate() const {
-    auto bad = [](const std::string& w) { throw Error(ErrorKind::InvalidArgument, "training: " + w); };
+    auto bad = [](const std::string& w) {
+        throw Error(ErrorKind::InvalidArgument, "training: " + w);
+    };
     if (iterations < 0 || iterations > 10000000) bad("iterations out of range");
     int quantum = kTrainChunks * kModelTile;
     if (batch < quantum || batch > (1 << 24) || batch % quantum != 0)
@@ -45,17 +47,20 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     DeviceShapes dev_shapes = sampler.upload(shapes);
     result.exact = sampler.sample_grids(dev_shapes, size, spread);
     std::vector<std::uint64_t> seeds(G);
-    for (std::uint32_t g = 0; g < G; ++g) seeds[g] = glyph_seed(settings_.seed, keys[g]);
+    for (std::uint32_t g = 0; g < G; ++g)
+        seeds[g] = glyph_seed(settings_.seed, keys[g]);
     SamplePool pool =
         build_sample_pool(sampler, dev_shapes, shapes, result.exact, spread, seeds, settings_.pool);
 
     const CacheBufferLayout& layout = result.layout;
     CacheBufferLayout glayout(config_, G * static_cast<std::uint32_t>(kTrainChunks));
     std::vector<float> params(layout.total_floats(), 0.0f);
-    for (std::uint32_t g = 0; g < G; ++g) layout.scatter_model(g, init_model(config_, seeds[g]), params);
+    for (std::uint32_t g = 0; g < G; ++g)
+        layout.scatter_model(g, init_model(config_, seeds[g]), params);
     std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
     std::vector<std::uint32_t> seed32(G);
-    for (std::uint32_t g = 0; g < G; ++g) seed32[g] = static_cast<std::uint32_t>(seeds[g] >> 32);
+    for (std::uint32_t g = 0; g < G; ++g)
+        seed32[g] = static_cast<std::uint32_t>(seeds[g] >> 32);
 
     const int batch = settings_.batch;
     cl_uint take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
@@ -72,10 +77,11 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
         cl::Program prog = model_program(rt, config_);
         cl::Kernel step_k(prog, "train_step"), adam_k(prog, "adam_step");
         auto ro = [&](auto& v) {
-            return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
-                              v.size() * sizeof(v[0]), v.data());
+            return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(v[0]),
+                              v.data());
         };
-        cl::Buffer bp(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, params.size() * 4, params.data());
+        cl::Buffer bp(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, params.size() * 4,
+                      params.data());
         cl::Buffer bm(ctx, CL_MEM_READ_WRITE, params.size() * 4);
         cl::Buffer bv(ctx, CL_MEM_READ_WRITE, params.size() * 4);
         cl::Buffer bg(ctx, CL_MEM_READ_WRITE, glayout.total_bytes());
@@ -131,7 +137,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                 double mean = 0;
                 for (std::uint32_t g = 0; g < G; ++g) {
                     double l = 0;
-                    for (int c = 0; c < kTrainChunks; ++c) l += losses[g * kTrainChunks + c];
+                    for (int c = 0; c < kTrainChunks; ++c)
+                        l += losses[g * kTrainChunks + c];
                     result.last_loss[g] = l;
                     mean += l / G;
                 }

@@ -24,8 +24,12 @@ std::string ft_error(FT_Error e) {
     return s ? std::string(s) + " (" + buf + ")" : std::string(buf);
 }
 
-Vec2 vec(const FT_Vector& v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
-Vec2 mid(Vec2 a, Vec2 b) { return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; }
+Vec2 vec(const FT_Vector& v) {
+    return {static_cast<double>(v.x), static_cast<double>(v.y)};
+}
+Vec2 mid(Vec2 a, Vec2 b) {
+    return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+}
 
 // Walks one contour's points and tags as FT_Outline_Decompose does, in double precision.
 // Returns false on an invalid tag sequence.
@@ -123,8 +127,7 @@ struct FontFace::Impl {
     void load(std::uint32_t gid, char32_t cp) const {
         if (gid >= static_cast<std::uint32_t>(face->num_glyphs))
             throw Error(ErrorKind::MissingGlyph, where(gid, cp) + ": glyph index out of range (" +
-                                                     std::to_string(face->num_glyphs) +
-                                                     " glyphs)");
+                                                     std::to_string(face->num_glyphs) + " glyphs)");
         FT_Error e = FT_Load_Glyph(face, gid, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING);
         if (e) throw Error(ErrorKind::FontData, where(gid, cp) + ": cannot load: " + ft_error(e));
         if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE)
@@ -148,15 +151,15 @@ FontFace::FontFace(const std::string& path, int face_index) : impl_(std::make_un
     FT_Error e = FT_Init_FreeType(&impl_->lib);
     if (e) throw Error(ErrorKind::FontData, "cannot initialise FreeType: " + ft_error(e));
     if (face_index < 0)
-        throw Error(ErrorKind::FaceIndex, path + ": face index " + std::to_string(face_index) +
-                                              " is negative");
+        throw Error(ErrorKind::FaceIndex,
+                    path + ": face index " + std::to_string(face_index) + " is negative");
     // Index -1 only asks how many faces the file holds.
     FT_Face probe_face = nullptr;
     e = FT_New_Face(impl_->lib, path.c_str(), -1, &probe_face);
     if (e) {
         if (e == FT_Err_Unknown_File_Format || e == FT_Err_Invalid_File_Format)
-            throw Error(ErrorKind::NotAFont, path + ": not a font file FreeType can read (" +
-                                                 ft_error(e) + ")");
+            throw Error(ErrorKind::NotAFont,
+                        path + ": not a font file FreeType can read (" + ft_error(e) + ")");
         throw Error(ErrorKind::NotAFont, path + ": cannot open as a font: " + ft_error(e));
     }
     long faces = probe_face->num_faces;
@@ -177,25 +180,39 @@ FontFace::~FontFace() = default;
 FontFace::FontFace(FontFace&&) noexcept = default;
 FontFace& FontFace::operator=(FontFace&&) noexcept = default;
 
-const std::string& FontFace::path() const { return impl_->path; }
-std::string FontFace::stem() const { return std::filesystem::path(impl_->path).stem().string(); }
+const std::string& FontFace::path() const {
+    return impl_->path;
+}
+std::string FontFace::stem() const {
+    return std::filesystem::path(impl_->path).stem().string();
+}
 std::string FontFace::family() const {
     return impl_->face->family_name ? impl_->face->family_name : "";
 }
 std::string FontFace::style() const {
     return impl_->face->style_name ? impl_->face->style_name : "";
 }
-int FontFace::face_index() const { return impl_->index; }
-int FontFace::face_count() const { return static_cast<int>(impl_->face->num_faces); }
-int FontFace::units_per_em() const { return impl_->face->units_per_EM; }
-long FontFace::glyph_count() const { return impl_->face->num_glyphs; }
+int FontFace::face_index() const {
+    return impl_->index;
+}
+int FontFace::face_count() const {
+    return static_cast<int>(impl_->face->num_faces);
+}
+int FontFace::units_per_em() const {
+    return impl_->face->units_per_EM;
+}
+long FontFace::glyph_count() const {
+    return impl_->face->num_glyphs;
+}
 bool FontFace::is_cff() const {
     const char* fmt = FT_Get_Font_Format(impl_->face);
     return fmt && (std::string(fmt) == "CFF" || std::string(fmt) == "Type 1" ||
                    std::string(fmt) == "CID Type 1");
 }
 
-bool FontFace::has_char(char32_t cp) const { return FT_Get_Char_Index(impl_->face, cp) != 0; }
+bool FontFace::has_char(char32_t cp) const {
+    return FT_Get_Char_Index(impl_->face, cp) != 0;
+}
 
 std::uint32_t FontFace::glyph_index(char32_t cp) const {
     FT_UInt g = FT_Get_Char_Index(impl_->face, cp);
@@ -205,7 +222,9 @@ std::uint32_t FontFace::glyph_index(char32_t cp) const {
     return g;
 }
 
-GlyphOutline FontFace::load_char(char32_t cp) const { return load_glyph(glyph_index(cp), cp); }
+GlyphOutline FontFace::load_char(char32_t cp) const {
+    return load_glyph(glyph_index(cp), cp);
+}
 
 GlyphOutline FontFace::load_glyph(std::uint32_t gid, char32_t cp) const {
     impl_->load(gid, cp);
@@ -222,9 +241,9 @@ GlyphOutline FontFace::load_glyph(std::uint32_t gid, char32_t cp) const {
             throw Error(ErrorKind::FontData, impl_->where(gid, cp) + ": corrupt contour table");
         Contour contour;
         if (!walk_contour(o, first, last, contour))
-            throw Error(ErrorKind::FontData,
-                        impl_->where(gid, cp) + ": invalid point tags in contour " +
-                            std::to_string(c));
+            throw Error(ErrorKind::FontData, impl_->where(gid, cp) +
+                                                 ": invalid point tags in contour " +
+                                                 std::to_string(c));
         if (!contour.segments.empty()) g.shape.contours.push_back(std::move(contour));
         first = last + 1;
     }
@@ -244,7 +263,8 @@ std::vector<std::uint8_t> FontFace::rasterize_with_freetype(std::uint32_t gid, c
     impl_->load(gid, 0);
     FT_Outline copy;
     const FT_Outline& src = impl_->face->glyph->outline;
-    FT_Error e = FT_Outline_New(impl_->lib, static_cast<FT_UInt>(src.n_points), src.n_contours, &copy);
+    FT_Error e =
+        FT_Outline_New(impl_->lib, static_cast<FT_UInt>(src.n_points), src.n_contours, &copy);
     if (e) throw Error(ErrorKind::FontData, "FT_Outline_New: " + ft_error(e));
     FT_Outline_Copy(&src, &copy);
     double px = double(pixels) / fit.size;

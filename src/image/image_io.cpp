@@ -57,12 +57,14 @@ void write_png(const std::string& path, const float* pixels, int width, int heig
     };
     if (depth == PngDepth::Bits16) {
         std::vector<std::uint16_t> buf(n);
-        for (std::size_t i = 0; i < n; ++i) buf[i] = static_cast<std::uint16_t>(q(pixels[i], 65535));
+        for (std::size_t i = 0; i < n; ++i)
+            buf[i] = static_cast<std::uint16_t>(q(pixels[i], 65535));
         write(path, "png", OIIO::TypeDesc::UINT16, buf.data(), OIIO::TypeDesc::UINT16, width,
               height, channels);
     } else {
         std::vector<std::uint8_t> buf(n);
-        for (std::size_t i = 0; i < n; ++i) buf[i] = static_cast<std::uint8_t>(q(pixels[i], 255));
+        for (std::size_t i = 0; i < n; ++i)
+            buf[i] = static_cast<std::uint8_t>(q(pixels[i], 255));
         write(path, "png", OIIO::TypeDesc::UINT8, buf.data(), OIIO::TypeDesc::UINT8, width, height,
               channels);
     }

@@ -61,7 +61,9 @@ constexpr std::uint32_t kMaxSettings = 256;
 const char* const kTags[kSectionCount] = {"CONF", "GLYP", "MASK", "PARM"};
 enum Section { kConf, kGlyp, kMask, kParm };
 
-std::uint64_t align_up(std::uint64_t n) { return (n + kAlign - 1) / kAlign * kAlign; }
+std::uint64_t align_up(std::uint64_t n) {
+    return (n + kAlign - 1) / kAlign * kAlign;
+}
 
 std::uint32_t crc(const std::uint8_t* data, std::size_t size) {
     // zlib takes uInt lengths: feed large payloads in chunks.
@@ -89,8 +91,8 @@ struct Fail {
 void check_config(const Fail& fail, const ModelConfig& c) {
     // ModelConfig::resolution() casts base * scale^(levels-1) to int; bound it first so a
     // hostile config cannot overflow that conversion inside validate().
-    if (c.levels >= 1 && c.levels <= 16 && c.base_resolution >= 1 &&
-        c.per_level_scale >= 1.0 && c.per_level_scale <= 4.0 &&
+    if (c.levels >= 1 && c.levels <= 16 && c.base_resolution >= 1 && c.per_level_scale >= 1.0 &&
+        c.per_level_scale <= 4.0 &&
         c.base_resolution * std::pow(c.per_level_scale, c.levels - 1) > 1e9)
         fail("model configuration: finest level resolution exceeds 65535");
     try {
@@ -121,8 +123,8 @@ void check_string(const Fail& fail, const char* what, std::uint64_t size) {
 
 void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g) {
     std::string where = "glyph " + std::to_string(i) + ": ";
-    if (g.codepoint > 0x10FFFF) fail(where + "codepoint " + std::to_string(g.codepoint) +
-                                     " is past U+10FFFF");
+    if (g.codepoint > 0x10FFFF)
+        fail(where + "codepoint " + std::to_string(g.codepoint) + " is past U+10FFFF");
     const double values[] = {g.fit_scale, g.fit_offset_x, g.fit_offset_y, g.advance,
                              g.bearing_x, g.bearing_y,    g.width,        g.height};
     for (double v : values)
@@ -151,19 +153,23 @@ std::uint64_t f64_bits(double v) {
 }
 
 void store_u32(std::uint8_t* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    for (int i = 0; i < 4; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 void store_u64(std::uint8_t* p, std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    for (int i = 0; i < 8; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 std::uint32_t load_u32(const std::uint8_t* p) {
     std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(p[i]) << (8 * i);
+    for (int i = 0; i < 4; ++i)
+        v |= static_cast<std::uint32_t>(p[i]) << (8 * i);
     return v;
 }
 std::uint64_t load_u64(const std::uint8_t* p) {
     std::uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
+    for (int i = 0; i < 8; ++i)
+        v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
     return v;
 }
 
@@ -195,8 +201,7 @@ struct Reader {
     std::size_t at = 0;
 
     const std::uint8_t* take(std::size_t n) {
-        if (n > size - at)
-            fail("truncated at byte " + std::to_string(at));
+        if (n > size - at) fail("truncated at byte " + std::to_string(at));
         const std::uint8_t* q = p + at;
         at += n;
         return q;
@@ -240,7 +245,8 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
         check_string(fail, "setting key", kv.first.size());
         check_string(fail, "setting value", kv.second.size());
     }
-    for (std::size_t i = 0; i < pack.glyphs.size(); ++i) check_glyph(fail, i, pack.glyphs[i]);
+    for (std::size_t i = 0; i < pack.glyphs.size(); ++i)
+        check_glyph(fail, i, pack.glyphs[i]);
     const std::uint64_t count = pack.glyphs.size();
     const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
     if (pack.masks.size() != count * texels)
@@ -249,9 +255,10 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
     check_masks(fail, pack.masks.data(), pack.masks.size());
     CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(count));
     if (pack.params.size() != layout.total_floats())
-        fail("params hold " + std::to_string(pack.params.size()) + " floats, the cache buffer "
-             "layout of " + std::to_string(count) + " models needs " +
-             std::to_string(layout.total_floats()));
+        fail("params hold " + std::to_string(pack.params.size()) +
+             " floats, the cache buffer "
+             "layout of " +
+             std::to_string(count) + " models needs " + std::to_string(layout.total_floats()));
     for (std::size_t i = 0; i < pack.params.size(); ++i)
         if (!std::isfinite(pack.params[i])) fail("param " + std::to_string(i) + " is not finite");
 
@@ -318,8 +325,7 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
         store_u64(e + 8, offsets[s]);
         store_u64(e + 16, payload[s].size());
         store_u32(e + 24, crc(payload[s].data(), payload[s].size()));
-        if (!payload[s].empty())
-            std::memcpy(h + offsets[s], payload[s].data(), payload[s].size());
+        if (!payload[s].empty()) std::memcpy(h + offsets[s], payload[s].data(), payload[s].size());
     }
 
     write_file_atomically(path, file.data(), file.size());

@@ -46,7 +46,8 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
                        const std::string& utf8, const TextStyle& style, float x, float y) {
     std::error_code ec;
     if (!std::filesystem::exists(font_path, ec))
-        throw Error(ErrorKind::FileNotFound, font_path + ": font file not found (needed for shaping)");
+        throw Error(ErrorKind::FileNotFound,
+                    font_path + ": font file not found (needed for shaping)");
     if (!(style.size_px > 0) || style.size_px > 100000)
         throw Error(ErrorKind::InvalidArgument, "text: size out of range");
     if (utf8.size() > (1u << 20)) throw Error(ErrorKind::InvalidArgument, "text: more than 1 MiB");
@@ -72,7 +73,8 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
     hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf.get(), &n);
 
     std::map<std::uint32_t, std::uint32_t> by_gid;
-    for (std::uint32_t i = 0; i < pack.glyphs.size(); ++i) by_gid.emplace(pack.glyphs[i].glyph_index, i);
+    for (std::uint32_t i = 0; i < pack.glyphs.size(); ++i)
+        by_gid.emplace(pack.glyphs[i].glyph_index, i);
     const double k = double(style.size_px) / upem; // pixels per font unit
     const double S = pack.texture_size;
     TextLayout out;
@@ -89,8 +91,8 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
                            (ext.width != 0 || ext.height != 0);
             if (!has_ink) continue; // a space or another blank glyph
             char buf8[64];
-            std::snprintf(buf8, sizeof buf8, "glyph %u (from byte %u of the text)", info[g].codepoint,
-                          info[g].cluster);
+            std::snprintf(buf8, sizeof buf8, "glyph %u (from byte %u of the text)",
+                          info[g].codepoint, info[g].cluster);
             throw Error(ErrorKind::MissingGlyph,
                         "text: the pack of " + pack.font_name + " has no " + buf8 +
                             "; bake that character (or, for a ligature, shape with -liga)");

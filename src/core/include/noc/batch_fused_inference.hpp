@@ -13,9 +13,9 @@
 namespace noc {
 
 struct BfiOptions {
-    bool stage_local = false;   // stage each work-group's MLP in __local (GPUs)
+    bool stage_local = false; // stage each work-group's MLP in __local (GPUs)
     std::size_t local_size = 16;
-    bool infer_all = false;     // run the network on every texel (to measure what the mask saves)
+    bool infer_all = false; // run the network on every texel (to measure what the mask saves)
 };
 BfiOptions default_bfi_options(const DeviceInfo& device);
 

@@ -35,6 +35,7 @@ class Error : public std::runtime_error {
 // The symbolic name of an OpenCL error code ("CL_OUT_OF_RESOURCES"), or "CL_ERROR(<code>)".
 std::string cl_error_name(int code);
 
-[[noreturn]] void throw_cl_error(const std::string& call, int code, const std::string& context = {});
+[[noreturn]] void throw_cl_error(const std::string& call, int code,
+                                 const std::string& context = {});
 
 } // namespace noc

@@ -15,7 +15,9 @@ struct GlyphFit {
     double margin = kDefaultMargin;
     double scale = 1.0; // texels per font unit
     Vec2 offset;        // texel = scale * font + offset
-    Vec2 to_texel(Vec2 font) const { return {scale * font.x + offset.x, scale * font.y + offset.y}; }
+    Vec2 to_texel(Vec2 font) const {
+        return {scale * font.x + offset.x, scale * font.y + offset.y};
+    }
     Vec2 to_font(Vec2 texel) const {
         return {(texel.x - offset.x) / scale, (texel.y - offset.y) / scale};
     }

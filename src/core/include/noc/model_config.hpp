@@ -11,17 +11,17 @@ namespace noc {
 struct ModelConfig {
     // Encoding
     int levels = 4;
-    int features = 2;            // per level
-    int base_resolution = 16;    // cells per side at level 0
+    int features = 2;             // per level
+    int base_resolution = 16;     // cells per side at level 0
     double per_level_scale = 1.5; // 16, 24, 36, 54
-    int log2_table_size = 14;    // T = 2^14 entries per level when hashed
+    int log2_table_size = 14;     // T = 2^14 entries per level when hashed
     // Network: inputs = levels * features -> hidden x hidden_layers -> 1
     int hidden = 64;
     int hidden_layers = 2;
 
     int inputs() const { return levels * features; }
-    int resolution(int level) const;      // cells per side: floor(base * scale^level)
-    bool dense(int level) const;          // (res + 1)^2 vertices fit in the table
+    int resolution(int level) const;        // cells per side: floor(base * scale^level)
+    bool dense(int level) const;            // (res + 1)^2 vertices fit in the table
     std::uint32_t entries(int level) const; // vertices stored: (res + 1)^2 or T
     std::uint32_t grid_params(int level) const { return entries(level) * features; }
     // Layer l (0-based, hidden_layers + 1 layers): weights in x out, stored [in][out], then

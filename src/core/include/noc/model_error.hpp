@@ -21,8 +21,8 @@ struct ErrorStats {
 };
 
 struct ModelErrorReport {
-    ErrorStats centres, centres_near;  // band texel centres; those with |d| < 1.5
-    ErrorStats random, random_near;    // random band points; those with |d| < 1.5
+    ErrorStats centres, centres_near; // band texel centres; those with |d| < 1.5
+    ErrorStats random, random_near;   // random band points; those with |d| < 1.5
 };
 
 // Errors of each glyph's model; params in `layout` (N = shapes.size()). Centres go through the

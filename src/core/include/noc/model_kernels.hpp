@@ -8,8 +8,8 @@
 
 namespace noc {
 
-constexpr int kModelTile = 4;    // samples per work-item step (independent FMA chains)
-constexpr int kTrainChunks = 8;  // gradient partials per glyph, reduced in a fixed order
+constexpr int kModelTile = 4;   // samples per work-item step (independent FMA chains)
+constexpr int kTrainChunks = 8; // gradient partials per glyph, reduced in a fixed order
 
 cl::Program model_program(Runtime& runtime, const ModelConfig& config);
 

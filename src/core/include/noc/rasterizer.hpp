@@ -21,9 +21,9 @@ enum class ShadeShape { Pixel, Span };
 ShadeShape default_shade_shape(const DeviceInfo& device, PoolBackend pool, FrameBackend frame);
 
 struct RasterTimings {
-    double bin_s = 0;   // counting, prefix sum, scatter and per-tile depth sort
-    double shade_s = 0; // pixels
-    double total_s = 0; // wall time of the frame, launches to completion
+    double bin_s = 0;        // counting, prefix sum, scatter and per-tile depth sort
+    double shade_s = 0;      // pixels
+    double total_s = 0;      // wall time of the frame, launches to completion
     std::uint64_t pairs = 0; // (instance, tile) pairs binned
 };
 

@@ -26,8 +26,8 @@ class RenderPath {
 
     // Renders an S×S texture (top row first) through an image2d_t; returns out_w×out_h
     // floats, top row first.
-    std::vector<float> render(const std::vector<float>& texture, int tex_size, int out_w,
-                              int out_h, const RenderSettings& settings = {});
+    std::vector<float> render(const std::vector<float>& texture, int tex_size, int out_w, int out_h,
+                              const RenderSettings& settings = {});
     // The same through layer `layer` of an image2d_array_t holding `layers` (each S×S).
     std::vector<float> render_array_layer(const std::vector<std::vector<float>>& layers,
                                           int tex_size, int layer, int out_w, int out_h,
@@ -55,6 +55,7 @@ class RenderPath {
 
 // The plain C++ twin (double precision bilinear), same conventions.
 std::vector<float> render_alpha_reference(const std::vector<float>& texture, int tex_size,
-                                          int out_w, int out_h, const RenderSettings& settings = {});
+                                          int out_w, int out_h,
+                                          const RenderSettings& settings = {});
 
 } // namespace noc

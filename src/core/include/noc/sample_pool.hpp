@@ -14,9 +14,9 @@
 namespace noc {
 
 struct PoolSettings {
-    int near = 32768;          // per glyph
-    int band = 16384;          // per glyph
-    double near_offset = 1.5;  // texels
+    int near = 32768;         // per glyph
+    int band = 16384;         // per glyph
+    double near_offset = 1.5; // texels
 };
 
 struct SamplePool {

@@ -7,11 +7,11 @@
 namespace noc {
 
 struct GlyphInstance {
-    std::uint32_t texture = 0; // index into the scene's textures (a model / pool slot)
-    float x = 0, y = 0;        // centre of the texture square on screen, pixels (y down)
-    float size = 64;           // on-screen side of the texture square, pixels
-    float rotation = 0;        // radians, clockwise on screen
-    float depth = 0;           // larger is farther; nearer instances cover farther ones
+    std::uint32_t texture = 0;     // index into the scene's textures (a model / pool slot)
+    float x = 0, y = 0;            // centre of the texture square on screen, pixels (y down)
+    float size = 64;               // on-screen side of the texture square, pixels
+    float rotation = 0;            // radians, clockwise on screen
+    float depth = 0;               // larger is farther; nearer instances cover farther ones
     float color[4] = {1, 1, 1, 1}; // straight RGBA in [0, 1]
 };
 

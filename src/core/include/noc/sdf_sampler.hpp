@@ -32,8 +32,7 @@ class SdfSampler {
 
     // One launch over all points; point i is measured against glyph glyph_of_point[i].
     SdfSamples sample_points(const DeviceShapes& shapes, const std::vector<Vec2>& points,
-                             const std::vector<std::uint32_t>& glyph_of_point,
-                             double spread = 4.0);
+                             const std::vector<std::uint32_t>& glyph_of_point, double spread = 4.0);
 
     // The size×size texel centres of every glyph in one launch; grids are top row first.
     std::vector<SdfGrid> sample_grids(const DeviceShapes& shapes, int size, double spread = 4.0);

@@ -9,11 +9,21 @@ namespace noc {
 struct Vec2 {
     double x = 0, y = 0;
 };
-inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
-inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline Vec2 operator+(Vec2 a, Vec2 b) {
+    return {a.x + b.x, a.y + b.y};
+}
+inline Vec2 operator-(Vec2 a, Vec2 b) {
+    return {a.x - b.x, a.y - b.y};
+}
+inline Vec2 operator*(double s, Vec2 a) {
+    return {s * a.x, s * a.y};
+}
+inline double dot(Vec2 a, Vec2 b) {
+    return a.x * b.x + a.y * b.y;
+}
+inline double cross(Vec2 a, Vec2 b) {
+    return a.x * b.y - a.y * b.x;
+}
 
 enum class SegmentKind : std::uint8_t { Line = 1, Quadratic = 2, Cubic = 3 };
 
@@ -26,7 +36,9 @@ struct Segment {
     Vec2 end() const { return p[degree()]; }
 };
 
-inline Segment make_line(Vec2 a, Vec2 b) { return {SegmentKind::Line, {a, b, {}, {}}}; }
+inline Segment make_line(Vec2 a, Vec2 b) {
+    return {SegmentKind::Line, {a, b, {}, {}}};
+}
 inline Segment make_quadratic(Vec2 a, Vec2 c, Vec2 b) {
     return {SegmentKind::Quadratic, {a, c, b, {}}};
 }

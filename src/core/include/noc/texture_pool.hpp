@@ -32,7 +32,9 @@ class TexturePool {
     int size() const { return size_; }
     PoolBackend backend() const { return backend_; }
     std::uint32_t slots_per_page() const { return slots_per_page_; }
-    std::size_t pages() const { return backend_ == PoolBackend::Image ? images_.size() : buffers_.size(); }
+    std::size_t pages() const {
+        return backend_ == PoolBackend::Image ? images_.size() : buffers_.size();
+    }
     std::size_t bytes() const;
 
     // Assigns the next `count` slots, adding pages as needed (pages are kept across clear()).

@@ -15,24 +15,24 @@ namespace noc {
 
 struct TrainSettings {
     int iterations = 3000;
-    int batch = 16384;     // samples per glyph per step; a multiple of 32
+    int batch = 16384; // samples per glyph per step; a multiple of 32
     double lr = 1e-2;
     double lr_decay = 0.1; // multiplied in every decay_every steps
     int decay_every = 1000;
     AdamSettings adam;
-    double huber_beta = 1.0;       // smooth L1 beta (PyTorch's default)
+    double huber_beta = 1.0; // smooth L1 beta (PyTorch's default)
     std::uint64_t seed = 1;
-    double frac_centres = 0.5;     // of each batch, from the band texel centres
-    double frac_near = 0.25;       // from the near-outline section; the rest from the band
+    double frac_centres = 0.5; // of each batch, from the band texel centres
+    double frac_near = 0.25;   // from the near-outline section; the rest from the band
     PoolSettings pool;
-    int report_every = 100;        // steps between progress reports (each one syncs)
+    int report_every = 100; // steps between progress reports (each one syncs)
     void validate() const;
 };
 
 struct TrainProgress {
     int iteration = 0; // steps done
     int iterations = 0;
-    double loss = 0;   // mean over glyphs of the last step's batch loss
+    double loss = 0; // mean over glyphs of the last step's batch loss
     double elapsed_s = 0;
     double samples_per_s = 0;
     double glyphs_per_s = 0; // glyphs fully trained per second at this pace
@@ -40,11 +40,11 @@ struct TrainProgress {
 };
 
 struct TrainResult {
-    CacheBufferLayout layout;       // N = glyphs
-    std::vector<float> params;      // in `layout`
-    std::vector<SdfGrid> exact;     // exact S×S grids (masks, references)
-    std::vector<double> last_loss;  // per glyph, last step
-    double seconds = 0;             // training loop only
+    CacheBufferLayout layout;      // N = glyphs
+    std::vector<float> params;     // in `layout`
+    std::vector<SdfGrid> exact;    // exact S×S grids (masks, references)
+    std::vector<double> last_loss; // per glyph, last step
+    double seconds = 0;            // training loop only
 };
 
 class Trainer {

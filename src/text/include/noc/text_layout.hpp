@@ -14,7 +14,7 @@ struct TextStyle {
     float size_px = 64;            // em size on screen
     float color[4] = {1, 1, 1, 1}; // straight RGBA
     float depth = 0;
-    std::string features;          // HarfBuzz feature list, e.g. "-liga,+smcp"
+    std::string features; // HarfBuzz feature list, e.g. "-liga,+smcp"
 };
 
 struct TextLayout {
