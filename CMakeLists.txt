@@ -36,8 +36,21 @@ add_custom_command(
   DEPENDS ${NOC_KERNEL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
   COMMENT "Embedding OpenCL kernels" VERBATIM)
 
-# --- noc::core: OpenCL runtime, geometry, exact SDF, render path (needs only OpenCL) -------
-add_library(noc_core
+# One library per dependency: noc::<name> from src/<name>/ with its headers in include/.
+function(noc_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(noc_${name} ${ARG_SOURCES})
+  add_library(noc::${name} ALIAS noc_${name})
+  set_target_properties(noc_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME noc_${name})
+  target_include_directories(noc_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(noc_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_compile_options(noc_${name} PRIVATE ${NOC_WARNINGS})
+endfunction()
+
+# noc::core: OpenCL runtime, geometry, exact SDF, model, inference, rendering (needs only OpenCL)
+noc_add_library(core PUBLIC OpenCL::OpenCL SOURCES
   src/core/errors.cpp
   src/core/atomic_file.cpp
   src/core/cl_runtime.cpp
@@ -65,57 +78,20 @@ add_library(noc_core
   src/core/scene.cpp
   src/core/rasterizer.cpp
   ${NOC_EMBEDDED})
-add_library(noc::core ALIAS noc_core)
-set_target_properties(noc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME noc_core)
-target_include_directories(noc_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/core/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(noc_core PUBLIC
   CL_TARGET_OPENCL_VERSION=300 CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110
   CL_HPP_ENABLE_EXCEPTIONS)
-target_link_libraries(noc_core PUBLIC OpenCL::OpenCL)
-target_compile_options(noc_core PRIVATE ${NOC_WARNINGS})
-
-# --- noc::font: FreeType outlines ----------------------------------------------------------
-add_library(noc_font src/font/font_loader.cpp src/font/prepared_glyph.cpp)
-add_library(noc::font ALIAS noc_font)
-set_target_properties(noc_font PROPERTIES EXPORT_NAME font OUTPUT_NAME noc_font)
-target_include_directories(noc_font PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/font/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(noc_font PUBLIC noc_core PRIVATE Freetype::Freetype)
-target_compile_options(noc_font PRIVATE ${NOC_WARNINGS})
-
-# --- noc::pack: the .nocpack file (zlib for CRC-32) -----------------------------------------
-add_library(noc_pack src/pack/nocpack.cpp)
-add_library(noc::pack ALIAS noc_pack)
-set_target_properties(noc_pack PROPERTIES EXPORT_NAME pack OUTPUT_NAME noc_pack)
-target_include_directories(noc_pack PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/pack/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(noc_pack PUBLIC noc_core PRIVATE ZLIB::ZLIB)
-target_compile_options(noc_pack PRIVATE ${NOC_WARNINGS})
-
-# --- noc::text: HarfBuzz shaping into glyph instances ------------------------------------------
+# noc::font: FreeType outlines
+noc_add_library(font SOURCES src/font/font_loader.cpp src/font/prepared_glyph.cpp
+  PUBLIC noc_core PRIVATE Freetype::Freetype)
+# noc::pack: the .nocpack file (zlib for CRC-32)
+noc_add_library(pack SOURCES src/pack/nocpack.cpp PUBLIC noc_core PRIVATE ZLIB::ZLIB)
+# noc::text: HarfBuzz shaping into glyph instances
 pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
-add_library(noc_text src/text/text_layout.cpp)
-add_library(noc::text ALIAS noc_text)
-set_target_properties(noc_text PROPERTIES EXPORT_NAME text OUTPUT_NAME noc_text)
-target_include_directories(noc_text PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/text/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(noc_text PUBLIC noc_core noc_pack PRIVATE PkgConfig::HARFBUZZ)
-target_compile_options(noc_text PRIVATE ${NOC_WARNINGS})
-
-# --- noc::image: OpenImageIO output --------------------------------------------------------
-add_library(noc_image src/image/image_io.cpp)
-add_library(noc::image ALIAS noc_image)
-set_target_properties(noc_image PROPERTIES EXPORT_NAME image OUTPUT_NAME noc_image)
-target_include_directories(noc_image PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/image/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(noc_image PUBLIC noc_core PRIVATE PkgConfig::OIIO)
-target_compile_options(noc_image PRIVATE ${NOC_WARNINGS})
+noc_add_library(text SOURCES src/text/text_layout.cpp PUBLIC noc_core noc_pack
+  PRIVATE PkgConfig::HARFBUZZ)
+# noc::image: OpenImageIO output
+noc_add_library(image SOURCES src/image/image_io.cpp PUBLIC noc_core PRIVATE PkgConfig::OIIO)
 
 # --- the noc command-line tool -------------------------------------------------------------
 add_executable(noc

@@ -43,11 +43,7 @@ int main(int argc, char** argv) {
         ModelConfig config;
         const int S = 64;
         // 62 glyph models (Arimo masks, seeded parameters): the warm-up infers them by BFI.
-        FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
-        std::vector<PreparedGlyph> glyphs;
-        for (char32_t c : {U'A', U'a', U'0'})
-            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
-                glyphs.push_back(prepare_glyph(font, x));
+        std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
         std::vector<const PreparedShape*> shapes;
         for (const PreparedGlyph& g : glyphs)
             shapes.push_back(&g.shape);

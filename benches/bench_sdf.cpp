@@ -31,10 +31,8 @@ int main(int argc, char** argv) {
         std::vector<PreparedGlyph> glyphs;
         double t0 = bench::now_s();
         for (const char* f : fonts) {
-            FontFace font(std::string(NOC_FONT_DIR) + "/" + f);
-            for (char32_t c : {U'A', U'a', U'0'})
-                for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
-                    glyphs.push_back(prepare_glyph(font, x));
+            std::vector<PreparedGlyph> g = bench::dataset_glyphs(f);
+            glyphs.insert(glyphs.end(), g.begin(), g.end());
         }
         double prep_s = bench::now_s() - t0;
         std::size_t segments = 0;

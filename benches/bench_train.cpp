@@ -41,11 +41,7 @@ int main(int argc, char** argv) {
             full = true;
     }
     try {
-        FontFace font(std::string(NOC_FONT_DIR) + "/Arimo-Regular.ttf");
-        std::vector<PreparedGlyph> glyphs;
-        for (char32_t c : {U'A', U'a', U'0'})
-            for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
-                glyphs.push_back(prepare_glyph(font, x));
+        std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
         Runtime rt(device);
         ModelConfig config;
         double fps = flops_per_sample(config);

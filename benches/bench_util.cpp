@@ -15,4 +15,13 @@ double maximum(const std::vector<double>& v) {
     return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
 }
 
+std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file) {
+    FontFace font(std::string(NOC_FONT_DIR) + "/" + font_file);
+    std::vector<PreparedGlyph> glyphs;
+    for (char32_t c : {U'A', U'a', U'0'})
+        for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
+            glyphs.push_back(prepare_glyph(font, x));
+    return glyphs;
+}
+
 } // namespace noc::bench

@@ -2,7 +2,10 @@
 // Small helpers shared by the benchmarks: wall-clock timing and medians.
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <vector>
+
+#include "noc/prepared_glyph.hpp"
 
 namespace noc::bench {
 
@@ -14,5 +17,8 @@ inline double now_s() {
 double median(std::vector<double> v);
 double minimum(const std::vector<double>& v);
 double maximum(const std::vector<double>& v);
+
+// A-Z a-z 0-9 of one data-set font (a file name in fonts/), prepared for the SDF kernels.
+std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file);
 
 } // namespace noc::bench

@@ -26,6 +26,12 @@ const cl::ImageFormat kFormat(CL_R, CL_FLOAT);
 
 } // namespace
 
+void RenderPath::require_images() const {
+    if (!runtime_->info().image_support)
+        throw Error(ErrorKind::InvalidArgument,
+                    "device " + runtime_->info().name + " has no image support: use the buffer pool");
+}
+
 float render_pixels_per_texel(const RenderSettings& s, int tex_size, int out_w, int out_h) {
     if (s.pixels_per_texel > 0) return s.pixels_per_texel;
     // Non-square outputs take the smaller scale: the softer of the two edges.
@@ -33,12 +39,12 @@ float render_pixels_per_texel(const RenderSettings& s, int tex_size, int out_w, 
 }
 
 RenderPath::RenderPath(Runtime& runtime) : runtime_(&runtime) {
-    if (!runtime.info().image_support)
-        throw Error(ErrorKind::InvalidArgument,
-                    "device " + runtime.info().name + " has no image support");
-    image2d_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_image2d");
-    array_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_image2d_array");
     buffer_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_buffer");
+    // The image kernels only where the device has images; the buffer path works everywhere.
+    if (runtime.info().image_support) {
+        image2d_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_image2d");
+        array_kernel_ = runtime.kernel({"render.cl"}, "render_alpha_image2d_array");
+    }
 }
 
 void RenderPath::render_slot(const TexturePool& pool, PoolSlot slot, cl::Buffer& out, int out_w,
@@ -84,6 +90,7 @@ std::vector<float> RenderPath::render_slot(const TexturePool& pool, PoolSlot slo
 
 void RenderPath::render(const cl::Image2D& texture, int tex_size, cl::Buffer& out, int out_w,
                         int out_h, const RenderSettings& s) {
+    require_images();
     try {
         cl::Kernel& k = image2d_kernel_;
         k.setArg(0, texture);
@@ -104,6 +111,7 @@ void RenderPath::render(const cl::Image2D& texture, int tex_size, cl::Buffer& ou
 
 void RenderPath::render(const cl::Image2DArray& texture, int tex_size, int layer, cl::Buffer& out,
                         int out_w, int out_h, const RenderSettings& s) {
+    require_images();
     try {
         cl::Kernel& k = array_kernel_;
         k.setArg(0, texture);

@@ -47,6 +47,7 @@ class RenderPath {
                      const RenderSettings& settings);
 
   private:
+    void require_images() const;
     Runtime* runtime_;
     cl::Kernel image2d_kernel_;
     cl::Kernel array_kernel_;
