@@ -11,6 +11,7 @@ endif()
 
 option(NOC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(NOC_BUILD_BENCHES "Build the benchmarks" ON)
+option(NOC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -121,6 +122,9 @@ if(NOC_BUILD_TESTS)
 endif()
 if(NOC_BUILD_BENCHES)
   add_subdirectory(benches)
+endif()
+if(NOC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # --- install and find_package(noc) ---------------------------------------------------------

@@ -331,32 +331,19 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
     write_file_atomically(path, file.data(), file.size());
 }
 
-NocPack read_nocpack(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::file_status st = fs::status(path, ec);
-    if (!fs::exists(st)) throw Error(ErrorKind::FileNotFound, path + ": pack file not found");
+NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std::string& path) {
     Fail fail{ErrorKind::PackFormat, path};
-    if (fs::is_directory(st)) fail("is a directory, not a pack file");
-    std::uint64_t size = fs::file_size(path, ec);
-    if (ec) throw Error(ErrorKind::FileNotFound, path + ": cannot read: " + ec.message());
+    const std::uint64_t size = bytes;
     if (size < kHeaderSize)
         fail("truncated: " + std::to_string(size) + " bytes, shorter than the " +
              std::to_string(kHeaderSize) + "-byte header");
-    if (size > std::numeric_limits<std::size_t>::max() / 2)
-        fail("file of " + std::to_string(size) + " bytes is too large");
-
-    // One read of the whole file; everything below works on this buffer.
-    std::vector<std::uint8_t> file(static_cast<std::size_t>(size));
-    {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open pack file");
-        in.read(reinterpret_cast<char*>(file.data()), static_cast<std::streamsize>(file.size()));
-        if (static_cast<std::uint64_t>(in.gcount()) != size)
-            throw Error(ErrorKind::Io, path + ": read " + std::to_string(in.gcount()) + " of " +
-                                           std::to_string(size) + " bytes");
-    }
-
+    struct View {
+        const std::uint8_t* p;
+        std::size_t n;
+        const std::uint8_t* data() const { return p; }
+        std::size_t size() const { return n; }
+        std::uint8_t operator[](std::size_t i) const { return p[i]; }
+    } file{bytes_in, bytes};
     // Header.
     const std::uint8_t* h = file.data();
     if (std::memcmp(h, kMagic, 8) != 0) fail("not a .nocpack file (bad magic)");
@@ -507,5 +494,35 @@ NocPack read_nocpack(const std::string& path) {
     }
     return pack;
 }
+
+NocPack read_nocpack(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) throw Error(ErrorKind::FileNotFound, path + ": pack file not found");
+    Fail fail{ErrorKind::PackFormat, path};
+    if (fs::is_directory(st)) fail("is a directory, not a pack file");
+    std::uint64_t size = fs::file_size(path, ec);
+    if (ec) throw Error(ErrorKind::FileNotFound, path + ": cannot read: " + ec.message());
+    if (size < kHeaderSize)
+        fail("truncated: " + std::to_string(size) + " bytes, shorter than the " +
+             std::to_string(kHeaderSize) + "-byte header");
+    if (size > std::numeric_limits<std::size_t>::max() / 2)
+        fail("file of " + std::to_string(size) + " bytes is too large");
+
+    // One read of the whole file; everything below works on this buffer.
+    std::vector<std::uint8_t> file(static_cast<std::size_t>(size));
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open pack file");
+        in.read(reinterpret_cast<char*>(file.data()), static_cast<std::streamsize>(file.size()));
+        if (static_cast<std::uint64_t>(in.gcount()) != size)
+            throw Error(ErrorKind::Io, path + ": read " + std::to_string(in.gcount()) + " of " +
+                                           std::to_string(size) + " bytes");
+    }
+
+    return parse_nocpack(file.data(), file.size(), path);
+}
+
 
 } // namespace noc

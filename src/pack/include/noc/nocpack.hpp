@@ -40,5 +40,7 @@ void write_nocpack(const std::string& path, const NocPack& pack);
 // Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
 // and what is wrong.
 NocPack read_nocpack(const std::string& path);
+// The same checks on a file's bytes already in memory; `name` labels errors.
+NocPack parse_nocpack(const std::uint8_t* data, std::size_t size, const std::string& name);
 
 } // namespace noc
