@@ -23,6 +23,12 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
+if(NOC_BUILD_FUZZERS)
+  # Instrument the libraries too, so libFuzzer sees coverage inside the parsers.
+  add_compile_options(-fsanitize=fuzzer-no-link,address)
+  add_link_options(-fsanitize=address)
+endif()
+
 set(NOC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # --- kernels/*.cl embedded into the binary -------------------------------------------------
