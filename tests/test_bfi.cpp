@@ -3,6 +3,7 @@
 #include "test_helpers.hpp"
 
 #include "noc/batch_fused_inference.hpp"
+#include "noc/errors.hpp"
 #include "noc/model_init.hpp"
 #include "noc/model_reference.hpp"
 #include "noc/prepared_glyph.hpp"
@@ -173,4 +174,23 @@ TEST_CASE("masks resample by nearest texel", "[bfi]") {
     CHECK(up[3] == 1);
     CHECK(up[15] == 1);
     CHECK(up[12] == 2);
+}
+
+TEST_CASE("re-inference masks come from the coarse texture", "[bfi]") {
+    // A coarse 2x2 texture: left column 0, right column 1; all band.
+    std::vector<float> tex = {0.0f, 1.0f, 0.0f, 1.0f};
+    std::vector<std::uint8_t> m(4, 1);
+    std::vector<std::uint8_t> fine = refine_masks(tex, m, 2, 8, 0.2);
+    REQUIRE(fine.size() == 64);
+    // Bilinear across the middle: 0 up to the left centre, 1 from the right centre, a ramp
+    // between (s = 0.125, 0.375, 0.625, 0.875 at columns 2-5); |s - 0.5| < 0.2 stays band.
+    for (int r = 0; r < 8; ++r) {
+        CHECK(fine[r * 8 + 0] == 0);
+        CHECK(fine[r * 8 + 7] == 2);
+        CHECK(fine[r * 8 + 2] == 0);
+        CHECK(fine[r * 8 + 3] == 1);
+        CHECK(fine[r * 8 + 5] == 2);
+        CHECK(fine[r * 8 + 4] == 1);
+    }
+    CHECK_THROWS_AS(refine_masks(tex, m, 2, 8, 0.0), Error);
 }

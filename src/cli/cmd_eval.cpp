@@ -167,11 +167,23 @@ int cmd_eval(int argc, char** argv) {
         const auto& m = runs[it.run].pack.masks;
         masks.insert(masks.end(), m.begin() + it.model * n64, m.begin() + (it.model + 1) * n64);
     }
-    if (infer != S) masks = resample_masks(masks, S, infer);
+    BatchFusedInference bfi(rt, config, backend, default_bfi_options(rt.info()));
+    if (infer != S) {
+        // Coarse to fine: infer at the trained size first, and re-infer only the texels within
+        // 1.5 texels of the outline by that texture (see refine_masks).
+        TexturePool coarse(rt, S, backend);
+        std::vector<PoolSlot> cs = coarse.allocate(N);
+        bfi.run(bfi.plan(cache, masks, S, cs), cache, coarse);
+        std::vector<float> tex;
+        for (const PoolSlot& s : cs) {
+            std::vector<float> t = coarse.read(s);
+            tex.insert(tex.end(), t.begin(), t.end());
+        }
+        masks = refine_masks(tex, masks, S, infer, 1.5 / (2 * kDefaultSpread));
+    }
     TexturePool pool(rt, infer, backend);
     std::vector<PoolSlot> slots = pool.allocate(N);
     std::vector<PoolSlot> ref_slots = pool.allocate(N);
-    BatchFusedInference bfi(rt, config, backend, default_bfi_options(rt.info()));
     BfiPlan plan = bfi.plan(cache, masks, infer, slots);
     BfiStats st = bfi.run(plan, cache, pool);
     std::printf(

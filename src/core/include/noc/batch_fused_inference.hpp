@@ -66,6 +66,15 @@ class BatchFusedInference {
 // Nearest-neighbour resampling of masks to another grid (for re-inference at another size).
 std::vector<std::uint8_t> resample_masks(const std::vector<std::uint8_t>& masks, int from, int to);
 
+// Masks for re-inference at `to` texels from the textures already inferred at `from`: a texel
+// stays in the band only where the bilinear value of the coarse texture is within `near_sdf` of
+// the outline value 0.5 (and the coarse mask is band there); elsewhere it is interior or
+// exterior by that value. The coarse texture is reliable away from the outline, where the
+// network saw few samples; renders saturate there anyway (k >= 1 / (4 r near_sdf)).
+std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
+                                       const std::vector<std::uint8_t>& masks, int from, int to,
+                                       double near_sdf);
+
 // The C++ twin: one model's size×size texture (top row first) with the same conventions.
 std::vector<float> reference_texture(const ModelConfig& config, const std::vector<float>& model,
                                      const std::vector<std::uint8_t>& mask, int size);
