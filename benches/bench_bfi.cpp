@@ -61,11 +61,7 @@ int main(int argc, char** argv) {
         const int S = 64;
         // 62 glyph masks (Arimo A-Z a-z 0-9) and 62 parameter sets, repeated.
         std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
-        std::vector<const PreparedShape*> shapes;
-        for (const PreparedGlyph& g : glyphs)
-            shapes.push_back(&g.shape);
-        SdfSampler sampler(rt);
-        std::vector<SdfGrid> grids = sampler.sample_grids(sampler.upload(shapes), S);
+        std::vector<SdfGrid> grids = bench::exact_grids(rt, glyphs, S);
         std::vector<std::vector<float>> params;
         for (std::size_t g = 0; g < glyphs.size(); ++g) {
             std::vector<float> p = init_model(config, 7 + g);

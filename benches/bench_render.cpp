@@ -44,12 +44,8 @@ int main(int argc, char** argv) {
         const int S = 64;
         // 62 glyph models (Arimo masks, seeded parameters): the warm-up infers them by BFI.
         std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
-        std::vector<const PreparedShape*> shapes;
-        for (const PreparedGlyph& g : glyphs)
-            shapes.push_back(&g.shape);
-        SdfSampler sampler(rt);
         std::vector<std::uint8_t> masks;
-        for (const SdfGrid& g : sampler.sample_grids(sampler.upload(shapes), S))
+        for (const SdfGrid& g : bench::exact_grids(rt, glyphs, S))
             masks.insert(masks.end(), g.mask.begin(), g.mask.end());
         std::vector<std::vector<float>> params;
         for (std::size_t g = 0; g < glyphs.size(); ++g)

@@ -24,4 +24,11 @@ std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file) {
     return glyphs;
 }
 
+std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<PreparedGlyph>& glyphs, int size) {
+    std::vector<const PreparedShape*> shapes;
+    for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+    SdfSampler sampler(rt);
+    return sampler.sample_grids(sampler.upload(shapes), size);
+}
+
 } // namespace noc::bench

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "noc/prepared_glyph.hpp"
+#include "noc/sdf_sampler.hpp"
 
 namespace noc::bench {
 
@@ -20,5 +21,7 @@ double maximum(const std::vector<double>& v);
 
 // A-Z a-z 0-9 of one data-set font (a file name in fonts/), prepared for the SDF kernels.
 std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file);
+// Their exact size×size grids (masks, targets), one launch.
+std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<PreparedGlyph>& glyphs, int size);
 
 } // namespace noc::bench
