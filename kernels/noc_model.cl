@@ -43,33 +43,80 @@ __attribute__((always_inline)) void noc_cell(int level, float2 pos, uint* idx, f
     }
 }
 
-__attribute__((always_inline)) void noc_encode(__global const float* P, __global const uint* dir,
-                                               uint model, float2 pos, float* enc) {
+#define NOC_CELLS (NOC_LEVELS * 4)
+
+// The cells of pos at every level: NOC_CELLS vertex indices and bilinear weights. Training
+// computes them once per sample for the forward and the backward pass.
+__attribute__((always_inline)) void noc_cells(float2 pos, uint* idx, float* w) {
+#pragma unroll
+    for (int l = 0; l < NOC_LEVELS; ++l) noc_cell(l, pos, idx + 4 * l, w + 4 * l);
+}
+
+// Where each grid level of `model` starts.
+__attribute__((always_inline)) void noc_level_offsets(__global const uint* dir, uint model,
+                                                      uint* off) {
+    for (int l = 0; l < NOC_LEVELS; ++l) off[l] = noc_block(dir, l, model);
+}
+
+__attribute__((always_inline)) void noc_encode_cells(__global const float* P, const uint* level_off,
+                                                     const uint* idx, const float* w, float* enc) {
+#pragma unroll
     for (int l = 0; l < NOC_LEVELS; ++l) {
-        __global const float* G = P + noc_block(dir, l, model);
-        uint idx[4];
-        float w[4];
-        noc_cell(l, pos, idx, w);
+        __global const float* G = P + level_off[l];
+#if NOC_FEATURES == 2
+        float2 v = (float2)(0.0f);
+        for (int c = 0; c < 4; ++c) v = fma((float2)(w[4 * l + c]), vload2(idx[4 * l + c], G), v);
+        enc[2 * l] = v.x;
+        enc[2 * l + 1] = v.y;
+#else
         for (int f = 0; f < NOC_FEATURES; ++f) {
             float v = 0.0f;
-            for (int c = 0; c < 4; ++c) v = fma(w[c], G[idx[c] * NOC_FEATURES + f], v);
+            for (int c = 0; c < 4; ++c)
+                v = fma(w[4 * l + c], G[idx[4 * l + c] * NOC_FEATURES + f], v);
             enc[l * NOC_FEATURES + f] = v;
         }
+#endif
     }
 }
 
-// Scatters d(loss)/d(encoding) into the grid gradients of `model` (an exclusive slice).
-__attribute__((always_inline)) void noc_encode_backward(__global float* Gr, __global const uint* dir,
-                                                        uint model, float2 pos, const float* denc) {
+// Scatters d(loss)/d(encoding) into the grid gradients at level_off (an exclusive slice).
+__attribute__((always_inline)) void noc_encode_backward_cells(__global float* Gr,
+                                                              const uint* level_off,
+                                                              const uint* idx, const float* w,
+                                                              const float* denc) {
+#pragma unroll
     for (int l = 0; l < NOC_LEVELS; ++l) {
-        __global float* G = Gr + noc_block(dir, l, model);
-        uint idx[4];
-        float w[4];
-        noc_cell(l, pos, idx, w);
+        __global float* G = Gr + level_off[l];
+#if NOC_FEATURES == 2
+        float2 dl = (float2)(denc[2 * l], denc[2 * l + 1]);
+        for (int c = 0; c < 4; ++c) {
+            uint i = idx[4 * l + c];
+            vstore2(fma((float2)(w[4 * l + c]), dl, vload2(i, G)), i, G);
+        }
+#else
         for (int c = 0; c < 4; ++c)
             for (int f = 0; f < NOC_FEATURES; ++f)
-                G[idx[c] * NOC_FEATURES + f] += w[c] * denc[l * NOC_FEATURES + f];
+                G[idx[4 * l + c] * NOC_FEATURES + f] += w[4 * l + c] * denc[l * NOC_FEATURES + f];
+#endif
     }
+}
+
+__attribute__((always_inline)) void noc_encode(__global const float* P, __global const uint* dir,
+                                               uint model, float2 pos, float* enc) {
+    uint off[NOC_LEVELS], idx[NOC_CELLS];
+    float w[NOC_CELLS];
+    noc_level_offsets(dir, model, off);
+    noc_cells(pos, idx, w);
+    noc_encode_cells(P, off, idx, w, enc);
+}
+
+__attribute__((always_inline)) void noc_encode_backward(__global float* Gr, __global const uint* dir,
+                                                        uint model, float2 pos, const float* denc) {
+    uint off[NOC_LEVELS], idx[NOC_CELLS];
+    float w[NOC_CELLS];
+    noc_level_offsets(dir, model, off);
+    noc_cells(pos, idx, w);
+    noc_encode_backward_cells(Gr, off, idx, w, denc);
 }
 
 __attribute__((always_inline)) float noc_hsum16(float16 v) {
@@ -137,8 +184,12 @@ __attribute__((always_inline)) void noc_mlp_forward(__global const float* P,
 
 // Backward over a tile: dout [NOC_TILE] is d(loss)/d(output). Weight and bias gradients are
 // added into model `gmodel` of the gradient buffer Gr (laid out by gdir); dx receives
-// d(loss)/d(inputs) [NOC_TILE][NOC_INPUTS].
+// d(loss)/d(inputs) [NOC_TILE][NOC_INPUTS]. PT holds the same parameters with every layer's
+// weights transposed to [out][in] (CacheBufferLayout::transposed_weights), so that the hidden
+// layers' d(loss)/d(input) is a vectorised sum over outputs rather than one horizontal sum per
+// input and sample.
 __attribute__((always_inline)) void noc_mlp_backward(__global const float* P,
+                                                     __global const float* PT,
                                                      __global const uint* dir, uint model,
                                                      __global float* Gr, __global const uint* gdir,
                                                      uint gmodel, const float* x, const float* act,
@@ -169,7 +220,6 @@ __attribute__((always_inline)) void noc_mlp_backward(__global const float* P,
         int in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
         const float* a = l == 0 ? x : act + (l - 1) * NOC_TILE * NOC_HIDDEN;
         int c = NOC_LEVELS + l;
-        __global const float* W = P + noc_block(dir, c, model);
         __global float* GW = Gr + noc_block(gdir, c, gmodel);
         __global float* GB = GW + in * NOC_HIDDEN;
         for (int v = 0; v < NOC_NV; ++v) {
@@ -177,28 +227,43 @@ __attribute__((always_inline)) void noc_mlp_backward(__global const float* P,
             for (int t = 0; t < NOC_TILE; ++t) g += d[t][v];
             vstore16(g, v, GB);
         }
-        for (int k = 0; k < in; ++k) {
-            float16 dxv[NOC_TILE];
-            for (int t = 0; t < NOC_TILE; ++t) dxv[t] = (float16)(0.0f);
+        // Weight gradients: GW[k][:] += sum_t a[t][k] * d[t][:].
+        for (int k = 0; k < in; ++k)
             for (int v = 0; v < NOC_NV; ++v) {
-                float16 w = vload16(v, W + k * NOC_HIDDEN);
                 float16 g = vload16(v, GW + k * NOC_HIDDEN);
-                for (int t = 0; t < NOC_TILE; ++t) {
-                    g = fma((float16)(a[t * in + k]), d[t][v], g);
-                    dxv[t] = fma(w, d[t][v], dxv[t]);
-                }
+                for (int t = 0; t < NOC_TILE; ++t) g = fma((float16)(a[t * in + k]), d[t][v], g);
                 vstore16(g, v, GW + k * NOC_HIDDEN);
             }
-            for (int t = 0; t < NOC_TILE; ++t) scratch[t * in + k] = noc_hsum16(dxv[t]);
-        }
         if (l == 0) {
-            for (int i = 0; i < NOC_TILE * NOC_INPUTS; ++i) dx[i] = scratch[i];
+            // The encoding is narrow (NOC_INPUTS): horizontal sums over rows of W are cheap here.
+            __global const float* W = P + noc_block(dir, c, model);
+            for (int k = 0; k < in; ++k) {
+                float16 dxv[NOC_TILE];
+                for (int t = 0; t < NOC_TILE; ++t) dxv[t] = (float16)(0.0f);
+                for (int v = 0; v < NOC_NV; ++v) {
+                    float16 w = vload16(v, W + k * NOC_HIDDEN);
+                    for (int t = 0; t < NOC_TILE; ++t) dxv[t] = fma(w, d[t][v], dxv[t]);
+                }
+                for (int t = 0; t < NOC_TILE; ++t) dx[t * in + k] = noc_hsum16(dxv[t]);
+            }
         } else {
+            // Hidden input: dx[t][:] = sum_j d[t][j] * WT[j][:], with WT [out][in].
+            __global const float* WT = PT + noc_block(dir, c, model);
+            for (int t = 0; t < NOC_TILE; ++t)
+                for (int v = 0; v < NOC_NV; ++v) vstore16(d[t][v], v, scratch + t * NOC_HIDDEN);
+            float16 s[NOC_TILE][NOC_NV];
+            for (int t = 0; t < NOC_TILE; ++t)
+                for (int v = 0; v < NOC_NV; ++v) s[t][v] = (float16)(0.0f);
+            for (int j = 0; j < NOC_HIDDEN; ++j)
+                for (int v = 0; v < NOC_NV; ++v) {
+                    float16 w = vload16(v, WT + j * NOC_HIDDEN);
+                    for (int t = 0; t < NOC_TILE; ++t)
+                        s[t][v] = fma((float16)(scratch[t * NOC_HIDDEN + j]), w, s[t][v]);
+                }
             for (int t = 0; t < NOC_TILE; ++t)
                 for (int v = 0; v < NOC_NV; ++v) {
                     float16 av = vload16(v, a + t * NOC_HIDDEN);
-                    float16 s = vload16(v, scratch + t * NOC_HIDDEN);
-                    d[t][v] = select((float16)(0.0f), s, isgreater(av, (float16)(0.0f)));
+                    d[t][v] = select((float16)(0.0f), s[t][v], isgreater(av, (float16)(0.0f)));
                 }
         }
     }

@@ -36,7 +36,9 @@ __kernel void test_mlp_forward(__global const float* P, __global const uint* dir
 
 // Sequential over tiles (one work-item): accumulates weight gradients into gradient model 0
 // and writes d(loss)/d(x) for upstream gradients dy.
-__kernel void test_mlp_backward(__global const float* P, __global const uint* dir, uint model,
+// PT: P with transposed layer weights (CacheBufferLayout::transposed_weights).
+__kernel void test_mlp_backward(__global const float* P, __global const float* PT,
+                                __global const uint* dir, uint model,
                                 __global float* Gr, __global const uint* gdir,
                                 __global const float* x, __global const float* dy, uint tiles,
                                 __global float* dx) {
@@ -48,7 +50,7 @@ __kernel void test_mlp_backward(__global const float* P, __global const uint* di
         for (int i = 0; i < NOC_TILE * NOC_INPUTS; ++i) xs[i] = x[tile * NOC_TILE * NOC_INPUTS + i];
         for (int t = 0; t < NOC_TILE; ++t) d[t] = dy[tile * NOC_TILE + t];
         noc_mlp_forward(P, dir, model, xs, act, o);
-        noc_mlp_backward(P, dir, model, Gr, gdir, 0, xs, act, d, dxs);
+        noc_mlp_backward(P, PT, dir, model, Gr, gdir, 0, xs, act, d, dxs);
         for (int i = 0; i < NOC_TILE * NOC_INPUTS; ++i) dx[tile * NOC_TILE * NOC_INPUTS + i] = dxs[i];
     }
 }

@@ -18,7 +18,8 @@ __attribute__((always_inline)) uint noc_hash(uint x) {
 
 // pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
 // pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
-__kernel void train_step(__global const float* P, __global const uint* dir, __global float* Gr,
+__kernel void train_step(__global const float* P, __global const float* PT,
+                         __global const uint* dir, __global float* Gr,
                          __global const uint* gdir, __global const float4* pool,
                          __global const uint* pool_info, __global const uint* glyph_seed,
                          uint step, uint batch, float huber_beta, uint take_centres,
@@ -33,8 +34,12 @@ __kernel void train_step(__global const float* P, __global const uint* dir, __gl
     uint gmodel = g * NOC_CHUNKS + c;
     float loss = 0.0f;
     float inv_batch = 1.0f / (float)batch;
+    uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];
+    noc_level_offsets(dir, g, level_off);
+    noc_level_offsets(gdir, gmodel, glevel_off);
     for (uint s0 = c * per; s0 < (c + 1) * per; s0 += NOC_TILE) {
-        float2 pos[NOC_TILE];
+        uint cidx[NOC_TILE][NOC_CELLS];
+        float cw[NOC_TILE][NOC_CELLS];
         float target[NOC_TILE];
         float x[NOC_TILE * NOC_INPUTS];
         float act[NOC_HIDDEN_LAYERS * NOC_TILE * NOC_HIDDEN];
@@ -51,9 +56,9 @@ __kernel void train_step(__global const float* P, __global const uint* dir, __gl
             else
                 idx = nb > 0 ? nc + nn + r % nb : r % max(nc + nn, 1u);
             float4 p = pool[begin + idx];
-            pos[t] = p.xy;
             target[t] = p.z;
-            noc_encode(P, dir, g, pos[t], x + t * NOC_INPUTS);
+            noc_cells(p.xy, cidx[t], cw[t]);
+            noc_encode_cells(P, level_off, cidx[t], cw[t], x + t * NOC_INPUTS);
         }
         noc_mlp_forward(P, dir, g, x, act, out);
         for (int t = 0; t < NOC_TILE; ++t) {
@@ -61,16 +66,19 @@ __kernel void train_step(__global const float* P, __global const uint* dir, __gl
             loss += noc_smooth_l1(out[t] - target[t], huber_beta, &gr);
             dout[t] = gr * inv_batch;
         }
-        noc_mlp_backward(P, dir, g, Gr, gdir, gmodel, x, act, dout, dx);
+        noc_mlp_backward(P, PT, dir, g, Gr, gdir, gmodel, x, act, dout, dx);
         for (int t = 0; t < NOC_TILE; ++t)
-            noc_encode_backward(Gr, gdir, gmodel, pos[t], dx + t * NOC_INPUTS);
+            noc_encode_backward_cells(Gr, glevel_off, cidx[t], cw[t], dx + t * NOC_INPUTS);
     }
     loss_out[gmodel] = loss * inv_batch;
 }
 
 // Adam (SPEC §3) over every parameter of every model; gid = flat index into the parameter
 // buffer (G models). lr is this step's learning rate; bc1 = 1 - beta1^t, bc2 = 1 - beta2^t.
-__kernel void adam_step(__global float* P, __global float* M, __global float* V, __global float* Gr,
+// PT, the transposed copy the backward pass reads, is kept in step: layer weights [in][out]
+// land at [out][in], everything else at the same index.
+__kernel void adam_step(__global float* P, __global float* PT, __global float* M,
+                        __global float* V, __global float* Gr,
                         __global const uint* dir, __global const uint* gdir, uint components,
                         uint models, float lr, float beta1, float beta2, float eps, float bc1,
                         float bc2) {
@@ -91,7 +99,16 @@ __kernel void adam_step(__global float* P, __global float* M, __global float* V,
         float vv = beta2 * V[i] + (1.0f - beta2) * grad * grad;
         M[i] = mm;
         V[i] = vv;
-        P[i] -= lr * (mm / bc1) / (sqrt(vv / bc2) + eps);
+        float p = P[i] - lr * (mm / bc1) / (sqrt(vv / bc2) + eps);
+        P[i] = p;
+        uint t = i;
+        if (c >= NOC_LEVELS) {
+            int l = (int)c - NOC_LEVELS;
+            uint in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
+            uint out = l == NOC_HIDDEN_LAYERS ? 1 : NOC_HIDDEN;
+            if (within < in * out) t = off + m * stride + (within % out) * in + within / out;
+        }
+        PT[t] = p;
         return;
     }
 }

@@ -67,10 +67,17 @@ ModelConfig hashed_config() {
     return c;
 }
 
+// Three features per level: the kernels' generic (non-float2) encoding path.
+ModelConfig wide_config() {
+    ModelConfig c;
+    c.features = 3;
+    return c;
+}
+
 } // namespace
 
 TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][kernel]") {
-    for (ModelConfig c : {ModelConfig{}, hashed_config()}) {
+    for (ModelConfig c : {ModelConfig{}, hashed_config(), wide_config()}) {
         Fixture f(c);
         const int n = 512;
         std::vector<float> pos = random_positions(n, 4);
@@ -94,7 +101,7 @@ TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][k
 }
 
 TEST_CASE("encoding backward kernel scatters like the reference", "[model][kernel]") {
-    for (ModelConfig c : {ModelConfig{}, hashed_config()}) {
+    for (ModelConfig c : {ModelConfig{}, hashed_config(), wide_config()}) {
         Fixture f(c);
         CacheBufferLayout g1(c, 1);
         const int n = 300;
@@ -149,9 +156,10 @@ TEST_CASE("MLP forward and backward kernels match the reference", "[model][kerne
     std::vector<float> zero(g1.total_floats(), 0.0f);
     cl::Buffer bg = f.buffer(zero, CL_MEM_READ_WRITE), bgd = f.buffer(g1.directory());
     cl::Kernel bk(f.program, "test_mlp_backward");
-    bk.setArg(0, bp), bk.setArg(1, bd), bk.setArg(2, cl_uint(1)), bk.setArg(3, bg),
-        bk.setArg(4, bgd), bk.setArg(5, bx), bk.setArg(6, bdy), bk.setArg(7, cl_uint(tiles)),
-        bk.setArg(8, bdx);
+    cl::Buffer bpt = f.buffer(f.layout.transposed_weights(f.params));
+    bk.setArg(0, bp), bk.setArg(1, bpt), bk.setArg(2, bd), bk.setArg(3, cl_uint(1)),
+        bk.setArg(4, bg), bk.setArg(5, bgd), bk.setArg(6, bx), bk.setArg(7, bdy),
+        bk.setArg(8, cl_uint(tiles)), bk.setArg(9, bdx);
     test::runtime().queue().enqueueNDRangeKernel(bk, cl::NullRange, cl::NDRange(1));
     std::vector<float> dx = f.read<float>(bdx, x.size());
     std::vector<float> grad = g1.gather_model(0, f.read<float>(bg, g1.total_floats()));
@@ -295,23 +303,32 @@ TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
         return cl::Buffer(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, x.size() * 4, x.data());
     };
     std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
-    cl::Buffer bp = rw(P), bm = rw(M), bv = rw(V), bg = rw(Gr);
+    std::vector<float> PT = layout.transposed_weights(P);
+    cl::Buffer bp = rw(P), bpt = rw(PT), bm = rw(M), bv = rw(V), bg = rw(Gr);
     cl::Buffer bd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, dir.size() * 4, dir.data());
     cl::Buffer bgd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, gdir.size() * 4, gdir.data());
     const int t = 3;
     const double lr = 1e-2;
     AdamSettings s;
     cl::Kernel k(model_program(rt, c), "adam_step");
-    k.setArg(0, bp), k.setArg(1, bm), k.setArg(2, bv), k.setArg(3, bg), k.setArg(4, bd),
-        k.setArg(5, bgd), k.setArg(6, cl_uint(dir.size() / 3)), k.setArg(7, cl_uint(G)),
-        k.setArg(8, float(lr)), k.setArg(9, float(s.beta1)), k.setArg(10, float(s.beta2)),
-        k.setArg(11, float(s.eps)), k.setArg(12, float(1 - std::pow(s.beta1, t))),
-        k.setArg(13, float(1 - std::pow(s.beta2, t)));
+    k.setArg(0, bp), k.setArg(1, bpt), k.setArg(2, bm), k.setArg(3, bv), k.setArg(4, bg),
+        k.setArg(5, bd), k.setArg(6, bgd), k.setArg(7, cl_uint(dir.size() / 3)),
+        k.setArg(8, cl_uint(G)), k.setArg(9, float(lr)), k.setArg(10, float(s.beta1)),
+        k.setArg(11, float(s.beta2)), k.setArg(12, float(s.eps)),
+        k.setArg(13, float(1 - std::pow(s.beta1, t))),
+        k.setArg(14, float(1 - std::pow(s.beta2, t)));
     rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(P.size()));
     rt.queue().enqueueReadBuffer(bp, CL_TRUE, 0, P.size() * 4, P.data());
     rt.queue().enqueueReadBuffer(bm, CL_TRUE, 0, M.size() * 4, M.data());
     rt.queue().enqueueReadBuffer(bv, CL_TRUE, 0, V.size() * 4, V.data());
     rt.queue().enqueueReadBuffer(bg, CL_TRUE, 0, Gr.size() * 4, Gr.data());
+    rt.queue().enqueueReadBuffer(bpt, CL_TRUE, 0, PT.size() * 4, PT.data());
+    // The transposed copy the backward pass reads follows the update exactly.
+    std::vector<float> want_pt = layout.transposed_weights(P);
+    std::size_t pt_mismatches = 0;
+    for (std::size_t i = 0; i < PT.size(); ++i)
+        pt_mismatches += PT[i] != want_pt[i];
+    CHECK(pt_mismatches == 0);
     double wp = 0, wm = 0, wv = 0;
     for (std::uint32_t g = 0; g < G; ++g) {
         std::vector<float> pp = p[g], mm = m[g], vv = v[g];

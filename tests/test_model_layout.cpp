@@ -58,6 +58,17 @@ TEST_CASE("cache buffer layout: components of all models, 256-byte strides", "[m
     REQUIRE(dir.size() == 3 * comps.size());
     CHECK(dir[3 * 4 + 1] == comps[4].stride);
     CHECK(dir[3 * 4 + 2] == 8 * 64 + 64);
+
+    // The transposed copy: layer weights [in][out] at [out][in], all else unchanged.
+    std::vector<float> t = l.transposed_weights(buf);
+    REQUIRE(t.size() == buf.size());
+    std::uint64_t w = l.weight_offset(3, 1), b = l.bias_offset(3, 1);
+    CHECK(t[w + 5 * 64 + 7] == buf[w + 7 * 64 + 5]);
+    CHECK(t[w + 0 * 64 + 63] == buf[w + 63 * 64 + 0]);
+    CHECK(t[b + 9] == buf[b + 9]);
+    std::uint64_t w0 = l.weight_offset(1, 0);
+    CHECK(t[w0 + 10 * 8 + 3] == buf[w0 + 3 * 64 + 10]); // 8 inputs, 64 outputs
+    CHECK(t[l.grid_offset(4, 2) + 17] == buf[l.grid_offset(4, 2) + 17]);
 }
 
 TEST_CASE("model initialisation is seeded and portable", "[model]") {

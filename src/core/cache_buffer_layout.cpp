@@ -75,6 +75,23 @@ std::vector<float> CacheBufferLayout::gather_model(std::uint32_t model,
     return packed;
 }
 
+std::vector<float> CacheBufferLayout::transposed_weights(const std::vector<float>& buffer) const {
+    if (buffer.size() != total_)
+        throw Error(ErrorKind::InvalidArgument,
+                    "transposed_weights: size does not match the layout");
+    std::vector<float> out = buffer;
+    for (std::uint32_t m = 0; m < models_; ++m)
+        for (int l = 0; l < config_.layer_count(); ++l) {
+            std::size_t w = weight_offset(m, l);
+            std::size_t in = static_cast<std::size_t>(config_.layer_in(l));
+            std::size_t n = static_cast<std::size_t>(config_.layer_out(l));
+            for (std::size_t k = 0; k < in; ++k)
+                for (std::size_t j = 0; j < n; ++j)
+                    out[w + j * in + k] = buffer[w + k * n + j];
+        }
+    return out;
+}
+
 std::vector<std::uint32_t> CacheBufferLayout::directory() const {
     if (total_ > std::numeric_limits<std::uint32_t>::max())
         throw Error(ErrorKind::InvalidArgument, "cache buffer of " + std::to_string(total_) +

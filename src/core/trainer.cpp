@@ -82,6 +82,9 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
         };
         cl::Buffer bp(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, params.size() * 4,
                       params.data());
+        std::vector<float> transposed = layout.transposed_weights(params);
+        cl::Buffer bpt(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, params.size() * 4,
+                       transposed.data());
         cl::Buffer bm(ctx, CL_MEM_READ_WRITE, params.size() * 4);
         cl::Buffer bv(ctx, CL_MEM_READ_WRITE, params.size() * 4);
         cl::Buffer bg(ctx, CL_MEM_READ_WRITE, glayout.total_bytes());
@@ -93,28 +96,30 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
         cl::Buffer bloss(ctx, CL_MEM_WRITE_ONLY, losses.size() * 4);
 
         step_k.setArg(0, bp);
-        step_k.setArg(1, bdir);
-        step_k.setArg(2, bg);
-        step_k.setArg(3, bgdir);
-        step_k.setArg(4, bpool);
-        step_k.setArg(5, binfo);
-        step_k.setArg(6, bseed);
-        step_k.setArg(8, static_cast<cl_uint>(batch));
-        step_k.setArg(9, static_cast<float>(settings_.huber_beta));
-        step_k.setArg(10, take_centres);
-        step_k.setArg(11, take_near);
-        step_k.setArg(12, bloss);
+        step_k.setArg(1, bpt);
+        step_k.setArg(2, bdir);
+        step_k.setArg(3, bg);
+        step_k.setArg(4, bgdir);
+        step_k.setArg(5, bpool);
+        step_k.setArg(6, binfo);
+        step_k.setArg(7, bseed);
+        step_k.setArg(9, static_cast<cl_uint>(batch));
+        step_k.setArg(10, static_cast<float>(settings_.huber_beta));
+        step_k.setArg(11, take_centres);
+        step_k.setArg(12, take_near);
+        step_k.setArg(13, bloss);
         adam_k.setArg(0, bp);
-        adam_k.setArg(1, bm);
-        adam_k.setArg(2, bv);
-        adam_k.setArg(3, bg);
-        adam_k.setArg(4, bdir);
-        adam_k.setArg(5, bgdir);
-        adam_k.setArg(6, static_cast<cl_uint>(dir.size() / 3));
-        adam_k.setArg(7, static_cast<cl_uint>(G));
-        adam_k.setArg(9, static_cast<float>(settings_.adam.beta1));
-        adam_k.setArg(10, static_cast<float>(settings_.adam.beta2));
-        adam_k.setArg(11, static_cast<float>(settings_.adam.eps));
+        adam_k.setArg(1, bpt);
+        adam_k.setArg(2, bm);
+        adam_k.setArg(3, bv);
+        adam_k.setArg(4, bg);
+        adam_k.setArg(5, bdir);
+        adam_k.setArg(6, bgdir);
+        adam_k.setArg(7, static_cast<cl_uint>(dir.size() / 3));
+        adam_k.setArg(8, static_cast<cl_uint>(G));
+        adam_k.setArg(10, static_cast<float>(settings_.adam.beta1));
+        adam_k.setArg(11, static_cast<float>(settings_.adam.beta2));
+        adam_k.setArg(12, static_cast<float>(settings_.adam.eps));
         const std::size_t adam_local = 64;
         std::size_t adam_global = (params.size() + adam_local - 1) / adam_local * adam_local;
 
@@ -122,13 +127,13 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
         q.finish(); // uploads done: time the training loop only
         t0 = std::chrono::steady_clock::now();
         for (int t = 0; t < iters; ++t) {
-            step_k.setArg(7, static_cast<cl_uint>(t));
+            step_k.setArg(8, static_cast<cl_uint>(t));
             q.enqueueNDRangeKernel(step_k, cl::NullRange, cl::NDRange(kTrainChunks, G),
                                    cl::NDRange(1, 1));
             double lr = settings_.lr * std::pow(settings_.lr_decay, t / settings_.decay_every);
-            adam_k.setArg(8, static_cast<float>(lr));
-            adam_k.setArg(12, static_cast<float>(1 - std::pow(settings_.adam.beta1, t + 1)));
-            adam_k.setArg(13, static_cast<float>(1 - std::pow(settings_.adam.beta2, t + 1)));
+            adam_k.setArg(9, static_cast<float>(lr));
+            adam_k.setArg(13, static_cast<float>(1 - std::pow(settings_.adam.beta1, t + 1)));
+            adam_k.setArg(14, static_cast<float>(1 - std::pow(settings_.adam.beta2, t + 1)));
             q.enqueueNDRangeKernel(adam_k, cl::NullRange, cl::NDRange(adam_global),
                                    cl::NDRange(adam_local));
             bool last = t + 1 == iters;

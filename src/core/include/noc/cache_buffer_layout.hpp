@@ -42,6 +42,11 @@ class CacheBufferLayout {
                        std::vector<float>& buffer) const;
     std::vector<float> gather_model(std::uint32_t model, const std::vector<float>& buffer) const;
 
+    // A copy of `buffer` in which every layer's weight block [in][out] is stored transposed,
+    // [out][in] (biases and grids unchanged): the training backward pass reads it to form
+    // d(loss)/d(input) with vector sums over the outputs.
+    std::vector<float> transposed_weights(const std::vector<float>& buffer) const;
+
     // The directory as kernels take it: offset, stride and size (floats) of each component.
     // Throws InvalidArgument past 2^32 floats: callers split larger groups.
     std::vector<std::uint32_t> directory() const;
