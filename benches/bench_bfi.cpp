@@ -18,29 +18,6 @@
 
 using namespace noc;
 
-namespace {
-
-double peak_gflops(Runtime& rt) {
-    cl::Kernel k = rt.kernel({"peak_flops.cl"}, "peak_fma");
-    const std::size_t items = 4096;
-    const cl_uint iters = 20000;
-    cl::Buffer out(rt.context(), CL_MEM_WRITE_ONLY, items * 4);
-    k.setArg(0, iters);
-    k.setArg(1, 0.999f);
-    k.setArg(2, 1e-3f);
-    k.setArg(3, out);
-    std::vector<double> t;
-    for (int r = 0; r < 4; ++r) {
-        double a = bench::now_s();
-        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(items), cl::NDRange(16));
-        rt.queue().finish();
-        if (r > 0) t.push_back(bench::now_s() - a);
-    }
-    return double(items) * iters * 256 / bench::median(t) / 1e9;
-}
-
-} // namespace
-
 int main(int argc, char** argv) {
     std::string device, backend_name, sizes = "500,5000,50000";
     int repeats = 3;
@@ -74,7 +51,7 @@ int main(int argc, char** argv) {
         for (int l = 0; l < config.layer_count(); ++l)
             macs += double(config.layer_in(l)) * config.layer_out(l);
         double flop_per_texel = 2 * macs + 2.0 * config.levels * config.features * 4;
-        double peak = peak_gflops(rt);
+        double peak = bench::fma_peak_gflops(rt);
         BfiOptions opt = default_bfi_options(rt.info());
         std::printf("batch-fused inference, model: %s\n", config.describe().c_str());
         std::printf(

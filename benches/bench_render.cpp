@@ -1,7 +1,8 @@
 // The real-time scene (the paper's Table 2): 500, 5,000 and 50,000 glyph instances in a
 // 1920×1080 frame, on-screen sizes log-uniform in [8, 64] px with random rotations and depths.
 // Prints the warm-up (BFI of the textures), frame times (median, min, max over the frames)
-// and FPS, the binning vs shading split, pixels shaded per second and bytes moved.
+// and FPS, the binning vs shading split, pixels shaded per second and bytes moved — beside the
+// device's measured limits (FMA peak, copy bandwidth), so each row says how far it is from them.
 //
 //   bench_render [--device D] [--frames 50] [--counts 500,5000,50000] [--min-size 8]
 //                [--max-size 64] [--pack FILE.nocpack]
@@ -19,6 +20,12 @@
 #include <sstream>
 
 using namespace noc;
+
+namespace {
+// Arithmetic per pixel an instance covers in shade_span: transform to texture space 8,
+// bilinear 13, opacity 5, premultiplied "over" 12 (the inside test and gathers not counted).
+constexpr double kFlopPerTest = 38;
+} // namespace
 
 int main(int argc, char** argv) {
     std::string device, counts = "500,5000,50000";
@@ -66,10 +73,15 @@ int main(int argc, char** argv) {
         std::printf("device: %s (%s); pool %s, frame %s; %d frames per row\n",
                     rt.info().name.c_str(), rt.info().platform.c_str(), pool_backend_name(pb),
                     fb == FrameBackend::Image ? "image2d" : "buffer", frames);
-        std::printf("warm-up: batch-fused inference of %u textures: %.2f ms\n\n", T, warm * 1e3);
+        std::printf("warm-up: batch-fused inference of %u textures: %.2f ms\n", T, warm * 1e3);
+        const double peak = bench::fma_peak_gflops(rt), bandwidth = bench::copy_bandwidth_gbs(rt);
+        std::printf("device limits, measured here: FMA peak %.1f GFLOP/s (8 float16 chains per "
+                    "work-item), copy bandwidth %.1f GB/s (read + write, 256 MiB arrays)\n\n",
+                    peak, bandwidth);
         std::printf("| instances | frame ms (median) | min | max | FPS | binning | shading | "
-                    "pairs | covered px | Mpx shaded/s | MB moved/frame |\n");
-        std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+                    "pairs | covered px | Mpx shaded/s | MB moved/frame | GB/s | %% of bandwidth | "
+                    "GFLOP/s (est.) | %% of peak |\n");
+        std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         std::stringstream ss(counts);
         std::string tok;
         while (std::getline(ss, tok, ',')) {
@@ -96,12 +108,16 @@ int main(int argc, char** argv) {
             // Bytes: frame writes, per-pixel list reads, instance data, texel reads (4 per px).
             double bytes = 1920.0 * 1080 * 4 + double(pairs) * kRasterTile * kRasterTile * 4 +
                            covered * 16 + double(s.instances) * 52;
+            // FLOP: each covered pixel of each instance takes the inverse transform, bilinear
+            // sample, opacity and "over" (kFlopPerTest, counted in shade_span's body).
+            double gbs = bytes / fm / 1e9, gflops = covered * kFlopPerTest / sm / 1e9;
             std::printf("| %u | %.2f | %.2f | %.2f | %.1f | %.0f%% | %.0f%% | %llu | %.1fM | %.0f "
-                        "| %.0f |\n",
+                        "| %.0f | %.2f | %.1f%% | %.1f | %.1f%% |\n",
                         s.instances, fm * 1e3, bench::minimum(ft) * 1e3, bench::maximum(ft) * 1e3,
                         1 / fm, 100 * bm / (bm + sm), 100 * sm / (bm + sm),
                         static_cast<unsigned long long>(pairs), covered / 1e6,
-                        1920.0 * 1080 / sm / 1e6, bytes / 1e6);
+                        1920.0 * 1080 / sm / 1e6, bytes / 1e6, gbs, 100 * gbs / bandwidth, gflops,
+                        100 * gflops / peak);
             std::fflush(stdout);
         }
         return 0;

@@ -15,6 +15,43 @@ double maximum(const std::vector<double>& v) {
     return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
 }
 
+double fma_peak_gflops(Runtime& rt) {
+    cl::Kernel k = rt.kernel({"device_limits.cl"}, "peak_fma");
+    const std::size_t items = 4096;
+    const cl_uint iters = 20000;
+    cl::Buffer out(rt.context(), CL_MEM_WRITE_ONLY, items * 4);
+    k.setArg(0, iters);
+    k.setArg(1, 0.999f);
+    k.setArg(2, 1e-3f);
+    k.setArg(3, out);
+    std::vector<double> t;
+    for (int r = 0; r < 4; ++r) {
+        double a = now_s();
+        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(items), cl::NDRange(16));
+        rt.queue().finish();
+        if (r > 0) t.push_back(now_s() - a);
+    }
+    return double(items) * iters * 256 / median(t) / 1e9;
+}
+
+double copy_bandwidth_gbs(Runtime& rt, std::size_t mib) {
+    cl::Kernel k = rt.kernel({"device_limits.cl"}, "copy_stream");
+    const std::size_t bytes = mib << 20, items = bytes / 64;
+    cl::Buffer src(rt.context(), CL_MEM_READ_WRITE, bytes),
+        dst(rt.context(), CL_MEM_READ_WRITE, bytes);
+    rt.queue().enqueueFillBuffer(src, 1.0f, 0, bytes);
+    k.setArg(0, src);
+    k.setArg(1, dst);
+    std::vector<double> t;
+    for (int r = 0; r < 5; ++r) {
+        double a = now_s();
+        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(items), cl::NDRange(64));
+        rt.queue().finish();
+        if (r > 0) t.push_back(now_s() - a);
+    }
+    return 2.0 * double(bytes) / median(t) / 1e9;
+}
+
 std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file) {
     FontFace font(std::string(NOC_FONT_DIR) + "/" + font_file);
     std::vector<PreparedGlyph> glyphs;
@@ -26,7 +63,8 @@ std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file) {
 
 std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<PreparedGlyph>& glyphs, int size) {
     std::vector<const PreparedShape*> shapes;
-    for (const PreparedGlyph& g : glyphs) shapes.push_back(&g.shape);
+    for (const PreparedGlyph& g : glyphs)
+        shapes.push_back(&g.shape);
     SdfSampler sampler(rt);
     return sampler.sample_grids(sampler.upload(shapes), size);
 }

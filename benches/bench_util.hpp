@@ -19,6 +19,12 @@ double median(std::vector<double> v);
 double minimum(const std::vector<double>& v);
 double maximum(const std::vector<double>& v);
 
+// The device's measured limits (kernels/device_limits.cl): FMA throughput with 8 independent
+// float16 chains per work-item, and streaming copy bandwidth (bytes read + written per second)
+// over arrays of `mib` MiB each. Medians of a few launches after a warm-up.
+double fma_peak_gflops(Runtime& rt);
+double copy_bandwidth_gbs(Runtime& rt, std::size_t mib = 256);
+
 // A-Z a-z 0-9 of one data-set font (a file name in fonts/), prepared for the SDF kernels.
 std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file);
 // Their exact size×size grids (masks, targets), one launch.

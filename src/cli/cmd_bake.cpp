@@ -12,6 +12,7 @@
 #include "noc/trainer.hpp"
 #include "progress.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -21,7 +22,7 @@ namespace noc::cli {
 int cmd_bake(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--chars", "-o", "--out", "--iterations", "--batch", "--seed", "--device", "--face",
-               "--group", "--lr"},
+               "--group", "--lr", "--mix"},
               {"--no-error-report"});
     if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
@@ -33,6 +34,16 @@ int cmd_bake(int argc, char** argv) {
     ts.batch = static_cast<int>(args.get_int("--batch", ts.batch, 32, 1 << 24));
     ts.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
     if (args.has("--lr")) ts.lr = std::atof(args.get("--lr").c_str());
+    if (args.has("--mix")) {
+        // CENTRES,NEAR,BAND percentages of each batch (the band takes the rest).
+        double c = -1, n = -1, b = -1;
+        char tail = 0;
+        if (std::sscanf(args.get("--mix").c_str(), "%lf,%lf,%lf%c", &c, &n, &b, &tail) != 3 ||
+            c < 0 || n < 0 || b < 0 || std::fabs(c + n + b - 100) > 1e-6)
+            Args::fail("noc bake: --mix wants CENTRES,NEAR,BAND percentages summing to 100");
+        ts.frac_centres = c / 100;
+        ts.frac_near = n / 100;
+    }
     ts.validate();
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
     int group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));

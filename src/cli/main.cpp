@@ -18,7 +18,7 @@ const char* kUsage =
     "  sdf FONT... --chars CHARS --out DIR [--size 64] [--render 512] [--face N] [--device D]\n"
     "                                exact SDF textures (and renders) of glyphs\n"
     "  bake FONT --chars CHARS -o FILE.nocpack [--iterations 3000] [--batch 16384] [--seed N]\n"
-    "       [--group N] [--face N] [--device D]\n"
+    "       [--group N] [--face N] [--lr X] [--mix C,N,B] [--device D]\n"
     "                                train one neural outline cache per glyph into a pack\n"
     "  info FILE.nocpack [--glyphs]  what a pack holds\n"
     "  infer FILE.nocpack --out DIR [--device D]\n"

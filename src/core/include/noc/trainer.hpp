@@ -22,8 +22,8 @@ struct TrainSettings {
     AdamSettings adam;
     double huber_beta = 1.0; // smooth L1 beta (PyTorch's default)
     std::uint64_t seed = 1;
-    double frac_centres = 0.5; // of each batch, from the band texel centres
-    double frac_near = 0.25;   // from the near-outline section; the rest from the band
+    double frac_centres = 0.85; // of each batch, from the band texel centres
+    double frac_near = 0.10;    // from the near-outline section; the rest from the band
     PoolSettings pool;
     int report_every = 100; // steps between progress reports (each one syncs)
     void validate() const;

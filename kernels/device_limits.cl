@@ -1,3 +1,4 @@
+// Microbenchmarks of the device limits the benchmarks compare themselves with.
 // Measures the device's FMA throughput: 8 independent float16 FMA chains per work-item
 // (the shape that vectorises on PoCL), `iters` steps each. 256 FLOP per step.
 __kernel void peak_fma(uint iters, float a, float b, __global float* out) {
@@ -16,4 +17,11 @@ __kernel void peak_fma(uint iters, float a, float b, __global float* out) {
     }
     float16 s = c0 + c1 + c2 + c3 + c4 + c5 + c6 + c7;
     out[get_global_id(0)] = s.s0 + s.s1 + s.sf;
+}
+
+// Measures streaming bandwidth: one float16 (64 bytes) read and written per work-item, no loop,
+// so it is coalesced on GPUs and vectorised across work-items on PoCL.
+__kernel void copy_stream(__global const float16* src, __global float16* dst) {
+    size_t j = get_global_id(0);
+    dst[j] = src[j];
 }
