@@ -134,31 +134,40 @@ __attribute__((always_inline)) float noc_hsum16(float16 v) {
 #define NOC_DEFINE_MLP_FORWARD(NAME, SPACE)                                                        \
     __attribute__((always_inline)) void NAME(SPACE const float* Wbase, const uint* off,            \
                                              const float* x, float* act, float* out) {             \
+        _Pragma("unroll")                                                                          \
         for (int l = 0; l < NOC_HIDDEN_LAYERS; ++l) {                                              \
             int in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;                                             \
             const float* a = l == 0 ? x : act + (l - 1) * NOC_TILE * NOC_HIDDEN;                   \
             SPACE const float* W = Wbase + off[l];                                                 \
             SPACE const float* B = W + in * NOC_HIDDEN;                                            \
             float16 acc[NOC_TILE][NOC_NV];                                                         \
+            _Pragma("unroll")                                                                      \
             for (int v = 0; v < NOC_NV; ++v) {                                                     \
                 float16 b = vload16(v, B);                                                         \
+                _Pragma("unroll")                                                                  \
                 for (int t = 0; t < NOC_TILE; ++t) acc[t][v] = b;                                  \
             }                                                                                      \
             for (int k = 0; k < in; ++k)                                                           \
+                _Pragma("unroll")                                                                  \
                 for (int v = 0; v < NOC_NV; ++v) {                                                 \
                     float16 w = vload16(v, W + k * NOC_HIDDEN);                                    \
+                    _Pragma("unroll")                                                              \
                     for (int t = 0; t < NOC_TILE; ++t)                                             \
                         acc[t][v] = fma((float16)(a[t * in + k]), w, acc[t][v]);                   \
                 }                                                                                  \
             float* o = act + l * NOC_TILE * NOC_HIDDEN;                                            \
+            _Pragma("unroll")                                                                      \
             for (int t = 0; t < NOC_TILE; ++t)                                                     \
+                _Pragma("unroll")                                                                  \
                 for (int v = 0; v < NOC_NV; ++v)                                                   \
                     vstore16(fmax(acc[t][v], (float16)(0.0f)), v, o + t * NOC_HIDDEN);             \
         }                                                                                          \
         SPACE const float* W = Wbase + off[NOC_HIDDEN_LAYERS];                                     \
         const float* a = act + (NOC_HIDDEN_LAYERS - 1) * NOC_TILE * NOC_HIDDEN;                    \
+        _Pragma("unroll")                                                                          \
         for (int t = 0; t < NOC_TILE; ++t) {                                                       \
             float16 s = (float16)(0.0f);                                                           \
+            _Pragma("unroll")                                                                      \
             for (int v = 0; v < NOC_NV; ++v)                                                       \
                 s = fma(vload16(v, a + t * NOC_HIDDEN), vload16(v, W), s);                         \
             out[t] = noc_hsum16(s) + W[NOC_HIDDEN];                                                \
@@ -203,10 +212,13 @@ __attribute__((always_inline)) void noc_mlp_backward(__global const float* P,
         __global float* GW = Gr + noc_block(gdir, c, gmodel);
         const float* a = act + (NOC_HIDDEN_LAYERS - 1) * NOC_TILE * NOC_HIDDEN;
         float db = 0.0f;
+        #pragma unroll
         for (int t = 0; t < NOC_TILE; ++t) db += dout[t];
+        #pragma unroll
         for (int v = 0; v < NOC_NV; ++v) {
             float16 w = vload16(v, W);
             float16 g = vload16(v, GW);
+            #pragma unroll
             for (int t = 0; t < NOC_TILE; ++t) {
                 float16 at = vload16(v, a + t * NOC_HIDDEN);
                 g = fma((float16)(dout[t]), at, g);
@@ -216,21 +228,26 @@ __attribute__((always_inline)) void noc_mlp_backward(__global const float* P,
         }
         GW[NOC_HIDDEN] += db;
     }
+#pragma unroll
     for (int l = NOC_HIDDEN_LAYERS - 1; l >= 0; --l) {
         int in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
         const float* a = l == 0 ? x : act + (l - 1) * NOC_TILE * NOC_HIDDEN;
         int c = NOC_LEVELS + l;
         __global float* GW = Gr + noc_block(gdir, c, gmodel);
         __global float* GB = GW + in * NOC_HIDDEN;
+        #pragma unroll
         for (int v = 0; v < NOC_NV; ++v) {
             float16 g = vload16(v, GB);
+            #pragma unroll
             for (int t = 0; t < NOC_TILE; ++t) g += d[t][v];
             vstore16(g, v, GB);
         }
         // Weight gradients: GW[k][:] += sum_t a[t][k] * d[t][:].
         for (int k = 0; k < in; ++k)
+            #pragma unroll
             for (int v = 0; v < NOC_NV; ++v) {
                 float16 g = vload16(v, GW + k * NOC_HIDDEN);
+                #pragma unroll
                 for (int t = 0; t < NOC_TILE; ++t) g = fma((float16)(a[t * in + k]), d[t][v], g);
                 vstore16(g, v, GW + k * NOC_HIDDEN);
             }
@@ -239,28 +256,40 @@ __attribute__((always_inline)) void noc_mlp_backward(__global const float* P,
             __global const float* W = P + noc_block(dir, c, model);
             for (int k = 0; k < in; ++k) {
                 float16 dxv[NOC_TILE];
+                #pragma unroll
                 for (int t = 0; t < NOC_TILE; ++t) dxv[t] = (float16)(0.0f);
+                #pragma unroll
                 for (int v = 0; v < NOC_NV; ++v) {
                     float16 w = vload16(v, W + k * NOC_HIDDEN);
+                    #pragma unroll
                     for (int t = 0; t < NOC_TILE; ++t) dxv[t] = fma(w, d[t][v], dxv[t]);
                 }
+                #pragma unroll
                 for (int t = 0; t < NOC_TILE; ++t) dx[t * in + k] = noc_hsum16(dxv[t]);
             }
         } else {
             // Hidden input: dx[t][:] = sum_j d[t][j] * WT[j][:], with WT [out][in].
             __global const float* WT = PT + noc_block(dir, c, model);
+            #pragma unroll
             for (int t = 0; t < NOC_TILE; ++t)
+                #pragma unroll
                 for (int v = 0; v < NOC_NV; ++v) vstore16(d[t][v], v, scratch + t * NOC_HIDDEN);
             float16 s[NOC_TILE][NOC_NV];
+            #pragma unroll
             for (int t = 0; t < NOC_TILE; ++t)
+                #pragma unroll
                 for (int v = 0; v < NOC_NV; ++v) s[t][v] = (float16)(0.0f);
             for (int j = 0; j < NOC_HIDDEN; ++j)
+                #pragma unroll
                 for (int v = 0; v < NOC_NV; ++v) {
                     float16 w = vload16(v, WT + j * NOC_HIDDEN);
+                    #pragma unroll
                     for (int t = 0; t < NOC_TILE; ++t)
                         s[t][v] = fma((float16)(scratch[t * NOC_HIDDEN + j]), w, s[t][v]);
                 }
+            #pragma unroll
             for (int t = 0; t < NOC_TILE; ++t)
+                #pragma unroll
                 for (int v = 0; v < NOC_NV; ++v) {
                     float16 av = vload16(v, a + t * NOC_HIDDEN);
                     d[t][v] = select((float16)(0.0f), s[t][v], isgreater(av, (float16)(0.0f)));
