@@ -15,6 +15,21 @@ double maximum(const std::vector<double>& v) {
     return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
 }
 
+namespace {
+// Median seconds of `runs` launches of k after one warm-up launch.
+double median_launch_s(Runtime& rt, cl::Kernel& k, std::size_t global, std::size_t local,
+                       int runs) {
+    std::vector<double> t;
+    for (int r = 0; r <= runs; ++r) {
+        double a = now_s();
+        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local));
+        rt.queue().finish();
+        if (r > 0) t.push_back(now_s() - a);
+    }
+    return median(t);
+}
+} // namespace
+
 double fma_peak_gflops(Runtime& rt) {
     cl::Kernel k = rt.kernel({"device_limits.cl"}, "peak_fma");
     const std::size_t items = 4096;
@@ -24,14 +39,7 @@ double fma_peak_gflops(Runtime& rt) {
     k.setArg(1, 0.999f);
     k.setArg(2, 1e-3f);
     k.setArg(3, out);
-    std::vector<double> t;
-    for (int r = 0; r < 4; ++r) {
-        double a = now_s();
-        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(items), cl::NDRange(16));
-        rt.queue().finish();
-        if (r > 0) t.push_back(now_s() - a);
-    }
-    return double(items) * iters * 256 / median(t) / 1e9;
+    return double(items) * iters * 256 / median_launch_s(rt, k, items, 16, 3) / 1e9;
 }
 
 double copy_bandwidth_gbs(Runtime& rt, std::size_t mib) {
@@ -42,14 +50,7 @@ double copy_bandwidth_gbs(Runtime& rt, std::size_t mib) {
     rt.queue().enqueueFillBuffer(src, 1.0f, 0, bytes);
     k.setArg(0, src);
     k.setArg(1, dst);
-    std::vector<double> t;
-    for (int r = 0; r < 5; ++r) {
-        double a = now_s();
-        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(items), cl::NDRange(64));
-        rt.queue().finish();
-        if (r > 0) t.push_back(now_s() - a);
-    }
-    return 2.0 * double(bytes) / median(t) / 1e9;
+    return 2.0 * double(bytes) / median_launch_s(rt, k, items, 64, 4) / 1e9;
 }
 
 std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file) {

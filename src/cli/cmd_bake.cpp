@@ -22,7 +22,7 @@ namespace noc::cli {
 int cmd_bake(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--chars", "-o", "--out", "--iterations", "--batch", "--seed", "--device", "--face",
-               "--group", "--lr", "--mix"},
+               "--group", "--lr", "--mix", "--near-offset"},
               {"--no-error-report"});
     if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
@@ -43,6 +43,11 @@ int cmd_bake(int argc, char** argv) {
             Args::fail("noc bake: --mix wants CENTRES,NEAR,BAND percentages summing to 100");
         ts.frac_centres = c / 100;
         ts.frac_near = n / 100;
+    }
+    if (args.has("--near-offset")) {
+        ts.pool.near_offset = std::atof(args.get("--near-offset").c_str());
+        if (!(ts.pool.near_offset > 0 && ts.pool.near_offset <= 64))
+            Args::fail("noc bake: --near-offset wants texels in (0, 64]");
     }
     ts.validate();
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));

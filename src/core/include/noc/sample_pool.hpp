@@ -16,7 +16,7 @@ namespace noc {
 struct PoolSettings {
     int near = 32768;         // per glyph
     int band = 16384;         // per glyph
-    double near_offset = 1.5; // texels
+    double near_offset = 0.1; // texels
 };
 
 struct SamplePool {
