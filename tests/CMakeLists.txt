@@ -52,7 +52,7 @@ add_test(NAME cli.bake_info_infer COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-bake -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bake.cmake)
 add_test(NAME cli.eval_files COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/EBGaramond-Regular.ttf
-  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-eval -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval.cmake)
+  -DFONT2=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-eval -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_eval.cmake)
 set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph cli.sdf_writes_files
   cli.bake_info_infer cli.eval_files
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")

@@ -14,13 +14,17 @@ namespace noc::cli {
 
 class Args {
   public:
-    // `with_value`: options that take a value; `flags`: options that do not.
+    // `with_value`: options that take a value; `flags`: options that do not; `lists`: options
+    // of `with_value` that also take the arguments after their value up to the next option,
+    // so shell globs work (`--packs out/*.nocpack`).
     Args(int argc, char** argv, int first, const std::set<std::string>& with_value,
-         const std::set<std::string>& flags) {
+         const std::set<std::string>& flags, const std::set<std::string>& lists = {}) {
+        auto is_option = [](const std::string& a) {
+            return a.size() > 1 && a[0] == '-' && !std::isdigit((unsigned char)a[1]);
+        };
         for (int i = first; i < argc; ++i) {
             std::string a = argv[i];
-            if (a.size() > 1 && a[0] == '-' &&
-                !(a.size() > 1 && std::isdigit((unsigned char)a[1]))) {
+            if (is_option(a)) {
                 std::string name = a, value;
                 bool has_value = false;
                 auto eq = a.find('=');
@@ -38,6 +42,9 @@ class Args {
                         value = argv[++i];
                     }
                     values_[name].push_back(value);
+                    if (lists.count(name))
+                        while (i + 1 < argc && !is_option(argv[i + 1]))
+                            values_[name].push_back(argv[++i]);
                 } else {
                     fail("unknown option " + name);
                 }

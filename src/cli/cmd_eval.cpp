@@ -70,10 +70,10 @@ int cmd_eval(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--fonts", "--packs", "--chars", "--out", "--iterations", "--batch", "--seed",
                "--infer-size", "--device", "--backend", "--word"},
-              {});
+              {}, {"--fonts", "--packs"});
     std::vector<std::string> fonts = args.all("--fonts");
     for (const std::string& p : args.positional())
-        fonts.push_back(p); // shell-expanded globs
+        fonts.push_back(p);
     if (fonts.empty())
         Args::fail("noc eval: --fonts FONT... is required (the outlines are the references)");
     if (!args.has("--out")) Args::fail("noc eval: --out DIR is required");

@@ -178,7 +178,7 @@ int cmd_scene(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--packs", "--instances", "--seed", "--min-size", "--max-size", "--width",
                "--height", "-o", "--out", "--device", "--backend", "--frames"},
-              {"--no-rotation"});
+              {"--no-rotation"}, {"--packs"});
     std::vector<std::string> packs = args.all("--packs");
     for (const std::string& p : args.positional())
         packs.push_back(p);
