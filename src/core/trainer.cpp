@@ -95,31 +95,15 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                    binfo = ro(pool.info), bseed = ro(seed32);
         cl::Buffer bloss(ctx, CL_MEM_WRITE_ONLY, losses.size() * 4);
 
-        step_k.setArg(0, bp);
-        step_k.setArg(1, bpt);
-        step_k.setArg(2, bdir);
-        step_k.setArg(3, bg);
-        step_k.setArg(4, bgdir);
-        step_k.setArg(5, bpool);
-        step_k.setArg(6, binfo);
-        step_k.setArg(7, bseed);
-        step_k.setArg(9, static_cast<cl_uint>(batch));
-        step_k.setArg(10, static_cast<float>(settings_.huber_beta));
-        step_k.setArg(11, take_centres);
-        step_k.setArg(12, take_near);
-        step_k.setArg(13, bloss);
-        adam_k.setArg(0, bp);
-        adam_k.setArg(1, bpt);
-        adam_k.setArg(2, bm);
-        adam_k.setArg(3, bv);
-        adam_k.setArg(4, bg);
-        adam_k.setArg(5, bdir);
-        adam_k.setArg(6, bgdir);
-        adam_k.setArg(7, static_cast<cl_uint>(dir.size() / 3));
-        adam_k.setArg(8, static_cast<cl_uint>(G));
-        adam_k.setArg(10, static_cast<float>(settings_.adam.beta1));
-        adam_k.setArg(11, static_cast<float>(settings_.adam.beta2));
-        adam_k.setArg(12, static_cast<float>(settings_.adam.eps));
+        // Argument 8 of train_step (the step) and 9, 13, 14 of adam_step change every step.
+        set_kernel_args(step_k, 0, bp, bpt, bdir, bg, bgdir, bpool, binfo, bseed);
+        set_kernel_args(step_k, 9, static_cast<cl_uint>(batch),
+                        static_cast<float>(settings_.huber_beta), take_centres, take_near, bloss);
+        set_kernel_args(adam_k, 0, bp, bpt, bm, bv, bg, bdir, bgdir,
+                        static_cast<cl_uint>(dir.size() / 3), static_cast<cl_uint>(G));
+        set_kernel_args(adam_k, 10, static_cast<float>(settings_.adam.beta1),
+                        static_cast<float>(settings_.adam.beta2),
+                        static_cast<float>(settings_.adam.eps));
         const std::size_t adam_local = 64;
         std::size_t adam_global = (params.size() + adam_local - 1) / adam_local * adam_local;
 

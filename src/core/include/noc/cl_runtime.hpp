@@ -68,6 +68,13 @@ class Runtime {
     std::shared_ptr<State> state_;
 };
 
+// Sets consecutive kernel arguments first, first + 1, ... to `args`, in order.
+template <typename... Args>
+void set_kernel_args(cl::Kernel& kernel, cl_uint first, const Args&... args) {
+    cl_uint i = first;
+    (kernel.setArg(i++, args), ...);
+}
+
 // Converts a cl::Error (thrown by the C++ bindings) into noc::Error with the call and the
 // error's name, adding `context` (what noc was doing).
 [[noreturn]] void rethrow_cl(const cl::Error& e, const std::string& context);
