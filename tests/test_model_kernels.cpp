@@ -67,6 +67,14 @@ ModelConfig hashed_config() {
     return c;
 }
 
+// A narrower, deeper MLP: two float16 vectors per layer and two hidden-to-hidden layers.
+ModelConfig deep_config() {
+    ModelConfig c;
+    c.hidden = 32;
+    c.hidden_layers = 3;
+    return c;
+}
+
 // Three features per level: the kernels' generic (non-float2) encoding path.
 ModelConfig wide_config() {
     ModelConfig c;
@@ -132,55 +140,56 @@ TEST_CASE("encoding backward kernel scatters like the reference", "[model][kerne
 }
 
 TEST_CASE("MLP forward and backward kernels match the reference", "[model][kernel]") {
-    ModelConfig c;
-    Fixture f(c);
-    const int tiles = 16, n = tiles * kModelTile;
-    SplitMix64 r(8);
-    std::vector<float> x(std::size_t(n) * c.inputs()), dy(n);
-    for (float& v : x)
-        v = static_cast<float>(2 * r.uniform() - 1);
-    for (float& v : dy)
-        v = static_cast<float>(2 * r.uniform() - 1);
-    cl::Buffer bp = f.buffer(f.params), bd = f.buffer(f.layout.directory()), bx = f.buffer(x),
-               bdy = f.buffer(dy);
-    cl::Context ctx = test::runtime().context();
-    cl::Buffer by(ctx, CL_MEM_WRITE_ONLY, n * 4), bdx(ctx, CL_MEM_WRITE_ONLY, x.size() * 4);
-    cl::Kernel fk(f.program, "test_mlp_forward");
-    fk.setArg(0, bp), fk.setArg(1, bd), fk.setArg(2, cl_uint(1)), fk.setArg(3, bx),
-        fk.setArg(4, by);
-    test::runtime().queue().enqueueNDRangeKernel(fk, cl::NullRange, cl::NDRange(tiles),
-                                                 cl::NDRange(1));
-    std::vector<float> y = f.read<float>(by, n);
+    for (ModelConfig c : {ModelConfig{}, deep_config()}) {
+        Fixture f(c);
+        const int tiles = 16, n = tiles * kModelTile;
+        SplitMix64 r(8);
+        std::vector<float> x(std::size_t(n) * c.inputs()), dy(n);
+        for (float& v : x)
+            v = static_cast<float>(2 * r.uniform() - 1);
+        for (float& v : dy)
+            v = static_cast<float>(2 * r.uniform() - 1);
+        cl::Buffer bp = f.buffer(f.params), bd = f.buffer(f.layout.directory()), bx = f.buffer(x),
+                   bdy = f.buffer(dy);
+        cl::Context ctx = test::runtime().context();
+        cl::Buffer by(ctx, CL_MEM_WRITE_ONLY, n * 4), bdx(ctx, CL_MEM_WRITE_ONLY, x.size() * 4);
+        cl::Kernel fk(f.program, "test_mlp_forward");
+        fk.setArg(0, bp), fk.setArg(1, bd), fk.setArg(2, cl_uint(1)), fk.setArg(3, bx),
+            fk.setArg(4, by);
+        test::runtime().queue().enqueueNDRangeKernel(fk, cl::NullRange, cl::NDRange(tiles),
+                                                     cl::NDRange(1));
+        std::vector<float> y = f.read<float>(by, n);
 
-    CacheBufferLayout g1(c, 1);
-    std::vector<float> zero(g1.total_floats(), 0.0f);
-    cl::Buffer bg = f.buffer(zero, CL_MEM_READ_WRITE), bgd = f.buffer(g1.directory());
-    cl::Kernel bk(f.program, "test_mlp_backward");
-    cl::Buffer bpt = f.buffer(f.layout.transposed_weights(f.params));
-    bk.setArg(0, bp), bk.setArg(1, bpt), bk.setArg(2, bd), bk.setArg(3, cl_uint(1)),
-        bk.setArg(4, bg), bk.setArg(5, bgd), bk.setArg(6, bx), bk.setArg(7, bdy),
-        bk.setArg(8, cl_uint(tiles)), bk.setArg(9, bdx);
-    test::runtime().queue().enqueueNDRangeKernel(bk, cl::NullRange, cl::NDRange(1));
-    std::vector<float> dx = f.read<float>(bdx, x.size());
-    std::vector<float> grad = g1.gather_model(0, f.read<float>(bg, g1.total_floats()));
+        CacheBufferLayout g1(c, 1);
+        std::vector<float> zero(g1.total_floats(), 0.0f);
+        cl::Buffer bg = f.buffer(zero, CL_MEM_READ_WRITE), bgd = f.buffer(g1.directory());
+        cl::Kernel bk(f.program, "test_mlp_backward");
+        cl::Buffer bpt = f.buffer(f.layout.transposed_weights(f.params));
+        bk.setArg(0, bp), bk.setArg(1, bpt), bk.setArg(2, bd), bk.setArg(3, cl_uint(1)),
+            bk.setArg(4, bg), bk.setArg(5, bgd), bk.setArg(6, bx), bk.setArg(7, bdy),
+            bk.setArg(8, cl_uint(tiles)), bk.setArg(9, bdx);
+        test::runtime().queue().enqueueNDRangeKernel(bk, cl::NullRange, cl::NDRange(1));
+        std::vector<float> dx = f.read<float>(bdx, x.size());
+        std::vector<float> grad = g1.gather_model(0, f.read<float>(bg, g1.total_floats()));
 
-    std::vector<double> want(c.total_params(), 0.0);
-    double wf = 0, wdx = 0;
-    for (int i = 0; i < n; ++i) {
-        std::vector<double> xi(x.begin() + i * c.inputs(), x.begin() + (i + 1) * c.inputs());
-        MlpTrace tr;
-        double out = ref_mlp_forward(c, f.model, xi, &tr);
-        wf = std::max(wf, rel(y[i], out));
-        std::vector<double> d = ref_mlp_backward(c, f.model, xi, tr, dy[i], want);
-        for (int k = 0; k < c.inputs(); ++k)
-            wdx = std::max(wdx, rel(dx[std::size_t(i) * c.inputs() + k], d[k]));
+        std::vector<double> want(c.total_params(), 0.0);
+        double wf = 0, wdx = 0;
+        for (int i = 0; i < n; ++i) {
+            std::vector<double> xi(x.begin() + i * c.inputs(), x.begin() + (i + 1) * c.inputs());
+            MlpTrace tr;
+            double out = ref_mlp_forward(c, f.model, xi, &tr);
+            wf = std::max(wf, rel(y[i], out));
+            std::vector<double> d = ref_mlp_backward(c, f.model, xi, tr, dy[i], want);
+            for (int k = 0; k < c.inputs(); ++k)
+                wdx = std::max(wdx, rel(dx[std::size_t(i) * c.inputs() + k], d[k]));
+        }
+        double wg = 0;
+        for (std::size_t i = packed_layer_offset(c, 0); i < c.total_params(); ++i)
+            wg = std::max(wg, rel(grad[i], want[i]));
+        CHECK(wf <= 1e-5);
+        CHECK(wdx <= 1e-5);
+        CHECK(wg <= 1e-5);
     }
-    double wg = 0;
-    for (std::size_t i = packed_layer_offset(c, 0); i < c.total_params(); ++i)
-        wg = std::max(wg, rel(grad[i], want[i]));
-    CHECK(wf <= 1e-5);
-    CHECK(wdx <= 1e-5);
-    CHECK(wg <= 1e-5);
 }
 
 TEST_CASE("reference backward pass matches central finite differences", "[model][gradient]") {
@@ -267,83 +276,85 @@ TEST_CASE("smooth L1 kernel matches the reference", "[model][kernel]") {
 }
 
 TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
-    ModelConfig c;
-    const std::uint32_t G = 3;
-    CacheBufferLayout layout(c, G), glayout(c, G * kTrainChunks);
-    SplitMix64 r(21);
-    std::vector<float> P(layout.total_floats(), 0.0f), M(P.size(), 0.0f), V(P.size(), 0.0f);
-    std::vector<float> Gr(glayout.total_floats(), 0.0f);
-    std::vector<std::vector<float>> p(G), m(G), v(G);
-    std::vector<std::vector<double>> grad(G);
-    for (std::uint32_t g = 0; g < G; ++g) {
-        p[g] = init_model(c, g);
-        m[g].resize(p[g].size());
-        v[g].resize(p[g].size());
-        for (float& x : m[g])
-            x = static_cast<float>(0.01 * (2 * r.uniform() - 1));
-        for (float& x : v[g])
-            x = static_cast<float>(1e-4 * r.uniform());
-        grad[g].assign(p[g].size(), 0.0);
-        layout.scatter_model(g, p[g], P);
-        layout.scatter_model(g, m[g], M);
-        layout.scatter_model(g, v[g], V);
-        // Split each gradient over the chunks at random: the kernel must sum them.
-        for (int k = 0; k < kTrainChunks; ++k) {
-            std::vector<float> part(p[g].size());
-            for (std::size_t i = 0; i < part.size(); ++i) {
-                part[i] = static_cast<float>(0.1 * (2 * r.uniform() - 1));
-                grad[g][i] += part[i];
+    for (ModelConfig c : {ModelConfig{}, deep_config()}) {
+        const std::uint32_t G = 3;
+        CacheBufferLayout layout(c, G), glayout(c, G * kTrainChunks);
+        SplitMix64 r(21);
+        std::vector<float> P(layout.total_floats(), 0.0f), M(P.size(), 0.0f), V(P.size(), 0.0f);
+        std::vector<float> Gr(glayout.total_floats(), 0.0f);
+        std::vector<std::vector<float>> p(G), m(G), v(G);
+        std::vector<std::vector<double>> grad(G);
+        for (std::uint32_t g = 0; g < G; ++g) {
+            p[g] = init_model(c, g);
+            m[g].resize(p[g].size());
+            v[g].resize(p[g].size());
+            for (float& x : m[g])
+                x = static_cast<float>(0.01 * (2 * r.uniform() - 1));
+            for (float& x : v[g])
+                x = static_cast<float>(1e-4 * r.uniform());
+            grad[g].assign(p[g].size(), 0.0);
+            layout.scatter_model(g, p[g], P);
+            layout.scatter_model(g, m[g], M);
+            layout.scatter_model(g, v[g], V);
+            // Split each gradient over the chunks at random: the kernel must sum them.
+            for (int k = 0; k < kTrainChunks; ++k) {
+                std::vector<float> part(p[g].size());
+                for (std::size_t i = 0; i < part.size(); ++i) {
+                    part[i] = static_cast<float>(0.1 * (2 * r.uniform() - 1));
+                    grad[g][i] += part[i];
+                }
+                glayout.scatter_model(g * kTrainChunks + k, part, Gr);
             }
-            glayout.scatter_model(g * kTrainChunks + k, part, Gr);
         }
-    }
-    Runtime& rt = test::runtime();
-    cl::Context ctx = rt.context();
-    auto rw = [&](std::vector<float>& x) {
-        return cl::Buffer(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, x.size() * 4, x.data());
-    };
-    std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
-    std::vector<float> PT = layout.transposed_weights(P);
-    cl::Buffer bp = rw(P), bpt = rw(PT), bm = rw(M), bv = rw(V), bg = rw(Gr);
-    cl::Buffer bd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, dir.size() * 4, dir.data());
-    cl::Buffer bgd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, gdir.size() * 4, gdir.data());
-    const int t = 3;
-    const double lr = 1e-2;
-    AdamSettings s;
-    cl::Kernel k(model_program(rt, c), "adam_step");
-    k.setArg(0, bp), k.setArg(1, bpt), k.setArg(2, bm), k.setArg(3, bv), k.setArg(4, bg),
-        k.setArg(5, bd), k.setArg(6, bgd), k.setArg(7, cl_uint(dir.size() / 3)),
-        k.setArg(8, cl_uint(G)), k.setArg(9, float(lr)), k.setArg(10, float(s.beta1)),
-        k.setArg(11, float(s.beta2)), k.setArg(12, float(s.eps)),
-        k.setArg(13, float(1 - std::pow(s.beta1, t))),
-        k.setArg(14, float(1 - std::pow(s.beta2, t)));
-    rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(P.size()));
-    rt.queue().enqueueReadBuffer(bp, CL_TRUE, 0, P.size() * 4, P.data());
-    rt.queue().enqueueReadBuffer(bm, CL_TRUE, 0, M.size() * 4, M.data());
-    rt.queue().enqueueReadBuffer(bv, CL_TRUE, 0, V.size() * 4, V.data());
-    rt.queue().enqueueReadBuffer(bg, CL_TRUE, 0, Gr.size() * 4, Gr.data());
-    rt.queue().enqueueReadBuffer(bpt, CL_TRUE, 0, PT.size() * 4, PT.data());
-    // The transposed copy the backward pass reads follows the update exactly.
-    std::vector<float> want_pt = layout.transposed_weights(P);
-    std::size_t pt_mismatches = 0;
-    for (std::size_t i = 0; i < PT.size(); ++i)
-        pt_mismatches += PT[i] != want_pt[i];
-    CHECK(pt_mismatches == 0);
-    double wp = 0, wm = 0, wv = 0;
-    for (std::uint32_t g = 0; g < G; ++g) {
-        std::vector<float> pp = p[g], mm = m[g], vv = v[g];
-        ref_adam_step(pp, mm, vv, grad[g], lr, t, s);
-        std::vector<float> kp = layout.gather_model(g, P), km = layout.gather_model(g, M),
-                           kv = layout.gather_model(g, V);
-        for (std::size_t i = 0; i < pp.size(); ++i) {
-            wp = std::max(wp, std::fabs(double(kp[i]) - pp[i]) / lr); // relative to the step
-            wm = std::max(wm, rel(km[i], mm[i]));
-            wv = std::max(wv, rel(kv[i], vv[i]));
+        Runtime& rt = test::runtime();
+        cl::Context ctx = rt.context();
+        auto rw = [&](std::vector<float>& x) {
+            return cl::Buffer(ctx, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, x.size() * 4,
+                              x.data());
+        };
+        std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
+        std::vector<float> PT = layout.transposed_weights(P);
+        cl::Buffer bp = rw(P), bpt = rw(PT), bm = rw(M), bv = rw(V), bg = rw(Gr);
+        cl::Buffer bd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, dir.size() * 4, dir.data());
+        cl::Buffer bgd(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, gdir.size() * 4, gdir.data());
+        const int t = 3;
+        const double lr = 1e-2;
+        AdamSettings s;
+        cl::Kernel k(model_program(rt, c), "adam_step");
+        k.setArg(0, bp), k.setArg(1, bpt), k.setArg(2, bm), k.setArg(3, bv), k.setArg(4, bg),
+            k.setArg(5, bd), k.setArg(6, bgd), k.setArg(7, cl_uint(dir.size() / 3)),
+            k.setArg(8, cl_uint(G)), k.setArg(9, float(lr)), k.setArg(10, float(s.beta1)),
+            k.setArg(11, float(s.beta2)), k.setArg(12, float(s.eps)),
+            k.setArg(13, float(1 - std::pow(s.beta1, t))),
+            k.setArg(14, float(1 - std::pow(s.beta2, t)));
+        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(P.size()));
+        rt.queue().enqueueReadBuffer(bp, CL_TRUE, 0, P.size() * 4, P.data());
+        rt.queue().enqueueReadBuffer(bm, CL_TRUE, 0, M.size() * 4, M.data());
+        rt.queue().enqueueReadBuffer(bv, CL_TRUE, 0, V.size() * 4, V.data());
+        rt.queue().enqueueReadBuffer(bg, CL_TRUE, 0, Gr.size() * 4, Gr.data());
+        rt.queue().enqueueReadBuffer(bpt, CL_TRUE, 0, PT.size() * 4, PT.data());
+        // The transposed copy the backward pass reads follows the update exactly.
+        std::vector<float> want_pt = layout.transposed_weights(P);
+        std::size_t pt_mismatches = 0;
+        for (std::size_t i = 0; i < PT.size(); ++i)
+            pt_mismatches += PT[i] != want_pt[i];
+        CHECK(pt_mismatches == 0);
+        double wp = 0, wm = 0, wv = 0;
+        for (std::uint32_t g = 0; g < G; ++g) {
+            std::vector<float> pp = p[g], mm = m[g], vv = v[g];
+            ref_adam_step(pp, mm, vv, grad[g], lr, t, s);
+            std::vector<float> kp = layout.gather_model(g, P), km = layout.gather_model(g, M),
+                               kv = layout.gather_model(g, V);
+            for (std::size_t i = 0; i < pp.size(); ++i) {
+                wp = std::max(wp, std::fabs(double(kp[i]) - pp[i]) / lr); // relative to the step
+                wm = std::max(wm, rel(km[i], mm[i]));
+                wv = std::max(wv, rel(kv[i], vv[i]));
+            }
         }
+        CHECK(wp <= 1e-5);
+        CHECK(wm <= 1e-6);
+        CHECK(wv <= 1e-6);
+        for (float x : Gr)
+            REQUIRE(x == 0.0f); // partials are cleared for the next step
     }
-    CHECK(wp <= 1e-5);
-    CHECK(wm <= 1e-6);
-    CHECK(wv <= 1e-6);
-    for (float x : Gr)
-        REQUIRE(x == 0.0f); // partials are cleared for the next step
 }
