@@ -107,11 +107,32 @@ __attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint slot, ui
 #define NOC_FRAME_ARG __global uint* frame
 #endif
 
+// Procedural effects (EffectStyle): fx_on says whether any is on; fx_geom = (outline width,
+// glow radius, shadow offset x, y) and fx_soft (the shadow's edge ramp) in output pixels.
+#define NOC_FX_ARGS                                                                                \
+    uint fx_on, float4 fx_shadow, float4 fx_glow, float4 fx_outline, float4 fx_geom, float fx_soft
+
+// The effect sizes of an instance drawn at kpx pixels per texel, in its texels, clamped to what
+// its SDF holds (EffectStyle): (outline width, glow radius, shadow dx, dy), w = shadow ramp.
+__attribute__((always_inline)) float4 noc_fx_texels(float4 geom, float soft, float kpx,
+                                                    float* ramp) {
+    float4 t = geom / kpx;
+    *ramp = fmax(fmin(soft / kpx, 3.0f), 1.0f / kpx);
+    return (float4)(fmin(t.x, 3.0f), fmin(t.y, 3.5f), clamp(t.z, -4.0f, 4.0f),
+                    clamp(t.w, -4.0f, 4.0f));
+}
+
+// Layer `col` (straight RGBA) at opacity o over the premultiplied acc.
+__attribute__((always_inline)) float4 noc_over(float4 col, float o, float4 acc) {
+    float a = col.w * o;
+    return (float4)(col.xyz * a, a) + (1.0f - a) * acc;
+}
+
 __kernel void shade(__global const uint* list, __global const uint* offsets, uint tiles_x,
                     __global const float4* geo0, __global const float4* geo1,
                     __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
-                    uint size, float threshold, float spread, float4 background, uint width,
-                    uint height, NOC_FRAME_ARG) {
+                    uint size, float threshold, float spread, float4 background, NOC_FX_ARGS,
+                    uint width, uint height, NOC_FRAME_ARG) {
     uint x = get_global_id(0), y = get_global_id(1);
     if (x >= width || y >= height) return;
     uint tile = (y / NOC_TILE_PX) * tiles_x + x / NOC_TILE_PX;
@@ -129,9 +150,31 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
         float kpx = 2.0f * g0.z / (float)size; // on-screen pixels per texel
         float o = noc_opacity(sdf, threshold, spread, kpx);
         float4 col = color[i];
-        float a = col.w * o;
-        float4 src = (float4)(col.xyz * a, a);
-        c = src + (1.0f - a) * c;
+        if (!fx_on) {
+            float a = col.w * o;
+            float4 src = (float4)(col.xyz * a, a);
+            c = src + (1.0f - a) * c;
+            continue;
+        }
+        // The instance's layers back to front (shadow, glow, outline, fill), then over c.
+        float4 acc = (float4)(0.0f);
+        float dist = (sdf - threshold) * 2.0f * spread; // texels, positive inside
+        float ramp;
+        float4 ft = noc_fx_texels(fx_geom, fx_soft, kpx, &ramp);
+        if (fx_shadow.w > 0.0f) {
+            float ss = noc_pool_sample(pool, slot[i], size, u - ft.z / (float)size,
+                                       v - ft.w / (float)size);
+            acc = noc_over(fx_shadow,
+                           clamp((ss - threshold) * 2.0f * spread / ramp + 0.5f, 0.0f, 1.0f), acc);
+        }
+        if (ft.y > 0.0f) {
+            float gl = clamp(1.0f + dist / ft.y, 0.0f, 1.0f);
+            acc = noc_over(fx_glow, gl * gl, acc);
+        }
+        if (ft.x > 0.0f)
+            acc = noc_over(fx_outline, clamp((dist + ft.x) * kpx + 0.5f, 0.0f, 1.0f), acc);
+        acc = noc_over(col, o, acc);
+        c = acc + (1.0f - acc.w) * c;
     }
 #if NOC_FRAME_IMAGE
     write_imagef(frame, (int2)((int)x, (int)y), c);
@@ -142,14 +185,51 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
 }
 
 #if !NOC_POOL_IMAGE && !NOC_FRAME_IMAGE
+// Bilinear of 16 lanes, texel centres, clamp to edge: indices in vector form, then 4 gathers a
+// lane.
+__attribute__((always_inline)) float16 noc_span_sample(__global const float* tex, uint size,
+                                                       float16 u, float16 v) {
+    float16 fx = u * (float)size - 0.5f, fy = v * (float)size - 0.5f;
+    float16 fx0 = floor(fx), fy0 = floor(fy);
+    float16 wx = fx - fx0, wy = fy - fy0;
+    int16 ix0 = clamp(convert_int16(fx0), 0, (int)size - 1);
+    int16 ix1 = clamp(convert_int16(fx0) + 1, 0, (int)size - 1);
+    int16 iy0 = clamp(convert_int16(fy0), 0, (int)size - 1);
+    int16 iy1 = clamp(convert_int16(fy0) + 1, 0, (int)size - 1);
+    int a00[16], a10[16], a01[16], a11[16];
+    vstore16(iy0 * (int)size + ix0, 0, a00);
+    vstore16(iy0 * (int)size + ix1, 0, a10);
+    vstore16(iy1 * (int)size + ix0, 0, a01);
+    vstore16(iy1 * (int)size + ix1, 0, a11);
+    float t00[16], t10[16], t01[16], t11[16];
+    for (int l = 0; l < 16; ++l) {
+        t00[l] = tex[a00[l]];
+        t10[l] = tex[a10[l]];
+        t01[l] = tex[a01[l]];
+        t11[l] = tex[a11[l]];
+    }
+    return (1.0f - wy) * ((1.0f - wx) * vload16(0, t00) + wx * vload16(0, t10)) +
+           wy * ((1.0f - wx) * vload16(0, t01) + wx * vload16(0, t11));
+}
+
+// Layer COL (straight float4) at opacities OP (float16) over the span accumulators ar..aa.
+#define NOC_SPAN_OVER(COL, OP)                                                                     \
+    {                                                                                              \
+        float16 a_ = (COL).w * (OP);                                                               \
+        ar = (COL).x * a_ + (1.0f - a_) * ar;                                                      \
+        ag = (COL).y * a_ + (1.0f - a_) * ag;                                                      \
+        ab = (COL).z * a_ + (1.0f - a_) * ab;                                                      \
+        aa = a_ + (1.0f - a_) * aa;                                                                \
+    }
+
 // The CPU shape of `shade`: one work-item per span of 16 pixels of a row, the math vectorised
 // across the span with float16 (PoCL does not vectorise loops across work-items), instances
 // rejected per span by their bounding box before any vector work. Same arithmetic per pixel.
 __kernel void shade_span(__global const uint* list, __global const uint* offsets, uint tiles_x,
                          __global const float4* geo0, __global const float4* geo1,
                          __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
-                         uint size, float threshold, float spread, float4 background, uint width,
-                         uint height, NOC_FRAME_ARG) {
+                         uint size, float threshold, float spread, float4 background,
+                         NOC_FX_ARGS, uint width, uint height, NOC_FRAME_ARG) {
     uint x0 = get_global_id(0) * 16, y = get_global_id(1);
     if (x0 >= width || y >= height) return;
     uint tile = (y / NOC_TILE_PX) * tiles_x + x0 / NOC_TILE_PX;
@@ -173,38 +253,44 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
         int16 inside = isgreaterequal(u, (float16)(0.0f)) & isless(u, (float16)(1.0f)) &
                        isgreaterequal(v, (float16)(0.0f)) & isless(v, (float16)(1.0f));
         if (!any(inside)) continue;
-        // Bilinear, texel centres, clamp to edge: indices in vector form, then 4 gathers a lane.
-        float16 fx = u * (float)size - 0.5f, fy = v * (float)size - 0.5f;
-        float16 fx0 = floor(fx), fy0 = floor(fy);
-        float16 wx = fx - fx0, wy = fy - fy0;
-        int16 ix0 = clamp(convert_int16(fx0), 0, (int)size - 1);
-        int16 ix1 = clamp(convert_int16(fx0) + 1, 0, (int)size - 1);
-        int16 iy0 = clamp(convert_int16(fy0), 0, (int)size - 1);
-        int16 iy1 = clamp(convert_int16(fy0) + 1, 0, (int)size - 1);
         __global const float* tex = pool + (size_t)slot[i] * size * size;
-        int a00[16], a10[16], a01[16], a11[16];
-        vstore16(iy0 * (int)size + ix0, 0, a00);
-        vstore16(iy0 * (int)size + ix1, 0, a10);
-        vstore16(iy1 * (int)size + ix0, 0, a01);
-        vstore16(iy1 * (int)size + ix1, 0, a11);
-        float t00[16], t10[16], t01[16], t11[16];
-        for (int l = 0; l < 16; ++l) {
-            t00[l] = tex[a00[l]];
-            t10[l] = tex[a10[l]];
-            t01[l] = tex[a01[l]];
-            t11[l] = tex[a11[l]];
-        }
-        float16 sdf = (1.0f - wy) * ((1.0f - wx) * vload16(0, t00) + wx * vload16(0, t10)) +
-                      wy * ((1.0f - wx) * vload16(0, t01) + wx * vload16(0, t11));
+        float16 sdf = noc_span_sample(tex, size, u, v);
         float kpx = 2.0f * g0.z / (float)size;
         float16 o = clamp((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 0.0f, 1.0f);
         o = select((float16)(0.0f), o, inside);
         float4 col = color[i];
-        float16 a = col.w * o;
-        cr = col.x * a + (1.0f - a) * cr;
-        cg = col.y * a + (1.0f - a) * cg;
-        cb = col.z * a + (1.0f - a) * cb;
-        ca = a + (1.0f - a) * ca;
+        if (!fx_on) {
+            float16 a = col.w * o;
+            cr = col.x * a + (1.0f - a) * cr;
+            cg = col.y * a + (1.0f - a) * cg;
+            cb = col.z * a + (1.0f - a) * cb;
+            ca = a + (1.0f - a) * ca;
+            continue;
+        }
+        // As in `shade`: shadow, glow, outline and fill over each other, then over the frame.
+        float16 ar = (float16)(0.0f), ag = ar, ab = ar, aa = ar;
+        float16 dist = (sdf - threshold) * 2.0f * spread;
+        float ramp;
+        float4 ft = noc_fx_texels(fx_geom, fx_soft, kpx, &ramp);
+        if (fx_shadow.w > 0.0f) {
+            float16 ss =
+                noc_span_sample(tex, size, u - ft.z / (float)size, v - ft.w / (float)size);
+            float16 so = clamp((ss - threshold) * 2.0f * spread / ramp + 0.5f, 0.0f, 1.0f);
+            NOC_SPAN_OVER(fx_shadow, select((float16)(0.0f), so, inside));
+        }
+        if (ft.y > 0.0f) {
+            float16 gl = clamp(1.0f + dist / ft.y, 0.0f, 1.0f);
+            NOC_SPAN_OVER(fx_glow, select((float16)(0.0f), gl * gl, inside));
+        }
+        if (ft.x > 0.0f) {
+            float16 oo = clamp((dist + ft.x) * kpx + 0.5f, 0.0f, 1.0f);
+            NOC_SPAN_OVER(fx_outline, select((float16)(0.0f), oo, inside));
+        }
+        NOC_SPAN_OVER(col, o);
+        cr = ar + (1.0f - aa) * cr;
+        cg = ag + (1.0f - aa) * cg;
+        cb = ab + (1.0f - aa) * cb;
+        ca = aa + (1.0f - aa) * ca;
     }
     uint16 q = convert_uint16_sat_rte(clamp(cr, 0.0f, 1.0f) * 255.0f) |
                (convert_uint16_sat_rte(clamp(cg, 0.0f, 1.0f) * 255.0f) << 8) |

@@ -1,6 +1,7 @@
 // The tiled rasterizer against its C++ twin, depth order and blending, edges and extremes.
 #include "test_helpers.hpp"
 
+#include "noc/errors.hpp"
 #include "noc/prepared_glyph.hpp"
 #include "noc/rasterizer.hpp"
 #include "noc/sdf_sampler.hpp"
@@ -86,6 +87,98 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
     CHECK(max_channel_diff(
               render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
           1);
+}
+
+TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effects]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    SceneSettings ss;
+    ss.instances = 30;
+    ss.width = 240;
+    ss.height = 150;
+    ss.min_size = 20;
+    ss.max_size = 90;
+    ss.seed = 8;
+    Scene sc = generate_scene(ss, 4);
+    EffectStyle& fx = sc.effects;
+    // In pixels; the smaller instances (0.3 px per texel) hit the per-texture clamps.
+    fx.outline_width = 2;
+    fx.outline_color[0] = 1, fx.outline_color[1] = 0.5f, fx.outline_color[2] = 0;
+    fx.glow_radius = 4;
+    fx.glow_color[3] = 0.7f;
+    fx.shadow_offset[0] = 3, fx.shadow_offset[1] = -2;
+    fx.shadow_softness = 1.5f;
+    fx.shadow_color[3] = 0.6f;
+    std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
+    Scene plain = sc;
+    plain.effects = {};
+    CHECK(ref != render_scene_reference(plain, tex, 64)); // the effects show
+    for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image}) {
+        INFO(pool_backend_name(pb) << " pool");
+        int tol = test::runtime().info().is_gpu && pb == PoolBackend::Image ? 8 : 1;
+        CHECK(max_channel_diff(render(sc, pb, FrameBackend::Buffer, tex), ref) <= tol);
+    }
+    CHECK(max_channel_diff(
+              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
+          1);
+}
+
+TEST_CASE("each effect lands where its definition puts it", "[raster][effects]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    Scene sc;
+    sc.width = sc.height = 128;
+    GlyphInstance g;
+    g.texture = 3; // 'O' of Carter One
+    g.x = g.y = 64;
+    g.size = 128; // 2 px per texel
+    sc.instances = {g};
+    auto red = [](std::uint32_t px) { return int(px & 255); };
+    auto green = [](std::uint32_t px) { return int((px >> 8) & 255); };
+    std::vector<std::uint32_t> plain = render_scene_reference(sc, tex, 64);
+    // Scan the middle row from the left edge to the first pixel of the fill.
+    const int row = 64 * 128;
+    int edge = 0;
+    while (edge < 64 && red(plain[row + edge]) < 128)
+        ++edge;
+    REQUIRE(edge > 8);
+    REQUIRE(edge < 40);
+    // Outline of 4 px (2 texels) in green: green just outside the fill, black farther out.
+    sc.effects.outline_width = 4;
+    sc.effects.outline_color[1] = 1;
+    std::vector<std::uint32_t> o = render_scene_reference(sc, tex, 64);
+    CHECK(green(o[row + edge - 2]) > 200);
+    CHECK(red(o[row + edge - 2]) < 50);
+    CHECK(green(o[row + edge - 7]) < 10);
+    CHECK(red(o[row + edge + 2]) > 200); // the fill stays on top
+    // Glow of 6 px (3 texels): decreasing with distance, zero beyond.
+    sc.effects = {};
+    sc.effects.glow_radius = 6;
+    std::vector<std::uint32_t> gl = render_scene_reference(sc, tex, 64);
+    CHECK(green(gl[row + edge - 2]) > green(gl[row + edge - 4]));
+    CHECK(green(gl[row + edge - 4]) > 0);
+    CHECK(green(gl[row + edge - 8]) == 0);
+    // Shadow moved 6 px (3 texels) right: it shows past the fill's right edge, not its left.
+    sc.effects = {};
+    sc.effects.shadow_offset[0] = 6;
+    sc.effects.shadow_color[2] = 1, sc.effects.shadow_color[3] = 1; // opaque blue
+    std::vector<std::uint32_t> sh = render_scene_reference(sc, tex, 64);
+    int right = 127;
+    while (right > 64 && red(plain[row + right]) < 128)
+        --right;
+    CHECK(((sh[row + right + 4] >> 16) & 255) > 200); // blue past the fill's right edge
+    CHECK(((sh[row + edge - 2] >> 16) & 255) == 0);   // none past its left edge
+    // The kernels agree on all three.
+    sc.effects.outline_width = 4;
+    sc.effects.glow_radius = 6;
+    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex),
+                           render_scene_reference(sc, tex, 64)) <= 1);
+    // Sizes past what the texture holds are clamped: 20 px of glow = 3.5 texels here.
+    Scene wide = sc, capped = sc;
+    wide.effects.glow_radius = 20;
+    capped.effects.glow_radius = 7;
+    CHECK(render_scene_reference(wide, tex, 64) == render_scene_reference(capped, tex, 64));
+    // Out-of-range styles are refused.
+    sc.effects.glow_radius = -1;
+    CHECK_THROWS_AS(render_scene_reference(sc, tex, 64), noc::Error);
 }
 
 TEST_CASE("depth decides the order, not submission", "[raster]") {

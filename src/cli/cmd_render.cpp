@@ -39,6 +39,37 @@ void parse_color(const std::string& s, float out[4], const char* what) {
     }
 }
 
+// Comma-separated numbers, then an optional colour (anything from the first '#' or the
+// (count + 1)-th field on): "1.5,#000000", "2,-1,0.5,0,0,0,0.6".
+void parse_effect(const std::string& s, int numbers, int optional, float* values, float color[4],
+                  const char* what) {
+    auto bad = [&] {
+        Args::fail(std::string("noc render: ") + what + " '" + s + "': expected " +
+                   std::to_string(numbers) +
+                   (optional ? " to " + std::to_string(numbers + optional) : "") +
+                   " numbers, then an optional #RRGGBB[AA]");
+    };
+    std::size_t hash = s.find('#');
+    std::string head = s.substr(0, hash), tail = hash == std::string::npos ? "" : s.substr(hash);
+    if (!head.empty() && head.back() == ',') head.pop_back();
+    std::vector<float> v;
+    std::size_t at = 0;
+    while (at <= head.size() && !head.empty()) {
+        std::size_t comma = head.find(',', at);
+        std::string tok =
+            head.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+        char* end = nullptr;
+        float x = std::strtof(tok.c_str(), &end);
+        if (tok.empty() || *end != '\0' || !std::isfinite(x)) bad();
+        v.push_back(x);
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    if (v.size() < std::size_t(numbers) || v.size() > std::size_t(numbers + optional)) bad();
+    std::copy(v.begin(), v.end(), values);
+    if (!tail.empty()) parse_color(tail, color, what);
+}
+
 struct Loaded {
     std::vector<NocPack> packs;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> textures; // (pack, glyph) per texture
@@ -117,7 +148,8 @@ std::string find_font(const std::string& pack_path, const std::string& name) {
 int cmd_render(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--text", "--size", "--color", "--background", "-o", "--out", "--font", "--face",
-               "--padding", "--features", "--device", "--backend"},
+               "--padding", "--features", "--device", "--backend", "--outline", "--glow",
+               "--shadow"},
               {});
     if (args.positional().empty()) Args::fail("noc render: give at least one PACK");
     if (!args.has("--text")) Args::fail("noc render: --text is required");
@@ -130,6 +162,21 @@ int cmd_render(int argc, char** argv) {
     Scene sc;
     parse_color(args.get("--background", "#000000"), sc.background, "--background");
     float padding = static_cast<float>(args.get_int("--padding", 16, 0, 4096));
+    EffectStyle& fx = sc.effects;
+    if (args.has("--outline"))
+        parse_effect(args.get("--outline"), 1, 0, &fx.outline_width, fx.outline_color,
+                     "--outline WIDTH[,#color]");
+    if (args.has("--glow"))
+        parse_effect(args.get("--glow"), 1, 0, &fx.glow_radius, fx.glow_color,
+                     "--glow RADIUS[,#color]");
+    if (args.has("--shadow")) {
+        float v[3] = {0, 0, 0};
+        fx.shadow_color[3] = 0.6f; // a default shadow: black at 60 %
+        parse_effect(args.get("--shadow"), 2, 1, v, fx.shadow_color,
+                     "--shadow DX,DY[,SOFT][,#color]");
+        fx.shadow_offset[0] = v[0], fx.shadow_offset[1] = v[1], fx.shadow_softness = v[2];
+    }
+    fx.validate();
 
     Loaded l = load_packs(args.positional());
     const NocPack& pk = l.packs[0];

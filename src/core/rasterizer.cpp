@@ -53,6 +53,8 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     width_ = scene.width;
     height_ = scene.height;
     std::copy(scene.background, scene.background + 4, background_);
+    scene.effects.validate();
+    effects_ = scene.effects;
     tiles_x_ = static_cast<std::uint32_t>((width_ + kRasterTile - 1) / kRasterTile);
     tiles_y_ = static_cast<std::uint32_t>((height_ + kRasterTile - 1) / kRasterTile);
     instances_ = static_cast<std::uint32_t>(scene.instances.size());
@@ -160,6 +162,14 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
         cl_float4 bg = {
             {background_[0] * bg_a, background_[1] * bg_a, background_[2] * bg_a, bg_a}};
         shade_.setArg(a++, bg);
+        const EffectStyle& fx = effects_;
+        auto f4 = [](const float* c) { return cl_float4{{c[0], c[1], c[2], c[3]}}; };
+        set_kernel_args(
+            shade_, a, static_cast<cl_uint>(fx.any()), f4(fx.shadow_color), f4(fx.glow_color),
+            f4(fx.outline_color),
+            cl_float4{{fx.outline_width, fx.glow_radius, fx.shadow_offset[0], fx.shadow_offset[1]}},
+            fx.shadow_softness);
+        a += 6;
         shade_.setArg(a++, static_cast<cl_uint>(width_));
         shade_.setArg(a++, static_cast<cl_uint>(height_));
         if (frame_backend_ == FrameBackend::Image)
@@ -231,6 +241,8 @@ std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
         return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
                fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
     };
+    const EffectStyle& fx = sc.effects;
+    fx.validate();
     std::vector<std::uint32_t> out(std::size_t(sc.width) * sc.height);
     for (int y = 0; y < sc.height; ++y)
         for (int x = 0; x < sc.width; ++x) {
@@ -243,13 +255,45 @@ std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
                 double u = (cs * dx + sn * dy) / g.size + 0.5,
                        v = (-sn * dx + cs * dy) / g.size + 0.5;
                 if (u < 0 || u >= 1 || v < 0 || v >= 1) continue;
-                double sdf = sample(textures.at(g.texture), u, v);
+                const std::vector<float>& tex = textures.at(g.texture);
+                double sdf = sample(tex, u, v);
                 double k = double(g.size) / size;
                 double o = std::clamp((sdf - threshold) * 2 * spread * k + 0.5, 0.0, 1.0);
-                double a = g.color[3] * o;
-                for (int ch = 0; ch < 3; ++ch)
-                    c[ch] = g.color[ch] * a + (1 - a) * c[ch];
-                c[3] = a + (1 - a) * c[3];
+                if (!fx.any()) {
+                    double a = g.color[3] * o;
+                    for (int ch = 0; ch < 3; ++ch)
+                        c[ch] = g.color[ch] * a + (1 - a) * c[ch];
+                    c[3] = a + (1 - a) * c[3];
+                    continue;
+                }
+                // The instance's layers back to front, then the result over the frame.
+                double acc[4] = {0, 0, 0, 0};
+                auto over = [&](const float* col, double op) {
+                    double a = col[3] * op;
+                    for (int ch = 0; ch < 3; ++ch)
+                        acc[ch] = col[ch] * a + (1 - a) * acc[ch];
+                    acc[3] = a + (1 - a) * acc[3];
+                };
+                double d = (sdf - threshold) * 2 * spread; // texels, positive inside
+                // Effect sizes are output pixels: this instance's texels, clamped to the SDF.
+                double w = std::min(fx.outline_width / k, 3.0),
+                       rg = std::min(fx.glow_radius / k, 3.5),
+                       sx = std::clamp(fx.shadow_offset[0] / k, -4.0, 4.0),
+                       sy = std::clamp(fx.shadow_offset[1] / k, -4.0, 4.0),
+                       ramp = std::max(std::min(fx.shadow_softness / k, 3.0), 1 / k);
+                if (fx.shadow_color[3] > 0) {
+                    double ds =
+                        (sample(tex, u - sx / size, v - sy / size) - threshold) * 2 * spread;
+                    over(fx.shadow_color, std::clamp(ds / ramp + 0.5, 0.0, 1.0));
+                }
+                if (rg > 0) {
+                    double gl = std::clamp(1 + d / rg, 0.0, 1.0);
+                    over(fx.glow_color, gl * gl);
+                }
+                if (w > 0) over(fx.outline_color, std::clamp((d + w) * k + 0.5, 0.0, 1.0));
+                over(g.color, o);
+                for (int ch = 0; ch < 4; ++ch)
+                    c[ch] = acc[ch] + (1 - acc[3]) * c[ch];
             }
             std::uint32_t px = 0;
             for (int ch = 0; ch < 4; ++ch)

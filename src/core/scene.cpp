@@ -7,6 +7,21 @@
 
 namespace noc {
 
+void EffectStyle::validate() const {
+    auto bad = [](const std::string& w) {
+        throw Error(ErrorKind::InvalidArgument, "effects: " + w);
+    };
+    auto size_ok = [](float x) { return x >= 0 && x <= 1024; };
+    if (!size_ok(outline_width)) bad("outline width must be in [0, 1024] pixels");
+    if (!size_ok(glow_radius)) bad("glow radius must be in [0, 1024] pixels");
+    if (!size_ok(shadow_softness)) bad("shadow softness must be in [0, 1024] pixels");
+    if (!(std::fabs(shadow_offset[0]) <= 1024 && std::fabs(shadow_offset[1]) <= 1024))
+        bad("shadow offset must be within 1024 pixels");
+    for (const float* c : {outline_color, glow_color, shadow_color})
+        for (int i = 0; i < 4; ++i)
+            if (!(c[i] >= 0 && c[i] <= 1)) bad("colours must be in [0, 1]");
+}
+
 Scene generate_scene(const SceneSettings& s, std::uint32_t textures) {
     if (textures == 0) throw Error(ErrorKind::InvalidArgument, "scene: no textures to place");
     if (!(s.min_size > 0) || !(s.max_size >= s.min_size) || s.width < 1 || s.height < 1 ||

@@ -52,6 +52,7 @@ class Rasterizer {
     int width_ = 0, height_ = 0;
     std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0, page_ = 0;
     float background_[4] = {0, 0, 0, 1};
+    EffectStyle effects_;
     cl::Buffer geo0_, geo1_, color_, slot_, tile_counts_, tile_offsets_, fill_, list_;
     cl::Buffer frame_buffer_;
     cl::Image2D frame_image_;

@@ -15,10 +15,32 @@ struct GlyphInstance {
     float color[4] = {1, 1, 1, 1}; // straight RGBA in [0, 1]
 };
 
+// Procedural effects drawn from each instance's SDF, one style for the whole scene (a text
+// run, a label layer). Per instance, back to front: drop shadow, glow, outline, then the fill
+// in the instance's colour, composited "over" each other and then over what lies behind.
+// Sizes are output pixels, so effects look alike on glyphs whose textures have different
+// scales (the glyph fit). Each instance turns them into its own texels and clamps them to what
+// its SDF holds: the SDF is clamped at r = 4 texels (SPEC §2) and the glyph fit leaves a
+// 4-texel margin, so outlines reach at most 3 texels, glows 3.5, shadow offsets 4.
+struct EffectStyle {
+    float outline_width = 0;               // pixels outside the outline; 0 = none
+    float outline_color[4] = {0, 0, 0, 1}; // straight RGBA
+    float glow_radius = 0;                 // pixels; opacity (1 - distance / radius)^2 outside
+    float glow_color[4] = {1, 1, 1, 1};
+    float shadow_offset[2] = {0, 0};      // pixels, right and down in the instance's frame
+    float shadow_softness = 0;            // pixels of the shadow's edge ramp (at least one)
+    float shadow_color[4] = {0, 0, 0, 0}; // alpha 0 = no shadow
+    bool any() const { return outline_width > 0 || glow_radius > 0 || shadow_color[3] > 0; }
+    // Throws InvalidArgument for negative, non-finite or absurd (> 1024 px) sizes or colours
+    // outside [0, 1].
+    void validate() const;
+};
+
 struct Scene {
     int width = 1920, height = 1080;
     float background[4] = {0, 0, 0, 1}; // straight RGBA
     std::vector<GlyphInstance> instances;
+    EffectStyle effects;
 };
 
 struct SceneSettings {
