@@ -107,10 +107,14 @@ __attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint slot, ui
 #define NOC_FRAME_ARG __global uint* frame
 #endif
 
-// Procedural effects (EffectStyle): fx_on says whether any is on; fx_geom = (outline width,
-// glow radius, shadow offset x, y) and fx_soft (the shadow's edge ramp) in output pixels.
+// Procedural effects (EffectStyle), drawn when built with NOC_EFFECTS=1 (a separate program,
+// so frames without effects run the plain loop): fx_geom = (outline width, glow radius, shadow
+// offset x, y) and fx_soft (the shadow's edge ramp) in output pixels.
+#ifndef NOC_EFFECTS
+#define NOC_EFFECTS 0
+#endif
 #define NOC_FX_ARGS                                                                                \
-    uint fx_on, float4 fx_shadow, float4 fx_glow, float4 fx_outline, float4 fx_geom, float fx_soft
+    float4 fx_shadow, float4 fx_glow, float4 fx_outline, float4 fx_geom, float fx_soft
 
 // The effect sizes of an instance drawn at kpx pixels per texel, in its texels, clamped to what
 // its SDF holds (EffectStyle): (outline width, glow radius, shadow dx, dy), w = shadow ramp.
@@ -150,12 +154,11 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
         float kpx = 2.0f * g0.z / (float)size; // on-screen pixels per texel
         float o = noc_opacity(sdf, threshold, spread, kpx);
         float4 col = color[i];
-        if (!fx_on) {
-            float a = col.w * o;
-            float4 src = (float4)(col.xyz * a, a);
-            c = src + (1.0f - a) * c;
-            continue;
-        }
+#if !NOC_EFFECTS
+        float a = col.w * o;
+        float4 src = (float4)(col.xyz * a, a);
+        c = src + (1.0f - a) * c;
+#else
         // The instance's layers back to front (shadow, glow, outline, fill), then over c.
         float4 acc = (float4)(0.0f);
         float dist = (sdf - threshold) * 2.0f * spread; // texels, positive inside
@@ -175,6 +178,7 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
             acc = noc_over(fx_outline, clamp((dist + ft.x) * kpx + 0.5f, 0.0f, 1.0f), acc);
         acc = noc_over(col, o, acc);
         c = acc + (1.0f - acc.w) * c;
+#endif
     }
 #if NOC_FRAME_IMAGE
     write_imagef(frame, (int2)((int)x, (int)y), c);
@@ -259,14 +263,13 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
         float16 o = clamp((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 0.0f, 1.0f);
         o = select((float16)(0.0f), o, inside);
         float4 col = color[i];
-        if (!fx_on) {
-            float16 a = col.w * o;
-            cr = col.x * a + (1.0f - a) * cr;
-            cg = col.y * a + (1.0f - a) * cg;
-            cb = col.z * a + (1.0f - a) * cb;
-            ca = a + (1.0f - a) * ca;
-            continue;
-        }
+#if !NOC_EFFECTS
+        float16 a = col.w * o;
+        cr = col.x * a + (1.0f - a) * cr;
+        cg = col.y * a + (1.0f - a) * cg;
+        cb = col.z * a + (1.0f - a) * cb;
+        ca = a + (1.0f - a) * ca;
+#else
         // As in `shade`: shadow, glow, outline and fill over each other, then over the frame.
         float16 ar = (float16)(0.0f), ag = ar, ab = ar, aa = ar;
         float16 dist = (sdf - threshold) * 2.0f * spread;
@@ -291,6 +294,7 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
         cg = ag + (1.0f - aa) * cg;
         cb = ab + (1.0f - aa) * cb;
         ca = aa + (1.0f - aa) * ca;
+#endif
     }
     uint16 q = convert_uint16_sat_rte(clamp(cr, 0.0f, 1.0f) * 255.0f) |
                (convert_uint16_sat_rte(clamp(cg, 0.0f, 1.0f) * 255.0f) << 8) |

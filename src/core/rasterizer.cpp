@@ -33,6 +33,7 @@ Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame
     std::string opts = std::string("-DNOC_TILE_PX=") + std::to_string(kRasterTile) +
                        " -DNOC_POOL_IMAGE=" + (pool_backend == PoolBackend::Image ? "1" : "0") +
                        " -DNOC_FRAME_IMAGE=" + (frame_backend == FrameBackend::Image ? "1" : "0");
+    options_ = opts;
     cl::Program prog = rt.program({"render.cl", "rasterizer.cl"}, opts);
     try {
         count_ = cl::Kernel(prog, "bin_count");
@@ -143,45 +144,51 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
             sort_.setArg(3, list_);
         q.enqueueNDRangeKernel(sort_, cl::NullRange, cl::NDRange(round(tiles, 16)), cl::NDRange(16),
                                nullptr, &bin[3]);
+        // Frames with effects run the NOC_EFFECTS build of the shading kernel, made once.
+        if (effects_.any() && !shade_fx_()) {
+            cl::Program fx_prog =
+                runtime_->program({"render.cl", "rasterizer.cl"}, options_ + " -DNOC_EFFECTS=1");
+            shade_fx_ = cl::Kernel(fx_prog, shape_ == ShadeShape::Span ? "shade_span" : "shade");
+        }
+        cl::Kernel& shade = effects_.any() ? shade_fx_ : shade_;
         int a = 0;
-        shade_.setArg(a++, list_);
-        shade_.setArg(a++, tile_offsets_);
-        shade_.setArg(a++, tiles_x_);
-        shade_.setArg(a++, geo0_);
-        shade_.setArg(a++, geo1_);
-        shade_.setArg(a++, color_);
-        shade_.setArg(a++, slot_);
+        shade.setArg(a++, list_);
+        shade.setArg(a++, tile_offsets_);
+        shade.setArg(a++, tiles_x_);
+        shade.setArg(a++, geo0_);
+        shade.setArg(a++, geo1_);
+        shade.setArg(a++, color_);
+        shade.setArg(a++, slot_);
         if (pool_backend_ == PoolBackend::Image)
-            shade_.setArg(a++, pool.image_page(page_));
+            shade.setArg(a++, pool.image_page(page_));
         else
-            shade_.setArg(a++, pool.buffer_page(page_));
-        shade_.setArg(a++, static_cast<cl_uint>(pool.size()));
-        shade_.setArg(a++, threshold);
-        shade_.setArg(a++, spread);
+            shade.setArg(a++, pool.buffer_page(page_));
+        shade.setArg(a++, static_cast<cl_uint>(pool.size()));
+        shade.setArg(a++, threshold);
+        shade.setArg(a++, spread);
         float bg_a = background_[3];
         cl_float4 bg = {
             {background_[0] * bg_a, background_[1] * bg_a, background_[2] * bg_a, bg_a}};
-        shade_.setArg(a++, bg);
+        shade.setArg(a++, bg);
         const EffectStyle& fx = effects_;
         auto f4 = [](const float* c) { return cl_float4{{c[0], c[1], c[2], c[3]}}; };
         set_kernel_args(
-            shade_, a, static_cast<cl_uint>(fx.any()), f4(fx.shadow_color), f4(fx.glow_color),
-            f4(fx.outline_color),
+            shade, a, f4(fx.shadow_color), f4(fx.glow_color), f4(fx.outline_color),
             cl_float4{{fx.outline_width, fx.glow_radius, fx.shadow_offset[0], fx.shadow_offset[1]}},
             fx.shadow_softness);
-        a += 6;
-        shade_.setArg(a++, static_cast<cl_uint>(width_));
-        shade_.setArg(a++, static_cast<cl_uint>(height_));
+        a += 5;
+        shade.setArg(a++, static_cast<cl_uint>(width_));
+        shade.setArg(a++, static_cast<cl_uint>(height_));
         if (frame_backend_ == FrameBackend::Image)
-            shade_.setArg(a++, frame_image_);
+            shade.setArg(a++, frame_image_);
         else
-            shade_.setArg(a++, frame_buffer_);
+            shade.setArg(a++, frame_buffer_);
         if (shape_ == ShadeShape::Span)
-            q.enqueueNDRangeKernel(shade_, cl::NullRange,
+            q.enqueueNDRangeKernel(shade, cl::NullRange,
                                    cl::NDRange(round((width_ + 15) / 16, 2), round(height_, 8)),
                                    cl::NDRange(2, 8), nullptr, &shade_ev);
         else
-            q.enqueueNDRangeKernel(shade_, cl::NullRange,
+            q.enqueueNDRangeKernel(shade, cl::NullRange,
                                    cl::NDRange(round(width_, kRasterTile), round(height_, 8)),
                                    cl::NDRange(kRasterTile, 8), nullptr, &shade_ev);
         shade_ev.wait();

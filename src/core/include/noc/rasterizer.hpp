@@ -8,6 +8,7 @@
 #include "noc/texture_pool.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace noc {
@@ -48,7 +49,8 @@ class Rasterizer {
     PoolBackend pool_backend_;
     FrameBackend frame_backend_;
     ShadeShape shape_;
-    cl::Kernel count_, scan_, scatter_, sort_, shade_;
+    cl::Kernel count_, scan_, scatter_, sort_, shade_, shade_fx_;
+    std::string options_; // the program's build options
     int width_ = 0, height_ = 0;
     std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0, page_ = 0;
     float background_[4] = {0, 0, 0, 1};
