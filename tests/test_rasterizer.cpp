@@ -60,18 +60,23 @@ std::vector<std::uint32_t> render(const Scene& sc, PoolBackend pb, FrameBackend 
     return r.read_frame();
 }
 
+// A 240×150 scene of the 4 test textures, sizes from min_size to 90 px.
+Scene small_scene(std::uint32_t instances, float min_size, std::uint64_t seed) {
+    SceneSettings ss;
+    ss.instances = instances;
+    ss.width = 240;
+    ss.height = 150;
+    ss.min_size = min_size;
+    ss.max_size = 90;
+    ss.seed = seed;
+    return generate_scene(ss, 4);
+}
+
 } // namespace
 
 TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
     std::vector<std::vector<float>> tex = glyph_textures();
-    SceneSettings ss;
-    ss.instances = 40;
-    ss.width = 240;
-    ss.height = 150;
-    ss.min_size = 12;
-    ss.max_size = 90;
-    ss.seed = 5;
-    Scene sc = generate_scene(ss, 4);
+    Scene sc = small_scene(40, 12, 5);
     sc.background[0] = 0.1f, sc.background[1] = 0.2f, sc.background[2] = 0.3f;
     for (std::size_t i = 0; i < sc.instances.size(); i += 3)
         sc.instances[i].color[3] = 0.6f;
@@ -91,14 +96,7 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
 
 TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effects]") {
     std::vector<std::vector<float>> tex = glyph_textures();
-    SceneSettings ss;
-    ss.instances = 30;
-    ss.width = 240;
-    ss.height = 150;
-    ss.min_size = 20;
-    ss.max_size = 90;
-    ss.seed = 8;
-    Scene sc = generate_scene(ss, 4);
+    Scene sc = small_scene(30, 20, 8);
     EffectStyle& fx = sc.effects;
     // In pixels; the smaller instances (0.3 px per texel) hit the per-texture clamps.
     fx.outline_width = 2;
