@@ -60,6 +60,27 @@ std::vector<std::uint32_t> render(const Scene& sc, PoolBackend pb, FrameBackend 
     return r.read_frame();
 }
 
+using Backends = std::vector<std::pair<PoolBackend, FrameBackend>>;
+
+// Renders sc with each (pool, frame) pair of the pixel shape and with the CPU span shape, and
+// checks each frame against ref within 1/255 (8/255 for a GPU's image sampling when
+// gpu_image_tolerance: ~8 fractional bits of hardware filtering).
+void check_against(const Scene& sc, const std::vector<std::vector<float>>& tex,
+                   const std::vector<std::uint32_t>& ref, const Backends& backends,
+                   bool gpu_image_tolerance) {
+    for (const auto& [pb, fb] : backends) {
+        INFO(pool_backend_name(pb)
+             << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer") << " frame");
+        bool wide =
+            gpu_image_tolerance && test::runtime().info().is_gpu && pb == PoolBackend::Image;
+        CHECK(max_channel_diff(render(sc, pb, fb, tex), ref) <= (wide ? 8 : 1));
+    }
+    // The CPU shape (16-pixel spans) computes the same pixels.
+    CHECK(max_channel_diff(
+              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
+          1);
+}
+
 // A 240×150 scene of the 4 test textures, sizes from min_size to 90 px.
 Scene small_scene(std::uint32_t instances, float min_size, std::uint64_t seed) {
     SceneSettings ss;
@@ -81,17 +102,12 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
     for (std::size_t i = 0; i < sc.instances.size(); i += 3)
         sc.instances[i].color[3] = 0.6f;
     std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
-    for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image})
-        for (FrameBackend fb : {FrameBackend::Buffer, FrameBackend::Image}) {
-            INFO(pool_backend_name(pb)
-                 << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer") << " frame");
-            int tol = test::runtime().info().is_gpu && pb == PoolBackend::Image ? 8 : 1;
-            CHECK(max_channel_diff(render(sc, pb, fb, tex), ref) <= tol);
-        }
-    // The CPU shape (16-pixel spans) computes the same pixels.
-    CHECK(max_channel_diff(
-              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
-          1);
+    check_against(sc, tex, ref,
+                  {{PoolBackend::Buffer, FrameBackend::Buffer},
+                   {PoolBackend::Buffer, FrameBackend::Image},
+                   {PoolBackend::Image, FrameBackend::Buffer},
+                   {PoolBackend::Image, FrameBackend::Image}},
+                  true);
 }
 
 TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effects]") {
@@ -110,14 +126,10 @@ TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effec
     Scene plain = sc;
     plain.effects = {};
     CHECK(ref != render_scene_reference(plain, tex, 64)); // the effects show
-    for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image}) {
-        INFO(pool_backend_name(pb) << " pool");
-        int tol = test::runtime().info().is_gpu && pb == PoolBackend::Image ? 8 : 1;
-        CHECK(max_channel_diff(render(sc, pb, FrameBackend::Buffer, tex), ref) <= tol);
-    }
-    CHECK(max_channel_diff(
-              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
-          1);
+    check_against(
+        sc, tex, ref,
+        {{PoolBackend::Buffer, FrameBackend::Buffer}, {PoolBackend::Image, FrameBackend::Buffer}},
+        true);
 }
 
 TEST_CASE("each effect lands where its definition puts it", "[raster][effects]") {
@@ -229,12 +241,10 @@ TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster]") {
     add(100, 35, 60, -1.0f);   // over the right edge
     add(50, 70, 45, 2.5f);     // over the bottom edge
     add(50, 35, 30, 3.14159f); // upside down in the middle
-    std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
-    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex), ref) <= 1);
-    CHECK(max_channel_diff(render(sc, PoolBackend::Image, FrameBackend::Image, tex), ref) <= 1);
-    CHECK(max_channel_diff(
-              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
-          1);
+    check_against(
+        sc, tex, render_scene_reference(sc, tex, 64),
+        {{PoolBackend::Buffer, FrameBackend::Buffer}, {PoolBackend::Image, FrameBackend::Image}},
+        false);
 }
 
 TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster]") {

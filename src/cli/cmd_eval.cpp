@@ -174,12 +174,7 @@ int cmd_eval(int argc, char** argv) {
         TexturePool coarse(rt, S, backend);
         std::vector<PoolSlot> cs = coarse.allocate(N);
         bfi.run(bfi.plan(cache, masks, S, cs), cache, coarse);
-        std::vector<float> tex;
-        for (const PoolSlot& s : cs) {
-            std::vector<float> t = coarse.read(s);
-            tex.insert(tex.end(), t.begin(), t.end());
-        }
-        masks = refine_masks(tex, masks, S, infer, 1.5 / (2 * kDefaultSpread));
+        masks = refine_masks(coarse.read(cs), masks, S, infer, 1.5 / (2 * kDefaultSpread));
     }
     TexturePool pool(rt, infer, backend);
     std::vector<PoolSlot> slots = pool.allocate(N);

@@ -9,28 +9,10 @@ namespace noc::cli {
 
 class JsonWriter {
   public:
-    JsonWriter& begin_object() {
-        value_prefix();
-        out_ += '{';
-        first_.push_back(true);
-        return *this;
-    }
-    JsonWriter& end_object() {
-        out_ += '}';
-        first_.pop_back();
-        return *this;
-    }
-    JsonWriter& begin_array() {
-        value_prefix();
-        out_ += '[';
-        first_.push_back(true);
-        return *this;
-    }
-    JsonWriter& end_array() {
-        out_ += ']';
-        first_.pop_back();
-        return *this;
-    }
+    JsonWriter& begin_object() { return open('{'); }
+    JsonWriter& end_object() { return close('}'); }
+    JsonWriter& begin_array() { return open('['); }
+    JsonWriter& end_array() { return close(']'); }
     JsonWriter& key(const std::string& k) {
         comma();
         string_literal(k);
@@ -63,6 +45,17 @@ class JsonWriter {
     const std::string& str() const { return out_; }
 
   private:
+    JsonWriter& open(char bracket) {
+        value_prefix();
+        out_ += bracket;
+        first_.push_back(true);
+        return *this;
+    }
+    JsonWriter& close(char bracket) {
+        out_ += bracket;
+        first_.pop_back();
+        return *this;
+    }
     void comma() {
         if (!first_.empty()) {
             if (!first_.back()) out_ += ',';

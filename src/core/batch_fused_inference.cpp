@@ -1,4 +1,5 @@
 #include "noc/batch_fused_inference.hpp"
+#include "noc/render_path.hpp"
 
 #include "noc/errors.hpp"
 #include "noc/model_kernels.hpp"
@@ -171,27 +172,20 @@ std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
                                        const std::vector<std::uint8_t>& masks, int from, int to,
                                        double near_sdf) {
     std::size_t nf = std::size_t(from) * from, nt = std::size_t(to) * to;
-    if (from < 1 || to < 1 || masks.size() % nf || textures.size() != masks.size() || !(near_sdf > 0))
+    if (from < 1 || to < 1 || masks.size() % nf || textures.size() != masks.size() ||
+        !(near_sdf > 0))
         throw Error(ErrorKind::InvalidArgument, "refine_masks: sizes do not match");
     std::vector<std::uint8_t> out = resample_masks(masks, from, to);
     std::size_t models = masks.size() / nf;
     for (std::size_t m = 0; m < models; ++m) {
         const float* t = textures.data() + m * nf;
-        auto at = [&](int c, int r) {
-            c = std::clamp(c, 0, from - 1);
-            r = std::clamp(r, 0, from - 1);
-            return double(t[std::size_t(r) * from + c]);
-        };
         for (int r = 0; r < to; ++r)
             for (int c = 0; c < to; ++c) {
                 std::uint8_t& k = out[m * nt + std::size_t(r) * to + c];
                 if (k != static_cast<std::uint8_t>(MaskState::Band)) continue;
                 // Bilinear at the fine texel's centre, texel-centre convention of the coarse grid.
-                double u = (c + 0.5) * from / to - 0.5, v = (r + 0.5) * from / to - 0.5;
-                int c0 = static_cast<int>(std::floor(u)), r0 = static_cast<int>(std::floor(v));
-                double fu = u - c0, fv = v - r0;
-                double s = (1 - fv) * ((1 - fu) * at(c0, r0) + fu * at(c0 + 1, r0)) +
-                           fv * ((1 - fu) * at(c0, r0 + 1) + fu * at(c0 + 1, r0 + 1));
+                double s = bilinear_reference(t, from, (c + 0.5) * from / to - 0.5,
+                                              (r + 0.5) * from / to - 0.5);
                 if (s >= 0.5 + near_sdf)
                     k = static_cast<std::uint8_t>(MaskState::Interior);
                 else if (s <= 0.5 - near_sdf)

@@ -1,4 +1,5 @@
 #include "noc/rasterizer.hpp"
+#include "noc/render_path.hpp"
 
 #include "noc/errors.hpp"
 
@@ -56,6 +57,16 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     std::copy(scene.background, scene.background + 4, background_);
     scene.effects.validate();
     effects_ = scene.effects;
+    if (effects_.any() && !shade_fx_()) {
+        // Scenes with effects shade with the NOC_EFFECTS build, made here, outside the frames.
+        try {
+            cl::Program fx =
+                runtime_->program({"render.cl", "rasterizer.cl"}, options_ + " -DNOC_EFFECTS=1");
+            shade_fx_ = cl::Kernel(fx, shape_ == ShadeShape::Span ? "shade_span" : "shade");
+        } catch (const cl::Error& e) {
+            rethrow_cl(e, "creating the shading kernel with effects");
+        }
+    }
     tiles_x_ = static_cast<std::uint32_t>((width_ + kRasterTile - 1) / kRasterTile);
     tiles_y_ = static_cast<std::uint32_t>((height_ + kRasterTile - 1) / kRasterTile);
     instances_ = static_cast<std::uint32_t>(scene.instances.size());
@@ -128,61 +139,40 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
         q.enqueueFillBuffer(tile_counts_, cl_uint(0), 0, tiles * 4);
         q.enqueueFillBuffer(fill_, cl_uint(0), 0, tiles * 4);
         std::size_t ni = round(std::max<std::uint32_t>(instances_, 1), 64);
-        count_.setArg(0, geo0_), count_.setArg(1, geo1_), count_.setArg(2, instances_),
-            count_.setArg(3, tiles_x_), count_.setArg(4, tiles_y_), count_.setArg(5, tile_counts_);
+        set_kernel_args(count_, 0, geo0_, geo1_, instances_, tiles_x_, tiles_y_, tile_counts_);
         q.enqueueNDRangeKernel(count_, cl::NullRange, cl::NDRange(ni), cl::NDRange(64), nullptr,
                                &bin[0]);
-        scan_.setArg(0, tile_counts_), scan_.setArg(1, tiles), scan_.setArg(2, tile_offsets_);
+        set_kernel_args(scan_, 0, tile_counts_, tiles, tile_offsets_);
         q.enqueueNDRangeKernel(scan_, cl::NullRange, cl::NDRange(1), cl::NDRange(1), nullptr,
                                &bin[1]);
-        scatter_.setArg(0, geo0_), scatter_.setArg(1, geo1_), scatter_.setArg(2, instances_),
-            scatter_.setArg(3, tiles_x_), scatter_.setArg(4, tiles_y_),
-            scatter_.setArg(5, tile_offsets_), scatter_.setArg(6, fill_), scatter_.setArg(7, list_);
+        set_kernel_args(scatter_, 0, geo0_, geo1_, instances_, tiles_x_, tiles_y_, tile_offsets_,
+                        fill_, list_);
         q.enqueueNDRangeKernel(scatter_, cl::NullRange, cl::NDRange(ni), cl::NDRange(64), nullptr,
                                &bin[2]);
-        sort_.setArg(0, geo0_), sort_.setArg(1, tile_offsets_), sort_.setArg(2, tiles),
-            sort_.setArg(3, list_);
+        set_kernel_args(sort_, 0, geo0_, tile_offsets_, tiles, list_);
         q.enqueueNDRangeKernel(sort_, cl::NullRange, cl::NDRange(round(tiles, 16)), cl::NDRange(16),
                                nullptr, &bin[3]);
-        // Frames with effects run the NOC_EFFECTS build of the shading kernel, made once.
-        if (effects_.any() && !shade_fx_()) {
-            cl::Program fx_prog =
-                runtime_->program({"render.cl", "rasterizer.cl"}, options_ + " -DNOC_EFFECTS=1");
-            shade_fx_ = cl::Kernel(fx_prog, shape_ == ShadeShape::Span ? "shade_span" : "shade");
-        }
         cl::Kernel& shade = effects_.any() ? shade_fx_ : shade_;
-        int a = 0;
-        shade.setArg(a++, list_);
-        shade.setArg(a++, tile_offsets_);
-        shade.setArg(a++, tiles_x_);
-        shade.setArg(a++, geo0_);
-        shade.setArg(a++, geo1_);
-        shade.setArg(a++, color_);
-        shade.setArg(a++, slot_);
-        if (pool_backend_ == PoolBackend::Image)
-            shade.setArg(a++, pool.image_page(page_));
-        else
-            shade.setArg(a++, pool.buffer_page(page_));
-        shade.setArg(a++, static_cast<cl_uint>(pool.size()));
-        shade.setArg(a++, threshold);
-        shade.setArg(a++, spread);
         float bg_a = background_[3];
         cl_float4 bg = {
             {background_[0] * bg_a, background_[1] * bg_a, background_[2] * bg_a, bg_a}};
-        shade.setArg(a++, bg);
         const EffectStyle& fx = effects_;
         auto f4 = [](const float* c) { return cl_float4{{c[0], c[1], c[2], c[3]}}; };
-        set_kernel_args(
-            shade, a, f4(fx.shadow_color), f4(fx.glow_color), f4(fx.outline_color),
-            cl_float4{{fx.outline_width, fx.glow_radius, fx.shadow_offset[0], fx.shadow_offset[1]}},
-            fx.shadow_softness);
-        a += 5;
-        shade.setArg(a++, static_cast<cl_uint>(width_));
-        shade.setArg(a++, static_cast<cl_uint>(height_));
-        if (frame_backend_ == FrameBackend::Image)
-            shade.setArg(a++, frame_image_);
+        // Arguments 7 (pool page) and 19 (frame) depend on the backends.
+        set_kernel_args(shade, 0, list_, tile_offsets_, tiles_x_, geo0_, geo1_, color_, slot_);
+        if (pool_backend_ == PoolBackend::Image)
+            shade.setArg(7, pool.image_page(page_));
         else
-            shade.setArg(a++, frame_buffer_);
+            shade.setArg(7, pool.buffer_page(page_));
+        set_kernel_args(
+            shade, 8, static_cast<cl_uint>(pool.size()), threshold, spread, bg, f4(fx.shadow_color),
+            f4(fx.glow_color), f4(fx.outline_color),
+            cl_float4{{fx.outline_width, fx.glow_radius, fx.shadow_offset[0], fx.shadow_offset[1]}},
+            fx.shadow_softness, static_cast<cl_uint>(width_), static_cast<cl_uint>(height_));
+        if (frame_backend_ == FrameBackend::Image)
+            shade.setArg(19, frame_image_);
+        else
+            shade.setArg(19, frame_buffer_);
         if (shape_ == ShadeShape::Span)
             q.enqueueNDRangeKernel(shade, cl::NullRange,
                                    cl::NDRange(round((width_ + 15) / 16, 2), round(height_, 8)),
@@ -237,16 +227,7 @@ std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
         return da > db || (da == db && a < b);
     });
     auto sample = [&](const std::vector<float>& tex, double u, double v) {
-        double x = u * size - 0.5, y = v * size - 0.5;
-        double fx0 = std::floor(x), fy0 = std::floor(y), fx = x - fx0, fy = y - fy0;
-        auto at = [&](int c, int r) {
-            c = std::clamp(c, 0, size - 1);
-            r = std::clamp(r, 0, size - 1);
-            return double(tex[std::size_t(r) * size + c]);
-        };
-        int x0 = static_cast<int>(fx0), y0 = static_cast<int>(fy0);
-        return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
-               fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+        return bilinear_reference(tex.data(), size, u * size - 0.5, v * size - 0.5);
     };
     const EffectStyle& fx = sc.effects;
     fx.validate();
@@ -266,14 +247,8 @@ std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
                 double sdf = sample(tex, u, v);
                 double k = double(g.size) / size;
                 double o = std::clamp((sdf - threshold) * 2 * spread * k + 0.5, 0.0, 1.0);
-                if (!fx.any()) {
-                    double a = g.color[3] * o;
-                    for (int ch = 0; ch < 3; ++ch)
-                        c[ch] = g.color[ch] * a + (1 - a) * c[ch];
-                    c[3] = a + (1 - a) * c[3];
-                    continue;
-                }
-                // The instance's layers back to front, then the result over the frame.
+                // The instance's layers back to front, then the result over the frame (with no
+                // effects the fill alone: the same arithmetic as one "over").
                 double acc[4] = {0, 0, 0, 0};
                 auto over = [&](const float* col, double op) {
                     double a = col[3] * op;

@@ -28,8 +28,8 @@ const cl::ImageFormat kFormat(CL_R, CL_FLOAT);
 
 void RenderPath::require_images() const {
     if (!runtime_->info().image_support)
-        throw Error(ErrorKind::InvalidArgument,
-                    "device " + runtime_->info().name + " has no image support: use the buffer pool");
+        throw Error(ErrorKind::InvalidArgument, "device " + runtime_->info().name +
+                                                    " has no image support: use the buffer pool");
 }
 
 float render_pixels_per_texel(const RenderSettings& s, int tex_size, int out_w, int out_h) {
@@ -174,25 +174,29 @@ std::vector<float> RenderPath::render_array_layer(const std::vector<std::vector<
     return result;
 }
 
+double bilinear_reference(const float* texture, int size, double x, double y) {
+    auto at = [&](int col, int row) {
+        col = std::clamp(col, 0, size - 1);
+        row = std::clamp(row, 0, size - 1);
+        return double(texture[static_cast<std::size_t>(row) * size + col]);
+    };
+    int i0 = static_cast<int>(std::floor(x)), j0 = static_cast<int>(std::floor(y));
+    double fu = x - i0, fv = y - j0;
+    return (1 - fv) * ((1 - fu) * at(i0, j0) + fu * at(i0 + 1, j0)) +
+           fv * ((1 - fu) * at(i0, j0 + 1) + fu * at(i0 + 1, j0 + 1));
+}
+
 std::vector<float> render_alpha_reference(const std::vector<float>& texture, int tex_size,
                                           int out_w, int out_h, const RenderSettings& s) {
     check_sizes(texture.size(), tex_size, out_w, out_h);
     double k = render_pixels_per_texel(s, tex_size, out_w, out_h);
     std::vector<float> out(static_cast<std::size_t>(out_w) * out_h);
-    auto at = [&](int col, int row) {
-        col = std::clamp(col, 0, tex_size - 1);
-        row = std::clamp(row, 0, tex_size - 1);
-        return double(texture[static_cast<std::size_t>(row) * tex_size + col]);
-    };
     for (int y = 0; y < out_h; ++y)
         for (int x = 0; x < out_w; ++x) {
             // Texel-centre convention: texel i covers [i, i + 1) with its value at i + 0.5.
-            double u = (x + 0.5) / out_w * tex_size - 0.5;
-            double v = (y + 0.5) / out_h * tex_size - 0.5;
-            int i0 = static_cast<int>(std::floor(u)), j0 = static_cast<int>(std::floor(v));
-            double fu = u - i0, fv = v - j0;
-            double sdf = (1 - fv) * ((1 - fu) * at(i0, j0) + fu * at(i0 + 1, j0)) +
-                         fv * ((1 - fu) * at(i0, j0 + 1) + fu * at(i0 + 1, j0 + 1));
+            double sdf =
+                bilinear_reference(texture.data(), tex_size, (x + 0.5) / out_w * tex_size - 0.5,
+                                   (y + 0.5) / out_h * tex_size - 0.5);
             double o = std::clamp((sdf - s.threshold) * 2.0 * s.spread * k + 0.5, 0.0, 1.0);
             out[static_cast<std::size_t>(y) * out_w + x] =
                 static_cast<float>(s.foreground * o + s.background * (1 - o));

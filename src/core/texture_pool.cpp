@@ -94,21 +94,34 @@ const cl::Buffer& TexturePool::buffer_page(std::size_t page) const {
 }
 
 std::vector<float> TexturePool::read(PoolSlot s) const {
-    std::vector<float> out(std::size_t(size_) * size_);
+    return read(std::vector<PoolSlot>{s});
+}
+
+std::vector<float> TexturePool::read(const std::vector<PoolSlot>& slots) const {
+    const std::size_t n = std::size_t(size_) * size_;
+    std::vector<float> out(n * slots.size());
+    std::size_t i = 0;
     try {
-        if (backend_ == PoolBackend::Image) {
-            cl::array<cl::size_type, 3> origin{0, 0, s.slot},
-                region{cl::size_type(size_), cl::size_type(size_), 1};
-            runtime_->queue().enqueueReadImage(image_page(s.page), CL_TRUE, origin, region, 0, 0,
-                                               out.data());
-        } else {
-            runtime_->queue().enqueueReadBuffer(buffer_page(s.page), CL_TRUE,
-                                                std::size_t(s.slot) * out.size() * 4,
-                                                out.size() * 4, out.data());
+        // Every read enqueued without blocking, then one wait.
+        for (; i < slots.size(); ++i) {
+            const PoolSlot& s = slots[i];
+            float* dst = out.data() + i * n;
+            if (backend_ == PoolBackend::Image) {
+                cl::array<cl::size_type, 3> origin{0, 0, s.slot},
+                    region{cl::size_type(size_), cl::size_type(size_), 1};
+                runtime_->queue().enqueueReadImage(image_page(s.page), CL_FALSE, origin, region, 0,
+                                                   0, dst);
+            } else {
+                runtime_->queue().enqueueReadBuffer(buffer_page(s.page), CL_FALSE,
+                                                    std::size_t(s.slot) * n * 4, n * 4, dst);
+            }
         }
+        runtime_->queue().finish();
     } catch (const cl::Error& e) {
-        rethrow_cl(e, "reading texture pool slot " + std::to_string(s.page) + ":" +
-                          std::to_string(s.slot));
+        std::string what = i < slots.size() ? "slot " + std::to_string(slots[i].page) + ":" +
+                                                  std::to_string(slots[i].slot)
+                                            : std::to_string(slots.size()) + " slots";
+        rethrow_cl(e, "reading texture pool " + what);
     }
     return out;
 }

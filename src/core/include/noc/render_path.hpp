@@ -54,6 +54,11 @@ class RenderPath {
     cl::Kernel buffer_kernel_;
 };
 
+// Bilinear sampling as SPEC §5 defines it, in double precision (the C++ references' one
+// sampler): texture size×size, top row first; (x, y) in texel units of the texel-centre
+// convention (texel i has its value at x = i), clamp to edge.
+double bilinear_reference(const float* texture, int size, double x, double y);
+
 // The plain C++ twin (double precision bilinear), same conventions.
 std::vector<float> render_alpha_reference(const std::vector<float>& texture, int tex_size,
                                           int out_w, int out_h,

@@ -46,6 +46,8 @@ class TexturePool {
 
     // One texture, S×S floats, top row first (a blocking read; for tests and file output).
     std::vector<float> read(PoolSlot slot) const;
+    // Several textures back to back, in the order of `slots`, with one wait for all.
+    std::vector<float> read(const std::vector<PoolSlot>& slots) const;
     // Uploads one texture into a slot (references, edits); blocking.
     void write(PoolSlot slot, const std::vector<float>& texture);
 
