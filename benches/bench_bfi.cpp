@@ -19,18 +19,10 @@
 using namespace noc;
 
 int main(int argc, char** argv) {
-    std::string device, backend_name, sizes = "500,5000,50000";
-    int repeats = 3;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--device"))
-            device = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--sizes"))
-            sizes = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--repeats"))
-            repeats = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--backend"))
-            backend_name = argv[i + 1];
-    }
+    bench::Options args(argc, argv);
+    std::string device = args.get("--device"), backend_name = args.get("--backend"),
+                sizes = args.get("--sizes", "500,5000,50000");
+    int repeats = args.get_int("--repeats", 3, 1);
     try {
         Runtime rt(device);
         PoolBackend backend = parse_pool_backend(backend_name, rt.info());

@@ -28,21 +28,10 @@ constexpr double kFlopPerTest = 38;
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string device, counts = "500,5000,50000";
-    int frames = 50;
-    float min_size = 8, max_size = 64;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--device"))
-            device = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--frames"))
-            frames = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--counts"))
-            counts = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--min-size"))
-            min_size = std::stof(argv[i + 1]);
-        else if (!std::strcmp(argv[i], "--max-size"))
-            max_size = std::stof(argv[i + 1]);
-    }
+    bench::Options opt(argc, argv);
+    std::string device = opt.get("--device"), counts = opt.get("--counts", "500,5000,50000");
+    int frames = opt.get_int("--frames", 50, 1);
+    float min_size = opt.get_float("--min-size", 8), max_size = opt.get_float("--max-size", 64);
     try {
         Runtime rt(device);
         PoolBackend pb = default_pool_backend(rt.info());

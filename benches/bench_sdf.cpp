@@ -14,16 +14,9 @@
 using namespace noc;
 
 int main(int argc, char** argv) {
-    std::string device;
-    int runs = 7, ref_runs = 1;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!std::strcmp(argv[i], "--device"))
-            device = argv[i + 1];
-        else if (!std::strcmp(argv[i], "--runs"))
-            runs = std::max(1, std::atoi(argv[i + 1]));
-        else if (!std::strcmp(argv[i], "--reference-runs"))
-            ref_runs = std::max(1, std::atoi(argv[i + 1]));
-    }
+    bench::Options opt(argc, argv);
+    std::string device = opt.get("--device");
+    int runs = opt.get_int("--runs", 7, 1), ref_runs = opt.get_int("--reference-runs", 1, 1);
     try {
         const char* fonts[] = {"Arimo-Regular.ttf", "EBGaramond-Regular.ttf",
                                "CarterOne-Regular.ttf", "DancingScript-Regular.ttf",

@@ -27,19 +27,10 @@ double flops_per_sample(const ModelConfig& c) {
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string device;
-    int iterations = 10, repeats = 3;
-    bool full = false;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--device") && i + 1 < argc)
-            device = argv[++i];
-        else if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc)
-            iterations = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
-            repeats = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--full-bake"))
-            full = true;
-    }
+    bench::Options opt(argc, argv, {"--full-bake"});
+    std::string device = opt.get("--device");
+    int iterations = opt.get_int("--iterations", 10, 1), repeats = opt.get_int("--repeats", 3, 1);
+    bool full = opt.flag("--full-bake");
     try {
         std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
         Runtime rt(device);

@@ -2,6 +2,28 @@
 
 namespace noc::bench {
 
+Options::Options(int argc, char** argv, const std::set<std::string>& flags) {
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (flags.count(a))
+            flags_.insert(a);
+        else if (a.rfind("--", 0) == 0 && i + 1 < argc)
+            values_[a] = argv[++i];
+    }
+}
+std::string Options::get(const std::string& name, const std::string& fallback) const {
+    auto it = values_.find(name);
+    return it == values_.end() ? fallback : it->second;
+}
+int Options::get_int(const std::string& name, int fallback, int min) const {
+    auto it = values_.find(name);
+    return it == values_.end() ? fallback : std::max(min, std::atoi(it->second.c_str()));
+}
+float Options::get_float(const std::string& name, float fallback) const {
+    auto it = values_.find(name);
+    return it == values_.end() ? fallback : std::stof(it->second);
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
