@@ -14,6 +14,7 @@ option(NOC_BUILD_BENCHES "Build the benchmarks" ON)
 option(NOC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 include(GNUInstallDirs)
+include(cmake/NocKernels.cmake)
 
 find_package(OpenCL REQUIRED)
 find_package(Freetype REQUIRED)
@@ -22,6 +23,7 @@ find_package(ZLIB REQUIRED)
 # package), so OIIO is found through pkg-config instead.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 
 if(NOC_BUILD_FUZZERS)
   # Instrument the libraries too, so libFuzzer sees coverage inside the parsers.
@@ -30,98 +32,129 @@ if(NOC_BUILD_FUZZERS)
 endif()
 
 set(NOC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+set(NOC_SRC ${PROJECT_SOURCE_DIR}/src/noc)
 
-# --- kernels/*.cl embedded into the binary -------------------------------------------------
-file(GLOB NOC_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl)
+# --- kernels/**/*.cl and the host/kernel contract, embedded into the library ---------------
+file(GLOB_RECURSE NOC_KERNEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/kernels/*.cl)
 list(SORT NOC_KERNEL_SOURCES)
-set(NOC_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/generated/kernel_sources.cpp)
-string(REPLACE ";" "|" NOC_KERNEL_LIST "${NOC_KERNEL_SOURCES}")
-add_custom_command(
-  OUTPUT ${NOC_EMBEDDED}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${NOC_EMBEDDED} "-DSOURCES=${NOC_KERNEL_LIST}"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
-  DEPENDS ${NOC_KERNEL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_kernels.cmake
-  COMMENT "Embedding OpenCL kernels" VERBATIM)
+noc_embed_kernels(NOC_EMBEDDED FUNCTION noc::library_kernel_sources
+  ROOT ${PROJECT_SOURCE_DIR}/kernels SOURCES ${NOC_KERNEL_SOURCES}
+  EXTRA "kernel_contract.h=${NOC_SRC}/runtime/kernel_contract.h")
 
-# One library per dependency: noc::<name> from src/<name>/ with its headers in include/.
+# One library per set of dependencies: noc::<name>, headers rooted at src/ ("noc/<stage>/x.hpp").
 function(noc_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(noc_${name} ${ARG_SOURCES})
   add_library(noc::${name} ALIAS noc_${name})
   set_target_properties(noc_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME noc_${name})
   target_include_directories(noc_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/include>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(noc_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   target_compile_options(noc_${name} PRIVATE ${NOC_WARNINGS})
 endfunction()
 
-# noc::core: OpenCL runtime, geometry, exact SDF, model, inference, rendering (needs only OpenCL)
-noc_add_library(core PUBLIC OpenCL::OpenCL SOURCES
-  src/core/errors.cpp
-  src/core/atomic_file.cpp
-  src/core/cl_runtime.cpp
-  src/core/kernel_sources.cpp
-  src/core/segment_math.cpp
-  src/core/shape.cpp
-  src/core/shape_preprocess.cpp
-  src/core/glyph_fit.cpp
-  src/core/sdf_reference.cpp
-  src/core/sdf_sampler.cpp
-  src/core/render_path.cpp
-  src/core/coverage_reference.cpp
-  src/core/model_config.cpp
-  src/core/cache_buffer_layout.cpp
-  src/core/model_reference.cpp
-  src/core/model_init.cpp
-  src/core/sample_pool.cpp
-  src/core/trainer.cpp
-  src/core/model_kernels.cpp
-  src/core/model_error.cpp
-  src/core/metrics.cpp
-  src/core/texture_pool.cpp
-  src/core/cache_buffer.cpp
-  src/core/batch_fused_inference.cpp
-  src/core/scene.cpp
-  src/core/rasterizer.cpp
+# noc::base: everything that needs no device — errors and files, geometry, the texel grid and
+# the C++ twins of every kernel, the model's layout, scenes and metrics.
+noc_add_library(base SOURCES
+  ${NOC_SRC}/runtime/errors.cpp
+  ${NOC_SRC}/runtime/atomic_file.cpp
+  ${NOC_SRC}/runtime/random.cpp
+  ${NOC_SRC}/geometry/shape.cpp
+  ${NOC_SRC}/geometry/segment_math.cpp
+  ${NOC_SRC}/geometry/prepared_shape.cpp
+  ${NOC_SRC}/geometry/winding.cpp
+  ${NOC_SRC}/geometry/shape_preprocess.cpp
+  ${NOC_SRC}/geometry/glyph_fit.cpp
+  ${NOC_SRC}/font/char_set.cpp
+  ${NOC_SRC}/sdf/texel_grid.cpp
+  ${NOC_SRC}/sdf/sdf_reference.cpp
+  ${NOC_SRC}/model/model_config.cpp
+  ${NOC_SRC}/model/cache_buffer_layout.cpp
+  ${NOC_SRC}/model/model_init.cpp
+  ${NOC_SRC}/model/model_reference.cpp
+  ${NOC_SRC}/model/training_settings.cpp
+  ${NOC_SRC}/inference/mask_refinement.cpp
+  ${NOC_SRC}/inference/reference_texture.cpp
+  ${NOC_SRC}/render/render_reference.cpp
+  ${NOC_SRC}/render/effect_style.cpp
+  ${NOC_SRC}/render/scene.cpp
+  ${NOC_SRC}/render/scene_reference.cpp
+  ${NOC_SRC}/eval/metrics.cpp
+  ${NOC_SRC}/eval/coverage_reference.cpp)
+# noc::pack: the .nocpack file (zlib for CRC-32); no OpenCL.
+noc_add_library(pack SOURCES ${NOC_SRC}/pack/nocpack.cpp PUBLIC noc_base PRIVATE ZLIB::ZLIB)
+# noc::core: the OpenCL runtime and the device side of every stage.
+noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
+  ${NOC_SRC}/runtime/cl_error.cpp
+  ${NOC_SRC}/runtime/device.cpp
+  ${NOC_SRC}/runtime/runtime.cpp
+  ${NOC_SRC}/runtime/launch.cpp
+  ${NOC_SRC}/runtime/launch_params.cpp
+  ${NOC_SRC}/runtime/device_memory.cpp
+  ${NOC_SRC}/runtime/kernel_sources.cpp
+  ${NOC_SRC}/sdf/sdf_sampler.cpp
+  ${NOC_SRC}/model/model_program.cpp
+  ${NOC_SRC}/model/training_samples.cpp
+  ${NOC_SRC}/model/trainer.cpp
+  ${NOC_SRC}/inference/cache_buffer.cpp
+  ${NOC_SRC}/inference/texture_pool.cpp
+  ${NOC_SRC}/inference/batch_fused_inference.cpp
+  ${NOC_SRC}/inference/pack_textures.cpp
+  ${NOC_SRC}/render/render_path.cpp
+  ${NOC_SRC}/render/rasterizer.cpp
+  ${NOC_SRC}/eval/model_accuracy.cpp
   ${NOC_EMBEDDED})
 target_compile_definitions(noc_core PUBLIC
   CL_TARGET_OPENCL_VERSION=300 CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110
   CL_HPP_ENABLE_EXCEPTIONS)
-# noc::font: FreeType outlines
-noc_add_library(font SOURCES src/font/font_loader.cpp src/font/prepared_glyph.cpp
-  PUBLIC noc_core PRIVATE Freetype::Freetype)
-# noc::pack: the .nocpack file (zlib for CRC-32)
-noc_add_library(pack SOURCES src/pack/nocpack.cpp PUBLIC noc_core PRIVATE ZLIB::ZLIB)
-# noc::text: HarfBuzz shaping into glyph instances
-pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
-noc_add_library(text SOURCES src/text/text_layout.cpp PUBLIC noc_core noc_pack
+# noc::font: FreeType outlines.
+noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
+  PUBLIC noc_base PRIVATE Freetype::Freetype)
+# noc::text: HarfBuzz shaping into glyph instances.
+noc_add_library(text SOURCES ${NOC_SRC}/text/text_layout.cpp PUBLIC noc_base noc_pack
   PRIVATE PkgConfig::HARFBUZZ)
-# noc::image: OpenImageIO output
-noc_add_library(image SOURCES src/image/image_io.cpp PUBLIC noc_core PRIVATE PkgConfig::OIIO)
+# noc::image: image files through OpenImageIO.
+noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base PRIVATE PkgConfig::OIIO)
+# noc::noc: the library API (bake a font, infer a pack, render text, evaluate) over all of them.
+noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
+  ${NOC_SRC}/pipeline/bake.cpp
+  ${NOC_SRC}/pipeline/infer.cpp
+  ${NOC_SRC}/pipeline/text_renderer.cpp
+  ${NOC_SRC}/eval/evaluation.cpp)
+set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
+add_library(noc::noc ALIAS noc_api)
 
-# --- the noc command-line tool -------------------------------------------------------------
-add_executable(noc
-  src/cli/main.cpp
-  src/cli/char_set.cpp
-  src/cli/cmd_devices.cpp
-  src/cli/cmd_sdf.cpp
-  src/cli/cmd_bake.cpp
-  src/cli/bake_job.cpp
-  src/cli/cmd_eval.cpp
-  src/cli/cmd_render.cpp
-  src/cli/progress.cpp)
-target_include_directories(noc PRIVATE src/cli)
-target_link_libraries(noc PRIVATE noc_core noc_font noc_pack noc_text noc_image)
-target_compile_definitions(noc PRIVATE NOC_FONT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fonts")
+# --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
+add_library(noc_cli STATIC
+  ${NOC_SRC}/cli/dispatch.cpp
+  ${NOC_SRC}/cli/progress.cpp
+  ${NOC_SRC}/cli/style_options.cpp
+  ${NOC_SRC}/cli/pack_files.cpp
+  ${NOC_SRC}/cli/cmd_devices.cpp
+  ${NOC_SRC}/cli/cmd_sdf.cpp
+  ${NOC_SRC}/cli/cmd_bake.cpp
+  ${NOC_SRC}/cli/cmd_info.cpp
+  ${NOC_SRC}/cli/cmd_infer.cpp
+  ${NOC_SRC}/cli/cmd_eval.cpp
+  ${NOC_SRC}/cli/cmd_render.cpp
+  ${NOC_SRC}/cli/cmd_scene.cpp)
+target_link_libraries(noc_cli PUBLIC noc_api)
+target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/fonts")
+target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
+add_executable(noc ${NOC_SRC}/cli/main.cpp)
+target_link_libraries(noc PRIVATE noc_cli)
 target_compile_options(noc PRIVATE ${NOC_WARNINGS})
 
 # Where tests and benchmarks find data, and where PoCL keeps its kernel cache during tests.
-set(NOC_FONT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fonts)
+set(NOC_FONT_DIR ${PROJECT_SOURCE_DIR}/fonts)
 set(NOC_CFF_TEST_FONT /usr/share/fonts/opentype/freefont/FreeSans.otf CACHE FILEPATH
     "A CFF-flavoured OpenType font for the cubic-outline tests (Debian: fonts-freefont-otf)")
 set(NOC_POCL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/pocl-cache)
 
+if(NOC_BUILD_TESTS OR NOC_BUILD_BENCHES)
+  add_subdirectory(tests/support)
+endif()
 if(NOC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -134,12 +167,12 @@ if(NOC_BUILD_FUZZERS)
 endif()
 
 # --- install and find_package(noc) ---------------------------------------------------------
-install(TARGETS noc_core noc_font noc_pack noc_text noc_image EXPORT nocTargets
+install(TARGETS noc_base noc_pack noc_core noc_font noc_text noc_image noc_api EXPORT nocTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/core/include/ src/font/include/ src/pack/include/ src/text/include/ src/image/include/
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE)
 install(EXPORT nocTargets NAMESPACE noc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/nocConfig.cmake.in

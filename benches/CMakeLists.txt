@@ -1,7 +1,11 @@
-# Benchmarks print tables (device, sizes, medians, ratios); they are not tests.
-add_library(noc_bench_util STATIC bench_util.cpp)
-target_link_libraries(noc_bench_util PUBLIC noc_core noc_font)
-target_compile_definitions(noc_bench_util PRIVATE NOC_FONT_DIR="${NOC_FONT_DIR}")
+# Benchmarks print tables (device, sizes, medians, ratios against baselines and the device's
+# measured limits); they are not tests. Workloads come from tests/support/workloads.hpp, shared
+# with the tests of the same kernels.
+file(GLOB NOC_BENCH_KERNELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl)
+noc_embed_kernels(NOC_BENCH_EMBEDDED FUNCTION noc::bench::bench_kernel_sources
+  ROOT ${CMAKE_CURRENT_SOURCE_DIR}/kernels SOURCES ${NOC_BENCH_KERNELS})
+add_library(noc_bench_util STATIC bench_util.cpp ${NOC_BENCH_EMBEDDED})
+target_link_libraries(noc_bench_util PUBLIC noc_test_support)
 foreach(bench bench_sdf bench_train bench_bfi bench_render)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE noc_bench_util)

@@ -5,11 +5,8 @@
 //
 //   bench_bfi [--device D] [--sizes 500,5000,50000] [--repeats N] [--backend auto|image|buffer]
 #include "bench_util.hpp"
-#include "noc/batch_fused_inference.hpp"
-#include "noc/model_init.hpp"
-#include "noc/model_reference.hpp"
-#include "noc/prepared_glyph.hpp"
-#include "noc/sdf_sampler.hpp"
+#include "noc/inference/batch_fused_inference.hpp"
+#include "support/workloads.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -28,21 +25,7 @@ int main(int argc, char** argv) {
         PoolBackend backend = parse_pool_backend(backend_name, rt.info());
         ModelConfig config;
         const int S = 64;
-        // 62 glyph masks (Arimo A-Z a-z 0-9) and 62 parameter sets, repeated.
-        std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
-        std::vector<SdfGrid> grids = bench::exact_grids(rt, glyphs, S);
-        std::vector<std::vector<float>> params;
-        for (std::size_t g = 0; g < glyphs.size(); ++g) {
-            std::vector<float> p = init_model(config, 7 + g);
-            SplitMix64 r(g);
-            for (std::size_t k = 0; k < packed_grid_offset(config, config.levels); ++k)
-                p[k] = static_cast<float>(2 * r.uniform() - 1);
-            params.push_back(p);
-        }
-        double macs = 0;
-        for (int l = 0; l < config.layer_count(); ++l)
-            macs += double(config.layer_in(l)) * config.layer_out(l);
-        double flop_per_texel = 2 * macs + 2.0 * config.levels * config.features * 4;
+        double flop_per_texel = workload::bfi_flop_per_band_texel(config);
         double peak = bench::fma_peak_gflops(rt);
         BfiOptions opt = default_bfi_options(rt.info());
         std::printf("batch-fused inference, model: %s\n", config.describe().c_str());
@@ -59,14 +42,11 @@ int main(int argc, char** argv) {
         std::string tok;
         while (std::getline(ss, tok, ',')) {
             std::uint32_t N = static_cast<std::uint32_t>(std::stoul(tok));
-            std::vector<std::uint8_t> masks;
-            masks.reserve(std::size_t(N) * S * S);
-            for (std::uint32_t i = 0; i < N; ++i) {
-                const auto& m = grids[i % grids.size()].mask;
-                masks.insert(masks.end(), m.begin(), m.end());
-            }
+            // 62 glyph masks (Arimo A-Z a-z 0-9) and 62 parameter sets, repeated.
+            workload::BfiModels models = workload::bfi_models(rt, N);
+            const std::vector<std::uint8_t>& masks = models.masks;
             CacheBuffer cache(rt, config, N, [&](std::uint32_t i) -> const std::vector<float>& {
-                return params[i % params.size()];
+                return models.model(i);
             });
             TexturePool pool(rt, S, backend);
             std::vector<PoolSlot> slots = pool.allocate(N);

@@ -7,12 +7,9 @@
 //   bench_render [--device D] [--frames 50] [--counts 500,5000,50000] [--min-size 8]
 //                [--max-size 64] [--pack FILE.nocpack]
 #include "bench_util.hpp"
-#include "noc/batch_fused_inference.hpp"
-#include "noc/model_init.hpp"
-#include "noc/model_reference.hpp"
-#include "noc/prepared_glyph.hpp"
-#include "noc/rasterizer.hpp"
-#include "noc/sdf_sampler.hpp"
+#include "noc/inference/batch_fused_inference.hpp"
+#include "noc/render/rasterizer.hpp"
+#include "support/workloads.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -20,12 +17,6 @@
 #include <sstream>
 
 using namespace noc;
-
-namespace {
-// Arithmetic per pixel an instance covers in shade_span: transform to texture space 8,
-// bilinear 13, opacity 5, premultiplied "over" 12 (the inside test and gathers not counted).
-constexpr double kFlopPerTest = 38;
-} // namespace
 
 int main(int argc, char** argv) {
     bench::Options opt(argc, argv);
@@ -36,19 +27,15 @@ int main(int argc, char** argv) {
         Runtime rt(device);
         PoolBackend pb = default_pool_backend(rt.info());
         FrameBackend fb = default_frame_backend(rt.info());
-        ModelConfig config;
-        const int S = 64;
         // 62 glyph models (Arimo masks, seeded parameters): the warm-up infers them by BFI.
-        std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
-        std::vector<std::uint8_t> masks;
-        for (const SdfGrid& g : bench::exact_grids(rt, glyphs, S))
-            masks.insert(masks.end(), g.mask.begin(), g.mask.end());
-        std::vector<std::vector<float>> params;
-        for (std::size_t g = 0; g < glyphs.size(); ++g)
-            params.push_back(init_model(config, g));
-        const std::uint32_t T = static_cast<std::uint32_t>(glyphs.size());
-        CacheBuffer cache(rt, config, T,
-                          [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
+        const std::uint32_t T = 62;
+        workload::BfiModels models = workload::bfi_models(rt, T);
+        const ModelConfig& config = models.config;
+        const int S = models.size;
+        const std::vector<std::uint8_t>& masks = models.masks;
+        CacheBuffer cache(rt, config, T, [&](std::uint32_t i) -> const std::vector<float>& {
+            return models.model(i);
+        });
         TexturePool pool(rt, S, pb);
         std::vector<PoolSlot> slots = pool.allocate(T);
         BatchFusedInference bfi(rt, config, pb, default_bfi_options(rt.info()));
@@ -90,16 +77,11 @@ int main(int argc, char** argv) {
                 shade.push_back(t.shade_s);
                 pairs = t.pairs;
             }
-            double covered = 0; // pixels inside instance squares, clipped roughly to the frame
-            for (const GlyphInstance& g : sc.instances)
-                covered += double(g.size) * g.size;
+            double covered = workload::raster_covered_pixels(sc);
             double fm = bench::median(ft), bm = bench::median(bin), sm = bench::median(shade);
-            // Bytes: frame writes, per-pixel list reads, instance data, texel reads (4 per px).
-            double bytes = 1920.0 * 1080 * 4 + double(pairs) * kRasterTile * kRasterTile * 4 +
-                           covered * 16 + double(s.instances) * 52;
-            // FLOP: each covered pixel of each instance takes the inverse transform, bilinear
-            // sample, opacity and "over" (kFlopPerTest, counted in shade_span's body).
-            double gbs = bytes / fm / 1e9, gflops = covered * kFlopPerTest / sm / 1e9;
+            double bytes = workload::raster_bytes_per_frame(sc, pairs);
+            double gbs = bytes / fm / 1e9,
+                   gflops = covered * workload::kRasterFlopPerCoveredPixel / sm / 1e9;
             std::printf("| %u | %.2f | %.2f | %.2f | %.1f | %.0f%% | %.0f%% | %llu | %.1fM | %.0f "
                         "| %.0f | %.2f | %.1f%% | %.1f | %.1f%% |\n",
                         s.instances, fm * 1e3, bench::minimum(ft) * 1e3, bench::maximum(ft) * 1e3,

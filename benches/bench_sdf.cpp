@@ -4,8 +4,8 @@
 //
 //   bench_sdf [--device D] [--runs N] [--reference-runs N]
 #include "bench_util.hpp"
-#include "noc/prepared_glyph.hpp"
-#include "noc/sdf_sampler.hpp"
+#include "noc/sdf/sdf_sampler.hpp"
+#include "support/test_helpers.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -18,13 +18,10 @@ int main(int argc, char** argv) {
     std::string device = opt.get("--device");
     int runs = opt.get_int("--runs", 7, 1), ref_runs = opt.get_int("--reference-runs", 1, 1);
     try {
-        const char* fonts[] = {"Arimo-Regular.ttf", "EBGaramond-Regular.ttf",
-                               "CarterOne-Regular.ttf", "DancingScript-Regular.ttf",
-                               "Creepster-Regular.ttf"};
         std::vector<PreparedGlyph> glyphs;
         double t0 = bench::now_s();
-        for (const char* f : fonts) {
-            std::vector<PreparedGlyph> g = bench::dataset_glyphs(f);
+        for (const std::string& f : test::dataset_fonts()) {
+            std::vector<PreparedGlyph> g = test::dataset_glyphs(f);
             glyphs.insert(glyphs.end(), g.begin(), g.end());
         }
         double prep_s = bench::now_s() - t0;
@@ -51,7 +48,7 @@ int main(int argc, char** argv) {
         for (int r = 0; r < ref_runs; ++r) {
             double a = bench::now_s();
             for (const PreparedGlyph& g : glyphs)
-                reference_sdf_grid(g.shape, size, 4.0);
+                reference_sdf_grid(g.shape, size, kDefaultSpread);
             ref_s.push_back(bench::now_s() - a);
         }
         double dm = bench::median(dev_s), rm = bench::median(ref_s);

@@ -5,8 +5,9 @@
 //
 //   bench_train [--device D] [--iterations N] [--repeats N] [--full-bake]
 #include "bench_util.hpp"
-#include "noc/prepared_glyph.hpp"
-#include "noc/trainer.hpp"
+#include "noc/model/trainer.hpp"
+#include "support/test_helpers.hpp"
+#include "support/workloads.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -14,28 +15,16 @@
 
 using namespace noc;
 
-namespace {
-// FLOPs per sample: forward 2*in*out per layer; backward 2*in*out for the weight gradient and
-// 2*in*out for the input gradient; plus the encoding (bilinear gather and scatter).
-double flops_per_sample(const ModelConfig& c) {
-    double macs = 0;
-    for (int l = 0; l < c.layer_count(); ++l)
-        macs += double(c.layer_in(l)) * c.layer_out(l);
-    double encoding = 2.0 * c.levels * c.features * 4 * 2;
-    return 6.0 * macs + encoding;
-}
-} // namespace
-
 int main(int argc, char** argv) {
     bench::Options opt(argc, argv, {"--full-bake"});
     std::string device = opt.get("--device");
     int iterations = opt.get_int("--iterations", 10, 1), repeats = opt.get_int("--repeats", 3, 1);
     bool full = opt.flag("--full-bake");
     try {
-        std::vector<PreparedGlyph> glyphs = bench::dataset_glyphs("Arimo-Regular.ttf");
+        std::vector<PreparedGlyph> glyphs = test::dataset_glyphs("Arimo-Regular.ttf");
         Runtime rt(device);
         ModelConfig config;
-        double fps = flops_per_sample(config);
+        double fps = workload::train_flop_per_sample(config);
         std::printf("training throughput, model: %s\n", config.describe().c_str());
         std::printf("device: %s (%s); %d timed iterations per run, median of %d runs\n\n",
                     rt.info().name.c_str(), rt.info().platform.c_str(), iterations, repeats);

@@ -1,5 +1,8 @@
 #include "bench_util.hpp"
 
+#include "noc/runtime/device_memory.hpp"
+#include "noc/runtime/launch.hpp"
+
 namespace noc::bench {
 
 Options::Options(int argc, char** argv, const std::set<std::string>& flags) {
@@ -37,59 +40,47 @@ double maximum(const std::vector<double>& v) {
     return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
 }
 
+KernelSourceSet bench_kernel_sources();
+
 namespace {
-// Median seconds of `runs` launches of k after one warm-up launch.
-double median_launch_s(Runtime& rt, cl::Kernel& k, std::size_t global, std::size_t local,
-                       int runs) {
+// Median seconds of `runs` launches of `launch` after one warm-up launch.
+template <typename F> double median_launch_s(Runtime& rt, F&& launch, int runs) {
     std::vector<double> t;
     for (int r = 0; r <= runs; ++r) {
         double a = now_s();
-        rt.queue().enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(local));
-        rt.queue().finish();
+        launch();
+        finish(rt, "a device-limit measurement");
         if (r > 0) t.push_back(now_s() - a);
     }
     return median(t);
 }
+
+Kernel limit_kernel(Runtime& rt, const char* name) {
+    KernelSourceSet set = bench_kernel_sources();
+    cl::Program p = rt.program({}, {}, {{"device_limits.cl", set.find("device_limits.cl")}});
+    return Kernel(rt, p, name);
+}
 } // namespace
 
 double fma_peak_gflops(Runtime& rt) {
-    cl::Kernel k = rt.kernel({"device_limits.cl"}, "peak_fma");
+    Kernel k = limit_kernel(rt, "peak_fma");
     const std::size_t items = 4096;
     const cl_uint iters = 20000;
-    cl::Buffer out(rt.context(), CL_MEM_WRITE_ONLY, items * 4);
-    k.setArg(0, iters);
-    k.setArg(1, 0.999f);
-    k.setArg(2, 1e-3f);
-    k.setArg(3, out);
-    return double(items) * iters * 256 / median_launch_s(rt, k, items, 16, 3) / 1e9;
+    cl::Buffer out = device_buffer(rt, items * 4, "the FMA benchmark's output");
+    double s = median_launch_s(
+        rt, [&] { k.launch(cl::NDRange(items), cl::NDRange(16), iters, 0.999f, 1e-3f, out); }, 3);
+    return double(items) * iters * 256 / s / 1e9;
 }
 
 double copy_bandwidth_gbs(Runtime& rt, std::size_t mib) {
-    cl::Kernel k = rt.kernel({"device_limits.cl"}, "copy_stream");
+    Kernel k = limit_kernel(rt, "copy_stream");
     const std::size_t bytes = mib << 20, items = bytes / 64;
-    cl::Buffer src(rt.context(), CL_MEM_READ_WRITE, bytes),
-        dst(rt.context(), CL_MEM_READ_WRITE, bytes);
-    rt.queue().enqueueFillBuffer(src, 1.0f, 0, bytes);
-    k.setArg(0, src);
-    k.setArg(1, dst);
-    return 2.0 * double(bytes) / median_launch_s(rt, k, items, 64, 4) / 1e9;
-}
-
-std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file) {
-    FontFace font(std::string(NOC_FONT_DIR) + "/" + font_file);
-    std::vector<PreparedGlyph> glyphs;
-    for (char32_t c : {U'A', U'a', U'0'})
-        for (char32_t x = c; x < c + (c == U'0' ? 10 : 26); ++x)
-            glyphs.push_back(prepare_glyph(font, x));
-    return glyphs;
-}
-
-std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<PreparedGlyph>& glyphs, int size) {
-    std::vector<const PreparedShape*> shapes;
-    for (const PreparedGlyph& g : glyphs)
-        shapes.push_back(&g.shape);
-    SdfSampler sampler(rt);
-    return sampler.sample_grids(sampler.upload(shapes), size);
+    cl::Buffer src = device_buffer(rt, bytes, "the copy benchmark's input"),
+               dst = device_buffer(rt, bytes, "the copy benchmark's output");
+    fill_zero(rt, src, bytes, "the copy benchmark's input");
+    double s = median_launch_s(
+        rt, [&] { k.launch(cl::NDRange(items), cl::NDRange(64), src, dst); }, 4);
+    return 2.0 * double(bytes) / s / 1e9;
 }
 
 } // namespace noc::bench

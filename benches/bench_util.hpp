@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "noc/prepared_glyph.hpp"
-#include "noc/sdf_sampler.hpp"
+#include "noc/runtime/runtime.hpp"
 
 namespace noc::bench {
 
@@ -36,15 +35,10 @@ double median(std::vector<double> v);
 double minimum(const std::vector<double>& v);
 double maximum(const std::vector<double>& v);
 
-// The device's measured limits (kernels/device_limits.cl): FMA throughput with 8 independent
-// float16 chains per work-item, and streaming copy bandwidth (bytes read + written per second)
-// over arrays of `mib` MiB each. Medians of a few launches after a warm-up.
+// The device's measured limits (benches/kernels/device_limits.cl): FMA throughput with 8
+// independent float16 chains per work-item, and streaming copy bandwidth (bytes read + written per
+// second) over arrays of `mib` MiB each. Medians of a few launches after a warm-up.
 double fma_peak_gflops(Runtime& rt);
 double copy_bandwidth_gbs(Runtime& rt, std::size_t mib = 256);
-
-// A-Z a-z 0-9 of one data-set font (a file name in fonts/), prepared for the SDF kernels.
-std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file);
-// Their exact size×size grids (masks, targets), one launch.
-std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<PreparedGlyph>& glyphs, int size);
 
 } // namespace noc::bench

@@ -2,8 +2,8 @@
 // never crash or allocate without bound. Half of the inputs get their total size and CRC-32s
 // repaired first, so mutations reach the checks behind the checksums.
 // Build: cmake -DCMAKE_CXX_COMPILER=clang++-14 -DNOC_BUILD_FUZZERS=ON; run with a corpus of packs.
-#include "noc/errors.hpp"
-#include "noc/nocpack.hpp"
+#include "noc/pack/nocpack.hpp"
+#include "noc/runtime/errors.hpp"
 
 #include <zlib.h>
 
@@ -14,14 +14,17 @@
 namespace {
 
 void put32(std::uint8_t* p, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    for (int i = 0; i < 4; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 void put64(std::uint8_t* p, std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+    for (int i = 0; i < 8; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 std::uint64_t get64(const std::uint8_t* p) {
     std::uint64_t v = 0;
-    for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
+    for (int i = 7; i >= 0; --i)
+        v = (v << 8) | p[i];
     return v;
 }
 std::uint32_t crc(const std::uint8_t* p, std::size_t n) {

@@ -1,0 +1,112 @@
+// Batched training of G NOC models (docs/design.md, "Training"): one train_step launch serves
+// every glyph, then one adam_step launch. Requires model/model.cl before it.
+//
+// Determinism without float atomics: work-item (chunk c, glyph g) owns the gradient block
+// g * NOC_CHUNKS + c of a gradient buffer laid out like the parameters (CBL with
+// G * NOC_CHUNKS models), accumulating its samples in a fixed order; adam_step sums the
+// NOC_CHUNKS blocks of a glyph in a fixed order and zeroes them for the next step. A glyph's
+// result therefore does not depend on which other glyphs train beside it.
+
+__attribute__((always_inline)) uint noc_hash(uint x) {
+    x ^= x >> 16;
+    x *= 0x7feb352dU;
+    x ^= x >> 15;
+    x *= 0x846ca68bU;
+    x ^= x >> 16;
+    return x;
+}
+
+// pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
+// pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
+__kernel void train_step(__global const float* P, __global const float* PT,
+                         __global const uint* dir, __global float* Gr, __global const uint* gdir,
+                         __global const float4* pool, __global const uint* pool_info,
+                         __global const uint* glyph_seed, uint step, uint batch, float huber_beta,
+                         uint take_centres, uint take_near, __global float* loss_out) {
+    uint c = get_global_id(0);
+    uint g = get_global_id(1);
+    if (c >= NOC_CHUNKS) return;
+    uint per = batch / NOC_CHUNKS;
+    uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
+         nb = pool_info[4 * g + 3];
+    uint seed = glyph_seed[g] ^ noc_hash(step * 0x9E3779B9u + 0x632BE5ABu);
+    uint gmodel = g * NOC_CHUNKS + c;
+    float loss = 0.0f;
+    float inv_batch = 1.0f / (float)batch;
+    uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];
+    noc_level_offsets(dir, g, level_off);
+    noc_level_offsets(gdir, gmodel, glevel_off);
+    for (uint s0 = c * per; s0 < (c + 1) * per; s0 += NOC_TILE) {
+        uint cidx[NOC_TILE][NOC_CELLS];
+        float cw[NOC_TILE][NOC_CELLS];
+        float target[NOC_TILE];
+        float x[NOC_TILE * NOC_INPUTS];
+        float act[NOC_HIDDEN_LAYERS * NOC_TILE * NOC_HIDDEN];
+        float out[NOC_TILE], dout[NOC_TILE], dx[NOC_TILE * NOC_INPUTS];
+        for (int t = 0; t < NOC_TILE; ++t) {
+            uint s = s0 + (uint)t;
+            uint r = noc_hash(seed ^ noc_hash(s));
+            // The batch is split in fixed proportions between the pool's sections.
+            uint idx;
+            if (s < take_centres && nc > 0)
+                idx = r % nc;
+            else if (s < take_centres + take_near && nn > 0)
+                idx = nc + r % nn;
+            else
+                idx = nb > 0 ? nc + nn + r % nb : r % max(nc + nn, 1u);
+            float4 p = pool[begin + idx];
+            target[t] = p.z;
+            noc_cells(p.xy, cidx[t], cw[t]);
+            noc_encode_cells(P, level_off, cidx[t], cw[t], x + t * NOC_INPUTS);
+        }
+        noc_mlp_forward(P, dir, g, x, act, out);
+        for (int t = 0; t < NOC_TILE; ++t) {
+            float gr;
+            loss += noc_smooth_l1(out[t] - target[t], huber_beta, &gr);
+            dout[t] = gr * inv_batch;
+        }
+        noc_mlp_backward(P, PT, dir, g, Gr, gdir, gmodel, x, act, dout, dx);
+        for (int t = 0; t < NOC_TILE; ++t)
+            noc_encode_backward_cells(Gr, glevel_off, cidx[t], cw[t], dx + t * NOC_INPUTS);
+    }
+    loss_out[gmodel] = loss * inv_batch;
+}
+
+// Adam over every parameter of every model; gid = flat index into the parameter
+// buffer (G models). lr is this step's learning rate; bc1 = 1 - beta1^t, bc2 = 1 - beta2^t.
+// PT, the transposed copy the backward pass reads, is kept in step: layer weights [in][out]
+// land at [out][in], everything else at the same index.
+__kernel void adam_step(__global float* P, __global float* PT, __global float* M, __global float* V,
+                        __global float* Gr, __global const uint* dir, __global const uint* gdir,
+                        uint components, uint models, float lr, float beta1, float beta2, float eps,
+                        float bc1, float bc2) {
+    uint i = get_global_id(0);
+    for (uint c = 0; c < components; ++c) {
+        uint off = dir[3 * c], stride = dir[3 * c + 1], size = dir[3 * c + 2];
+        if (i < off || i >= off + stride * models) continue;
+        uint m = (i - off) / stride, within = (i - off) % stride;
+        if (within >= size) return; // alignment padding
+        uint gbase = gdir[3 * c] + within, gstride = gdir[3 * c + 1];
+        float grad = 0.0f;
+        for (uint k = 0; k < NOC_CHUNKS; ++k) {
+            uint j = gbase + (m * NOC_CHUNKS + k) * gstride;
+            grad += Gr[j];
+            Gr[j] = 0.0f;
+        }
+        float mm = beta1 * M[i] + (1.0f - beta1) * grad;
+        float vv = beta2 * V[i] + (1.0f - beta2) * grad * grad;
+        M[i] = mm;
+        V[i] = vv;
+        float p = P[i] - lr * (mm / bc1) / (sqrt(vv / bc2) + eps);
+        P[i] = p;
+        uint t = i;
+        if (c >= NOC_LEVELS) {
+            int l = (int)c - NOC_LEVELS;
+            uint in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
+            uint out = l == NOC_HIDDEN_LAYERS ? 1 : NOC_HIDDEN;
+            if (within < in * out) t = off + m * stride + (within % out) * in + within / out;
+        }
+        PT[t] = p;
+        return;
+    }
+}

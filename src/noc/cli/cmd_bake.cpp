@@ -1,0 +1,90 @@
+// noc bake: train one NOC per glyph of a font into a .nocpack.
+#include "noc/cli/args.hpp"
+#include "noc/cli/commands.hpp"
+#include "noc/cli/progress.hpp"
+#include "noc/font/char_set.hpp"
+#include "noc/pipeline/bake.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace noc::cli {
+
+namespace {
+
+void print_accuracy(const char* label, const ModelAccuracy& r) {
+    std::printf("%s error (texels): band centres rms %.4f max %.4f | centres within 1.5 rms %.4f "
+                "max %.4f | random band rms %.4f max %.4f | random within 1.5 rms %.4f max %.4f\n",
+                label, r.centres.rms, r.centres.max, r.centres_near.rms, r.centres_near.max,
+                r.random.rms, r.random.max, r.random_near.rms, r.random_near.max);
+}
+
+TrainSettings training_options(const Args& args) {
+    TrainSettings ts;
+    ts.iterations = static_cast<int>(args.get_int("--iterations", ts.iterations, 1, 1000000));
+    ts.batch = static_cast<int>(args.get_int("--batch", ts.batch, 32, 1 << 24));
+    ts.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
+    if (args.has("--lr")) ts.lr = std::atof(args.get("--lr").c_str());
+    if (args.has("--mix")) {
+        // CENTRES,NEAR,BAND percentages of each batch (the band takes the rest).
+        double c = -1, n = -1, b = -1;
+        char tail = 0;
+        if (std::sscanf(args.get("--mix").c_str(), "%lf,%lf,%lf%c", &c, &n, &b, &tail) != 3 ||
+            c < 0 || n < 0 || b < 0 || std::fabs(c + n + b - 100) > 1e-6)
+            Args::fail("noc bake: --mix wants CENTRES,NEAR,BAND percentages summing to 100");
+        ts.frac_centres = c / 100;
+        ts.frac_near = n / 100;
+    }
+    if (args.has("--near-offset")) {
+        ts.samples.near_offset = std::atof(args.get("--near-offset").c_str());
+        if (!(ts.samples.near_offset > 0 && ts.samples.near_offset <= 64))
+            Args::fail("noc bake: --near-offset wants texels in (0, 64]");
+    }
+    ts.validate();
+    return ts;
+}
+
+} // namespace
+
+int cmd_bake(int argc, char** argv) {
+    Args args(argc, argv, 2,
+              {"--chars", "-o", "--out", "--iterations", "--batch", "--seed", "--device", "--face",
+               "--group", "--lr", "--mix", "--near-offset"},
+              {"--no-error-report"});
+    if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
+    std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
+    if (out.empty()) Args::fail("noc bake: -o FILE.nocpack is required");
+    std::vector<char32_t> chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
+    if (chars.empty()) Args::fail("noc bake: --chars is empty");
+    BakeOptions options;
+    options.training = training_options(args);
+    options.group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));
+    options.measure_accuracy = !args.flag("--no-error-report");
+    int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
+
+    FontFace font(args.positional()[0], face);
+    std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, chars);
+
+    Runtime rt(args.get("--device"));
+    const TrainSettings& ts = options.training;
+    std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
+    std::printf("model: %s\n", options.model.describe().c_str());
+    std::printf("training %zu glyphs of %s: %d iterations, batch %d, seed %llu\n", glyphs.size(),
+                font.stem().c_str(), ts.iterations, ts.batch,
+                static_cast<unsigned long long>(ts.seed));
+    std::fflush(stdout);
+
+    ProgressReporter reporter(font.stem());
+    BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));
+    reporter.finish();
+    write_nocpack(out, b.pack);
+    CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
+    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters, trained in %s\n", out.c_str(),
+                b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),
+                format_duration(b.train_seconds).c_str());
+    if (!b.accuracy.empty()) print_accuracy(font.stem().c_str(), merge_accuracy(b.accuracy));
+    return 0;
+}
+
+} // namespace noc::cli

@@ -1,0 +1,36 @@
+// noc infer: a pack's textures, inferred by batch-fused inference, as PNG and EXR files.
+#include "noc/cli/args.hpp"
+#include "noc/cli/commands.hpp"
+#include "noc/font/font_face.hpp"
+#include "noc/image/image_io.hpp"
+#include "noc/pipeline/infer.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace noc::cli {
+
+int cmd_infer(int argc, char** argv) {
+    Args args(argc, argv, 2, {"--out", "--device", "--size"}, {});
+    if (args.positional().size() != 1) Args::fail("noc infer: give one FILE.nocpack");
+    if (!args.has("--out")) Args::fail("noc infer: --out DIR is required");
+    int size = static_cast<int>(args.get_int("--size", 0, 1, 4096));
+    NocPack p = read_nocpack(args.positional()[0]);
+    Runtime rt(args.get("--device"));
+    InferredTextures tex = infer(rt, p, size);
+    std::filesystem::path dir = std::filesystem::path(args.get("--out")) / p.font_name;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error(ErrorKind::Io, dir.string() + ": cannot create directory: " + ec.message());
+    const int S = tex.size;
+    for (std::size_t g = 0; g < p.glyphs.size(); ++g) {
+        std::string base = (dir / codepoint_label(p.glyphs[g].codepoint)).string();
+        write_png(base + ".png", tex.texture(g), S, S, 1, PngDepth::Bits16);
+        write_exr(base + ".exr", tex.texture(g), S, S, 1);
+    }
+    std::printf("device: %s\n%zu textures (%dx%d) -> %s\n", rt.info().name.c_str(), p.glyphs.size(),
+                S, S, dir.string().c_str());
+    return 0;
+}
+
+} // namespace noc::cli

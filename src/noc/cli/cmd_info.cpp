@@ -1,0 +1,57 @@
+// noc info: what a pack holds.
+#include "noc/cli/args.hpp"
+#include "noc/cli/commands.hpp"
+#include "noc/font/font_face.hpp"
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/pack/nocpack.hpp"
+
+#include <cstdio>
+
+namespace noc::cli {
+
+int cmd_info(int argc, char** argv) {
+    Args args(argc, argv, 2, {}, {"--glyphs"});
+    if (args.positional().size() != 1) Args::fail("noc info: give one FILE.nocpack");
+    NocPack p = read_nocpack(args.positional()[0]);
+    CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(p.glyphs.size()));
+    std::printf("%s\n", args.positional()[0].c_str());
+    std::printf("  font: %s (%s), %g units per em\n", p.font_name.c_str(), p.font_family.c_str(),
+                p.units_per_em);
+    std::printf("  glyphs: %zu, textures %ux%u, margin %g, spread %g texels\n", p.glyphs.size(),
+                p.texture_size, p.texture_size, p.margin, p.spread);
+    std::printf("  model: %s\n", p.config.describe().c_str());
+    std::printf("  cache buffer: %zu components, %.2f MiB\n", layout.components().size(),
+                double(layout.total_bytes()) / (1 << 20));
+    if (p.has_training) {
+        const TrainSettings& t = p.training;
+        std::printf("  training: %d iterations, batch %d, seed %llu, lr %g x %g every %d, Adam "
+                    "%g/%g/%g, smooth L1 beta %g, mix %g/%g/%g, %d near + %d band samples, near "
+                    "offset %g\n",
+                    t.iterations, t.batch, static_cast<unsigned long long>(t.seed), t.lr,
+                    t.lr_decay, t.decay_every, t.adam.beta1, t.adam.beta2, t.adam.eps, t.huber_beta,
+                    100 * t.frac_centres, 100 * t.frac_near,
+                    100 * (1 - t.frac_centres - t.frac_near), t.samples.near, t.samples.band,
+                    t.samples.near_offset);
+    }
+    for (const auto& kv : p.notes)
+        std::printf("  %s: %s\n", kv.first.c_str(), kv.second.c_str());
+    std::string cps;
+    for (const PackGlyph& g : p.glyphs) {
+        char32_t c = g.codepoint;
+        if (c >= 0x20 && c < 0x7F)
+            cps += static_cast<char>(c);
+        else
+            cps += "[" + codepoint_label(c) + "]";
+    }
+    std::printf("  characters: %s\n", cps.c_str());
+    if (args.flag("--glyphs"))
+        for (const PackGlyph& g : p.glyphs)
+            std::printf("  %s glyph %u: advance %g, bearing (%g, %g), size %gx%g, fit scale %g "
+                        "offset (%g, %g)\n",
+                        codepoint_label(g.codepoint).c_str(), g.glyph_index, g.advance, g.bearing_x,
+                        g.bearing_y, g.width, g.height, g.fit_scale, g.fit_offset_x,
+                        g.fit_offset_y);
+    return 0;
+}
+
+} // namespace noc::cli

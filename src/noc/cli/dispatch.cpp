@@ -1,0 +1,70 @@
+// The `noc` command line: dispatches the subcommand and turns every library error into one
+// clear message on stderr and a non-zero exit.
+#include "noc/cli/commands.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <string>
+
+namespace noc::cli {
+
+namespace {
+
+const char* kUsage =
+    "usage: noc <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  devices                       list OpenCL platforms and devices\n"
+    "  sdf FONT... --chars CHARS --out DIR [--size 64] [--render 512] [--face N] [--device D]\n"
+    "                                exact SDF textures (and renders) of glyphs\n"
+    "  bake FONT --chars CHARS -o FILE.nocpack [--iterations 3000] [--batch 16384] [--seed N]\n"
+    "       [--group N] [--face N] [--lr X] [--mix C,N,B] [--device D]\n"
+    "                                train one neural outline cache per glyph into a pack\n"
+    "  info FILE.nocpack [--glyphs]  what a pack holds\n"
+    "  infer FILE.nocpack --out DIR [--size N] [--device D]\n"
+    "                                every glyph's inferred texture (PNG 16-bit, EXR)\n"
+    "  eval --fonts FONT... --out DIR [--packs PACK...] [--chars A-Za-z0-9] [--iterations N]\n"
+    "       [--infer-size 64] [--backend auto|image|buffer] [--word Neuro]\n"
+    "                                offline evaluation (the paper's Table 1) with metrics.json\n"
+    "  render PACK... --text TEXT -o OUT.png [--size 64] [--color #RRGGBB] [--background ...]\n"
+    "       [--font FILE] [--features -liga,...]\n"
+    "                                text shaped with HarfBuzz, through the real-time renderer\n"
+    "  scene --packs PACK... --instances N -o OUT.png [--seed S] [--min-size 8] [--max-size 64]\n"
+    "                                a benchmark scene of N random glyph instances at 1080p\n"
+    "\n"
+    "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
+    "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
+
+} // namespace
+
+int run(int argc, char** argv) {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+        !std::strcmp(argv[1], "help")) {
+        std::fputs(kUsage, argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    std::string cmd = argv[1];
+    try {
+        if (cmd == "devices") return cmd_devices(argc, argv);
+        if (cmd == "sdf") return cmd_sdf(argc, argv);
+        if (cmd == "bake") return cmd_bake(argc, argv);
+        if (cmd == "info") return cmd_info(argc, argv);
+        if (cmd == "infer") return cmd_infer(argc, argv);
+        if (cmd == "eval") return cmd_eval(argc, argv);
+        if (cmd == "render") return cmd_render(argc, argv);
+        if (cmd == "scene") return cmd_scene(argc, argv);
+        std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
+        return 2;
+    } catch (const noc::Error& e) {
+        std::fprintf(stderr, "noc %s: error (%s): %s\n", cmd.c_str(),
+                     noc::error_kind_name(e.kind()), e.what());
+        return e.kind() == noc::ErrorKind::InvalidArgument ? 2 : 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "noc %s: error: %s\n", cmd.c_str(), e.what());
+        return 1;
+    }
+}
+
+} // namespace noc::cli

@@ -1,0 +1,84 @@
+#include "noc/cli/style_options.hpp"
+
+#include "noc/cli/args.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace noc::cli {
+
+// "#RRGGBB", "#RRGGBBAA" or "r,g,b[,a]" with components in [0, 1].
+void parse_color(const std::string& s, float out[4], const char* what) {
+    auto bad = [&] {
+        Args::fail(std::string(what) + " '" + s + "': expected #RRGGBB[AA] or r,g,b[,a]");
+    };
+    out[3] = 1.0f;
+    if (!s.empty() && s[0] == '#') {
+        if (s.size() != 7 && s.size() != 9) bad();
+        for (std::size_t i = 1; i < s.size(); ++i)
+            if (!std::isxdigit(static_cast<unsigned char>(s[i]))) bad();
+        for (std::size_t c = 0; c < (s.size() - 1) / 2; ++c)
+            out[c] = static_cast<float>(std::stoul(s.substr(1 + 2 * c, 2), nullptr, 16)) / 255.0f;
+        return;
+    }
+    float v[4] = {0, 0, 0, 1};
+    int n = std::sscanf(s.c_str(), "%f,%f,%f,%f", &v[0], &v[1], &v[2], &v[3]);
+    if (n < 3) bad();
+    for (int c = 0; c < 4; ++c) {
+        if (!(v[c] >= 0 && v[c] <= 1)) bad();
+        out[c] = v[c];
+    }
+}
+
+// Comma-separated numbers, then an optional colour (anything from the first '#' or the
+// (count + 1)-th field on): "1.5,#000000", "2,-1,0.5,0,0,0,0.6".
+void parse_effect(const std::string& s, int numbers, int optional, float* values, float color[4],
+                  const char* what) {
+    auto bad = [&] {
+        Args::fail(std::string(what) + " '" + s + "': expected " + std::to_string(numbers) +
+                   (optional ? " to " + std::to_string(numbers + optional) : "") +
+                   " numbers, then an optional #RRGGBB[AA]");
+    };
+    std::size_t hash = s.find('#');
+    std::string head = s.substr(0, hash), tail = hash == std::string::npos ? "" : s.substr(hash);
+    if (!head.empty() && head.back() == ',') head.pop_back();
+    std::vector<float> v;
+    std::size_t at = 0;
+    while (at <= head.size() && !head.empty()) {
+        std::size_t comma = head.find(',', at);
+        std::string tok =
+            head.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+        char* end = nullptr;
+        float x = std::strtof(tok.c_str(), &end);
+        if (tok.empty() || *end != '\0' || !std::isfinite(x)) bad();
+        v.push_back(x);
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    if (v.size() < std::size_t(numbers) || v.size() > std::size_t(numbers + optional)) bad();
+    std::copy(v.begin(), v.end(), values);
+    if (!tail.empty()) parse_color(tail, color, what);
+}
+
+void parse_effect_options(const Args& args, EffectStyle& fx) {
+    if (args.has("--outline"))
+        parse_effect(args.get("--outline"), 1, 0, &fx.outline_width, fx.outline_color,
+                     "--outline WIDTH[,#color]");
+    if (args.has("--glow"))
+        parse_effect(args.get("--glow"), 1, 0, &fx.glow_radius, fx.glow_color,
+                     "--glow RADIUS[,#color]");
+    if (args.has("--shadow")) {
+        float v[3] = {0, 0, 0};
+        fx.shadow_color[3] = 0.6f; // a default shadow: black at 60 %
+        parse_effect(args.get("--shadow"), 2, 1, v, fx.shadow_color,
+                     "--shadow DX,DY[,SOFT][,#color]");
+        fx.shadow_offset[0] = v[0], fx.shadow_offset[1] = v[1], fx.shadow_softness = v[2];
+    }
+    fx.validate();
+}
+
+} // namespace noc::cli

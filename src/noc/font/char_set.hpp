@@ -1,0 +1,13 @@
+#pragma once
+// Character sets as users write them (the CLI's --chars): UTF-8 text where "X-Y" (a hyphen between
+// two characters) means the inclusive range; a hyphen at either end is literal. Duplicates are
+// dropped, first occurrence kept.
+#include <string>
+#include <vector>
+
+namespace noc {
+
+std::vector<char32_t> decode_utf8(const std::string& text); // throws on malformed UTF-8
+std::vector<char32_t> parse_char_set(const std::string& spec);
+
+} // namespace noc

@@ -1,0 +1,290 @@
+#include "noc/font/font_face.hpp"
+
+#include "noc/geometry/glyph_fit.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include FT_OUTLINE_H
+#include FT_FONT_FORMATS_H
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace noc {
+
+namespace {
+
+std::string ft_error(FT_Error e) {
+    const char* s = FT_Error_String(e);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "FreeType error 0x%02X", static_cast<unsigned>(e));
+    return s ? std::string(s) + " (" + buf + ")" : std::string(buf);
+}
+
+Vec2 vec(const FT_Vector& v) {
+    return {static_cast<double>(v.x), static_cast<double>(v.y)};
+}
+Vec2 mid(Vec2 a, Vec2 b) {
+    return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+}
+
+// Walks one contour's points and tags as FT_Outline_Decompose does, in double precision.
+// Returns false on an invalid tag sequence.
+bool walk_contour(const FT_Outline& o, int first, int last, Contour& out) {
+    const FT_Vector* pts = o.points;
+    const char* tags = o.tags;
+    auto tag = [&](int i) { return FT_CURVE_TAG(static_cast<unsigned char>(tags[i])); };
+    Vec2 v_start = vec(pts[first]);
+    int point = first;
+    int limit = last;
+    if (tag(first) == FT_CURVE_TAG_CUBIC) return false;
+    if (tag(first) == FT_CURVE_TAG_CONIC) {
+        if (tag(last) == FT_CURVE_TAG_ON) {
+            v_start = vec(pts[last]);
+            --limit;
+        } else {
+            v_start = mid(v_start, vec(pts[last])); // implied on-curve point, not rounded
+        }
+        --point; // the first point is then read as a control point
+    }
+    Vec2 cur = v_start;
+    while (point < limit) {
+        ++point;
+        int t = tag(point);
+        if (t == FT_CURVE_TAG_ON) {
+            Vec2 p = vec(pts[point]);
+            out.segments.push_back(make_line(cur, p));
+            cur = p;
+            continue;
+        }
+        if (t == FT_CURVE_TAG_CONIC) {
+            Vec2 control = vec(pts[point]);
+            bool closed = true;
+            while (point < limit) {
+                ++point;
+                Vec2 p = vec(pts[point]);
+                int t2 = tag(point);
+                if (t2 == FT_CURVE_TAG_ON) {
+                    out.segments.push_back(make_quadratic(cur, control, p));
+                    cur = p;
+                    closed = false;
+                    break;
+                }
+                if (t2 != FT_CURVE_TAG_CONIC) return false;
+                Vec2 m = mid(control, p);
+                out.segments.push_back(make_quadratic(cur, control, m));
+                cur = m;
+                control = p;
+            }
+            if (closed) {
+                out.segments.push_back(make_quadratic(cur, control, v_start));
+                return true;
+            }
+            continue;
+        }
+        // Cubic: two off-curve points, then an on-curve point or the contour's start.
+        if (point + 1 > limit || tag(point + 1) != FT_CURVE_TAG_CUBIC) return false;
+        Vec2 c1 = vec(pts[point]), c2 = vec(pts[point + 1]);
+        point += 2;
+        if (point <= limit) {
+            Vec2 p = vec(pts[point]);
+            out.segments.push_back(make_cubic(cur, c1, c2, p));
+            cur = p;
+            continue;
+        }
+        out.segments.push_back(make_cubic(cur, c1, c2, v_start));
+        return true;
+    }
+    if (cur.x != v_start.x || cur.y != v_start.y) out.segments.push_back(make_line(cur, v_start));
+    return true;
+}
+
+} // namespace
+
+std::string codepoint_label(char32_t cp) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "U+%04X", static_cast<unsigned>(cp));
+    return buf;
+}
+
+struct FontFace::Impl {
+    FT_Library lib = nullptr;
+    FT_Face face = nullptr;
+    std::string path;
+    int index = 0;
+    ~Impl() {
+        if (face) FT_Done_Face(face);
+        if (lib) FT_Done_FreeType(lib);
+    }
+    std::string where(std::uint32_t gid, char32_t cp) const {
+        std::string s = path + ": glyph " + std::to_string(gid);
+        if (cp) s += " (" + codepoint_label(cp) + ")";
+        return s;
+    }
+    void load(std::uint32_t gid, char32_t cp) const {
+        if (gid >= static_cast<std::uint32_t>(face->num_glyphs))
+            throw Error(ErrorKind::MissingGlyph, where(gid, cp) + ": glyph index out of range (" +
+                                                     std::to_string(face->num_glyphs) + " glyphs)");
+        FT_Error e = FT_Load_Glyph(face, gid, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING);
+        if (e) throw Error(ErrorKind::FontData, where(gid, cp) + ": cannot load: " + ft_error(e));
+        if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE)
+            throw Error(ErrorKind::FontData,
+                        where(gid, cp) + ": has no vector outline (bitmap-only font?)");
+    }
+};
+
+FontFace::FontFace(const std::string& path, int face_index) : impl_(std::make_unique<Impl>()) {
+    impl_->path = path;
+    impl_->index = face_index;
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        throw Error(ErrorKind::FileNotFound, path + ": font file not found");
+    if (std::filesystem::is_directory(path, ec))
+        throw Error(ErrorKind::NotAFont, path + ": is a directory, not a font file");
+    {
+        std::ifstream probe(path, std::ios::binary);
+        if (!probe) throw Error(ErrorKind::FileNotFound, path + ": cannot open font file");
+    }
+    FT_Error e = FT_Init_FreeType(&impl_->lib);
+    if (e) throw Error(ErrorKind::FontData, "cannot initialise FreeType: " + ft_error(e));
+    if (face_index < 0)
+        throw Error(ErrorKind::FaceIndex,
+                    path + ": face index " + std::to_string(face_index) + " is negative");
+    // Index -1 only asks how many faces the file holds.
+    FT_Face probe_face = nullptr;
+    e = FT_New_Face(impl_->lib, path.c_str(), -1, &probe_face);
+    if (e) {
+        if (e == FT_Err_Unknown_File_Format || e == FT_Err_Invalid_File_Format)
+            throw Error(ErrorKind::NotAFont,
+                        path + ": not a font file FreeType can read (" + ft_error(e) + ")");
+        throw Error(ErrorKind::NotAFont, path + ": cannot open as a font: " + ft_error(e));
+    }
+    long faces = probe_face->num_faces;
+    FT_Done_Face(probe_face);
+    if (face_index >= faces)
+        throw Error(ErrorKind::FaceIndex, path + ": face index " + std::to_string(face_index) +
+                                              " is out of range (the file has " +
+                                              std::to_string(faces) + " face" +
+                                              (faces == 1 ? "" : "s") + ")");
+    e = FT_New_Face(impl_->lib, path.c_str(), face_index, &impl_->face);
+    if (e) throw Error(ErrorKind::NotAFont, path + ": cannot open face: " + ft_error(e));
+    if (!FT_IS_SCALABLE(impl_->face))
+        throw Error(ErrorKind::NotAFont, path + ": has no scalable outlines");
+    FT_Select_Charmap(impl_->face, FT_ENCODING_UNICODE); // keep the default if there is none
+}
+
+FontFace::~FontFace() = default;
+FontFace::FontFace(FontFace&&) noexcept = default;
+FontFace& FontFace::operator=(FontFace&&) noexcept = default;
+
+const std::string& FontFace::path() const {
+    return impl_->path;
+}
+std::string FontFace::stem() const {
+    return std::filesystem::path(impl_->path).stem().string();
+}
+std::string FontFace::family() const {
+    return impl_->face->family_name ? impl_->face->family_name : "";
+}
+std::string FontFace::style() const {
+    return impl_->face->style_name ? impl_->face->style_name : "";
+}
+int FontFace::face_index() const {
+    return impl_->index;
+}
+int FontFace::face_count() const {
+    return static_cast<int>(impl_->face->num_faces);
+}
+int FontFace::units_per_em() const {
+    return impl_->face->units_per_EM;
+}
+long FontFace::glyph_count() const {
+    return impl_->face->num_glyphs;
+}
+bool FontFace::is_cff() const {
+    const char* fmt = FT_Get_Font_Format(impl_->face);
+    return fmt && (std::string(fmt) == "CFF" || std::string(fmt) == "Type 1" ||
+                   std::string(fmt) == "CID Type 1");
+}
+
+bool FontFace::has_char(char32_t cp) const {
+    return FT_Get_Char_Index(impl_->face, cp) != 0;
+}
+
+std::uint32_t FontFace::glyph_index(char32_t cp) const {
+    FT_UInt g = FT_Get_Char_Index(impl_->face, cp);
+    if (g == 0)
+        throw Error(ErrorKind::MissingGlyph,
+                    impl_->path + ": the font has no glyph for " + codepoint_label(cp));
+    return g;
+}
+
+GlyphOutline FontFace::load_char(char32_t cp) const {
+    return load_glyph(glyph_index(cp), cp);
+}
+
+GlyphOutline FontFace::load_glyph(std::uint32_t gid, char32_t cp) const {
+    impl_->load(gid, cp);
+    FT_GlyphSlot slot = impl_->face->glyph;
+    const FT_Outline& o = slot->outline;
+    GlyphOutline g;
+    g.codepoint = cp;
+    g.glyph_index = gid;
+    g.shape.fill = (o.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
+    int first = 0;
+    for (int c = 0; c < o.n_contours; ++c) {
+        int last = o.contours[c];
+        if (last < first || last >= o.n_points)
+            throw Error(ErrorKind::FontData, impl_->where(gid, cp) + ": corrupt contour table");
+        Contour contour;
+        if (!walk_contour(o, first, last, contour))
+            throw Error(ErrorKind::FontData, impl_->where(gid, cp) +
+                                                 ": invalid point tags in contour " +
+                                                 std::to_string(c));
+        if (!contour.segments.empty()) g.shape.contours.push_back(std::move(contour));
+        first = last + 1;
+    }
+    g.bounds = exact_bounds(g.shape);
+    g.metrics.advance = static_cast<double>(slot->metrics.horiAdvance);
+    g.metrics.bearing_x = static_cast<double>(slot->metrics.horiBearingX);
+    g.metrics.bearing_y = static_cast<double>(slot->metrics.horiBearingY);
+    g.metrics.width = static_cast<double>(slot->metrics.width);
+    g.metrics.height = static_cast<double>(slot->metrics.height);
+    return g;
+}
+
+std::vector<std::uint8_t> FontFace::rasterize_with_freetype(std::uint32_t gid, const GlyphFit& fit,
+                                                            int pixels) const {
+    if (pixels < 1 || pixels > 16384)
+        throw Error(ErrorKind::InvalidArgument, "rasterize: pixel size out of range");
+    impl_->load(gid, 0);
+    FT_Outline copy;
+    const FT_Outline& src = impl_->face->glyph->outline;
+    FT_Error e =
+        FT_Outline_New(impl_->lib, static_cast<FT_UInt>(src.n_points), src.n_contours, &copy);
+    if (e) throw Error(ErrorKind::FontData, "FT_Outline_New: " + ft_error(e));
+    FT_Outline_Copy(&src, &copy);
+    double px = double(pixels) / fit.size;
+    for (int i = 0; i < copy.n_points; ++i) {
+        Vec2 t = fit.to_texel(vec(src.points[i]));
+        copy.points[i].x = static_cast<FT_Pos>(std::lround(t.x * px * 64.0));
+        copy.points[i].y = static_cast<FT_Pos>(std::lround(t.y * px * 64.0));
+    }
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(pixels) * pixels, 0);
+    FT_Bitmap bmp{};
+    bmp.rows = static_cast<unsigned>(pixels);
+    bmp.width = static_cast<unsigned>(pixels);
+    bmp.pitch = pixels;
+    bmp.buffer = out.data();
+    bmp.num_grays = 256;
+    bmp.pixel_mode = FT_PIXEL_MODE_GRAY;
+    e = FT_Outline_Get_Bitmap(impl_->lib, &copy, &bmp);
+    FT_Outline_Done(impl_->lib, &copy);
+    if (e) throw Error(ErrorKind::FontData, "FT_Outline_Get_Bitmap: " + ft_error(e));
+    return out;
+}
+
+} // namespace noc

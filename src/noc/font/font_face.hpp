@@ -1,0 +1,73 @@
+#pragma once
+// Glyph outlines from FreeType (SPEC §1): unscaled, unhinted font units, composites
+// flattened, lines, quadratics and cubics. TrueType's implied on-curve points (the midpoint of
+// two off-curve points) are computed in double precision here rather than through
+// FT_Outline_Decompose, which rounds them to whole font units.
+#include "noc/geometry/shape.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+struct GlyphFit;
+
+struct GlyphMetrics { // font units
+    double advance = 0;
+    double bearing_x = 0; // left side bearing
+    double bearing_y = 0; // top of the box above the baseline
+    double width = 0;
+    double height = 0;
+};
+
+struct GlyphOutline {
+    char32_t codepoint = 0;
+    std::uint32_t glyph_index = 0;
+    Shape shape; // font units, y up
+    Bounds bounds;
+    GlyphMetrics metrics;
+};
+
+class FontFace {
+  public:
+    // Throws FileNotFound, NotAFont or FaceIndex.
+    explicit FontFace(const std::string& path, int face_index = 0);
+    ~FontFace();
+    FontFace(FontFace&&) noexcept;
+    FontFace& operator=(FontFace&&) noexcept;
+    FontFace(const FontFace&) = delete;
+    FontFace& operator=(const FontFace&) = delete;
+
+    const std::string& path() const;
+    std::string stem() const; // file name without directory and extension
+    std::string family() const;
+    std::string style() const;
+    int face_index() const;
+    int face_count() const;
+    int units_per_em() const;
+    long glyph_count() const;
+    bool is_cff() const; // PostScript (cubic) outlines
+
+    bool has_char(char32_t codepoint) const;
+    // Throws MissingGlyph if the font maps no glyph to the codepoint.
+    std::uint32_t glyph_index(char32_t codepoint) const;
+
+    GlyphOutline load_char(char32_t codepoint) const;
+    GlyphOutline load_glyph(std::uint32_t glyph_index, char32_t codepoint = 0) const;
+
+    // FreeType's own rasteriser (FT_Outline_Get_Bitmap) on the glyph placed by `fit`, into
+    // pixels×pixels 8-bit coverage covering the texel square, top row first. For tests.
+    std::vector<std::uint8_t> rasterize_with_freetype(std::uint32_t glyph_index,
+                                                      const GlyphFit& fit, int pixels) const;
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// "U+0041"
+std::string codepoint_label(char32_t codepoint);
+
+} // namespace noc

@@ -1,0 +1,21 @@
+#pragma once
+// One glyph ready for the SDF kernels: its outline, its glyph fit, and the prepared shape in
+// texel units of the fit's S×S grid.
+#include "noc/font/font_face.hpp"
+#include "noc/geometry/glyph_fit.hpp"
+#include "noc/geometry/shape_preprocess.hpp"
+
+namespace noc {
+
+struct PreparedGlyph {
+    GlyphOutline outline;
+    GlyphFit fit;
+    PreparedShape shape; // texel units
+};
+
+PreparedGlyph prepare_glyph(const FontFace& font, char32_t codepoint,
+                            int size = kDefaultTextureSize, double margin = kDefaultMargin);
+PreparedGlyph prepare_glyph(GlyphOutline outline, int size = kDefaultTextureSize,
+                            double margin = kDefaultMargin);
+
+} // namespace noc

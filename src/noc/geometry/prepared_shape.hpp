@@ -1,0 +1,27 @@
+#pragma once
+// What the SDF stage consumes: a shape as lines and quadratics only, each monotone in y (a
+// horizontal ray crosses each at most once), split wherever two pieces cross, each flagged
+// `visible` when it lies on the boundary of the filled region (shape_preprocess.hpp makes them).
+#include "noc/geometry/shape.hpp"
+
+#include <vector>
+
+namespace noc {
+
+struct PreparedSegment {
+    Vec2 p0, p1, p2;        // a line has p1 = (p0 + p2) / 2
+    bool quadratic = false; // false: a line from p0 to p2
+    bool visible = true;    // on the boundary of the filled region
+};
+
+struct PreparedShape {
+    std::vector<PreparedSegment> segments;
+    FillRule fill = FillRule::NonZero;
+    bool empty() const { return segments.empty(); }
+    std::size_t visible_count() const;
+};
+
+// A point of a prepared segment at parameter t.
+Vec2 prepared_point(const PreparedSegment& s, double t);
+
+} // namespace noc

@@ -1,0 +1,245 @@
+#include "noc/geometry/shape_preprocess.hpp"
+
+#include "noc/geometry/segment_math.hpp"
+#include "noc/geometry/winding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace noc {
+
+namespace {
+
+// Below this the curvature of a quadratic is treated as rounding noise.
+constexpr double kCollinear = 1e-12;
+// Split parameters closer than this (and closer to an end) are merged.
+constexpr double kParamEps = 1e-9;
+// A pair of segments whose recursive intersection search grows beyond this many calls is
+// (near-)coincident; stop refining it, the classification still sees both sides.
+constexpr int kMaxCallsPerPair = 4096;
+
+struct Piece {
+    Segment seg; // Line or Quadratic
+};
+
+double length2(Vec2 v) {
+    return dot(v, v);
+}
+
+bool degenerate_quadratic_is_line(const Segment& q) {
+    Vec2 chord = q.p[2] - q.p[0];
+    double c2 = length2(chord);
+    if (c2 == 0) return false;
+    double area = std::fabs(cross(q.p[1] - q.p[0], chord));
+    if (area > kCollinear * c2) return false;
+    double t = dot(q.p[1] - q.p[0], chord) / c2;
+    return t >= 0 && t <= 1; // control point between the ends: the curve is the chord
+}
+
+void push_piece(std::vector<Piece>& out, const Segment& s) {
+    if (s.kind == SegmentKind::Line) {
+        if (s.p[0].x == s.p[1].x && s.p[0].y == s.p[1].y) return; // zero length
+        out.push_back({s});
+        return;
+    }
+    // Quadratic
+    if (s.p[0].x == s.p[2].x && s.p[0].y == s.p[2].y && s.p[1].x == s.p[0].x &&
+        s.p[1].y == s.p[0].y)
+        return;
+    if (degenerate_quadratic_is_line(s)) {
+        push_piece(out, make_line(s.p[0], s.p[2]));
+        return;
+    }
+    // Split at the y extremum so every piece is monotone in y.
+    double den = s.p[0].y - 2 * s.p[1].y + s.p[2].y;
+    if (den != 0) {
+        double t = (s.p[0].y - s.p[1].y) / den;
+        if (t > kParamEps && t < 1 - kParamEps) {
+            Segment a = segment_subrange(s, 0, t);
+            Segment b = segment_subrange(s, t, 1);
+            // The tangent is horizontal at the split: make the control points' y exact.
+            a.p[1].y = a.p[2].y;
+            b.p[1].y = b.p[0].y;
+            out.push_back({a});
+            out.push_back({b});
+            return;
+        }
+    }
+    out.push_back({s});
+}
+
+Bounds hull(const Segment& s) {
+    Bounds b;
+    for (int i = 0; i <= s.degree(); ++i)
+        b.add(s.p[i]);
+    return b;
+}
+
+bool overlaps(const Bounds& a, const Bounds& b, double pad) {
+    return a.x0 <= b.x1 + pad && b.x0 <= a.x1 + pad && a.y0 <= b.y1 + pad && b.y0 <= a.y1 + pad;
+}
+
+double flatness(const Segment& s) {
+    if (s.kind != SegmentKind::Quadratic) return 0;
+    Vec2 d = s.p[0] - 2.0 * s.p[1] + s.p[2];
+    return 0.25 * std::sqrt(length2(d)); // max distance of the curve from its chord
+}
+
+struct Hit {
+    double ta, tb;
+};
+
+// Intersections of the chords of two (flat) pieces, including collinear overlaps.
+void chord_hits(Vec2 a, Vec2 b, Vec2 c, Vec2 d, std::vector<std::pair<double, double>>& out) {
+    Vec2 r = b - a, s = d - c;
+    double rr = length2(r), ss = length2(s);
+    if (rr == 0 || ss == 0) return;
+    double den = cross(r, s);
+    if (std::fabs(den) <= 1e-12 * std::sqrt(rr * ss)) {
+        // Parallel: only collinear overlaps matter; split at the ends of the overlap.
+        if (std::fabs(cross(c - a, r)) > 1e-9 * rr) return;
+        auto on = [](double t) { return t >= -kParamEps && t <= 1 + kParamEps; };
+        double sc = dot(c - a, r) / rr, sd = dot(d - a, r) / rr;
+        double ua = dot(a - c, s) / ss, ub = dot(b - c, s) / ss;
+        if (on(sc)) out.push_back({sc, 0.0});
+        if (on(sd)) out.push_back({sd, 1.0});
+        if (on(ua)) out.push_back({0.0, ua});
+        if (on(ub)) out.push_back({1.0, ub});
+        return;
+    }
+    double t = cross(c - a, s) / den;
+    double u = cross(c - a, r) / den;
+    if (t >= -kParamEps && t <= 1 + kParamEps && u >= -kParamEps && u <= 1 + kParamEps)
+        out.push_back({t, u});
+}
+
+struct Search {
+    const Segment* A;
+    const Segment* B;
+    double tol;
+    int calls = 0;
+    std::vector<Hit> hits;
+
+    void run(double a0, double a1, double b0, double b1, int depth) {
+        if (++calls > kMaxCallsPerPair) return;
+        Segment sa = segment_subrange(*A, a0, a1);
+        Segment sb = segment_subrange(*B, b0, b1);
+        if (!overlaps(hull(sa), hull(sb), tol)) return;
+        double fa = flatness(sa), fb = flatness(sb);
+        if ((fa <= tol && fb <= tol) || depth >= 60) {
+            std::vector<std::pair<double, double>> local;
+            chord_hits(sa.start(), sa.end(), sb.start(), sb.end(), local);
+            for (auto& h : local)
+                hits.push_back({a0 + std::clamp(h.first, 0.0, 1.0) * (a1 - a0),
+                                b0 + std::clamp(h.second, 0.0, 1.0) * (b1 - b0)});
+            return;
+        }
+        if (fa >= fb) {
+            double m = 0.5 * (a0 + a1);
+            run(a0, m, b0, b1, depth + 1);
+            run(m, a1, b0, b1, depth + 1);
+        } else {
+            double m = 0.5 * (b0 + b1);
+            run(a0, a1, b0, m, depth + 1);
+            run(a0, a1, m, b1, depth + 1);
+        }
+    }
+};
+
+Vec2 normal_at(const Segment& s, double t) {
+    Vec2 d = segment_derivative(s, t);
+    double len = std::sqrt(length2(d));
+    if (len == 0) return {0, 0};
+    return {-d.y / len, d.x / len};
+}
+
+PreparedSegment to_prepared(const Segment& s) {
+    PreparedSegment p;
+    p.p0 = s.p[0];
+    if (s.kind == SegmentKind::Quadratic) {
+        p.p1 = s.p[1];
+        p.p2 = s.p[2];
+        p.quadratic = true;
+    } else {
+        p.p2 = s.p[1];
+        p.p1 = 0.5 * (s.p[0] + s.p[1]);
+        p.quadratic = false;
+    }
+    return p;
+}
+
+} // namespace
+
+PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
+    PreparedShape out;
+    out.fill = shape.fill;
+
+    // 1. Lines and y-monotone quadratics.
+    std::vector<Piece> pieces;
+    for (const Contour& c : shape.contours)
+        for (const Segment& s : c.segments) {
+            if (s.kind == SegmentKind::Cubic) {
+                for (const Segment& q : cubic_to_quadratics(s, options.cubic_tolerance))
+                    push_piece(pieces, q);
+            } else {
+                push_piece(pieces, s);
+            }
+        }
+    if (pieces.empty()) return out;
+
+    Bounds all;
+    for (const Piece& p : pieces) {
+        Bounds h = hull(p.seg);
+        all.add({h.x0, h.y0});
+        all.add({h.x1, h.y1});
+    }
+    double size = std::max({all.width(), all.height(), 1e-300});
+    double tol = 1e-10 * size;
+
+    // 2. Where pieces cross (or touch, or overlap), collect the parameters to split at.
+    std::vector<std::vector<double>> cuts(pieces.size());
+    std::vector<Bounds> hulls(pieces.size());
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+        hulls[i] = hull(pieces[i].seg);
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+        for (std::size_t j = i + 1; j < pieces.size(); ++j) {
+            if (!overlaps(hulls[i], hulls[j], tol)) continue;
+            Search search{&pieces[i].seg, &pieces[j].seg, tol, 0, {}};
+            search.run(0, 1, 0, 1, 0);
+            for (const Hit& h : search.hits) {
+                if (h.ta > kParamEps && h.ta < 1 - kParamEps) cuts[i].push_back(h.ta);
+                if (h.tb > kParamEps && h.tb < 1 - kParamEps) cuts[j].push_back(h.tb);
+            }
+        }
+
+    // 3. Split.
+    std::vector<Segment> split;
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        std::vector<double>& c = cuts[i];
+        std::sort(c.begin(), c.end());
+        double prev = 0;
+        for (double t : c) {
+            if (t - prev <= kParamEps) continue;
+            split.push_back(segment_subrange(pieces[i].seg, prev, t));
+            prev = t;
+        }
+        split.push_back(segment_subrange(pieces[i].seg, prev, 1));
+    }
+    out.segments.reserve(split.size());
+    for (const Segment& s : split)
+        out.segments.push_back(to_prepared(s));
+
+    // 4. A piece is on the filled region's boundary when the fill differs on its two sides.
+    double eps = 1e-7 * size;
+    for (std::size_t i = 0; i < split.size(); ++i) {
+        Vec2 m = segment_point(split[i], 0.5);
+        Vec2 n = normal_at(split[i], 0.5);
+        int wl = winding_number(out, m + eps * n);
+        int wr = winding_number(out, m - eps * n);
+        out.segments[i].visible = is_filled(wl, out.fill) != is_filled(wr, out.fill);
+    }
+    return out;
+}
+
+} // namespace noc

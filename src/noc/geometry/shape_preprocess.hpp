@@ -1,0 +1,20 @@
+#pragma once
+// Turns a Shape into a PreparedShape (prepared_shape.hpp): cubics become quadratics within a
+// bounded distance, quadratics are split at their y extremum, pieces are split wherever two
+// cross, touch or overlap, and each piece is classified by the fill on its two sides. The
+// distance is measured to visible pieces only, so overlapping contours leave no seam; the
+// winding number is taken over all pieces, which still form the original closed contours.
+#include "noc/geometry/prepared_shape.hpp"
+
+namespace noc {
+
+struct PrepareOptions {
+    // Largest distance between a cubic and the quadratics that replace it, in shape units.
+    // The default suits shapes in texels of a 64×64 grid (1e-4 texel ≈ 1.6e-6 em at the
+    // default fit); pass a tolerance in the units of the shape you prepare.
+    double cubic_tolerance = 1e-4;
+};
+
+PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {});
+
+} // namespace noc

@@ -1,0 +1,33 @@
+#pragma once
+// Image files through OpenImageIO: PNG (8- and 16-bit) and OpenEXR (float). Pixels are
+// floats in [0, 1] (PNG) or any float (EXR), row-major, top row first, channels interleaved.
+// Writes are atomic: a temporary file in the same directory, then a rename.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+struct ImageData {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> pixels;
+};
+
+enum class PngDepth { Bits8 = 8, Bits16 = 16 };
+
+// An RGBA8 image with each pixel packed little-endian in 32 bits (R in the low byte), row-major,
+// top row first: what the real-time renderer produces.
+struct Rgba8Image {
+    int width = 0, height = 0;
+    std::vector<std::uint32_t> pixels;
+};
+
+void write_png(const std::string& path, const float* pixels, int width, int height, int channels,
+               PngDepth depth = PngDepth::Bits16);
+// 8-bit RGBA PNG straight from packed pixels (no float copy).
+void write_png(const std::string& path, const Rgba8Image& image);
+void write_exr(const std::string& path, const float* pixels, int width, int height, int channels);
+// Reads any format OIIO knows, converted to float.
+ImageData read_image(const std::string& path);
+
+} // namespace noc

@@ -1,0 +1,53 @@
+#include "noc/inference/mask_refinement.hpp"
+
+#include "noc/runtime/errors.hpp"
+#include "noc/sdf/texel_grid.hpp"
+
+#include <algorithm>
+
+namespace noc {
+
+std::vector<std::uint8_t> resample_masks(const std::vector<std::uint8_t>& masks, int from, int to) {
+    std::size_t nf = std::size_t(from) * from, nt = std::size_t(to) * to;
+    if (from < 1 || to < 1 || masks.size() % nf)
+        throw Error(ErrorKind::InvalidArgument, "resample_masks: sizes do not match");
+    std::size_t models = masks.size() / nf;
+    std::vector<std::uint8_t> out(models * nt);
+    for (std::size_t m = 0; m < models; ++m)
+        for (int r = 0; r < to; ++r)
+            for (int c = 0; c < to; ++c) {
+                int sr = std::min(from - 1, static_cast<int>((r + 0.5) * from / to));
+                int sc = std::min(from - 1, static_cast<int>((c + 0.5) * from / to));
+                out[m * nt + std::size_t(r) * to + c] = masks[m * nf + std::size_t(sr) * from + sc];
+            }
+    return out;
+}
+
+std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
+                                       const std::vector<std::uint8_t>& masks, int from, int to,
+                                       double near_sdf) {
+    std::size_t nf = std::size_t(from) * from, nt = std::size_t(to) * to;
+    if (from < 1 || to < 1 || masks.size() % nf || textures.size() != masks.size() ||
+        !(near_sdf > 0))
+        throw Error(ErrorKind::InvalidArgument, "refine_masks: sizes do not match");
+    std::vector<std::uint8_t> out = resample_masks(masks, from, to);
+    std::size_t models = masks.size() / nf;
+    for (std::size_t m = 0; m < models; ++m) {
+        const float* t = textures.data() + m * nf;
+        for (int r = 0; r < to; ++r)
+            for (int c = 0; c < to; ++c) {
+                std::uint8_t& k = out[m * nt + std::size_t(r) * to + c];
+                if (k != mask_byte(MaskState::Band)) continue;
+                // Bilinear at the fine texel's centre, texel-centre convention of the coarse grid.
+                double s = bilinear_reference(t, from, (c + 0.5) * from / to - 0.5,
+                                              (r + 0.5) * from / to - 0.5);
+                if (s >= 0.5 + near_sdf)
+                    k = mask_byte(MaskState::Interior);
+                else if (s <= 0.5 - near_sdf)
+                    k = mask_byte(MaskState::Exterior);
+            }
+    }
+    return out;
+}
+
+} // namespace noc

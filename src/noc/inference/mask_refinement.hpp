@@ -1,0 +1,20 @@
+#pragma once
+// Masks for inference at another size than the trained one (re-inference, coarse to fine).
+#include <cstdint>
+#include <vector>
+
+namespace noc {
+
+// Nearest-neighbour resampling of masks (models × from² bytes) to a to×to grid.
+std::vector<std::uint8_t> resample_masks(const std::vector<std::uint8_t>& masks, int from, int to);
+
+// Masks for re-inference at `to` texels from the textures already inferred at `from`: a texel
+// stays in the band only where the bilinear value of the coarse texture is within `near_sdf` of
+// the outline value 0.5 (and the coarse mask is band there); elsewhere it is interior or
+// exterior by that value. The coarse texture is reliable away from the outline, where the
+// network saw few samples; renders saturate there anyway (k >= 1 / (4 r near_sdf)).
+std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
+                                       const std::vector<std::uint8_t>& masks, int from, int to,
+                                       double near_sdf);
+
+} // namespace noc

@@ -1,0 +1,14 @@
+#pragma once
+// The plain C++ twin of batch-fused inference: one model's size×size texture (top row first),
+// band texels from the double-precision network at the texel centres, interior 1, exterior 0.
+#include "noc/model/model_config.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace noc {
+
+std::vector<float> reference_texture(const ModelConfig& config, const std::vector<float>& model,
+                                     const std::vector<std::uint8_t>& mask, int size);
+
+} // namespace noc

@@ -1,0 +1,70 @@
+#pragma once
+// The texture pool (docs/design.md, "Texture pool"): pages of S×S single-channel float
+// textures, allocated as needed and reused; each glyph owns a (page, slot). Two backends
+// behind one interface:
+//  - Image:  each page is an image2d_array_t (CL_R, CL_FLOAT), slot = layer, sampled by the
+//            hardware (the default where runtime/launch_params.hpp says so: GPUs);
+//  - Buffer: each page is a float buffer of slots×S×S, sampled with manual bilinear (the
+//            default on CPU devices, where PoCL emulates images ~10× slower).
+#include "noc/runtime/runtime.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+enum class PoolBackend { Image, Buffer };
+
+const char* pool_backend_name(PoolBackend b);
+PoolBackend default_pool_backend(const DeviceInfo& device);
+// Parses "image" / "buffer" / "auto" (the device default); throws InvalidArgument.
+PoolBackend parse_pool_backend(const std::string& name, const DeviceInfo& device);
+
+struct PoolSlot {
+    std::uint32_t page = 0, slot = 0;
+};
+
+class TexturePool {
+  public:
+    // slots_per_page 0: the device's image-array limit for images (≤ 2048), 2048 for buffers;
+    // always capped so a page fits the device's largest allocation.
+    TexturePool(Runtime& runtime, int size, PoolBackend backend, std::uint32_t slots_per_page = 0);
+
+    int size() const { return size_; }
+    PoolBackend backend() const { return backend_; }
+    std::uint32_t slots_per_page() const { return slots_per_page_; }
+    std::size_t pages() const {
+        return backend_ == PoolBackend::Image ? images_.size() : buffers_.size();
+    }
+    std::size_t bytes() const;
+
+    // Assigns the next `count` slots, adding pages as needed.
+    std::vector<PoolSlot> allocate(std::uint32_t count);
+
+    const cl::Image2DArray& image_page(std::size_t page) const;
+    const cl::Buffer& buffer_page(std::size_t page) const;
+
+    // One texture, S×S floats, top row first (a blocking read; for tests and file output).
+    std::vector<float> read(PoolSlot slot) const;
+    // Several textures back to back, in the order of `slots`, with one wait for all.
+    std::vector<float> read(const std::vector<PoolSlot>& slots) const;
+    // Uploads one texture into a slot (references, edits); blocking.
+    void write(PoolSlot slot, const std::vector<float>& texture);
+    // Copies the texture of slot `from` into slot `to` of `target` (a pool of the same size
+    // and backend) on the device.
+    void copy(PoolSlot from, TexturePool& target, PoolSlot to) const;
+
+  private:
+    void add_page();
+    std::string slot_name(PoolSlot s) const;
+    Runtime* runtime_;
+    int size_;
+    PoolBackend backend_;
+    std::uint32_t slots_per_page_;
+    std::uint64_t used_ = 0;
+    std::vector<cl::Image2DArray> images_;
+    std::vector<cl::Buffer> buffers_;
+};
+
+} // namespace noc

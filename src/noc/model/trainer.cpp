@@ -1,0 +1,131 @@
+#include "noc/model/trainer.hpp"
+
+#include "noc/model/model_init.hpp"
+#include "noc/model/model_program.hpp"
+#include "noc/runtime/device_memory.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch.hpp"
+#include "noc/runtime/launch_params.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace noc {
+
+Trainer::Trainer(Runtime& runtime, const ModelConfig& config, const TrainSettings& settings)
+    : runtime_(&runtime), config_(config), settings_(settings) {
+    config_.validate();
+    settings_.validate();
+}
+
+TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
+                           const std::vector<std::uint32_t>& keys, int size, double spread,
+                           const std::function<void(const TrainProgress&)>& progress) {
+    if (shapes.size() != keys.size())
+        throw Error(ErrorKind::InvalidArgument, "train: one key per glyph");
+    if (shapes.size() > 1000000)
+        throw Error(ErrorKind::InvalidArgument, "train: too many glyphs in one run");
+    const std::uint32_t G = static_cast<std::uint32_t>(shapes.size());
+    TrainResult result;
+    result.layout = CacheBufferLayout(config_, G);
+    if (G == 0) return result;
+    Runtime& rt = *runtime_;
+
+    SdfSampler sampler(rt);
+    DeviceShapes dev_shapes = sampler.upload(shapes);
+    result.exact = sampler.sample_grids(dev_shapes, size, spread);
+    std::vector<std::uint64_t> seeds(G);
+    for (std::uint32_t g = 0; g < G; ++g)
+        seeds[g] = glyph_seed(settings_.seed, keys[g]);
+    TrainingSamples samples = build_training_samples(sampler, dev_shapes, shapes, result.exact,
+                                                     spread, seeds, settings_.samples);
+
+    const CacheBufferLayout& layout = result.layout;
+    // One gradient block per (glyph, chunk), laid out like G * NOC_CHUNKS models.
+    CacheBufferLayout glayout(config_, G * static_cast<std::uint32_t>(NOC_CHUNKS));
+    std::vector<float> params(layout.total_floats(), 0.0f);
+    for (std::uint32_t g = 0; g < G; ++g)
+        layout.scatter_model(g, init_model(config_, seeds[g]), params);
+    std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
+    std::vector<std::uint32_t> seed32(G);
+    for (std::uint32_t g = 0; g < G; ++g)
+        seed32[g] = static_cast<std::uint32_t>(seeds[g] >> 32);
+
+    const int batch = settings_.batch;
+    cl_uint take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
+    cl_uint take_near = static_cast<cl_uint>(std::lround(batch * settings_.frac_near));
+    std::vector<float> losses(static_cast<std::size_t>(G) * NOC_CHUNKS);
+    result.last_loss.assign(G, 0.0);
+
+    const std::string what = "the training state of " + std::to_string(G) + " glyph models";
+    const std::size_t bytes = params.size() * sizeof(float);
+    cl::Buffer bp = upload(rt, params, what, Access::ReadWrite);
+    cl::Buffer bpt = upload(rt, layout.transposed_weights(params), what, Access::ReadWrite);
+    cl::Buffer bm = device_buffer(rt, bytes, what), bv = device_buffer(rt, bytes, what);
+    cl::Buffer bg = device_buffer(rt, glayout.total_bytes(), what);
+    fill_zero(rt, bm, bytes, what);
+    fill_zero(rt, bv, bytes, what);
+    fill_zero(rt, bg, glayout.total_bytes(), what);
+    cl::Buffer bdir = upload(rt, dir, what), bgdir = upload(rt, gdir, what);
+    cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
+    cl::Buffer binfo = upload(rt, samples.info, "training samples");
+    cl::Buffer bseed = upload(rt, seed32, what);
+    cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
+
+    cl::Program prog = training_program(rt, config_);
+    Kernel step_k(rt, prog, "train_step"), adam_k(rt, prog, "adam_step");
+    const std::size_t adam_local = launch_params(rt.info()).adam_local;
+    const cl::NDRange adam_global(round_up(params.size(), adam_local));
+    const AdamSettings& adam = settings_.adam;
+
+    const int iters = settings_.iterations;
+    finish(rt, "uploading " + what); // time the training loop only
+    auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    for (int t = 0; t < iters; ++t) {
+        // A work-item per (chunk, glyph): the chunks' gradient blocks keep the sum ordered.
+        step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, bpt, bdir, bg, bgdir,
+                      bsamples, binfo, bseed, static_cast<cl_uint>(t), static_cast<cl_uint>(batch),
+                      static_cast<float>(settings_.huber_beta), take_centres, take_near, bloss);
+        adam_k.launch(adam_global, cl::NDRange(adam_local), bp, bpt, bm, bv, bg, bdir, bgdir,
+                      static_cast<cl_uint>(dir.size() / 3), static_cast<cl_uint>(G),
+                      static_cast<float>(learning_rate(settings_, t)),
+                      static_cast<float>(adam.beta1), static_cast<float>(adam.beta2),
+                      static_cast<float>(adam.eps),
+                      static_cast<float>(1 - std::pow(adam.beta1, t + 1)),
+                      static_cast<float>(1 - std::pow(adam.beta2, t + 1)));
+        bool last = t + 1 == iters;
+        if (last || (t + 1) % settings_.report_every == 0) {
+            download_bytes(rt, bloss, 0, losses.size() * sizeof(float), losses.data(),
+                           "the training losses");
+            double mean = 0;
+            for (std::uint32_t g = 0; g < G; ++g) {
+                double l = 0;
+                for (int c = 0; c < NOC_CHUNKS; ++c)
+                    l += losses[g * NOC_CHUNKS + c];
+                result.last_loss[g] = l;
+                mean += l / G;
+            }
+            if (progress) {
+                TrainProgress p;
+                p.iteration = t + 1;
+                p.iterations = iters;
+                p.loss = mean;
+                p.elapsed_s = elapsed();
+                double per_step = p.elapsed_s / (t + 1);
+                p.samples_per_s = double(batch) * G / per_step;
+                p.glyphs_per_s = G / (per_step * iters);
+                p.eta_s = per_step * (iters - t - 1);
+                progress(p);
+            }
+        }
+    }
+    download_bytes(rt, bp, 0, bytes, params.data(), "the trained parameters");
+    result.seconds = elapsed();
+    result.params = std::move(params);
+    return result;
+}
+
+} // namespace noc

@@ -1,0 +1,50 @@
+#pragma once
+// Batched training of one NOC per glyph (docs/design.md, "Training") on an OpenCL device: the
+// parameters of G glyphs live in one buffer in the cache buffer layout, and each step is one
+// train_step and one adam_step launch for all G. Seeded and repeatable on a given device; a
+// glyph's model does not depend on the other glyphs of its batch.
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/model/training_samples.hpp"
+#include "noc/model/training_settings.hpp"
+#include "noc/runtime/runtime.hpp"
+
+#include <functional>
+#include <vector>
+
+namespace noc {
+
+struct TrainProgress {
+    int iteration = 0; // steps done
+    int iterations = 0;
+    double loss = 0; // mean over glyphs of the last step's batch loss
+    double elapsed_s = 0;
+    double samples_per_s = 0;
+    double glyphs_per_s = 0; // glyphs fully trained per second at this pace
+    double eta_s = 0;
+};
+
+struct TrainResult {
+    CacheBufferLayout layout;      // N = glyphs
+    std::vector<float> params;     // in `layout`
+    std::vector<SdfGrid> exact;    // exact S×S grids (masks, references)
+    std::vector<double> last_loss; // per glyph, last step
+    double seconds = 0;            // training loop only
+};
+
+class Trainer {
+  public:
+    Trainer(Runtime& runtime, const ModelConfig& config, const TrainSettings& settings);
+
+    // keys[g] (the codepoint) seeds glyph g together with settings.seed.
+    TrainResult train(const std::vector<const PreparedShape*>& shapes,
+                      const std::vector<std::uint32_t>& keys, int size = 64,
+                      double spread = kDefaultSpread,
+                      const std::function<void(const TrainProgress&)>& progress = {});
+
+  private:
+    Runtime* runtime_;
+    ModelConfig config_;
+    TrainSettings settings_;
+};
+
+} // namespace noc

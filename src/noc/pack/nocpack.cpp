@@ -1,0 +1,585 @@
+// The .nocpack file, format version 2 (version 1 files still read). All integers and floats are
+// little-endian whatever the host; floats and doubles are stored as their IEEE-754 bit patterns
+// (u32 / u64).
+//
+//   Header, 64 bytes at offset 0:
+//     0  char[8] magic "NOCPACK\0"
+//     8  u32     format version (2; 1 is read too)
+//    12  u32     header size (64)
+//    16  u64     total file size in bytes
+//    24  u32     section count (4)
+//    28  u32     CRC-32 of the 64 header bytes with this field zeroed
+//    32  u8[32]  reserved, zero
+//   Section table, 4 x 32 bytes at offset 64:
+//     0  char[4] tag      8  u64 offset from the file start    24  u32 CRC-32 of the payload
+//     4  u32 flags (0)   16  u64 payload length in bytes       28  u32 reserved (0)
+//   Payloads, in table order, each at the next 256-byte boundary after the previous one (the
+//   first at 256), zero padding between them; the file ends where PARM ends:
+//     CONF  i32 levels, features, base_resolution; f64 per_level_scale; i32 log2_table_size,
+//           hidden, hidden_layers; u32 texture_size S; f64 margin, spread, units_per_em;
+//           u32 glyph count N; string font_name, font_family; u32 notes count (<= 256) and
+//           that many (key, value) string pairs. A string is u32 length (<= 4096) + bytes.
+//           Version 2 adds the training settings: u32 present (0 or 1), and when 1: i32
+//           iterations, batch; f64 lr, lr_decay; i32 decay_every; f64 adam beta1, beta2, eps,
+//           smooth_l1_beta; u64 seed; f64 frac_centres, frac_near; i32 near samples, band
+//           samples; f64 near_offset.
+//     GLYP  N x 72 bytes: u32 codepoint, glyph_index; f64 fit_scale, fit_offset_x,
+//           fit_offset_y, advance, bearing_x, bearing_y, width, height.
+//     MASK  N x S x S bytes, one MaskState (0, 1, 2) per texel, top row first.
+//     PARM  f32 x CacheBufferLayout(config, N).total_floats(): all models' parameters in the
+//           cache buffer layout. The 256-byte alignment lets a loader read the payload straight
+//           into a device-upload buffer.
+//
+// A reader validates every field before it trusts it: sizes are bounded before anything sized
+// by the file is allocated, and every payload byte is covered by its section's CRC.
+#include "noc/pack/nocpack.hpp"
+
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/runtime/atomic_file.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace noc {
+
+namespace {
+
+constexpr char kMagic[8] = {'N', 'O', 'C', 'P', 'A', 'C', 'K', '\0'};
+constexpr std::uint32_t kVersion = 2;       // written
+constexpr std::uint32_t kOldestVersion = 1; // still read
+constexpr std::uint32_t kHeaderSize = 64;
+constexpr std::uint32_t kSectionCount = 4;
+constexpr std::uint32_t kEntrySize = 32;
+constexpr std::uint64_t kAlign = 256;
+constexpr std::uint64_t kGlyphRecord = 72;
+constexpr std::uint32_t kMaxGlyphs = 1000000;
+constexpr std::uint32_t kMaxTexture = 4096;
+constexpr std::uint32_t kMaxString = 4096;
+constexpr std::uint32_t kMaxSettings = 256;
+const char* const kTags[kSectionCount] = {"CONF", "GLYP", "MASK", "PARM"};
+enum Section { kConf, kGlyp, kMask, kParm };
+
+std::uint64_t align_up(std::uint64_t n) {
+    return (n + kAlign - 1) / kAlign * kAlign;
+}
+
+std::uint32_t crc(const std::uint8_t* data, std::size_t size) {
+    // zlib takes uInt lengths: feed large payloads in chunks.
+    uLong c = crc32(0L, Z_NULL, 0);
+    while (size > 0) {
+        uInt n = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
+        c = crc32(c, data, n);
+        data += n;
+        size -= n;
+    }
+    return static_cast<std::uint32_t>(c);
+}
+
+// Throws one kind of error, every message prefixed with the file path.
+struct Fail {
+    ErrorKind kind;
+    std::string prefix;
+    [[noreturn]] void operator()(const std::string& what) const {
+        throw Error(kind, prefix + ": " + what);
+    }
+};
+
+// --- checks shared by the writer (InvalidArgument) and the reader (PackFormat) --------------
+
+void check_config(const Fail& fail, const ModelConfig& c) {
+    // ModelConfig::resolution() casts base * scale^(levels-1) to int; bound it first so a
+    // hostile config cannot overflow that conversion inside validate().
+    if (c.levels >= 1 && c.levels <= 16 && c.base_resolution >= 1 && c.per_level_scale >= 1.0 &&
+        c.per_level_scale <= 4.0 &&
+        c.base_resolution * std::pow(c.per_level_scale, c.levels - 1) > 1e9)
+        fail("model configuration: finest level resolution exceeds 65535");
+    try {
+        c.validate();
+    } catch (const Error& e) {
+        fail(e.what());
+    }
+}
+
+void check_scalars(const Fail& fail, std::uint32_t texture_size, double margin, double spread,
+                   double units_per_em, std::uint64_t glyphs) {
+    if (texture_size < 1 || texture_size > kMaxTexture)
+        fail("texture size " + std::to_string(texture_size) + " is not in 1.." +
+             std::to_string(kMaxTexture));
+    if (!(std::isfinite(margin) && margin >= 0)) fail("margin must be finite and >= 0");
+    if (!(std::isfinite(spread) && spread > 0)) fail("spread must be finite and > 0");
+    if (!(std::isfinite(units_per_em) && units_per_em > 0))
+        fail("units per em must be finite and > 0");
+    if (glyphs > kMaxGlyphs)
+        fail("glyph count " + std::to_string(glyphs) + " exceeds " + std::to_string(kMaxGlyphs));
+}
+
+void check_string(const Fail& fail, const char* what, std::uint64_t size) {
+    if (size > kMaxString)
+        fail(std::string(what) + " is " + std::to_string(size) + " bytes, at most " +
+             std::to_string(kMaxString) + " allowed");
+}
+
+void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g) {
+    std::string where = "glyph " + std::to_string(i) + ": ";
+    if (g.codepoint > 0x10FFFF)
+        fail(where + "codepoint " + std::to_string(g.codepoint) + " is past U+10FFFF");
+    const double values[] = {g.fit_scale, g.fit_offset_x, g.fit_offset_y, g.advance,
+                             g.bearing_x, g.bearing_y,    g.width,        g.height};
+    for (double v : values)
+        if (!std::isfinite(v)) fail(where + "non-finite fit or metric");
+    if (!(g.fit_scale > 0)) fail(where + "fit scale must be > 0");
+}
+
+void check_training(const Fail& fail, const TrainSettings& t) {
+    try {
+        t.validate();
+    } catch (const Error& e) {
+        fail(e.what());
+    }
+}
+
+void check_masks(const Fail& fail, const std::uint8_t* m, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+        if (m[i] > 2)
+            fail("mask byte " + std::to_string(i) + " is " + std::to_string(m[i]) +
+                 ", mask states are 0..2");
+}
+
+// --- little-endian encoding -----------------------------------------------------------------
+
+std::uint32_t f32_bits(float v) {
+    std::uint32_t u;
+    std::memcpy(&u, &v, 4);
+    return u;
+}
+std::uint64_t f64_bits(double v) {
+    std::uint64_t u;
+    std::memcpy(&u, &v, 8);
+    return u;
+}
+
+void store_u32(std::uint8_t* p, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+void store_u64(std::uint8_t* p, std::uint64_t v) {
+    for (int i = 0; i < 8; ++i)
+        p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+std::uint32_t load_u32(const std::uint8_t* p) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i)
+        v |= static_cast<std::uint32_t>(p[i]) << (8 * i);
+    return v;
+}
+std::uint64_t load_u64(const std::uint8_t* p) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i)
+        v |= static_cast<std::uint64_t>(p[i]) << (8 * i);
+    return v;
+}
+
+struct Writer {
+    std::vector<std::uint8_t>& out;
+    void u32(std::uint32_t v) {
+        std::size_t at = out.size();
+        out.resize(at + 4);
+        store_u32(out.data() + at, v);
+    }
+    void u64(std::uint64_t v) {
+        std::size_t at = out.size();
+        out.resize(at + 8);
+        store_u64(out.data() + at, v);
+    }
+    void i32(int v) { u32(static_cast<std::uint32_t>(v)); }
+    void f64(double v) { u64(f64_bits(v)); }
+    void str(const std::string& s) {
+        u32(static_cast<std::uint32_t>(s.size()));
+        out.insert(out.end(), s.begin(), s.end());
+    }
+};
+
+// Bounds-checked cursor over one section's payload.
+struct Reader {
+    const Fail& fail;
+    const std::uint8_t* p;
+    std::size_t size;
+    std::size_t at = 0;
+
+    const std::uint8_t* take(std::size_t n) {
+        if (n > size - at) fail("truncated at byte " + std::to_string(at));
+        const std::uint8_t* q = p + at;
+        at += n;
+        return q;
+    }
+    std::uint32_t u32() { return load_u32(take(4)); }
+    std::uint64_t u64() { return load_u64(take(8)); }
+    int i32() { return static_cast<int>(u32()); }
+    double f64() {
+        std::uint64_t u = load_u64(take(8));
+        double v;
+        std::memcpy(&v, &u, 8);
+        return v;
+    }
+    std::string str(const char* what) {
+        std::uint32_t n = u32();
+        check_string(fail, what, n); // bound before allocating
+        const std::uint8_t* q = take(n);
+        return std::string(reinterpret_cast<const char*>(q), n);
+    }
+};
+
+std::string hex(std::uint64_t v) {
+    char buf[24];
+    std::snprintf(buf, sizeof buf, "0x%llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+} // namespace
+
+void write_nocpack(const std::string& path, const NocPack& pack) {
+    Fail fail{ErrorKind::InvalidArgument, path};
+    // Refuse anything read_nocpack would reject, so every written file can be read back.
+    check_config(fail, pack.config);
+    check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em,
+                  pack.glyphs.size());
+    check_string(fail, "font name", pack.font_name.size());
+    check_string(fail, "font family", pack.font_family.size());
+    if (pack.notes.size() > kMaxSettings)
+        fail(std::to_string(pack.notes.size()) + " notes, at most " + std::to_string(kMaxSettings) +
+             " allowed");
+    for (const auto& kv : pack.notes) {
+        check_string(fail, "note key", kv.first.size());
+        check_string(fail, "note value", kv.second.size());
+    }
+    if (pack.has_training) check_training(fail, pack.training);
+    for (std::size_t i = 0; i < pack.glyphs.size(); ++i)
+        check_glyph(fail, i, pack.glyphs[i]);
+    const std::uint64_t count = pack.glyphs.size();
+    const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
+    if (pack.masks.size() != count * texels)
+        fail("masks hold " + std::to_string(pack.masks.size()) + " bytes, " +
+             std::to_string(count) + " glyphs x " + std::to_string(texels) + " texels expected");
+    check_masks(fail, pack.masks.data(), pack.masks.size());
+    CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(count));
+    if (pack.params.size() != layout.total_floats())
+        fail("params hold " + std::to_string(pack.params.size()) +
+             " floats, the cache buffer "
+             "layout of " +
+             std::to_string(count) + " models needs " + std::to_string(layout.total_floats()));
+    for (std::size_t i = 0; i < pack.params.size(); ++i)
+        if (!std::isfinite(pack.params[i])) fail("param " + std::to_string(i) + " is not finite");
+
+    // Payloads first, then the header and table that describe them.
+    std::vector<std::uint8_t> payload[kSectionCount];
+    {
+        Writer w{payload[kConf]};
+        const ModelConfig& c = pack.config;
+        w.i32(c.levels);
+        w.i32(c.features);
+        w.i32(c.base_resolution);
+        w.f64(c.per_level_scale);
+        w.i32(c.log2_table_size);
+        w.i32(c.hidden);
+        w.i32(c.hidden_layers);
+        w.u32(pack.texture_size);
+        w.f64(pack.margin);
+        w.f64(pack.spread);
+        w.f64(pack.units_per_em);
+        w.u32(static_cast<std::uint32_t>(count));
+        w.str(pack.font_name);
+        w.str(pack.font_family);
+        w.u32(static_cast<std::uint32_t>(pack.notes.size()));
+        for (const auto& kv : pack.notes) {
+            w.str(kv.first);
+            w.str(kv.second);
+        }
+        w.u32(pack.has_training ? 1 : 0);
+        if (pack.has_training) {
+            const TrainSettings& t = pack.training;
+            w.i32(t.iterations);
+            w.i32(t.batch);
+            w.f64(t.lr);
+            w.f64(t.lr_decay);
+            w.i32(t.decay_every);
+            w.f64(t.adam.beta1);
+            w.f64(t.adam.beta2);
+            w.f64(t.adam.eps);
+            w.f64(t.huber_beta);
+            w.u64(t.seed);
+            w.f64(t.frac_centres);
+            w.f64(t.frac_near);
+            w.i32(t.samples.near);
+            w.i32(t.samples.band);
+            w.f64(t.samples.near_offset);
+        }
+    }
+    {
+        Writer w{payload[kGlyp]};
+        payload[kGlyp].reserve(count * kGlyphRecord);
+        for (const PackGlyph& g : pack.glyphs) {
+            w.u32(g.codepoint);
+            w.u32(g.glyph_index);
+            for (double v : {g.fit_scale, g.fit_offset_x, g.fit_offset_y, g.advance, g.bearing_x,
+                             g.bearing_y, g.width, g.height})
+                w.f64(v);
+        }
+    }
+    payload[kMask] = pack.masks;
+    {
+        payload[kParm].resize(pack.params.size() * 4);
+        for (std::size_t i = 0; i < pack.params.size(); ++i)
+            store_u32(payload[kParm].data() + 4 * i, f32_bits(pack.params[i]));
+    }
+
+    std::uint64_t offsets[kSectionCount];
+    std::uint64_t end = kHeaderSize + kSectionCount * kEntrySize;
+    for (std::uint32_t s = 0; s < kSectionCount; ++s) {
+        offsets[s] = align_up(end);
+        end = offsets[s] + payload[s].size();
+    }
+    std::vector<std::uint8_t> file(end, 0);
+    std::uint8_t* h = file.data();
+    std::memcpy(h, kMagic, 8);
+    store_u32(h + 8, kVersion);
+    store_u32(h + 12, kHeaderSize);
+    store_u64(h + 16, end);
+    store_u32(h + 24, kSectionCount);
+    store_u32(h + 28, crc(h, kHeaderSize));
+    for (std::uint32_t s = 0; s < kSectionCount; ++s) {
+        std::uint8_t* e = h + kHeaderSize + s * kEntrySize;
+        std::memcpy(e, kTags[s], 4);
+        store_u64(e + 8, offsets[s]);
+        store_u64(e + 16, payload[s].size());
+        store_u32(e + 24, crc(payload[s].data(), payload[s].size()));
+        if (!payload[s].empty()) std::memcpy(h + offsets[s], payload[s].data(), payload[s].size());
+    }
+
+    write_file_atomically(path, file.data(), file.size());
+}
+
+NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std::string& path) {
+    Fail fail{ErrorKind::PackFormat, path};
+    const std::uint64_t size = bytes;
+    if (size < kHeaderSize)
+        fail("truncated: " + std::to_string(size) + " bytes, shorter than the " +
+             std::to_string(kHeaderSize) + "-byte header");
+    struct View {
+        const std::uint8_t* p;
+        std::size_t n;
+        const std::uint8_t* data() const { return p; }
+        std::size_t size() const { return n; }
+        std::uint8_t operator[](std::size_t i) const { return p[i]; }
+    } file{bytes_in, bytes};
+    // Header.
+    const std::uint8_t* h = file.data();
+    if (std::memcmp(h, kMagic, 8) != 0) fail("not a .nocpack file (bad magic)");
+    std::uint32_t version = load_u32(h + 8);
+    if (version < kOldestVersion || version > kVersion)
+        fail("format version " + std::to_string(version) + ", this noc reads versions " +
+             std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+    if (load_u32(h + 12) != kHeaderSize)
+        fail("header size " + std::to_string(load_u32(h + 12)) + ", expected " +
+             std::to_string(kHeaderSize));
+    {
+        std::uint8_t copy[kHeaderSize];
+        std::memcpy(copy, h, kHeaderSize);
+        store_u32(copy + 28, 0);
+        if (crc(copy, kHeaderSize) != load_u32(h + 28)) fail("header checksum mismatch");
+    }
+    for (std::uint32_t i = 32; i < kHeaderSize; ++i)
+        if (h[i] != 0) fail("reserved header bytes are not zero");
+    std::uint64_t total = load_u64(h + 16);
+    if (total != size)
+        fail((total > size ? "truncated: header says " : "trailing bytes: header says ") +
+             std::to_string(total) + " bytes, file has " + std::to_string(size));
+    std::uint32_t sections = load_u32(h + 24);
+    if (sections != kSectionCount)
+        fail(std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
+    const std::uint64_t table_end = kHeaderSize + kSectionCount * kEntrySize;
+    if (size < table_end) fail("truncated: file ends inside the section table");
+
+    // Section table: tags in order, each payload in bounds, at its aligned place after the
+    // previous one, zero padding between them, and the file ending where the last one ends.
+    const std::uint8_t* data[kSectionCount];
+    std::uint64_t length[kSectionCount];
+    std::uint64_t end = table_end;
+    for (std::uint32_t s = 0; s < kSectionCount; ++s) {
+        const std::uint8_t* e = h + kHeaderSize + s * kEntrySize;
+        std::string name = std::string("section ") + kTags[s];
+        if (std::memcmp(e, kTags[s], 4) != 0)
+            fail("section " + std::to_string(s) + " is not " + kTags[s]);
+        if (load_u32(e + 4) != 0 || load_u32(e + 28) != 0)
+            fail(name + ": flags or reserved field not zero");
+        std::uint64_t off = load_u64(e + 8);
+        std::uint64_t len = load_u64(e + 16);
+        if (off > size || len > size - off) // overflow-safe off + len > size
+            fail(name + ": offset " + hex(off) + " + length " + hex(len) +
+                 " runs past the end of the file (" + std::to_string(size) + " bytes)");
+        if (off < end) fail(name + ": overlaps the previous section or the header");
+        if (off % kAlign != 0 || off != align_up(end))
+            fail(name + ": offset " + std::to_string(off) + " is not at the aligned position " +
+                 std::to_string(align_up(end)));
+        for (std::uint64_t i = end; i < off; ++i)
+            if (file[i] != 0) fail(name + ": padding before the payload is not zero");
+        data[s] = h + off;
+        length[s] = len;
+        end = off + len;
+        if (crc(data[s], static_cast<std::size_t>(len)) != load_u32(e + 24))
+            fail(name + ": checksum mismatch");
+    }
+    if (end != size)
+        fail("trailing bytes: sections end at " + std::to_string(end) + ", file has " +
+             std::to_string(size));
+
+    // CONF.
+    NocPack pack;
+    std::uint32_t count = 0;
+    {
+        Fail cf{ErrorKind::PackFormat, path + ": section CONF"};
+        Reader r{cf, data[kConf], static_cast<std::size_t>(length[kConf])};
+        ModelConfig& c = pack.config;
+        c.levels = r.i32();
+        c.features = r.i32();
+        c.base_resolution = r.i32();
+        c.per_level_scale = r.f64();
+        c.log2_table_size = r.i32();
+        c.hidden = r.i32();
+        c.hidden_layers = r.i32();
+        check_config(cf, c);
+        pack.texture_size = r.u32();
+        pack.margin = r.f64();
+        pack.spread = r.f64();
+        pack.units_per_em = r.f64();
+        count = r.u32();
+        check_scalars(cf, pack.texture_size, pack.margin, pack.spread, pack.units_per_em, count);
+        pack.font_name = r.str("font name");
+        pack.font_family = r.str("font family");
+        std::uint32_t n = r.u32();
+        if (n > kMaxSettings)
+            cf(std::to_string(n) + " notes, at most " + std::to_string(kMaxSettings) + " allowed");
+        pack.notes.reserve(n);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            std::string key = r.str("note key");
+            std::string value = r.str("note value");
+            pack.notes.emplace_back(std::move(key), std::move(value));
+        }
+        if (version >= 2) {
+            std::uint32_t present = r.u32();
+            if (present > 1) cf("training flag " + std::to_string(present) + " is not 0 or 1");
+            pack.has_training = present == 1;
+            if (pack.has_training) {
+                TrainSettings& t = pack.training;
+                t.iterations = r.i32();
+                t.batch = r.i32();
+                t.lr = r.f64();
+                t.lr_decay = r.f64();
+                t.decay_every = r.i32();
+                t.adam.beta1 = r.f64();
+                t.adam.beta2 = r.f64();
+                t.adam.eps = r.f64();
+                t.huber_beta = r.f64();
+                t.seed = r.u64();
+                t.frac_centres = r.f64();
+                t.frac_near = r.f64();
+                t.samples.near = r.i32();
+                t.samples.band = r.i32();
+                t.samples.near_offset = r.f64();
+                check_training(cf, t);
+            }
+        }
+        if (r.at != r.size)
+            cf(std::to_string(r.size - r.at) + " unexpected bytes after the training settings");
+    }
+
+    // GLYP.
+    {
+        Fail gf{ErrorKind::PackFormat, path + ": section GLYP"};
+        if (length[kGlyp] != std::uint64_t{count} * kGlyphRecord)
+            gf("length " + std::to_string(length[kGlyp]) + ", " + std::to_string(count) +
+               " glyphs need " + std::to_string(std::uint64_t{count} * kGlyphRecord));
+        Reader r{gf, data[kGlyp], static_cast<std::size_t>(length[kGlyp])};
+        pack.glyphs.resize(count);
+        for (std::uint32_t i = 0; i < count; ++i) {
+            PackGlyph& g = pack.glyphs[i];
+            g.codepoint = r.u32();
+            g.glyph_index = r.u32();
+            for (double* v : {&g.fit_scale, &g.fit_offset_x, &g.fit_offset_y, &g.advance,
+                              &g.bearing_x, &g.bearing_y, &g.width, &g.height})
+                *v = r.f64();
+            check_glyph(gf, i, g);
+        }
+    }
+
+    // MASK. count <= 1e6 and S <= 4096 keep the product far from overflowing 64 bits, and the
+    // length was already bounded by the file size.
+    {
+        Fail mf{ErrorKind::PackFormat, path + ": section MASK"};
+        std::uint64_t expected = std::uint64_t{count} * pack.texture_size * pack.texture_size;
+        if (length[kMask] != expected)
+            mf("length " + std::to_string(length[kMask]) + ", " + std::to_string(count) +
+               " masks of " + std::to_string(pack.texture_size) + "x" +
+               std::to_string(pack.texture_size) + " need " + std::to_string(expected));
+        check_masks(mf, data[kMask], static_cast<std::size_t>(expected));
+        pack.masks.assign(data[kMask], data[kMask] + expected);
+    }
+
+    // PARM. The config is valid and count bounded, so the layout is safe to compute.
+    {
+        Fail pf{ErrorKind::PackFormat, path + ": section PARM"};
+        CacheBufferLayout layout(pack.config, count);
+        std::uint64_t floats = layout.total_floats();
+        if (length[kParm] / 4 != floats || length[kParm] % 4 != 0)
+            pf("length " + std::to_string(length[kParm]) + ", the cache buffer layout of " +
+               std::to_string(count) + " models needs " + std::to_string(floats) + " floats (" +
+               std::to_string(floats * 4) + " bytes)");
+        pack.params.resize(static_cast<std::size_t>(floats));
+        for (std::size_t i = 0; i < pack.params.size(); ++i) {
+            std::uint32_t u = load_u32(data[kParm] + 4 * i);
+            float v;
+            std::memcpy(&v, &u, 4);
+            if (!std::isfinite(v)) pf("param " + std::to_string(i) + " is not finite");
+            pack.params[i] = v;
+        }
+    }
+    return pack;
+}
+
+NocPack read_nocpack(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) throw Error(ErrorKind::FileNotFound, path + ": pack file not found");
+    Fail fail{ErrorKind::PackFormat, path};
+    if (fs::is_directory(st)) fail("is a directory, not a pack file");
+    std::uint64_t size = fs::file_size(path, ec);
+    if (ec) throw Error(ErrorKind::FileNotFound, path + ": cannot read: " + ec.message());
+    if (size < kHeaderSize)
+        fail("truncated: " + std::to_string(size) + " bytes, shorter than the " +
+             std::to_string(kHeaderSize) + "-byte header");
+    if (size > std::numeric_limits<std::size_t>::max() / 2)
+        fail("file of " + std::to_string(size) + " bytes is too large");
+
+    // One read of the whole file; everything below works on this buffer.
+    std::vector<std::uint8_t> file(static_cast<std::size_t>(size));
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open pack file");
+        in.read(reinterpret_cast<char*>(file.data()), static_cast<std::streamsize>(file.size()));
+        if (static_cast<std::uint64_t>(in.gcount()) != size)
+            throw Error(ErrorKind::Io, path + ": read " + std::to_string(in.gcount()) + " of " +
+                                           std::to_string(size) + " bytes");
+    }
+
+    return parse_nocpack(file.data(), file.size(), path);
+}
+
+} // namespace noc

@@ -1,0 +1,50 @@
+#pragma once
+// The .nocpack file: one baked font. See nocpack.cpp for the byte layout.
+#include "noc/model/model_config.hpp"
+#include "noc/model/training_settings.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+struct PackGlyph {
+    std::uint32_t codepoint = 0;
+    std::uint32_t glyph_index = 0;
+    // Glyph fit: texel = scale * font_units + offset (texel units of the S×S grid, y up).
+    double fit_scale = 1, fit_offset_x = 0, fit_offset_y = 0;
+    // Metrics in font units.
+    double advance = 0, bearing_x = 0, bearing_y = 0, width = 0, height = 0;
+};
+
+struct NocPack {
+    ModelConfig config;
+    std::string font_name;   // file stem, e.g. "Arimo-Regular"
+    std::string font_family; // FreeType family name
+    double units_per_em = 0;
+    std::uint32_t texture_size = 64; // S
+    double margin = 4.0;             // texels
+    double spread = 4.0;             // r, texels
+    // How the models were trained, as numbers (format version 2 on; false for version 1).
+    bool has_training = false;
+    TrainSettings training;
+    // Free-form notes (device, training time, ...), kept for `noc info`.
+    std::vector<std::pair<std::string, std::string>> notes;
+    std::vector<PackGlyph> glyphs;
+    // glyphs.size() masks of S*S bytes (MaskState: 0 exterior, 1 band, 2 interior), top row first.
+    std::vector<std::uint8_t> masks;
+    // Parameters of all glyphs' models in the cache buffer layout (docs/design.md) with
+    // N = glyphs.size(), exactly as they are uploaded to the device.
+    std::vector<float> params;
+};
+
+// Writes atomically: a temporary file in the same directory, then a rename. Throws noc::Error.
+void write_nocpack(const std::string& path, const NocPack& pack);
+// Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
+// and what is wrong.
+NocPack read_nocpack(const std::string& path);
+// The same checks on a file's bytes already in memory; `name` labels errors.
+NocPack parse_nocpack(const std::uint8_t* data, std::size_t size, const std::string& name);
+
+} // namespace noc

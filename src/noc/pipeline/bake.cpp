@@ -1,0 +1,100 @@
+#include "noc/pipeline/bake.hpp"
+
+#include "noc/runtime/errors.hpp"
+
+#include <sstream>
+
+namespace noc {
+
+namespace {
+
+std::string number(double v) {
+    std::ostringstream o;
+    o << v;
+    return o.str();
+}
+
+PackGlyph pack_glyph(const PreparedGlyph& g) {
+    PackGlyph pg;
+    pg.codepoint = g.outline.codepoint;
+    pg.glyph_index = g.outline.glyph_index;
+    pg.fit_scale = g.fit.scale;
+    pg.fit_offset_x = g.fit.offset.x;
+    pg.fit_offset_y = g.fit.offset.y;
+    pg.advance = g.outline.metrics.advance;
+    pg.bearing_x = g.outline.metrics.bearing_x;
+    pg.bearing_y = g.outline.metrics.bearing_y;
+    pg.width = g.outline.metrics.width;
+    pg.height = g.outline.metrics.height;
+    return pg;
+}
+
+} // namespace
+
+std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font,
+                                          const std::vector<char32_t>& chars) {
+    std::vector<PreparedGlyph> glyphs;
+    glyphs.reserve(chars.size());
+    for (char32_t c : chars)
+        glyphs.push_back(prepare_glyph(font, c));
+    return glyphs;
+}
+
+BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<char32_t>& chars,
+                const BakeOptions& options, const BakeProgressFn& progress) {
+    return bake(rt, font, prepare_glyphs(font, chars), options, progress);
+}
+
+BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
+                const BakeOptions& options, const BakeProgressFn& progress) {
+    if (options.group < 0) throw Error(ErrorKind::InvalidArgument, "bake: negative group size");
+    const ModelConfig& config = options.model;
+    const TrainSettings& ts = options.training;
+    Trainer trainer(rt, config, ts); // validates both before any work
+    BakeResult b;
+    NocPack& pack = b.pack;
+    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
+    CacheBufferLayout layout(config, N);
+    pack.config = config;
+    pack.font_name = font.stem();
+    pack.font_family = font.family();
+    pack.units_per_em = font.units_per_em();
+    pack.texture_size = kDefaultTextureSize;
+    pack.margin = kDefaultMargin;
+    pack.spread = kDefaultSpread;
+    pack.has_training = true;
+    pack.training = ts;
+    pack.params.assign(layout.total_floats(), 0.0f);
+    for (const PreparedGlyph& g : glyphs)
+        pack.glyphs.push_back(pack_glyph(g));
+
+    const std::uint32_t step = options.group > 0 ? static_cast<std::uint32_t>(options.group) : N;
+    for (std::uint32_t first = 0; first < N; first += step) {
+        const std::uint32_t last = std::min(N, first + step);
+        std::vector<const PreparedShape*> shapes;
+        std::vector<std::uint32_t> keys;
+        for (std::uint32_t g = first; g < last; ++g) {
+            shapes.push_back(&glyphs[g].shape);
+            keys.push_back(glyphs[g].outline.codepoint);
+        }
+        auto report = [&](const TrainProgress& p) {
+            if (progress) progress({first, last, N, p});
+        };
+        TrainResult r = trainer.train(shapes, keys, kDefaultTextureSize, kDefaultSpread, report);
+        b.train_seconds += r.seconds;
+        for (std::uint32_t g = first; g < last; ++g) {
+            layout.scatter_model(g, r.layout.gather_model(g - first, r.params), pack.params);
+            const SdfGrid& grid = r.exact[g - first];
+            pack.masks.insert(pack.masks.end(), grid.mask.begin(), grid.mask.end());
+        }
+        if (options.measure_accuracy) {
+            std::vector<ModelAccuracy> acc =
+                measure_model_accuracy(rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
+            b.accuracy.insert(b.accuracy.end(), acc.begin(), acc.end());
+        }
+    }
+    pack.notes = {{"device", rt.info().name}, {"train_seconds", number(b.train_seconds)}};
+    return b;
+}
+
+} // namespace noc

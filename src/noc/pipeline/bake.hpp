@@ -1,0 +1,47 @@
+#pragma once
+// Baking a font into a pack: the glyphs' outlines prepared, one NOC per glyph trained (in
+// groups of `group` glyphs, or all at once), their masks and parameters gathered into a
+// NocPack with the font's metrics and the training settings, and optionally each model's
+// measured accuracy. What `noc bake` runs; a consumer calls it the same way.
+#include "noc/eval/model_accuracy.hpp"
+#include "noc/font/prepared_glyph.hpp"
+#include "noc/model/trainer.hpp"
+#include "noc/pack/nocpack.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace noc {
+
+struct BakeOptions {
+    ModelConfig model;
+    TrainSettings training;
+    int group = 0;                // glyphs trained per launch set; 0 = all at once
+    bool measure_accuracy = true; // fill BakeResult::accuracy
+};
+
+// Where a bake is: the group of glyphs [first, last) of `glyphs`, and its training progress.
+struct BakeProgress {
+    std::uint32_t first = 0, last = 0, glyphs = 0;
+    TrainProgress training;
+};
+using BakeProgressFn = std::function<void(const BakeProgress&)>;
+
+struct BakeResult {
+    NocPack pack;
+    std::vector<ModelAccuracy> accuracy; // per glyph (empty unless measured)
+    double train_seconds = 0;
+};
+
+// The glyphs of `chars` prepared for training; throws MissingGlyph (naming the character)
+// before any work when the font lacks one.
+std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars);
+
+// Bakes the given glyphs (from `font`) or characters.
+BakeResult bake(Runtime& runtime, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
+                const BakeOptions& options, const BakeProgressFn& progress = {});
+BakeResult bake(Runtime& runtime, const FontFace& font, const std::vector<char32_t>& chars,
+                const BakeOptions& options, const BakeProgressFn& progress = {});
+
+} // namespace noc

@@ -1,0 +1,26 @@
+#pragma once
+// A pack's textures on the host: every glyph inferred by batch-fused inference at the pack's
+// texture size or any other (coarse to fine). What `noc infer` writes.
+#include "noc/inference/texture_pool.hpp"
+#include "noc/pack/nocpack.hpp"
+#include "noc/runtime/runtime.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace noc {
+
+struct InferredTextures {
+    int size = 0;
+    std::size_t count = 0;
+    std::vector<float> texels; // count × size² floats, texture after texture, top row first
+    const float* texture(std::size_t i) const {
+        return texels.data() + i * std::size_t(size) * size;
+    }
+};
+
+// size 0: the pack's texture size. The pool backend defaults to the device's.
+InferredTextures infer(Runtime& runtime, const NocPack& pack, int size = 0);
+InferredTextures infer(Runtime& runtime, const NocPack& pack, int size, PoolBackend backend);
+
+} // namespace noc

@@ -1,0 +1,103 @@
+#include "noc/pipeline/text_renderer.hpp"
+
+#include "noc/runtime/errors.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace noc {
+
+TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string font_path,
+                           int face_index)
+    : TextRenderer(rt, std::move(packs), std::move(font_path), face_index,
+                   default_pool_backend(rt.info())) {}
+
+TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string font_path,
+                           int face_index, PoolBackend backend)
+    : runtime_(&rt), packs_(std::move(packs)), font_path_(std::move(font_path)),
+      face_index_(face_index) {
+    if (packs_.empty()) throw Error(ErrorKind::InvalidArgument, "text renderer: no packs");
+    std::vector<const NocPack*> ptrs;
+    for (const NocPack& p : packs_) {
+        if (p.font_name != packs_[0].font_name)
+            throw Error(ErrorKind::InvalidArgument,
+                        "text renderer: the packs hold different fonts (" + packs_[0].font_name +
+                            ", " + p.font_name + "); text is shaped with one font");
+        ptrs.push_back(&p);
+    }
+    check_packs_compatible(ptrs);
+    std::vector<PackGlyphRef> refs = all_pack_glyphs(ptrs);
+    // Shape against the union of the packs: texture t is glyph refs[t].
+    all_ = packs_[0];
+    all_.glyphs.clear();
+    all_.masks.clear();
+    all_.params.clear();
+    for (const PackGlyphRef& r : refs)
+        all_.glyphs.push_back(packs_[r.pack].glyphs[r.glyph]);
+    textures_ = std::make_unique<PackTextures>(rt, ptrs, refs, 0, backend);
+    timings_.inference_s = textures_->seconds();
+    rasterizer_ = std::make_unique<Rasterizer>(
+        rt, backend, backend == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
+}
+
+Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
+                                const FrameStyle& frame) {
+    if (!(frame.padding >= 0 && frame.padding <= 4096))
+        throw Error(ErrorKind::InvalidArgument, "text renderer: padding out of range");
+    TextLayout lay = layout_text(font_path_, face_index_, all_, text, style);
+    if (lay.instances.empty())
+        throw Error(ErrorKind::InvalidArgument, "text renderer: the text has no visible glyph");
+    double w = std::ceil(lay.x1 - lay.x0) + 2 * frame.padding,
+           h = std::ceil(lay.y1 - lay.y0) + 2 * frame.padding;
+    if (!(w <= 16384 && h <= 16384))
+        throw Error(ErrorKind::InvalidArgument,
+                    "text renderer: the text is larger than 16384 pixels");
+    Scene sc;
+    sc.width = static_cast<int>(w);
+    sc.height = static_cast<int>(h);
+    std::copy(frame.background, frame.background + 4, sc.background);
+    sc.effects = frame.effects;
+    sc.instances = lay.instances;
+    for (GlyphInstance& g : sc.instances) {
+        g.x += frame.padding - lay.x0;
+        g.y += frame.padding - lay.y0;
+    }
+
+    // The rasterizer reads one pool page: when the text's glyphs sit on several, they are
+    // copied into a scratch page first.
+    const std::vector<PoolSlot>& slots = textures_->slots();
+    bool one_page = true;
+    for (const GlyphInstance& g : sc.instances)
+        one_page = one_page && slots[g.texture].page == slots[sc.instances[0].texture].page;
+    RasterTimings t;
+    if (one_page) {
+        rasterizer_->set_scene(sc, slots);
+        t = rasterizer_->render(textures_->pool(), 0.5f, static_cast<float>(all_.spread));
+    } else {
+        std::map<std::uint32_t, std::uint32_t> local;
+        for (GlyphInstance& g : sc.instances) {
+            auto it = local.emplace(g.texture, static_cast<std::uint32_t>(local.size())).first;
+            g.texture = it->second;
+        }
+        TexturePool scratch(*runtime_, textures_->size(), textures_->pool().backend(),
+                            static_cast<std::uint32_t>(local.size()));
+        if (local.size() > scratch.slots_per_page())
+            throw Error(ErrorKind::InvalidArgument,
+                        "text renderer: the text uses " + std::to_string(local.size()) +
+                            " different glyphs, more than one texture pool page holds (" +
+                            std::to_string(scratch.slots_per_page()) + ")");
+        std::vector<PoolSlot> compact = scratch.allocate(static_cast<std::uint32_t>(local.size()));
+        for (const auto& kv : local)
+            textures_->pool().copy(slots[kv.first], scratch, compact[kv.second]);
+        rasterizer_->set_scene(sc, compact);
+        t = rasterizer_->render(scratch, 0.5f, static_cast<float>(all_.spread));
+    }
+    timings_.frame = t;
+    Rgba8Image out;
+    out.width = sc.width;
+    out.height = sc.height;
+    out.pixels = rasterizer_->read_frame();
+    return out;
+}
+
+} // namespace noc

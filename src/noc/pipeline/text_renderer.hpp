@@ -1,0 +1,55 @@
+#pragma once
+// Text in baked fonts through the real-time renderer: the packs' textures inferred once into
+// a texture pool (any number of pages), then each text shaped with HarfBuzz, placed, and
+// rasterized into an RGBA8 image sized to it. What `noc render` runs.
+#include "noc/image/image_io.hpp"
+#include "noc/inference/pack_textures.hpp"
+#include "noc/render/rasterizer.hpp"
+#include "noc/text/text_layout.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+struct FrameStyle {
+    float background[4] = {0, 0, 0, 1}; // straight RGBA
+    float padding = 16;                 // pixels around the text
+    EffectStyle effects;
+};
+
+struct TextRenderTimings {
+    double inference_s = 0; // batch-fused inference of the packs (once, at construction)
+    RasterTimings frame;    // the last render
+};
+
+class TextRenderer {
+  public:
+    // `packs`: glyphs of one font (any number of packs); `font_path`: that font's file, for
+    // shaping. Throws before any device work when the packs disagree.
+    TextRenderer(Runtime& runtime, std::vector<NocPack> packs, std::string font_path,
+                 int face_index = 0);
+    TextRenderer(Runtime& runtime, std::vector<NocPack> packs, std::string font_path,
+                 int face_index, PoolBackend backend);
+
+    // Lays out `text` (UTF-8) and renders it; throws InvalidArgument for a text with no
+    // visible glyph and MissingGlyph for one the packs lack.
+    Rgba8Image render(const std::string& text, const TextStyle& style = {},
+                      const FrameStyle& frame = {});
+    const TextRenderTimings& timings() const { return timings_; }
+    // The packs' glyphs as one pack (texture t of the layouts is glyph t of this).
+    const NocPack& glyphs() const { return all_; }
+
+  private:
+    Runtime* runtime_;
+    std::vector<NocPack> packs_;
+    std::string font_path_;
+    int face_index_;
+    NocPack all_;
+    std::unique_ptr<PackTextures> textures_;
+    std::unique_ptr<Rasterizer> rasterizer_;
+    TextRenderTimings timings_;
+};
+
+} // namespace noc

@@ -1,0 +1,185 @@
+#include "noc/render/rasterizer.hpp"
+
+#include "noc/runtime/device_memory.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace noc {
+
+FrameBackend default_frame_backend(const DeviceInfo& d) {
+    return launch_params(d).frame_images && d.image_support ? FrameBackend::Image
+                                                            : FrameBackend::Buffer;
+}
+
+ShadeShape default_shade_shape(const DeviceInfo& d, PoolBackend pool, FrameBackend frame) {
+    return launch_params(d).shade_spans && pool == PoolBackend::Buffer &&
+                   frame == FrameBackend::Buffer
+               ? ShadeShape::Span
+               : ShadeShape::Pixel;
+}
+
+Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame_backend)
+    : Rasterizer(rt, pool_backend, frame_backend,
+                 default_shade_shape(rt.info(), pool_backend, frame_backend)) {}
+
+Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame_backend,
+                       ShadeShape shape)
+    : runtime_(&rt), pool_backend_(pool_backend), frame_backend_(frame_backend), shape_(shape),
+      params_(&launch_params(rt.info())) {
+    if (shape == ShadeShape::Span &&
+        (pool_backend != PoolBackend::Buffer || frame_backend != FrameBackend::Buffer))
+        throw Error(ErrorKind::InvalidArgument,
+                    "rasterizer: the span shading shape needs the buffer pool and buffer frame");
+    options_ = std::string("-DNOC_POOL_IMAGE=") + (pool_backend == PoolBackend::Image ? "1" : "0") +
+               " -DNOC_FRAME_IMAGE=" + (frame_backend == FrameBackend::Image ? "1" : "0");
+    cl::Program prog = rt.program({"render/render_path.cl", "render/rasterizer.cl"}, options_);
+    count_ = Kernel(rt, prog, "bin_count");
+    scan_ = Kernel(rt, prog, "scan_tiles");
+    scatter_ = Kernel(rt, prog, "bin_scatter");
+    sort_ = Kernel(rt, prog, "sort_tiles");
+    shade_ = Kernel(rt, prog, shape == ShadeShape::Span ? "shade_span" : "shade");
+}
+
+void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slots) {
+    if (scene.width < 1 || scene.height < 1 || scene.width > 16384 || scene.height > 16384)
+        throw Error(ErrorKind::InvalidArgument, "rasterizer: frame size out of range");
+    if (scene.instances.size() > (1u << 24))
+        throw Error(ErrorKind::InvalidArgument, "rasterizer: more than 2^24 instances");
+    width_ = scene.width;
+    height_ = scene.height;
+    std::copy(scene.background, scene.background + 4, background_);
+    scene.effects.validate();
+    effects_ = scene.effects.any();
+    if (effects_ && !shade_fx_) {
+        // Scenes with effects shade with the NOC_EFFECTS build, made here, outside the frames.
+        cl::Program fx = runtime_->program({"render/render_path.cl", "render/rasterizer.cl"},
+                                           options_ + " -DNOC_EFFECTS=1");
+        shade_fx_ = Kernel(*runtime_, fx, shape_ == ShadeShape::Span ? "shade_span" : "shade");
+    }
+    tiles_x_ = static_cast<std::uint32_t>((width_ + kRasterTile - 1) / kRasterTile);
+    tiles_y_ = static_cast<std::uint32_t>((height_ + kRasterTile - 1) / kRasterTile);
+    instances_ = static_cast<std::uint32_t>(scene.instances.size());
+    std::size_t n = std::max<std::size_t>(instances_, 1);
+    std::vector<cl_float4> g0(n), g1(n), col(n);
+    std::vector<cl_uint> slot(n, 0);
+    std::uint64_t pairs = 0;
+    page_ = slots.empty() ? 0 : slots[0].page;
+    for (std::uint32_t i = 0; i < instances_; ++i) {
+        const GlyphInstance& g = scene.instances[i];
+        if (g.texture >= slots.size())
+            throw Error(ErrorKind::InvalidArgument,
+                        "rasterizer: instance " + std::to_string(i) + " names texture " +
+                            std::to_string(g.texture) + " of " + std::to_string(slots.size()));
+        if (slots[g.texture].page != page_)
+            throw Error(ErrorKind::InvalidArgument,
+                        "rasterizer: a scene's textures must share one pool page");
+        if (!(g.size > 0) || !std::isfinite(g.x) || !std::isfinite(g.y) ||
+            !std::isfinite(g.depth) || !std::isfinite(g.rotation) || g.size > 1e6f)
+            throw Error(ErrorKind::InvalidArgument,
+                        "rasterizer: instance " + std::to_string(i) +
+                            " has a non-finite or non-positive transform");
+        float c = std::cos(g.rotation), s = std::sin(g.rotation);
+        g0[i] = {{g.x, g.y, 0.5f * g.size, g.depth}};
+        g1[i] = {{c, s, 0, 0}};
+        col[i] = {{g.color[0], g.color[1], g.color[2], g.color[3]}};
+        slot[i] = slots[g.texture].slot;
+        // Upper bound of the tiles it can cover (the kernels clip to the screen).
+        double e = 0.5 * g.size * (std::fabs(c) + std::fabs(s));
+        double span = std::min<double>(2 * e / kRasterTile + 2, std::max(tiles_x_, tiles_y_));
+        pairs += static_cast<std::uint64_t>(std::min<double>(span, tiles_x_) *
+                                            std::min<double>(span, tiles_y_));
+    }
+    const std::uint32_t tiles = tiles_x_ * tiles_y_;
+    Runtime& rt = *runtime_;
+    const std::string what = "a scene of " + std::to_string(instances_) + " instances";
+    geo0_ = upload(rt, g0, what);
+    geo1_ = upload(rt, g1, what);
+    color_ = upload(rt, col, what);
+    slot_ = upload(rt, slot, what);
+    NocEffectParams fx = scene.effects.to_params();
+    fx_ = upload_bytes(rt, &fx, sizeof fx, "the scene's effects");
+    tile_counts_ = device_buffer(rt, tiles * 4, what);
+    tile_fill_ = device_buffer(rt, tiles * 4, what);
+    tile_offsets_ = device_buffer(rt, (tiles + 1) * 4, what);
+    list_ = device_buffer(rt, std::max<std::uint64_t>(pairs, 1) * 4, what);
+    if (frame_backend_ == FrameBackend::Image)
+        frame_image_ = device_image2d(rt, cl::ImageFormat(CL_RGBA, CL_UNORM_INT8), width_, height_,
+                                      "the frame", Access::WriteOnly);
+    else
+        frame_buffer_ =
+            device_buffer(rt, std::size_t(width_) * height_ * 4, "the frame", Access::WriteOnly);
+}
+
+RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float spread) {
+    if (pool.backend() != pool_backend_)
+        throw Error(ErrorKind::InvalidArgument, "rasterizer: the pool's backend differs");
+    Runtime& rt = *runtime_;
+    const LaunchParams& lp = *params_;
+    RasterTimings t;
+    const std::uint32_t tiles = tiles_x_ * tiles_y_;
+    auto t0 = std::chrono::steady_clock::now();
+    fill_zero(rt, tile_counts_, tiles * 4, "the tile counts");
+    fill_zero(rt, tile_fill_, tiles * 4, "the tile counts");
+    const cl::NDRange ni(round_up(std::max<std::uint32_t>(instances_, 1), lp.bin_local));
+    cl::Event bin[4];
+    bin[0] = count_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
+                           tiles_y_, tile_counts_);
+    bin[1] = scan_.launch(cl::NDRange(1), cl::NDRange(1), tile_counts_, tiles, tile_offsets_);
+    bin[2] = scatter_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
+                             tiles_y_, tile_offsets_, tile_fill_, list_);
+    bin[3] = sort_.launch(cl::NDRange(round_up(tiles, lp.sort_local)), cl::NDRange(lp.sort_local),
+                          geo0_, tile_offsets_, tiles, list_);
+
+    Kernel& shade = effects_ ? shade_fx_ : shade_;
+    const float a = background_[3];
+    const cl_float4 bg = {{background_[0] * a, background_[1] * a, background_[2] * a, a}};
+    cl::NDRange global, local;
+    if (shape_ == ShadeShape::Span) {
+        global = cl::NDRange(round_up((width_ + NOC_SPAN - 1) / NOC_SPAN, lp.span_local_x),
+                             round_up(height_, lp.shade_local_y));
+        local = cl::NDRange(lp.span_local_x, lp.shade_local_y);
+    } else {
+        global =
+            cl::NDRange(round_up(width_, lp.shade_local_x), round_up(height_, lp.shade_local_y));
+        local = cl::NDRange(lp.shade_local_x, lp.shade_local_y);
+    }
+    auto launch_shade = [&](const auto& page, const auto& frame) {
+        return shade.launch(global, local, list_, tile_offsets_, tiles_x_, geo0_, geo1_, color_,
+                            slot_, page, static_cast<cl_uint>(pool.size()), threshold, spread, bg,
+                            fx_, static_cast<cl_uint>(width_), static_cast<cl_uint>(height_),
+                            frame);
+    };
+    cl::Event shade_ev;
+    bool pool_images = pool_backend_ == PoolBackend::Image;
+    bool frame_images = frame_backend_ == FrameBackend::Image;
+    if (pool_images && frame_images)
+        shade_ev = launch_shade(pool.image_page(page_), frame_image_);
+    else if (pool_images)
+        shade_ev = launch_shade(pool.image_page(page_), frame_buffer_);
+    else if (frame_images)
+        shade_ev = launch_shade(pool.buffer_page(page_), frame_image_);
+    else
+        shade_ev = launch_shade(pool.buffer_page(page_), frame_buffer_);
+    t.shade_s = event_seconds(shade_ev);
+    for (const cl::Event& e : bin)
+        t.bin_s += event_seconds(e);
+    cl_uint total = 0;
+    download_bytes(rt, tile_offsets_, tiles * 4, 4, &total, "the binned pair count");
+    t.pairs = total;
+    t.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return t;
+}
+
+std::vector<std::uint32_t> Rasterizer::read_frame() {
+    std::vector<std::uint32_t> out(std::size_t(width_) * height_);
+    if (frame_backend_ == FrameBackend::Image)
+        read_image_layer(*runtime_, frame_image_, 0, width_, height_, out.data(), "the frame");
+    else
+        download_bytes(*runtime_, frame_buffer_, 0, out.size() * 4, out.data(), "the frame");
+    return out;
+}
+
+} // namespace noc

@@ -1,0 +1,69 @@
+#pragma once
+// The real-time renderer (docs/design.md, "Real-time renderer"; kernels/render/rasterizer.cl):
+// a tiled compute rasterizer that bins instances into NOC_RASTER_TILE² screen tiles (per-tile
+// counts and a prefix sum on the device), orders each tile's list by depth, and shades every
+// pixel by compositing its tile's instances far to near, premultiplied "over", sampling the
+// texture pool through its backend, into an RGBA8 frame (an image2d or a packed buffer, per
+// runtime/launch_params.hpp). Twin: scene_reference.hpp.
+#include "noc/inference/texture_pool.hpp"
+#include "noc/render/scene.hpp"
+#include "noc/runtime/launch.hpp"
+#include "noc/runtime/launch_params.hpp"
+#include "noc/sdf/texel_grid.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+enum class FrameBackend { Image, Buffer };
+FrameBackend default_frame_backend(const DeviceInfo& device);
+
+// The shading kernel's shape: a work-item per pixel (GPUs), or per NOC_SPAN-pixel span with
+// explicit float16 vectors (CPU devices; needs the buffer pool and the buffer frame).
+enum class ShadeShape { Pixel, Span };
+ShadeShape default_shade_shape(const DeviceInfo& device, PoolBackend pool, FrameBackend frame);
+
+struct RasterTimings {
+    double bin_s = 0;        // counting, prefix sum, scatter and per-tile depth sort
+    double shade_s = 0;      // pixels
+    double total_s = 0;      // wall time of the frame, launches to completion
+    std::uint64_t pairs = 0; // (instance, tile) pairs binned
+};
+
+constexpr int kRasterTile = NOC_RASTER_TILE;
+
+class Rasterizer {
+  public:
+    Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend);
+    Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend,
+               ShadeShape shape);
+
+    // Uploads the instances; texture_slots[t] is where scene texture t lives in the pool (all on
+    // one page). Sizes the binning buffers for this scene.
+    void set_scene(const Scene& scene, const std::vector<PoolSlot>& texture_slots);
+    // Renders one frame with the textures of `pool` (threshold t_o and spread r).
+    RasterTimings render(const TexturePool& pool, float threshold = 0.5f,
+                         float spread = static_cast<float>(kDefaultSpread));
+    // The last frame, RGBA8 packed little-endian (R in the low byte), top row first.
+    std::vector<std::uint32_t> read_frame();
+
+  private:
+    Runtime* runtime_;
+    PoolBackend pool_backend_;
+    FrameBackend frame_backend_;
+    ShadeShape shape_;
+    const LaunchParams* params_;
+    Kernel count_, scan_, scatter_, sort_, shade_, shade_fx_;
+    std::string options_; // the program's build options
+    int width_ = 0, height_ = 0;
+    std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0, page_ = 0;
+    float background_[4] = {0, 0, 0, 1};
+    bool effects_ = false;
+    cl::Buffer geo0_, geo1_, color_, slot_, tile_counts_, tile_offsets_, tile_fill_, list_, fx_;
+    cl::Buffer frame_buffer_;
+    cl::Image2D frame_image_;
+};
+
+} // namespace noc

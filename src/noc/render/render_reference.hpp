@@ -1,0 +1,32 @@
+#pragma once
+// The alpha test and blend every renderer uses (docs/design.md, "Rendering"): bilinear sample
+// at the pixel's point with the texel-centre convention and clamp to edge, opacity
+// o = clamp((sdf - t_o) 2 r k + 0.5, 0, 1) with k output pixels per texel, then
+// blend(fore, back, o). The settings, and the plain C++ twin of kernels/render/render_path.cl.
+#include "noc/sdf/texel_grid.hpp"
+
+#include <vector>
+
+namespace noc {
+
+struct RenderSettings {
+    float threshold = 0.5f;                            // t_o
+    float spread = static_cast<float>(kDefaultSpread); // r, texels
+    // Output pixels per texel; 0 derives it from the sizes (out_w / tex_size, e.g. 8 for 512/64).
+    float pixels_per_texel = 0.0f;
+    float foreground = 1.0f; // white on black, as the evaluation renders
+    float background = 0.0f;
+};
+
+// k used for a render of a tex_size texture into out_w × out_h pixels.
+float render_pixels_per_texel(const RenderSettings& s, int tex_size, int out_w, int out_h);
+
+// Throws InvalidArgument unless the texture holds tex_size² texels and the sizes are sane.
+void check_render_sizes(std::size_t texels, int tex_size, int out_w, int out_h);
+
+// The twin (double-precision bilinear): out_w×out_h floats, top row first.
+std::vector<float> render_alpha_reference(const std::vector<float>& texture, int tex_size,
+                                          int out_w, int out_h,
+                                          const RenderSettings& settings = {});
+
+} // namespace noc

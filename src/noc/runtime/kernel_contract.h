@@ -1,0 +1,57 @@
+// The host/kernel contract: every constant that both the C++ host code and the OpenCL kernels
+// rely on, in one header that is valid C++17 and valid OpenCL C 1.2. The build embeds it in
+// front of every OpenCL program (Runtime::program); C++ code reads it through the stage
+// headers that give the values types and names (sdf/texel_grid.hpp, render/effect_style.hpp,
+// model/training_settings.hpp, render/rasterizer.hpp). Plain macros, because the kernels need
+// some of them as array sizes and in #if. docs/design.md explains what each one means.
+#ifndef NOC_KERNEL_CONTRACT_H
+#define NOC_KERNEL_CONTRACT_H
+
+// --- Texel grid ------------------------------------------------------------------------------
+// Texel (col, row) of an S×S grid, row 0 on top, has its centre at
+// (col + NOC_TEXEL_CENTRE, S - row - NOC_TEXEL_CENTRE) in y-up texel units.
+#define NOC_TEXEL_CENTRE 0.5f
+
+// Valid-region mask states, one byte per texel.
+#define NOC_MASK_EXTERIOR 0
+#define NOC_MASK_BAND 1
+#define NOC_MASK_INTERIOR 2
+
+// --- Prepared segments (sdf/sdf_sampler.cpp -> kernels/sdf/sdf.cl) ---------------------------
+// A segment is 8 floats: p0.xy, p1.xy, p2.xy, flags (a uint's bit pattern), unused.
+#define NOC_SEGMENT_FLOATS 8
+#define NOC_SEGMENT_QUADRATIC 1u
+#define NOC_SEGMENT_VISIBLE 2u
+
+// --- Model kernels (kernels/model, kernels/inference) ----------------------------------------
+// Samples (or texels) per work-item step: independent FMA chains over float16 hidden units.
+#define NOC_TILE 4
+// Gradient blocks per glyph in training, summed by adam_step in a fixed order.
+#define NOC_CHUNKS 8
+
+// --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
+#define NOC_RASTER_TILE 32 // screen tile side, pixels
+#define NOC_SPAN 16        // pixels per work-item in the span shading shape (CPU devices)
+
+// --- Procedural effects ------------------------------------------------------------------------
+// What a 64×64 SDF with r = 4 texels and a 4-texel margin holds, in texels of the glyph grid.
+#define NOC_FX_MAX_OUTLINE 3.0f
+#define NOC_FX_MAX_GLOW 3.5f
+#define NOC_FX_MAX_SHADOW_OFFSET 4.0f
+#define NOC_FX_MAX_SHADOW_RAMP 3.0f
+
+// One scene's effects as the shading kernel reads them (a __constant buffer holding one
+// struct). Sizes are output pixels; colours straight RGBA. Plain floats only, so the layout is
+// the same in C++ and OpenCL C.
+typedef struct {
+    float shadow_color[4];
+    float glow_color[4];
+    float outline_color[4];
+    float outline_width;
+    float glow_radius;
+    float shadow_offset[2];
+    float shadow_softness;
+    float unused[3];
+} NocEffectParams;
+
+#endif

@@ -1,0 +1,54 @@
+#pragma once
+// The launch layer, part 1: named kernels. A launch sets every argument in one call, enqueues
+// the work and hands back its event; while the runtime records launch times the event is kept
+// under the kernel's name. Every OpenCL failure here and in device_memory.hpp becomes one
+// noc::Error naming the OpenCL call, its error name and what noc was doing, so no other file
+// catches cl::Error.
+#include "noc/runtime/runtime.hpp"
+
+#include <string>
+
+namespace noc {
+
+// n rounded up to a multiple of `multiple` (> 0), e.g. a global size for a local size.
+constexpr std::size_t round_up(std::size_t n, std::size_t multiple) {
+    return (n + multiple - 1) / multiple * multiple;
+}
+
+// Converts a cl::Error thrown by the C++ bindings into noc::Error (ErrorKind::OpenCL).
+[[noreturn]] void rethrow_cl(const cl::Error& e, const std::string& context);
+
+// Device seconds between an event's start and end (waits for it).
+double event_seconds(const cl::Event& event);
+
+class Kernel {
+  public:
+    Kernel() = default;
+    // Creates kernel `name` of `program`; throws naming it if the program has no such kernel.
+    Kernel(Runtime& runtime, const cl::Program& program, const std::string& name);
+
+    const std::string& name() const { return name_; }
+    explicit operator bool() const { return runtime_ != nullptr; }
+
+    // Sets arguments 0, 1, ... to `args` (buffers, images, scalars, cl::Local) and enqueues
+    // the kernel over `global` with work-groups of `local` (cl::NullRange: the device's choice).
+    template <typename... Args>
+    cl::Event launch(const cl::NDRange& global, const cl::NDRange& local, const Args&... args) {
+        cl_uint i = 0;
+        try {
+            (kernel_.setArg(i++, args), ...);
+        } catch (const cl::Error& e) {
+            fail_argument(i - 1, e);
+        }
+        return enqueue(global, local);
+    }
+
+  private:
+    [[noreturn]] void fail_argument(cl_uint index, const cl::Error& e) const;
+    cl::Event enqueue(const cl::NDRange& global, const cl::NDRange& local);
+    Runtime* runtime_ = nullptr;
+    cl::Kernel kernel_;
+    std::string name_;
+};
+
+} // namespace noc

@@ -1,0 +1,83 @@
+#include "noc/runtime/launch_params.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace noc {
+
+namespace {
+
+bool contains(std::string haystack, const char* needle) {
+    std::transform(haystack.begin(), haystack.end(), haystack.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return haystack.find(needle) != std::string::npos;
+}
+
+LaunchParams cpu_row() {
+    LaunchParams p;
+    p.shade_spans = true;
+    return p;
+}
+
+LaunchParams gpu_row() {
+    LaunchParams p;
+    p.pool_images = true;
+    p.frame_images = true;
+    p.bfi_stage_local = true;
+    p.bfi_local = 64;
+    return p;
+}
+
+} // namespace
+
+DeviceClass device_class(const DeviceInfo& d) {
+    if (d.is_cpu && !d.is_gpu) return DeviceClass::Cpu;
+    if (!d.is_gpu) return DeviceClass::Other;
+    std::string who = d.vendor + " " + d.platform + " " + d.name;
+    if (contains(who, "nvidia")) return DeviceClass::NvidiaGpu;
+    if (contains(who, "amd") || contains(who, "advanced micro")) return DeviceClass::AmdGpu;
+    if (contains(who, "intel")) return DeviceClass::IntelGpu;
+    return DeviceClass::OtherGpu;
+}
+
+const char* device_class_name(DeviceClass c) {
+    switch (c) {
+    case DeviceClass::Cpu:
+        return "CPU";
+    case DeviceClass::NvidiaGpu:
+        return "NVIDIA GPU";
+    case DeviceClass::AmdGpu:
+        return "AMD GPU";
+    case DeviceClass::IntelGpu:
+        return "Intel GPU";
+    case DeviceClass::OtherGpu:
+        return "GPU";
+    case DeviceClass::Other:
+        return "other";
+    }
+    return "other";
+}
+
+const LaunchParams& launch_params(const DeviceInfo& d) {
+    // The table. GPU vendors share one row until a device run gives them their own numbers.
+    static const LaunchParams cpu = cpu_row(), nvidia = gpu_row(), amd = gpu_row(),
+                              intel = gpu_row(), other_gpu = gpu_row(), other = cpu_row();
+    switch (device_class(d)) {
+    case DeviceClass::Cpu:
+        return cpu;
+    case DeviceClass::NvidiaGpu:
+        return nvidia;
+    case DeviceClass::AmdGpu:
+        return amd;
+    case DeviceClass::IntelGpu:
+        return intel;
+    case DeviceClass::OtherGpu:
+        return other_gpu;
+    case DeviceClass::Other:
+        return other;
+    }
+    return cpu;
+}
+
+} // namespace noc

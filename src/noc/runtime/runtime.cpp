@@ -1,0 +1,140 @@
+#include "noc/runtime/runtime.hpp"
+
+#include "noc/runtime/cl_error.hpp"
+#include "noc/runtime/launch.hpp"
+
+#include <cctype>
+#include <mutex>
+#include <utility>
+
+namespace noc {
+
+namespace {
+std::string trim_log(std::string s) {
+    while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back()))))
+        s.pop_back();
+    return s;
+}
+} // namespace
+
+struct Runtime::State {
+    DeviceInfo info;
+    cl::Device device;
+    cl::Context context;
+    cl::CommandQueue queue;
+    mutable std::mutex mutex;
+    std::map<std::string, cl::Program> programs;
+    std::size_t built = 0;
+    bool record = false;
+    std::vector<std::pair<std::string, cl::Event>> launches;
+};
+
+Runtime::Runtime(const std::string& device_spec) : state_(std::make_shared<State>()) {
+    state_->device = detail::open_device(device_spec, state_->info);
+    try {
+        state_->context = cl::Context(state_->device);
+        state_->queue =
+            cl::CommandQueue(state_->context, state_->device, CL_QUEUE_PROFILING_ENABLE);
+    } catch (const cl::Error& err) {
+        rethrow_cl(err, "creating a context and queue on " + state_->info.name);
+    }
+}
+
+const DeviceInfo& Runtime::info() const {
+    return state_->info;
+}
+const cl::Device& Runtime::device() const {
+    return state_->device;
+}
+const cl::Context& Runtime::context() const {
+    return state_->context;
+}
+cl::CommandQueue& Runtime::queue() const {
+    return state_->queue;
+}
+
+std::size_t Runtime::programs_built() const {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->built;
+}
+
+cl::Program Runtime::program(const std::vector<std::string>& sources, const std::string& options,
+                             const std::vector<KernelSource>& extra) {
+    KernelSourceSet lib = library_kernel_sources();
+    std::string names;
+    std::string text = "// ---- kernel_contract.h\n";
+    text += lib.find("kernel_contract.h");
+    auto add = [&](const std::string& name, const char* body) {
+        names += (names.empty() ? "" : "+") + name;
+        text += "\n// ---- " + name + "\n";
+        text += body;
+    };
+    for (const std::string& s : sources)
+        add(s, lib.find(s));
+    for (const KernelSource& s : extra)
+        add(s.name, s.text);
+    return program_from_source(names, text, options);
+}
+
+cl::Program Runtime::program_from_source(const std::string& label, const std::string& text,
+                                         const std::string& options) {
+    std::string key = text + "\n|" + options;
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    auto it = state_->programs.find(key);
+    if (it != state_->programs.end()) return it->second;
+    cl::Program prog;
+    try {
+        prog = cl::Program(state_->context, text);
+    } catch (const cl::Error& e) {
+        rethrow_cl(e, "creating program " + label);
+    }
+    try {
+        prog.build({state_->device}, options.c_str());
+    } catch (const cl::Error& e) {
+        std::string log;
+        try {
+            log = prog.getBuildInfo<CL_PROGRAM_BUILD_LOG>(state_->device);
+        } catch (const cl::Error&) {
+            log = "(no build log available)";
+        }
+        throw Error(ErrorKind::KernelBuild, "building OpenCL program " + label + " for " +
+                                                state_->info.name + " failed with " +
+                                                cl_error_name(e.err()) + " (options: '" + options +
+                                                "'); build log:\n" + trim_log(log));
+    }
+    ++state_->built;
+    state_->programs.emplace(key, prog);
+    return prog;
+}
+
+void Runtime::record_launch_times(bool on) {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->record = on;
+}
+
+bool Runtime::recording_launch_times() const {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    return state_->record;
+}
+
+void Runtime::record_launch(const std::string& kernel, const cl::Event& event) {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    if (state_->record) state_->launches.emplace_back(kernel, event);
+}
+
+std::map<std::string, LaunchTime> Runtime::launch_times() const {
+    std::vector<std::pair<std::string, cl::Event>> launches;
+    {
+        std::lock_guard<std::mutex> lock(state_->mutex);
+        launches = state_->launches;
+    }
+    std::map<std::string, LaunchTime> out;
+    for (const auto& l : launches) {
+        LaunchTime& t = out[l.first];
+        t.launches += 1;
+        t.seconds += event_seconds(l.second);
+    }
+    return out;
+}
+
+} // namespace noc

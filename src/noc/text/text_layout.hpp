@@ -1,0 +1,33 @@
+#pragma once
+// Text layout for the real-time renderer: a UTF-8 string shaped with HarfBuzz (GPOS kerning,
+// ligatures and contextual forms, which FreeType's FT_Get_Kerning ignores) and turned into
+// glyph instances with the pack's glyph fits.
+#include "noc/pack/nocpack.hpp"
+#include "noc/render/scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace noc {
+
+struct TextStyle {
+    float size_px = 64;            // em size on screen
+    float color[4] = {1, 1, 1, 1}; // straight RGBA
+    float depth = 0;
+    std::string features; // HarfBuzz feature list, e.g. "-liga,+smcp"
+};
+
+struct TextLayout {
+    std::vector<GlyphInstance> instances; // texture = glyph's index in the pack
+    // Pixel bounds of the instances' texture squares, and the pen's final advance.
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    float advance = 0;
+};
+
+// Shapes `utf8` with the font file the pack was baked from and places it with its baseline
+// starting at (x, y) in pixels (y down). Glyphs without an outline (spaces) take their advance
+// only; a shaped glyph the pack lacks is an error naming it and its character.
+TextLayout layout_text(const std::string& font_path, int face_index, const NocPack& pack,
+                       const std::string& utf8, const TextStyle& style, float x = 0, float y = 0);
+
+} // namespace noc

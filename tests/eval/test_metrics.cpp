@@ -1,0 +1,39 @@
+#include "noc/eval/metrics.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace noc;
+
+TEST_CASE("RMSE and PSNR by hand", "[metrics]") {
+    std::vector<float> a = {0.0f, 0.5f, 1.0f, 0.25f};
+    std::vector<float> b = {0.1f, 0.5f, 0.9f, 0.25f};
+    // squared errors 0.01, 0, 0.01, 0 -> mean 0.005
+    CHECK(rmse(a, b) == Approx(std::sqrt(0.005)).epsilon(1e-6));
+    CHECK(psnr(a, b) == Approx(10 * std::log10(1 / 0.005)).epsilon(1e-6)); // 23.0103 dB
+    CHECK(psnr(a, a) == 100.0);
+    CHECK_THROWS_AS(rmse(a, {0.0f}), Error);
+}
+
+TEST_CASE("SSIM by hand", "[metrics]") {
+    const int n = 11; // exactly one window
+    std::vector<float> x(n * n), y(n * n), c1(n * n, 0.2f), c2(n * n, 0.6f);
+    for (int i = 0; i < n * n; ++i)
+        x[i] = static_cast<float>((i * 37) % 11) / 10.0f;
+    CHECK(ssim(x, x, n, n) == Approx(1.0).epsilon(1e-12));
+    // Constant images: variances and covariance vanish, SSIM = (2 m1 m2 + C1) / (m1² + m2² + C1).
+    double C1 = 1e-4;
+    CHECK(ssim(c1, c2, n, n) == Approx((2 * 0.2 * 0.6 + C1) / (0.04 + 0.36 + C1)).epsilon(1e-6));
+    // Adding a constant keeps the structure: SSIM = luminance term with equal variances.
+    for (int i = 0; i < n * n; ++i)
+        y[i] = x[i] + 0.1f;
+    CHECK(ssim(x, y, n, n) < 1.0);
+    CHECK(ssim(x, y, n, n) > 0.9);
+    // Inverting the structure gives a negative SSIM.
+    for (int i = 0; i < n * n; ++i)
+        y[i] = 1.0f - x[i];
+    CHECK(ssim(x, y, n, n) < 0.0);
+    CHECK_THROWS_AS(ssim(std::vector<float>(100), std::vector<float>(100), 10, 10), Error);
+}

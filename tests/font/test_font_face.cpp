@@ -1,0 +1,143 @@
+#include "support/test_helpers.hpp"
+
+#include "noc/font/font_face.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace noc;
+
+namespace {
+
+void check_closed(const Shape& s) {
+    for (const Contour& c : s.contours) {
+        REQUIRE_FALSE(c.segments.empty());
+        for (std::size_t i = 0; i < c.segments.size(); ++i) {
+            Vec2 end = c.segments[i].end();
+            Vec2 next = c.segments[(i + 1) % c.segments.size()].start();
+            CHECK(end.x == next.x);
+            CHECK(end.y == next.y);
+        }
+    }
+}
+
+ErrorKind kind_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.kind();
+    }
+    FAIL("expected a noc::Error");
+    return ErrorKind::Io;
+}
+
+} // namespace
+
+TEST_CASE("every data-set glyph loads as closed contours with metrics", "[font]") {
+    for (const std::string& f : test::dataset_fonts()) {
+        FontFace font(test::font_path(f));
+        CHECK(font.units_per_em() > 0);
+        for (char32_t c : test::dataset_chars()) {
+            INFO(f << " " << codepoint_label(c));
+            GlyphOutline g = font.load_char(c);
+            CHECK(g.codepoint == c);
+            CHECK_FALSE(g.shape.empty());
+            check_closed(g.shape);
+            REQUIRE(g.bounds.valid);
+            CHECK(g.bounds.width() > 0);
+            CHECK(g.bounds.height() > 0);
+            CHECK(g.metrics.advance > 0);
+        }
+    }
+}
+
+TEST_CASE("implied on-curve points keep their half units", "[font]") {
+    // TrueType stores two consecutive off-curve points; the on-curve point between them is
+    // their midpoint, often at x.5 font units. Rounding it (as FT_Outline_Decompose does)
+    // would leave only whole numbers.
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    int halves = 0;
+    for (char32_t c : test::dataset_chars()) {
+        GlyphOutline g = font.load_char(c);
+        for (const Contour& ct : g.shape.contours)
+            for (const Segment& s : ct.segments) {
+                CHECK(s.kind != SegmentKind::Cubic);
+                for (double v : {s.start().x, s.start().y})
+                    if (v != std::floor(v)) {
+                        CHECK(std::fabs(v - std::floor(v) - 0.5) < 1e-12);
+                        ++halves;
+                    }
+            }
+    }
+    CHECK(halves > 50);
+}
+
+TEST_CASE("a space is a valid, empty glyph", "[font]") {
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    GlyphOutline g = font.load_char(U' ');
+    CHECK(g.shape.empty());
+    CHECK_FALSE(g.bounds.valid);
+    CHECK(g.metrics.advance > 0);
+}
+
+TEST_CASE("composite glyphs arrive flattened", "[font]") {
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    GlyphOutline e = font.load_char(U'e');
+    GlyphOutline e_acute = font.load_char(U'\u00E9');
+    CHECK(e_acute.shape.contours.size() > e.shape.contours.size()); // the e plus the accent
+    CHECK(e_acute.bounds.y1 > e.bounds.y1 + 100);
+    check_closed(e_acute.shape);
+}
+
+TEST_CASE("CFF (.otf) fonts give cubic segments", "[font][cff]") {
+    FontFace font(NOC_CFF_TEST_FONT);
+    CHECK(font.is_cff());
+    GlyphOutline g = font.load_char(U'S');
+    int cubics = 0;
+    for (const Contour& c : g.shape.contours)
+        for (const Segment& s : c.segments)
+            cubics += s.kind == SegmentKind::Cubic;
+    CHECK(cubics > 4);
+    check_closed(g.shape);
+}
+
+TEST_CASE("bad font input gives distinct, clear errors", "[font][errors]") {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / "noc-font-errors";
+    fs::create_directories(dir);
+
+    CHECK(kind_of([&] { FontFace f((dir / "missing.ttf").string()); }) == ErrorKind::FileNotFound);
+    CHECK_THROWS_WITH(FontFace((dir / "missing.ttf").string()), Catch::Contains("missing.ttf"));
+
+    fs::path text = dir / "not-a-font.ttf";
+    std::ofstream(text) << "this is not a font, just some text that FreeType cannot parse\n";
+    CHECK(kind_of([&] { FontFace f(text.string()); }) == ErrorKind::NotAFont);
+
+    fs::path empty = dir / "empty.ttf";
+    std::ofstream(empty).close();
+    CHECK(kind_of([&] { FontFace f(empty.string()); }) == ErrorKind::NotAFont);
+
+    fs::path truncated = dir / "truncated.ttf";
+    {
+        std::ifstream in(test::font_path("Arimo-Regular.ttf"), std::ios::binary);
+        std::string head(200, '\0');
+        in.read(&head[0], 200);
+        std::ofstream(truncated, std::ios::binary) << head;
+    }
+    CHECK(kind_of([&] { FontFace f(truncated.string()); }) == ErrorKind::NotAFont);
+
+    CHECK(kind_of([&] { FontFace f(test::font_path("Arimo-Regular.ttf"), 3); }) ==
+          ErrorKind::FaceIndex);
+    CHECK_THROWS_WITH(FontFace(test::font_path("Arimo-Regular.ttf"), 3),
+                      Catch::Contains("face index 3") && Catch::Contains("1 face"));
+
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    CHECK_FALSE(font.has_char(U'\u3041'));
+    CHECK(kind_of([&] { font.load_char(U'\u3041'); }) == ErrorKind::MissingGlyph);
+    CHECK_THROWS_WITH(font.load_char(U'\u3041'), Catch::Contains("U+3041"));
+    CHECK(kind_of([&] { font.load_glyph(1u << 30); }) == ErrorKind::MissingGlyph);
+}

@@ -1,0 +1,100 @@
+#include "support/test_helpers.hpp"
+
+#include "noc/eval/model_accuracy.hpp"
+#include "noc/font/prepared_glyph.hpp"
+#include "noc/model/trainer.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace noc;
+
+namespace {
+
+struct Glyphs {
+    std::vector<PreparedGlyph> glyphs;
+    std::vector<const PreparedShape*> shapes;
+    std::vector<std::uint32_t> keys;
+    Glyphs(const std::string& font_file, const std::u32string& chars) {
+        FontFace font(test::font_path(font_file));
+        for (char32_t c : chars)
+            glyphs.push_back(prepare_glyph(font, c));
+        for (const PreparedGlyph& g : glyphs) {
+            shapes.push_back(&g.shape);
+            keys.push_back(g.outline.codepoint);
+        }
+    }
+};
+
+TrainSettings small_settings(int iterations, int batch) {
+    TrainSettings s;
+    s.iterations = iterations;
+    s.batch = batch;
+    s.samples.near = 4096;
+    s.samples.band = 2048;
+    s.report_every = 10;
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("a small training run learns the glyph", "[train]") {
+    Glyphs g("Arimo-Regular.ttf", U"o");
+    TrainSettings s = small_settings(300, 2048);
+    std::vector<double> losses;
+    Trainer trainer(test::runtime(), ModelConfig{}, s);
+    TrainResult r = trainer.train(g.shapes, g.keys, 64, 4.0,
+                                  [&](const TrainProgress& p) { losses.push_back(p.loss); });
+    REQUIRE(losses.size() == 30);
+    // The loss (smooth L1 = MSE/2 here) falls by well over an order of magnitude.
+    CHECK(losses.back() < 0.05 * losses.front());
+    std::vector<ModelAccuracy> rep =
+        measure_model_accuracy(test::runtime(), r.layout, r.params, g.shapes, r.exact, 4.0, 2000);
+    // The same model untrained (0 iterations) is the yardstick.
+    TrainSettings none = s;
+    none.iterations = 0;
+    TrainResult r0 = Trainer(test::runtime(), ModelConfig{}, none).train(g.shapes, g.keys);
+    std::vector<ModelAccuracy> rep0 = measure_model_accuracy(test::runtime(), r0.layout, r0.params,
+                                                             g.shapes, r0.exact, 4.0, 2000);
+    INFO("untrained centres rms " << rep0[0].centres.rms << "; trained centres rms "
+                                  << rep[0].centres.rms << " max " << rep[0].centres.max
+                                  << ", random rms " << rep[0].random.rms);
+    // Measured here: untrained 2.6 texels RMS over the band, this 300-step run 0.041 (texel
+    // centres) and 0.057 (random band points). The bounds ask for a 20x reduction and stay
+    // below 0.1 / 0.15 texel, leaving room for other devices' rounding.
+    CHECK(rep[0].centres.rms < rep0[0].centres.rms / 20);
+    CHECK(rep[0].centres.rms < 0.1);
+    CHECK(rep[0].random.rms < 0.15);
+    CHECK(rep[0].centres.count > 500);
+}
+
+TEST_CASE("training is repeatable and independent of the batch of glyphs", "[train]") {
+    Glyphs g("CarterOne-Regular.ttf", U"aQ7");
+    TrainSettings s = small_settings(20, 256);
+    Trainer trainer(test::runtime(), ModelConfig{}, s);
+    TrainResult batched = trainer.train(g.shapes, g.keys);
+    TrainResult again = trainer.train(g.shapes, g.keys);
+    CHECK(batched.params == again.params);
+    for (std::size_t i = 0; i < g.shapes.size(); ++i) {
+        TrainResult single = trainer.train({g.shapes[i]}, {g.keys[i]});
+        std::vector<float> a =
+            batched.layout.gather_model(static_cast<std::uint32_t>(i), batched.params);
+        std::vector<float> b = single.layout.gather_model(0, single.params);
+        CHECK(a == b); // bit-identical
+    }
+    TrainSettings other = s;
+    other.seed = 2;
+    TrainResult different = Trainer(test::runtime(), ModelConfig{}, other).train(g.shapes, g.keys);
+    CHECK(different.params != batched.params);
+}
+
+TEST_CASE("training settings are validated", "[train][errors]") {
+    TrainSettings s;
+    s.batch = 100; // not a multiple of 32
+    CHECK_THROWS_AS(s.validate(), Error);
+    s = TrainSettings{};
+    s.frac_centres = 0.8;
+    s.frac_near = 0.5;
+    CHECK_THROWS_AS(s.validate(), Error);
+    CHECK_THROWS_AS(Trainer(test::runtime(), ModelConfig{}, s), Error);
+}

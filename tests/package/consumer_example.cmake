@@ -1,0 +1,40 @@
+# Installs the build into a fresh prefix, builds examples/bake_and_render against it with
+# find_package(noc), runs it and checks the PNG it writes.
+#   cmake -DBUILD=<noc build> -DSOURCE=<noc source> -DWORK=<scratch dir> -DFONT=<font>
+#         -DGENERATOR=<generator> -DCONFIG=<config> -P consumer_example.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(prefix "${WORK}/prefix")
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+endfunction()
+if(NOT CONFIG)
+  set(CONFIG Release)
+endif()
+run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}" --config ${CONFIG})
+foreach(f include/noc/noc.hpp include/noc/runtime/kernel_contract.h lib/cmake/noc/nocConfig.cmake
+          bin/noc)
+  if(NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "the install lacks ${f}")
+  endif()
+endforeach()
+if(EXISTS "${prefix}/include/noc/cli")
+  message(FATAL_ERROR "the CLI's headers were installed")
+endif()
+run("configuring the example" ${CMAKE_COMMAND} -S "${SOURCE}/examples/bake_and_render"
+    -B "${WORK}/build" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=${CONFIG}
+    "-DCMAKE_PREFIX_PATH=${prefix}")
+run("building the example" ${CMAKE_COMMAND} --build "${WORK}/build" --config ${CONFIG})
+find_program(exe bake_and_render PATHS "${WORK}/build" "${WORK}/build/${CONFIG}" NO_DEFAULT_PATH)
+if(NOT exe)
+  message(FATAL_ERROR "the example was not built")
+endif()
+run("running the example" "${exe}" "${FONT}" "${WORK}/neuro.png")
+file(SIZE "${WORK}/neuro.png" bytes)
+file(READ "${WORK}/neuro.png" head LIMIT 8 HEX)
+if(NOT head STREQUAL "89504e470d0a1a0a" OR bytes LESS 1000)
+  message(FATAL_ERROR "the example wrote no PNG (${bytes} bytes, header ${head})")
+endif()

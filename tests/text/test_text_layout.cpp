@@ -1,0 +1,77 @@
+#include "support/test_helpers.hpp"
+
+#include "noc/font/prepared_glyph.hpp"
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/text/text_layout.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace noc;
+
+namespace {
+
+// A pack with the glyph table of `chars` (parameters are irrelevant to layout).
+NocPack table_pack(const std::string& file, const std::u32string& chars) {
+    FontFace font(test::font_path(file));
+    NocPack p;
+    p.font_name = font.stem();
+    p.units_per_em = font.units_per_em();
+    for (char32_t c : chars) {
+        PreparedGlyph g = prepare_glyph(font, c);
+        PackGlyph pg;
+        pg.codepoint = c;
+        pg.glyph_index = g.outline.glyph_index;
+        pg.fit_scale = g.fit.scale;
+        pg.fit_offset_x = g.fit.offset.x;
+        pg.fit_offset_y = g.fit.offset.y;
+        pg.advance = g.outline.metrics.advance;
+        p.glyphs.push_back(pg);
+    }
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("text is shaped with GPOS kerning", "[text]") {
+    NocPack p = table_pack("Arimo-Regular.ttf", U"AVTo");
+    TextStyle st;
+    st.size_px = 100;
+    TextLayout kerned = layout_text(test::font_path("Arimo-Regular.ttf"), 0, p, "AV", st);
+    st.features = "-kern";
+    TextLayout plain = layout_text(test::font_path("Arimo-Regular.ttf"), 0, p, "AV", st);
+    REQUIRE(kerned.instances.size() == 2);
+    REQUIRE(plain.instances.size() == 2);
+    CHECK(kerned.instances[0].x == plain.instances[0].x);
+    CHECK(kerned.instances[1].x < plain.instances[1].x - 1.0f); // "AV" kerns together
+    CHECK(kerned.instances[1].texture == 1);
+}
+
+TEST_CASE("layout places the glyph box and skips blank glyphs", "[text]") {
+    NocPack p = table_pack("Arimo-Regular.ttf", U"AV");
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    GlyphOutline a = font.load_char(U'A');
+    TextStyle st;
+    st.size_px = 128;
+    TextLayout l = layout_text(test::font_path("Arimo-Regular.ttf"), 0, p, "A V", st, 10, 200);
+    REQUIRE(l.instances.size() == 2); // the space only advances the pen
+    double k = 128.0 / font.units_per_em();
+    const GlyphInstance& g = l.instances[0];
+    CHECK(g.x == Approx(10 + 0.5 * (a.bounds.x0 + a.bounds.x1) * k).margin(1e-3));
+    CHECK(g.y == Approx(200 - 0.5 * (a.bounds.y0 + a.bounds.y1) * k).margin(1e-3));
+    // The glyph's larger side spans 56 of the 64 texels of its square.
+    CHECK(g.size * 56.0 / 64.0 ==
+          Approx(std::max(a.bounds.width(), a.bounds.height()) * k).epsilon(1e-6));
+    CHECK(l.instances[1].x > g.x + a.metrics.advance * k * 0.9);
+}
+
+TEST_CASE("a glyph the pack lacks is a clear error", "[text][errors]") {
+    NocPack p = table_pack("Arimo-Regular.ttf", U"AV");
+    TextStyle st;
+    CHECK_THROWS_WITH(layout_text(test::font_path("Arimo-Regular.ttf"), 0, p, "AX", st),
+                      Catch::Contains("has no glyph") && Catch::Contains("Arimo-Regular"));
+    CHECK_THROWS_AS(layout_text(test::font_path("nope.ttf"), 0, p, "A", st), Error);
+    NocPack wrong = p;
+    wrong.units_per_em = 1000; // not the font it was baked from
+    CHECK_THROWS_AS(layout_text(test::font_path("Arimo-Regular.ttf"), 0, wrong, "A", st), Error);
+}
