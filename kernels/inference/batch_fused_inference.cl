@@ -44,8 +44,8 @@ __attribute__((always_inline)) float2 noc_texel_pos(uint i, uint size) {
 // Interior and exterior texels, exactly 1 and 0, without the network; band texels get 0 here
 // and are overwritten by bfi_infer. Global: (size * size, models on this page).
 // models: uint2 (model, slot), this launch's from first_model on; masks: size×size per model.
-__kernel void bfi_fill(__global const uint2* models, uint first_model, __global const uchar* masks,
-                       uint size, NOC_PAGE_ARG) {
+__kernel void bfi_mask_texels(__global const uint2* models, uint first_model,
+                              __global const uchar* masks, uint size, NOC_PAGE_ARG) {
     uint i = get_global_id(0), m = get_global_id(1);
     if (i >= size * size) return;
     uint2 ms = models[first_model + m];

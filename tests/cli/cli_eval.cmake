@@ -1,4 +1,4 @@
-# noc eval on a tiny bake: the files of SPEC §6 and a metrics.json with the promised fields.
+# noc eval on a tiny bake: the files the evaluation promises (docs/design.md) and a metrics.json with the promised fields.
 file(REMOVE_RECURSE "${OUT}")
 execute_process(COMMAND "${NOC}" eval --fonts "${FONT}" --chars "No" --iterations 30 --batch 256
                         --out "${OUT}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -47,7 +47,7 @@ TEST_CASE("coverage of overlaps follows the fill rule", "[coverage][overlap]") {
     add_polygon(s, {{25, 25}, {55, 25}, {55, 55}, {25, 55}});
     PreparedShape nz = prepare_shape(s);
     CHECK(total(coverage_reference(nz, 64, 64, 64)) == Approx(900 + 900 - 225));
-    s.fill = FillRule::EvenOdd;
+    s.fill_rule = FillRule::EvenOdd;
     PreparedShape eo = prepare_shape(s);
     CHECK(total(coverage_reference(eo, 64, 64, 64)) == Approx(900 + 900 - 2 * 225));
 }

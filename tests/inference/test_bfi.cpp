@@ -12,6 +12,7 @@
 #include "noc/runtime/errors.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
 #include "support/random_model.hpp"
+#include "support/workloads.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -191,4 +192,26 @@ TEST_CASE("re-inference masks come from the coarse texture", "[bfi]") {
         CHECK(fine[r * 8 + 4] == 1);
     }
     CHECK_THROWS_AS(refine_masks(tex, m, 2, 8, 0.0), Error);
+}
+
+TEST_CASE("BFI of the benchmark's workload equals the serial baseline", "[bfi][workload]") {
+    // bench_bfi's models (62 Arimo masks, shared parameter sets), at a size a test can afford.
+    Runtime& rt = test::runtime();
+    workload::BfiModels w = workload::bfi_models(rt, 130, 3);
+    REQUIRE(w.masks.size() == 130u * 64 * 64);
+    CacheBuffer cache(rt, w.config, w.models,
+                      [&](std::uint32_t i) -> const std::vector<float>& { return w.model(i); });
+    PoolBackend backend = default_pool_backend(rt.info());
+    TexturePool fused(rt, w.size, backend), serial(rt, w.size, backend);
+    std::vector<PoolSlot> slots = fused.allocate(w.models);
+    serial.allocate(w.models);
+    BatchFusedInference bfi(rt, w.config, backend, default_bfi_options(rt.info()));
+    BfiPlan plan = bfi.plan(cache, w.masks, w.size, slots);
+    CHECK(plan.fused.size() == 1);
+    CHECK(plan.serial.size() == 130);
+    bfi.run(plan, cache, fused);
+    bfi.run(plan, cache, serial, true);
+    CHECK(fused.read(slots) == serial.read(slots));
+    // 2 FLOP per multiply-add of 8->64->64->1 (9,344) and the bilinear gather (64).
+    CHECK(workload::bfi_flop_per_band_texel(w.config) == 9408);
 }

@@ -4,6 +4,7 @@
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/model/trainer.hpp"
 #include "noc/runtime/errors.hpp"
+#include "support/workloads.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -97,4 +98,15 @@ TEST_CASE("training settings are validated", "[train][errors]") {
     s.frac_near = 0.5;
     CHECK_THROWS_AS(s.validate(), Error);
     CHECK_THROWS_AS(Trainer(test::runtime(), ModelConfig{}, s), Error);
+}
+
+TEST_CASE("the training workload's FLOP count", "[train][workload]") {
+    // 8->64->64->1: 4,672 multiply-adds; forward, weight gradient and input gradient take 2 FLOP
+    // each per multiply-add (28,032), and the encoding's gather and scatter 2 x 4 levels x
+    // 2 features x 4 vertices x 2 (128): bench_train's 28,160 FLOP per sample.
+    CHECK(workload::train_flop_per_sample(ModelConfig{}) == 28160);
+    ModelConfig deep;
+    deep.hidden = 32;
+    deep.hidden_layers = 3;
+    CHECK(workload::train_flop_per_sample(deep) == 6.0 * (8 * 32 + 2 * 32 * 32 + 32) + 128);
 }

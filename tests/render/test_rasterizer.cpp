@@ -6,6 +6,7 @@
 #include "noc/render/scene_reference.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
+#include "support/workloads.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -287,4 +288,15 @@ TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster
         for (int x = 0; x < 48; ++x)
             part.push_back(f1[std::size_t(500 + y) * 1920 + 700 + x]);
     CHECK(max_channel_diff(part, ref) <= 1);
+}
+
+TEST_CASE("the rasterizer workload's counts", "[raster][workload]") {
+    Scene sc;
+    sc.width = 100, sc.height = 50;
+    sc.instances.resize(2);
+    sc.instances[0].size = 10, sc.instances[1].size = 20;
+    CHECK(workload::raster_covered_pixels(sc) == 500);
+    // Frame writes 100x50x4, 3 binned pairs of 32x32 list reads of 4 bytes, 16 bytes of texels
+    // per covered pixel, 52 bytes of instance data each.
+    CHECK(workload::raster_bytes_per_frame(sc, 3) == 20000 + 3 * 32 * 32 * 4 + 500 * 16 + 2 * 52);
 }

@@ -47,7 +47,7 @@ TEST_CASE("render kernel (image2d) matches the C++ twin", "[render]") {
     }
 }
 
-TEST_CASE("render reference follows SPEC §5", "[render]") {
+TEST_CASE("render reference follows the alpha-test formula", "[render]") {
     // A texture that is a horizontal ramp: sdf(i) = (i + 0.5) / 4 clipped, so bilinear
     // sampling with texel centres and clamp to edge is checkable by hand.
     std::vector<float> tex(4 * 4);

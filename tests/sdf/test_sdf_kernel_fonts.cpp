@@ -91,8 +91,9 @@ TEST_CASE("SDF kernel matches the reference on a CFF font's cubic glyphs", "[sdf
 }
 
 TEST_CASE("cubic glyphs keep within the conversion tolerance", "[sdf][cff]") {
-    // The prepared quadratics stay within 1e-3 em of the cubic outline (SPEC §1): sample the
-    // cubics and check that the prepared shape's boundary distance is tiny there.
+    // The prepared quadratics stay within 1e-3 em of the cubic outline (docs/design.md, "Glyph
+    // space"): sample the cubics and check that the prepared shape's boundary distance is tiny
+    // there.
     FontFace font(NOC_CFF_TEST_FONT);
     PreparedGlyph g = prepare_glyph(font, U'S');
     double em_in_texels = g.fit.scale * font.units_per_em();

@@ -124,7 +124,7 @@ TEST_CASE("even-odd fill makes an overlap a hole; nonzero fills it", "[sdf][shap
     Shape s;
     add_polygon(s, rect(10, 10, 40, 40));
     add_polygon(s, rect(25, 25, 55, 55));
-    s.fill = FillRule::EvenOdd;
+    s.fill_rule = FillRule::EvenOdd;
     PreparedShape p = prepare_shape(s);
     CHECK(signed_distance(p, {32, 32}) == Approx(-7)); // inside both: a hole
     CHECK(signed_distance(p, {15, 15}) == Approx(5));
@@ -162,7 +162,7 @@ TEST_CASE("quadratic distances match dense sampling", "[sdf][shapes]") {
     }
 }
 
-TEST_CASE("the mask follows SPEC §2", "[sdf][mask]") {
+TEST_CASE("the mask follows the three-state band rule", "[sdf][mask]") {
     Shape s;
     add_polygon(s, rect(12, 12, 52, 52));
     PreparedShape p = prepare_shape(s);

@@ -29,14 +29,15 @@ int cmd_render(int argc, char** argv) {
     parse_color(args.get("--background", "#000000"), frame.background, "--background");
     frame.padding = static_cast<float>(args.get_int("--padding", 16, 0, 4096));
     parse_effect_options(args, frame.effects);
-    int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
+    TextRendererOptions options;
+    options.face_index = static_cast<int>(args.get_int("--face", 0, 0, 65535));
 
     std::vector<NocPack> packs = read_packs(args.positional());
     std::string font = args.has("--font") ? args.get("--font")
                                           : find_font(args.positional()[0], packs[0].font_name);
     Runtime rt(args.get("--device"));
-    PoolBackend backend = parse_pool_backend(args.get("--backend"), rt.info());
-    TextRenderer renderer(rt, std::move(packs), font, face, backend);
+    options.backend = parse_pool_backend(args.get("--backend"), rt.info());
+    TextRenderer renderer(rt, std::move(packs), font, options);
     Rgba8Image image = renderer.render(args.get("--text"), style, frame);
     write_png(out, image);
     const TextRenderTimings& t = renderer.timings();

@@ -25,17 +25,25 @@ void parse_color(const std::string& s, float out[4], const char* what) {
             out[c] = static_cast<float>(std::stoul(s.substr(1 + 2 * c, 2), nullptr, 16)) / 255.0f;
         return;
     }
-    float v[4] = {0, 0, 0, 1};
-    int n = std::sscanf(s.c_str(), "%f,%f,%f,%f", &v[0], &v[1], &v[2], &v[3]);
-    if (n < 3) bad();
-    for (int c = 0; c < 4; ++c) {
-        if (!(v[c] >= 0 && v[c] <= 1)) bad();
-        out[c] = v[c];
+    // Three or four comma-separated numbers, each taken whole (no trailing characters).
+    std::vector<std::string> parts;
+    for (std::size_t at = 0;;) {
+        std::size_t comma = s.find(',', at);
+        parts.push_back(s.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    if (parts.size() < 3 || parts.size() > 4) bad();
+    for (std::size_t c = 0; c < parts.size(); ++c) {
+        char* end = nullptr;
+        float v = std::strtof(parts[c].c_str(), &end);
+        if (parts[c].empty() || *end != '\0' || !(v >= 0 && v <= 1)) bad();
+        out[c] = v;
     }
 }
 
-// Comma-separated numbers, then an optional colour (anything from the first '#' or the
-// (count + 1)-th field on): "1.5,#000000", "2,-1,0.5,0,0,0,0.6".
+// Comma-separated numbers, then an optional colour from the first '#' on: "1.5,#000000",
+// "2,-1,0.5,#000000C0".
 void parse_effect(const std::string& s, int numbers, int optional, float* values, float color[4],
                   const char* what) {
     auto bad = [&] {

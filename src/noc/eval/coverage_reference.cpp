@@ -57,7 +57,7 @@ std::vector<float> coverage_reference(const PreparedShape& shape, int tex_size, 
             int w = 0;
             for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
                 w += xs[i].second;
-                bool in = shape.fill == FillRule::EvenOdd ? (w & 1) != 0 : w != 0;
+                bool in = shape.fill_rule == FillRule::EvenOdd ? (w & 1) != 0 : w != 0;
                 if (in) add_interval(row, xs[i].first, xs[i + 1].first, weight);
             }
         }

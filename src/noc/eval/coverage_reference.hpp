@@ -3,7 +3,7 @@
 // outline at every pixel of an image that covers the texel square [0, S]², top row first. Coverage
 // is exact along x (each sub-scanline's filled intervals are integrated analytically) and sampled
 // with `subrows` evenly spaced sub-scanlines per pixel in y (256 by default, finer than the 16×16
-// supersampling SPEC §6 asks for). Nonzero or even-odd, per the shape.
+// supersampling the evaluation asks for). Nonzero or even-odd, per the shape.
 #include "noc/geometry/prepared_shape.hpp"
 
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
-// Image quality metrics of SPEC §6 on single-channel float images in [0, 1]: PSNR (peak 1,
-// identical images count as 100 dB), SSIM (Wang et al. 2004: Gaussian window sigma 1.5,
-// 11×11, K1 = 0.01, K2 = 0.03, data range 1, averaged over the windows that fit inside the
-// image, as Wang's reference code does) and pixel RMSE.
+// Image quality metrics (docs/design.md, "Evaluation") on single-channel float images in [0, 1]:
+// PSNR (peak 1, identical images count as 100 dB), SSIM (Wang et al. 2004: Gaussian window
+// sigma 1.5, 11×11, K1 = 0.01, K2 = 0.03, data range 1, averaged over the windows that fit inside
+// the image, as Wang's reference code does) and pixel RMSE.
 #include <vector>
 
 namespace noc {

@@ -233,7 +233,8 @@ GlyphOutline FontFace::load_glyph(std::uint32_t gid, char32_t cp) const {
     GlyphOutline g;
     g.codepoint = cp;
     g.glyph_index = gid;
-    g.shape.fill = (o.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
+    g.shape.fill_rule =
+        (o.flags & FT_OUTLINE_EVEN_ODD_FILL) ? FillRule::EvenOdd : FillRule::NonZero;
     int first = 0;
     for (int c = 0; c < o.n_contours; ++c) {
         int last = o.contours[c];

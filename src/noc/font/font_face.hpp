@@ -1,7 +1,7 @@
 #pragma once
-// Glyph outlines from FreeType (SPEC §1): unscaled, unhinted font units, composites
-// flattened, lines, quadratics and cubics. TrueType's implied on-curve points (the midpoint of
-// two off-curve points) are computed in double precision here rather than through
+// Glyph outlines from FreeType (docs/design.md, "Glyph space"): unscaled, unhinted font units,
+// composites flattened, lines, quadratics and cubics. TrueType's implied on-curve points (the
+// midpoint of two off-curve points) are computed in double precision here rather than through
 // FT_Outline_Decompose, which rounds them to whole font units.
 #include "noc/geometry/shape.hpp"
 

@@ -16,7 +16,7 @@ struct PreparedSegment {
 
 struct PreparedShape {
     std::vector<PreparedSegment> segments;
-    FillRule fill = FillRule::NonZero;
+    FillRule fill_rule = FillRule::NonZero;
     bool empty() const { return segments.empty(); }
     std::size_t visible_count() const;
 };

@@ -54,7 +54,7 @@ enum class FillRule : std::uint8_t { NonZero = 0, EvenOdd = 1 };
 
 struct Shape {
     std::vector<Contour> contours;
-    FillRule fill = FillRule::NonZero;
+    FillRule fill_rule = FillRule::NonZero;
     bool empty() const;
     std::size_t segment_count() const;
 };

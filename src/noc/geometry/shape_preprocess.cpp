@@ -173,7 +173,7 @@ PreparedSegment to_prepared(const Segment& s) {
 
 PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
     PreparedShape out;
-    out.fill = shape.fill;
+    out.fill_rule = shape.fill_rule;
 
     // 1. Lines and y-monotone quadratics.
     std::vector<Piece> pieces;
@@ -237,7 +237,7 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
         Vec2 n = normal_at(split[i], 0.5);
         int wl = winding_number(out, m + eps * n);
         int wr = winding_number(out, m - eps * n);
-        out.segments[i].visible = is_filled(wl, out.fill) != is_filled(wr, out.fill);
+        out.segments[i].visible = is_filled(wl, out.fill_rule) != is_filled(wr, out.fill_rule);
     }
     return out;
 }

@@ -48,7 +48,7 @@ bool is_filled(int winding, FillRule rule) {
 }
 
 bool is_filled(const PreparedShape& shape, Vec2 p) {
-    return is_filled(winding_number(shape, p), shape.fill);
+    return is_filled(winding_number(shape, p), shape.fill_rule);
 }
 
 } // namespace noc

@@ -22,14 +22,14 @@ BfiOptions default_bfi_options(const DeviceInfo& d) {
 BatchFusedInference::BatchFusedInference(Runtime& rt, const ModelConfig& config,
                                          PoolBackend backend, const BfiOptions& options)
     : runtime_(&rt), backend_(backend), options_(options),
-      fill_local_(launch_params(rt.info()).fill_local) {
+      mask_local_(launch_params(rt.info()).mask_local) {
     if (options.local_size < 1 || options.local_size > rt.info().max_work_group)
         throw Error(ErrorKind::InvalidArgument, "BFI: work-group size out of the device's range");
     std::string opts = model_build_options(config) +
                        " -DNOC_POOL_IMAGE=" + (backend == PoolBackend::Image ? "1" : "0") +
                        " -DNOC_STAGE_LOCAL=" + (options.stage_local ? "1" : "0");
     cl::Program prog = rt.program({"model/model.cl", "inference/batch_fused_inference.cl"}, opts);
-    fill_ = Kernel(rt, prog, "bfi_fill");
+    mask_texels_ = Kernel(rt, prog, "bfi_mask_texels");
     infer_ = Kernel(rt, prog, "bfi_infer");
 }
 
@@ -45,7 +45,7 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
     p.total_texels = std::uint64_t(n) * N;
     std::vector<cl_uint4> entries;
     std::vector<cl_uint> band;
-    std::vector<cl_uint2> fills;
+    std::vector<cl_uint2> masked;
     const std::size_t L = options_.stage_local ? options_.local_size : 1;
     for (std::uint32_t m = 0; m < N; ++m) {
         std::size_t g = cache.group_of(m);
@@ -54,9 +54,9 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
         one.group = g;
         one.page = slots[m].page;
         one.first_entry = static_cast<std::uint32_t>(entries.size());
-        one.first_fill = static_cast<std::uint32_t>(fills.size());
-        one.fills = 1;
-        fills.push_back({{m, slots[m].slot}});
+        one.first_masked = static_cast<std::uint32_t>(masked.size());
+        one.masked = 1;
+        masked.push_back({{m, slots[m].slot}});
         std::size_t first_band = band.size();
         for (std::size_t i = 0; i < n; ++i)
             if (options_.infer_all || masks[m * n + i] == mask_byte(MaskState::Band))
@@ -75,7 +75,7 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
         // Consecutive models of one group and page share one fused launch.
         if (!p.fused.empty() && p.fused.back().group == g && p.fused.back().page == one.page) {
             p.fused.back().entries += one.entries;
-            p.fused.back().fills += 1;
+            p.fused.back().masked += 1;
         } else {
             p.fused.push_back(one);
         }
@@ -83,7 +83,7 @@ BfiPlan BatchFusedInference::plan(const CacheBuffer& cache, const std::vector<st
     std::string what = "the BFI work lists of " + std::to_string(N) + " models";
     p.entries = upload(*runtime_, entries, what);
     p.band = upload(*runtime_, band, what);
-    p.fill_models = upload(*runtime_, fills, what);
+    p.masked_models = upload(*runtime_, masked, what);
     p.masks = upload(*runtime_, masks, what);
     return p;
 }
@@ -100,10 +100,10 @@ BfiStats BatchFusedInference::run(const BfiPlan& p, const CacheBuffer& cache, Te
     for (const BfiPlan::Launch& l : serial ? p.serial : p.fused) {
         const CacheGroup& g = cache.groups()[l.group];
         auto launch = [&](const auto& page) {
-            fill_.launch(cl::NDRange(round_up(n, fill_local_), l.fills),
-                         cl::NDRange(fill_local_, 1), p.fill_models,
-                         static_cast<cl_uint>(l.first_fill), p.masks, static_cast<cl_uint>(p.size),
-                         page);
+            mask_texels_.launch(cl::NDRange(round_up(n, mask_local_), l.masked),
+                                cl::NDRange(mask_local_, 1), p.masked_models,
+                                static_cast<cl_uint>(l.first_masked), p.masks,
+                                static_cast<cl_uint>(p.size), page);
             if (l.entries > 0)
                 infer_.launch(cl::NDRange(round_up(l.entries, L)), cl::NDRange(L), g.params,
                               g.directory, p.entries, static_cast<cl_uint>(l.first_entry),

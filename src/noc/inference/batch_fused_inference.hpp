@@ -31,11 +31,11 @@ struct BfiPlan {
         std::size_t group = 0;
         std::uint32_t page = 0;
         std::uint32_t first_entry = 0, entries = 0; // work-items of bfi_infer
-        std::uint32_t first_fill = 0, fills = 0;    // models of bfi_fill
+        std::uint32_t first_masked = 0, masked = 0; // models of bfi_mask_texels
     };
     std::vector<Launch> fused;  // one per (group, page)
     std::vector<Launch> serial; // one per model
-    cl::Buffer entries, band, fill_models, masks;
+    cl::Buffer entries, band, masked_models, masks;
 };
 
 struct BfiStats {
@@ -61,8 +61,8 @@ class BatchFusedInference {
     Runtime* runtime_;
     PoolBackend backend_;
     BfiOptions options_;
-    std::size_t fill_local_;
-    Kernel fill_;
+    std::size_t mask_local_;
+    Kernel mask_texels_;
     Kernel infer_;
 };
 

@@ -45,8 +45,9 @@ void check_packs_compatible(const std::vector<const NocPack*>& packs,
 }
 
 PackTextures::PackTextures(Runtime& rt, const std::vector<const NocPack*>& packs,
-                           std::vector<PackGlyphRef> glyphs, int size, PoolBackend backend)
-    : glyphs_(std::move(glyphs)), pool_(rt, checked_size(packs, size), backend) {
+                           std::vector<PackGlyphRef> glyphs, int size, PoolBackend backend,
+                           std::uint32_t slots_per_page)
+    : glyphs_(std::move(glyphs)), pool_(rt, checked_size(packs, size), backend, slots_per_page) {
     check_packs_compatible(packs);
     for (const PackGlyphRef& r : glyphs_)
         if (r.pack >= packs.size() || r.glyph >= packs[r.pack]->glyphs.size())

@@ -28,10 +28,11 @@ void check_packs_compatible(const std::vector<const NocPack*>& packs,
 
 class PackTextures {
   public:
-    // Texture t of the pool is glyphs[t]; size 0 means the packs' texture size.
+    // Texture t of the pool is glyphs[t]; size 0 means the packs' texture size;
+    // slots_per_page 0 means the pool's default page size.
     PackTextures(Runtime& runtime, const std::vector<const NocPack*>& packs,
                  std::vector<PackGlyphRef> glyphs, int size = 0,
-                 PoolBackend backend = PoolBackend::Buffer);
+                 PoolBackend backend = PoolBackend::Buffer, std::uint32_t slots_per_page = 0);
 
     int size() const { return pool_.size(); }
     std::size_t count() const { return glyphs_.size(); }

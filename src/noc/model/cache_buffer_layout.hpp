@@ -1,10 +1,10 @@
 #pragma once
-// The cache buffer layout (CBL, SPEC §4): a group of N models stored component by component —
-// grid level 0 of all models, level 1, ..., then layer 1 (weights and biases) of all models,
-// layer 2, layer 3. Inside a component, model m's block starts at offset + m * stride, the
-// stride being the component's size rounded up to 256 bytes. The directory (component offsets,
-// strides, count) describes the whole buffer, so it is uploaded in one transfer and indexed
-// without per-model pointers. All offsets and strides are in floats (4 bytes).
+// The cache buffer layout (CBL, docs/design.md "Cache buffer layout"): a group of N models stored
+// component by component — grid level 0 of all models, level 1, ..., then layer 1 (weights and
+// biases) of all models, layer 2, layer 3. Inside a component, model m's block starts at offset + m
+// * stride, the stride being the component's size rounded up to 256 bytes. The directory (component
+// offsets, strides, count) describes the whole buffer, so it is uploaded in one transfer and
+// indexed without per-model pointers. All offsets and strides are in floats (4 bytes).
 #include "noc/model/model_config.hpp"
 
 #include <cstdint>

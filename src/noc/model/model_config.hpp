@@ -1,7 +1,7 @@
 #pragma once
-// One configuration object for a NOC model (SPEC §3): the multi-resolution grid encoding and
-// the ReLU MLP. Kernels are built with it as compile-time defines (to_defines()); nothing in
-// the kernels hard-codes these numbers.
+// One configuration object for a NOC model (docs/design.md, "Model"): the multi-resolution grid
+// encoding and the ReLU MLP. Kernels are built with it as compile-time defines (to_defines());
+// nothing in the kernels hard-codes these numbers.
 #include <cstdint>
 #include <string>
 #include <vector>

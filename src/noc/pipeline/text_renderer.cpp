@@ -8,14 +8,10 @@
 namespace noc {
 
 TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string font_path,
-                           int face_index)
-    : TextRenderer(rt, std::move(packs), std::move(font_path), face_index,
-                   default_pool_backend(rt.info())) {}
-
-TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string font_path,
-                           int face_index, PoolBackend backend)
+                           const TextRendererOptions& options)
     : runtime_(&rt), packs_(std::move(packs)), font_path_(std::move(font_path)),
-      face_index_(face_index) {
+      face_index_(options.face_index) {
+    const PoolBackend backend = options.backend.value_or(default_pool_backend(rt.info()));
     if (packs_.empty()) throw Error(ErrorKind::InvalidArgument, "text renderer: no packs");
     std::vector<const NocPack*> ptrs;
     for (const NocPack& p : packs_) {
@@ -34,7 +30,7 @@ TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string 
     all_.params.clear();
     for (const PackGlyphRef& r : refs)
         all_.glyphs.push_back(packs_[r.pack].glyphs[r.glyph]);
-    textures_ = std::make_unique<PackTextures>(rt, ptrs, refs, 0, backend);
+    textures_ = std::make_unique<PackTextures>(rt, ptrs, refs, 0, backend, options.slots_per_page);
     timings_.inference_s = textures_->seconds();
     rasterizer_ = std::make_unique<Rasterizer>(
         rt, backend, backend == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);

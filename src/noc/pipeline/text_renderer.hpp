@@ -8,6 +8,7 @@
 #include "noc/text/text_layout.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,12 @@ struct FrameStyle {
     float background[4] = {0, 0, 0, 1}; // straight RGBA
     float padding = 16;                 // pixels around the text
     EffectStyle effects;
+};
+
+struct TextRendererOptions {
+    int face_index = 0;                 // of the font file
+    std::optional<PoolBackend> backend; // default: the device's
+    std::uint32_t slots_per_page = 0;   // texture pool page size; 0: the pool's default
 };
 
 struct TextRenderTimings {
@@ -29,9 +36,7 @@ class TextRenderer {
     // `packs`: glyphs of one font (any number of packs); `font_path`: that font's file, for
     // shaping. Throws before any device work when the packs disagree.
     TextRenderer(Runtime& runtime, std::vector<NocPack> packs, std::string font_path,
-                 int face_index = 0);
-    TextRenderer(Runtime& runtime, std::vector<NocPack> packs, std::string font_path,
-                 int face_index, PoolBackend backend);
+                 const TextRendererOptions& options = {});
 
     // Lays out `text` (UTF-8) and renders it; throws InvalidArgument for a text with no
     // visible glyph and MissingGlyph for one the packs lack.

@@ -24,7 +24,7 @@ struct LaunchParams {
     // Stage each BFI work-group's MLP in __local (fast memory on GPUs, ordinary memory on PoCL).
     bool bfi_stage_local = false;
     std::size_t bfi_local = 16;     // BFI work-items (tiles of texels) per work-group
-    std::size_t fill_local = 64;    // bfi_fill texels per work-group
+    std::size_t mask_local = 64;    // bfi_mask_texels texels per work-group
     std::size_t sdf_local = 64;     // SDF kernels; PoCL's own choice overflows its stacks
     std::size_t adam_local = 64;    // parameters per Adam work-group
     std::size_t bin_local = 64;     // instances per binning work-group

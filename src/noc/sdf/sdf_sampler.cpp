@@ -50,7 +50,7 @@ DeviceShapes SdfSampler::upload(const std::vector<const PreparedShape*>& shapes)
             throw Error(ErrorKind::InvalidArgument, "too many segments in one SDF batch");
         segs.insert(segs.end(), packed.begin(), packed.end());
         offsets.push_back(static_cast<std::uint32_t>(segs.size() / NOC_SEGMENT_FLOATS));
-        fill.push_back(s->fill == FillRule::EvenOdd ? 1u : 0u);
+        fill.push_back(s->fill_rule == FillRule::EvenOdd ? 1u : 0u);
     }
     std::string what = std::to_string(shapes.size()) + " glyph outlines";
     DeviceShapes d;

@@ -1,0 +1,112 @@
+// noc::bake against the trainer it orchestrates: the pack's fields, masks and parameters, the
+// training settings it records, groups that change nothing, and bad input refused up front.
+#include "support/test_helpers.hpp"
+
+#include "noc/pipeline/bake.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace noc;
+
+namespace {
+
+BakeOptions tiny_options() {
+    BakeOptions o;
+    o.training.iterations = 12;
+    o.training.batch = 256;
+    o.training.samples.near = 2048;
+    o.training.samples.band = 1024;
+    o.training.seed = 5;
+    o.measure_accuracy = false;
+    return o;
+}
+
+} // namespace
+
+TEST_CASE("bake fills a pack with the trainer's models and the font's metrics",
+          "[pipeline][bake]") {
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("CarterOne-Regular.ttf"));
+    const std::vector<char32_t> chars = {U'a', U'Q'};
+    BakeOptions opt = tiny_options();
+    std::vector<BakeProgress> progress;
+    BakeResult b =
+        bake(rt, font, chars, opt, [&](const BakeProgress& p) { progress.push_back(p); });
+    const NocPack& p = b.pack;
+
+    CHECK(p.font_name == "CarterOne-Regular");
+    CHECK(p.font_family == font.family());
+    CHECK(p.units_per_em == font.units_per_em());
+    CHECK(p.texture_size == 64);
+    CHECK(p.spread == kDefaultSpread);
+    REQUIRE(p.glyphs.size() == 2);
+    std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, chars);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(p.glyphs[i].codepoint == chars[i]);
+        CHECK(p.glyphs[i].glyph_index == font.glyph_index(chars[i]));
+        CHECK(p.glyphs[i].fit_scale == glyphs[i].fit.scale);
+        CHECK(p.glyphs[i].fit_offset_x == glyphs[i].fit.offset.x);
+        CHECK(p.glyphs[i].advance == glyphs[i].outline.metrics.advance);
+    }
+    // The training settings are recorded as numbers: enough to bake the pack again.
+    REQUIRE(p.has_training);
+    CHECK(p.training.iterations == 12);
+    CHECK(p.training.batch == 256);
+    CHECK(p.training.seed == 5);
+    CHECK(p.training.samples.near == 2048);
+    // Masks and parameters are exactly what the trainer produced.
+    Trainer trainer(rt, opt.model, opt.training);
+    TrainResult r = trainer.train(test::shapes_of(glyphs), {U'a', U'Q'});
+    CHECK(p.params == r.params);
+    std::vector<std::uint8_t> masks;
+    for (const SdfGrid& g : r.exact)
+        masks.insert(masks.end(), g.mask.begin(), g.mask.end());
+    CHECK(p.masks == masks);
+    // Progress reports cover the one group of both glyphs and reach the last iteration.
+    REQUIRE_FALSE(progress.empty());
+    CHECK(progress.back().first == 0);
+    CHECK(progress.back().last == 2);
+    CHECK(progress.back().training.iteration == 12);
+    CHECK(b.accuracy.empty()); // not asked for
+}
+
+TEST_CASE("baking in groups gives the same pack", "[pipeline][bake]") {
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("DancingScript-Regular.ttf"));
+    const std::vector<char32_t> chars = {U'k', U'Z', U'3'};
+    BakeOptions all = tiny_options(), one = tiny_options();
+    one.group = 1;
+    one.measure_accuracy = true;
+    std::vector<std::uint32_t> groups;
+    BakeResult a = bake(rt, font, chars, all);
+    BakeResult b = bake(rt, font, chars, one, [&](const BakeProgress& p) {
+        if (groups.empty() || groups.back() != p.first) groups.push_back(p.first);
+    });
+    CHECK(groups == std::vector<std::uint32_t>{0, 1, 2});
+    CHECK(a.pack.params == b.pack.params);
+    CHECK(a.pack.masks == b.pack.masks);
+    REQUIRE(b.accuracy.size() == 3);
+    for (const ModelAccuracy& m : b.accuracy) {
+        CHECK(m.centres.count > 100);
+        CHECK(std::isfinite(m.centres.rms));
+    }
+}
+
+TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") {
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    try {
+        bake(rt, font, std::vector<char32_t>{U'a', U'\u3041'}, tiny_options());
+        FAIL("expected MissingGlyph");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::MissingGlyph);
+        CHECK_THAT(e.what(), Catch::Contains("U+3041"));
+    }
+    BakeOptions bad = tiny_options();
+    bad.training.batch = 100;
+    CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
+    bad = tiny_options();
+    bad.group = -1;
+    CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
+}

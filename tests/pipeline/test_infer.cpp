@@ -1,0 +1,82 @@
+// noc::infer against the C++ twin of inference, at the trained size and re-inferred finer.
+#include "support/random_model.hpp"
+#include "support/test_helpers.hpp"
+
+#include "noc/inference/mask_refinement.hpp"
+#include "noc/inference/reference_texture.hpp"
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/pipeline/infer.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace noc;
+
+namespace {
+
+// A pack of real glyph masks with random models (inference does not care how they were made).
+NocPack random_pack(const std::vector<PreparedGlyph>& glyphs) {
+    NocPack p;
+    p.font_name = "Random";
+    p.units_per_em = 1000;
+    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
+    CacheBufferLayout layout(p.config, N);
+    p.params.assign(layout.total_floats(), 0.0f);
+    std::vector<SdfGrid> grids = test::exact_grids(test::runtime(), glyphs, 64);
+    for (std::uint32_t g = 0; g < N; ++g) {
+        layout.scatter_model(g, test::random_model(p.config, 300 + g), p.params);
+        p.masks.insert(p.masks.end(), grids[g].mask.begin(), grids[g].mask.end());
+        PackGlyph pg;
+        pg.codepoint = glyphs[g].outline.codepoint;
+        pg.fit_scale = glyphs[g].fit.scale;
+        p.glyphs.push_back(pg);
+    }
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("infer at the trained size equals the C++ twin", "[pipeline][infer]") {
+    std::vector<PreparedGlyph> glyphs =
+        test::prepared_glyphs("EBGaramond-Regular.ttf", {U'g', U'W'});
+    NocPack p = random_pack(glyphs);
+    InferredTextures t = infer(test::runtime(), p);
+    REQUIRE(t.size == 64);
+    REQUIRE(t.count == 2);
+    REQUIRE(t.texels.size() == 2u * 64 * 64);
+    CacheBufferLayout layout(p.config, 2);
+    const std::size_t n = 64 * 64;
+    for (std::uint32_t g = 0; g < 2; ++g) {
+        std::vector<std::uint8_t> mask(p.masks.begin() + g * n, p.masks.begin() + (g + 1) * n);
+        std::vector<float> want =
+            reference_texture(p.config, layout.gather_model(g, p.params), mask, 64);
+        double worst = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            worst = std::max(worst, double(std::fabs(t.texture(g)[i] - want[i])));
+            if (mask[i] != mask_byte(MaskState::Band)) REQUIRE(t.texture(g)[i] == want[i]);
+        }
+        CHECK(worst <= 1e-5);
+    }
+}
+
+TEST_CASE("infer at another size re-infers with refined masks", "[pipeline][infer]") {
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'S'});
+    NocPack p = random_pack(glyphs);
+    InferredTextures coarse = infer(test::runtime(), p);
+    InferredTextures fine = infer(test::runtime(), p, 128);
+    REQUIRE(fine.size == 128);
+    // The masks noc::infer must have used, from the coarse texture (1.5 texels of band).
+    std::vector<std::uint8_t> masks =
+        refine_masks(coarse.texels, p.masks, 64, 128, 1.5 / (2 * p.spread));
+    std::vector<float> want = reference_texture(
+        p.config, CacheBufferLayout(p.config, 1).gather_model(0, p.params), masks, 128);
+    double worst = 0;
+    int band = 0;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        worst = std::max(worst, double(std::fabs(fine.texels[i] - want[i])));
+        band += masks[i] == mask_byte(MaskState::Band);
+    }
+    CHECK(band > 500);
+    CHECK(worst <= 1e-5);
+}

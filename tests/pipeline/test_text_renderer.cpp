@@ -1,0 +1,127 @@
+// noc::TextRenderer against its parts' twins: the layout placed in the frame and the scene
+// reference renderer over the inferred textures; glyphs spread over several pool pages.
+#include "support/random_model.hpp"
+#include "support/test_helpers.hpp"
+
+#include "noc/pipeline/infer.hpp"
+#include "noc/pipeline/text_renderer.hpp"
+#include "noc/render/scene_reference.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace noc;
+
+namespace {
+
+const std::string kFont = "Arimo-Regular.ttf";
+
+// A pack of `chars` with the font's glyph table and masks and random models.
+NocPack glyph_pack(const std::u32string& chars) {
+    FontFace font(test::font_path(kFont));
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs(kFont, {chars.begin(), chars.end()});
+    std::vector<SdfGrid> grids = test::exact_grids(test::runtime(), glyphs, 64);
+    NocPack p;
+    p.font_name = font.stem();
+    p.units_per_em = font.units_per_em();
+    CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(glyphs.size()));
+    p.params.assign(layout.total_floats(), 0.0f);
+    for (std::uint32_t g = 0; g < glyphs.size(); ++g) {
+        PackGlyph pg;
+        pg.codepoint = glyphs[g].outline.codepoint;
+        pg.glyph_index = glyphs[g].outline.glyph_index;
+        pg.fit_scale = glyphs[g].fit.scale;
+        pg.fit_offset_x = glyphs[g].fit.offset.x;
+        pg.fit_offset_y = glyphs[g].fit.offset.y;
+        pg.advance = glyphs[g].outline.metrics.advance;
+        p.glyphs.push_back(pg);
+        p.masks.insert(p.masks.end(), grids[g].mask.begin(), grids[g].mask.end());
+        layout.scatter_model(g, test::random_model(p.config, 40 + g, 0.2), p.params);
+    }
+    return p;
+}
+
+int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+    REQUIRE(a.size() == b.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            worst = std::max(worst,
+                             std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("text renders as its layout through the scene reference", "[pipeline][text]") {
+    Runtime& rt = test::runtime();
+    NocPack p = glyph_pack(U"abc");
+    TextRendererOptions opt;
+    opt.backend = PoolBackend::Buffer;
+    TextRenderer renderer(rt, {p}, test::font_path(kFont), opt);
+    TextStyle style;
+    style.size_px = 40;
+    style.color[0] = 1, style.color[1] = 0.8f, style.color[2] = 0.1f;
+    FrameStyle frame;
+    frame.padding = 5;
+    frame.background[2] = 0.4f;
+    Rgba8Image image = renderer.render("ab ca", style, frame);
+
+    // The expected frame: the layout moved by the padding, drawn by the C++ twin.
+    TextLayout lay = layout_text(test::font_path(kFont), 0, p, "ab ca", style);
+    REQUIRE(lay.instances.size() == 4); // the space only advances
+    Scene sc;
+    sc.width = static_cast<int>(std::ceil(lay.x1 - lay.x0) + 10);
+    sc.height = static_cast<int>(std::ceil(lay.y1 - lay.y0) + 10);
+    std::copy(frame.background, frame.background + 4, sc.background);
+    sc.instances = lay.instances;
+    for (GlyphInstance& g : sc.instances)
+        g.x += 5 - lay.x0, g.y += 5 - lay.y0;
+    CHECK(image.width == sc.width);
+    CHECK(image.height == sc.height);
+    InferredTextures tex = infer(rt, p, 0, PoolBackend::Buffer);
+    std::vector<std::vector<float>> textures;
+    for (std::size_t g = 0; g < tex.count; ++g)
+        textures.emplace_back(tex.texture(g), tex.texture(g) + 64 * 64);
+    std::vector<std::uint32_t> ref = render_scene_reference(sc, textures, 64);
+    CHECK(max_channel_diff(image.pixels, ref) <= 1);
+    // Ink of the text colour is there.
+    int ink = 0;
+    for (std::uint32_t px : image.pixels)
+        ink += (px & 255) > 200 && ((px >> 16) & 255) < 100;
+    CHECK(ink > 100);
+}
+
+TEST_CASE("glyphs on several pool pages render as from one", "[pipeline][text][pool]") {
+    Runtime& rt = test::runtime();
+    NocPack p = glyph_pack(U"xyz");
+    TextRendererOptions one, paged;
+    one.backend = paged.backend = PoolBackend::Buffer;
+    paged.slots_per_page = 1; // every glyph on a page of its own
+    TextStyle style;
+    style.size_px = 32;
+    Rgba8Image a = TextRenderer(rt, {p}, test::font_path(kFont), one).render("zyx", style);
+    Rgba8Image b = TextRenderer(rt, {p}, test::font_path(kFont), paged).render("zyx", style);
+    CHECK(a.width == b.width);
+    CHECK(a.pixels == b.pixels);
+}
+
+TEST_CASE("text the packs cannot render is a clear error", "[pipeline][text][errors]") {
+    Runtime& rt = test::runtime();
+    NocPack p = glyph_pack(U"ab");
+    TextRenderer renderer(rt, {p}, test::font_path(kFont));
+    CHECK_THROWS_WITH(renderer.render("   "), Catch::Contains("no visible glyph"));
+    try {
+        renderer.render("abc");
+        FAIL("expected MissingGlyph");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::MissingGlyph);
+    }
+    NocPack other = p;
+    other.font_name = "Other-Regular";
+    CHECK_THROWS_WITH(TextRenderer(rt, {p, other}, test::font_path(kFont)),
+                      Catch::Contains("different fonts"));
+}
