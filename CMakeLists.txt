@@ -12,6 +12,7 @@ endif()
 option(NOC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(NOC_BUILD_BENCHES "Build the benchmarks" ON)
 option(NOC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+option(NOC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(GNUInstallDirs)
 include(cmake/NocKernels.cmake)
@@ -25,10 +26,20 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 
+if(NOC_SANITIZE)
+  # Any undefined behaviour, float-to-int overflow included (GCC's `undefined` lacks it), stops
+  # the program with a report, so a test run fails on it.
+  set(NOC_SANITIZERS address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=${NOC_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${NOC_SANITIZERS})
+endif()
 if(NOC_BUILD_FUZZERS)
   # Instrument the libraries too, so libFuzzer sees coverage inside the parsers.
-  add_compile_options(-fsanitize=fuzzer-no-link,address)
-  add_link_options(-fsanitize=address)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT NOC_SANITIZE)
+    add_compile_options(-fsanitize=address)
+    add_link_options(-fsanitize=address)
+  endif()
 endif()
 
 set(NOC_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -60,6 +71,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/runtime/errors.cpp
   ${NOC_SRC}/runtime/atomic_file.cpp
   ${NOC_SRC}/runtime/random.cpp
+  ${NOC_SRC}/runtime/text_checks.cpp
   ${NOC_SRC}/geometry/shape.cpp
   ${NOC_SRC}/geometry/segment_math.cpp
   ${NOC_SRC}/geometry/prepared_shape.cpp

@@ -4,7 +4,7 @@ include(Catch)
 # The unit tests mirror src/noc/<stage>/: tests/<stage>/test_*.cpp.
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(SORT NOC_TEST_SOURCES)
-add_executable(noc_tests support/test_main.cpp ${NOC_TEST_SOURCES})
+add_executable(noc_tests support/test_main.cpp support/assertions.cpp ${NOC_TEST_SOURCES})
 target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2)
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
 
@@ -56,3 +56,15 @@ add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_example.cmake)
 set_tests_properties(package.consumer_example PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
   TIMEOUT 900)
+
+# Hostile input and lost work (the hardening findings), end to end through `noc`: crafted fonts
+# (fontTools, tests/support/make_hostile_fonts.py) and packs (make_test_pack).
+find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_executable(make_test_pack support/make_test_pack.cpp)
+target_link_libraries(make_test_pack PRIVATE noc_test_support)
+add_test(NAME cli.hardening COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DMAKE_PACK=$<TARGET_FILE:make_test_pack>
+  -DPYTHON=${NOC_SYSTEM_PYTHON} -DMAKE_FONTS=${CMAKE_CURRENT_SOURCE_DIR}/support/make_hostile_fonts.py
+  -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-hardening
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_hardening.cmake)
+set_tests_properties(cli.hardening PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 900)

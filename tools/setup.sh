@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
-# Installs noc's build dependencies (Debian 12 packages, by name) when any is missing, then
-# configures and builds noc in ./build (Release). Sourced by tools/noc-demo and tools/noc-test.
+# Installs noc's build and test dependencies (Debian 12 packages, by name) when any is missing,
+# then configures and builds noc: in ./build (Release) by default, or with --sanitize-only the
+# clang build with AddressSanitizer, UBSan and the fuzz targets in ./build-sanitize. Sourced by
+# tools/noc-demo, tools/noc-test and tools/noc-fuzz.
 set -euo pipefail
 NOC_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 NOC_BUILD="${NOC_BUILD:-$NOC_ROOT/build}"
+NOC_SANITIZE_BUILD="${NOC_SANITIZE_BUILD:-$NOC_ROOT/build-sanitize}"
 
 NOC_PACKAGES=(build-essential cmake pkg-config
   opencl-headers opencl-clhpp-headers ocl-icd-opencl-dev pocl-opencl-icd
   libfreetype-dev zlib1g-dev libopenimageio-dev libharfbuzz-dev catch2
-  fonts-freefont-otf) # FreeSans.otf: the CFF (cubic) font the tests load
+  fonts-freefont-otf  # FreeSans.otf: the CFF (cubic) font the tests load
+  python3-fonttools   # crafted fonts for the hardening tests
+  clang libclang-rt-14-dev) # the sanitizer and fuzzer builds
 
 missing=()
 for p in "${NOC_PACKAGES[@]}"; do
@@ -22,5 +27,12 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S "$NOC_ROOT" -B "$NOC_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$NOC_BUILD" -j"$(nproc)"
+if [ "${1:-}" = "--sanitize-only" ]; then
+  cmake -S "$NOC_ROOT" -B "$NOC_SANITIZE_BUILD" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-gline-tables-only \
+    -DNOC_SANITIZE=ON -DNOC_BUILD_FUZZERS=ON -DNOC_BUILD_BENCHES=OFF >/dev/null
+  cmake --build "$NOC_SANITIZE_BUILD" -j"$(nproc)"
+else
+  cmake -S "$NOC_ROOT" -B "$NOC_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$NOC_BUILD" -j"$(nproc)"
+fi

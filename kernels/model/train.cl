@@ -29,8 +29,14 @@ __kernel void train_step(__global const float* P, __global const float* PT,
     uint per = batch / NOC_CHUNKS;
     uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
          nb = pool_info[4 * g + 3];
-    uint seed = glyph_seed[g] ^ noc_hash(step * 0x9E3779B9u + 0x632BE5ABu);
     uint gmodel = g * NOC_CHUNKS + c;
+    if (nc + nn + nb == 0) {
+        // A glyph without band texels (a space, a degenerate outline): nothing to learn, and
+        // nothing of the pool is its own. Its gradient blocks stay zero; Adam leaves it as is.
+        loss_out[gmodel] = 0.0f;
+        return;
+    }
+    uint seed = glyph_seed[g] ^ noc_hash(step * 0x9E3779B9u + 0x632BE5ABu);
     float loss = 0.0f;
     float inv_batch = 1.0f / (float)batch;
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];

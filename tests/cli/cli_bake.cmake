@@ -16,7 +16,8 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "glyphs: 2" OR NOT out MATCHES "characters:
 endif()
 execute_process(COMMAND "${NOC}" infer "${pack}" --out "${OUT}/inferred" RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
-get_filename_component(stem "${FONT}" NAME_WE)
+# The folder is named after the pack file (tiny.nocpack), never after what the pack says.
+set(stem tiny)
 foreach(f U+0061.png U+0061.exr U+0062.png U+0062.exr)
   if(NOT EXISTS "${OUT}/inferred/${stem}/${f}")
     message(FATAL_ERROR "noc infer did not write ${f}: ${out}${err}")

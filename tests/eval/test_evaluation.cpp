@@ -96,3 +96,12 @@ TEST_CASE("the exact SDF scores perfectly against the cache reference", "[eval]"
     CHECK(s[0].reference_gap.psnr == Approx(s[0].vector.psnr));
     CHECK(s[0].codepoint == U'g');
 }
+
+TEST_CASE("a pack fitted to another grid than the glyphs is refused", "[eval][errors]") {
+    std::vector<EvalFont> fonts = {table_font("Arimo-Regular.ttf", {U'N'})};
+    fonts[0].pack.texture_size = 32; // the glyphs are fitted to 64
+    CHECK_THROWS_WITH(match_glyphs(fonts), Catch::Contains("32x32 textures"));
+    fonts[0].pack.texture_size = 64;
+    fonts[0].pack.margin = 2;
+    CHECK_THROWS_WITH(match_glyphs(fonts), Catch::Contains("margin"));
+}

@@ -23,3 +23,9 @@ TEST_CASE("the chars option rejects malformed input", "[cli][errors]") {
     CHECK_THROWS_AS(parse_char_set("\xED\xA0\x80"), noc::Error); // surrogate
     CHECK_THROWS_AS(parse_char_set("z-a"), noc::Error);
 }
+
+TEST_CASE("a range across the surrogates holds scalar values only", "[font][char_set]") {
+    // Found by fuzz_char_set: U+D7FF-U+E000 once yielded the 2,048 surrogate code points.
+    std::vector<char32_t> set = parse_char_set("\xED\x9F\xBF-\xEE\x80\x80");
+    CHECK(set == std::vector<char32_t>{0xD7FF, 0xE000});
+}

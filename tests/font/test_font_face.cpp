@@ -1,3 +1,4 @@
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/font/font_face.hpp"
@@ -23,16 +24,6 @@ void check_closed(const Shape& s) {
             CHECK(end.y == next.y);
         }
     }
-}
-
-ErrorKind kind_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.kind();
-    }
-    FAIL("expected a noc::Error");
-    return ErrorKind::Io;
 }
 
 } // namespace
@@ -110,16 +101,17 @@ TEST_CASE("bad font input gives distinct, clear errors", "[font][errors]") {
     fs::path dir = fs::temp_directory_path() / "noc-font-errors";
     fs::create_directories(dir);
 
-    CHECK(kind_of([&] { FontFace f((dir / "missing.ttf").string()); }) == ErrorKind::FileNotFound);
+    CHECK(test::error_kind_of([&] { FontFace f((dir / "missing.ttf").string()); }) ==
+          ErrorKind::FileNotFound);
     CHECK_THROWS_WITH(FontFace((dir / "missing.ttf").string()), Catch::Contains("missing.ttf"));
 
     fs::path text = dir / "not-a-font.ttf";
     std::ofstream(text) << "this is not a font, just some text that FreeType cannot parse\n";
-    CHECK(kind_of([&] { FontFace f(text.string()); }) == ErrorKind::NotAFont);
+    CHECK(test::error_kind_of([&] { FontFace f(text.string()); }) == ErrorKind::NotAFont);
 
     fs::path empty = dir / "empty.ttf";
     std::ofstream(empty).close();
-    CHECK(kind_of([&] { FontFace f(empty.string()); }) == ErrorKind::NotAFont);
+    CHECK(test::error_kind_of([&] { FontFace f(empty.string()); }) == ErrorKind::NotAFont);
 
     fs::path truncated = dir / "truncated.ttf";
     {
@@ -128,16 +120,42 @@ TEST_CASE("bad font input gives distinct, clear errors", "[font][errors]") {
         in.read(&head[0], 200);
         std::ofstream(truncated, std::ios::binary) << head;
     }
-    CHECK(kind_of([&] { FontFace f(truncated.string()); }) == ErrorKind::NotAFont);
+    CHECK(test::error_kind_of([&] { FontFace f(truncated.string()); }) == ErrorKind::NotAFont);
 
-    CHECK(kind_of([&] { FontFace f(test::font_path("Arimo-Regular.ttf"), 3); }) ==
+    CHECK(test::error_kind_of([&] { FontFace f(test::font_path("Arimo-Regular.ttf"), 3); }) ==
           ErrorKind::FaceIndex);
     CHECK_THROWS_WITH(FontFace(test::font_path("Arimo-Regular.ttf"), 3),
                       Catch::Contains("face index 3") && Catch::Contains("1 face"));
 
     FontFace font(test::font_path("Arimo-Regular.ttf"));
     CHECK_FALSE(font.has_char(U'\u3041'));
-    CHECK(kind_of([&] { font.load_char(U'\u3041'); }) == ErrorKind::MissingGlyph);
+    CHECK(test::error_kind_of([&] { font.load_char(U'\u3041'); }) == ErrorKind::MissingGlyph);
     CHECK_THROWS_WITH(font.load_char(U'\u3041'), Catch::Contains("U+3041"));
-    CHECK(kind_of([&] { font.load_glyph(1u << 30); }) == ErrorKind::MissingGlyph);
+    CHECK(test::error_kind_of([&] { font.load_glyph(1u << 30); }) == ErrorKind::MissingGlyph);
+}
+
+TEST_CASE("a font in memory loads like the file", "[font]") {
+    std::string path = test::font_path("DancingScript-Regular.ttf");
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                    std::istreambuf_iterator<char>());
+    FontFace file(path), memory(bytes, "embedded.ttf");
+    CHECK(memory.glyph_count() == file.glyph_count());
+    CHECK(memory.units_per_em() == file.units_per_em());
+    GlyphOutline a = file.load_char(U'g'), b = memory.load_char(U'g');
+    CHECK(a.shape.segment_count() == b.shape.segment_count());
+    CHECK(a.metrics.advance == b.metrics.advance);
+    CHECK(test::error_kind_of([] { FontFace f(std::vector<std::uint8_t>{}, "none"); }) ==
+          ErrorKind::NotAFont);
+    // A truncated font names FreeType's error in words, not only its code.
+    bytes.resize(100);
+    try {
+        FontFace f(bytes, "cut.ttf");
+        FAIL("expected an error");
+    } catch (const Error& e) {
+        std::string msg = e.what();
+        // FreeType's own words for its error 0x55, from its error list.
+        CHECK_THAT(msg, Catch::Contains("cut.ttf") &&
+                            Catch::Contains("invalid stream operation (FreeType error 0x55)"));
+    }
 }

@@ -1,5 +1,6 @@
 // Training samples of real glyphs: section layout, the centres against the grid, positions
 // against the band mask and every target against the C++ signed distance.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/model/training_samples.hpp"
@@ -178,28 +179,19 @@ TEST_CASE("training samples follow their seeds", "[model][samples]") {
 
 TEST_CASE("training samples reject inconsistent glyph counts", "[model][samples]") {
     Fixture f;
-    auto kind_of = [](auto&& call) {
-        try {
-            call();
-        } catch (const Error& e) {
-            return e.kind();
-        }
-        FAIL("expected an error");
-        return ErrorKind::Io;
-    };
     // Too few seeds, too few grids, too few shapes for the device shapes.
-    CHECK(kind_of([&] { f.build({11}); }) == ErrorKind::InvalidArgument);
+    CHECK(test::error_kind_of([&] { f.build({11}); }) == ErrorKind::InvalidArgument);
     std::vector<SdfGrid> one_grid(f.grids.begin(), f.grids.begin() + 1);
-    CHECK(kind_of([&] {
+    CHECK(test::error_kind_of([&] {
               build_training_samples(f.sampler, f.device, f.shapes, one_grid, kSpread, {1, 2});
           }) == ErrorKind::InvalidArgument);
     std::vector<const PreparedShape*> one_shape(f.shapes.begin(), f.shapes.begin() + 1);
-    CHECK(kind_of([&] {
+    CHECK(test::error_kind_of([&] {
               build_training_samples(f.sampler, f.device, one_shape, one_grid, kSpread, {1});
           }) == ErrorKind::InvalidArgument);
     SampleSettings negative;
     negative.near = -1;
-    CHECK(kind_of([&] {
+    CHECK(test::error_kind_of([&] {
               build_training_samples(f.sampler, f.device, f.shapes, f.grids, kSpread, {1, 2},
                                      negative);
           }) == ErrorKind::InvalidArgument);

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -444,6 +446,14 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
         check_patched(d, good, "margin", [=](Bytes& b) { put_f64(b, conf + 36, -0.5); });
         // A config that is valid but not the one the params were laid out for.
         check_patched(d, good, "section PARM", conf_u32(4, 3));
+        // Untrusted strings: the font name is looked up as a file beside the pack, and every
+        // string is printed (same lengths as "Test-Regular" and "Test Sans").
+        check_patched(d, good, "not a plain file name", [=](Bytes& b) {
+            std::memcpy(b.data() + conf + kConfName + 4, "../../victim", 12);
+        });
+        check_patched(d, good, "control characters", [=](Bytes& b) {
+            std::memcpy(b.data() + conf + kConfName + 4 + 12 + 4, "Te\x1b[31ms!", 9);
+        });
         check_patched(d, good, "font name", conf_u32(kConfName, 0xFFFFFFFFu));
         check_patched(d, good, "font name", conf_u32(kConfName, 4097));
         check_patched(d, good, "truncated", conf_u32(kConfName, 1000));
@@ -467,6 +477,10 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
         check_patched(d, good, "codepoint", [=](Bytes& b) { put_u32(b, glyp + 72, 0x110000); });
         check_patched(d, good, "codepoint", [=](Bytes& b) { put_u32(b, glyp, 0xFFFFFFFFu); });
         check_patched(d, good, "fit scale", [=](Bytes& b) { put_f64(b, glyp + 8, 0.0); });
+        // Finite but absurd: arithmetic on it would overflow into NaN and bad integer casts.
+        check_patched(d, good, "fit scale out of range",
+                      [=](Bytes& b) { put_f64(b, glyp + 8, 1e300); });
+        check_patched(d, good, "beyond 1e9", [=](Bytes& b) { put_f64(b, glyp + 16, -1e12); });
         check_patched(d, good, "non-finite", [=](Bytes& b) {
             put_f64(b, glyp + 2 * 72 + 40, std::numeric_limits<double>::quiet_NaN());
         });
@@ -612,4 +626,36 @@ TEST_CASE("nocpack: a missing file is FileNotFound", "[nocpack]") {
     }
     // A directory is not a pack file.
     check_rejected(d, "directory");
+}
+
+TEST_CASE("nocpack: names that are not plain file names are not written", "[nocpack]") {
+    fs::path d = temp_dir("names");
+    for (const char* bad : {"../../victim", "/abs/path", "a/b", "..", "esc\x1b[2J"}) {
+        NocPack p = sample_pack();
+        p.font_name = bad;
+        INFO(bad);
+        CHECK_THROWS_AS(write_nocpack((d / "x.nocpack").string(), p), Error);
+    }
+    NocPack p = sample_pack();
+    p.notes.push_back({"note", std::string("nul\0inside", 11)});
+    CHECK_THROWS_WITH(write_nocpack((d / "x.nocpack").string(), p),
+                      Catch::Contains("control characters"));
+    CHECK_FALSE(fs::exists(d / "x.nocpack"));
+}
+
+TEST_CASE("nocpack: a huge file that is no pack is refused from its header", "[nocpack]") {
+    fs::path d = temp_dir("huge");
+    fs::path f = d / "huge.nocpack";
+    {
+        std::ofstream out(f, std::ios::binary);
+        out << "NOTAPACK and then six gigabytes of nothing";
+    }
+    fs::resize_file(f, std::uintmax_t{6} << 30); // sparse: costs no disk
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    check_rejected(f, "bad magic");
+    getrusage(RUSAGE_SELF, &after);
+    // Only the header was read: the peak memory grew by far less than the file's size.
+    CHECK(after.ru_maxrss - before.ru_maxrss < 100 * 1024); // KiB
+    fs::remove(f);
 }

@@ -2,10 +2,13 @@
 // training settings it records, groups that change nothing, and bad input refused up front.
 #include "support/test_helpers.hpp"
 
+#include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 using namespace noc;
 
@@ -109,4 +112,35 @@ TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") 
     bad = tiny_options();
     bad.group = -1;
     CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
+}
+
+TEST_CASE("a glyph without band texels bakes beside the others", "[pipeline][bake]") {
+    // A space has no outline: no samples, an all-exterior mask. It must neither stop the bake
+    // nor read another glyph's samples.
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    BakeOptions opt = tiny_options();
+    BakeResult with_space = bake(rt, font, std::vector<char32_t>{U' ', U'o'}, opt);
+    BakeResult alone = bake(rt, font, std::vector<char32_t>{U'o'}, opt);
+    const NocPack& p = with_space.pack;
+    REQUIRE(p.glyphs.size() == 2);
+    for (std::size_t i = 0; i < 64 * 64; ++i)
+        REQUIRE(p.masks[i] == mask_byte(MaskState::Exterior));
+    CacheBufferLayout two(p.config, 2), one(p.config, 1);
+    CHECK(two.gather_model(1, p.params) == one.gather_model(0, alone.pack.params));
+    for (float v : two.gather_model(0, p.params))
+        REQUIRE(std::isfinite(v));
+    opt.group = 1; // the space alone in its group
+    CHECK(bake(rt, font, std::vector<char32_t>{U' ', U'o'}, opt).pack.params == p.params);
+}
+
+TEST_CASE("a diverging training stops with a clear error", "[pipeline][bake][errors]") {
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    BakeOptions opt = tiny_options();
+    opt.training.iterations = 200;
+    opt.training.lr = 1e30;
+    opt.training.report_every = 10;
+    CHECK_THROWS_WITH(bake(rt, font, std::vector<char32_t>{U'a'}, opt),
+                      Catch::Contains("training diverged") && Catch::Contains("U+0061"));
 }

@@ -1,5 +1,6 @@
 // noc::TextRenderer against its parts' twins: the layout placed in the frame and the scene
 // reference renderer over the inferred textures; glyphs spread over several pool pages.
+#include "support/assertions.hpp"
 #include "support/random_model.hpp"
 #include "support/test_helpers.hpp"
 
@@ -44,16 +45,6 @@ NocPack glyph_pack(const std::u32string& chars) {
     return p;
 }
 
-int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
-    REQUIRE(a.size() == b.size());
-    int worst = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        for (int c = 0; c < 4; ++c)
-            worst = std::max(worst,
-                             std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
-    return worst;
-}
-
 } // namespace
 
 TEST_CASE("text renders as its layout through the scene reference", "[pipeline][text]") {
@@ -87,7 +78,7 @@ TEST_CASE("text renders as its layout through the scene reference", "[pipeline][
     for (std::size_t g = 0; g < tex.count; ++g)
         textures.emplace_back(tex.texture(g), tex.texture(g) + 64 * 64);
     std::vector<std::uint32_t> ref = render_scene_reference(sc, textures, 64);
-    CHECK(max_channel_diff(image.pixels, ref) <= 1);
+    CHECK(test::max_channel_diff(image.pixels, ref) <= 1);
     // Ink of the text colour is there.
     int ink = 0;
     for (std::uint32_t px : image.pixels)

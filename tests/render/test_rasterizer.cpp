@@ -1,4 +1,5 @@
 // The tiled rasterizer against its C++ twin, depth order and blending, edges and extremes.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/font/prepared_glyph.hpp"
@@ -42,16 +43,6 @@ struct Setup {
     }
 };
 
-int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
-    REQUIRE(a.size() == b.size());
-    int worst = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        for (int c = 0; c < 4; ++c)
-            worst = std::max(worst,
-                             std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
-    return worst;
-}
-
 std::vector<std::uint32_t> render(const Scene& sc, PoolBackend pb, FrameBackend fb,
                                   const std::vector<std::vector<float>>& tex,
                                   ShadeShape shape = ShadeShape::Pixel) {
@@ -75,10 +66,10 @@ void check_against(const Scene& sc, const std::vector<std::vector<float>>& tex,
              << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer") << " frame");
         bool wide =
             gpu_image_tolerance && test::runtime().info().is_gpu && pb == PoolBackend::Image;
-        CHECK(max_channel_diff(render(sc, pb, fb, tex), ref) <= (wide ? 8 : 1));
+        CHECK(test::max_channel_diff(render(sc, pb, fb, tex), ref) <= (wide ? 8 : 1));
     }
     // The CPU shape (16-pixel spans) computes the same pixels.
-    CHECK(max_channel_diff(
+    CHECK(test::max_channel_diff(
               render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex, ShadeShape::Span), ref) <=
           1);
 }
@@ -181,8 +172,8 @@ TEST_CASE("each effect lands where its definition puts it", "[raster][effects]")
     // The kernels agree on all three.
     sc.effects.outline_width = 4;
     sc.effects.glow_radius = 6;
-    CHECK(max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex),
-                           render_scene_reference(sc, tex, 64)) <= 1);
+    CHECK(test::max_channel_diff(render(sc, PoolBackend::Buffer, FrameBackend::Buffer, tex),
+                                 render_scene_reference(sc, tex, 64)) <= 1);
     // Sizes past what the texture holds are clamped: 20 px of glow = 3.5 texels here.
     Scene wide = sc, capped = sc;
     wide.effects.glow_radius = 20;
@@ -287,7 +278,7 @@ TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster
     for (int y = 0; y < 40; ++y)
         for (int x = 0; x < 48; ++x)
             part.push_back(f1[std::size_t(500 + y) * 1920 + 700 + x]);
-    CHECK(max_channel_diff(part, ref) <= 1);
+    CHECK(test::max_channel_diff(part, ref) <= 1);
 }
 
 TEST_CASE("the rasterizer workload's counts", "[raster][workload]") {

@@ -1,3 +1,4 @@
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/font/prepared_glyph.hpp"
@@ -74,4 +75,27 @@ TEST_CASE("a glyph the pack lacks is a clear error", "[text][errors]") {
     NocPack wrong = p;
     wrong.units_per_em = 1000; // not the font it was baked from
     CHECK_THROWS_AS(layout_text(test::font_path("Arimo-Regular.ttf"), 0, wrong, "A", st), Error);
+}
+
+TEST_CASE("text layout refuses bad text and the wrong font", "[text][errors]") {
+    NocPack p = table_pack("Arimo-Regular.ttf", U"ab");
+    TextStyle st;
+    const std::string arimo = test::font_path("Arimo-Regular.ttf");
+    CHECK_THROWS_WITH(layout_text(arimo, 0, p, "a\xC3\x28", st),
+                      Catch::Contains("malformed UTF-8"));
+    // Another font: its glyph indices or advances differ from the pack's.
+    try {
+        layout_text(test::font_path("CarterOne-Regular.ttf"), 0, p, "ab", st);
+        FAIL("expected an error");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::InvalidArgument);
+        CHECK_THAT(e.what(), Catch::Contains("not the font the pack was baked from") ||
+                                 Catch::Contains("units per em"));
+    }
+    // A file that is no font at all.
+    CHECK(test::error_kind_of([&] {
+              layout_text(std::string(NOC_FONT_DIR) + "/Arimo-OFL.txt", 0, p, "ab", st);
+          }) == ErrorKind::NotAFont);
+    // The right font still lays out.
+    CHECK(layout_text(arimo, 0, p, "ab", st).instances.size() == 2);
 }

@@ -4,6 +4,7 @@
 #include "noc/cli/progress.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/runtime/atomic_file.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -62,6 +63,8 @@ int cmd_bake(int argc, char** argv) {
     options.group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));
     options.measure_accuracy = !args.flag("--no-error-report");
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
+    // The output is reserved before the font is read or anything trained.
+    PendingOutput pack_file(out, {args.positional()[0]});
 
     FontFace font(args.positional()[0], face);
     std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, chars);
@@ -78,7 +81,7 @@ int cmd_bake(int argc, char** argv) {
     ProgressReporter reporter(font.stem());
     BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));
     reporter.finish();
-    write_nocpack(out, b.pack);
+    write_nocpack(pack_file, b.pack);
     CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
     std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters, trained in %s\n", out.c_str(),
                 b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),

@@ -27,8 +27,7 @@ int cmd_eval(int argc, char** argv) {
     if (!args.has("--out")) Args::fail("noc eval: --out DIR is required");
     std::vector<char32_t> chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
     EvalSettings settings;
-    settings.infer_size =
-        static_cast<int>(args.get_int("--infer-size", kDefaultTextureSize, 8, 2048));
+    settings.infer_size = static_cast<int>(args.get_int("--infer-size", 0, 8, 2048));
     BakeOptions bake_options;
     bake_options.measure_accuracy = false;
     TrainSettings& ts = bake_options.training;
@@ -40,12 +39,17 @@ int cmd_eval(int argc, char** argv) {
     for (char32_t c : decode_utf8(args.get("--word", "Neuro")))
         word += c;
     const std::string out_dir = args.get("--out");
+    // Outputs checked before any bake: the folder, and metrics.json reserved in it.
+    check_output_folder(out_dir);
+    std::vector<std::string> inputs = fonts;
+    for (const std::string& p : args.all("--packs"))
+        inputs.push_back(p);
+    PendingOutput metrics_file((std::filesystem::path(out_dir) / "metrics.json").string(), inputs);
 
     Runtime rt(args.get("--device"));
     settings.backend = parse_pool_backend(args.get("--backend"), rt.info());
-    std::printf("device: %s (%s); texture pool backend: %s; inference at %dx%d\n",
-                rt.info().name.c_str(), rt.info().platform.c_str(),
-                pool_backend_name(settings.backend), settings.infer_size, settings.infer_size);
+    std::printf("device: %s (%s); texture pool backend: %s\n", rt.info().name.c_str(),
+                rt.info().platform.c_str(), pool_backend_name(settings.backend));
 
     // Packs by font name, when given.
     std::map<std::string, NocPack> packs;
@@ -58,11 +62,14 @@ int cmd_eval(int argc, char** argv) {
         FontFace font(path);
         EvalFont run;
         run.stem = font.stem();
-        run.glyphs = prepare_glyphs(font, chars);
         auto it = packs.find(run.stem);
         if (it != packs.end()) {
+            // The references are fitted as the pack's models were.
             run.pack = it->second;
+            run.glyphs = prepare_glyphs(font, chars, static_cast<int>(run.pack.texture_size),
+                                        run.pack.margin);
         } else {
+            run.glyphs = prepare_glyphs(font, chars);
             if (!packs.empty())
                 throw Error(ErrorKind::InvalidArgument, "noc eval: no pack for font " + run.stem);
             std::printf("baking %s (%zu glyphs, %d iterations)\n", run.stem.c_str(),
@@ -73,17 +80,19 @@ int cmd_eval(int argc, char** argv) {
         runs.push_back(std::move(run));
     }
 
+    if (settings.infer_size == 0) settings.infer_size = static_cast<int>(runs[0].pack.texture_size);
     EvalReport report = evaluate(rt, runs, settings);
-    std::printf(
-        "batch-fused inference: %zu models, %llu band texels of %llu, %.3f s (%zu launches)\n",
-        report.glyphs.size(), static_cast<unsigned long long>(report.inference.band_texels),
-        static_cast<unsigned long long>(report.inference.total_texels), report.inference.seconds,
-        report.inference.launches);
+    std::printf("batch-fused inference at %dx%d: %zu models, %llu band texels of %llu, %.3f s (%zu "
+                "launches)\n",
+                settings.infer_size, settings.infer_size, report.glyphs.size(),
+                static_cast<unsigned long long>(report.inference.band_texels),
+                static_cast<unsigned long long>(report.inference.total_texels),
+                report.inference.seconds, report.inference.launches);
 
     namespace fs = std::filesystem;
     write_glyph_images(out_dir, report, settings);
     std::string json = metrics_json(rt.info().name, settings, runs, report);
-    write_file_atomically((fs::path(out_dir) / "metrics.json").string(), json.data(), json.size());
+    metrics_file.commit(json.data(), json.size());
     std::printf("\n%s", table1_markdown(report.summary).c_str());
     const QualityScores& g = report.summary.reference_gap;
     std::printf(

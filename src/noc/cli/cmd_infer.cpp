@@ -4,6 +4,7 @@
 #include "noc/font/font_face.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pipeline/infer.hpp"
+#include "noc/runtime/atomic_file.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -15,13 +16,14 @@ int cmd_infer(int argc, char** argv) {
     if (args.positional().size() != 1) Args::fail("noc infer: give one FILE.nocpack");
     if (!args.has("--out")) Args::fail("noc infer: --out DIR is required");
     int size = static_cast<int>(args.get_int("--size", 0, 1, 4096));
-    NocPack p = read_nocpack(args.positional()[0]);
+    // DIR/<the pack file's stem>: named by the command line, never by what the pack says.
+    const std::string& pack_path = args.positional()[0];
+    std::filesystem::path dir =
+        std::filesystem::path(args.get("--out")) / std::filesystem::path(pack_path).stem();
+    NocPack p = read_nocpack(pack_path);
+    check_output_folder(dir.string());
     Runtime rt(args.get("--device"));
     InferredTextures tex = infer(rt, p, size);
-    std::filesystem::path dir = std::filesystem::path(args.get("--out")) / p.font_name;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw Error(ErrorKind::Io, dir.string() + ": cannot create directory: " + ec.message());
     const int S = tex.size;
     for (std::size_t g = 0; g < p.glyphs.size(); ++g) {
         std::string base = (dir / codepoint_label(p.glyphs[g].codepoint)).string();

@@ -35,11 +35,14 @@ int cmd_render(int argc, char** argv) {
     std::vector<NocPack> packs = read_packs(args.positional());
     std::string font = args.has("--font") ? args.get("--font")
                                           : find_font(args.positional()[0], packs[0].font_name);
+    std::vector<std::string> inputs = args.positional();
+    inputs.push_back(font);
+    PendingOutput image_file(out, inputs);
     Runtime rt(args.get("--device"));
     options.backend = parse_pool_backend(args.get("--backend"), rt.info());
     TextRenderer renderer(rt, std::move(packs), font, options);
     Rgba8Image image = renderer.render(args.get("--text"), style, frame);
-    write_png(out, image);
+    write_png(image_file, image);
     const TextRenderTimings& t = renderer.timings();
     std::printf("device: %s\n%zu glyphs, %dx%d -> %s (inference %.1f ms, frame %.1f ms)\n",
                 rt.info().name.c_str(), renderer.glyphs().glyphs.size(), image.width, image.height,

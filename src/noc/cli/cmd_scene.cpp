@@ -31,6 +31,7 @@ int cmd_scene(int argc, char** argv) {
     s.height = static_cast<int>(args.get_int("--height", 1080, 1, 16384));
     s.rotate = !args.flag("--no-rotation");
     int frames = static_cast<int>(args.get_int("--frames", 1, 1, 100000));
+    PendingOutput image_file(out, paths);
     std::vector<NocPack> packs = read_packs(paths);
     std::vector<const NocPack*> ptrs;
     for (const NocPack& p : packs)
@@ -51,7 +52,7 @@ int cmd_scene(int argc, char** argv) {
     RasterTimings t;
     for (int f = 0; f < frames; ++f)
         t = raster.render(textures.pool(), 0.5f, static_cast<float>(packs[0].spread));
-    write_png(out, Rgba8Image{sc.width, sc.height, raster.read_frame()});
+    write_png(image_file, Rgba8Image{sc.width, sc.height, raster.read_frame()});
     std::printf("device: %s\n%u instances of %zu glyphs, %dx%d -> %s\nwarm-up (BFI) %.1f ms; last "
                 "frame %.1f ms (binning %.1f ms, shading %.1f ms)\n",
                 rt.info().name.c_str(), s.instances, glyphs.size(), sc.width, sc.height,

@@ -7,6 +7,7 @@
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/render/render_path.hpp"
+#include "noc/runtime/atomic_file.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
 
 #include <chrono>
@@ -35,11 +36,18 @@ int cmd_sdf(int argc, char** argv) {
     std::vector<FontJob> jobs;
     for (const std::string& path : args.positional()) {
         FontFace font(path, face);
+        for (const FontJob& other : jobs)
+            if (other.stem == font.stem())
+                Args::fail("noc sdf: two fonts named " + font.stem() +
+                           " would write the same folder; give them different file names");
         FontJob job{font.stem(), {}};
         for (char32_t c : chars)
             job.glyphs.push_back(prepare_glyph(font, c, size));
         jobs.push_back(std::move(job));
     }
+
+    for (const FontJob& job : jobs)
+        check_output_folder((std::filesystem::path(out_dir) / job.stem).string());
 
     Runtime rt(args.get("--device"));
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());

@@ -1,11 +1,13 @@
 // The `noc` command line: dispatches the subcommand and turns every library error into one
 // clear message on stderr and a non-zero exit.
 #include "noc/cli/commands.hpp"
+#include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 
 namespace noc::cli {
@@ -46,6 +48,7 @@ int run(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     std::string cmd = argv[1];
+    install_temporary_cleanup(); // an interrupted command leaves no temporary behind
     try {
         if (cmd == "devices") return cmd_devices(argc, argv);
         if (cmd == "sdf") return cmd_sdf(argc, argv);
@@ -61,6 +64,9 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "noc %s: error (%s): %s\n", cmd.c_str(),
                      noc::error_kind_name(e.kind()), e.what());
         return e.kind() == noc::ErrorKind::InvalidArgument ? 2 : 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "noc %s: error: out of memory\n", cmd.c_str());
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "noc %s: error: %s\n", cmd.c_str(), e.what());
         return 1;

@@ -94,6 +94,15 @@ std::vector<EvalGlyph> match_glyphs(const std::vector<EvalFont>& fonts) {
         for (std::size_t g = 0; g < fonts[f].glyphs.size(); ++g) {
             const PreparedGlyph& glyph = fonts[f].glyphs[g];
             char32_t c = glyph.outline.codepoint;
+            if (glyph.fit.size != static_cast<int>(pk.texture_size) ||
+                glyph.fit.margin != pk.margin)
+                throw Error(ErrorKind::InvalidArgument,
+                            "evaluation: the pack of " + fonts[f].stem + " has " +
+                                std::to_string(pk.texture_size) + "x" +
+                                std::to_string(pk.texture_size) + " textures with a margin of " +
+                                std::to_string(pk.margin) + ", the glyphs are fitted to " +
+                                std::to_string(glyph.fit.size) + " and " +
+                                std::to_string(glyph.fit.margin));
             std::uint32_t m = 0;
             while (m < pk.glyphs.size() && pk.glyphs[m].codepoint != c)
                 ++m;

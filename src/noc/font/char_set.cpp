@@ -49,7 +49,7 @@ std::vector<char32_t> parse_char_set(const std::string& spec) {
             if (b - a > 0x10000)
                 throw Error(ErrorKind::InvalidArgument, "--chars: range of more than 65536 chars");
             for (char32_t c = a; c <= b; ++c)
-                add(c);
+                if (c < 0xD800 || c > 0xDFFF) add(c); // a range may span the surrogates
             i += 2;
             continue;
         }

@@ -17,11 +17,27 @@ namespace noc {
 
 namespace {
 
-std::string ft_error(FT_Error e) {
-    const char* s = FT_Error_String(e);
+// FreeType's own error messages (its error list expanded into a table: FT_Error_String is
+// empty unless FreeType was built with error strings, which Debian's is not).
+#undef FTERRORS_H_
+#define FT_ERRORDEF(e, v, s) {v, s},
+#define FT_ERROR_START_LIST {
+#define FT_ERROR_END_LIST                                                                          \
+    { 0, nullptr }                                                                                 \
+    }                                                                                              \
+    ;
+const struct {
+    int code;
+    const char* message;
+} kFreeTypeErrors[] =
+#include FT_ERRORS_H
+
+    std::string ft_error(FT_Error e) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "FreeType error 0x%02X", static_cast<unsigned>(e));
-    return s ? std::string(s) + " (" + buf + ")" : std::string(buf);
+    for (const auto& entry : kFreeTypeErrors)
+        if (entry.message && entry.code == e) return std::string(entry.message) + " (" + buf + ")";
+    return buf;
 }
 
 Vec2 vec(const FT_Vector& v) {
@@ -115,6 +131,7 @@ struct FontFace::Impl {
     FT_Face face = nullptr;
     std::string path;
     int index = 0;
+    std::vector<std::uint8_t> bytes; // the font's bytes when opened from memory (kept alive)
     ~Impl() {
         if (face) FT_Done_Face(face);
         if (lib) FT_Done_FreeType(lib);
@@ -137,25 +154,45 @@ struct FontFace::Impl {
 };
 
 FontFace::FontFace(const std::string& path, int face_index) : impl_(std::make_unique<Impl>()) {
-    impl_->path = path;
-    impl_->index = face_index;
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
         throw Error(ErrorKind::FileNotFound, path + ": font file not found");
     if (std::filesystem::is_directory(path, ec))
         throw Error(ErrorKind::NotAFont, path + ": is a directory, not a font file");
+    if (!std::filesystem::is_regular_file(path, ec)) // a FIFO or device would block or stream
+        throw Error(ErrorKind::NotAFont, path + ": is not a regular file");
     {
         std::ifstream probe(path, std::ios::binary);
         if (!probe) throw Error(ErrorKind::FileNotFound, path + ": cannot open font file");
     }
+    open(path, face_index);
+}
+
+FontFace::FontFace(std::vector<std::uint8_t> bytes, const std::string& label, int face_index)
+    : impl_(std::make_unique<Impl>()) {
+    if (bytes.empty()) throw Error(ErrorKind::NotAFont, label + ": no font data (0 bytes)");
+    impl_->bytes = std::move(bytes);
+    open(label, face_index);
+}
+
+void FontFace::open(const std::string& label, int face_index) {
+    impl_->path = label;
+    impl_->index = face_index;
+    const std::string& path = label;
     FT_Error e = FT_Init_FreeType(&impl_->lib);
     if (e) throw Error(ErrorKind::FontData, "cannot initialise FreeType: " + ft_error(e));
     if (face_index < 0)
         throw Error(ErrorKind::FaceIndex,
                     path + ": face index " + std::to_string(face_index) + " is negative");
+    auto new_face = [&](FT_Long index, FT_Face* face) {
+        if (!impl_->bytes.empty())
+            return FT_New_Memory_Face(impl_->lib, impl_->bytes.data(),
+                                      static_cast<FT_Long>(impl_->bytes.size()), index, face);
+        return FT_New_Face(impl_->lib, path.c_str(), index, face);
+    };
     // Index -1 only asks how many faces the file holds.
     FT_Face probe_face = nullptr;
-    e = FT_New_Face(impl_->lib, path.c_str(), -1, &probe_face);
+    e = new_face(-1, &probe_face);
     if (e) {
         if (e == FT_Err_Unknown_File_Format || e == FT_Err_Invalid_File_Format)
             throw Error(ErrorKind::NotAFont,
@@ -169,7 +206,7 @@ FontFace::FontFace(const std::string& path, int face_index) : impl_(std::make_un
                                               " is out of range (the file has " +
                                               std::to_string(faces) + " face" +
                                               (faces == 1 ? "" : "s") + ")");
-    e = FT_New_Face(impl_->lib, path.c_str(), face_index, &impl_->face);
+    e = new_face(face_index, &impl_->face);
     if (e) throw Error(ErrorKind::NotAFont, path + ": cannot open face: " + ft_error(e));
     if (!FT_IS_SCALABLE(impl_->face))
         throw Error(ErrorKind::NotAFont, path + ": has no scalable outlines");

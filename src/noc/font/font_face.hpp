@@ -34,6 +34,8 @@ class FontFace {
   public:
     // Throws FileNotFound, NotAFont or FaceIndex.
     explicit FontFace(const std::string& path, int face_index = 0);
+    // A font held in memory (embedded, fuzzed); `label` names it in errors.
+    FontFace(std::vector<std::uint8_t> bytes, const std::string& label, int face_index = 0);
     ~FontFace();
     FontFace(FontFace&&) noexcept;
     FontFace& operator=(FontFace&&) noexcept;
@@ -63,6 +65,7 @@ class FontFace {
                                                       const GlyphFit& fit, int pixels) const;
 
   private:
+    void open(const std::string& label, int face_index);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

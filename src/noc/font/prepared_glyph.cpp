@@ -1,5 +1,7 @@
 #include "noc/font/prepared_glyph.hpp"
 
+#include "noc/runtime/errors.hpp"
+
 namespace noc {
 
 PreparedGlyph prepare_glyph(GlyphOutline outline, int size, double margin) {
@@ -14,7 +16,15 @@ PreparedGlyph prepare_glyph(GlyphOutline outline, int size, double margin) {
 }
 
 PreparedGlyph prepare_glyph(const FontFace& font, char32_t codepoint, int size, double margin) {
-    return prepare_glyph(font.load_char(codepoint), size, margin);
+    GlyphOutline outline = font.load_char(codepoint);
+    std::uint32_t index = outline.glyph_index;
+    try {
+        return prepare_glyph(std::move(outline), size, margin);
+    } catch (const Error& e) {
+        // Name the glyph: the geometry stage does not know where its shape came from.
+        throw Error(e.kind(), font.path() + ": glyph " + std::to_string(index) + " (" +
+                                  codepoint_label(codepoint) + "): " + e.what());
+    }
 }
 
 } // namespace noc

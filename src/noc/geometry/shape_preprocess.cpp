@@ -3,8 +3,13 @@
 #include "noc/geometry/segment_math.hpp"
 #include "noc/geometry/winding.hpp"
 
+#include "noc/runtime/errors.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
 #include <utility>
 
 namespace noc {
@@ -171,9 +176,66 @@ PreparedSegment to_prepared(const Segment& s) {
 
 } // namespace
 
+namespace {
+
+[[noreturn]] void too_complex(const std::string& what, std::size_t count, std::size_t limit) {
+    throw Error(ErrorKind::FontData, "glyph too complex: " + std::to_string(count) + " " + what +
+                                         " (the limit is " + std::to_string(limit) + ")");
+}
+
+// Winding numbers of many points against one prepared shape: pieces bucketed into horizontal
+// bands by their y-range, so a ray tests only the pieces of its band. The sum is the one
+// winding_number() computes (a piece whose [low, high) holds y is in y's band).
+class BandedWinding {
+  public:
+    explicit BandedWinding(const PreparedShape& shape) : shape_(&shape) {
+        const std::vector<PreparedSegment>& s = shape.segments;
+        y0_ = std::numeric_limits<double>::infinity();
+        double y1 = -y0_;
+        for (const PreparedSegment& p : s) {
+            y0_ = std::min({y0_, p.p0.y, p.p2.y});
+            y1 = std::max({y1, p.p0.y, p.p2.y});
+        }
+        bands_ = std::clamp<std::size_t>(s.size() / 4, 1, 4096);
+        height_ = (y1 - y0_) / double(bands_);
+        members_.resize(bands_);
+        for (std::uint32_t i = 0; i < s.size(); ++i) {
+            double lo = std::min(s[i].p0.y, s[i].p2.y), hi = std::max(s[i].p0.y, s[i].p2.y);
+            if (lo == hi) continue; // horizontal: never crossed by a horizontal ray
+            for (std::size_t b = band(lo); b <= band(hi); ++b)
+                members_[b].push_back(i);
+        }
+    }
+    int winding(Vec2 p) const {
+        int w = 0;
+        for (std::uint32_t i : members_[band(p.y)]) {
+            double x;
+            int dir;
+            if (ray_crossing(shape_->segments[i], p.y, x, dir) && x > p.x) w += dir;
+        }
+        return w;
+    }
+
+  private:
+    std::size_t band(double y) const {
+        if (!(height_ > 0)) return 0;
+        double b = std::floor((y - y0_) / height_);
+        return static_cast<std::size_t>(std::clamp(b, 0.0, double(bands_ - 1)));
+    }
+    const PreparedShape* shape_;
+    double y0_ = 0, height_ = 0;
+    std::size_t bands_ = 1;
+    std::vector<std::vector<std::uint32_t>> members_;
+};
+
+} // namespace
+
 PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
     PreparedShape out;
     out.fill_rule = shape.fill_rule;
+    const std::size_t segments = shape.segment_count();
+    if (segments > options.max_segments)
+        too_complex("outline segments", segments, options.max_segments);
 
     // 1. Lines and y-monotone quadratics.
     std::vector<Piece> pieces;
@@ -185,6 +247,8 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
             } else {
                 push_piece(pieces, s);
             }
+            if (pieces.size() > options.max_pieces)
+                too_complex("curve pieces", pieces.size(), options.max_pieces);
         }
     if (pieces.empty()) return out;
 
@@ -197,20 +261,33 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
     double size = std::max({all.width(), all.height(), 1e-300});
     double tol = 1e-10 * size;
 
-    // 2. Where pieces cross (or touch, or overlap), collect the parameters to split at.
+    // 2. Where pieces cross (or touch, or overlap), collect the parameters to split at. A sweep
+    // in y visits only the pairs whose boxes overlap in y; each pair is searched with the lower
+    // index first, as a full double loop would, so the cuts do not depend on the sweep.
     std::vector<std::vector<double>> cuts(pieces.size());
     std::vector<Bounds> hulls(pieces.size());
     for (std::size_t i = 0; i < pieces.size(); ++i)
         hulls[i] = hull(pieces[i].seg);
-    for (std::size_t i = 0; i < pieces.size(); ++i)
-        for (std::size_t j = i + 1; j < pieces.size(); ++j) {
+    std::vector<std::size_t> by_y(pieces.size());
+    for (std::size_t i = 0; i < by_y.size(); ++i)
+        by_y[i] = i;
+    std::sort(by_y.begin(), by_y.end(), [&](std::size_t a, std::size_t b) {
+        return hulls[a].y0 < hulls[b].y0 || (hulls[a].y0 == hulls[b].y0 && a < b);
+    });
+    std::size_t crossings = 0;
+    for (std::size_t k = 0; k < by_y.size(); ++k)
+        for (std::size_t l = k + 1; l < by_y.size() && hulls[by_y[l]].y0 <= hulls[by_y[k]].y1 + tol;
+             ++l) {
+            std::size_t i = std::min(by_y[k], by_y[l]), j = std::max(by_y[k], by_y[l]);
             if (!overlaps(hulls[i], hulls[j], tol)) continue;
             Search search{&pieces[i].seg, &pieces[j].seg, tol, 0, {}};
             search.run(0, 1, 0, 1, 0);
             for (const Hit& h : search.hits) {
-                if (h.ta > kParamEps && h.ta < 1 - kParamEps) cuts[i].push_back(h.ta);
-                if (h.tb > kParamEps && h.tb < 1 - kParamEps) cuts[j].push_back(h.tb);
+                if (h.ta > kParamEps && h.ta < 1 - kParamEps) cuts[i].push_back(h.ta), ++crossings;
+                if (h.tb > kParamEps && h.tb < 1 - kParamEps) cuts[j].push_back(h.tb), ++crossings;
             }
+            if (crossings > options.max_crossings)
+                too_complex("split points where contours cross", crossings, options.max_crossings);
         }
 
     // 3. Split.
@@ -232,11 +309,12 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
 
     // 4. A piece is on the filled region's boundary when the fill differs on its two sides.
     double eps = 1e-7 * size;
+    BandedWinding winding(out);
     for (std::size_t i = 0; i < split.size(); ++i) {
         Vec2 m = segment_point(split[i], 0.5);
         Vec2 n = normal_at(split[i], 0.5);
-        int wl = winding_number(out, m + eps * n);
-        int wr = winding_number(out, m - eps * n);
+        int wl = winding.winding(m + eps * n);
+        int wr = winding.winding(m - eps * n);
         out.segments[i].visible = is_filled(wl, out.fill_rule) != is_filled(wr, out.fill_rule);
     }
     return out;

@@ -6,6 +6,8 @@
 // winding number is taken over all pieces, which still form the original closed contours.
 #include "noc/geometry/prepared_shape.hpp"
 
+#include <cstddef>
+
 namespace noc {
 
 struct PrepareOptions {
@@ -13,6 +15,12 @@ struct PrepareOptions {
     // The default suits shapes in texels of a 64×64 grid (1e-4 texel ≈ 1.6e-6 em at the
     // default fit); pass a tolerance in the units of the shape you prepare.
     double cubic_tolerance = 1e-4;
+    // Bounds on the work one glyph may ask for (docs/design.md, "Glyph space"): outline
+    // segments, curve pieces after cubic conversion and y-monotone splits, and split points
+    // where contours cross. Past one, prepare_shape throws FontData "glyph too complex".
+    std::size_t max_segments = 20000;
+    std::size_t max_pieces = 100000;
+    std::size_t max_crossings = 50000;
 };
 
 PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {});

@@ -20,35 +20,41 @@ void check(const std::string& path, int width, int height, int channels) {
                                           std::to_string(channels));
 }
 
-void write(const std::string& path, const char* format, OIIO::TypeDesc type, const void* data,
+// Encodes into the output's temporary, then moves it into place.
+void write(PendingOutput& target, const char* format, OIIO::TypeDesc type, const void* data,
            OIIO::TypeDesc data_type, int width, int height, int channels) {
+    const std::string& path = target.path();
     check(path, width, height, channels);
-    std::string tmp = temporary_path_beside(path);
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out) throw Error(ErrorKind::Image, path + ": no OpenImageIO writer for " + format);
-    OIIO::ImageSpec spec(width, height, channels, type);
-    if (std::string(format) == "openexr") spec.attribute("compression", "zip");
-    if (!out->open(tmp, spec))
-        throw Error(ErrorKind::Image, path + ": cannot create: " + out->geterror());
-    bool ok = out->write_image(data_type, data);
-    std::string err = ok ? "" : out->geterror();
-    if (!out->close() && ok) {
-        ok = false;
-        err = out->geterror();
-    }
-    std::error_code ec;
-    if (!ok) {
-        std::filesystem::remove(tmp, ec);
-        throw Error(ErrorKind::Image, path + ": write failed: " + err);
-    }
-    move_into_place(tmp, path, ErrorKind::Image);
+    target.commit_with(
+        [&](const std::string& tmp) {
+            auto out = OIIO::ImageOutput::create(format);
+            if (!out) throw Error(ErrorKind::Image, path + ": no OpenImageIO writer for " + format);
+            OIIO::ImageSpec spec(width, height, channels, type);
+            if (std::string(format) == "openexr") spec.attribute("compression", "zip");
+            if (!out->open(tmp, spec))
+                throw Error(ErrorKind::Image, path + ": cannot create: " + out->geterror());
+            bool ok = out->write_image(data_type, data);
+            std::string err = ok ? "" : out->geterror();
+            if (!out->close() && ok) {
+                ok = false;
+                err = out->geterror();
+            }
+            if (!ok) throw Error(ErrorKind::Image, path + ": write failed: " + err);
+        },
+        ErrorKind::Image);
 }
 
 } // namespace
 
 void write_png(const std::string& path, const float* pixels, int width, int height, int channels,
                PngDepth depth) {
-    check(path, width, height, channels);
+    PendingOutput out(path);
+    write_png(out, pixels, width, height, channels, depth);
+}
+
+void write_png(PendingOutput& path, const float* pixels, int width, int height, int channels,
+               PngDepth depth) {
+    check(path.path(), width, height, channels);
     // Quantise here (round to nearest) so the file's meaning does not depend on OIIO's rule.
     std::size_t n = static_cast<std::size_t>(width) * height * channels;
     auto q = [&](float v, float max) {
@@ -71,13 +77,25 @@ void write_png(const std::string& path, const float* pixels, int width, int heig
 }
 
 void write_png(const std::string& path, const Rgba8Image& image) {
-    check(path, image.width, image.height, 4);
+    PendingOutput out(path);
+    write_png(out, image);
+}
+
+void write_png(PendingOutput& path, const Rgba8Image& image) {
+    check(path.path(), image.width, image.height, 4);
     if (image.pixels.size() != std::size_t(image.width) * image.height)
-        throw Error(ErrorKind::Image, path + ": the image holds " +
+        throw Error(ErrorKind::Image, path.path() + ": the image holds " +
                                           std::to_string(image.pixels.size()) + " pixels, not " +
                                           std::to_string(image.width) + "x" +
                                           std::to_string(image.height));
-    // Bytes R, G, B, A in memory order whatever the host's endianness.
+    // Bytes R, G, B, A in memory order: the packed pixels as they are on a little-endian host,
+    // a copy elsewhere.
+    const std::uint32_t probe = 1;
+    if (*reinterpret_cast<const std::uint8_t*>(&probe) == 1) {
+        write(path, "png", OIIO::TypeDesc::UINT8, image.pixels.data(), OIIO::TypeDesc::UINT8,
+              image.width, image.height, 4);
+        return;
+    }
     std::vector<std::uint8_t> bytes(image.pixels.size() * 4);
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
         for (int c = 0; c < 4; ++c)
@@ -87,7 +105,8 @@ void write_png(const std::string& path, const Rgba8Image& image) {
 }
 
 void write_exr(const std::string& path, const float* pixels, int width, int height, int channels) {
-    write(path, "openexr", OIIO::TypeDesc::FLOAT, pixels, OIIO::TypeDesc::FLOAT, width, height,
+    PendingOutput out(path);
+    write(out, "openexr", OIIO::TypeDesc::FLOAT, pixels, OIIO::TypeDesc::FLOAT, width, height,
           channels);
 }
 

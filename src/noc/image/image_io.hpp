@@ -2,6 +2,8 @@
 // Image files through OpenImageIO: PNG (8- and 16-bit) and OpenEXR (float). Pixels are
 // floats in [0, 1] (PNG) or any float (EXR), row-major, top row first, channels interleaved.
 // Writes are atomic: a temporary file in the same directory, then a rename.
+#include "noc/runtime/atomic_file.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,6 +28,10 @@ void write_png(const std::string& path, const float* pixels, int width, int heig
                PngDepth depth = PngDepth::Bits16);
 // 8-bit RGBA PNG straight from packed pixels (no float copy).
 void write_png(const std::string& path, const Rgba8Image& image);
+// The same into an output reserved before the work that made the pixels.
+void write_png(PendingOutput& out, const float* pixels, int width, int height, int channels,
+               PngDepth depth = PngDepth::Bits16);
+void write_png(PendingOutput& out, const Rgba8Image& image);
 void write_exr(const std::string& path, const float* pixels, int width, int height, int channels);
 // Reads any format OIIO knows, converted to float.
 ImageData read_image(const std::string& path);

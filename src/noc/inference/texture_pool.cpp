@@ -54,30 +54,36 @@ TexturePool::TexturePool(Runtime& rt, int size, PoolBackend backend, std::uint32
 }
 
 std::size_t TexturePool::bytes() const {
-    return pages() * std::size_t(slots_per_page_) * size_ * size_ * 4;
+    std::size_t slots = 0;
+    for (std::uint32_t c : capacity_)
+        slots += c;
+    return slots * size_ * size_ * 4;
 }
 
-void TexturePool::add_page() {
+void TexturePool::add_page(std::uint32_t slots) {
     std::string what = "texture pool page " + std::to_string(pages()) + " (" +
-                       std::to_string(slots_per_page_) + " slots of " + std::to_string(size_) +
-                       "^2)";
+                       std::to_string(slots) + " slots of " + std::to_string(size_) + "^2)";
     if (backend_ == PoolBackend::Image)
-        images_.push_back(device_image2d_array(*runtime_, kTexelFormat, slots_per_page_, size_,
-                                               size_, what, Access::ReadWrite));
+        images_.push_back(device_image2d_array(*runtime_, kTexelFormat, slots, size_, size_, what,
+                                               Access::ReadWrite));
     else
-        buffers_.push_back(
-            device_buffer(*runtime_, std::size_t(slots_per_page_) * size_ * size_ * 4, what));
+        buffers_.push_back(device_buffer(*runtime_, std::size_t(slots) * size_ * size_ * 4, what));
+    capacity_.push_back(slots);
+    used_in_last_ = 0;
 }
 
 std::vector<PoolSlot> TexturePool::allocate(std::uint32_t count) {
     std::vector<PoolSlot> out;
     out.reserve(count);
-    for (std::uint32_t i = 0; i < count; ++i, ++used_) {
-        PoolSlot s{static_cast<std::uint32_t>(used_ / slots_per_page_),
-                   static_cast<std::uint32_t>(used_ % slots_per_page_)};
-        while (s.page >= pages())
-            add_page();
-        out.push_back(s);
+    for (std::uint32_t left = count; left > 0;) {
+        if (capacity_.empty() || used_in_last_ == capacity_.back())
+            add_page(std::min(left, slots_per_page_));
+        std::uint32_t page = static_cast<std::uint32_t>(capacity_.size() - 1);
+        std::uint32_t take = std::min(left, capacity_.back() - used_in_last_);
+        for (std::uint32_t k = 0; k < take; ++k)
+            out.push_back({page, used_in_last_ + k});
+        used_in_last_ += take;
+        left -= take;
     }
     return out;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The texture pool (docs/design.md, "Texture pool"): pages of S×S single-channel float
-// textures, allocated as needed and reused; each glyph owns a (page, slot). Two backends
+// textures, each allocated when slots are asked for and no larger than what was asked (up to
+// slots_per_page); each glyph owns a (page, slot). Two backends
 // behind one interface:
 //  - Image:  each page is an image2d_array_t (CL_R, CL_FLOAT), slot = layer, sampled by the
 //            hardware (the default where runtime/launch_params.hpp says so: GPUs);
@@ -28,7 +29,7 @@ struct PoolSlot {
 class TexturePool {
   public:
     // slots_per_page 0: the device's image-array limit for images (≤ 2048), 2048 for buffers;
-    // always capped so a page fits the device's largest allocation.
+    // always capped so a page fits the device's largest allocation. Nothing is allocated here.
     TexturePool(Runtime& runtime, int size, PoolBackend backend, std::uint32_t slots_per_page = 0);
 
     int size() const { return size_; }
@@ -38,8 +39,12 @@ class TexturePool {
         return backend_ == PoolBackend::Image ? images_.size() : buffers_.size();
     }
     std::size_t bytes() const;
+    // Slots of page p (at most slots_per_page()).
+    std::uint32_t page_slots(std::size_t page) const { return capacity_.at(page); }
 
-    // Assigns the next `count` slots, adding pages as needed.
+    // Assigns the next `count` slots: the last page's free slots, then new pages, each as
+    // large as the slots still asked for (throws ErrorKind::OpenCL naming the page when the
+    // device cannot hold it).
     std::vector<PoolSlot> allocate(std::uint32_t count);
 
     const cl::Image2DArray& image_page(std::size_t page) const;
@@ -56,13 +61,14 @@ class TexturePool {
     void copy(PoolSlot from, TexturePool& target, PoolSlot to) const;
 
   private:
-    void add_page();
+    void add_page(std::uint32_t slots);
     std::string slot_name(PoolSlot s) const;
     Runtime* runtime_;
     int size_;
     PoolBackend backend_;
     std::uint32_t slots_per_page_;
-    std::uint64_t used_ = 0;
+    std::uint32_t used_in_last_ = 0;      // slots taken on the last page
+    std::vector<std::uint32_t> capacity_; // slots per page
     std::vector<cl::Image2DArray> images_;
     std::vector<cl::Buffer> buffers_;
 };

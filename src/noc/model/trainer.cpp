@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace noc {
 
@@ -107,6 +108,15 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                     l += losses[g * NOC_CHUNKS + c];
                 result.last_loss[g] = l;
                 mean += l / G;
+                if (!std::isfinite(l)) {
+                    // Stop at once: every later step would only spread NaN through Adam.
+                    char key[16];
+                    std::snprintf(key, sizeof key, "U+%04X", static_cast<unsigned>(keys[g]));
+                    throw Error(ErrorKind::InvalidArgument,
+                                "training diverged at iteration " + std::to_string(t + 1) +
+                                    ": the loss of glyph " + key + " is " + std::to_string(l) +
+                                    " (lower the learning rate)");
+                }
             }
             if (progress) {
                 TrainProgress p;

@@ -37,6 +37,7 @@
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/text_checks.hpp"
 
 #include <zlib.h>
 
@@ -47,6 +48,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <new>
+#include <unistd.h>
 
 namespace noc {
 
@@ -127,6 +130,21 @@ void check_string(const Fail& fail, const char* what, std::uint64_t size) {
              std::to_string(kMaxString) + " allowed");
 }
 
+// Strings of a pack are printed and the font name is looked up as a file beside the pack:
+// plain text only, and the name one path component (or empty).
+void check_text(const Fail& fail, const char* what, const std::string& v) {
+    check_string(fail, what, v.size());
+    if (!is_plain_text(v))
+        fail(std::string(what) + " '" + printable(v) +
+             "' holds control characters or invalid UTF-8");
+}
+
+void check_font_name(const Fail& fail, const std::string& v) {
+    check_text(fail, "font name", v);
+    if (!v.empty() && !is_single_path_component(v))
+        fail("font name '" + printable(v) + "' is not a plain file name");
+}
+
 void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g) {
     std::string where = "glyph " + std::to_string(i) + ": ";
     if (g.codepoint > 0x10FFFF)
@@ -135,7 +153,11 @@ void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g) {
                              g.bearing_x, g.bearing_y,    g.width,        g.height};
     for (double v : values)
         if (!std::isfinite(v)) fail(where + "non-finite fit or metric");
-    if (!(g.fit_scale > 0)) fail(where + "fit scale must be > 0");
+    // Bounded far beyond any real font (2^16 units per em, a 4096-texel grid), so arithmetic on
+    // them stays finite and converts to integers safely downstream.
+    if (!(g.fit_scale >= 1e-9 && g.fit_scale <= 1e9)) fail(where + "fit scale out of range");
+    for (double v : values)
+        if (std::fabs(v) > 1e9) fail(where + "fit or metric beyond 1e9");
 }
 
 void check_training(const Fail& fail, const TrainSettings& t) {
@@ -243,22 +265,56 @@ std::string hex(std::uint64_t v) {
     return buf;
 }
 
+// The 64-byte header of a file of `size` bytes: magic, version, sizes and checksum. Checked
+// before anything else, so a file that is no pack is refused after reading 64 bytes.
+void check_header(const Fail& fail, const std::uint8_t* h, std::uint64_t size) {
+    if (std::memcmp(h, kMagic, 8) != 0) fail("not a .nocpack file (bad magic)");
+    std::uint32_t version = load_u32(h + 8);
+    if (version < kOldestVersion || version > kVersion)
+        fail("format version " + std::to_string(version) + ", this noc reads versions " +
+             std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
+    if (load_u32(h + 12) != kHeaderSize)
+        fail("header size " + std::to_string(load_u32(h + 12)) + ", expected " +
+             std::to_string(kHeaderSize));
+    {
+        std::uint8_t copy[kHeaderSize];
+        std::memcpy(copy, h, kHeaderSize);
+        store_u32(copy + 28, 0);
+        if (crc(copy, kHeaderSize) != load_u32(h + 28)) fail("header checksum mismatch");
+    }
+    for (std::uint32_t i = 32; i < kHeaderSize; ++i)
+        if (h[i] != 0) fail("reserved header bytes are not zero");
+    std::uint64_t total = load_u64(h + 16);
+    if (total != size)
+        fail((total > size ? "truncated: header says " : "trailing bytes: header says ") +
+             std::to_string(total) + " bytes, file has " + std::to_string(size));
+    std::uint32_t sections = load_u32(h + 24);
+    if (sections != kSectionCount)
+        fail(std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
+}
+
 } // namespace
 
 void write_nocpack(const std::string& path, const NocPack& pack) {
+    PendingOutput out(path);
+    write_nocpack(out, pack);
+}
+
+void write_nocpack(PendingOutput& out, const NocPack& pack) {
+    const std::string& path = out.path();
     Fail fail{ErrorKind::InvalidArgument, path};
     // Refuse anything read_nocpack would reject, so every written file can be read back.
     check_config(fail, pack.config);
     check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em,
                   pack.glyphs.size());
-    check_string(fail, "font name", pack.font_name.size());
-    check_string(fail, "font family", pack.font_family.size());
+    check_font_name(fail, pack.font_name);
+    check_text(fail, "font family", pack.font_family);
     if (pack.notes.size() > kMaxSettings)
         fail(std::to_string(pack.notes.size()) + " notes, at most " + std::to_string(kMaxSettings) +
              " allowed");
     for (const auto& kv : pack.notes) {
-        check_string(fail, "note key", kv.first.size());
-        check_string(fail, "note value", kv.second.size());
+        check_text(fail, "note key", kv.first);
+        check_text(fail, "note value", kv.second);
     }
     if (pack.has_training) check_training(fail, pack.training);
     for (std::size_t i = 0; i < pack.glyphs.size(); ++i)
@@ -363,7 +419,7 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
         if (!payload[s].empty()) std::memcpy(h + offsets[s], payload[s].data(), payload[s].size());
     }
 
-    write_file_atomically(path, file.data(), file.size());
+    out.commit(file.data(), file.size());
 }
 
 NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std::string& path) {
@@ -381,29 +437,8 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
     } file{bytes_in, bytes};
     // Header.
     const std::uint8_t* h = file.data();
-    if (std::memcmp(h, kMagic, 8) != 0) fail("not a .nocpack file (bad magic)");
-    std::uint32_t version = load_u32(h + 8);
-    if (version < kOldestVersion || version > kVersion)
-        fail("format version " + std::to_string(version) + ", this noc reads versions " +
-             std::to_string(kOldestVersion) + " to " + std::to_string(kVersion));
-    if (load_u32(h + 12) != kHeaderSize)
-        fail("header size " + std::to_string(load_u32(h + 12)) + ", expected " +
-             std::to_string(kHeaderSize));
-    {
-        std::uint8_t copy[kHeaderSize];
-        std::memcpy(copy, h, kHeaderSize);
-        store_u32(copy + 28, 0);
-        if (crc(copy, kHeaderSize) != load_u32(h + 28)) fail("header checksum mismatch");
-    }
-    for (std::uint32_t i = 32; i < kHeaderSize; ++i)
-        if (h[i] != 0) fail("reserved header bytes are not zero");
-    std::uint64_t total = load_u64(h + 16);
-    if (total != size)
-        fail((total > size ? "truncated: header says " : "trailing bytes: header says ") +
-             std::to_string(total) + " bytes, file has " + std::to_string(size));
-    std::uint32_t sections = load_u32(h + 24);
-    if (sections != kSectionCount)
-        fail(std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
+    check_header(fail, h, size);
+    const std::uint32_t version = load_u32(h + 8);
     const std::uint64_t table_end = kHeaderSize + kSectionCount * kEntrySize;
     if (size < table_end) fail("truncated: file ends inside the section table");
 
@@ -462,14 +497,18 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
         count = r.u32();
         check_scalars(cf, pack.texture_size, pack.margin, pack.spread, pack.units_per_em, count);
         pack.font_name = r.str("font name");
+        check_font_name(cf, pack.font_name);
         pack.font_family = r.str("font family");
+        check_text(cf, "font family", pack.font_family);
         std::uint32_t n = r.u32();
         if (n > kMaxSettings)
             cf(std::to_string(n) + " notes, at most " + std::to_string(kMaxSettings) + " allowed");
         pack.notes.reserve(n);
         for (std::uint32_t i = 0; i < n; ++i) {
             std::string key = r.str("note key");
+            check_text(cf, "note key", key);
             std::string value = r.str("note value");
+            check_text(cf, "note value", value);
             pack.notes.emplace_back(std::move(key), std::move(value));
         }
         if (version >= 2) {
@@ -560,25 +599,36 @@ NocPack read_nocpack(const std::string& path) {
     if (!fs::exists(st)) throw Error(ErrorKind::FileNotFound, path + ": pack file not found");
     Fail fail{ErrorKind::PackFormat, path};
     if (fs::is_directory(st)) fail("is a directory, not a pack file");
+    if (!fs::is_regular_file(st)) fail("is not a regular file"); // a FIFO would block
     std::uint64_t size = fs::file_size(path, ec);
     if (ec) throw Error(ErrorKind::FileNotFound, path + ": cannot read: " + ec.message());
     if (size < kHeaderSize)
         fail("truncated: " + std::to_string(size) + " bytes, shorter than the " +
              std::to_string(kHeaderSize) + "-byte header");
-    if (size > std::numeric_limits<std::size_t>::max() / 2)
-        fail("file of " + std::to_string(size) + " bytes is too large");
-
-    // One read of the whole file; everything below works on this buffer.
-    std::vector<std::uint8_t> file(static_cast<std::size_t>(size));
-    {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open pack file");
-        in.read(reinterpret_cast<char*>(file.data()), static_cast<std::streamsize>(file.size()));
-        if (static_cast<std::uint64_t>(in.gcount()) != size)
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open pack file");
+    auto read_into = [&](std::uint8_t* dst, std::uint64_t n) {
+        in.read(reinterpret_cast<char*>(dst), static_cast<std::streamsize>(n));
+        if (static_cast<std::uint64_t>(in.gcount()) != n)
             throw Error(ErrorKind::Io, path + ": read " + std::to_string(in.gcount()) + " of " +
-                                           std::to_string(size) + " bytes");
+                                           std::to_string(n) + " bytes");
+    };
+    // The header first: a file that is no pack (or claims another size) costs 64 bytes.
+    std::uint8_t header[kHeaderSize];
+    read_into(header, kHeaderSize);
+    check_header(fail, header, size);
+    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page > 0 && size > std::uint64_t(pages) * std::uint64_t(page))
+        fail("a pack of " + std::to_string(size) + " bytes is larger than this machine's memory");
+    std::vector<std::uint8_t> file;
+    try {
+        file.resize(static_cast<std::size_t>(size));
+    } catch (const std::bad_alloc&) {
+        throw Error(ErrorKind::Io,
+                    path + ": out of memory allocating " + std::to_string(size) + " bytes");
     }
-
+    std::memcpy(file.data(), header, kHeaderSize);
+    read_into(file.data() + kHeaderSize, size - kHeaderSize);
     return parse_nocpack(file.data(), file.size(), path);
 }
 

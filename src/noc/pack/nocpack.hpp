@@ -2,6 +2,7 @@
 // The .nocpack file: one baked font. See nocpack.cpp for the byte layout.
 #include "noc/model/model_config.hpp"
 #include "noc/model/training_settings.hpp"
+#include "noc/runtime/atomic_file.hpp"
 
 #include <cstdint>
 #include <string>
@@ -41,6 +42,8 @@ struct NocPack {
 
 // Writes atomically: a temporary file in the same directory, then a rename. Throws noc::Error.
 void write_nocpack(const std::string& path, const NocPack& pack);
+// The same into an output reserved before the work that made the pack.
+void write_nocpack(PendingOutput& out, const NocPack& pack);
 // Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
 // and what is wrong.
 NocPack read_nocpack(const std::string& path);

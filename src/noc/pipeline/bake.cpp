@@ -31,12 +31,12 @@ PackGlyph pack_glyph(const PreparedGlyph& g) {
 
 } // namespace
 
-std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font,
-                                          const std::vector<char32_t>& chars) {
+std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,
+                                          int size, double margin) {
     std::vector<PreparedGlyph> glyphs;
     glyphs.reserve(chars.size());
     for (char32_t c : chars)
-        glyphs.push_back(prepare_glyph(font, c));
+        glyphs.push_back(prepare_glyph(font, c, size, margin));
     return glyphs;
 }
 

@@ -36,7 +36,9 @@ struct BakeResult {
 
 // The glyphs of `chars` prepared for training; throws MissingGlyph (naming the character)
 // before any work when the font lacks one.
-std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars);
+std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,
+                                          int size = kDefaultTextureSize,
+                                          double margin = kDefaultMargin);
 
 // Bakes the given glyphs (from `font`) or characters.
 BakeResult bake(Runtime& runtime, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 
 namespace noc {
 
@@ -77,10 +78,11 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
             throw Error(ErrorKind::InvalidArgument,
                         "rasterizer: a scene's textures must share one pool page");
         if (!(g.size > 0) || !std::isfinite(g.x) || !std::isfinite(g.y) ||
-            !std::isfinite(g.depth) || !std::isfinite(g.rotation) || g.size > 1e6f)
+            !std::isfinite(g.depth) || !std::isfinite(g.rotation) || g.size > 1e6f ||
+            std::fabs(g.x) > 1e7f || std::fabs(g.y) > 1e7f)
             throw Error(ErrorKind::InvalidArgument,
                         "rasterizer: instance " + std::to_string(i) +
-                            " has a non-finite or non-positive transform");
+                            " has a non-finite, non-positive or far out-of-frame transform");
         float c = std::cos(g.rotation), s = std::sin(g.rotation);
         g0[i] = {{g.x, g.y, 0.5f * g.size, g.depth}};
         g1[i] = {{c, s, 0, 0}};
@@ -93,6 +95,12 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
                                             std::min<double>(span, tiles_y_));
     }
     const std::uint32_t tiles = tiles_x_ * tiles_y_;
+    // The tile lists hold 32-bit offsets; 2^28 entries (1 GiB) is far past any real scene.
+    if (pairs > (std::uint64_t{1} << 28))
+        throw Error(ErrorKind::InvalidArgument,
+                    "rasterizer: the scene's " + std::to_string(instances_) + " instances cover " +
+                        std::to_string(pairs) +
+                        " screen tiles in all, more than 2^28: use fewer or smaller instances");
     Runtime& rt = *runtime_;
     const std::string what = "a scene of " + std::to_string(instances_) + " instances";
     geo0_ = upload(rt, g0, what);
@@ -174,7 +182,14 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
 }
 
 std::vector<std::uint32_t> Rasterizer::read_frame() {
-    std::vector<std::uint32_t> out(std::size_t(width_) * height_);
+    std::vector<std::uint32_t> out;
+    try {
+        out.resize(std::size_t(width_) * height_);
+    } catch (const std::bad_alloc&) {
+        throw Error(ErrorKind::InvalidArgument, "out of memory allocating a " +
+                                                    std::to_string(width_) + "x" +
+                                                    std::to_string(height_) + " frame");
+    }
     if (frame_backend_ == FrameBackend::Image)
         read_image_layer(*runtime_, frame_image_, 0, width_, height_, out.data(), "the frame");
     else

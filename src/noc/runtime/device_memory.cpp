@@ -1,5 +1,6 @@
 #include "noc/runtime/device_memory.hpp"
 
+#include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
 
 namespace noc {
@@ -31,7 +32,18 @@ cl::array<cl::size_type, 3> region(std::size_t w, std::size_t h) {
 
 } // namespace
 
+// OpenCL implementations may abort rather than fail on an impossible request (PoCL asserts
+// under an address-space limit), so requests past the device's limits are refused first.
+void check_allocation(Runtime& rt, std::size_t bytes, const std::string& what) {
+    const DeviceInfo& d = rt.info();
+    if (bytes > d.max_alloc || bytes > d.global_mem)
+        throw Error(ErrorKind::OpenCL, "out of device memory allocating " + what + ": " +
+                                           mib(bytes) + " exceed the largest allocation of " +
+                                           d.name + " (" + mib(d.max_alloc) + ")");
+}
+
 cl::Buffer device_buffer(Runtime& rt, std::size_t bytes, const std::string& what, Access a) {
+    check_allocation(rt, bytes, what);
     try {
         return cl::Buffer(rt.context(), flags(a), bytes > 0 ? bytes : 1);
     } catch (const cl::Error& e) {
@@ -42,6 +54,7 @@ cl::Buffer device_buffer(Runtime& rt, std::size_t bytes, const std::string& what
 cl::Buffer upload_bytes(Runtime& rt, const void* data, std::size_t bytes, const std::string& what,
                         Access a) {
     if (bytes == 0) return device_buffer(rt, 1, what, a);
+    check_allocation(rt, bytes, what);
     try {
         return cl::Buffer(rt.context(), flags(a) | CL_MEM_COPY_HOST_PTR, bytes,
                           const_cast<void*>(data));
@@ -95,6 +108,7 @@ void finish(Runtime& rt, const std::string& what) {
 
 cl::Image2D device_image2d(Runtime& rt, const cl::ImageFormat& format, std::size_t w, std::size_t h,
                            const std::string& what, Access a, const void* host) {
+    check_allocation(rt, w * h * 16, what); // at most 16 bytes a pixel
     try {
         return cl::Image2D(rt.context(), flags(a) | (host ? CL_MEM_COPY_HOST_PTR : 0), format, w, h,
                            0, const_cast<void*>(host));
@@ -107,6 +121,7 @@ cl::Image2D device_image2d(Runtime& rt, const cl::ImageFormat& format, std::size
 cl::Image2DArray device_image2d_array(Runtime& rt, const cl::ImageFormat& format,
                                       std::size_t layers, std::size_t w, std::size_t h,
                                       const std::string& what, Access a, const void* host) {
+    check_allocation(rt, layers * w * h * 4, what); // CL_R / CL_FLOAT pages
     try {
         return cl::Image2DArray(rt.context(), flags(a) | (host ? CL_MEM_COPY_HOST_PTR : 0), format,
                                 layers, w, h, 0, 0, const_cast<void*>(host));

@@ -1,10 +1,13 @@
 #include "noc/text/text_layout.hpp"
 
+#include "noc/font/char_set.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/text_checks.hpp"
 
 #include <hb.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -48,13 +51,24 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
     if (!std::filesystem::exists(font_path, ec))
         throw Error(ErrorKind::FileNotFound,
                     font_path + ": font file not found (needed for shaping)");
+    if (!std::filesystem::is_regular_file(font_path, ec))
+        throw Error(ErrorKind::NotAFont, font_path + ": is not a regular file");
     if (!(style.size_px > 0) || style.size_px > 100000)
         throw Error(ErrorKind::InvalidArgument, "text: size out of range");
     if (utf8.size() > (1u << 20)) throw Error(ErrorKind::InvalidArgument, "text: more than 1 MiB");
+    try {
+        decode_utf8(utf8); // HarfBuzz would shape invalid bytes as U+FFFD
+    } catch (const Error& e) {
+        throw Error(ErrorKind::InvalidArgument, std::string("text: ") + e.what());
+    }
     Blob blob(hb_blob_create_from_file_or_fail(font_path.c_str()));
     if (!blob) throw Error(ErrorKind::FileNotFound, font_path + ": cannot read the font file");
-    if (face_index < 0 || static_cast<unsigned>(face_index) >= hb_face_count(blob.get()))
-        throw Error(ErrorKind::FaceIndex, font_path + ": face index out of range for shaping");
+    unsigned faces = hb_face_count(blob.get());
+    if (faces == 0) throw Error(ErrorKind::NotAFont, font_path + ": not a font HarfBuzz can read");
+    if (face_index < 0 || static_cast<unsigned>(face_index) >= faces)
+        throw Error(ErrorKind::FaceIndex, font_path + ": face index " + std::to_string(face_index) +
+                                              " is out of range (the file has " +
+                                              std::to_string(faces) + ")");
     Face face(hb_face_create(blob.get(), static_cast<unsigned>(face_index)));
     unsigned upem = hb_face_get_upem(face.get());
     if (upem == 0 || std::abs(double(upem) - pack.units_per_em) > 1e-6)
@@ -63,6 +77,24 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
                         ") differ from the pack's: not the font the pack was baked from");
     Font font(hb_font_create(face.get()));
     hb_font_set_scale(font.get(), static_cast<int>(upem), static_cast<int>(upem));
+    // The same units per em is not the same font: every glyph of the pack must have the same
+    // glyph index and advance in this font as in the one the pack was baked from.
+    for (const PackGlyph& pg : pack.glyphs) {
+        if (pg.codepoint == 0) continue;
+        hb_codepoint_t gid = 0;
+        bool has = hb_font_get_nominal_glyph(font.get(), pg.codepoint, &gid);
+        double advance = has ? hb_font_get_glyph_h_advance(font.get(), gid) : 0;
+        if (!has || gid != pg.glyph_index || std::fabs(advance - pg.advance) > 0.5) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf,
+                          "U+%04X is glyph %u with advance %g here, glyph %u with advance %g in "
+                          "the pack",
+                          static_cast<unsigned>(pg.codepoint), has ? gid : 0u, advance,
+                          pg.glyph_index, pg.advance);
+            throw Error(ErrorKind::InvalidArgument,
+                        font_path + ": not the font the pack was baked from (" + buf + ")");
+        }
+    }
     Buffer buf(hb_buffer_create());
     hb_buffer_add_utf8(buf.get(), utf8.data(), static_cast<int>(utf8.size()), 0, -1);
     hb_buffer_guess_segment_properties(buf.get());
@@ -94,7 +126,7 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
             std::snprintf(buf8, sizeof buf8, "glyph %u (from byte %u of the text)",
                           info[g].codepoint, info[g].cluster);
             throw Error(ErrorKind::MissingGlyph,
-                        "text: the pack of " + pack.font_name + " has no " + buf8 +
+                        "text: the pack of " + printable(pack.font_name) + " has no " + buf8 +
                             "; bake that character (or, for a ligature, shape with -liga)");
         }
         const PackGlyph& pg = pack.glyphs[it->second];

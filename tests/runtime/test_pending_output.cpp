@@ -1,0 +1,107 @@
+// Outputs reserved before the work: checked at once, never the same file as an input, no
+// temporary left behind whatever happens, temporaries of dead processes cleared.
+#include "support/assertions.hpp"
+
+#include "noc/runtime/atomic_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace noc;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    fs::path d = fs::temp_directory_path() / "noc-pending-tests" / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::size_t hidden_files(const fs::path& dir) {
+    std::size_t n = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+        n += e.path().filename().string()[0] == '.';
+    return n;
+}
+
+std::string contents(const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+} // namespace
+
+TEST_CASE("an output is checked when it is reserved", "[runtime][output]") {
+    fs::path d = scratch("checks");
+    // A missing folder, a folder as target, a file as the folder: refused at once.
+    CHECK_THROWS_WITH(PendingOutput((d / "none" / "x.bin").string()),
+                      Catch::Contains("does not exist"));
+    fs::create_directories(d / "dir");
+    CHECK_THROWS_WITH(PendingOutput((d / "dir").string()), Catch::Contains("is a folder"));
+    std::ofstream(d / "file") << "x";
+    CHECK_THROWS_WITH(PendingOutput((d / "file" / "x.bin").string()),
+                      Catch::Contains("is not a folder"));
+    // The same file as an input (also through another path to it).
+    std::ofstream(d / "input.ttf") << "font";
+    CHECK_THROWS_WITH(PendingOutput((d / "input.ttf").string(), {(d / "input.ttf").string()}),
+                      Catch::Contains("also an input"));
+    fs::create_symlink(d / "input.ttf", d / "link.ttf");
+    CHECK_THROWS_WITH(PendingOutput((d / "link.ttf").string(), {(d / "input.ttf").string()}),
+                      Catch::Contains("also an input"));
+    CHECK(contents(d / "input.ttf") == "font");
+    // create_folders makes the folder.
+    PendingOutput made((d / "new" / "x.bin").string(), {}, true);
+    CHECK(fs::is_directory(d / "new"));
+}
+
+TEST_CASE("a reserved output holds a temporary until it commits or is dropped",
+          "[runtime][output]") {
+    fs::path d = scratch("lifecycle");
+    std::ofstream(d / "old.bin") << "previous";
+    {
+        PendingOutput out((d / "old.bin").string());
+        CHECK(fs::exists(out.temporary()));
+        CHECK(fs::path(out.temporary()).parent_path() == d);
+        CHECK(hidden_files(d) == 1);
+        // Dropped without a commit (the work failed): the old file stays, the temporary goes.
+    }
+    CHECK(hidden_files(d) == 0);
+    CHECK(contents(d / "old.bin") == "previous");
+    {
+        PendingOutput out((d / "old.bin").string());
+        CHECK_THROWS(out.commit_with([](const std::string&) { throw Error(ErrorKind::Io, "x"); }));
+    }
+    CHECK(hidden_files(d) == 0);
+    CHECK(contents(d / "old.bin") == "previous");
+    PendingOutput out((d / "old.bin").string());
+    out.commit("new", 3);
+    CHECK(out.committed());
+    CHECK(contents(d / "old.bin") == "new");
+    CHECK(hidden_files(d) == 0);
+    CHECK_THROWS(out.commit("again", 5)); // once only
+}
+
+TEST_CASE("temporaries of dead processes are removed", "[runtime][output]") {
+    fs::path d = scratch("stale");
+    std::ofstream(d / ".pack.tmp999999-3.nocpack") << "left by a killed bake";
+    std::ofstream(d / ".keep.me") << "not ours";
+    std::ofstream(d / ".other.tmp1-0.png") << "pid 1 is alive";
+    PendingOutput out((d / "pack.nocpack").string());
+    CHECK_FALSE(fs::exists(d / ".pack.tmp999999-3.nocpack"));
+    CHECK(fs::exists(d / ".keep.me"));
+    CHECK(fs::exists(d / ".other.tmp1-0.png"));
+}
+
+TEST_CASE("check_output_folder makes and probes a folder", "[runtime][output]") {
+    fs::path d = scratch("folder");
+    check_output_folder((d / "a" / "b").string());
+    CHECK(fs::is_directory(d / "a" / "b"));
+    CHECK(hidden_files(d / "a" / "b") == 0); // the probe is gone
+    std::ofstream(d / "f") << "x";
+    CHECK(test::error_kind_of([&] { check_output_folder((d / "f").string()); }) == ErrorKind::Io);
+    CHECK_THROWS(check_output_folder((d / "missing").string(), false));
+}
