@@ -86,6 +86,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/model/model_init.cpp
   ${NOC_SRC}/model/model_reference.cpp
   ${NOC_SRC}/model/training_settings.cpp
+  ${NOC_SRC}/model/train_reference.cpp
   ${NOC_SRC}/inference/mask_refinement.cpp
   ${NOC_SRC}/inference/reference_texture.cpp
   ${NOC_SRC}/render/render_reference.cpp

@@ -47,6 +47,12 @@ set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph
   cli.bake_info_infer cli.eval_files
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
+# The CLI's contract: one-line errors with their exit codes, listings, kernel build failures.
+add_test(NAME cli.contract COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-contract -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_contract.cmake)
+set_tests_properties(cli.contract PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+
 # The installed package: `cmake --install` into a temporary prefix, then examples/ built
 # against it with find_package(noc) and run (bakes a word and renders it to a PNG).
 add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}

@@ -7,11 +7,12 @@
 // NOC_CHUNKS blocks of a glyph in a fixed order and zeroes them for the next step. A glyph's
 // result therefore does not depend on which other glyphs train beside it.
 
+// Twin: train_hash and train_sample_index in src/noc/model/train_reference.cpp.
 __attribute__((always_inline)) uint noc_hash(uint x) {
     x ^= x >> 16;
-    x *= 0x7feb352dU;
+    x *= NOC_HASH_MUL1;
     x ^= x >> 15;
-    x *= 0x846ca68bU;
+    x *= NOC_HASH_MUL2;
     x ^= x >> 16;
     return x;
 }
@@ -36,7 +37,7 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         loss_out[gmodel] = 0.0f;
         return;
     }
-    uint seed = glyph_seed[g] ^ noc_hash(step * 0x9E3779B9u + 0x632BE5ABu);
+    uint seed = glyph_seed[g] ^ noc_hash(step * NOC_STEP_MUL + NOC_STEP_ADD);
     float loss = 0.0f;
     float inv_batch = 1.0f / (float)batch;
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];

@@ -178,3 +178,14 @@ TEST_CASE("component colours take no trailing characters", "[cli][style]") {
     noc::cli::parse_color("0.5,0.25,1", c, "--color");
     CHECK(c[3] == 1.0f);
 }
+
+TEST_CASE("numbers are taken whole and within their range", "[cli][args]") {
+    const char* argv[] = {"noc", "bake", "--lr", "0.02x", "--near-offset", "0.25", "--x", "inf"};
+    noc::cli::Args args(8, const_cast<char**>(argv), 2, {"--lr", "--near-offset", "--x"}, {});
+    CHECK_THROWS_WITH(args.get_double("--lr", 1, 0, 10),
+                      Catch::Contains("--lr") && Catch::Contains("0.02x"));
+    CHECK(args.get_double("--near-offset", 1, 0, 64) == 0.25);
+    CHECK_THROWS_WITH(args.get_double("--near-offset", 1, 0.5, 64), Catch::Contains("must be in"));
+    CHECK_THROWS_AS(args.get_double("--x", 1, 0, 10), noc::Error);
+    CHECK(args.get_double("--absent", 3.5, 0, 10) == 3.5);
+}

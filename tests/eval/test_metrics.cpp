@@ -37,3 +37,16 @@ TEST_CASE("SSIM by hand", "[metrics]") {
     CHECK(ssim(x, y, n, n) < 0.0);
     CHECK_THROWS_AS(ssim(std::vector<float>(100), std::vector<float>(100), 10, 10), Error);
 }
+
+TEST_CASE("metrics refuse non-finite images", "[metrics]") {
+    // A NaN image once scored 100 dB: rmse(NaN) compared false against 0 and psnr capped it.
+    std::vector<float> good(121, 0.5f), nan = good, inf = good;
+    nan[60] = std::nanf("");
+    inf[3] = INFINITY;
+    for (const std::vector<float>* bad : {&nan, &inf}) {
+        CHECK_THROWS_WITH(psnr(good, *bad), Catch::Contains("non-finite"));
+        CHECK_THROWS_WITH(rmse(*bad, good), Catch::Contains("non-finite"));
+        CHECK_THROWS_AS(ssim(good, *bad, 11, 11), Error);
+        CHECK_THROWS_AS(score_images(*bad, good, 11, 11), Error);
+    }
+}

@@ -1,4 +1,5 @@
 #include "noc/geometry/segment_math.hpp"
+#include "support/assertions.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -55,7 +56,7 @@ TEST_CASE("cubics become quadratics within the tolerance", "[geometry]") {
         }
         double worst = 0;
         for (int i = 0; i <= 200; ++i)
-            worst = std::max(worst, dist_to_polyline(q, segment_point(c, i / 200.0)));
+            worst = test::worst_of(worst, dist_to_polyline(q, segment_point(c, i / 200.0)));
         CHECK(worst <= tol * 1.01 + 1e-5); // the polyline-sampled distance adds ~1e-5
     }
 }

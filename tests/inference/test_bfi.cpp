@@ -1,5 +1,6 @@
 // Batch-fused inference against the serial baseline and the C++ reference, the texture pool's
 // paging and backends.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/font/prepared_glyph.hpp"
@@ -86,7 +87,7 @@ TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
                 double worst = 0;
                 int band = 0;
                 for (std::size_t t = 0; t < n; ++t) {
-                    worst = std::max(worst, double(std::fabs(f[t] - r[t])));
+                    worst = test::worst_of(worst, double(std::fabs(f[t] - r[t])));
                     if (mask[t] == 0) REQUIRE(f[t] == 0.0f);
                     if (mask[t] == 2) REQUIRE(f[t] == 1.0f);
                     band += mask[t] == 1;
@@ -156,12 +157,12 @@ TEST_CASE("both pool backends give the same renders", "[bfi][pool][render]") {
         std::vector<float> ref = render_alpha_reference(pool.read(slots[1]), m.size, 512, 512);
         double worst = 0;
         for (std::size_t i = 0; i < ref.size(); ++i)
-            worst = std::max(worst, double(std::fabs(ref[i] - renders.back()[i])));
+            worst = test::worst_of(worst, double(std::fabs(ref[i] - renders.back()[i])));
         CHECK(worst <= (rt.info().is_gpu && backend == PoolBackend::Image ? 0.05 : 2e-4));
     }
     double worst = 0;
     for (std::size_t i = 0; i < renders[0].size(); ++i)
-        worst = std::max(worst, double(std::fabs(renders[0][i] - renders[1][i])));
+        worst = test::worst_of(worst, double(std::fabs(renders[0][i] - renders[1][i])));
     CHECK(worst <= (rt.info().is_gpu ? 0.05 : 2e-4));
 }
 
@@ -214,4 +215,50 @@ TEST_CASE("BFI of the benchmark's workload equals the serial baseline", "[bfi][w
     CHECK(fused.read(slots) == serial.read(slots));
     // 2 FLOP per multiply-add of 8->64->64->1 (9,344) and the bilinear gather (64).
     CHECK(workload::bfi_flop_per_band_texel(w.config) == 9408);
+}
+
+TEST_CASE("re-inference masks follow a texture that varies in both directions", "[bfi]") {
+    // A coarse 16x16 texture of a disc's normalised SDF (varying along rows and columns), all
+    // band but for a few exterior and interior texels; the fine masks at 48x48 against an
+    // independent evaluation: bilinear by hand at each fine centre in coarse texel units.
+    const int from = 16, to = 48;
+    std::vector<float> tex(from * from);
+    std::vector<std::uint8_t> masks(from * from, 1);
+    for (int r = 0; r < from; ++r)
+        for (int c = 0; c < from; ++c) {
+            double x = c + 0.5 - 9.3, y = from - r - 0.5 - 6.1;
+            tex[r * from + c] =
+                float(std::clamp(0.5 + (5 - std::sqrt(x * x + y * y)) / 8, 0.0, 1.0));
+        }
+    masks[0] = 0, masks[from * from - 1] = 2; // non-band coarse texels stay what they are
+    const double near = 0.12;
+    std::vector<std::uint8_t> fine = refine_masks(tex, masks, from, to, near);
+    REQUIRE(fine.size() == std::size_t(to) * to);
+    int band = 0, inside = 0, outside = 0;
+    for (int r = 0; r < to; ++r)
+        for (int c = 0; c < to; ++c) {
+            // The fine centre in coarse texel-index coordinates, clamped like the sampler.
+            double x = (c + 0.5) * from / to - 0.5, y = (r + 0.5) * from / to - 0.5;
+            int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+            double fx = x - x0, fy = y - y0;
+            auto at = [&](int cc, int rr) {
+                return double(
+                    tex[std::clamp(rr, 0, from - 1) * from + std::clamp(cc, 0, from - 1)]);
+            };
+            double s = (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) +
+                       fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+            int cr = std::min(from - 1, (r * from + from / 2) / to),
+                cc = std::min(from - 1, (c * from + from / 2) / to);
+            std::uint8_t coarse = masks[cr * from + cc];
+            std::uint8_t want = coarse != 1       ? coarse
+                                : s >= 0.5 + near ? 2
+                                : s <= 0.5 - near ? 0
+                                                  : 1;
+            INFO("fine texel " << c << ", " << r << ": value " << s);
+            REQUIRE(fine[std::size_t(r) * to + c] == want);
+            band += want == 1, inside += want == 2, outside += want == 0;
+        }
+    CHECK(band > 100);
+    CHECK(inside > 100);
+    CHECK(outside > 100);
 }

@@ -1,5 +1,6 @@
 // Every model kernel against its C++ twin, and the twin's backward pass against central
 // finite differences.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/model/cache_buffer_layout.hpp"
@@ -97,7 +98,7 @@ TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][k
         for (int i = 0; i < n; ++i) {
             std::vector<double> r = ref_encode(c, f.model, {pos[2 * i], pos[2 * i + 1]});
             for (int k2 = 0; k2 < c.inputs(); ++k2)
-                worst = std::max(worst, rel(enc[std::size_t(i) * c.inputs() + k2], r[k2]));
+                worst = test::worst_of(worst, rel(enc[std::size_t(i) * c.inputs() + k2], r[k2]));
         }
         CHECK(worst <= 1e-5);
     }
@@ -127,7 +128,7 @@ TEST_CASE("encoding backward kernel scatters like the reference", "[model][kerne
         }
         double worst = 0;
         for (std::size_t i = 0; i < packed_grid_offset(c, c.levels); ++i)
-            worst = std::max(worst, rel(got[i], want[i]));
+            worst = test::worst_of(worst, rel(got[i], want[i]));
         CHECK(worst <= 1e-5);
     }
 }
@@ -165,14 +166,14 @@ TEST_CASE("MLP forward and backward kernels match the reference", "[model][kerne
             std::vector<double> xi(x.begin() + i * c.inputs(), x.begin() + (i + 1) * c.inputs());
             MlpTrace tr;
             double out = ref_mlp_forward(c, f.model, xi, &tr);
-            wf = std::max(wf, rel(y[i], out));
+            wf = test::worst_of(wf, rel(y[i], out));
             std::vector<double> d = ref_mlp_backward(c, f.model, xi, tr, dy[i], want);
             for (int k = 0; k < c.inputs(); ++k)
-                wdx = std::max(wdx, rel(dx[std::size_t(i) * c.inputs() + k], d[k]));
+                wdx = test::worst_of(wdx, rel(dx[std::size_t(i) * c.inputs() + k], d[k]));
         }
         double wg = 0;
         for (std::size_t i = packed_layer_offset(c, 0); i < c.total_params(); ++i)
-            wg = std::max(wg, rel(grad[i], want[i]));
+            wg = test::worst_of(wg, rel(grad[i], want[i]));
         CHECK(wf <= 1e-5);
         CHECK(wdx <= 1e-5);
         CHECK(wg <= 1e-5);
@@ -320,9 +321,10 @@ TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
             std::vector<float> kp = layout.gather_model(g, P), km = layout.gather_model(g, M),
                                kv = layout.gather_model(g, V);
             for (std::size_t i = 0; i < pp.size(); ++i) {
-                wp = std::max(wp, std::fabs(double(kp[i]) - pp[i]) / lr); // relative to the step
-                wm = std::max(wm, rel(km[i], mm[i]));
-                wv = std::max(wv, rel(kv[i], vv[i]));
+                wp = test::worst_of(wp,
+                                    std::fabs(double(kp[i]) - pp[i]) / lr); // relative to the step
+                wm = test::worst_of(wm, rel(km[i], mm[i]));
+                wv = test::worst_of(wv, rel(kv[i], vv[i]));
             }
         }
         CHECK(wp <= 1e-5);

@@ -47,8 +47,9 @@ TEST_CASE("a small training run learns the glyph", "[train]") {
     TrainResult r = trainer.train(g.shapes, g.keys, 64, 4.0,
                                   [&](const TrainProgress& p) { losses.push_back(p.loss); });
     REQUIRE(losses.size() == 30);
-    // The loss (smooth L1 = MSE/2 here) falls by well over an order of magnitude.
-    CHECK(losses.back() < 0.05 * losses.front());
+    // The loss (smooth L1 = MSE/2 here) falls 2,700x in 300 steps on PoCL (0.0101 -> 3.7e-6);
+    // asked for: 1,000x.
+    CHECK(losses.back() < 1e-3 * losses.front());
     std::vector<ModelAccuracy> rep =
         measure_model_accuracy(test::runtime(), r.layout, r.params, g.shapes, r.exact, 4.0, 2000);
     // The same model untrained (0 iterations) is the yardstick.
@@ -57,15 +58,17 @@ TEST_CASE("a small training run learns the glyph", "[train]") {
     TrainResult r0 = Trainer(test::runtime(), ModelConfig{}, none).train(g.shapes, g.keys);
     std::vector<ModelAccuracy> rep0 = measure_model_accuracy(test::runtime(), r0.layout, r0.params,
                                                              g.shapes, r0.exact, 4.0, 2000);
+    INFO("losses " << losses.front() << " -> " << losses.back());
     INFO("untrained centres rms " << rep0[0].centres.rms << "; trained centres rms "
                                   << rep[0].centres.rms << " max " << rep[0].centres.max
                                   << ", random rms " << rep[0].random.rms);
-    // Measured here: untrained 2.6 texels RMS over the band, this 300-step run 0.041 (texel
-    // centres) and 0.057 (random band points). The bounds ask for a 20x reduction and stay
-    // below 0.1 / 0.15 texel, leaving room for other devices' rounding.
-    CHECK(rep[0].centres.rms < rep0[0].centres.rms / 20);
-    CHECK(rep[0].centres.rms < 0.1);
-    CHECK(rep[0].random.rms < 0.15);
+    // Measured on PoCL (seeded, repeatable): untrained 2.57 texels RMS over the band; this
+    // 300-step run 0.0184 at the texel centres (140x less) and 0.0513 at random band points.
+    // The bounds leave about 1.6x for other devices' rounding; a training that learns half as
+    // well fails them.
+    CHECK(rep[0].centres.rms < rep0[0].centres.rms / 80);
+    CHECK(rep[0].centres.rms < 0.03);
+    CHECK(rep[0].random.rms < 0.08);
     CHECK(rep[0].centres.count > 500);
 }
 

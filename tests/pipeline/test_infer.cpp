@@ -1,10 +1,12 @@
 // noc::infer against the C++ twin of inference, at the trained size and re-inferred finer.
+#include "support/assertions.hpp"
 #include "support/random_model.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/inference/mask_refinement.hpp"
 #include "noc/inference/reference_texture.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
+#include "noc/model/model_reference.hpp"
 #include "noc/pipeline/infer.hpp"
 
 #include <catch2/catch.hpp>
@@ -53,7 +55,7 @@ TEST_CASE("infer at the trained size equals the C++ twin", "[pipeline][infer]") 
             reference_texture(p.config, layout.gather_model(g, p.params), mask, 64);
         double worst = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            worst = std::max(worst, double(std::fabs(t.texture(g)[i] - want[i])));
+            worst = test::worst_of(worst, double(std::fabs(t.texture(g)[i] - want[i])));
             if (mask[i] != mask_byte(MaskState::Band)) REQUIRE(t.texture(g)[i] == want[i]);
         }
         CHECK(worst <= 1e-5);
@@ -74,9 +76,39 @@ TEST_CASE("infer at another size re-infers with refined masks", "[pipeline][infe
     double worst = 0;
     int band = 0;
     for (std::size_t i = 0; i < want.size(); ++i) {
-        worst = std::max(worst, double(std::fabs(fine.texels[i] - want[i])));
+        worst = test::worst_of(worst, double(std::fabs(fine.texels[i] - want[i])));
         band += masks[i] == mask_byte(MaskState::Band);
     }
     CHECK(band > 500);
+    CHECK(worst <= 1e-5);
+}
+
+TEST_CASE("re-inference at 512 agrees with the twin on the refined band", "[pipeline][infer]") {
+    // What `noc eval --infer-size 512` reads: compared on the band texels only (the twin runs the
+    // double-precision network per texel; interior and exterior are exact values anyway).
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("DancingScript-Regular.ttf", {U'k'});
+    NocPack p = random_pack(glyphs);
+    InferredTextures coarse = infer(test::runtime(), p);
+    InferredTextures fine = infer(test::runtime(), p, 512);
+    std::vector<std::uint8_t> masks =
+        refine_masks(coarse.texels, p.masks, 64, 512, 1.5 / (2 * p.spread));
+    std::vector<float> model = CacheBufferLayout(p.config, 1).gather_model(0, p.params);
+    double worst = 0;
+    int band = 0;
+    for (int r = 0; r < 512; r += 3)
+        for (int c = 0; c < 512; ++c) {
+            std::size_t i = std::size_t(r) * 512 + c;
+            if (masks[i] != mask_byte(MaskState::Band)) {
+                REQUIRE(fine.texels[i] ==
+                        (masks[i] == mask_byte(MaskState::Interior) ? 1.0f : 0.0f));
+                continue;
+            }
+            Vec2 t = texel_centre(c, r, 512);
+            double want =
+                std::clamp(ref_predict(p.config, model, {t.x / 512, t.y / 512}), 0.0, 1.0);
+            worst = test::worst_of(worst, std::fabs(fine.texels[i] - want));
+            ++band;
+        }
+    CHECK(band > 2000);
     CHECK(worst <= 1e-5);
 }

@@ -1,3 +1,4 @@
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/geometry/glyph_fit.hpp"
@@ -30,7 +31,7 @@ double max_diff(const std::vector<float>& a, const std::vector<float>& b) {
     REQUIRE(a.size() == b.size());
     double m = 0;
     for (std::size_t i = 0; i < a.size(); ++i)
-        m = std::max(m, double(std::fabs(a[i] - b[i])));
+        m = test::worst_of(m, double(std::fabs(a[i] - b[i])));
     return m;
 }
 

@@ -1,5 +1,6 @@
 // The OpenCL kernel against the double-precision C++ reference on every data-set glyph, at
 // the 64×64 texel centres and at random points, plus a CFF (cubic) font.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/font/prepared_glyph.hpp"
@@ -14,6 +15,11 @@
 using namespace noc;
 
 namespace {
+
+// Single-precision kernel against the double-precision twin, in texels. Measured on PoCL over
+// the five fonts and FreeSans: at most 7.6e-6 at the texel centres and random points (float
+// rounding of distances up to ~64 texels); the bound leaves 4x for other devices' rounding.
+constexpr double kTolerance = 3.2e-5;
 
 struct Worst {
     double grid = 0, random = 0;
@@ -57,17 +63,17 @@ Worst compare_font(const std::string& path, const std::vector<char32_t>& chars) 
         SdfGrid ref = reference_sdf_grid(glyphs[g].shape, 64, 4.0);
         for (std::size_t i = 0; i < ref.d.size(); ++i) {
             double e = std::fabs(double(grids[g].d[i]) - double(ref.d[i]));
-            if (e > w.grid) w.grid = e;
-            if (e > 1e-3) {
+            w.grid = test::worst_of(w.grid, e);
+            if (!(e <= kTolerance)) {
                 INFO(path << " " << codepoint_label(glyphs[g].outline.codepoint) << " texel " << i
                           << " kernel " << grids[g].d[i] << " reference " << ref.d[i]);
-                CHECK(e <= 1e-3);
+                CHECK(e <= kTolerance);
             }
         }
     }
     for (std::size_t i = 0; i < pts.size(); ++i) {
         double e = std::fabs(double(k.d[i]) - signed_distance(glyphs[owner[i]].shape, pts[i]));
-        w.random = std::max(w.random, e);
+        w.random = test::worst_of(w.random, e);
     }
     return w;
 }
@@ -78,16 +84,16 @@ TEST_CASE("SDF kernel matches the reference on every data-set glyph", "[sdf][ker
     for (const std::string& f : test::dataset_fonts()) {
         Worst w = compare_font(test::font_path(f), test::dataset_chars());
         INFO(f << ": max |dd| grid " << w.grid << ", random " << w.random);
-        CHECK(w.grid <= 1e-3);
-        CHECK(w.random <= 1e-3);
+        CHECK(w.grid <= kTolerance);
+        CHECK(w.random <= kTolerance);
     }
 }
 
 TEST_CASE("SDF kernel matches the reference on a CFF font's cubic glyphs", "[sdf][kernel][cff]") {
     Worst w = compare_font(NOC_CFF_TEST_FONT, test::dataset_chars());
     INFO("max |dd| grid " << w.grid << ", random " << w.random);
-    CHECK(w.grid <= 1e-3);
-    CHECK(w.random <= 1e-3);
+    CHECK(w.grid <= kTolerance);
+    CHECK(w.random <= kTolerance);
 }
 
 TEST_CASE("cubic glyphs keep within the conversion tolerance", "[sdf][cff]") {
@@ -102,7 +108,7 @@ TEST_CASE("cubic glyphs keep within the conversion tolerance", "[sdf][cff]") {
         for (const Segment& s : c.segments)
             for (int i = 0; i <= 16; ++i) {
                 Vec2 p = g.fit.to_texel(segment_point(s, i / 16.0));
-                worst = std::max(worst, boundary_distance(g.shape, p));
+                worst = test::worst_of(worst, boundary_distance(g.shape, p));
             }
     CHECK(worst / em_in_texels <= 1e-3);
     CHECK(worst <= 2e-4); // texels: the default tolerance is 1e-4

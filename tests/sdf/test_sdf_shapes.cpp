@@ -1,4 +1,5 @@
 // Synthetic shapes with known distances, through the C++ reference and the OpenCL kernel.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/sdf/sdf_reference.hpp"
@@ -53,8 +54,8 @@ template <typename F> void check_against(const PreparedShape& s, F expected, dou
     double worst_ref = 0, worst_k = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
         double e = expected(pts[i]);
-        worst_ref = std::max(worst_ref, std::fabs(signed_distance(s, pts[i]) - e));
-        worst_k = std::max(worst_k, std::fabs(double(k.d[i]) - e));
+        worst_ref = test::worst_of(worst_ref, std::fabs(signed_distance(s, pts[i]) - e));
+        worst_k = test::worst_of(worst_k, std::fabs(double(k.d[i]) - e));
     }
     CHECK(worst_ref <= tol_ref);
     CHECK(worst_k <= 1e-3);

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace noc::test {
 
@@ -15,6 +17,19 @@ ErrorKind error_kind_of(const std::function<void()>& f) {
     }
     FAIL("expected a noc::Error");
     return ErrorKind::Io;
+}
+
+double worst_of(double worst, double e) {
+    if (std::isnan(worst) || std::isnan(e)) return std::numeric_limits<double>::quiet_NaN();
+    return std::max(worst, e);
+}
+
+double max_abs_diff(const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return std::numeric_limits<double>::quiet_NaN();
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        worst = worst_of(worst, std::fabs(double(a[i]) - double(b[i])));
+    return worst;
 }
 
 int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {

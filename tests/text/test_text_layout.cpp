@@ -99,3 +99,36 @@ TEST_CASE("text layout refuses bad text and the wrong font", "[text][errors]") {
     // The right font still lays out.
     CHECK(layout_text(arimo, 0, p, "ab", st).instances.size() == 2);
 }
+
+TEST_CASE("a ligature is found in the pack by its glyph index", "[text]") {
+    // Shaping "fi" with the font's ligatures gives one glyph no character maps to. The pack
+    // without it names it; with it (codepoint 0, looked up by glyph index) the text lays out
+    // as one instance of that glyph.
+    const std::string font = test::font_path("EBGaramond-Regular.ttf");
+    NocPack p = table_pack("EBGaramond-Regular.ttf", U"fi");
+    TextStyle st;
+    std::uint32_t ligature = 0;
+    try {
+        layout_text(font, 0, p, "fi", st);
+        FAIL("the font ligates fi: the pack lacks the ligature glyph");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::MissingGlyph);
+        std::string msg = e.what();
+        std::size_t at = msg.find("glyph ");
+        REQUIRE(at != std::string::npos);
+        ligature = static_cast<std::uint32_t>(std::stoul(msg.substr(at + 6)));
+    }
+    REQUIRE(ligature != FontFace(font).glyph_index(U'f'));
+    PackGlyph lig = p.glyphs[0];
+    lig.codepoint = 0;
+    lig.glyph_index = ligature;
+    p.glyphs.push_back(lig);
+    TextLayout lay = layout_text(font, 0, p, "fi", st);
+    REQUIRE(lay.instances.size() == 1);
+    CHECK(lay.instances[0].texture == 2);
+    st.features = "-liga"; // without ligatures: f and i
+    TextLayout apart = layout_text(font, 0, p, "fi", st);
+    REQUIRE(apart.instances.size() == 2);
+    CHECK(apart.instances[0].texture == 0);
+    CHECK(apart.instances[1].texture == 1);
+}

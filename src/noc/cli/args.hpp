@@ -4,6 +4,7 @@
 #include "noc/runtime/errors.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -71,6 +72,19 @@ class Args {
         long x = std::strtol(v.c_str(), &end, 10);
         if (v.empty() || *end != '\0')
             fail("option " + name + " expects an integer, got '" + v + "'");
+        if (x < lo || x > hi)
+            fail("option " + name + " must be in " + std::to_string(lo) + ".." +
+                 std::to_string(hi));
+        return x;
+    }
+    // A finite number in [lo, hi], taken whole ("0.02x" is refused).
+    double get_double(const std::string& name, double fallback, double lo, double hi) const {
+        if (!has(name)) return fallback;
+        std::string v = get(name);
+        char* end = nullptr;
+        double x = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !std::isfinite(x))
+            fail("option " + name + " expects a number, got '" + v + "'");
         if (x < lo || x > hi)
             fail("option " + name + " must be in " + std::to_string(lo) + ".." +
                  std::to_string(hi));

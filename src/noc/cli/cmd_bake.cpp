@@ -26,7 +26,7 @@ TrainSettings training_options(const Args& args) {
     ts.iterations = static_cast<int>(args.get_int("--iterations", ts.iterations, 1, 1000000));
     ts.batch = static_cast<int>(args.get_int("--batch", ts.batch, 32, 1 << 24));
     ts.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
-    if (args.has("--lr")) ts.lr = std::atof(args.get("--lr").c_str());
+    ts.lr = args.get_double("--lr", ts.lr, 1e-12, 1e30);
     if (args.has("--mix")) {
         // CENTRES,NEAR,BAND percentages of each batch (the band takes the rest).
         double c = -1, n = -1, b = -1;
@@ -37,11 +37,7 @@ TrainSettings training_options(const Args& args) {
         ts.frac_centres = c / 100;
         ts.frac_near = n / 100;
     }
-    if (args.has("--near-offset")) {
-        ts.samples.near_offset = std::atof(args.get("--near-offset").c_str());
-        if (!(ts.samples.near_offset > 0 && ts.samples.near_offset <= 64))
-            Args::fail("noc bake: --near-offset wants texels in (0, 64]");
-    }
+    ts.samples.near_offset = args.get_double("--near-offset", ts.samples.near_offset, 1e-6, 64);
     ts.validate();
     return ts;
 }

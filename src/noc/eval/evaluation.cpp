@@ -107,8 +107,8 @@ std::vector<EvalGlyph> match_glyphs(const std::vector<EvalFont>& fonts) {
             while (m < pk.glyphs.size() && pk.glyphs[m].codepoint != c)
                 ++m;
             if (m == pk.glyphs.size())
-                throw Error(ErrorKind::InvalidArgument, "evaluation: the pack of " + fonts[f].stem +
-                                                            " has no " + codepoint_label(c));
+                throw Error(ErrorKind::MissingGlyph, "evaluation: the pack of " + fonts[f].stem +
+                                                         " has no " + codepoint_label(c));
             if (std::fabs(pk.glyphs[m].fit_scale - glyph.fit.scale) > 1e-9 * pk.glyphs[m].fit_scale)
                 throw Error(ErrorKind::InvalidArgument, "evaluation: the pack of " + fonts[f].stem +
                                                             " was baked from another outline of " +

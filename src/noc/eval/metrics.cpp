@@ -3,14 +3,23 @@
 #include "noc/runtime/errors.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace noc {
 
 namespace {
 
+// A non-finite pixel has no distance to anything: scoring it would print a number (a NaN image
+// once scored 100 dB) where there is none.
 void check_same(const std::vector<float>& a, const std::vector<float>& b) {
     if (a.size() != b.size() || a.empty())
         throw Error(ErrorKind::InvalidArgument, "metrics: images differ in size or are empty");
+    for (const std::vector<float>* img : {&a, &b})
+        for (std::size_t i = 0; i < img->size(); ++i)
+            if (!std::isfinite((*img)[i]))
+                throw Error(ErrorKind::InvalidArgument,
+                            std::string("metrics: the ") + (img == &a ? "first" : "second") +
+                                " image holds a non-finite value at pixel " + std::to_string(i));
 }
 
 } // namespace

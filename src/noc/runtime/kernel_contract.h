@@ -28,6 +28,12 @@
 #define NOC_TILE 4
 // Gradient blocks per glyph in training, summed by adam_step in a fixed order.
 #define NOC_CHUNKS 8
+// Training's sample choice: a 32-bit integer hash (two multiply-xorshift rounds), and the
+// constants that mix the step number into each glyph's seed (model/train_reference.cpp).
+#define NOC_HASH_MUL1 0x7feb352du
+#define NOC_HASH_MUL2 0x846ca68bu
+#define NOC_STEP_MUL 0x9E3779B9u
+#define NOC_STEP_ADD 0x632BE5ABu
 
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 #define NOC_RASTER_TILE 32 // screen tile side, pixels

@@ -4,6 +4,7 @@
 #include "noc/runtime/launch.hpp"
 
 #include <cctype>
+#include <cstdlib>
 #include <mutex>
 #include <utility>
 
@@ -77,7 +78,12 @@ cl::Program Runtime::program(const std::vector<std::string>& sources, const std:
 }
 
 cl::Program Runtime::program_from_source(const std::string& label, const std::string& text,
-                                         const std::string& options) {
+                                         const std::string& options_in) {
+    // NOC_CL_BUILD_OPTIONS adds to every build (e.g. -cl-fast-relaxed-math, or a define while
+    // debugging a kernel); it is part of the cache key like the rest.
+    std::string options = options_in;
+    if (const char* extra = std::getenv("NOC_CL_BUILD_OPTIONS"))
+        options += std::string(options.empty() ? "" : " ") + extra;
     std::string key = text + "\n|" + options;
     std::lock_guard<std::mutex> lock(state_->mutex);
     auto it = state_->programs.find(key);

@@ -29,7 +29,8 @@ class Runtime {
 
     // Builds (once per Runtime and option string) a program from the host/kernel contract
     // followed by the named library kernel files, then `extra` sources (tests and benchmarks
-    // bring their own). Build failures throw ErrorKind::KernelBuild with the build log.
+    // bring their own). Build failures throw ErrorKind::KernelBuild with the build log. The
+    // environment variable NOC_CL_BUILD_OPTIONS is appended to every program's options.
     cl::Program program(const std::vector<std::string>& sources, const std::string& options = {},
                         const std::vector<KernelSource>& extra = {});
     // The same for OpenCL C text that is not embedded; `label` names it in errors.

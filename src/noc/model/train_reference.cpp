@@ -1,0 +1,54 @@
+#include "noc/model/train_reference.hpp"
+
+#include "noc/model/model_reference.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/runtime/kernel_contract.h"
+
+#include <algorithm>
+
+namespace noc {
+
+std::uint32_t train_hash(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= NOC_HASH_MUL1;
+    x ^= x >> 15;
+    x *= NOC_HASH_MUL2;
+    x ^= x >> 16;
+    return x;
+}
+
+std::uint32_t train_sample_index(std::uint32_t seed32, std::uint32_t step, std::uint32_t s,
+                                 std::uint32_t take_centres, std::uint32_t take_near,
+                                 std::uint32_t nc, std::uint32_t nn, std::uint32_t nb) {
+    std::uint32_t seed = seed32 ^ train_hash(step * NOC_STEP_MUL + NOC_STEP_ADD);
+    std::uint32_t r = train_hash(seed ^ train_hash(s));
+    if (s < take_centres && nc > 0) return r % nc;
+    if (s < take_centres + take_near && nn > 0) return nc + r % nn;
+    return nb > 0 ? nc + nn + r % nb : r % std::max(nc + nn, 1u);
+}
+
+TrainStepReference reference_train_step(const ModelConfig& c, const std::vector<float>& model,
+                                        const std::vector<float>& samples, std::uint32_t nc,
+                                        std::uint32_t nn, std::uint32_t nb, std::uint32_t seed32,
+                                        std::uint32_t step, std::uint32_t batch, double huber_beta,
+                                        std::uint32_t take_centres, std::uint32_t take_near) {
+    if (samples.size() != 4u * (std::size_t(nc) + nn + nb) || model.size() != c.total_params())
+        throw Error(ErrorKind::InvalidArgument, "reference_train_step: sizes do not match");
+    TrainStepReference out;
+    out.grad.assign(c.total_params(), 0.0);
+    if (nc + nn + nb == 0) return out; // the kernel skips glyphs without samples
+    for (std::uint32_t s = 0; s < batch; ++s) {
+        std::uint32_t i = train_sample_index(seed32, step, s, take_centres, take_near, nc, nn, nb);
+        Vec2 pos{samples[4 * i], samples[4 * i + 1]};
+        std::vector<double> x = ref_encode(c, model, pos);
+        MlpTrace trace;
+        double pred = ref_mlp_forward(c, model, x, &trace);
+        double g;
+        out.loss += ref_smooth_l1(pred - samples[4 * i + 2], huber_beta, &g) / batch;
+        std::vector<double> dx = ref_mlp_backward(c, model, x, trace, g / batch, out.grad);
+        ref_encode_backward(c, pos, dx, out.grad);
+    }
+    return out;
+}
+
+} // namespace noc

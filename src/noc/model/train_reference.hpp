@@ -1,0 +1,35 @@
+#pragma once
+// The plain C++ twin of one train_step launch for one glyph (kernels/model/train.cl): which
+// samples of the glyph's sections each batch position takes, and the loss and the gradient of
+// the whole batch, in double precision, summed over what the kernel splits into NOC_CHUNKS
+// gradient blocks.
+#include "noc/model/model_config.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace noc {
+
+std::uint32_t train_hash(std::uint32_t x);
+
+// The sample (an index into the glyph's sections: centres, then near, then band) that batch
+// position s of step `step` takes. seed32: the high 32 bits of the glyph's seed.
+std::uint32_t train_sample_index(std::uint32_t seed32, std::uint32_t step, std::uint32_t s,
+                                 std::uint32_t take_centres, std::uint32_t take_near,
+                                 std::uint32_t n_centres, std::uint32_t n_near,
+                                 std::uint32_t n_band);
+
+struct TrainStepReference {
+    double loss = 0;          // mean smooth L1 over the batch
+    std::vector<double> grad; // d(loss)/d(params), packed order
+};
+
+// samples: (x, y, sdf, unused) per sample of this glyph, its three sections back to back.
+TrainStepReference reference_train_step(const ModelConfig& config, const std::vector<float>& model,
+                                        const std::vector<float>& samples, std::uint32_t n_centres,
+                                        std::uint32_t n_near, std::uint32_t n_band,
+                                        std::uint32_t seed32, std::uint32_t step,
+                                        std::uint32_t batch, double huber_beta,
+                                        std::uint32_t take_centres, std::uint32_t take_near);
+
+} // namespace noc

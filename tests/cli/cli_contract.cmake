@@ -1,0 +1,121 @@
+# The command line's contract through the real `noc` binary: every error is exactly one line
+# "noc <command>: error (<kind>): <message>" on stderr with exit code 1 (2 for bad arguments),
+# `noc --help` prints the usage and exits 0, `noc info --glyphs` prints a line per glyph, and a
+# kernel that does not build is reported with its build log.
+#
+#   cmake -DNOC=build/noc -DFONT=fonts/Arimo-Regular.ttf -DOUT=scratch -P cli_contract.cmake
+foreach(v NOC FONT OUT)
+  if(NOT DEFINED ${v} OR "${${v}}" STREQUAL "")
+    message(FATAL_ERROR "cli_contract.cmake needs -D${v}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+
+# run_noc(ARGS...): runs noc; sets rc, out, err and log in the caller.
+function(run_noc)
+  execute_process(COMMAND "${NOC}" ${ARGN} RESULT_VARIABLE r OUTPUT_VARIABLE o ERROR_VARIABLE e
+                  TIMEOUT 300)
+  set(rc "${r}" PARENT_SCOPE)
+  set(out "${o}" PARENT_SCOPE)
+  set(err "${e}" PARENT_SCOPE)
+  set(log "noc ${ARGN}\n--- exit: ${r}\n--- stdout:\n${o}\n--- stderr:\n${e}" PARENT_SCOPE)
+endfunction()
+
+# expect_one_line_error(CODE KIND DETAIL ARGS...): noc ARGS exits with CODE and prints exactly
+# one line, of the error form, naming KIND; DETAIL ("" for none) must appear in it.
+function(expect_one_line_error code kind detail)
+  run_noc(${ARGN})
+  if(NOT rc EQUAL code)
+    message(FATAL_ERROR "expected exit code ${code}:\n${log}")
+  endif()
+  # One line: a single newline, at the end.
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines lines)
+  if(NOT lines EQUAL 1 OR NOT err MATCHES "^noc [a-z]+: error \\([a-zA-Z -]+\\): .+\n$")
+    message(FATAL_ERROR "stderr is not one error line:\n${log}")
+  endif()
+  list(GET ARGN 0 cmd)
+  string(FIND "${err}" "noc ${cmd}: error (${kind}): " at)
+  if(NOT at EQUAL 0)
+    message(FATAL_ERROR "expected 'noc ${cmd}: error (${kind}): ...':\n${log}")
+  endif()
+  if(NOT detail STREQUAL "")
+    string(FIND "${err}" "${detail}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "the message does not name '${detail}':\n${log}")
+    endif()
+  endif()
+endfunction()
+
+# no_files(DIR): nothing but folders under DIR (a failed command leaves no file behind).
+function(no_files dir)
+  file(GLOB_RECURSE left LIST_DIRECTORIES false "${dir}/*")
+  file(GLOB_RECURSE hidden LIST_DIRECTORIES false "${dir}/.*")
+  list(APPEND left ${hidden})
+  if(left)
+    message(FATAL_ERROR "a failed command left files behind: ${left}")
+  endif()
+endfunction()
+
+# --- the one-line error form --------------------------------------------------------------------
+expect_one_line_error(1 "file not found" "no-such-font.ttf"
+                      sdf "${OUT}/no-such-font.ttf" --chars A --out "${OUT}/missing-font")
+no_files("${OUT}/missing-font")
+# A glyph the font lacks: exit code 1, and the message names the character.
+expect_one_line_error(1 "missing glyph" "U+3041" sdf "${FONT}" --chars "Aぁ" --out "${OUT}/missing-glyph")
+no_files("${OUT}/missing-glyph")
+expect_one_line_error(2 "invalid argument" "--batch"
+                      bake "${FONT}" --chars a --batch abc -o "${OUT}/bad-batch/p.nocpack")
+no_files("${OUT}/bad-batch")
+
+# A tiny pack for the commands that read one.
+set(pack "${OUT}/tiny.nocpack")
+run_noc(bake "${FONT}" --chars ab -o "${pack}" --iterations 20 --batch 256 --no-error-report)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${pack}")
+  message(FATAL_ERROR "noc bake failed:\n${log}")
+endif()
+expect_one_line_error(2 "invalid argument" "--text" render "${pack}" -o "${OUT}/no-text/x.png")
+no_files("${OUT}/no-text")
+
+# --- noc info --glyphs: one line per glyph, in the pack's order -----------------------------------
+run_noc(info "${pack}" --glyphs)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "noc info --glyphs failed:\n${log}")
+endif()
+string(REGEX MATCHALL "\n  U\\+00[0-9A-F][0-9A-F] glyph [0-9]+: advance " glyph_lines "${out}")
+list(LENGTH glyph_lines n)
+string(FIND "${out}" " U+0061 glyph " at_a)
+string(FIND "${out}" " U+0062 glyph " at_b)
+if(NOT n EQUAL 2 OR at_a EQUAL -1 OR at_b LESS at_a)
+  message(FATAL_ERROR "expected one line per glyph (U+0061, then U+0062):\n${log}")
+endif()
+run_noc(info "${pack}")
+string(FIND "${out}" " glyph " at)
+if(NOT rc EQUAL 0 OR NOT at EQUAL -1)
+  message(FATAL_ERROR "noc info without --glyphs printed glyph lines:\n${log}")
+endif()
+
+# --- help -------------------------------------------------------------------------------------
+run_noc(--help)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^usage: noc ")
+  message(FATAL_ERROR "noc --help should print the usage on stdout and exit 0:\n${log}")
+endif()
+# `noc bake --help` is not checked: subcommands take no --help today (it is an unknown option,
+# exit 2).
+
+# --- a kernel that does not build ---------------------------------------------------------------
+# NOC_CL_BUILD_OPTIONS is appended to every program's build options; -Dfloat=( turns every
+# `float` into a syntax error, so the first build fails (-DBROKEN=( would not: the kernels never
+# use BROKEN). The message holds the build log, so it spans several lines, and the OpenCL
+# compiler may print its own summary before it.
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env "NOC_CL_BUILD_OPTIONS=-Dfloat=("
+                        "${NOC}" sdf "${FONT}" --chars a --out "${OUT}/kernel-build"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
+set(log "NOC_CL_BUILD_OPTIONS=-Dfloat=( noc sdf\n--- exit: ${rc}\n--- stdout:\n${out}\n--- stderr:\n${err}")
+string(FIND "${err}" "build log" at_log)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "(^|\n)noc sdf: error \\(kernel build failed\\): [^\n]*CL_BUILD_PROGRAM_FAILURE"
+   OR at_log EQUAL -1)
+  message(FATAL_ERROR "a kernel build failure should exit 1 with its build log:\n${log}")
+endif()
+no_files("${OUT}/kernel-build")
