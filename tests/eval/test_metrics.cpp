@@ -50,3 +50,46 @@ TEST_CASE("metrics refuse non-finite images", "[metrics]") {
         CHECK_THROWS_AS(score_images(*bad, good, 11, 11), Error);
     }
 }
+
+namespace {
+// SSIM after Wang et al. written out directly: every 11x11 window's Gaussian-weighted
+// statistics summed in 2D (no separable filtering), averaged over the windows inside.
+double direct_ssim(const std::vector<float>& a, const std::vector<float>& b, int w, int h) {
+    double g[11], sum = 0;
+    for (int i = 0; i < 11; ++i)
+        sum += g[i] = std::exp(-double((i - 5) * (i - 5)) / (2 * 1.5 * 1.5));
+    const double C1 = 1e-4, C2 = 9e-4; // (0.01 L)^2, (0.03 L)^2 with L = 1
+    double total = 0;
+    int windows = 0;
+    for (int y = 0; y + 11 <= h; ++y)
+        for (int x = 0; x + 11 <= w; ++x) {
+            double mx = 0, my = 0, xx = 0, yy = 0, xy = 0;
+            for (int j = 0; j < 11; ++j)
+                for (int i = 0; i < 11; ++i) {
+                    double wt = g[i] * g[j] / (sum * sum);
+                    double p = a[(y + j) * w + x + i], q = b[(y + j) * w + x + i];
+                    mx += wt * p, my += wt * q, xx += wt * p * p, yy += wt * q * q,
+                        xy += wt * p * q;
+                }
+            double vx = xx - mx * mx, vy = yy - my * my, cxy = xy - mx * my;
+            total +=
+                ((2 * mx * my + C1) * (2 * cxy + C2)) / ((mx * mx + my * my + C1) * (vx + vy + C2));
+            ++windows;
+        }
+    return total / windows;
+}
+} // namespace
+
+TEST_CASE("SSIM equals a direct evaluation of its definition", "[metrics]") {
+    // Structured images with moderate contrast, where both constants matter.
+    const int w = 23, h = 17;
+    std::vector<float> a(w * h), b(w * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            a[y * w + x] = float(0.5 + 0.08 * std::sin(0.7 * x) * std::cos(0.4 * y));
+            b[y * w + x] = float(0.5 + 0.06 * std::sin(0.7 * x + 0.3) * std::cos(0.4 * y) +
+                                 0.02 * ((x * 7 + y * 3) % 5) / 5.0);
+        }
+    CHECK(ssim(a, b, w, h) == Approx(direct_ssim(a, b, w, h)).epsilon(1e-9));
+    CHECK(ssim(a, b, w, h) < 0.99);
+}

@@ -93,3 +93,30 @@ TEST_CASE("render rejects inconsistent sizes", "[render][errors]") {
     CHECK_THROWS_AS(path.render(std::vector<float>(10), 64, 8, 8), Error);
     CHECK_THROWS_AS(render_alpha_reference(std::vector<float>(64 * 64), 64, 0, 8), Error);
 }
+
+TEST_CASE("foreground and background blend by the opacity", "[render]") {
+    // blend(fore, back, o) = fore o + back (1 - o): with a background other than black, a
+    // wrong background factor shows. The kernel (every backend) against the twin, and the
+    // twin against the formula at a fully inside, a fully outside and an edge pixel.
+    std::vector<float> tex = glyph_texture(U'o', "Arimo-Regular.ttf");
+    RenderSettings s;
+    s.foreground = 0.8f;
+    s.background = 0.3f;
+    RenderPath path(test::runtime());
+    std::vector<float> ref = render_alpha_reference(tex, 64, 128, 128, s);
+    CHECK(max_diff(path.render(tex, 64, 128, 128, s), ref) <= tolerance());
+    TexturePool pool(test::runtime(), 64, PoolBackend::Buffer);
+    PoolSlot slot = pool.allocate(1)[0];
+    pool.write(slot, tex);
+    CHECK(max_diff(path.render_slot(pool, slot, 128, 128, s), ref) <= tolerance());
+    CHECK(ref[0] == Approx(0.3).margin(1e-6)); // a corner: outside
+    bool inside = false, edge = false;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        inside = inside || std::fabs(ref[i] - 0.8f) < 1e-6f;
+        edge = edge || (ref[i] > 0.35f && ref[i] < 0.75f);
+        REQUIRE(ref[i] >= 0.3f - 1e-6f);
+        REQUIRE(ref[i] <= 0.8f + 1e-6f);
+    }
+    CHECK(inside);
+    CHECK(edge);
+}
