@@ -9,28 +9,13 @@
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/random.hpp"
 #include "support/test_helpers.hpp"
+#include "support/workloads.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 using namespace noc;
-
-namespace {
-
-Shape random_polygon(int points, std::uint64_t seed) {
-    SplitMix64 r(seed);
-    std::vector<Vec2> pts;
-    for (int i = 0; i < points; ++i) {
-        double a = 2 * M_PI * r.uniform(), rad = 20 + 8 * r.uniform();
-        pts.push_back({32 + rad * std::cos(a), 32 + rad * std::sin(a)});
-    }
-    Shape s;
-    add_polygon(s, pts);
-    return s;
-}
-
-} // namespace
 
 int main(int argc, char** argv) {
     bench::Options opt(argc, argv);
@@ -46,7 +31,7 @@ int main(int argc, char** argv) {
     std::string tok;
     while (std::getline(ss, tok, ',')) {
         int n = std::stoi(tok);
-        Shape s = random_polygon(n, 7);
+        Shape s = workload::crossing_polygon(n, 7);
         std::vector<double> t;
         std::string result = "prepared";
         PreparedShape p;

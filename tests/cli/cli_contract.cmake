@@ -12,15 +12,7 @@ endforeach()
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 
-# run_noc(ARGS...): runs noc; sets rc, out, err and log in the caller.
-function(run_noc)
-  execute_process(COMMAND "${NOC}" ${ARGN} RESULT_VARIABLE r OUTPUT_VARIABLE o ERROR_VARIABLE e
-                  TIMEOUT 300)
-  set(rc "${r}" PARENT_SCOPE)
-  set(out "${o}" PARENT_SCOPE)
-  set(err "${e}" PARENT_SCOPE)
-  set(log "noc ${ARGN}\n--- exit: ${r}\n--- stdout:\n${o}\n--- stderr:\n${e}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc
 
 # expect_one_line_error(CODE KIND DETAIL ARGS...): noc ARGS exits with CODE and prints exactly
 # one line, of the error form, naming KIND; DETAIL ("" for none) must appear in it.

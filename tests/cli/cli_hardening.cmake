@@ -32,15 +32,7 @@ else()
 endif()
 
 # --- helpers ------------------------------------------------------------------------------------
-# run_noc(ARGS...): runs noc; sets rc, out, err (and log = both) in the caller.
-function(run_noc)
-  execute_process(COMMAND "${NOC}" ${ARGN} RESULT_VARIABLE r OUTPUT_VARIABLE o ERROR_VARIABLE e
-                  TIMEOUT 300)
-  set(rc "${r}" PARENT_SCOPE)
-  set(out "${o}" PARENT_SCOPE)
-  set(err "${e}" PARENT_SCOPE)
-  set(log "noc ${ARGN}\n--- exit: ${r}\n--- stdout:\n${o}\n--- stderr:\n${e}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc
 
 # A wrapper that measures one command: wall seconds and the child's peak RSS (KiB), written to a
 # file; it kills the command past a limit (so nothing outlives the check) and passes its exit on.

@@ -1,6 +1,7 @@
 // Shape preprocessing at scale: the sweep and the banded winding numbers give what the plain
 // algorithm gives, and the complexity limits refuse hostile outlines quickly and clearly.
 #include "support/assertions.hpp"
+#include "support/workloads.hpp"
 
 #include "noc/geometry/shape_preprocess.hpp"
 #include "noc/geometry/winding.hpp"
@@ -12,27 +13,10 @@
 
 using namespace noc;
 
-namespace {
-
-// Random points on an annulus in random order: a polygon whose crossings grow as n^2.
-Shape random_polygon(int points, std::uint64_t seed) {
-    SplitMix64 r(seed);
-    std::vector<Vec2> pts;
-    for (int i = 0; i < points; ++i) {
-        double a = 2 * M_PI * r.uniform(), rad = 20 + 8 * r.uniform();
-        pts.push_back({32 + rad * std::cos(a), 32 + rad * std::sin(a)});
-    }
-    Shape s;
-    add_polygon(s, pts);
-    return s;
-}
-
-} // namespace
-
 TEST_CASE("visibility from banded winding numbers equals the plain winding number",
           "[geometry][preprocess]") {
     for (FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
-        Shape s = random_polygon(60, 11);
+        Shape s = workload::crossing_polygon(60, 11);
         s.fill_rule = rule;
         PreparedShape p = prepare_shape(s);
         REQUIRE(p.segments.size() > 300); // split at many crossings
@@ -59,23 +43,24 @@ TEST_CASE("visibility from banded winding numbers equals the plain winding numbe
 
 TEST_CASE("hostile outlines are refused as too complex", "[geometry][preprocess][limits]") {
     // 1001 points cross each other some 10^5 times: refused while counting, not after.
-    CHECK(test::error_kind_of([] { prepare_shape(random_polygon(1001, 2)); }) ==
+    CHECK(test::error_kind_of([] { prepare_shape(workload::crossing_polygon(1001, 2)); }) ==
           ErrorKind::FontData);
-    CHECK_THROWS_WITH(prepare_shape(random_polygon(1001, 2)),
+    CHECK_THROWS_WITH(prepare_shape(workload::crossing_polygon(1001, 2)),
                       Catch::Contains("glyph too complex") && Catch::Contains("split points"));
     // 301 points stay within the limits and are prepared.
-    PreparedShape p = prepare_shape(random_polygon(301, 1));
+    PreparedShape p = prepare_shape(workload::crossing_polygon(301, 1));
     CHECK(p.segments.size() > 10000);
     // Each limit on its own.
     PrepareOptions tight;
     tight.max_segments = 100;
-    CHECK_THROWS_WITH(prepare_shape(random_polygon(101, 3), tight),
+    CHECK_THROWS_WITH(prepare_shape(workload::crossing_polygon(101, 3), tight),
                       Catch::Contains("101 outline segments"));
     tight = PrepareOptions{};
     tight.max_pieces = 50;
-    CHECK_THROWS_WITH(prepare_shape(random_polygon(60, 3), tight), Catch::Contains("curve pieces"));
+    CHECK_THROWS_WITH(prepare_shape(workload::crossing_polygon(60, 3), tight),
+                      Catch::Contains("curve pieces"));
     tight = PrepareOptions{};
     tight.max_crossings = 10;
-    CHECK_THROWS_WITH(prepare_shape(random_polygon(60, 3), tight),
+    CHECK_THROWS_WITH(prepare_shape(workload::crossing_polygon(60, 3), tight),
                       Catch::Contains("the limit is 10"));
 }

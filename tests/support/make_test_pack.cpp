@@ -8,6 +8,7 @@
 #include "noc/font/char_set.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/nocpack.hpp"
+#include "noc/pipeline/bake.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
 
@@ -29,21 +30,6 @@ int parse_size(const std::string& s) {
         throw noc::Error(noc::ErrorKind::InvalidArgument,
                          "texture size '" + s + "' is not a whole number in 1..4096");
     return static_cast<int>(v);
-}
-
-noc::PackGlyph pack_glyph(const noc::PreparedGlyph& g) {
-    noc::PackGlyph pg;
-    pg.codepoint = g.outline.codepoint;
-    pg.glyph_index = g.outline.glyph_index;
-    pg.fit_scale = g.fit.scale;
-    pg.fit_offset_x = g.fit.offset.x;
-    pg.fit_offset_y = g.fit.offset.y;
-    pg.advance = g.outline.metrics.advance;
-    pg.bearing_x = g.outline.metrics.bearing_x;
-    pg.bearing_y = g.outline.metrics.bearing_y;
-    pg.width = g.outline.metrics.width;
-    pg.height = g.outline.metrics.height;
-    return pg;
 }
 
 noc::NocPack make_pack(const std::string& font_path, const std::string& chars, int size) {
@@ -74,7 +60,7 @@ noc::NocPack make_pack(const std::string& font_path, const std::string& chars, i
     const std::vector<noc::SdfGrid> grids =
         sampler.sample_grids(sampler.upload(noc::test::shapes_of(glyphs)), size, p.spread);
     for (std::uint32_t g = 0; g < n; ++g) {
-        p.glyphs.push_back(pack_glyph(glyphs[g]));
+        p.glyphs.push_back(noc::pack_glyph(glyphs[g]));
         p.masks.insert(p.masks.end(), grids[g].mask.begin(), grids[g].mask.end());
     }
     return p;

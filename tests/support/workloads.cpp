@@ -1,8 +1,11 @@
 #include "support/workloads.hpp"
 
 #include "noc/render/rasterizer.hpp"
+#include "noc/runtime/random.hpp"
 #include "support/random_model.hpp"
 #include "support/test_helpers.hpp"
+
+#include <cmath>
 
 namespace noc::workload {
 
@@ -36,6 +39,18 @@ BfiModels bfi_models(Runtime& rt, std::uint32_t models, std::uint32_t distinct) 
     for (std::uint32_t i = 0; i < std::max<std::uint32_t>(1, distinct); ++i)
         m.params.push_back(test::random_model(m.config, 7 + i));
     return m;
+}
+
+Shape crossing_polygon(int points, std::uint64_t seed) {
+    SplitMix64 r(seed);
+    std::vector<Vec2> pts;
+    for (int i = 0; i < points; ++i) {
+        double a = 2 * M_PI * r.uniform(), rad = 20 + 8 * r.uniform();
+        pts.push_back({32 + rad * std::cos(a), 32 + rad * std::sin(a)});
+    }
+    Shape s;
+    add_polygon(s, pts);
+    return s;
 }
 
 double raster_covered_pixels(const Scene& sc) {

@@ -2,6 +2,7 @@
 // One description per kernel workload, shared by its test and its benchmark (as CLBlast's
 // test/routines do): how the inputs are made, and the FLOP and byte counts a benchmark sets
 // against the device's measured limits.
+#include "noc/geometry/shape.hpp"
 #include "noc/model/model_config.hpp"
 #include "noc/render/scene.hpp"
 #include "noc/runtime/runtime.hpp"
@@ -31,6 +32,11 @@ struct BfiModels {
     const std::vector<float>& model(std::uint32_t i) const { return params[i % params.size()]; }
 };
 BfiModels bfi_models(Runtime& runtime, std::uint32_t models, std::uint32_t distinct = 62);
+
+// --- Shape preprocessing (geometry/shape_preprocess.hpp) ---------------------------------------
+// A polygon of `points` seeded random points on a ring (radius 20-28 texels about (32, 32)) in
+// random order: it crosses itself about points^2 / 6 times, the hostile case.
+Shape crossing_polygon(int points, std::uint64_t seed);
 
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 // Arithmetic per pixel an instance covers in shade_span: transform to texture space 8,

@@ -14,6 +14,8 @@ std::string number(double v) {
     return o.str();
 }
 
+} // namespace
+
 PackGlyph pack_glyph(const PreparedGlyph& g) {
     PackGlyph pg;
     pg.codepoint = g.outline.codepoint;
@@ -28,8 +30,6 @@ PackGlyph pack_glyph(const PreparedGlyph& g) {
     pg.height = g.outline.metrics.height;
     return pg;
 }
-
-} // namespace
 
 std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,
                                           int size, double margin) {

@@ -34,6 +34,9 @@ struct BakeResult {
     double train_seconds = 0;
 };
 
+// A prepared glyph's entry in a pack: codepoint, glyph index, fit and metrics.
+PackGlyph pack_glyph(const PreparedGlyph& glyph);
+
 // The glyphs of `chars` prepared for training; throws MissingGlyph (naming the character)
 // before any work when the font lacks one.
 std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,
