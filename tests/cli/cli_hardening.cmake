@@ -435,6 +435,30 @@ foreach(f metrics.json ${font_stem}/U+0061.png)
   endif()
 endforeach()
 
+# --- k. Memory of a frame (finding 3): a scene's memory grows with its pixels by what the frame
+# itself needs (an RGBA8 frame on the device and its copy read back, 8 bytes a pixel on a CPU
+# device), not by a multiple of it. Measured as the growth from a 4096² to an 8192² frame.
+foreach(side 4096 8192)
+  run_measured(${slow}00 scene --packs "${p64}" --instances 200 --width ${side} --height ${side}
+               -o "${D}/mem/frame${side}.png")
+  expect_ok("noc scene at ${side}x${side}")
+  set(rss_${side} ${rss_kib})
+endforeach()
+math(EXPR grown_bytes "(${rss_8192} - ${rss_4096}) * 1024")
+math(EXPR grown_pixels "8192 * 8192 - 4096 * 4096")
+math(EXPR per_pixel_x100 "${grown_bytes} * 100 / ${grown_pixels}")
+if(sanitized)
+  set(per_pixel_limit 2400) # ASan's shadow and quarantine add to every allocation
+else()
+  set(per_pixel_limit 1200)
+endif()
+if(per_pixel_x100 GREATER per_pixel_limit)
+  message(FATAL_ERROR "noc scene grew by ${per_pixel_x100}/100 bytes per pixel from 4096² to "
+                      "8192² (limit ${per_pixel_limit}/100): peak RSS ${rss_4096} and ${rss_8192} KiB")
+endif()
+message(STATUS "k. a frame costs ${per_pixel_x100}/100 bytes per pixel (peak RSS ${rss_4096} KiB at "
+               "4096², ${rss_8192} KiB at 8192²)")
+
 string(TIMESTAMP script_end "%s")
 math(EXPR total "${script_end} - ${script_start}")
 message(STATUS "cli.hardening: all checks passed in ${total} s")

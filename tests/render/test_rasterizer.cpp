@@ -291,3 +291,32 @@ TEST_CASE("the rasterizer workload's counts", "[raster][workload]") {
     // per covered pixel, 52 bytes of instance data each.
     CHECK(workload::raster_bytes_per_frame(sc, 3) == 20000 + 3 * 32 * 32 * 4 + 500 * 16 + 2 * 52);
 }
+
+TEST_CASE("scenes past the rasterizer's bounds are refused before any allocation", "[raster]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    Setup s(PoolBackend::Buffer, tex);
+    Rasterizer r(test::runtime(), PoolBackend::Buffer, FrameBackend::Buffer);
+    Scene sc;
+    sc.width = 16385, sc.height = 16;
+    CHECK_THROWS_WITH(r.set_scene(sc, s.slots), Catch::Contains("frame size out of range"));
+    // Instances that each cover the whole 16384² frame, one more of them than 2^28 tile-list
+    // entries (1 GiB) hold: refused with the count, before any buffer is made.
+    sc.width = sc.height = 16384;
+    const std::uint64_t tiles = std::uint64_t(16384 / kRasterTile) * (16384 / kRasterTile);
+    const std::size_t n = static_cast<std::size_t>((std::uint64_t{1} << 28) / tiles + 1);
+    GlyphInstance g;
+    g.x = g.y = 8192;
+    g.size = 30000;
+    sc.instances.assign(n, g);
+    try {
+        r.set_scene(sc, s.slots);
+        FAIL("a scene of " << n << " frame-filling instances at 16384² was accepted");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::InvalidArgument);
+        CHECK_THAT(e.what(), Catch::Contains("more than 2^28") &&
+                                 Catch::Contains(std::to_string(n) + " instances"));
+    }
+    // The same instances on a small frame cover its few tiles only: accepted.
+    sc.width = sc.height = 256;
+    CHECK_NOTHROW(r.set_scene(sc, s.slots));
+}

@@ -4,6 +4,7 @@
 #include "noc/font/font_face.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/nocpack.hpp"
+#include "noc/runtime/text_checks.hpp"
 
 #include <cstdio>
 
@@ -14,9 +15,11 @@ int cmd_info(int argc, char** argv) {
     if (args.positional().size() != 1) Args::fail("noc info: give one FILE.nocpack");
     NocPack p = read_nocpack(args.positional()[0]);
     CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(p.glyphs.size()));
-    std::printf("%s\n", args.positional()[0].c_str());
-    std::printf("  font: %s (%s), %g units per em\n", p.font_name.c_str(), p.font_family.c_str(),
-                p.units_per_em);
+    // Pack strings are validated on read; printable() is the second line of defence for a
+    // terminal, and the path came from the user's shell.
+    std::printf("%s\n", printable(args.positional()[0]).c_str());
+    std::printf("  font: %s (%s), %g units per em\n", printable(p.font_name).c_str(),
+                printable(p.font_family).c_str(), p.units_per_em);
     std::printf("  glyphs: %zu, textures %ux%u, margin %g, spread %g texels\n", p.glyphs.size(),
                 p.texture_size, p.texture_size, p.margin, p.spread);
     std::printf("  model: %s\n", p.config.describe().c_str());
@@ -34,7 +37,7 @@ int cmd_info(int argc, char** argv) {
                     t.samples.near_offset);
     }
     for (const auto& kv : p.notes)
-        std::printf("  %s: %s\n", kv.first.c_str(), kv.second.c_str());
+        std::printf("  %s: %s\n", printable(kv.first).c_str(), printable(kv.second).c_str());
     std::string cps;
     for (const PackGlyph& g : p.glyphs) {
         char32_t c = g.codepoint;
