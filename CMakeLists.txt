@@ -81,6 +81,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/font/char_set.cpp
   ${NOC_SRC}/sdf/texel_grid.cpp
   ${NOC_SRC}/sdf/sdf_reference.cpp
+  ${NOC_SRC}/sdf/coverage_distance.cpp
   ${NOC_SRC}/model/model_config.cpp
   ${NOC_SRC}/model/cache_buffer_layout.cpp
   ${NOC_SRC}/model/model_init.cpp
@@ -110,12 +111,16 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/model/model_program.cpp
   ${NOC_SRC}/model/training_samples.cpp
   ${NOC_SRC}/model/trainer.cpp
+  ${NOC_SRC}/model/fine_tuner.cpp
   ${NOC_SRC}/inference/cache_buffer.cpp
   ${NOC_SRC}/inference/texture_pool.cpp
   ${NOC_SRC}/inference/batch_fused_inference.cpp
   ${NOC_SRC}/inference/pack_textures.cpp
   ${NOC_SRC}/render/render_path.cpp
+  ${NOC_SRC}/render/render_backward.cpp
   ${NOC_SRC}/render/rasterizer.cpp
+  ${NOC_SRC}/feedback/feedback_losses.cpp
+  ${NOC_SRC}/feedback/glyph_edit.cpp
   ${NOC_SRC}/eval/model_accuracy.cpp
   ${NOC_EMBEDDED})
 target_compile_definitions(noc_core PUBLIC
@@ -151,7 +156,8 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_infer.cpp
   ${NOC_SRC}/cli/cmd_eval.cpp
   ${NOC_SRC}/cli/cmd_render.cpp
-  ${NOC_SRC}/cli/cmd_scene.cpp)
+  ${NOC_SRC}/cli/cmd_scene.cpp
+  ${NOC_SRC}/cli/cmd_edit.cpp)
 target_link_libraries(noc_cli PUBLIC noc_api)
 target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/fonts")
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})

@@ -3,7 +3,7 @@
 # only from its own stage or a lower one. Every folder must be listed; files directly in
 # src/noc (the umbrella header) may include any stage but the CLI.
 #   cmake -DROOT=<dir holding the stage folders> -P cmake/check_layers.cmake
-set(NOC_LAYERS runtime image geometry font sdf model pack inference render text eval pipeline
+set(NOC_LAYERS runtime image geometry font sdf model pack inference render text eval feedback pipeline
     cli)
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=src/noc -P check_layers.cmake")

@@ -43,8 +43,12 @@ add_test(NAME cli.eval_files COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/EBGaramond-Regular.ttf
   -DFONT2=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-eval
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_eval.cmake)
+add_test(NAME cli.edit COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DMAKE_TARGET=$<TARGET_FILE:make_edit_target>
+  -DPSNR=$<TARGET_FILE:image_psnr> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-edit -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_edit.cmake)
 set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph cli.sdf_writes_files
-  cli.bake_info_infer cli.eval_files
+  cli.bake_info_infer cli.eval_files cli.edit
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
 # The CLI's contract: one-line errors with their exit codes, listings, kernel build failures.
@@ -68,6 +72,10 @@ set_tests_properties(package.consumer_example PROPERTIES ENVIRONMENT "${NOC_TEST
 find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_executable(make_test_pack support/make_test_pack.cpp)
 target_link_libraries(make_test_pack PRIVATE noc_test_support)
+add_executable(make_edit_target support/make_edit_target.cpp)
+target_link_libraries(make_edit_target PRIVATE noc_test_support)
+add_executable(image_psnr support/image_psnr.cpp)
+target_link_libraries(image_psnr PRIVATE noc_test_support)
 add_test(NAME cli.hardening COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DMAKE_PACK=$<TARGET_FILE:make_test_pack>
   -DPYTHON=${NOC_SYSTEM_PYTHON} -DMAKE_FONTS=${CMAKE_CURRENT_SOURCE_DIR}/support/make_hostile_fonts.py

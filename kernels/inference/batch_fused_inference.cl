@@ -26,12 +26,6 @@
 #define NOC_PAGE_ARG __global float* page
 #endif
 
-__attribute__((always_inline)) float2 noc_texel_pos(uint i, uint size) {
-    uint row = i / size, col = i % size;
-    return (float2)(((float)col + NOC_TEXEL_CENTRE) / (float)size,
-                    ((float)(size - row) - NOC_TEXEL_CENTRE) / (float)size);
-}
-
 #if NOC_POOL_IMAGE
 #define NOC_STORE(slot, i, size, v)                                                                \
     write_imagef(page, (int4)((int)((i) % (size)), (int)((i) / (size)), (int)(slot), 0),           \

@@ -42,6 +42,14 @@ __attribute__((always_inline)) void noc_cell(int level, float2 pos, uint* idx, f
     }
 }
 
+// The centre of texel i (row * size + col, top row first) of a size×size grid of the unit
+// square, y up: where inference, and feedback into the cache, run the network.
+__attribute__((always_inline)) float2 noc_texel_pos(uint i, uint size) {
+    uint row = i / size, col = i % size;
+    return (float2)(((float)col + NOC_TEXEL_CENTRE) / (float)size,
+                    ((float)(size - row) - NOC_TEXEL_CENTRE) / (float)size);
+}
+
 #define NOC_CELLS (NOC_LEVELS * 4)
 
 // The cells of pos at every level: NOC_CELLS vertex indices and bilinear weights. Training
@@ -297,15 +305,4 @@ noc_mlp_backward(__global const float* P, __global const float* PT, __global con
                 }
         }
     }
-}
-
-// Smooth L1 (Huber with the 1/beta scaling of PyTorch): value and derivative in e.
-__attribute__((always_inline)) float noc_smooth_l1(float e, float beta, float* grad) {
-    float ae = fabs(e);
-    if (ae < beta) {
-        *grad = e / beta;
-        return 0.5f * e * e / beta;
-    }
-    *grad = e > 0.0f ? 1.0f : -1.0f;
-    return ae - 0.5f * beta;
 }

@@ -1,5 +1,5 @@
 // Batched training of G NOC models (docs/design.md, "Training"): one train_step launch serves
-// every glyph, then one adam_step launch. Requires model/model.cl before it.
+// every glyph, then one adam_step launch. Requires model/smooth_l1.cl and model/model.cl before it.
 //
 // Determinism without float atomics: work-item (chunk c, glyph g) owns the gradient block
 // g * NOC_CHUNKS + c of a gradient buffer laid out like the parameters (CBL with

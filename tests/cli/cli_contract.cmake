@@ -12,33 +12,8 @@ endforeach()
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 
-include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc, expect_one_line_error
 
-# expect_one_line_error(CODE KIND DETAIL ARGS...): noc ARGS exits with CODE and prints exactly
-# one line, of the error form, naming KIND; DETAIL ("" for none) must appear in it.
-function(expect_one_line_error code kind detail)
-  run_noc(${ARGN})
-  if(NOT rc EQUAL code)
-    message(FATAL_ERROR "expected exit code ${code}:\n${log}")
-  endif()
-  # One line: a single newline, at the end.
-  string(REGEX MATCHALL "\n" newlines "${err}")
-  list(LENGTH newlines lines)
-  if(NOT lines EQUAL 1 OR NOT err MATCHES "^noc [a-z]+: error \\([a-zA-Z -]+\\): .+\n$")
-    message(FATAL_ERROR "stderr is not one error line:\n${log}")
-  endif()
-  list(GET ARGN 0 cmd)
-  string(FIND "${err}" "noc ${cmd}: error (${kind}): " at)
-  if(NOT at EQUAL 0)
-    message(FATAL_ERROR "expected 'noc ${cmd}: error (${kind}): ...':\n${log}")
-  endif()
-  if(NOT detail STREQUAL "")
-    string(FIND "${err}" "${detail}" at)
-    if(at EQUAL -1)
-      message(FATAL_ERROR "the message does not name '${detail}':\n${log}")
-    endif()
-  endif()
-endfunction()
 
 # no_files(DIR): nothing but folders under DIR (a failed command leaves no file behind).
 function(no_files dir)

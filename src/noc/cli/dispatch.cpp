@@ -35,6 +35,9 @@ const char* kUsage =
     "                                text shaped with HarfBuzz, through the real-time renderer\n"
     "  scene --packs PACK... --instances N -o OUT.png [--seed S] [--min-size 8] [--max-size 64]\n"
     "                                a benchmark scene of N random glyph instances at 1080p\n"
+    "  edit PACK --char C --target TARGET.png -o OUT.nocpack [--iterations 300]\n"
+    "       [--mode cache|texture] [--image-weight 1] [--rec-weight 1] [--lr X] [--grid 512]\n"
+    "                                fine-tune one glyph so its render matches TARGET\n"
     "\n"
     "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
     "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
@@ -58,6 +61,7 @@ int run(int argc, char** argv) {
         if (cmd == "eval") return cmd_eval(argc, argv);
         if (cmd == "render") return cmd_render(argc, argv);
         if (cmd == "scene") return cmd_scene(argc, argv);
+        if (cmd == "edit") return cmd_edit(argc, argv);
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const noc::Error& e) {

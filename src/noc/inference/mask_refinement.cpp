@@ -50,4 +50,33 @@ std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
     return out;
 }
 
+std::vector<std::uint8_t> masks_from_field(const std::vector<float>& textures, int size) {
+    const std::size_t n = std::size_t(size) * size;
+    if (size < 1 || textures.size() % n)
+        throw Error(ErrorKind::InvalidArgument, "masks_from_field: sizes do not match");
+    std::vector<std::uint8_t> out(textures.size());
+    const float eps = 1e-4f; // values this close to 0 or 1 count as saturated
+    for (std::size_t m = 0; m < textures.size() / n; ++m) {
+        const float* t = textures.data() + m * n;
+        auto inside = [&](int r, int c) {
+            if (r < 0 || c < 0 || r >= size || c >= size) return false;
+            float v = t[std::size_t(r) * size + c];
+            return v > eps && v < 1 - eps;
+        };
+        for (int r = 0; r < size; ++r)
+            for (int c = 0; c < size; ++c) {
+                bool band = false;
+                for (int dr = -1; dr <= 1 && !band; ++dr)
+                    for (int dc = -1; dc <= 1 && !band; ++dc)
+                        band = inside(r + dr, c + dc);
+                float v = t[std::size_t(r) * size + c];
+                out[m * n + std::size_t(r) * size + c] =
+                    mask_byte(band        ? MaskState::Band
+                              : v >= 0.5f ? MaskState::Interior
+                                          : MaskState::Exterior);
+            }
+    }
+    return out;
+}
+
 } // namespace noc

@@ -17,4 +17,10 @@ std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
                                        const std::vector<std::uint8_t>& masks, int from, int to,
                                        double near_sdf);
 
+// The three-state masks of textures inferred with every texel through the network (edited
+// glyphs, docs/design.md "Edit feedback"): band where a value lies strictly inside (0, 1) or an
+// 8-neighbour's does (the band of an exact SDF reaches a texel past where it saturates);
+// elsewhere interior at >= 0.5, exterior below. textures: models × size² values.
+std::vector<std::uint8_t> masks_from_field(const std::vector<float>& textures, int size);
+
 } // namespace noc

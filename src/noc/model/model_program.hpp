@@ -13,5 +13,7 @@ std::string model_build_options(const ModelConfig& config);
 
 // model.cl + train.cl (train_step, adam_step), built once per runtime and configuration.
 cl::Program training_program(Runtime& runtime, const ModelConfig& config);
+// training_program + kernels/model/texel_feedback.cl (texel_forward, texel_backward).
+cl::Program feedback_program(Runtime& runtime, const ModelConfig& config);
 
 } // namespace noc

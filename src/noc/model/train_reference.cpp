@@ -3,6 +3,7 @@
 #include "noc/model/model_reference.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/kernel_contract.h"
+#include "noc/sdf/texel_grid.hpp"
 
 #include <algorithm>
 
@@ -49,6 +50,48 @@ TrainStepReference reference_train_step(const ModelConfig& c, const std::vector<
         ref_encode_backward(c, pos, dx, out.grad);
     }
     return out;
+}
+
+namespace {
+
+Vec2 unit_texel_centre(std::size_t i, int size) {
+    Vec2 p = texel_centre(static_cast<int>(i % size), static_cast<int>(i / size), size);
+    return {p.x / size, p.y / size};
+}
+
+void check_texel_sizes(const ModelConfig& c, const std::vector<float>& model, int size) {
+    if (model.size() != c.total_params() || size < 1 || size > 4096)
+        throw Error(ErrorKind::InvalidArgument, "texel feedback reference: sizes do not match");
+}
+
+} // namespace
+
+std::vector<double> reference_texel_forward(const ModelConfig& c, const std::vector<float>& model,
+                                            int size) {
+    check_texel_sizes(c, model, size);
+    std::vector<double> out(std::size_t(size) * size);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = std::clamp(ref_predict(c, model, unit_texel_centre(i, size)), 0.0, 1.0);
+    return out;
+}
+
+std::vector<double> reference_texel_backward(const ModelConfig& c, const std::vector<float>& model,
+                                             int size, const std::vector<float>& dtex) {
+    check_texel_sizes(c, model, size);
+    if (dtex.size() != std::size_t(size) * size)
+        throw Error(ErrorKind::InvalidArgument, "reference_texel_backward: one gradient per texel");
+    std::vector<double> grad(c.total_params(), 0.0);
+    for (std::size_t i = 0; i < dtex.size(); ++i) {
+        if (dtex[i] == 0.0f) continue;
+        Vec2 pos = unit_texel_centre(i, size);
+        std::vector<double> x = ref_encode(c, model, pos);
+        MlpTrace trace;
+        double out = ref_mlp_forward(c, model, x, &trace);
+        double g = dtex[i];
+        if ((out <= 0 && g > 0) || (out >= 1 && g < 0)) continue; // the clamp, as texel_backward
+        ref_encode_backward(c, pos, ref_mlp_backward(c, model, x, trace, g, grad), grad);
+    }
+    return grad;
 }
 
 } // namespace noc

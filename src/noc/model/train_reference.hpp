@@ -32,4 +32,14 @@ TrainStepReference reference_train_step(const ModelConfig& config, const std::ve
                                         std::uint32_t batch, double huber_beta,
                                         std::uint32_t take_centres, std::uint32_t take_near);
 
+// The twins of kernels/model/texel_feedback.cl for one model: the clamped network output at the
+// texel centres of a size×size grid (top row first), and d(loss)/d(params) for d(loss)/d(texel)
+// = dtex, through the clamp as texel_backward passes it (zero where saturated and pushed further
+// out).
+std::vector<double> reference_texel_forward(const ModelConfig& config,
+                                            const std::vector<float>& model, int size);
+std::vector<double> reference_texel_backward(const ModelConfig& config,
+                                             const std::vector<float>& model, int size,
+                                             const std::vector<float>& dtex);
+
 } // namespace noc

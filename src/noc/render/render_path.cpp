@@ -45,10 +45,7 @@ std::vector<float> RenderPath::render_slot(const TexturePool& pool, PoolSlot slo
                              static_cast<cl_uint>(out_h), s.threshold, s.spread, k, s.foreground,
                              s.background, out);
     } else {
-        buffer_kernel_.launch(global, cl::NullRange, pool.buffer_page(slot.page),
-                              static_cast<cl_uint>(slot.slot), static_cast<cl_uint>(pool.size()),
-                              static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h), s.threshold,
-                              s.spread, k, s.foreground, s.background, out);
+        render_page(pool.buffer_page(slot.page), slot.slot, pool.size(), out_w, out_h, s, out);
     }
     return read_output(out, pixels);
 }
@@ -94,6 +91,16 @@ std::vector<float> RenderPath::render_array_layer(const std::vector<std::vector<
                          s.spread, render_pixels_per_texel(s, tex_size, out_w, out_h), s.foreground,
                          s.background, out);
     return read_output(out, pixels);
+}
+
+void RenderPath::render_page(const cl::Buffer& page, std::uint32_t slot, int size, int out_w,
+                             int out_h, const RenderSettings& s, const cl::Buffer& out) {
+    check_render_sizes(std::size_t(size) * size, size, out_w, out_h);
+    const float k = render_pixels_per_texel(s, size, out_w, out_h);
+    buffer_kernel_.launch(cl::NDRange(out_w, out_h), cl::NullRange, page,
+                          static_cast<cl_uint>(slot), static_cast<cl_uint>(size),
+                          static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h), s.threshold,
+                          s.spread, k, s.foreground, s.background, out);
 }
 
 } // namespace noc

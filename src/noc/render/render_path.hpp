@@ -28,6 +28,12 @@ class RenderPath {
     std::vector<float> render_slot(const TexturePool& pool, PoolSlot slot, int out_w, int out_h,
                                    const RenderSettings& settings = {});
 
+    // The buffer form on the device, without a transfer: texture `slot` of a buffer page
+    // (slots × size² floats) rendered into `out` (out_w × out_h floats); enqueued, not waited
+    // for (image feedback chains it with its backward pass).
+    void render_page(const cl::Buffer& page, std::uint32_t slot, int size, int out_w, int out_h,
+                     const RenderSettings& settings, const cl::Buffer& out);
+
   private:
     void require_images() const;
     std::vector<float> read_output(const cl::Buffer& out, std::size_t pixels);

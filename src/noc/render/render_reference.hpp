@@ -29,4 +29,13 @@ std::vector<float> render_alpha_reference(const std::vector<float>& texture, int
                                           int out_w, int out_h,
                                           const RenderSettings& settings = {});
 
+// The twin of kernels/render/render_backward.cl: d(loss)/d(texel) (tex_size² values, top row
+// first) for d(loss)/d(pixel) = dout (out_w × out_h) of render_alpha_reference, in double
+// precision, scattered from each pixel to the texels it samples. The opacity clamp passes no
+// gradient where it saturates (and at its ends).
+std::vector<double> render_alpha_backward_reference(const std::vector<float>& texture, int tex_size,
+                                                    int out_w, int out_h,
+                                                    const RenderSettings& settings,
+                                                    const std::vector<float>& dout);
+
 } // namespace noc

@@ -1,0 +1,36 @@
+// The losses and the texel update of image feedback (docs/design.md, "Edit feedback"). Requires
+// model/smooth_l1.cl before it. Twins: src/noc/feedback/feedback_losses.cpp.
+
+// Smooth L1 between a and b over rows of `width` values (images top row first, or the texels of
+// several textures back to back): one work-item per row sums its row in order (a deterministic
+// loss without atomics) and writes d(scale * loss)/d(a) into grad, or adds it when accumulate.
+// Global: rows.
+__kernel void smooth_l1_rows(__global const float* a, __global const float* b, uint width,
+                             uint rows, float beta, float scale, uint accumulate,
+                             __global float* grad, __global float* row_loss) {
+    uint r = get_global_id(0);
+    if (r >= rows) return;
+    float sum = 0.0f;
+    for (uint x = 0; x < width; ++x) {
+        size_t i = (size_t)r * width + x;
+        float g;
+        sum += noc_smooth_l1(a[i] - b[i], beta, &g);
+        grad[i] = accumulate ? grad[i] + scale * g : scale * g;
+    }
+    row_loss[r] = scale * sum;
+}
+
+// Adam on texels themselves (the `texture` mode of an edit: immediate, not persistent), kept in
+// [0, 1] like every texture of the pool. bc1 = 1 - beta1^t, bc2 = 1 - beta2^t.
+__kernel void texel_adam(__global float* tex, __global float* m, __global float* v,
+                         __global const float* grad, uint n, float lr, float beta1, float beta2,
+                         float eps, float bc1, float bc2) {
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    float g = grad[i];
+    float mm = beta1 * m[i] + (1.0f - beta1) * g;
+    float vv = beta2 * v[i] + (1.0f - beta2) * g * g;
+    m[i] = mm;
+    v[i] = vv;
+    tex[i] = clamp(tex[i] - lr * (mm / bc1) / (sqrt(vv / bc2) + eps), 0.0f, 1.0f);
+}

@@ -1,0 +1,95 @@
+// noc edit: fine-tune one glyph of a pack so that its render matches a target image (edit
+// feedback, docs/design.md "Edit feedback").
+#include "noc/cli/args.hpp"
+#include "noc/cli/commands.hpp"
+#include "noc/feedback/glyph_edit.hpp"
+#include "noc/font/char_set.hpp"
+#include "noc/font/font_face.hpp"
+#include "noc/image/image_io.hpp"
+#include "noc/runtime/atomic_file.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <cstdio>
+
+namespace noc::cli {
+
+namespace {
+
+// The target: grayscale (or grayscale + alpha), 8- or 16-bit, 1 = ink, exactly size × size.
+std::vector<float> read_target(const std::string& path, int size) {
+    ImageData img = read_image(path);
+    if (img.channels != 1 && img.channels != 2)
+        throw Error(ErrorKind::Image, path + ": the target has " + std::to_string(img.channels) +
+                                          " channels; give a grayscale image (1 = ink)");
+    if (img.width != size || img.height != size)
+        throw Error(ErrorKind::Image, path + ": the target is " + std::to_string(img.width) + "x" +
+                                          std::to_string(img.height) + ", the glyph's frame " +
+                                          std::to_string(size) + "x" + std::to_string(size));
+    std::vector<float> out(std::size_t(size) * size);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = img.pixels[i * img.channels];
+    return out;
+}
+
+} // namespace
+
+int cmd_edit(int argc, char** argv) {
+    Args args(argc, argv, 2,
+              {"--char", "--target", "-o", "--out", "--iterations", "--mode", "--image-weight",
+               "--rec-weight", "--lr", "--grid", "--device"},
+              {});
+    if (args.positional().size() != 1) Args::fail("noc edit: give exactly one PACK file");
+    const std::string pack_path = args.positional()[0];
+    const std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
+    if (out.empty()) Args::fail("noc edit: -o OUT is required");
+    if (!args.has("--target")) Args::fail("noc edit: --target TARGET.png is required");
+    std::vector<char32_t> chars = parse_char_set(args.get("--char"));
+    if (chars.size() != 1) Args::fail("noc edit: --char takes exactly one character");
+    EditSettings s;
+    const std::string mode = args.get("--mode", "cache");
+    if (mode != "cache" && mode != "texture")
+        Args::fail("noc edit: --mode is cache (the model, persistent) or texture (the texels)");
+    s.mode = parse_edit_mode(mode);
+    s.iterations = static_cast<int>(args.get_int("--iterations", s.iterations, 1, 1000000));
+    s.image_weight = args.get_double("--image-weight", s.image_weight, 0, 1e6);
+    s.rec_weight = args.get_double("--rec-weight", s.rec_weight, 0, 1e6);
+    s.lr = args.get_double("--lr", 0, 0, 10);
+    s.grid = static_cast<int>(args.get_int("--grid", s.grid, 8, 2048));
+    s.validate();
+    const std::string target_path = args.get("--target");
+    // Cache mode writes a pack; texture mode (not persistent) the edited glyph's render.
+    PendingOutput output(out, {pack_path, target_path});
+
+    NocPack pack = read_nocpack(pack_path);
+    std::uint32_t glyph = 0;
+    while (glyph < pack.glyphs.size() && pack.glyphs[glyph].codepoint != chars[0])
+        ++glyph;
+    if (glyph == pack.glyphs.size())
+        throw Error(ErrorKind::MissingGlyph,
+                    pack_path + ": the pack has no " + codepoint_label(chars[0]));
+    std::vector<float> target = read_target(target_path, s.render_size);
+
+    Runtime rt(args.get("--device"));
+    std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
+    std::printf("editing %s of %s (%s mode): %d iterations at %dx%d\n",
+                codepoint_label(chars[0]).c_str(), pack_path.c_str(),
+                s.mode == EditMode::Cache ? "cache" : "texture", s.iterations, s.grid, s.grid);
+    std::fflush(stdout);
+    EditResult r = edit_glyph(rt, pack, glyph, target, s, [](const EditProgress& p) {
+        std::printf("  iteration %d/%d: loss %.4g (image %.4g, rec %.4g), %.1f s\n", p.iteration,
+                    p.iterations, p.loss, p.image_loss, p.rec_loss, p.elapsed_s);
+        std::fflush(stdout);
+    });
+    if (s.mode == EditMode::Cache) {
+        write_nocpack(output, pack);
+    } else {
+        std::vector<float> render = render_edited_texture(rt, pack, r.texture, s);
+        write_png(output, render.data(), s.render_size, s.render_size, 1);
+    }
+    std::printf("PSNR against the target: %.2f dB before, %.2f dB after; %.1f s (%.1f ms a step)\n",
+                r.psnr_before, r.psnr_after, r.seconds, 1e3 * r.seconds_per_step);
+    std::printf("wrote %s\n", out.c_str());
+    return 0;
+}
+
+} // namespace noc::cli

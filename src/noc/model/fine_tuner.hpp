@@ -1,0 +1,57 @@
+#pragma once
+// Fine-tuning of G NOC models from a gradient per texel (image-space feedback, docs/design.md
+// "Edit feedback"): the models' parameters in one cache-buffer-layout buffer on the device with
+// their Adam state; forward() infers their textures on a size×size grid with every texel through
+// the network, step() takes d(loss)/d(texel) and applies one Adam step through the trainer's
+// gradient blocks and adam_step. Deterministic (no atomics); a model's result does not depend on
+// the others.
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/model/training_settings.hpp"
+#include "noc/runtime/launch.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace noc {
+
+class FineTuner {
+  public:
+    // models: packed parameters (ModelConfig::total_params floats each).
+    FineTuner(Runtime& runtime, const ModelConfig& config,
+              const std::vector<std::vector<float>>& models, int size,
+              const AdamSettings& adam = {});
+
+    int size() const { return size_; }
+    std::uint32_t models() const { return layout_.models(); }
+    int steps() const { return steps_; }
+
+    // Infers every model's texture (clamped to [0, 1]) into textures(): models × size² floats,
+    // top row first.
+    void forward();
+    const cl::Buffer& textures() const { return textures_; }
+    std::vector<float> read_textures() const;
+    // The models' textures on another grid (the pack's, to re-derive masks), read back.
+    std::vector<float> infer(int size);
+
+    // One Adam step with learning rate lr from dtex (models × size² floats on the device).
+    void step(const cl::Buffer& dtex, double lr);
+    // d(loss)/d(params) of model m for dtex, packed, without a step (tests, benchmarks).
+    std::vector<float> gradient(const cl::Buffer& dtex, std::uint32_t m);
+
+    // The packed parameters of model m.
+    std::vector<float> read_model(std::uint32_t m) const;
+
+  private:
+    void launch_forward(int size, const cl::Buffer& out);
+    Runtime* runtime_;
+    ModelConfig config_;
+    int size_;
+    AdamSettings adam_;
+    CacheBufferLayout layout_, glayout_;
+    std::uint32_t components_ = 0;
+    int steps_ = 0;
+    cl::Buffer params_, transposed_, m_, v_, grad_, dir_, gdir_, textures_;
+    Kernel forward_, backward_, adam_step_;
+};
+
+} // namespace noc

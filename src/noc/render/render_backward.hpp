@@ -1,0 +1,33 @@
+#pragma once
+// Host side of kernels/render/render_backward.cl: the render path's backward pass, from a
+// gradient on the rendered image to the texels of a buffer-pool texture (docs/design.md, "Edit
+// feedback"). Twin: render_alpha_backward_reference() in render_reference.hpp.
+#include "noc/render/render_reference.hpp"
+#include "noc/runtime/launch.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace noc {
+
+class RenderBackward {
+  public:
+    explicit RenderBackward(Runtime& runtime);
+
+    // d(loss)/d(texel) of texture `slot` of a buffer page (slots × size² floats) for
+    // d(loss)/d(pixel) = dout (out_w × out_h floats) of RenderPath::render_page with the same
+    // settings, written to the same slot of dpage; enqueued, not waited for.
+    void texel_gradient(const cl::Buffer& page, std::uint32_t slot, int size, int out_w, int out_h,
+                        const RenderSettings& settings, const cl::Buffer& dout,
+                        const cl::Buffer& dpage);
+    // The same from and to host memory (tests).
+    std::vector<float> texel_gradient(const std::vector<float>& texture, int size, int out_w,
+                                      int out_h, const RenderSettings& settings,
+                                      const std::vector<float>& dout);
+
+  private:
+    Runtime* runtime_;
+    Kernel kernel_;
+};
+
+} // namespace noc

@@ -1,0 +1,113 @@
+# noc edit end to end: a glyph of a small pack emboldened to a target made from its exact signed
+# distance (make_edit_target); the edited pack scores what the edit reported when `noc eval
+# --infer-size 512` renders it (image_psnr); texture mode writes a render; bad input is one
+# error line before any work, and never touches the input pack.
+#
+#   cmake -DNOC=noc -DMAKE_TARGET=make_edit_target -DPSNR=image_psnr -DFONT=fonts/Arimo-Regular.ttf
+#         -DOUT=scratch -P cli_edit.cmake
+foreach(v NOC MAKE_TARGET PSNR FONT OUT)
+  if(NOT DEFINED ${v} OR "${${v}}" STREQUAL "")
+    message(FATAL_ERROR "cli_edit.cmake needs -D${v}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc, expect_one_line_error
+
+set(pack "${OUT}/ol.nocpack")
+run_noc(bake "${FONT}" --chars ol -o "${pack}" --iterations 300 --batch 4096 --no-error-report)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the bake failed\n${log}")
+endif()
+file(SHA256 "${pack}" pack_hash)
+execute_process(COMMAND "${MAKE_TARGET}" "${FONT}" o bold:0.5 "${OUT}/bold.png" RESULT_VARIABLE r
+                OUTPUT_VARIABLE o ERROR_VARIABLE e)
+if(NOT r EQUAL 0)
+  message(FATAL_ERROR "make_edit_target failed: ${o}${e}")
+endif()
+
+# The edit: PSNR before and after, printed; the pack written.
+set(edited "${OUT}/edited.nocpack")
+run_noc(edit "${pack}" --char o --target "${OUT}/bold.png" -o "${edited}" --iterations 60)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${edited}")
+  message(FATAL_ERROR "noc edit failed\n${log}")
+endif()
+if(NOT out MATCHES "PSNR against the target: ([0-9.]+) dB before, ([0-9.]+) dB after")
+  message(FATAL_ERROR "noc edit printed no PSNR line\n${log}")
+endif()
+set(before ${CMAKE_MATCH_1})
+set(after ${CMAKE_MATCH_2})
+if(NOT before LESS 25 OR NOT after GREATER 35)
+  message(FATAL_ERROR "noc edit: ${before} dB -> ${after} dB (want < 25 before, > 35 after)\n${log}")
+endif()
+message(STATUS "noc edit: ${before} dB -> ${after} dB")
+run_noc(info "${edited}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "glyphs: 2")
+  message(FATAL_ERROR "the edited pack does not read back with 2 glyphs\n${log}")
+endif()
+
+# noc eval renders the edited glyph as the edit scored it.
+run_noc(eval --fonts "${FONT}" --packs "${edited}" --chars o --infer-size 512 --out "${OUT}/eval")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "noc eval of the edited pack failed\n${log}")
+endif()
+get_filename_component(stem "${FONT}" NAME_WE)
+execute_process(COMMAND "${PSNR}" "${OUT}/eval/${stem}/U+006F.png" "${OUT}/bold.png"
+                RESULT_VARIABLE r OUTPUT_VARIABLE scored ERROR_VARIABLE e)
+string(STRIP "${scored}" scored)
+if(NOT r EQUAL 0)
+  message(FATAL_ERROR "image_psnr failed: ${e}")
+endif()
+# Both print two decimals: compare in hundredths of a dB (the eval's PNG is 16-bit).
+string(REPLACE "." "" scored_x100 "${scored}")
+string(REPLACE "." "" after_x100 "${after}")
+math(EXPR gap "${scored_x100} - ${after_x100}")
+if(gap LESS -10 OR gap GREATER 10)
+  message(FATAL_ERROR "noc eval's render of the edited glyph scores ${scored} dB against the "
+                      "target, the edit reported ${after}")
+endif()
+message(STATUS "noc eval --infer-size 512 of the edited glyph: ${scored} dB against the target")
+
+# Texture mode: the texels only; a render is written, the pack stays as it was.
+run_noc(edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/texture.png"
+        --mode texture --iterations 40)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/texture.png")
+  message(FATAL_ERROR "noc edit --mode texture failed\n${log}")
+endif()
+
+# Bad input: one line, the right kind, nothing written.
+expect_one_line_error(1 "missing glyph" "U+005A"
+  edit "${pack}" --char Z --target "${OUT}/bold.png" -o "${OUT}/z.nocpack")
+expect_one_line_error(2 "invalid argument" "--mode"
+  edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/m.nocpack" --mode pixels)
+expect_one_line_error(2 "invalid argument" "--char"
+  edit "${pack}" --char ol --target "${OUT}/bold.png" -o "${OUT}/c.nocpack")
+expect_one_line_error(2 "invalid argument" "--iterations"
+  edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/i.nocpack" --iterations 0)
+expect_one_line_error(1 "image error" "no-such.png"
+  edit "${pack}" --char o --target "${OUT}/no-such.png" -o "${OUT}/t.nocpack")
+# A target of the wrong size (a 100-pixel render of noc sdf) and an RGBA one (noc render).
+run_noc(sdf "${FONT}" --chars o --out "${OUT}/sdf" --render 100)
+file(GLOB small "${OUT}/sdf/*/U+006F.render.png" "${OUT}/sdf/*/*render*.png")
+list(LENGTH small n_small)
+if(n_small GREATER 0)
+  list(GET small 0 small)
+  expect_one_line_error(1 "image error" "100x100"
+    edit "${pack}" --char o --target "${small}" -o "${OUT}/s.nocpack")
+endif()
+run_noc(render "${pack}" --font "${FONT}" --text o -o "${OUT}/rgba.png")
+expect_one_line_error(1 "image error" "channels"
+  edit "${pack}" --char o --target "${OUT}/rgba.png" -o "${OUT}/r.nocpack")
+# The output may not be the input; the input pack is untouched by all of the above.
+expect_one_line_error(1 "I/O error" ""
+  edit "${pack}" --char o --target "${OUT}/bold.png" -o "${pack}")
+file(SHA256 "${pack}" pack_hash_after)
+if(NOT pack_hash_after STREQUAL pack_hash)
+  message(FATAL_ERROR "a refused noc edit changed the input pack")
+endif()
+foreach(f z.nocpack m.nocpack c.nocpack i.nocpack t.nocpack s.nocpack r.nocpack)
+  if(EXISTS "${OUT}/${f}")
+    message(FATAL_ERROR "a refused noc edit wrote ${f}")
+  endif()
+endforeach()
+message(STATUS "cli.edit: all checks passed")
