@@ -126,9 +126,9 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
 target_compile_definitions(noc_core PUBLIC
   CL_TARGET_OPENCL_VERSION=300 CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110
   CL_HPP_ENABLE_EXCEPTIONS)
-# noc::font: FreeType outlines.
+# noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
 noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
-  PUBLIC noc_base PRIVATE Freetype::Freetype)
+  PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::HARFBUZZ)
 # noc::text: HarfBuzz shaping into glyph instances.
 noc_add_library(text SOURCES ${NOC_SRC}/text/text_layout.cpp PUBLIC noc_base noc_pack
   PRIVATE PkgConfig::HARFBUZZ)

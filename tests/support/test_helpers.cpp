@@ -2,6 +2,8 @@
 
 #include "noc/sdf/sdf_sampler.hpp"
 
+#include <filesystem>
+
 namespace noc::test {
 
 Runtime& runtime() {
@@ -11,6 +13,10 @@ Runtime& runtime() {
 
 std::string font_path(const std::string& file) {
     return std::string(NOC_FONT_DIR) + "/" + file;
+}
+
+std::string support_path(const std::string& file) {
+    return (std::filesystem::path(__FILE__).parent_path() / file).string(); // beside this file
 }
 
 const std::vector<std::string>& dataset_fonts() {

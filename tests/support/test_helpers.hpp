@@ -12,6 +12,8 @@ namespace noc::test {
 
 Runtime& runtime();
 std::string font_path(const std::string& file);
+// A file of tests/support (test data made by the scripts there, e.g. fractional-cff.otf).
+std::string support_path(const std::string& file);
 // The five fonts of the data set.
 const std::vector<std::string>& dataset_fonts();
 // A-Z a-z 0-9

@@ -7,9 +7,17 @@
 #include FT_FREETYPE_H
 #include FT_OUTLINE_H
 #include FT_FONT_FORMATS_H
+#include FT_TRUETYPE_TABLES_H
+#include FT_TRUETYPE_TAGS_H
 
+#include <hb-ot.h>
+#include <hb.h>
+
+#include <climits>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -118,6 +126,156 @@ bool walk_contour(const FT_Outline& o, int first, int last, Contour& out) {
     return true;
 }
 
+// --- CFF and CFF2 outlines through HarfBuzz ---------------------------------------------------
+// FreeType's CFF engine hands unhinted outlines over in whole font units (it truncates the
+// charstrings' 16.16 coordinates), so 590.999 arrives as 590. HarfBuzz draws the same
+// charstrings in float: these outlines are drawn there, from the tables FreeType read.
+
+// The face's tables as FreeType holds them (the same bytes, collections and WOFF included).
+hb_blob_t* reference_sfnt_table(hb_face_t*, hb_tag_t tag, void* user_data) {
+    FT_Face face = static_cast<FT_Face>(user_data);
+    FT_ULong length = 0;
+    if (FT_Load_Sfnt_Table(face, tag, 0, nullptr, &length) || length == 0 || length > UINT_MAX)
+        return nullptr;
+    auto* buffer = static_cast<FT_Byte*>(std::malloc(length));
+    if (!buffer) return nullptr;
+    if (FT_Load_Sfnt_Table(face, tag, 0, buffer, &length)) {
+        std::free(buffer);
+        return nullptr;
+    }
+    return hb_blob_create(reinterpret_cast<const char*>(buffer), static_cast<unsigned>(length),
+                          HB_MEMORY_MODE_WRITABLE, buffer, std::free);
+}
+
+bool has_sfnt_table(FT_Face face, FT_ULong tag) {
+    FT_ULong length = 0;
+    return FT_Load_Sfnt_Table(face, tag, 0, nullptr, &length) == 0 && length > 0;
+}
+
+// Collects HarfBuzz's drawing as contours in the shape of walk_contour's: each contour closed
+// by its last segment, lines of zero length left out (FreeType's CFF engine drops them too),
+// curves kept as they are. Stops recording past `max_segments` (failed).
+struct HarfBuzzPen {
+    std::vector<Contour> contours;
+    Contour contour;
+    Vec2 start, cur;
+    std::size_t segments = 0;
+    std::size_t max_segments = 0;
+    bool failed = false;
+
+    void add(const Segment& s) noexcept {
+        if (failed) return;
+        if (++segments > max_segments) {
+            failed = true;
+            return;
+        }
+        try {
+            contour.segments.push_back(s);
+        } catch (...) {
+            failed = true;
+        }
+    }
+    void finish_contour() noexcept {
+        if (!failed && !contour.segments.empty()) {
+            // HarfBuzz closes each path with a line itself; this only keeps the shape closed.
+            if (cur.x != start.x || cur.y != start.y) add(make_line(cur, start));
+            try {
+                contours.push_back(std::move(contour));
+            } catch (...) {
+                failed = true;
+            }
+        }
+        contour.segments.clear();
+        cur = start;
+    }
+};
+
+HarfBuzzPen& pen_of(void* draw_data) {
+    return *static_cast<HarfBuzzPen*>(draw_data);
+}
+Vec2 vec(float x, float y) {
+    return {static_cast<double>(x), static_cast<double>(y)};
+}
+void hb_move_to(hb_draw_funcs_t*, void* data, hb_draw_state_t*, float x, float y, void*) {
+    HarfBuzzPen& pen = pen_of(data);
+    pen.finish_contour();
+    pen.start = pen.cur = vec(x, y);
+}
+void hb_line_to(hb_draw_funcs_t*, void* data, hb_draw_state_t*, float x, float y, void*) {
+    HarfBuzzPen& pen = pen_of(data);
+    Vec2 p = vec(x, y);
+    if (p.x == pen.cur.x && p.y == pen.cur.y) return; // zero length
+    pen.add(make_line(pen.cur, p));
+    pen.cur = p;
+}
+void hb_quadratic_to(hb_draw_funcs_t*, void* data, hb_draw_state_t*, float cx, float cy, float x,
+                     float y, void*) {
+    HarfBuzzPen& pen = pen_of(data);
+    Vec2 p = vec(x, y);
+    pen.add(make_quadratic(pen.cur, vec(cx, cy), p));
+    pen.cur = p;
+}
+void hb_cubic_to(hb_draw_funcs_t*, void* data, hb_draw_state_t*, float c1x, float c1y, float c2x,
+                 float c2y, float x, float y, void*) {
+    HarfBuzzPen& pen = pen_of(data);
+    Vec2 p = vec(x, y);
+    pen.add(make_cubic(pen.cur, vec(c1x, c1y), vec(c2x, c2y), p));
+    pen.cur = p;
+}
+void hb_close_path(hb_draw_funcs_t*, void* data, hb_draw_state_t*, void*) {
+    pen_of(data).finish_contour();
+}
+
+// FreeType's points are HarfBuzz's cut to whole font units: within one unit (and float's
+// rounding of large coordinates) of each other.
+bool within_a_unit(double exact, double whole) {
+    double tol = 1.0 / 64 + 1e-6 * std::fabs(whole);
+    return std::fabs(exact - whole) <= 1.0 + tol;
+}
+bool same_segment(const Segment& exact, const Segment& whole) {
+    if (exact.kind != whole.kind) return false;
+    for (int i = 0; i <= exact.degree(); ++i)
+        if (!within_a_unit(exact.p[i].x, whole.p[i].x) ||
+            !within_a_unit(exact.p[i].y, whole.p[i].y))
+            return false;
+    return true;
+}
+// A line no longer than a unit each way: one side may lack it (a closing line of less than a
+// unit, which FreeType's whole units make zero; a zero-length line FreeType kept).
+bool short_line(const Segment& s) {
+    return s.kind == SegmentKind::Line && within_a_unit(s.p[0].x, s.p[1].x) &&
+           within_a_unit(s.p[0].y, s.p[1].y);
+}
+// Whether HarfBuzz drew the glyph FreeType loaded: the same contours, segment for segment,
+// apart from lines under a unit long, each point within a unit. Guards against the two
+// engines reading a damaged or unusual font differently (a FontMatrix FreeType applies, a
+// charstring HarfBuzz gives up on part way): then FreeType's outline is kept.
+bool same_outline(const std::vector<Contour>& exact, const std::vector<Contour>& whole) {
+    if (exact.size() != whole.size()) return false;
+    for (std::size_t c = 0; c < exact.size(); ++c) {
+        const std::vector<Segment>& a = exact[c].segments;
+        const std::vector<Segment>& b = whole[c].segments;
+        std::size_t i = 0, j = 0;
+        while (i < a.size() && j < b.size()) {
+            if (same_segment(a[i], b[j])) {
+                ++i;
+                ++j;
+            } else if (short_line(a[i])) {
+                ++i;
+            } else if (short_line(b[j])) {
+                ++j;
+            } else {
+                return false;
+            }
+        }
+        for (; i < a.size(); ++i)
+            if (!short_line(a[i])) return false;
+        for (; j < b.size(); ++j)
+            if (!short_line(b[j])) return false;
+    }
+    return true;
+}
+
 } // namespace
 
 std::string codepoint_label(char32_t cp) {
@@ -132,7 +290,17 @@ struct FontFace::Impl {
     std::string path;
     int index = 0;
     std::vector<std::uint8_t> bytes; // the font's bytes when opened from memory (kept alive)
+    // CFF and CFF2 faces only: HarfBuzz over FreeType's tables, drawing in font units.
+    hb_face_t* hb_face = nullptr;
+    hb_font_t* hb_font = nullptr;
+    hb_draw_funcs_t* hb_draw = nullptr;
+    Impl() = default;
+    Impl(const Impl&) = delete;
+    Impl& operator=(const Impl&) = delete;
     ~Impl() {
+        if (hb_draw) hb_draw_funcs_destroy(hb_draw);
+        if (hb_font) hb_font_destroy(hb_font);
+        if (hb_face) hb_face_destroy(hb_face); // before FT_Done_Face: it reads through `face`
         if (face) FT_Done_Face(face);
         if (lib) FT_Done_FreeType(lib);
     }
@@ -151,6 +319,48 @@ struct FontFace::Impl {
             throw Error(ErrorKind::FontData,
                         where(gid, cp) + ": has no vector outline (bitmap-only font?)");
     }
+
+    // An OpenType font whose outlines are CFF or CFF2 charstrings (one of the two tables, no
+    // 'glyf') gets HarfBuzz for its outlines; any other keeps FreeType's alone.
+    void attach_harfbuzz() {
+        if (!FT_IS_SFNT(face)) return; // a bare CFF or Type 1 file: HarfBuzz reads only sfnt
+        const char* format = FT_Get_Font_Format(face);
+        if (!format || std::strcmp(format, "CFF") != 0) return;
+        bool cff = has_sfnt_table(face, TTAG_CFF), cff2 = has_sfnt_table(face, TTAG_CFF2);
+        if (cff == cff2 || has_sfnt_table(face, TTAG_glyf)) return;
+        hb_face = hb_face_create_for_tables(reference_sfnt_table, face, nullptr);
+        hb_font = hb_font_create(hb_face);
+        hb_ot_font_set_funcs(hb_font);
+        int upem = static_cast<int>(hb_face_get_upem(hb_face));
+        hb_font_set_scale(hb_font, upem, upem); // one unit per font unit
+        hb_draw = hb_draw_funcs_create();
+        hb_draw_funcs_set_move_to_func(hb_draw, hb_move_to, nullptr, nullptr);
+        hb_draw_funcs_set_line_to_func(hb_draw, hb_line_to, nullptr, nullptr);
+        hb_draw_funcs_set_quadratic_to_func(hb_draw, hb_quadratic_to, nullptr, nullptr);
+        hb_draw_funcs_set_cubic_to_func(hb_draw, hb_cubic_to, nullptr, nullptr);
+        hb_draw_funcs_set_close_path_func(hb_draw, hb_close_path, nullptr, nullptr);
+        hb_draw_funcs_make_immutable(hb_draw);
+    }
+
+    // HarfBuzz's contours for the glyph FreeType loaded as `whole`, if they agree with them
+    // (same_outline); false otherwise. Never more segments than FreeType's plus one closing
+    // line per contour, so FreeType's limits on points and contours hold here too.
+    bool draw_with_harfbuzz(std::uint32_t gid, const Shape& whole,
+                            std::vector<Contour>& out) const {
+        HarfBuzzPen pen;
+        pen.max_segments = whole.segment_count() + whole.contours.size();
+#if HB_VERSION_ATLEAST(7, 0, 0)
+        hb_font_draw_glyph(hb_font, gid, hb_draw, &pen);
+#else
+        hb_font_get_glyph_shape(hb_font, gid, hb_draw, &pen);
+#endif
+        pen.finish_contour();
+        if (pen.failed || !same_outline(pen.contours, whole.contours)) return false;
+        out = std::move(pen.contours);
+        return true;
+    }
+
+    GlyphOutline outline(std::uint32_t gid, char32_t cp, bool exact_cff) const;
 };
 
 FontFace::FontFace(const std::string& path, int face_index) : impl_(std::make_unique<Impl>()) {
@@ -211,6 +421,7 @@ void FontFace::open(const std::string& label, int face_index) {
     if (!FT_IS_SCALABLE(impl_->face))
         throw Error(ErrorKind::NotAFont, path + ": has no scalable outlines");
     FT_Select_Charmap(impl_->face, FT_ENCODING_UNICODE); // keep the default if there is none
+    impl_->attach_harfbuzz();
 }
 
 FontFace::~FontFace() = default;
@@ -264,8 +475,16 @@ GlyphOutline FontFace::load_char(char32_t cp) const {
 }
 
 GlyphOutline FontFace::load_glyph(std::uint32_t gid, char32_t cp) const {
-    impl_->load(gid, cp);
-    FT_GlyphSlot slot = impl_->face->glyph;
+    return impl_->outline(gid, cp, true);
+}
+
+GlyphOutline FontFace::load_glyph_with_freetype(std::uint32_t gid, char32_t cp) const {
+    return impl_->outline(gid, cp, false);
+}
+
+GlyphOutline FontFace::Impl::outline(std::uint32_t gid, char32_t cp, bool exact_cff) const {
+    load(gid, cp);
+    FT_GlyphSlot slot = face->glyph;
     const FT_Outline& o = slot->outline;
     GlyphOutline g;
     g.codepoint = cp;
@@ -276,14 +495,19 @@ GlyphOutline FontFace::load_glyph(std::uint32_t gid, char32_t cp) const {
     for (int c = 0; c < o.n_contours; ++c) {
         int last = o.contours[c];
         if (last < first || last >= o.n_points)
-            throw Error(ErrorKind::FontData, impl_->where(gid, cp) + ": corrupt contour table");
+            throw Error(ErrorKind::FontData, where(gid, cp) + ": corrupt contour table");
         Contour contour;
         if (!walk_contour(o, first, last, contour))
-            throw Error(ErrorKind::FontData, impl_->where(gid, cp) +
-                                                 ": invalid point tags in contour " +
-                                                 std::to_string(c));
+            throw Error(ErrorKind::FontData,
+                        where(gid, cp) + ": invalid point tags in contour " + std::to_string(c));
         if (!contour.segments.empty()) g.shape.contours.push_back(std::move(contour));
         first = last + 1;
+    }
+    // CFF: the same outline at the charstrings' own precision (FreeType's, cut to whole units,
+    // stays where HarfBuzz disagrees with it). Metrics stay FreeType's.
+    if (exact_cff && hb_font) {
+        std::vector<Contour> exact;
+        if (draw_with_harfbuzz(gid, g.shape, exact)) g.shape.contours = std::move(exact);
     }
     g.bounds = exact_bounds(g.shape);
     g.metrics.advance = static_cast<double>(slot->metrics.horiAdvance);

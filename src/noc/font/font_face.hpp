@@ -2,7 +2,9 @@
 // Glyph outlines from FreeType (docs/design.md, "Glyph space"): unscaled, unhinted font units,
 // composites flattened, lines, quadratics and cubics. TrueType's implied on-curve points (the
 // midpoint of two off-curve points) are computed in double precision here rather than through
-// FT_Outline_Decompose, which rounds them to whole font units.
+// FT_Outline_Decompose, which rounds them to whole font units. OpenType CFF and CFF2 outlines
+// are drawn by HarfBuzz, which keeps the charstrings' fractions (FreeType cuts them to whole
+// units); metrics stay FreeType's.
 #include "noc/geometry/shape.hpp"
 
 #include <cstdint>
@@ -58,6 +60,9 @@ class FontFace {
 
     GlyphOutline load_char(char32_t codepoint) const;
     GlyphOutline load_glyph(std::uint32_t glyph_index, char32_t codepoint = 0) const;
+    // The outline as FreeType alone gives it: for CFF, coordinates cut to whole font units.
+    // The same as load_glyph for other fonts. For tests and comparisons.
+    GlyphOutline load_glyph_with_freetype(std::uint32_t glyph_index, char32_t codepoint = 0) const;
 
     // FreeType's own rasteriser (FT_Outline_Get_Bitmap) on the glyph placed by `fit`, into
     // pixels×pixels 8-bit coverage covering the texel square, top row first. For tests.
