@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
+
 #include <cmath>
 
 using namespace noc;
@@ -63,4 +65,25 @@ TEST_CASE("hostile outlines are refused as too complex", "[geometry][preprocess]
     tight.max_crossings = 10;
     CHECK_THROWS_WITH(prepare_shape(workload::crossing_polygon(60, 3), tight),
                       Catch::Contains("the limit is 10"));
+    // Many tall thin bars side by side: no crossings, few pieces, but every vertical edge spans
+    // every horizontal band, so finding the visible outline would test each piece against all
+    // of them. 4,000 bars (16,000 segments) are refused at the default limits, quickly.
+    auto bars = [](int n) {
+        Shape sh;
+        for (int i = 0; i < n; ++i) {
+            double x = i * 0.01;
+            Contour c;
+            c.segments = {make_line({x, 0}, {x + 0.005, 0}),
+                          make_line({x + 0.005, 0}, {x + 0.005, 60}),
+                          make_line({x + 0.005, 60}, {x, 60}), make_line({x, 60}, {x, 0})};
+            sh.contours.push_back(c);
+        }
+        return sh;
+    };
+    auto t0 = std::chrono::steady_clock::now();
+    CHECK_THROWS_WITH(prepare_shape(bars(4000)),
+                      Catch::Contains("glyph too complex") && Catch::Contains("visible outline"));
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 5);
+    // A few hundred bars are an ordinary outline.
+    CHECK(prepare_shape(bars(300)).segments.size() >= 1200);
 }

@@ -188,7 +188,9 @@ namespace {
 // winding_number() computes (a piece whose [low, high) holds y is in y's band).
 class BandedWinding {
   public:
-    explicit BandedWinding(const PreparedShape& shape) : shape_(&shape) {
+    // Throws "glyph too complex" when the band lists would hold more than max_members entries
+    // (long pieces spanning many bands), before allocating them.
+    BandedWinding(const PreparedShape& shape, std::size_t max_members) : shape_(&shape) {
         const std::vector<PreparedSegment>& s = shape.segments;
         y0_ = std::numeric_limits<double>::infinity();
         double y1 = -y0_;
@@ -198,6 +200,12 @@ class BandedWinding {
         }
         bands_ = std::clamp<std::size_t>(s.size() / 4, 1, 4096);
         height_ = (y1 - y0_) / double(bands_);
+        std::size_t members = 0;
+        for (const PreparedSegment& p : s)
+            if (p.p0.y != p.p2.y)
+                members += band(std::max(p.p0.y, p.p2.y)) - band(std::min(p.p0.y, p.p2.y)) + 1;
+        if (members > max_members)
+            too_complex("band entries to find the visible outline", members, max_members);
         members_.resize(bands_);
         for (std::uint32_t i = 0; i < s.size(); ++i) {
             double lo = std::min(s[i].p0.y, s[i].p2.y), hi = std::max(s[i].p0.y, s[i].p2.y);
@@ -206,6 +214,8 @@ class BandedWinding {
                 members_[b].push_back(i);
         }
     }
+    // Pieces a winding test at p looks at.
+    std::size_t cost(Vec2 p) const { return members_[band(p.y)].size(); }
     int winding(Vec2 p) const {
         int w = 0;
         for (std::uint32_t i : members_[band(p.y)]) {
@@ -309,7 +319,12 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
 
     // 4. A piece is on the filled region's boundary when the fill differs on its two sides.
     double eps = 1e-7 * size;
-    BandedWinding winding(out);
+    BandedWinding winding(out, options.max_winding_tests / 4);
+    std::size_t tests = 0;
+    for (const Segment& sp : split)
+        tests += 2 * winding.cost(segment_point(sp, 0.5));
+    if (tests > options.max_winding_tests)
+        too_complex("piece tests to find the visible outline", tests, options.max_winding_tests);
     for (std::size_t i = 0; i < split.size(); ++i) {
         Vec2 m = segment_point(split[i], 0.5);
         Vec2 n = normal_at(split[i], 0.5);

@@ -17,10 +17,14 @@ struct PrepareOptions {
     double cubic_tolerance = 1e-4;
     // Bounds on the work one glyph may ask for (docs/design.md, "Glyph space"): outline
     // segments, curve pieces after cubic conversion and y-monotone splits, and split points
-    // where contours cross. Past one, prepare_shape throws FontData "glyph too complex".
+    // where contours cross, and piece tests of the visibility pass (each piece's winding on
+    // both sides tests the pieces of its horizontal band: many long pieces spanning every band
+    // make that quadratic; the band lists may hold a quarter of it). Past one, prepare_shape throws
+    // FontData "glyph too complex".
     std::size_t max_segments = 20000;
     std::size_t max_pieces = 100000;
     std::size_t max_crossings = 50000;
+    std::size_t max_winding_tests = 100000000;
 };
 
 PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {});
