@@ -22,14 +22,18 @@ __attribute__((always_inline)) int2 noc_pixel_range(int t, int size, uint out) {
     return (int2)(lo, hi);
 }
 
-// Global: (size, size). dout: out_w × out_h; dpage: a page like `page` (slot × size² floats),
-// of which texture `slot` is written.
+// Global: (size, size[, count]): textures slot .. slot + count - 1. dout: count images of
+// out_w × out_h back to back; dpage: a page like `page` (slots × size² floats), of which those
+// textures are written.
 __kernel void render_alpha_backward_buffer(__global const float* page, uint slot, uint size,
                                            uint out_w, uint out_h, float threshold, float spread,
                                            float k, float fore, float back,
                                            __global const float* dout, __global float* dpage) {
     int tx = (int)get_global_id(0), ty = (int)get_global_id(1);
+    uint z = get_global_id(2);
     if (tx >= (int)size || ty >= (int)size) return;
+    slot += z;
+    dout += (size_t)z * out_w * out_h;
     __global const float* tex = page + (size_t)slot * size * size;
     int2 xr = noc_pixel_range(tx, (int)size, out_w), yr = noc_pixel_range(ty, (int)size, out_h);
     float slope = 2.0f * spread * k;

@@ -57,12 +57,15 @@ __attribute__((always_inline)) float noc_sample_buffer(__global const float* tex
     return (1.0f - fy) * ((1.0f - fx) * a + fx * b) + fy * ((1.0f - fx) * c + fx * d);
 }
 
+// Global (out_w, out_h[, count]): textures slot .. slot + count - 1 into `count` images back to
+// back (edit feedback renders many glyphs per launch).
 __kernel void render_alpha_buffer(__global const float* page, uint slot, uint size, uint out_w,
                                   uint out_h, float threshold, float spread, float k, float fore,
                                   float back, __global float* out) {
-    uint x = get_global_id(0), y = get_global_id(1);
+    uint x = get_global_id(0), y = get_global_id(1), z = get_global_id(2);
     if (x >= out_w || y >= out_h) return;
-    __global const float* tex = page + (size_t)slot * size * size;
+    __global const float* tex = page + (size_t)(slot + z) * size * size;
+    out += (size_t)z * out_w * out_h;
     float sdf = noc_sample_buffer(tex, (int)size, ((float)x + 0.5f) / (float)out_w,
                                   ((float)y + 0.5f) / (float)out_h);
     out[y * out_w + x] = noc_blend(fore, back, noc_opacity(sdf, threshold, spread, k));

@@ -174,3 +174,22 @@ TEST_CASE("an edit refuses bad input before any work", "[feedback][edit]") {
     CHECK(a.params == pack().params);
     CHECK(test::error_kind_of([] { parse_edit_mode("pixels"); }) == ErrorKind::InvalidArgument);
 }
+
+TEST_CASE("a batch edit gives each glyph what its own edit gives", "[feedback][edit]") {
+    Runtime& rt = test::runtime();
+    std::vector<float> o = target(U'o', 0.5), l = target(U'l', 0.5);
+    NocPack both = pack(), alone = pack();
+    EditSettings s = settings();
+    s.iterations = 30;
+    EditBatchResult b = edit_glyphs(rt, both, {{0, o, {}}, {1, l, {}}}, s);
+    REQUIRE(b.psnr_after.size() == 2);
+    EditResult r0 = edit_glyph(rt, alone, 0, o, s);
+    EditResult r1 = edit_glyph(rt, alone, 1, l, s);
+    CHECK(both.params == alone.params); // bit for bit: no sum crosses glyphs
+    CHECK(both.masks == alone.masks);
+    CHECK(b.psnr_after[0] == r0.psnr_after);
+    CHECK(b.psnr_after[1] == r1.psnr_after);
+    CHECK(test::error_kind_of([&] {
+              edit_glyphs(rt, both, {{0, o, {}}, {0, o, {}}}, s);
+          }) == ErrorKind::InvalidArgument); // one glyph twice
+}

@@ -2,6 +2,7 @@
 // feedback, docs/design.md "Edit feedback").
 #include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/edit_options.hpp"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/font_face.hpp"
@@ -34,10 +35,9 @@ std::vector<float> read_target(const std::string& path, int size) {
 } // namespace
 
 int cmd_edit(int argc, char** argv) {
-    Args args(argc, argv, 2,
-              {"--char", "--target", "-o", "--out", "--iterations", "--mode", "--image-weight",
-               "--rec-weight", "--lr", "--grid", "--device"},
-              {});
+    std::set<std::string> with_value = edit_option_names();
+    with_value.insert({"--char", "--target", "-o", "--out", "--mode", "--device"});
+    Args args(argc, argv, 2, with_value, {});
     if (args.positional().size() != 1) Args::fail("noc edit: give exactly one PACK file");
     const std::string pack_path = args.positional()[0];
     const std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
@@ -45,16 +45,11 @@ int cmd_edit(int argc, char** argv) {
     if (!args.has("--target")) Args::fail("noc edit: --target TARGET.png is required");
     std::vector<char32_t> chars = parse_char_set(args.get("--char"));
     if (chars.size() != 1) Args::fail("noc edit: --char takes exactly one character");
-    EditSettings s;
+    EditSettings s = edit_options(args);
     const std::string mode = args.get("--mode", "cache");
     if (mode != "cache" && mode != "texture")
         Args::fail("noc edit: --mode is cache (the model, persistent) or texture (the texels)");
     s.mode = parse_edit_mode(mode);
-    s.iterations = static_cast<int>(args.get_int("--iterations", s.iterations, 1, 1000000));
-    s.image_weight = args.get_double("--image-weight", s.image_weight, 0, 1e6);
-    s.rec_weight = args.get_double("--rec-weight", s.rec_weight, 0, 1e6);
-    s.lr = args.get_double("--lr", 0, 0, 10);
-    s.grid = static_cast<int>(args.get_int("--grid", s.grid, 8, 2048));
     s.validate();
     const std::string target_path = args.get("--target");
     // Cache mode writes a pack; texture mode (not persistent) the edited glyph's render.

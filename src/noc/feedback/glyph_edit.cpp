@@ -32,6 +32,7 @@ void EditSettings::validate() const {
     if (iterations < 1 || iterations > 1000000) fail("iterations outside 1..1000000");
     if (!(image_weight >= 0 && image_weight <= 1e6) || !(rec_weight >= 0 && rec_weight <= 1e6))
         fail("weights must lie in 0..1e6");
+    if (!(anchor_weight >= 0 && anchor_weight <= 1e6)) fail("anchor weight outside 0..1e6");
     if (image_weight == 0 && rec_weight == 0) fail("the image and rec weights are both 0");
     if (!(lr >= 0 && lr <= 10)) fail("learning rate outside 0..10 (0: the default)");
     if (!(lr_final > 0 && lr_final <= 1)) fail("final learning-rate fraction outside (0, 1]");
@@ -97,52 +98,107 @@ std::vector<float> render_edited_texture(Runtime& rt, const NocPack& pack,
 EditResult edit_glyph(Runtime& rt, NocPack& pack, std::uint32_t glyph,
                       const std::vector<float>& target, const EditSettings& s,
                       const std::function<void(const EditProgress&)>& progress) {
+    EditBatchResult b = edit_glyphs(rt, pack, {EditTarget{glyph, target, {}}}, s, progress);
+    EditResult r;
+    r.psnr_before = b.psnr_before[0];
+    r.psnr_after = b.psnr_after[0];
+    r.seconds = b.seconds;
+    r.seconds_per_step = b.seconds_per_step;
+    r.first_loss = b.first_loss;
+    r.last_loss = b.last_loss;
+    r.texture = std::move(b.textures);
+    return r;
+}
+
+EditBatchResult edit_glyphs(Runtime& rt, NocPack& pack, const std::vector<EditTarget>& targets,
+                            const EditSettings& s,
+                            const std::function<void(const EditProgress&)>& progress) {
     s.validate();
     const int S = static_cast<int>(pack.texture_size), E = s.grid, R = s.render_size;
-    if (glyph >= pack.glyphs.size())
-        throw Error(ErrorKind::InvalidArgument, "edit: the pack has " +
-                                                    std::to_string(pack.glyphs.size()) +
-                                                    " glyphs, no glyph " + std::to_string(glyph));
-    if (target.size() != std::size_t(R) * R)
+    const std::uint32_t G = static_cast<std::uint32_t>(targets.size());
+    const std::size_t pixels = std::size_t(R) * R, texels = std::size_t(E) * E;
+    if (G == 0 || G > 65536)
         throw Error(ErrorKind::InvalidArgument,
-                    "edit: the target holds " + std::to_string(target.size()) + " pixels, not " +
-                        std::to_string(R) + "x" + std::to_string(R));
-    for (float v : target)
-        if (!(v >= 0.0f && v <= 1.0f))
-            throw Error(ErrorKind::InvalidArgument, "edit: a target value outside [0, 1]");
+                    "edit: 1 to 65536 glyphs at once, not " + std::to_string(G));
+    std::vector<bool> seen(pack.glyphs.size(), false);
+    for (const EditTarget& t : targets) {
+        if (t.glyph >= pack.glyphs.size())
+            throw Error(ErrorKind::InvalidArgument,
+                        "edit: the pack has " + std::to_string(pack.glyphs.size()) +
+                            " glyphs, no glyph " + std::to_string(t.glyph));
+        if (seen[t.glyph])
+            throw Error(ErrorKind::InvalidArgument,
+                        "edit: glyph " + std::to_string(t.glyph) + " is edited twice");
+        seen[t.glyph] = true;
+        if (t.image.size() != pixels)
+            throw Error(ErrorKind::InvalidArgument,
+                        "edit: the target holds " + std::to_string(t.image.size()) +
+                            " pixels, not " + std::to_string(R) + "x" + std::to_string(R));
+        for (float v : t.image)
+            if (!(v >= 0.0f && v <= 1.0f))
+                throw Error(ErrorKind::InvalidArgument, "edit: a target value outside [0, 1]");
+        if (!t.field.empty() && t.field.size() != texels)
+            throw Error(ErrorKind::InvalidArgument,
+                        "edit: a target field of " + std::to_string(t.field.size()) +
+                            " values for a grid of " + std::to_string(E) + "x" + std::to_string(E));
+        for (float v : t.field)
+            if (!(v >= 0.0f && v <= 1.0f))
+                throw Error(ErrorKind::InvalidArgument, "edit: a field value outside [0, 1]");
+    }
     const RenderSettings rs = pack_render_settings(pack, R);
     const double lr0 = s.lr > 0 ? s.lr : 1e-2;
     auto lr = [&](int it) {
         return lr0 * std::pow(s.lr_final, double(it - 1) / std::max(1, s.iterations - 1));
     };
-    EditResult result;
-
-    // The glyph as it renders now (the texture `noc eval` infers at this grid), and L_rec's target.
-    PackTextures before(rt, {&pack}, {{0, glyph}}, E, PoolBackend::Buffer);
-    const PoolSlot slot = before.slots()[0];
-    std::vector<float> own = before.read();
+    EditBatchResult result;
     RenderPath path(rt);
-    result.psnr_before = psnr(path.render_slot(before.pool(), slot, R, R, rs), target);
-    std::vector<float> rec = rec_target(pack, own, target, s);
 
-    const std::string what = "an edit of glyph " + std::to_string(glyph);
-    const std::size_t pixels = std::size_t(R) * R, texels = std::size_t(E) * E;
-    cl::Buffer target_buf = upload(rt, target, what), rec_buf = upload(rt, rec, what);
-    cl::Buffer image = device_buffer(rt, pixels * sizeof(float), what);
-    cl::Buffer dimage = device_buffer(rt, pixels * sizeof(float), what);
-    cl::Buffer dtex = device_buffer(rt, texels * sizeof(float), what);
+    // The glyphs as they render now (the textures `noc eval` infers at this grid), and L_rec's
+    // targets.
+    std::vector<PackGlyphRef> refs;
+    for (const EditTarget& t : targets)
+        refs.push_back({0, t.glyph});
+    PackTextures before(rt, {&pack}, refs, E, PoolBackend::Buffer);
+    std::vector<float> own = before.read(), images, rec;
+    images.reserve(G * pixels);
+    rec.reserve(G * texels);
+    for (std::uint32_t g = 0; g < G; ++g) {
+        const EditTarget& t = targets[g];
+        images.insert(images.end(), t.image.begin(), t.image.end());
+        std::vector<float> mine(own.begin() + g * texels, own.begin() + (g + 1) * texels);
+        std::vector<float> field = t.field.empty() ? rec_target(pack, mine, t.image, s) : t.field;
+        rec.insert(rec.end(), field.begin(), field.end());
+        result.psnr_before.push_back(
+            psnr(path.render_slot(before.pool(), before.slots()[g], R, R, rs), t.image));
+    }
+
+    // The field the edit aims at on the pack's grid: the anchor of L_rec there, and the source of
+    // the edited masks.
+    std::vector<float> aimed(G * std::size_t(S) * S);
+    for (std::uint32_t g = 0; g < G; ++g)
+        for (int r = 0; r < S; ++r)
+            for (int c = 0; c < S; ++c)
+                aimed[(g * std::size_t(S) + r) * S + c] = static_cast<float>(bilinear_reference(
+                    rec.data() + g * texels, E, (c + 0.5) * E / S - 0.5, (r + 0.5) * E / S - 0.5));
+
+    const std::string what = "an edit of " + std::to_string(G) + " glyphs";
+    cl::Buffer target_buf = upload(rt, images, what), rec_buf = upload(rt, rec, what);
+    cl::Buffer image = device_buffer(rt, G * pixels * sizeof(float), what);
+    cl::Buffer dimage = device_buffer(rt, G * pixels * sizeof(float), what);
+    cl::Buffer dtex = device_buffer(rt, G * texels * sizeof(float), what);
     RenderBackward backward(rt);
     FeedbackKernels losses(rt);
-    LossRows image_rows, rec_rows;
+    LossRows image_rows, rec_rows, anchor_rows;
 
-    // The objective's gradient with respect to the texels of `tex` (slot 0): the image term back
-    // through the render path, then the reconstruction term added.
+    // The objective's gradient with respect to the texels of `tex` (G textures from slot 0): the
+    // image term back through the render path, then the reconstruction term added. Each loss is
+    // a mean over its glyph's pixels or texels.
     auto texel_gradient = [&](const cl::Buffer& tex) {
-        path.render_page(tex, 0, E, R, R, rs, image);
-        losses.smooth_l1(image, target_buf, R, R, s.huber_beta, s.image_weight / double(pixels),
+        path.render_page(tex, 0, E, R, R, rs, image, G);
+        losses.smooth_l1(image, target_buf, R, G * R, s.huber_beta, s.image_weight / double(pixels),
                          false, dimage, image_rows);
-        backward.texel_gradient(tex, 0, E, R, R, rs, dimage, dtex);
-        losses.smooth_l1(tex, rec_buf, E, E, s.huber_beta, s.rec_weight / double(texels), true,
+        backward.texel_gradient(tex, 0, E, R, R, rs, dimage, dtex, G);
+        losses.smooth_l1(tex, rec_buf, E, G * E, s.huber_beta, s.rec_weight / double(texels), true,
                          dtex, rec_rows);
     };
     auto t0 = std::chrono::steady_clock::now();
@@ -152,9 +208,11 @@ EditResult edit_glyph(Runtime& rt, NocPack& pack, std::uint32_t glyph,
         EditProgress p;
         p.iteration = it;
         p.iterations = s.iterations;
-        p.image_loss = losses.sum_rows(image_rows);
-        p.rec_loss = losses.sum_rows(rec_rows);
-        p.loss = p.image_loss + p.rec_loss;
+        p.glyphs = G;
+        p.image_loss = losses.sum_rows(image_rows) / G;
+        p.rec_loss = losses.sum_rows(rec_rows) / G;
+        if (anchor_rows.rows) p.anchor_loss = losses.sum_rows(anchor_rows) / G;
+        p.loss = p.image_loss + p.rec_loss + p.anchor_loss;
         p.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!std::isfinite(p.loss))
             throw Error(ErrorKind::InvalidArgument, "edit diverged at iteration " +
@@ -164,51 +222,81 @@ EditResult edit_glyph(Runtime& rt, NocPack& pack, std::uint32_t glyph,
         result.last_loss = p.loss;
         if (progress) progress(p);
     };
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
 
     if (s.mode == EditMode::Cache) {
         CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(pack.glyphs.size()));
-        FineTuner tuner(rt, pack.config, {layout.gather_model(glyph, pack.params)}, E, s.adam);
+        std::vector<std::vector<float>> models;
+        for (const EditTarget& t : targets)
+            models.push_back(layout.gather_model(t.glyph, pack.params));
+        FineTuner tuner(rt, pack.config, models, E, s.adam);
+        const std::size_t anchors = G * std::size_t(S) * S;
+        cl::Buffer anchor_target = upload(rt, aimed, what);
+        cl::Buffer anchor_tex = device_buffer(rt, anchors * sizeof(float), what);
+        cl::Buffer danchor = device_buffer(rt, anchors * sizeof(float), what);
         finish(rt, "preparing " + what);
         t0 = std::chrono::steady_clock::now();
         for (int it = 1; it <= s.iterations; ++it) {
             tuner.forward();
             texel_gradient(tuner.textures());
+            if (s.anchor_weight > 0) {
+                tuner.infer_into(S, anchor_tex);
+                losses.smooth_l1(anchor_tex, anchor_target, S, G * S, s.huber_beta,
+                                 s.anchor_weight / double(S * S), false, danchor, anchor_rows);
+                tuner.accumulate(danchor, S);
+            }
             report(it); // the loss of the parameters this step starts from
-            tuner.step(dtex, lr(it));
+            tuner.accumulate(dtex, E);
+            tuner.apply(lr(it));
         }
         finish(rt, what);
-        result.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        layout.scatter_model(glyph, tuner.read_model(0), pack.params);
-        // The mask follows the edited field: interior and exterior texels skip the network.
-        std::vector<std::uint8_t> mask = masks_from_field(tuner.infer(S), S);
-        std::copy(mask.begin(), mask.end(), pack.masks.begin() + std::size_t(glyph) * S * S);
-        result.psnr_after = psnr(render_pack_glyph(rt, pack, glyph, E, R), target);
+        result.seconds = elapsed();
+        // The masks follow the edit: interior and exterior texels skip the network, so a stale
+        // mask would hide it. They come from the field the edit aimed at, not from the network,
+        // which is unconstrained far from any outline.
+        std::vector<std::uint8_t> masks = masks_from_field(aimed, S);
+        const std::size_t n = std::size_t(S) * S;
+        for (std::uint32_t g = 0; g < G; ++g) {
+            layout.scatter_model(targets[g].glyph, tuner.read_model(g), pack.params);
+            std::copy(masks.begin() + g * n, masks.begin() + (g + 1) * n,
+                      pack.masks.begin() + std::size_t(targets[g].glyph) * n);
+        }
+        PackTextures after(rt, {&pack}, refs, E, PoolBackend::Buffer);
+        for (std::uint32_t g = 0; g < G; ++g)
+            result.psnr_after.push_back(
+                psnr(path.render_slot(after.pool(), after.slots()[g], R, R, rs), targets[g].image));
     } else {
-        // The pool's texels themselves, edited in a copy of the slot and written back.
-        const cl::Buffer& page = before.pool().buffer_page(slot.page);
-        cl::Buffer tex = device_buffer(rt, texels * sizeof(float), what);
-        copy_bytes(rt, page, std::size_t(slot.slot) * texels * sizeof(float), tex, 0,
-                   texels * sizeof(float), what);
-        cl::Buffer m = device_buffer(rt, texels * sizeof(float), what);
-        cl::Buffer v = device_buffer(rt, texels * sizeof(float), what);
-        fill_zero(rt, m, texels * sizeof(float), what);
-        fill_zero(rt, v, texels * sizeof(float), what);
+        // The pool's texels themselves, edited in a copy of the slots and written back.
+        cl::Buffer tex = device_buffer(rt, G * texels * sizeof(float), what);
+        const std::size_t bytes = texels * sizeof(float);
+        for (std::uint32_t g = 0; g < G; ++g) {
+            PoolSlot sl = before.slots()[g];
+            copy_bytes(rt, before.pool().buffer_page(sl.page), sl.slot * bytes, tex, g * bytes,
+                       bytes, what);
+        }
+        cl::Buffer m = device_buffer(rt, G * bytes, what), v = device_buffer(rt, G * bytes, what);
+        fill_zero(rt, m, G * bytes, what);
+        fill_zero(rt, v, G * bytes, what);
         finish(rt, "preparing " + what);
         t0 = std::chrono::steady_clock::now();
         for (int it = 1; it <= s.iterations; ++it) {
             texel_gradient(tex);
             report(it);
-            losses.texel_adam(tex, m, v, dtex, static_cast<std::uint32_t>(texels), lr(it), it,
+            losses.texel_adam(tex, m, v, dtex, static_cast<std::uint32_t>(G * texels), lr(it), it,
                               s.adam);
         }
         finish(rt, what);
-        result.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        copy_bytes(rt, tex, 0, page, std::size_t(slot.slot) * texels * sizeof(float),
-                   texels * sizeof(float), what);
-        result.texture = before.read();
-        result.psnr_after = psnr(path.render_slot(before.pool(), slot, R, R, rs), target);
+        result.seconds = elapsed();
+        for (std::uint32_t g = 0; g < G; ++g) {
+            PoolSlot sl = before.slots()[g];
+            copy_bytes(rt, tex, g * bytes, before.pool().buffer_page(sl.page), sl.slot * bytes,
+                       bytes, what);
+            result.psnr_after.push_back(
+                psnr(path.render_slot(before.pool(), sl, R, R, rs), targets[g].image));
+        }
+        result.textures = before.read();
     }
     result.seconds_per_step = result.seconds / s.iterations;
     return result;

@@ -27,6 +27,10 @@ struct EditSettings {
     int iterations = 300;
     double image_weight = 1.0; // w_image
     double rec_weight = 1.0;   // w_rec
+    // Cache mode: L_rec also on the pack's own grid (its texel centres, where a texture at the
+    // pack's size is inferred), with this weight — the edit grid alone leaves those values free to
+    // drift by what a 512 render cannot see but a 64-texel texture magnified 8× shows.
+    double anchor_weight = 1.0;
     // Adam's learning rate, decayed exponentially to lr * lr_final over the iterations (large
     // steps reach texels far from the old outline, small ones settle the edges); 0: the mode's
     // default, 1e-2.
@@ -47,7 +51,8 @@ struct EditSettings {
 
 struct EditProgress {
     int iteration = 0, iterations = 0;
-    double loss = 0, image_loss = 0, rec_loss = 0;
+    std::uint32_t glyphs = 0;
+    double loss = 0, image_loss = 0, rec_loss = 0, anchor_loss = 0; // means over the glyphs
     double elapsed_s = 0;
 };
 
@@ -57,6 +62,22 @@ struct EditResult {
     double seconds_per_step = 0;
     double first_loss = 0, last_loss = 0;
     std::vector<float> texture; // texture mode: the edited grid² texture, top row first
+};
+
+// One glyph of a batch edit: the model to edit, its target image (render_size² coverage) and
+// optionally L_rec's target field (grid² normalised SDF values; empty: the glyph's own texture
+// where the target agrees with it, the target's signed distance elsewhere).
+struct EditTarget {
+    std::uint32_t glyph = 0;
+    std::vector<float> image;
+    std::vector<float> field;
+};
+
+struct EditBatchResult {
+    std::vector<double> psnr_before, psnr_after; // per target
+    double seconds = 0, seconds_per_step = 0;
+    double first_loss = 0, last_loss = 0; // means over the glyphs
+    std::vector<float> textures;          // texture mode: targets × grid², top row first
 };
 
 // The render of model `glyph` of `pack` as `noc eval --infer-size infer_size` draws it:
@@ -77,5 +98,11 @@ std::vector<float> render_edited_texture(Runtime& runtime, const NocPack& pack,
 EditResult edit_glyph(Runtime& runtime, NocPack& pack, std::uint32_t glyph,
                       const std::vector<float>& target, const EditSettings& settings,
                       const std::function<void(const EditProgress&)>& progress = {});
+
+// The same for several glyphs at once (distinct glyphs of `pack`): one launch per stage for all
+// of them, each glyph's result independent of the others (fixed-order sums, no atomics).
+EditBatchResult edit_glyphs(Runtime& runtime, NocPack& pack, const std::vector<EditTarget>& targets,
+                            const EditSettings& settings,
+                            const std::function<void(const EditProgress&)>& progress = {});
 
 } // namespace noc

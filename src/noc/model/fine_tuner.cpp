@@ -82,18 +82,32 @@ std::vector<float> FineTuner::read_textures() const {
                            "the fine-tuned textures");
 }
 
-void FineTuner::step(const cl::Buffer& dtex, double lr) {
-    Runtime& rt = *runtime_;
+void FineTuner::infer_into(int size, const cl::Buffer& out) {
+    if (size < 1 || size > 4096)
+        throw Error(ErrorKind::InvalidArgument,
+                    "fine-tuning: grid size " + std::to_string(size) + " is outside 1..4096");
+    launch_forward(size, out);
+}
+
+void FineTuner::accumulate(const cl::Buffer& dtex, int size) {
     backward_.launch(cl::NDRange(NOC_CHUNKS, models()), cl::NDRange(1, 1), params_, transposed_,
-                     dir_, grad_, gdir_, static_cast<cl_uint>(size_), dtex);
+                     dir_, grad_, gdir_, static_cast<cl_uint>(size), dtex);
+}
+
+void FineTuner::apply(double lr) {
     ++steps_;
-    const std::size_t local = launch_params(rt.info()).adam_local;
+    const std::size_t local = launch_params(runtime_->info()).adam_local;
     adam_step_.launch(cl::NDRange(round_up(layout_.total_floats(), local)), cl::NDRange(local),
                       params_, transposed_, m_, v_, grad_, dir_, gdir_, components_, models(),
                       static_cast<float>(lr), static_cast<float>(adam_.beta1),
                       static_cast<float>(adam_.beta2), static_cast<float>(adam_.eps),
                       static_cast<float>(1 - std::pow(adam_.beta1, steps_)),
                       static_cast<float>(1 - std::pow(adam_.beta2, steps_)));
+}
+
+void FineTuner::step(const cl::Buffer& dtex, double lr) {
+    accumulate(dtex, size_);
+    apply(lr);
 }
 
 std::vector<float> FineTuner::gradient(const cl::Buffer& dtex, std::uint32_t m) {

@@ -35,6 +35,11 @@ class FineTuner {
 
     // One Adam step with learning rate lr from dtex (models × size² floats on the device).
     void step(const cl::Buffer& dtex, double lr);
+    // The same in parts: gradients from texels of any grid, added up, then one Adam step.
+    // infer_into(size, out): the textures on a size×size grid into `out`, enqueued.
+    void infer_into(int size, const cl::Buffer& out);
+    void accumulate(const cl::Buffer& dtex, int size);
+    void apply(double lr);
     // d(loss)/d(params) of model m for dtex, packed, without a step (tests, benchmarks).
     std::vector<float> gradient(const cl::Buffer& dtex, std::uint32_t m);
 

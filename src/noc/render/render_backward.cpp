@@ -12,10 +12,10 @@ RenderBackward::RenderBackward(Runtime& runtime) : runtime_(&runtime) {
 
 void RenderBackward::texel_gradient(const cl::Buffer& page, std::uint32_t slot, int size, int out_w,
                                     int out_h, const RenderSettings& s, const cl::Buffer& dout,
-                                    const cl::Buffer& dpage) {
+                                    const cl::Buffer& dpage, std::uint32_t count) {
     check_render_sizes(std::size_t(size) * size, size, out_w, out_h);
     const float k = render_pixels_per_texel(s, size, out_w, out_h);
-    kernel_.launch(cl::NDRange(size, size), cl::NullRange, page, static_cast<cl_uint>(slot),
+    kernel_.launch(cl::NDRange(size, size, count), cl::NullRange, page, static_cast<cl_uint>(slot),
                    static_cast<cl_uint>(size), static_cast<cl_uint>(out_w),
                    static_cast<cl_uint>(out_h), s.threshold, s.spread, k, s.foreground,
                    s.background, dout, dpage);

@@ -14,12 +14,13 @@ class RenderBackward {
   public:
     explicit RenderBackward(Runtime& runtime);
 
-    // d(loss)/d(texel) of texture `slot` of a buffer page (slots × size² floats) for
-    // d(loss)/d(pixel) = dout (out_w × out_h floats) of RenderPath::render_page with the same
-    // settings, written to the same slot of dpage; enqueued, not waited for.
+    // d(loss)/d(texel) of textures slot .. slot + count - 1 of a buffer page (slots × size²
+    // floats) for d(loss)/d(pixel) = dout (count images of out_w × out_h floats) of
+    // RenderPath::render_page with the same settings, written to the same slots of dpage;
+    // enqueued, not waited for.
     void texel_gradient(const cl::Buffer& page, std::uint32_t slot, int size, int out_w, int out_h,
                         const RenderSettings& settings, const cl::Buffer& dout,
-                        const cl::Buffer& dpage);
+                        const cl::Buffer& dpage, std::uint32_t count = 1);
     // The same from and to host memory (tests).
     std::vector<float> texel_gradient(const std::vector<float>& texture, int size, int out_w,
                                       int out_h, const RenderSettings& settings,

@@ -94,10 +94,11 @@ std::vector<float> RenderPath::render_array_layer(const std::vector<std::vector<
 }
 
 void RenderPath::render_page(const cl::Buffer& page, std::uint32_t slot, int size, int out_w,
-                             int out_h, const RenderSettings& s, const cl::Buffer& out) {
+                             int out_h, const RenderSettings& s, const cl::Buffer& out,
+                             std::uint32_t count) {
     check_render_sizes(std::size_t(size) * size, size, out_w, out_h);
     const float k = render_pixels_per_texel(s, size, out_w, out_h);
-    buffer_kernel_.launch(cl::NDRange(out_w, out_h), cl::NullRange, page,
+    buffer_kernel_.launch(cl::NDRange(out_w, out_h, count), cl::NullRange, page,
                           static_cast<cl_uint>(slot), static_cast<cl_uint>(size),
                           static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h), s.threshold,
                           s.spread, k, s.foreground, s.background, out);

@@ -28,11 +28,13 @@ class RenderPath {
     std::vector<float> render_slot(const TexturePool& pool, PoolSlot slot, int out_w, int out_h,
                                    const RenderSettings& settings = {});
 
-    // The buffer form on the device, without a transfer: texture `slot` of a buffer page
-    // (slots × size² floats) rendered into `out` (out_w × out_h floats); enqueued, not waited
-    // for (image feedback chains it with its backward pass).
+    // The buffer form on the device, without a transfer: textures slot .. slot + count - 1 of a
+    // buffer page (slots × size² floats) rendered into `out` (count images of out_w × out_h
+    // floats, back to back); enqueued, not waited for (edit feedback chains it with its
+    // backward pass).
     void render_page(const cl::Buffer& page, std::uint32_t slot, int size, int out_w, int out_h,
-                     const RenderSettings& settings, const cl::Buffer& out);
+                     const RenderSettings& settings, const cl::Buffer& out,
+                     std::uint32_t count = 1);
 
   private:
     void require_images() const;
