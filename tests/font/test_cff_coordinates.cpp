@@ -2,6 +2,7 @@
 // coordinates to whole font units, so FontFace draws CFF and CFF2 glyphs with HarfBuzz.
 // tests/support/fractional-cff.otf comes from tests/support/make_cff_font.py; the coordinates
 // below are that script's (keep them in step).
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/font/font_face.hpp"
@@ -89,18 +90,6 @@ bool same_metrics(const GlyphMetrics& a, const GlyphMetrics& b) {
            a.width == b.width && a.height == b.height;
 }
 
-void check_closed(const Shape& s) {
-    for (const Contour& c : s.contours) {
-        REQUIRE_FALSE(c.segments.empty());
-        for (std::size_t i = 0; i < c.segments.size(); ++i) {
-            Vec2 end = c.segments[i].end();
-            Vec2 next = c.segments[(i + 1) % c.segments.size()].start();
-            CHECK(end.x == next.x);
-            CHECK(end.y == next.y);
-        }
-    }
-}
-
 } // namespace
 
 TEST_CASE("CFF outlines keep the charstrings' fractional coordinates", "[font][cff]") {
@@ -114,7 +103,7 @@ TEST_CASE("CFF outlines keep the charstrings' fractional coordinates", "[font][c
         INFO(codepoint_label(cp));
         GlyphOutline g = font.load_char(cp);
         CHECK(g.shape.fill_rule == FillRule::NonZero);
-        check_closed(g.shape);
+        test::check_closed(g.shape);
         worst = std::max(worst, max_error(g.shape, *expected));
     }
     // HarfBuzz draws in float: its rounding of 30000.3 (7.8e-4) and 25000.777 (3.5e-4) is the
@@ -210,7 +199,7 @@ TEST_CASE("an integer CFF font loads the same outline as FreeType's", "[font][cf
         CHECK(exact.bounds.x0 == whole.bounds.x0);
         CHECK(exact.bounds.y1 == whole.bounds.y1);
         CHECK(same_metrics(exact.metrics, whole.metrics));
-        check_closed(exact.shape);
+        test::check_closed(exact.shape);
     }
     // And every other glyph of the font.
     long differing = 0;

@@ -12,22 +12,6 @@
 
 using namespace noc;
 
-namespace {
-
-void check_closed(const Shape& s) {
-    for (const Contour& c : s.contours) {
-        REQUIRE_FALSE(c.segments.empty());
-        for (std::size_t i = 0; i < c.segments.size(); ++i) {
-            Vec2 end = c.segments[i].end();
-            Vec2 next = c.segments[(i + 1) % c.segments.size()].start();
-            CHECK(end.x == next.x);
-            CHECK(end.y == next.y);
-        }
-    }
-}
-
-} // namespace
-
 TEST_CASE("every data-set glyph loads as closed contours with metrics", "[font]") {
     for (const std::string& f : test::dataset_fonts()) {
         FontFace font(test::font_path(f));
@@ -37,7 +21,7 @@ TEST_CASE("every data-set glyph loads as closed contours with metrics", "[font]"
             GlyphOutline g = font.load_char(c);
             CHECK(g.codepoint == c);
             CHECK_FALSE(g.shape.empty());
-            check_closed(g.shape);
+            test::check_closed(g.shape);
             REQUIRE(g.bounds.valid);
             CHECK(g.bounds.width() > 0);
             CHECK(g.bounds.height() > 0);
@@ -81,7 +65,7 @@ TEST_CASE("composite glyphs arrive flattened", "[font]") {
     GlyphOutline e_acute = font.load_char(U'\u00E9');
     CHECK(e_acute.shape.contours.size() > e.shape.contours.size()); // the e plus the accent
     CHECK(e_acute.bounds.y1 > e.bounds.y1 + 100);
-    check_closed(e_acute.shape);
+    test::check_closed(e_acute.shape);
 }
 
 TEST_CASE("CFF (.otf) fonts give cubic segments", "[font][cff]") {
@@ -93,7 +77,7 @@ TEST_CASE("CFF (.otf) fonts give cubic segments", "[font][cff]") {
         for (const Segment& s : c.segments)
             cubics += s.kind == SegmentKind::Cubic;
     CHECK(cubics > 4);
-    check_closed(g.shape);
+    test::check_closed(g.shape);
 }
 
 TEST_CASE("bad font input gives distinct, clear errors", "[font][errors]") {

@@ -76,14 +76,7 @@ TEST_CASE("texel_forward and texel_backward match their C++ twins", "[model][fee
         CHECK(saturated < size * size);
         std::vector<float> d(dtex.begin() + m * size * size, dtex.begin() + (m + 1) * size * size);
         std::vector<double> g = reference_texel_backward(c, models[m], size, d);
-        std::vector<float> got = tuner.gradient(bd, m);
-        double scale = 0, err = 0;
-        for (double x : g)
-            scale = std::max(scale, std::fabs(x));
-        REQUIRE(scale > 0);
-        for (std::size_t i = 0; i < g.size(); ++i)
-            err = test::worst_of(err, std::fabs(got[i] - g[i]));
-        CHECK(err <= 1e-4 * scale);
+        CHECK(test::max_relative_error(tuner.gradient(bd, m), g) <= 1e-4);
     }
 }
 

@@ -80,13 +80,7 @@ TEST_CASE("render backward kernel matches its C++ twin", "[render][feedback]") {
         s.background = c.back;
         std::vector<float> got = back.texel_gradient(tex, c.size, c.w, c.h, s, dout);
         std::vector<double> want = render_alpha_backward_reference(tex, c.size, c.w, c.h, s, dout);
-        double scale = 0, worst = 0;
-        for (double x : want)
-            scale = std::max(scale, std::fabs(x));
-        REQUIRE(scale > 0);
-        for (std::size_t i = 0; i < want.size(); ++i)
-            worst = test::worst_of(worst, std::fabs(got[i] - want[i]));
-        CHECK(worst <= 1e-4 * scale);
+        CHECK(test::max_relative_error(got, want) <= 1e-4);
         // The same launch again: the same bits (a fixed order, no atomics).
         CHECK(back.texel_gradient(tex, c.size, c.w, c.h, s, dout) == got);
     }

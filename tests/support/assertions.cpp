@@ -32,6 +32,28 @@ double max_abs_diff(const std::vector<float>& a, const std::vector<float>& b) {
     return worst;
 }
 
+double max_relative_error(const std::vector<float>& got, const std::vector<double>& want) {
+    double scale = 0, worst = 0;
+    for (double x : want)
+        scale = worst_of(scale, std::fabs(x));
+    if (got.size() != want.size() || !(scale > 0)) return std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < want.size(); ++i)
+        worst = worst_of(worst, std::fabs(double(got[i]) - want[i]));
+    return worst / scale;
+}
+
+void check_closed(const Shape& s) {
+    for (const Contour& c : s.contours) {
+        REQUIRE_FALSE(c.segments.empty());
+        for (std::size_t i = 0; i < c.segments.size(); ++i) {
+            Vec2 end = c.segments[i].end();
+            Vec2 next = c.segments[(i + 1) % c.segments.size()].start();
+            CHECK(end.x == next.x);
+            CHECK(end.y == next.y);
+        }
+    }
+}
+
 int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
     REQUIRE(a.size() == b.size());
     int worst = 0;
