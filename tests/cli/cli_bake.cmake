@@ -46,3 +46,28 @@ execute_process(COMMAND "${NOC}" render "${pack}" --text "abc" -o "${OUT}/missin
 if(rc EQUAL 0 OR NOT err MATCHES "has no glyph")
   message(FATAL_ERROR "a character missing from the pack was not reported: ${out}${err}")
 endif()
+# The model's capacity per pack: stored in it, read back, inferred and rendered with it; a
+# configuration the kernels cannot build is refused before any work.
+set(small "${OUT}/small-model.nocpack")
+execute_process(COMMAND "${NOC}" bake "${FONT}" --chars ab -o "${small}" --iterations 20 --batch 256
+                        --levels 6 --hidden 32 --log2-table-size 12 --no-error-report
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "noc bake --levels 6 --hidden 32 failed (${rc}): ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" info "${small}" RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                ERROR_VARIABLE err)
+if(NOT out MATCHES "grid 6 levels x 2 features" OR NOT out MATCHES "table 2\\^12"
+   OR NOT out MATCHES "->32->32->1")
+  message(FATAL_ERROR "the pack does not hold the configuration it was baked with: ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" render "${small}" --text "ab" -o "${OUT}/small.png"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/small.png")
+  message(FATAL_ERROR "noc render of the small-model pack failed (${rc}): ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" bake "${FONT}" --chars ab -o "${OUT}/bad-model.nocpack" --hidden 20
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "multiple of 16" OR EXISTS "${OUT}/bad-model.nocpack")
+  message(FATAL_ERROR "noc bake --hidden 20 was not refused as a bad argument (${rc}): ${out}${err}")
+endif()

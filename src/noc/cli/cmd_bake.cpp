@@ -5,6 +5,7 @@
 #include "noc/font/char_set.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/runtime/atomic_file.hpp"
+#include "noc/runtime/errors.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -42,12 +43,34 @@ TrainSettings training_options(const Args& args) {
     return ts;
 }
 
+// The model's capacity, per pack (stored in it; packs of one configuration render together).
+ModelConfig model_options(const Args& args) {
+    ModelConfig m;
+    m.levels = static_cast<int>(args.get_int("--levels", m.levels, 1, 16));
+    m.features = static_cast<int>(args.get_int("--features", m.features, 1, 8));
+    m.base_resolution =
+        static_cast<int>(args.get_int("--base-resolution", m.base_resolution, 1, 4096));
+    m.per_level_scale = args.get_double("--level-scale", m.per_level_scale, 1, 4);
+    m.log2_table_size =
+        static_cast<int>(args.get_int("--log2-table-size", m.log2_table_size, 4, 24));
+    m.hidden = static_cast<int>(args.get_int("--hidden", m.hidden, 16, 256));
+    m.hidden_layers = static_cast<int>(args.get_int("--hidden-layers", m.hidden_layers, 1, 8));
+    try {
+        m.validate();
+    } catch (const Error& e) {
+        Args::fail(e.what());
+    }
+    return m;
+}
+
 } // namespace
 
 int cmd_bake(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--chars", "-o", "--out", "--iterations", "--batch", "--seed", "--device", "--face",
-               "--group", "--lr", "--mix", "--near-offset"},
+               "--group", "--lr", "--mix", "--near-offset", "--levels", "--features",
+               "--base-resolution", "--level-scale", "--log2-table-size", "--hidden",
+               "--hidden-layers"},
               {"--no-error-report"});
     if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
@@ -56,6 +79,7 @@ int cmd_bake(int argc, char** argv) {
     if (chars.empty()) Args::fail("noc bake: --chars is empty");
     BakeOptions options;
     options.training = training_options(args);
+    options.model = model_options(args);
     options.group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));
     options.measure_accuracy = !args.flag("--no-error-report");
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
