@@ -71,3 +71,15 @@ execute_process(COMMAND "${NOC}" bake "${FONT}" --chars ab -o "${OUT}/bad-model.
 if(NOT rc EQUAL 2 OR NOT err MATCHES "multiple of 16" OR EXISTS "${OUT}/bad-model.nocpack")
   message(FATAL_ERROR "noc bake --hidden 20 was not refused as a bad argument (${rc}): ${out}${err}")
 endif()
+# --model auto keeps the default model for Latin text; --model with a capacity flag is refused.
+execute_process(COMMAND "${NOC}" bake "${FONT}" --chars ab -o "${OUT}/auto.nocpack" --iterations 5
+                        --batch 256 --model auto --no-error-report
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "grid 4 levels")
+  message(FATAL_ERROR "noc bake --model auto on Latin text (${rc}): ${out}${err}")
+endif()
+execute_process(COMMAND "${NOC}" bake "${FONT}" --chars ab -o "${OUT}/auto2.nocpack" --model large
+                        --hidden 32 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "leave out --hidden")
+  message(FATAL_ERROR "noc bake --model large --hidden 32 was not refused (${rc}): ${out}${err}")
+endif()

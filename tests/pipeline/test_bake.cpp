@@ -144,3 +144,34 @@ TEST_CASE("a diverging training stops with a clear error", "[pipeline][bake][err
     CHECK_THROWS_WITH(bake(rt, font, std::vector<char32_t>{U'a'}, opt),
                       Catch::Contains("training diverged") && Catch::Contains("U+0061"));
 }
+
+TEST_CASE("--model auto: the default model for Latin text, the large one for long outlines",
+          "[pipeline][bake][model]") {
+    // A square of side 10 texels: 40 texels of outline.
+    Shape sq;
+    Contour c;
+    c.segments = {make_line({10, 10}, {20, 10}), make_line({20, 10}, {20, 20}),
+                  make_line({20, 20}, {10, 20}), make_line({10, 20}, {10, 10})};
+    sq.contours.push_back(c);
+    PreparedGlyph g;
+    g.shape = prepare_shape(sq);
+    CHECK(g.shape.visible_length() == Approx(40.0));
+    // The data set's fonts average 204-286 texels per glyph: the default model.
+    for (const std::string& f : test::dataset_fonts())
+        CHECK(choose_model(test::dataset_glyphs(f)) == ModelConfig{});
+    // Twelve such squares side by side make 480 texels: the large model.
+    Shape many;
+    for (int i = 0; i < 12; ++i) {
+        Contour k = c;
+        for (Segment& s : k.segments)
+            for (Vec2& p : s.p)
+                p.x += 12.0 * i - 8;
+        many.contours.push_back(k);
+    }
+    PreparedGlyph m;
+    m.shape = prepare_shape(many);
+    CHECK(mean_outline_length({m}) == Approx(480.0));
+    CHECK(choose_model({m}) == large_model());
+    CHECK(large_model() != ModelConfig{});
+    large_model().validate();
+}

@@ -44,7 +44,18 @@ TrainSettings training_options(const Args& args) {
 }
 
 // The model's capacity, per pack (stored in it; packs of one configuration render together).
-ModelConfig model_options(const Args& args) {
+ModelConfig model_options(const Args& args, const std::vector<PreparedGlyph>& glyphs) {
+    const std::string choice = args.get("--model", "default");
+    if (choice != "default" && choice != "large" && choice != "auto")
+        Args::fail("noc bake: --model is default, large or auto");
+    if (choice != "default") {
+        for (const char* f : {"--levels", "--features", "--base-resolution", "--level-scale",
+                              "--log2-table-size", "--hidden", "--hidden-layers"})
+            if (args.has(f))
+                Args::fail(std::string("noc bake: --model ") + choice +
+                           " chooses the model; leave out " + f);
+        return choice == "large" ? large_model() : choose_model(glyphs);
+    }
     ModelConfig m;
     m.levels = static_cast<int>(args.get_int("--levels", m.levels, 1, 16));
     m.features = static_cast<int>(args.get_int("--features", m.features, 1, 8));
@@ -67,10 +78,26 @@ ModelConfig model_options(const Args& args) {
 
 int cmd_bake(int argc, char** argv) {
     Args args(argc, argv, 2,
-              {"--chars", "-o", "--out", "--iterations", "--batch", "--seed", "--device", "--face",
-               "--group", "--lr", "--mix", "--near-offset", "--levels", "--features",
-               "--base-resolution", "--level-scale", "--log2-table-size", "--hidden",
-               "--hidden-layers"},
+              {"--chars",
+               "-o",
+               "--out",
+               "--iterations",
+               "--batch",
+               "--seed",
+               "--device",
+               "--face",
+               "--group",
+               "--lr",
+               "--mix",
+               "--near-offset",
+               "--levels",
+               "--features",
+               "--base-resolution",
+               "--level-scale",
+               "--log2-table-size",
+               "--hidden",
+               "--hidden-layers",
+               "--model"},
               {"--no-error-report"});
     if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
@@ -79,7 +106,6 @@ int cmd_bake(int argc, char** argv) {
     if (chars.empty()) Args::fail("noc bake: --chars is empty");
     BakeOptions options;
     options.training = training_options(args);
-    options.model = model_options(args);
     options.group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));
     options.measure_accuracy = !args.flag("--no-error-report");
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
@@ -88,10 +114,12 @@ int cmd_bake(int argc, char** argv) {
 
     FontFace font(args.positional()[0], face);
     std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, chars);
+    options.model = model_options(args, glyphs);
 
     Runtime rt(args.get("--device"));
     const TrainSettings& ts = options.training;
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
+    std::printf("outline: %.0f texels long on average\n", mean_outline_length(glyphs));
     std::printf("model: %s\n", options.model.describe().c_str());
     std::printf("training %zu glyphs of %s: %d iterations, batch %d, seed %llu\n", glyphs.size(),
                 font.stem().c_str(), ts.iterations, ts.batch,

@@ -24,7 +24,7 @@ const char* kUsage =
     "  bake FONT --chars CHARS -o FILE.nocpack [--iterations 3000] [--batch 16384] [--seed N]\n"
     "       [--group N] [--face N] [--lr X] [--mix C,N,B] [--device D]\n"
     "       [--levels 4] [--features 2] [--base-resolution 16] [--level-scale 1.5]\n"
-    "       [--log2-table-size 14] [--hidden 64] [--hidden-layers 2]\n"
+    "       [--log2-table-size 14] [--hidden 64] [--hidden-layers 2] [--model auto|large]\n"
     "                                train one neural outline cache per glyph into a pack\n"
     "  info FILE.nocpack [--glyphs]  what a pack holds\n"
     "  infer FILE.nocpack --out DIR [--size N] [--device D]\n"

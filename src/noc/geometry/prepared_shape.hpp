@@ -19,6 +19,8 @@ struct PreparedShape {
     FillRule fill_rule = FillRule::NonZero;
     bool empty() const { return segments.empty(); }
     std::size_t visible_count() const;
+    // Length of the visible outline (the filled region's boundary), in shape units.
+    double visible_length() const;
 };
 
 // A point of a prepared segment at parameter t.

@@ -7,6 +7,11 @@
 namespace noc {
 
 namespace {
+// Mean visible outline, in texels of the 64 grid, past which --model auto takes the large model.
+constexpr double kLargeModelOutline = 400; // Latin faces: 204-286; CJK: 311-692
+} // namespace
+
+namespace {
 
 std::string number(double v) {
     std::ostringstream o;
@@ -43,6 +48,24 @@ std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vecto
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<char32_t>& chars,
                 const BakeOptions& options, const BakeProgressFn& progress) {
     return bake(rt, font, prepare_glyphs(font, chars), options, progress);
+}
+
+ModelConfig large_model() {
+    ModelConfig c;
+    c.levels = 8;
+    c.log2_table_size = 15;
+    return c;
+}
+
+double mean_outline_length(const std::vector<PreparedGlyph>& glyphs) {
+    double sum = 0;
+    for (const PreparedGlyph& g : glyphs)
+        sum += g.shape.visible_length();
+    return glyphs.empty() ? 0 : sum / double(glyphs.size());
+}
+
+ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs) {
+    return mean_outline_length(glyphs) > kLargeModelOutline ? large_model() : ModelConfig{};
 }
 
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,

@@ -43,6 +43,14 @@ std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vecto
                                           int size = kDefaultTextureSize,
                                           double margin = kDefaultMargin);
 
+// The model a set of glyphs needs (`noc bake --model auto`): the default configuration, or a
+// larger one (8 grid levels to 273 cells, a 2^15 table: about 11× the bytes per glyph) when the
+// glyphs' visible outlines are long — CJK ideographs, shaded display faces. Measured in
+// docs/measurements.md ("Model capacity").
+ModelConfig large_model();
+double mean_outline_length(const std::vector<PreparedGlyph>& glyphs); // texels of the 64 grid
+ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs);
+
 // Bakes the given glyphs (from `font`) or characters.
 BakeResult bake(Runtime& runtime, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
                 const BakeOptions& options, const BakeProgressFn& progress = {});
