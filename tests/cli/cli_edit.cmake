@@ -98,6 +98,10 @@ endif()
 run_noc(render "${pack}" --font "${FONT}" --text o -o "${OUT}/rgba.png")
 expect_one_line_error(1 "image error" "channels"
   edit "${pack}" --char o --target "${OUT}/rgba.png" -o "${OUT}/r.nocpack")
+expect_one_line_error(2 "invalid argument" "-o OUT.png"
+  edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/tx.nocpack" --mode texture)
+expect_one_line_error(2 "invalid argument" "OUT.nocpack"
+  edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/cx.png")
 # The output may not be the input; the input pack is untouched by all of the above.
 expect_one_line_error(1 "I/O error" ""
   edit "${pack}" --char o --target "${OUT}/bold.png" -o "${pack}")
@@ -105,7 +109,7 @@ file(SHA256 "${pack}" pack_hash_after)
 if(NOT pack_hash_after STREQUAL pack_hash)
   message(FATAL_ERROR "a refused noc edit changed the input pack")
 endif()
-foreach(f z.nocpack m.nocpack c.nocpack i.nocpack t.nocpack s.nocpack r.nocpack)
+foreach(f z.nocpack m.nocpack c.nocpack i.nocpack t.nocpack s.nocpack r.nocpack tx.nocpack cx.png)
   if(EXISTS "${OUT}/${f}")
     message(FATAL_ERROR "a refused noc edit wrote ${f}")
   endif()

@@ -52,6 +52,14 @@ int cmd_edit(int argc, char** argv) {
     s.mode = parse_edit_mode(mode);
     s.validate();
     const std::string target_path = args.get("--target");
+    auto ends_with = [&](const std::string& suffix) {
+        return out.size() >= suffix.size() &&
+               out.compare(out.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if (s.mode == EditMode::Texture && !ends_with(".png"))
+        Args::fail("noc edit: --mode texture writes the edited render: -o OUT.png");
+    if (s.mode == EditMode::Cache && ends_with(".png"))
+        Args::fail("noc edit: cache mode writes a pack: -o OUT.nocpack (texture mode writes PNGs)");
     // Cache mode writes a pack; texture mode (not persistent) the edited glyph's render.
     PendingOutput output(out, {pack_path, target_path});
 
