@@ -145,7 +145,7 @@ TEST_CASE("a diverging training stops with a clear error", "[pipeline][bake][err
                       Catch::Contains("training diverged") && Catch::Contains("U+0061"));
 }
 
-TEST_CASE("--model auto: the default model for Latin text, the large one for long outlines",
+TEST_CASE("model choice: the default model for Latin text, the large one for long outlines",
           "[pipeline][bake][model]") {
     // A square of side 10 texels: 40 texels of outline.
     Shape sq;
