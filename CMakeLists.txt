@@ -120,6 +120,8 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/render/render_backward.cpp
   ${NOC_SRC}/render/rasterizer.cpp
   ${NOC_SRC}/feedback/feedback_losses.cpp
+  ${NOC_SRC}/feedback/edit_settings.cpp
+  ${NOC_SRC}/feedback/edit_frame.cpp
   ${NOC_SRC}/feedback/glyph_edit.cpp
   ${NOC_SRC}/eval/model_accuracy.cpp
   ${NOC_EMBEDDED})

@@ -9,7 +9,6 @@
 #include "noc/render/render_path.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
-#include "noc/sdf/coverage_distance.hpp"
 #include "noc/sdf/texel_grid.hpp"
 
 #include <algorithm>
@@ -17,83 +16,6 @@
 #include <cmath>
 
 namespace noc {
-
-EditMode parse_edit_mode(const std::string& name) {
-    if (name == "cache") return EditMode::Cache;
-    if (name == "texture") return EditMode::Texture;
-    throw Error(ErrorKind::InvalidArgument,
-                "edit mode '" + name + "': use cache (the model) or texture (the pool's texels)");
-}
-
-void EditSettings::validate() const {
-    auto fail = [](const std::string& what) {
-        throw Error(ErrorKind::InvalidArgument, "edit settings: " + what);
-    };
-    if (iterations < 1 || iterations > 1000000) fail("iterations outside 1..1000000");
-    if (!(image_weight >= 0 && image_weight <= 1e6) || !(rec_weight >= 0 && rec_weight <= 1e6))
-        fail("weights must lie in 0..1e6");
-    if (!(anchor_weight >= 0 && anchor_weight <= 1e6)) fail("anchor weight outside 0..1e6");
-    if (image_weight == 0 && rec_weight == 0) fail("the image and rec weights are both 0");
-    if (!(lr >= 0 && lr <= 10)) fail("learning rate outside 0..10 (0: the default)");
-    if (!(lr_final > 0 && lr_final <= 1)) fail("final learning-rate fraction outside (0, 1]");
-    if (!(huber_beta > 0 && huber_beta <= 1e3)) fail("smooth L1 beta outside (0, 1000]");
-    if (grid < 8 || grid > 2048) fail("grid outside 8..2048");
-    if (render_size < 8 || render_size > 4096) fail("render size outside 8..4096");
-    if (!(agree_texels > 0 && agree_texels <= 64)) fail("agreement outside (0, 64] texels");
-    if (report_every < 1) fail("report_every < 1");
-}
-
-namespace {
-
-RenderSettings pack_render_settings(const NocPack& pack, int render_size) {
-    RenderSettings rs;
-    rs.spread = static_cast<float>(pack.spread);
-    // k in texels of the model's grid, as the evaluation renders.
-    rs.pixels_per_texel = float(render_size) / float(pack.texture_size);
-    return rs;
-}
-
-// L_rec's target on the edit grid: the glyph's own texture where the target's field agrees with
-// it, the target's normalised signed distance where it does not.
-std::vector<float> rec_target(const NocPack& pack, const std::vector<float>& own,
-                              const std::vector<float>& target, const EditSettings& s) {
-    const int E = s.grid, R = s.render_size;
-    const double k = double(R) / pack.texture_size, r = pack.spread;
-    std::vector<float> dist = coverage_signed_distance(target, R, R, (r + 1) * k);
-    std::vector<float> out(std::size_t(E) * E);
-    const double agree = s.agree_texels / (2 * r);
-    for (int row = 0; row < E; ++row)
-        for (int col = 0; col < E; ++col) {
-            double d = bilinear_reference(dist.data(), R, (col + 0.5) * R / E - 0.5,
-                                          (row + 0.5) * R / E - 0.5);
-            double t = normalized_sdf(d / k, r);
-            std::size_t i = std::size_t(row) * E + col;
-            out[i] = std::fabs(t - own[i]) > agree ? static_cast<float>(t) : own[i];
-        }
-    return out;
-}
-
-} // namespace
-
-std::vector<float> render_pack_glyph(Runtime& rt, const NocPack& pack, std::uint32_t glyph,
-                                     int infer_size, int render_size) {
-    if (glyph >= pack.glyphs.size())
-        throw Error(ErrorKind::InvalidArgument,
-                    "render: the pack has no glyph " + std::to_string(glyph));
-    PackTextures tex(rt, {&pack}, {{0, glyph}}, infer_size, PoolBackend::Buffer);
-    RenderPath path(rt);
-    return path.render_slot(tex.pool(), tex.slots()[0], render_size, render_size,
-                            pack_render_settings(pack, render_size));
-}
-
-std::vector<float> render_edited_texture(Runtime& rt, const NocPack& pack,
-                                         const std::vector<float>& texture, const EditSettings& s) {
-    TexturePool pool(rt, s.grid, PoolBackend::Buffer);
-    PoolSlot slot = pool.allocate(1)[0];
-    pool.write(slot, texture);
-    return RenderPath(rt).render_slot(pool, slot, s.render_size, s.render_size,
-                                      pack_render_settings(pack, s.render_size));
-}
 
 EditResult edit_glyph(Runtime& rt, NocPack& pack, std::uint32_t glyph,
                       const std::vector<float>& target, const EditSettings& s,
@@ -166,7 +88,8 @@ EditBatchResult edit_glyphs(Runtime& rt, NocPack& pack, const std::vector<EditTa
         const EditTarget& t = targets[g];
         images.insert(images.end(), t.image.begin(), t.image.end());
         std::vector<float> mine(own.begin() + g * texels, own.begin() + (g + 1) * texels);
-        std::vector<float> field = t.field.empty() ? rec_target(pack, mine, t.image, s) : t.field;
+        std::vector<float> field =
+            t.field.empty() ? edit_rec_target(pack, mine, t.image, s) : t.field;
         rec.insert(rec.end(), field.begin(), field.end());
         result.psnr_before.push_back(
             psnr(path.render_slot(before.pool(), before.slots()[g], R, R, rs), t.image));

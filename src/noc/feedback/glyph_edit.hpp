@@ -8,8 +8,8 @@
 // with it, the target's signed distance (sdf/coverage_distance.hpp) where it does not — so the
 // edit can move an outline far from where the render has gradient, and the outline stays where
 // the edit does not speak.
-#include "noc/inference/texture_pool.hpp"
-#include "noc/model/training_settings.hpp"
+#include "noc/feedback/edit_frame.hpp"
+#include "noc/feedback/edit_settings.hpp"
 #include "noc/pack/nocpack.hpp"
 
 #include <cstdint>
@@ -17,37 +17,6 @@
 #include <vector>
 
 namespace noc {
-
-enum class EditMode { Cache, Texture };
-// "cache" / "texture"; throws InvalidArgument.
-EditMode parse_edit_mode(const std::string& name);
-
-struct EditSettings {
-    EditMode mode = EditMode::Cache;
-    int iterations = 300;
-    double image_weight = 1.0; // w_image
-    double rec_weight = 1.0;   // w_rec
-    // Cache mode: L_rec also on the pack's own grid (its texel centres, where a texture at the
-    // pack's size is inferred), with this weight — the edit grid alone leaves those values free to
-    // drift by what a 512 render cannot see but a 64-texel texture magnified 8× shows.
-    double anchor_weight = 1.0;
-    // Adam's learning rate, decayed exponentially to lr * lr_final over the iterations (large
-    // steps reach texels far from the old outline, small ones settle the edges); 0: the mode's
-    // default, 1e-2.
-    double lr = 0;
-    double lr_final = 0.1;
-    double huber_beta = 1.0; // both losses (PyTorch's default, as training)
-    // Texels of the grid the edit infers and renders (as `noc eval --infer-size`): one texel per
-    // pixel of the target by default.
-    int grid = 512;
-    int render_size = 512; // the target's side: the frame `noc eval` renders a glyph in
-    // Where the target's field and the glyph's texture differ by less than this (in texels of
-    // the pack's grid), L_rec keeps the glyph's own texture.
-    double agree_texels = 0.1;
-    AdamSettings adam;
-    int report_every = 25;
-    void validate() const; // throws InvalidArgument naming the setting
-};
 
 struct EditProgress {
     int iteration = 0, iterations = 0;
@@ -79,16 +48,6 @@ struct EditBatchResult {
     double first_loss = 0, last_loss = 0; // means over the glyphs
     std::vector<float> textures;          // texture mode: targets × grid², top row first
 };
-
-// The render of model `glyph` of `pack` as `noc eval --infer-size infer_size` draws it:
-// batch-fused inference (coarse to fine), then the render path at render_size pixels.
-std::vector<float> render_pack_glyph(Runtime& runtime, const NocPack& pack, std::uint32_t glyph,
-                                     int infer_size, int render_size);
-
-// A texture-mode result (settings.grid² texels) rendered in the glyph's frame.
-std::vector<float> render_edited_texture(Runtime& runtime, const NocPack& pack,
-                                         const std::vector<float>& texture,
-                                         const EditSettings& settings);
 
 // Edits model `glyph` of `pack` towards `target` (render_size² coverage values, 1 = ink, top
 // row first). Cache mode rewrites that glyph's parameters and mask in `pack` (every other glyph
