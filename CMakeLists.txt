@@ -159,8 +159,7 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_eval.cpp
   ${NOC_SRC}/cli/cmd_render.cpp
   ${NOC_SRC}/cli/cmd_scene.cpp
-  ${NOC_SRC}/cli/cmd_edit.cpp
-  ${NOC_SRC}/cli/edit_options.cpp)
+  ${NOC_SRC}/cli/cmd_edit.cpp)
 target_link_libraries(noc_cli PUBLIC noc_api)
 target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/fonts")
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})

@@ -2,7 +2,6 @@
 // feedback, docs/design.md "Edit feedback").
 #include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
-#include "noc/cli/edit_options.hpp"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/font_face.hpp"
@@ -35,9 +34,10 @@ std::vector<float> read_target(const std::string& path, int size) {
 } // namespace
 
 int cmd_edit(int argc, char** argv) {
-    std::set<std::string> with_value = edit_option_names();
-    with_value.insert({"--char", "--target", "-o", "--out", "--mode", "--device"});
-    Args args(argc, argv, 2, with_value, {});
+    Args args(argc, argv, 2,
+              {"--char", "--target", "-o", "--out", "--mode", "--device", "--iterations",
+               "--image-weight", "--rec-weight", "--anchor-weight", "--lr", "--grid"},
+              {});
     if (args.positional().size() != 1) Args::fail("noc edit: give exactly one PACK file");
     const std::string pack_path = args.positional()[0];
     const std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
@@ -45,7 +45,15 @@ int cmd_edit(int argc, char** argv) {
     if (!args.has("--target")) Args::fail("noc edit: --target TARGET.png is required");
     std::vector<char32_t> chars = parse_char_set(args.get("--char"));
     if (chars.size() != 1) Args::fail("noc edit: --char takes exactly one character");
-    EditSettings s = edit_options(args);
+    EditSettings s;
+    s.iterations = static_cast<int>(args.get_int("--iterations", s.iterations, 1, 1000000));
+    s.image_weight = args.get_double("--image-weight", s.image_weight, 0, 1e6);
+    s.rec_weight = args.get_double("--rec-weight", s.rec_weight, 0, 1e6);
+    s.anchor_weight = args.get_double("--anchor-weight", s.anchor_weight, 0, 1e6);
+    s.lr = args.get_double("--lr", 0, 0, 10);
+    s.grid = static_cast<int>(args.get_int("--grid", s.grid, 8, 2048));
+    if (s.image_weight == 0 && s.rec_weight == 0)
+        Args::fail("noc edit: --image-weight and --rec-weight are both 0: nothing to minimise");
     const std::string mode = args.get("--mode", "cache");
     if (mode != "cache" && mode != "texture")
         Args::fail("noc edit: --mode is cache (the model, persistent) or texture (the texels)");

@@ -17,6 +17,16 @@
 
 namespace noc {
 
+namespace {
+// Targets and fields are coverage or normalised SDF: NaN and values outside [0, 1] are refused.
+void check_unit_range(const std::vector<float>& values, const char* what) {
+    for (float v : values)
+        if (!(v >= 0.0f && v <= 1.0f))
+            throw Error(ErrorKind::InvalidArgument,
+                        std::string("edit: a ") + what + " value outside [0, 1]");
+}
+} // namespace
+
 EditResult edit_glyph(Runtime& rt, NocPack& pack, std::uint32_t glyph,
                       const std::vector<float>& target, const EditSettings& s,
                       const std::function<void(const EditProgress&)>& progress) {
@@ -56,16 +66,12 @@ EditBatchResult edit_glyphs(Runtime& rt, NocPack& pack, const std::vector<EditTa
             throw Error(ErrorKind::InvalidArgument,
                         "edit: the target holds " + std::to_string(t.image.size()) +
                             " pixels, not " + std::to_string(R) + "x" + std::to_string(R));
-        for (float v : t.image)
-            if (!(v >= 0.0f && v <= 1.0f))
-                throw Error(ErrorKind::InvalidArgument, "edit: a target value outside [0, 1]");
+        check_unit_range(t.image, "target");
         if (!t.field.empty() && t.field.size() != texels)
             throw Error(ErrorKind::InvalidArgument,
                         "edit: a target field of " + std::to_string(t.field.size()) +
                             " values for a grid of " + std::to_string(E) + "x" + std::to_string(E));
-        for (float v : t.field)
-            if (!(v >= 0.0f && v <= 1.0f))
-                throw Error(ErrorKind::InvalidArgument, "edit: a field value outside [0, 1]");
+        check_unit_range(t.field, "field");
     }
     const RenderSettings rs = pack_render_settings(pack, R);
     const double lr0 = s.lr > 0 ? s.lr : 1e-2;

@@ -67,16 +67,6 @@ void FineTuner::forward() {
     launch_forward(size_, textures_);
 }
 
-std::vector<float> FineTuner::infer(int size) {
-    if (size < 1 || size > 4096)
-        throw Error(ErrorKind::InvalidArgument,
-                    "fine-tuning: grid size " + std::to_string(size) + " is outside 1..4096");
-    const std::size_t n = std::size_t(models()) * size * size;
-    cl::Buffer out = device_buffer(*runtime_, n * sizeof(float), "fine-tuned textures");
-    launch_forward(size, out);
-    return download<float>(*runtime_, out, n, "fine-tuned textures");
-}
-
 std::vector<float> FineTuner::read_textures() const {
     return download<float>(*runtime_, textures_, std::size_t(models()) * size_ * size_,
                            "the fine-tuned textures");

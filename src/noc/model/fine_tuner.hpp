@@ -30,8 +30,6 @@ class FineTuner {
     void forward();
     const cl::Buffer& textures() const { return textures_; }
     std::vector<float> read_textures() const;
-    // The models' textures on another grid (the pack's, to re-derive masks), read back.
-    std::vector<float> infer(int size);
 
     // One Adam step with learning rate lr from dtex (models × size² floats on the device).
     void step(const cl::Buffer& dtex, double lr);
