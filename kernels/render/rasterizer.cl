@@ -5,10 +5,11 @@
 // order.
 //
 // Instance i: geo0 = (centre x, centre y, half side in pixels, depth), geo1 = (cos, sin,
-// unused, unused) of its rotation, colour = straight RGBA in [0, 1], slot = its texture's slot
-// in the pool page. Texture row 0 is the glyph's top; screen y points down.
+// unused, unused) of its rotation, colour = straight RGBA in [0, 1], slot = its texture's page
+// (among the frame's page arguments) and slot. Texture row 0 is the glyph's top; screen y points
+// down.
 //
-// Build options: NOC_POOL_IMAGE (1: pool page is an image2d_array_t; 0: float buffer),
+// Build options: NOC_POOL_IMAGE (1: pool pages are image2d_array_t; 0: float buffers),
 // NOC_FRAME_IMAGE (1: write_only image2d_t frame; 0: packed RGBA8 uint buffer). Tile and span
 // sizes come from the host/kernel contract. Twin: src/noc/render/scene_reference.cpp.
 
@@ -84,21 +85,65 @@ __kernel void sort_tiles(__global const float4* geo0, __global const uint* offse
         }
 }
 
+// The pool pages a frame samples are NOC_FRAME_PAGES arguments (unused ones repeat page 0); an
+// instance's texture word names its page among them and its slot (kernel_contract.h).
+#define NOC_POOL_PASS pool0, pool1, pool2, pool3, pool4, pool5, pool6, pool7
+#if NOC_FRAME_PAGES != 8
+#error "the rasterizer's page arguments are written for 8 pages"
+#endif
 #if NOC_POOL_IMAGE
-#define NOC_POOL_ARG read_only image2d_array_t pool
+#define NOC_PAGE_TYPE read_only image2d_array_t
+#define NOC_POOL_ARG                                                                               \
+    NOC_PAGE_TYPE pool0, NOC_PAGE_TYPE pool1, NOC_PAGE_TYPE pool2, NOC_PAGE_TYPE pool3,            \
+        NOC_PAGE_TYPE pool4, NOC_PAGE_TYPE pool5, NOC_PAGE_TYPE pool6, NOC_PAGE_TYPE pool7
 __constant sampler_t noc_raster_sampler =
     CLK_NORMALIZED_COORDS_FALSE | CLK_ADDRESS_CLAMP_TO_EDGE | CLK_FILTER_LINEAR;
-__attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint slot, uint size, float u,
+// Images cannot be chosen by value in OpenCL C: one branch per page argument.
+__attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint word, uint size, float u,
                                                      float v) {
-    return read_imagef(pool, noc_raster_sampler,
-                       (float4)(u * (float)size, v * (float)size, (float)slot, 0.0f))
-        .x;
+    float4 c = (float4)(u * (float)size, v * (float)size,
+                        (float)(word & ((1u << NOC_FRAME_PAGE_SHIFT) - 1u)), 0.0f);
+    switch (word >> NOC_FRAME_PAGE_SHIFT) {
+    case 0:
+        return read_imagef(pool0, noc_raster_sampler, c).x;
+    case 1:
+        return read_imagef(pool1, noc_raster_sampler, c).x;
+    case 2:
+        return read_imagef(pool2, noc_raster_sampler, c).x;
+    case 3:
+        return read_imagef(pool3, noc_raster_sampler, c).x;
+    case 4:
+        return read_imagef(pool4, noc_raster_sampler, c).x;
+    case 5:
+        return read_imagef(pool5, noc_raster_sampler, c).x;
+    case 6:
+        return read_imagef(pool6, noc_raster_sampler, c).x;
+    default:
+        return read_imagef(pool7, noc_raster_sampler, c).x;
+    }
 }
 #else
-#define NOC_POOL_ARG __global const float* pool
-__attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint slot, uint size, float u,
+#define NOC_PAGE_TYPE __global const float*
+#define NOC_POOL_ARG                                                                               \
+    NOC_PAGE_TYPE pool0, NOC_PAGE_TYPE pool1, NOC_PAGE_TYPE pool2, NOC_PAGE_TYPE pool3,            \
+        NOC_PAGE_TYPE pool4, NOC_PAGE_TYPE pool5, NOC_PAGE_TYPE pool6, NOC_PAGE_TYPE pool7
+// The texture a word names: its page's base plus its slot.
+__attribute__((always_inline)) __global const float* noc_pool_texture(NOC_POOL_ARG, uint word,
+                                                                      uint size) {
+    uint p = word >> NOC_FRAME_PAGE_SHIFT;
+    __global const float* page = p == 0   ? pool0
+                                 : p == 1 ? pool1
+                                 : p == 2 ? pool2
+                                 : p == 3 ? pool3
+                                 : p == 4 ? pool4
+                                 : p == 5 ? pool5
+                                 : p == 6 ? pool6
+                                          : pool7;
+    return page + (size_t)(word & ((1u << NOC_FRAME_PAGE_SHIFT) - 1u)) * size * size;
+}
+__attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint word, uint size, float u,
                                                      float v) {
-    return noc_sample_buffer(pool + (size_t)slot * size * size, (int)size, u, v);
+    return noc_sample_buffer(noc_pool_texture(NOC_POOL_PASS, word, size), (int)size, u, v);
 }
 #endif
 
@@ -151,7 +196,7 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
         float lx = g1.x * d.x + g1.y * d.y, ly = -g1.y * d.x + g1.x * d.y;
         float u = lx / (2.0f * g0.z) + 0.5f, v = ly / (2.0f * g0.z) + 0.5f;
         if (u < 0.0f || u >= 1.0f || v < 0.0f || v >= 1.0f) continue;
-        float sdf = noc_pool_sample(pool, slot[i], size, u, v);
+        float sdf = noc_pool_sample(NOC_POOL_PASS, slot[i], size, u, v);
         float kpx = 2.0f * g0.z / (float)size; // on-screen pixels per texel
         float o = noc_opacity(sdf, threshold, spread, kpx);
         float4 col = color[i];
@@ -167,7 +212,7 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
         float4 ft = noc_fx_texels(fx, kpx, &ramp);
         float4 shadow = vload4(0, fx->shadow_color);
         if (shadow.w > 0.0f) {
-            float ss = noc_pool_sample(pool, slot[i], size, u - ft.z / (float)size,
+            float ss = noc_pool_sample(NOC_POOL_PASS, slot[i], size, u - ft.z / (float)size,
                                        v - ft.w / (float)size);
             acc = noc_over(shadow,
                            clamp((ss - threshold) * 2.0f * spread / ramp + 0.5f, 0.0f, 1.0f), acc);
@@ -264,7 +309,7 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
         int16 inside = isgreaterequal(u, (float16)(0.0f)) & isless(u, (float16)(1.0f)) &
                        isgreaterequal(v, (float16)(0.0f)) & isless(v, (float16)(1.0f));
         if (!any(inside)) continue;
-        __global const float* tex = pool + (size_t)slot[i] * size * size;
+        __global const float* tex = noc_pool_texture(NOC_POOL_PASS, slot[i], size);
         float16 sdf = noc_span_sample(tex, size, u, v);
         float kpx = 2.0f * g0.z / (float)size;
         float16 o = clamp((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 0.0f, 1.0f);

@@ -88,16 +88,21 @@ TEST_CASE("text renders as its layout through the scene reference", "[pipeline][
 
 TEST_CASE("glyphs on several pool pages render as from one", "[pipeline][text][pool]") {
     Runtime& rt = test::runtime();
-    NocPack p = glyph_pack(U"xyz");
+    // Ten glyphs, each on a page of its own when a page holds one slot: "zyx" samples three
+    // pages in one frame, the whole text more than a frame samples (through a scratch page).
+    NocPack p = glyph_pack(U"abcdefhxyz");
     TextRendererOptions one, paged;
     one.backend = paged.backend = PoolBackend::Buffer;
-    paged.slots_per_page = 1; // every glyph on a page of its own
+    paged.slots_per_page = 1;
     TextStyle style;
     style.size_px = 32;
-    Rgba8Image a = TextRenderer(rt, {p}, test::font_path(kFont), one).render("zyx", style);
-    Rgba8Image b = TextRenderer(rt, {p}, test::font_path(kFont), paged).render("zyx", style);
-    CHECK(a.width == b.width);
-    CHECK(a.pixels == b.pixels);
+    for (const char* text : {"zyx", "zyx hfedcba"}) {
+        INFO(text);
+        Rgba8Image a = TextRenderer(rt, {p}, test::font_path(kFont), one).render(text, style);
+        Rgba8Image b = TextRenderer(rt, {p}, test::font_path(kFont), paged).render(text, style);
+        CHECK(a.width == b.width);
+        CHECK(a.pixels == b.pixels);
+    }
 }
 
 TEST_CASE("text the packs cannot render is a clear error", "[pipeline][text][errors]") {

@@ -35,8 +35,9 @@ std::vector<std::vector<float>> glyph_textures() {
 struct Setup {
     TexturePool pool;
     std::vector<PoolSlot> slots;
-    Setup(PoolBackend b, const std::vector<std::vector<float>>& tex)
-        : pool(test::runtime(), 64, b) {
+    Setup(PoolBackend b, const std::vector<std::vector<float>>& tex,
+          std::uint32_t slots_per_page = 0)
+        : pool(test::runtime(), 64, b, slots_per_page) {
         slots = pool.allocate(static_cast<std::uint32_t>(tex.size()));
         for (std::size_t i = 0; i < tex.size(); ++i)
             pool.write(slots[i], tex[i]);
@@ -101,6 +102,51 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
                    {PoolBackend::Image, FrameBackend::Buffer},
                    {PoolBackend::Image, FrameBackend::Image}},
                   true);
+}
+
+TEST_CASE("a scene over several pool pages matches the reference", "[raster][pages]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    Scene sc = small_scene(40, 12, 11);
+    sc.effects.outline_width = 1.5f; // the effects' second sample reads the same pages
+    std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
+    for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image}) {
+        INFO(pool_backend_name(pb));
+        // One slot a page: the four textures sit on four pages, allocated out of order.
+        Setup s(pb, {}, 1);
+        std::vector<PoolSlot> slots(4);
+        for (int i : {2, 0, 3, 1})
+            slots[i] = s.pool.allocate(1)[0];
+        for (int i = 0; i < 4; ++i)
+            s.pool.write(slots[i], tex[i]);
+        REQUIRE(s.pool.pages() == 4);
+        bool wide = test::runtime().info().is_gpu && pb == PoolBackend::Image;
+        for (FrameBackend fb : {FrameBackend::Buffer, FrameBackend::Image}) {
+            Rasterizer r(test::runtime(), pb, fb, ShadeShape::Pixel);
+            r.set_scene(sc, slots);
+            r.render(s.pool);
+            CHECK(test::max_channel_diff(r.read_frame(), ref) <= (wide ? 8 : 1));
+        }
+        if (pb == PoolBackend::Buffer) {
+            Rasterizer r(test::runtime(), pb, FrameBackend::Buffer, ShadeShape::Span);
+            r.set_scene(sc, slots);
+            r.render(s.pool);
+            CHECK(test::max_channel_diff(r.read_frame(), ref) <= 1);
+        }
+    }
+}
+
+TEST_CASE("a scene on more pool pages than a frame samples is refused", "[raster][pages]") {
+    std::vector<std::vector<float>> tex = glyph_textures();
+    TexturePool pool(test::runtime(), 64, PoolBackend::Buffer, 1);
+    std::vector<PoolSlot> slots = pool.allocate(kFramePages + 1);
+    Scene sc = small_scene(40, 12, 3);
+    for (std::size_t i = 0; i < sc.instances.size(); ++i)
+        sc.instances[i].texture = static_cast<std::uint32_t>(i % slots.size());
+    Rasterizer r(test::runtime(), PoolBackend::Buffer, FrameBackend::Buffer);
+    CHECK_THROWS_WITH(r.set_scene(sc, slots), Catch::Contains("more than 8 texture pool pages"));
+    sc.instances.resize(kFramePages); // textures 0..7: eight pages are fine
+    r.set_scene(sc, slots);
+    r.render(pool);
 }
 
 TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effects]") {

@@ -41,11 +41,14 @@ int cmd_scene(int argc, char** argv) {
 
     Runtime rt(args.get("--device"));
     PoolBackend pb = parse_pool_backend(args.get("--backend"), rt.info());
-    PackTextures textures(rt, ptrs, glyphs, 0, pb);
-    if (textures.slots().back().page != 0)
+    // Every glyph is in the scene; a frame samples at most NOC_FRAME_PAGES pool pages.
+    const std::uint64_t most =
+        std::uint64_t(TexturePool(rt, 64, pb).slots_per_page()) * kFramePages;
+    if (glyphs.size() > most)
         Args::fail("noc scene: " + std::to_string(glyphs.size()) +
-                   " glyphs do not fit one texture pool page (" +
-                   std::to_string(textures.pool().slots_per_page()) + ")");
+                   " glyphs are more than a frame samples (" + std::to_string(most) + ", " +
+                   std::to_string(kFramePages) + " texture pool pages)");
+    PackTextures textures(rt, ptrs, glyphs, 0, pb);
     Rasterizer raster(rt, pb,
                       pb == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
     raster.set_scene(sc, textures.slots());
@@ -53,11 +56,12 @@ int cmd_scene(int argc, char** argv) {
     for (int f = 0; f < frames; ++f)
         t = raster.render(textures.pool(), 0.5f, static_cast<float>(packs[0].spread));
     write_png(image_file, Rgba8Image{sc.width, sc.height, raster.read_frame()});
-    std::printf("device: %s\n%u instances of %zu glyphs, %dx%d -> %s\nwarm-up (BFI) %.1f ms; last "
+    std::printf("device: %s\n%u instances of %zu glyphs on %zu pool pages, %dx%d -> %s\nwarm-up "
+                "(BFI) %.1f ms; last "
                 "frame %.1f ms (binning %.1f ms, shading %.1f ms)\n",
-                rt.info().name.c_str(), s.instances, glyphs.size(), sc.width, sc.height,
-                out.c_str(), textures.seconds() * 1e3, t.total_s * 1e3, t.bin_s * 1e3,
-                t.shade_s * 1e3);
+                rt.info().name.c_str(), s.instances, glyphs.size(), textures.pool().pages(),
+                sc.width, sc.height, out.c_str(), textures.seconds() * 1e3, t.total_s * 1e3,
+                t.bin_s * 1e3, t.shade_s * 1e3);
     return 0;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace noc {
 
@@ -59,14 +60,14 @@ Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
         g.y += frame.padding - lay.y0;
     }
 
-    // The rasterizer reads one pool page: when the text's glyphs sit on several, they are
-    // copied into a scratch page first.
+    // The rasterizer samples up to NOC_FRAME_PAGES pool pages a frame; a text whose glyphs sit
+    // on more is drawn from a scratch page holding just its glyphs.
     const std::vector<PoolSlot>& slots = textures_->slots();
-    bool one_page = true;
+    std::set<std::uint32_t> pages;
     for (const GlyphInstance& g : sc.instances)
-        one_page = one_page && slots[g.texture].page == slots[sc.instances[0].texture].page;
+        pages.insert(slots[g.texture].page);
     RasterTimings t;
-    if (one_page) {
+    if (pages.size() <= kFramePages) {
         rasterizer_->set_scene(sc, slots);
         t = rasterizer_->render(textures_->pool(), 0.5f, static_cast<float>(all_.spread));
     } else {

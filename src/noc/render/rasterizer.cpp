@@ -67,16 +67,33 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     std::vector<cl_float4> g0(n), g1(n), col(n);
     std::vector<cl_uint> slot(n, 0);
     std::uint64_t pairs = 0;
-    page_ = slots.empty() ? 0 : slots[0].page;
+    // The pool pages the scene samples, in order of first use, become the shading kernel's page
+    // arguments; each instance's word names its page among them and its slot.
+    pages_.clear();
+    std::vector<int> page_arg;
     for (std::uint32_t i = 0; i < instances_; ++i) {
         const GlyphInstance& g = scene.instances[i];
         if (g.texture >= slots.size())
             throw Error(ErrorKind::InvalidArgument,
                         "rasterizer: instance " + std::to_string(i) + " names texture " +
                             std::to_string(g.texture) + " of " + std::to_string(slots.size()));
-        if (slots[g.texture].page != page_)
-            throw Error(ErrorKind::InvalidArgument,
-                        "rasterizer: a scene's textures must share one pool page");
+        const PoolSlot& ps = slots[g.texture];
+        if (ps.slot >= (1u << NOC_FRAME_PAGE_SHIFT) || ps.page >= (1u << 20))
+            throw Error(ErrorKind::InvalidArgument, "rasterizer: a pool slot out of range");
+        if (ps.page >= page_arg.size()) page_arg.resize(ps.page + 1, -1);
+        if (page_arg[ps.page] < 0) {
+            if (pages_.size() == kFramePages)
+                throw Error(ErrorKind::InvalidArgument,
+                            "rasterizer: the scene samples more than " +
+                                std::to_string(kFramePages) +
+                                " texture pool pages; use fewer different glyphs per frame");
+            page_arg[ps.page] = static_cast<int>(pages_.size());
+            pages_.push_back(ps.page);
+        }
+        slot[i] = static_cast<cl_uint>(page_arg[ps.page]) << NOC_FRAME_PAGE_SHIFT | ps.slot;
+    }
+    for (std::uint32_t i = 0; i < instances_; ++i) {
+        const GlyphInstance& g = scene.instances[i];
         if (!(g.size > 0) || !std::isfinite(g.x) || !std::isfinite(g.y) ||
             !std::isfinite(g.depth) || !std::isfinite(g.rotation) || g.size > 1e6f ||
             std::fabs(g.x) > 1e7f || std::fabs(g.y) > 1e7f)
@@ -87,7 +104,6 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
         g0[i] = {{g.x, g.y, 0.5f * g.size, g.depth}};
         g1[i] = {{c, s, 0, 0}};
         col[i] = {{g.color[0], g.color[1], g.color[2], g.color[3]}};
-        slot[i] = slots[g.texture].slot;
         // Upper bound of the tiles it can cover (the kernels clip to the screen).
         double e = 0.5 * g.size * (std::fabs(c) + std::fabs(s));
         double span = std::min<double>(2 * e / kRasterTile + 2, std::max(tiles_x_, tiles_y_));
@@ -154,23 +170,41 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
             cl::NDRange(round_up(width_, lp.shade_local_x), round_up(height_, lp.shade_local_y));
         local = cl::NDRange(lp.shade_local_x, lp.shade_local_y);
     }
-    auto launch_shade = [&](const auto& page, const auto& frame) {
+    for (std::uint32_t p : pages_)
+        if (p >= pool.pages())
+            throw Error(ErrorKind::InvalidArgument, "rasterizer: the scene names pool page " +
+                                                        std::to_string(p) + " of " +
+                                                        std::to_string(pool.pages()));
+    // Page argument j is the scene's j-th page; unused arguments repeat the first.
+    auto page = [&](std::size_t j) {
+        return pages_.empty() ? 0u : pages_[std::min(j, pages_.size() - 1)];
+    };
+    auto launch_shade = [&](auto get_page, const auto& frame) {
         return shade.launch(global, local, list_, tile_offsets_, tiles_x_, geo0_, geo1_, color_,
-                            slot_, page, static_cast<cl_uint>(pool.size()), threshold, spread, bg,
-                            fx_, static_cast<cl_uint>(width_), static_cast<cl_uint>(height_),
-                            frame);
+                            slot_, get_page(0), get_page(1), get_page(2), get_page(3), get_page(4),
+                            get_page(5), get_page(6), get_page(7),
+                            static_cast<cl_uint>(pool.size()), threshold, spread, bg, fx_,
+                            static_cast<cl_uint>(width_), static_cast<cl_uint>(height_), frame);
+    };
+    auto image_page = [&](std::size_t j) -> const cl::Image2DArray& {
+        return pool.image_page(page(j));
+    };
+    auto buffer_page = [&](std::size_t j) -> const cl::Buffer& {
+        return pool.buffer_page(page(j));
     };
     cl::Event shade_ev;
     bool pool_images = pool_backend_ == PoolBackend::Image;
     bool frame_images = frame_backend_ == FrameBackend::Image;
+    if (pool.pages() == 0)
+        throw Error(ErrorKind::InvalidArgument, "rasterizer: the texture pool has no page");
     if (pool_images && frame_images)
-        shade_ev = launch_shade(pool.image_page(page_), frame_image_);
+        shade_ev = launch_shade(image_page, frame_image_);
     else if (pool_images)
-        shade_ev = launch_shade(pool.image_page(page_), frame_buffer_);
+        shade_ev = launch_shade(image_page, frame_buffer_);
     else if (frame_images)
-        shade_ev = launch_shade(pool.buffer_page(page_), frame_image_);
+        shade_ev = launch_shade(buffer_page, frame_image_);
     else
-        shade_ev = launch_shade(pool.buffer_page(page_), frame_buffer_);
+        shade_ev = launch_shade(buffer_page, frame_buffer_);
     t.shade_s = event_seconds(shade_ev);
     for (const cl::Event& e : bin)
         t.bin_s += event_seconds(e);

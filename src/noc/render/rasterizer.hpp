@@ -33,6 +33,8 @@ struct RasterTimings {
 };
 
 constexpr int kRasterTile = NOC_RASTER_TILE;
+// Texture pool pages one frame samples (the shading kernel's page arguments).
+constexpr std::uint32_t kFramePages = NOC_FRAME_PAGES;
 
 class Rasterizer {
   public:
@@ -40,8 +42,8 @@ class Rasterizer {
     Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend,
                ShadeShape shape);
 
-    // Uploads the instances; texture_slots[t] is where scene texture t lives in the pool (all on
-    // one page). Sizes the binning buffers for this scene.
+    // Uploads the instances; texture_slots[t] is where scene texture t lives in the pool (on up
+    // to NOC_FRAME_PAGES different pages). Sizes the binning buffers for this scene.
     void set_scene(const Scene& scene, const std::vector<PoolSlot>& texture_slots);
     // Renders one frame with the textures of `pool` (threshold t_o and spread r).
     RasterTimings render(const TexturePool& pool, float threshold = 0.5f,
@@ -58,7 +60,8 @@ class Rasterizer {
     Kernel count_, scan_, scatter_, sort_, shade_, shade_fx_;
     std::string options_; // the program's build options
     int width_ = 0, height_ = 0;
-    std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0, page_ = 0;
+    std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0;
+    std::vector<std::uint32_t> pages_; // pool pages of the scene, in kernel argument order
     float background_[4] = {0, 0, 0, 1};
     bool effects_ = false;
     cl::Buffer geo0_, geo1_, color_, slot_, tile_counts_, tile_offsets_, tile_fill_, list_, fx_;

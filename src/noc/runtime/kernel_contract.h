@@ -38,6 +38,10 @@
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 #define NOC_RASTER_TILE 32 // screen tile side, pixels
 #define NOC_SPAN 16        // pixels per work-item in the span shading shape (CPU devices)
+// Pool pages one frame can sample (kernel arguments pool0..pool7), and how an instance's texture
+// is named: its page (of those) in the bits from NOC_FRAME_PAGE_SHIFT up, its slot below.
+#define NOC_FRAME_PAGES 8
+#define NOC_FRAME_PAGE_SHIFT 24
 
 // --- Procedural effects ------------------------------------------------------------------------
 // What a 64×64 SDF with r = 4 texels and a 4-texel margin holds, in texels of the glyph grid.
