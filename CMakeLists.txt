@@ -94,6 +94,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/render/effect_style.cpp
   ${NOC_SRC}/render/scene.cpp
   ${NOC_SRC}/render/scene_reference.cpp
+  ${NOC_SRC}/render/scene_backward_reference.cpp
   ${NOC_SRC}/eval/metrics.cpp
   ${NOC_SRC}/eval/coverage_reference.cpp)
 # noc::pack: the .nocpack file (zlib for CRC-32); no OpenCL.
@@ -119,6 +120,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/render/render_path.cpp
   ${NOC_SRC}/render/render_backward.cpp
   ${NOC_SRC}/render/rasterizer.cpp
+  ${NOC_SRC}/render/rasterizer_backward.cpp
   ${NOC_SRC}/feedback/feedback_losses.cpp
   ${NOC_SRC}/feedback/edit_settings.cpp
   ${NOC_SRC}/feedback/edit_frame.cpp

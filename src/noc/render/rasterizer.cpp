@@ -137,6 +137,38 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
             device_buffer(rt, std::size_t(width_) * height_ * 4, "the frame", Access::WriteOnly);
 }
 
+double Rasterizer::bin() {
+    Runtime& rt = *runtime_;
+    const LaunchParams& lp = *params_;
+    const std::uint32_t tiles = tiles_x_ * tiles_y_;
+    fill_zero(rt, tile_counts_, tiles * 4, "the tile counts");
+    fill_zero(rt, tile_fill_, tiles * 4, "the tile counts");
+    const cl::NDRange ni(round_up(std::max<std::uint32_t>(instances_, 1), lp.bin_local));
+    cl::Event ev[4];
+    ev[0] = count_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
+                          tiles_y_, tile_counts_);
+    ev[1] = scan_.launch(cl::NDRange(1), cl::NDRange(1), tile_counts_, tiles, tile_offsets_);
+    ev[2] = scatter_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
+                            tiles_y_, tile_offsets_, tile_fill_, list_);
+    ev[3] = sort_.launch(cl::NDRange(round_up(tiles, lp.sort_local)), cl::NDRange(lp.sort_local),
+                         geo0_, tile_offsets_, tiles, list_);
+    double s = 0;
+    for (const cl::Event& e : ev)
+        s += event_seconds(e);
+    return s;
+}
+
+RasterBins Rasterizer::bins() const {
+    RasterBins b{list_, tile_offsets_, geo0_, geo1_, color_, slot_, fx_};
+    b.tiles_x = tiles_x_;
+    b.width = width_;
+    b.height = height_;
+    b.instances = instances_;
+    b.effects = effects_;
+    std::copy(background_, background_ + 4, b.background);
+    return b;
+}
+
 RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float spread) {
     if (pool.backend() != pool_backend_)
         throw Error(ErrorKind::InvalidArgument, "rasterizer: the pool's backend differs");
@@ -145,18 +177,7 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
     RasterTimings t;
     const std::uint32_t tiles = tiles_x_ * tiles_y_;
     auto t0 = std::chrono::steady_clock::now();
-    fill_zero(rt, tile_counts_, tiles * 4, "the tile counts");
-    fill_zero(rt, tile_fill_, tiles * 4, "the tile counts");
-    const cl::NDRange ni(round_up(std::max<std::uint32_t>(instances_, 1), lp.bin_local));
-    cl::Event bin[4];
-    bin[0] = count_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
-                           tiles_y_, tile_counts_);
-    bin[1] = scan_.launch(cl::NDRange(1), cl::NDRange(1), tile_counts_, tiles, tile_offsets_);
-    bin[2] = scatter_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
-                             tiles_y_, tile_offsets_, tile_fill_, list_);
-    bin[3] = sort_.launch(cl::NDRange(round_up(tiles, lp.sort_local)), cl::NDRange(lp.sort_local),
-                          geo0_, tile_offsets_, tiles, list_);
-
+    t.bin_s = bin();
     Kernel& shade = effects_ ? shade_fx_ : shade_;
     const float a = background_[3];
     const cl_float4 bg = {{background_[0] * a, background_[1] * a, background_[2] * a, a}};
@@ -206,8 +227,6 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
     else
         shade_ev = launch_shade(buffer_page, frame_buffer_);
     t.shade_s = event_seconds(shade_ev);
-    for (const cl::Event& e : bin)
-        t.bin_s += event_seconds(e);
     cl_uint total = 0;
     download_bytes(rt, tile_offsets_, tiles * 4, 4, &total, "the binned pair count");
     t.pairs = total;

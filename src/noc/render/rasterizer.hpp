@@ -36,6 +36,16 @@ constexpr int kRasterTile = NOC_RASTER_TILE;
 // Texture pool pages one frame samples (the shading kernel's page arguments).
 constexpr std::uint32_t kFramePages = NOC_FRAME_PAGES;
 
+// A binned scene on the device, as the shading kernels read it (set_scene() and bin() made it;
+// valid while the rasterizer keeps that scene). Edit feedback's backward pass reads the same.
+struct RasterBins {
+    const cl::Buffer &list, &tile_offsets, &geo0, &geo1, &color, &slot, &effects_params;
+    std::uint32_t tiles_x = 0, instances = 0;
+    int width = 0, height = 0;
+    bool effects = false;
+    float background[4] = {0, 0, 0, 1}; // straight RGBA
+};
+
 class Rasterizer {
   public:
     Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend);
@@ -48,6 +58,11 @@ class Rasterizer {
     // Renders one frame with the textures of `pool` (threshold t_o and spread r).
     RasterTimings render(const TexturePool& pool, float threshold = 0.5f,
                          float spread = static_cast<float>(kDefaultSpread));
+    // Bins the scene into its tiles (render() does it first); the device seconds it took.
+    double bin();
+    RasterBins bins() const;
+    // The program's build options (pool and frame backends).
+    const std::string& build_options() const { return options_; }
     // The last frame, RGBA8 packed little-endian (R in the low byte), top row first.
     std::vector<std::uint32_t> read_frame();
 

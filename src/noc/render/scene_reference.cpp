@@ -6,70 +6,119 @@
 
 namespace noc {
 
-std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
-                                                  const std::vector<std::vector<float>>& textures,
-                                                  int size, float threshold, float spread) {
+namespace {
+// clamp(x, 0, 1) and its derivative (0 where it saturates, as the kernels' backward passes).
+double clamp01(double x, double* d, double slope) {
+    *d = x > 0 && x < 1 ? slope : 0;
+    return std::clamp(x, 0.0, 1.0);
+}
+} // namespace
+
+std::vector<std::uint32_t> scene_draw_order(const Scene& sc) {
     std::vector<std::uint32_t> order(sc.instances.size());
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
         float da = sc.instances[a].depth, db = sc.instances[b].depth;
         return da > db || (da == db && a < b);
     });
-    auto sample = [&](const std::vector<float>& tex, double u, double v) {
-        return bilinear_reference(tex.data(), size, u * size - 0.5, v * size - 0.5);
+    return order;
+}
+
+bool instance_layers_reference(const GlyphInstance& g, const EffectStyle& fx,
+                               const std::vector<float>& tex, int size, float threshold,
+                               float spread, double px, double py, InstanceLayers& out) {
+    double dx = px - g.x, dy = py - g.y;
+    double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
+    double u = (cs * dx + sn * dy) / g.size + 0.5, v = (-sn * dx + cs * dy) / g.size + 0.5;
+    if (u < 0 || u >= 1 || v < 0 || v >= 1) return false;
+    auto sample = [&](double su, double sv) {
+        return bilinear_reference(tex.data(), size, su * size - 0.5, sv * size - 0.5);
     };
-    const EffectStyle& fx = sc.effects;
-    fx.validate();
-    std::vector<std::uint32_t> out(std::size_t(sc.width) * sc.height);
+    out = InstanceLayers{};
+    out.u = u, out.v = v;
+    const double sdf = sample(u, v);
+    const double k = double(g.size) / size;          // on-screen pixels per texel
+    const double d = (sdf - threshold) * 2 * spread; // texels, positive inside
+    // Effect sizes are output pixels: this instance's texels, clamped to the SDF.
+    const EffectTexels ft = effect_texels(fx, k);
+    auto add = [&](const float* color, double opacity, double d_main, double d_shadow) {
+        int i = out.count++;
+        out.color[i] = color;
+        out.opacity[i] = opacity;
+        out.d_main[i] = d_main;
+        out.d_shadow[i] = d_shadow;
+    };
+    double dd;
+    if (fx.shadow_color[3] > 0) {
+        out.shadow_u = u - ft.shadow_dx / size, out.shadow_v = v - ft.shadow_dy / size;
+        double ds = (sample(out.shadow_u, out.shadow_v) - threshold) * 2 * spread;
+        double o = clamp01(ds / ft.shadow_ramp + 0.5, &dd, 2 * spread / ft.shadow_ramp);
+        add(fx.shadow_color, o, 0, dd);
+    }
+    if (ft.glow > 0) {
+        double gl = clamp01(1 + d / ft.glow, &dd, 2 * spread / ft.glow);
+        add(fx.glow_color, gl * gl, 2 * gl * dd, 0);
+    }
+    if (ft.outline > 0) {
+        double o = clamp01((d + ft.outline) * k + 0.5, &dd, 2 * spread * k);
+        add(fx.outline_color, o, dd, 0);
+    }
+    double o = clamp01((sdf - threshold) * 2 * spread * k + 0.5, &dd, 2 * spread * k);
+    add(g.color, o, dd, 0);
+    return true;
+}
+
+void composite_layers(const InstanceLayers& l, double acc[4]) {
+    std::fill(acc, acc + 4, 0.0);
+    for (int i = 0; i < l.count; ++i) {
+        double a = l.color[i][3] * l.opacity[i];
+        for (int ch = 0; ch < 3; ++ch)
+            acc[ch] = l.color[i][ch] * a + (1 - a) * acc[ch];
+        acc[3] = a + (1 - a) * acc[3];
+    }
+}
+
+std::vector<double>
+render_scene_composite_reference(const Scene& sc, const std::vector<std::vector<float>>& textures,
+                                 int size, float threshold, float spread) {
+    const std::vector<std::uint32_t> order = scene_draw_order(sc);
+    sc.effects.validate();
+    std::vector<double> out(std::size_t(sc.width) * sc.height * 4);
     for (int y = 0; y < sc.height; ++y)
         for (int x = 0; x < sc.width; ++x) {
-            double a0 = sc.background[3];
-            double c[4] = {sc.background[0] * a0, sc.background[1] * a0, sc.background[2] * a0, a0};
+            double* c = &out[(std::size_t(y) * sc.width + x) * 4];
+            const double a0 = sc.background[3];
+            for (int ch = 0; ch < 3; ++ch)
+                c[ch] = sc.background[ch] * a0;
+            c[3] = a0;
             for (std::uint32_t i : order) {
                 const GlyphInstance& g = sc.instances[i];
-                double dx = x + 0.5 - g.x, dy = y + 0.5 - g.y;
-                double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
-                double u = (cs * dx + sn * dy) / g.size + 0.5,
-                       v = (-sn * dx + cs * dy) / g.size + 0.5;
-                if (u < 0 || u >= 1 || v < 0 || v >= 1) continue;
-                const std::vector<float>& tex = textures.at(g.texture);
-                double sdf = sample(tex, u, v);
-                double k = double(g.size) / size;
-                double o = std::clamp((sdf - threshold) * 2 * spread * k + 0.5, 0.0, 1.0);
-                // The instance's layers back to front, then the result over the frame (with no
+                InstanceLayers l;
+                if (!instance_layers_reference(g, sc.effects, textures.at(g.texture), size,
+                                               threshold, spread, x + 0.5, y + 0.5, l))
+                    continue;
+                // The instance's layers over each other, then the result over the frame (with no
                 // effects the fill alone: the same arithmetic as one "over").
-                double acc[4] = {0, 0, 0, 0};
-                auto over = [&](const float* col, double op) {
-                    double a = col[3] * op;
-                    for (int ch = 0; ch < 3; ++ch)
-                        acc[ch] = col[ch] * a + (1 - a) * acc[ch];
-                    acc[3] = a + (1 - a) * acc[3];
-                };
-                double d = (sdf - threshold) * 2 * spread; // texels, positive inside
-                // Effect sizes are output pixels: this instance's texels, clamped to the SDF.
-                EffectTexels ft = effect_texels(fx, k);
-                double w = ft.outline, rg = ft.glow, sx = ft.shadow_dx, sy = ft.shadow_dy,
-                       ramp = ft.shadow_ramp;
-                if (fx.shadow_color[3] > 0) {
-                    double ds =
-                        (sample(tex, u - sx / size, v - sy / size) - threshold) * 2 * spread;
-                    over(fx.shadow_color, std::clamp(ds / ramp + 0.5, 0.0, 1.0));
-                }
-                if (rg > 0) {
-                    double gl = std::clamp(1 + d / rg, 0.0, 1.0);
-                    over(fx.glow_color, gl * gl);
-                }
-                if (w > 0) over(fx.outline_color, std::clamp((d + w) * k + 0.5, 0.0, 1.0));
-                over(g.color, o);
+                double acc[4];
+                composite_layers(l, acc);
                 for (int ch = 0; ch < 4; ++ch)
                     c[ch] = acc[ch] + (1 - acc[3]) * c[ch];
             }
-            std::uint32_t px = 0;
-            for (int ch = 0; ch < 4; ++ch)
-                px |= static_cast<std::uint32_t>(std::lround(std::clamp(c[ch], 0.0, 1.0) * 255))
-                      << (8 * ch);
-            out[std::size_t(y) * sc.width + x] = px;
         }
+    return out;
+}
+
+std::vector<std::uint32_t> render_scene_reference(const Scene& sc,
+                                                  const std::vector<std::vector<float>>& textures,
+                                                  int size, float threshold, float spread) {
+    const std::vector<double> c =
+        render_scene_composite_reference(sc, textures, size, threshold, spread);
+    std::vector<std::uint32_t> out(std::size_t(sc.width) * sc.height);
+    for (std::size_t p = 0; p < out.size(); ++p)
+        for (int ch = 0; ch < 4; ++ch)
+            out[p] |=
+                static_cast<std::uint32_t>(std::lround(std::clamp(c[p * 4 + ch], 0.0, 1.0) * 255))
+                << (8 * ch);
     return out;
 }
 

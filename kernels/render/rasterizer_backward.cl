@@ -1,0 +1,253 @@
+// The rasterizer's backward pass (docs/design.md, "Edit feedback"): from a smooth L1 loss between
+// a scene's frame and a target frame to d(loss)/d(texel) of the scene's textures, through each
+// pixel's premultiplied "over" of its instances, their effect layers, the opacity clamps and the
+// bilinear samples. Deterministic without atomics: every pixel writes its own cells of its
+// instances' gradient windows, then every texel gathers those cells in a fixed order. Requires
+// render/render_path.cl, render/rasterizer.cl (pool pages, binning, effects) and
+// render/render_backward.cl (bilinear weights) before it. Twin:
+// src/noc/render/scene_backward_reference.cpp.
+//
+// Instance i's window: the pixels of its bounding box on the frame, win_rect[i] = (x0, y0, x1, y1)
+// inclusive, win_offset[i] its first cell in `cells`; a cell holds d(loss)/d(sdf) of the
+// instance's two samples at that pixel: (at the pixel's point, at the shadow's point).
+
+// Layers of one instance at one pixel, back to front, as `shade` draws them: colour, opacity and
+// the opacity's derivative with respect to the main and the shadow sample (0 where a clamp
+// saturates).
+typedef struct {
+    int n;
+    float4 col[4];
+    float op[4], dm[4], ds[4];
+    float u, v, su, sv;
+} NocLayers;
+
+__attribute__((always_inline)) float noc_clamp01(float x, float slope, float* d) {
+    *d = x > 0.0f && x < 1.0f ? slope : 0.0f;
+    return clamp(x, 0.0f, 1.0f);
+}
+
+// 0 when pixel centre p lies outside the instance's square.
+__attribute__((always_inline)) int noc_layers(NOC_POOL_ARG, uint word, uint size, float threshold,
+                                              float spread, __constant NocEffectParams* fx,
+                                              float4 g0, float4 g1, float4 col, float2 p,
+                                              NocLayers* L) {
+    float2 d = p - g0.xy;
+    float lx = g1.x * d.x + g1.y * d.y, ly = -g1.y * d.x + g1.x * d.y;
+    float u = lx / (2.0f * g0.z) + 0.5f, v = ly / (2.0f * g0.z) + 0.5f;
+    if (u < 0.0f || u >= 1.0f || v < 0.0f || v >= 1.0f) return 0;
+    L->u = u;
+    L->v = v;
+    L->su = u;
+    L->sv = v;
+    L->n = 0;
+    float sdf = noc_pool_sample(NOC_POOL_PASS, word, size, u, v);
+    float kpx = 2.0f * g0.z / (float)size;
+    float dd;
+#if NOC_EFFECTS
+    float dist = (sdf - threshold) * 2.0f * spread;
+    float ramp;
+    float4 ft = noc_fx_texels(fx, kpx, &ramp);
+    float4 shadow = vload4(0, fx->shadow_color);
+    if (shadow.w > 0.0f) {
+        L->su = u - ft.z / (float)size;
+        L->sv = v - ft.w / (float)size;
+        float ss = noc_pool_sample(NOC_POOL_PASS, word, size, L->su, L->sv);
+        L->col[L->n] = shadow;
+        L->op[L->n] =
+            noc_clamp01((ss - threshold) * 2.0f * spread / ramp + 0.5f, 2.0f * spread / ramp, &dd);
+        L->dm[L->n] = 0.0f;
+        L->ds[L->n++] = dd;
+    }
+    if (ft.y > 0.0f) {
+        float gl = noc_clamp01(1.0f + dist / ft.y, 2.0f * spread / ft.y, &dd);
+        L->col[L->n] = vload4(0, fx->glow_color);
+        L->op[L->n] = gl * gl;
+        L->dm[L->n] = 2.0f * gl * dd;
+        L->ds[L->n++] = 0.0f;
+    }
+    if (ft.x > 0.0f) {
+        L->col[L->n] = vload4(0, fx->outline_color);
+        L->op[L->n] = noc_clamp01((dist + ft.x) * kpx + 0.5f, 2.0f * spread * kpx, &dd);
+        L->dm[L->n] = dd;
+        L->ds[L->n++] = 0.0f;
+    }
+#endif
+    L->col[L->n] = col;
+    L->op[L->n] =
+        noc_clamp01((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 2.0f * spread * kpx, &dd);
+    L->dm[L->n] = dd;
+    L->ds[L->n++] = 0.0f;
+    return 1;
+}
+
+// The layers over each other (premultiplied); acc[k] is what layer k was drawn over.
+__attribute__((always_inline)) float4 noc_layers_acc(const NocLayers* L, float4* acc) {
+    float4 a4 = (float4)(0.0f);
+    for (int k = 0; k < L->n; ++k) {
+        acc[k] = a4;
+        float a = L->col[k].w * L->op[k];
+        a4 = (float4)(L->col[k].xyz * a, a) + (1.0f - a) * a4;
+    }
+    return a4;
+}
+
+// Covering layers of a pixel held at once; deeper stacks are walked in chunks of this many,
+// recomputing the frame behind each chunk (exact, bounded private memory).
+#define NOC_BACKWARD_CHUNK 16
+
+// Global: (width, height) rounded up. Writes each pixel's loss (scale · Σ_RGBA smoothL1) to
+// pixel_loss and its instances' cells.
+__kernel void raster_backward_pixels(__global const uint* list, __global const uint* offsets,
+                                     uint tiles_x, __global const float4* geo0,
+                                     __global const float4* geo1, __global const float4* color,
+                                     __global const uint* slot, NOC_POOL_ARG, uint size,
+                                     float threshold, float spread, float4 background,
+                                     __constant NocEffectParams* fx, uint width, uint height,
+                                     __global const float4* target, float beta, float scale,
+                                     __global const uint* win_offset, __global const int4* win_rect,
+                                     __global float2* cells, __global float* pixel_loss) {
+    uint x = get_global_id(0), y = get_global_id(1);
+    if (x >= width || y >= height) return;
+    uint tile = (y / NOC_RASTER_TILE) * tiles_x + x / NOC_RASTER_TILE;
+    float2 p = (float2)((float)x + 0.5f, (float)y + 0.5f);
+    const uint k0 = offsets[tile], k1 = offsets[tile + 1];
+    NocLayers L;
+    float4 acc[4];
+    // Forward: the frame and the number of covering instances.
+    float4 c = background;
+    uint n = 0;
+    for (uint k = k0; k < k1; ++k) {
+        uint i = list[k];
+        if (!noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i], geo1[i],
+                        color[i], p, &L))
+            continue;
+        float4 a4 = noc_layers_acc(&L, acc);
+        c = a4 + (1.0f - a4.w) * c;
+        ++n;
+    }
+    float4 t = target[y * width + x];
+    float gx, gy, gz, gw;
+    float loss = noc_smooth_l1(c.x - t.x, beta, &gx) + noc_smooth_l1(c.y - t.y, beta, &gy) +
+                 noc_smooth_l1(c.z - t.z, beta, &gz) + noc_smooth_l1(c.w - t.w, beta, &gw);
+    float4 G = (float4)(gx, gy, gz, gw);
+    pixel_loss[y * width + x] = scale * loss;
+    G *= scale;
+    // Backward, near to far, a chunk at a time: the chunk's frames behind from a forward pass.
+    float4 behind[NOC_BACKWARD_CHUNK];
+    uint inst[NOC_BACKWARD_CHUNK];
+    for (uint hi = n; hi > 0;) {
+        uint lo = hi > NOC_BACKWARD_CHUNK ? hi - NOC_BACKWARD_CHUNK : 0;
+        c = background;
+        uint idx = 0;
+        for (uint k = k0; k < k1 && idx < hi; ++k) {
+            uint i = list[k];
+            if (!noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i], geo1[i],
+                            color[i], p, &L))
+                continue;
+            if (idx >= lo) {
+                behind[idx - lo] = c;
+                inst[idx - lo] = i;
+            }
+            float4 a4 = noc_layers_acc(&L, acc);
+            c = a4 + (1.0f - a4.w) * c;
+            ++idx;
+        }
+        for (uint j = hi; j-- > lo;) {
+            uint i = inst[j - lo];
+            noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i], geo1[i],
+                       color[i], p, &L);
+            float4 a4 = noc_layers_acc(&L, acc);
+            // c = acc + (1 - acc.a) behind
+            float4 b = behind[j - lo];
+            float4 H = G;
+            H.w -= dot(G, b);
+            G *= 1.0f - a4.w;
+            float gm = 0.0f, gs = 0.0f;
+            for (int l = L.n - 1; l >= 0; --l) {
+                float a = L.col[l].w * L.op[l];
+                float da = dot(H.xyz, L.col[l].xyz - acc[l].xyz) + H.w * (1.0f - acc[l].w);
+                H *= 1.0f - a;
+                float dop = da * L.col[l].w;
+                gm += dop * L.dm[l];
+                gs += dop * L.ds[l];
+            }
+            int4 r = win_rect[i];
+            cells[win_offset[i] + (uint)(((int)y - r.y) * (r.z - r.x + 1) + ((int)x - r.x))] =
+                (float2)(gm, gs);
+        }
+        hi = lo;
+    }
+}
+
+// The screen pixels whose sample at (u, v) + shift can read texel (tx, ty) of instance g's
+// texture, clipped to its window r: (x0, y0, x1, y1), empty when x1 < x0.
+__attribute__((always_inline)) int4 noc_texel_pixels(int tx, int ty, uint size, float4 g0,
+                                                     float4 g1, float2 shift, int4 r) {
+    // Bilinear reads texel t from sample coordinates in (t - 1, t + 1) texels: u in
+    // ((t - 0.5) / size, (t + 1.5) / size), edge clamping included.
+    float u0 = ((float)tx - 0.5f) / (float)size + shift.x, u1 = u0 + 2.0f / (float)size;
+    float v0 = ((float)ty - 0.5f) / (float)size + shift.y, v1 = v0 + 2.0f / (float)size;
+    float h2 = 2.0f * g0.z;
+    float2 lo = (float2)(INFINITY), hi = (float2)(-INFINITY);
+    for (int c = 0; c < 4; ++c) {
+        float lx = (((c & 1) ? u1 : u0) - 0.5f) * h2, ly = (((c & 2) ? v1 : v0) - 0.5f) * h2;
+        float2 q = g0.xy + (float2)(g1.x * lx - g1.y * ly, g1.y * lx + g1.x * ly);
+        lo = fmin(lo, q);
+        hi = fmax(hi, q);
+    }
+    return (int4)(max(r.x, (int)floor(lo.x - 0.5f) - 1), max(r.y, (int)floor(lo.y - 0.5f) - 1),
+                  min(r.z, (int)ceil(hi.x - 0.5f) + 1), min(r.w, (int)ceil(hi.y - 0.5f) + 1));
+}
+
+// Global: (size, size, textures). Texture t's instances are tex_instances[tex_offsets[t] ..
+// tex_offsets[t + 1]), in index order; dtex holds textures × size² floats, top row first.
+__kernel void raster_backward_texels(uint size, __global const float4* geo0,
+                                     __global const float4* geo1, __constant NocEffectParams* fx,
+                                     __global const uint* tex_offsets,
+                                     __global const uint* tex_instances,
+                                     __global const uint* win_offset, __global const int4* win_rect,
+                                     __global const float2* cells, __global float* dtex) {
+    int tx = (int)get_global_id(0), ty = (int)get_global_id(1);
+    uint t = get_global_id(2);
+    if (tx >= (int)size || ty >= (int)size) return;
+    float sum = 0.0f;
+    for (uint k = tex_offsets[t]; k < tex_offsets[t + 1]; ++k) {
+        uint i = tex_instances[k];
+        float4 g0 = geo0[i], g1 = geo1[i];
+        int4 r = win_rect[i];
+        int rw = r.z - r.x + 1;
+        __global const float2* win = cells + win_offset[i];
+        float2 shift = (float2)(0.0f);
+        int passes = 1;
+#if NOC_EFFECTS
+        float ramp;
+        float4 ft = noc_fx_texels(fx, 2.0f * g0.z / (float)size, &ramp);
+        if (fx->shadow_color[3] > 0.0f) {
+            passes = 2;
+            shift = (float2)(ft.z, ft.w) / (float)size;
+        }
+#endif
+        // Pass 0: the samples at the pixels' points; pass 1: at the shadow's.
+        for (int pass = 0; pass < passes; ++pass) {
+            int4 px = noc_texel_pixels(tx, ty, size, g0, g1, pass ? shift : (float2)(0.0f), r);
+            for (int y = px.y; y <= px.w; ++y)
+                for (int x = px.x; x <= px.z; ++x) {
+                    float2 d = (float2)((float)x + 0.5f, (float)y + 0.5f) - g0.xy;
+                    float lx = g1.x * d.x + g1.y * d.y, ly = -g1.y * d.x + g1.x * d.y;
+                    float u = lx / (2.0f * g0.z) + 0.5f, v = ly / (2.0f * g0.z) + 0.5f;
+                    if (u < 0.0f || u >= 1.0f || v < 0.0f || v >= 1.0f) continue;
+                    float2 cell = win[(y - r.y) * rw + (x - r.x)];
+                    float g = pass ? cell.y : cell.x;
+                    if (g == 0.0f) continue;
+                    if (pass) {
+                        u -= shift.x;
+                        v -= shift.y;
+                    }
+                    float w = noc_axis_weight(u * (float)size - 0.5f, tx, (int)size) *
+                              noc_axis_weight(v * (float)size - 0.5f, ty, (int)size);
+                    sum += g * w;
+                }
+        }
+    }
+    dtex[((size_t)t * size + ty) * size + tx] = sum;
+}
