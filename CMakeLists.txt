@@ -125,6 +125,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/feedback/edit_settings.cpp
   ${NOC_SRC}/feedback/edit_frame.cpp
   ${NOC_SRC}/feedback/glyph_edit.cpp
+  ${NOC_SRC}/feedback/scene_edit.cpp
   ${NOC_SRC}/eval/model_accuracy.cpp
   ${NOC_EMBEDDED})
 target_compile_definitions(noc_core PUBLIC

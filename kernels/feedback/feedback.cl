@@ -34,3 +34,13 @@ __kernel void texel_adam(__global float* tex, __global float* m, __global float*
     v[i] = vv;
     tex[i] = clamp(tex[i] - lr * (mm / bc1) / (sqrt(vv / bc2) + eps), 0.0f, 1.0f);
 }
+
+// A texture held to its valid-region mask as batch-fused inference writes it: band texels keep
+// their value, interior ones 1, exterior ones 0 (gradient = 0: only band texels pass it on,
+// the others are not the network's). Global: n.
+__kernel void mask_texels(__global float* tex, __global const uchar* masks, uint n, uint gradient) {
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    uchar m = masks[i];
+    if (m != NOC_MASK_BAND) tex[i] = !gradient && m == NOC_MASK_INTERIOR ? 1.0f : 0.0f;
+}

@@ -5,6 +5,7 @@
 #include "noc/feedback/feedback_losses.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/random.hpp"
+#include "noc/sdf/texel_grid.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -62,4 +63,28 @@ TEST_CASE("smooth_l1_rows and texel_adam match their C++ twins", "[feedback]") {
     for (float x : got)
         clamped += x == 0.0f || x == 1.0f;
     CHECK(clamped > 0); // steps of 0.2 push some texels out of range: the clamp acted
+}
+
+TEST_CASE("mask_texels matches its C++ twin", "[feedback]") {
+    Runtime& rt = test::runtime();
+    FeedbackKernels k(rt);
+    const std::uint32_t n = 301;
+    std::vector<float> start = uniform(n, 4);
+    std::vector<std::uint8_t> masks(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+        masks[i] = static_cast<std::uint8_t>(i * 7 % 3);
+    for (bool gradient : {false, true}) {
+        INFO((gradient ? "gradient" : "texture"));
+        cl::Buffer t = upload(rt, start, "texels", Access::ReadWrite);
+        k.mask_texels(t, upload(rt, masks, "masks"), n, gradient);
+        std::vector<float> want = start;
+        mask_texels_reference(want, masks, gradient);
+        CHECK(download<float>(rt, t, n, "texels") == want);
+        for (std::uint32_t i = 0; i < n; ++i)
+            if (masks[i] == mask_byte(MaskState::Band))
+                CHECK(want[i] == start[i]);
+            else
+                CHECK(want[i] ==
+                      (!gradient && masks[i] == mask_byte(MaskState::Interior) ? 1.0f : 0.0f));
+    }
 }

@@ -34,3 +34,24 @@ TEST_CASE("masks_from_field: band where the field is open, a texel past it, else
     CHECK(test::error_kind_of([] { masks_from_field(std::vector<float>(10), 4); }) ==
           ErrorKind::InvalidArgument);
 }
+
+TEST_CASE("widen_band: every texel within the distance of a band texel joins the band",
+          "[inference][mask]") {
+    const int n = 12;
+    const std::uint8_t I = mask_byte(MaskState::Interior), E = mask_byte(MaskState::Exterior),
+                       B = mask_byte(MaskState::Band);
+    // Model 0: one band texel at (5, 3) in an interior; model 1: no band at all.
+    std::vector<std::uint8_t> m(2 * n * n, E);
+    std::fill(m.begin(), m.begin() + n * n, I);
+    m[5 * n + 3] = B;
+    std::vector<std::uint8_t> w = widen_band(m, n, 2);
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) {
+            bool near = std::abs(r - 5) <= 2 && std::abs(c - 3) <= 2;
+            CHECK(w[r * n + c] == (near ? B : I));
+            CHECK(w[n * n + r * n + c] == E);
+        }
+    CHECK(widen_band(m, n, 0) == m);
+    CHECK_THROWS(widen_band(m, n - 1, 1));
+    CHECK_THROWS(widen_band(m, n, -1));
+}

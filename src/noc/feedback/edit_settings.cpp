@@ -26,6 +26,7 @@ void EditSettings::validate() const {
     if (grid < 8 || grid > 2048) fail("grid outside 8..2048");
     if (render_size < 8 || render_size > 4096) fail("render size outside 8..4096");
     if (!(agree_texels > 0 && agree_texels <= 64)) fail("agreement outside (0, 64] texels");
+    if (scene_band_texels < 0 || scene_band_texels > 64) fail("scene band outside 0..64 texels");
     if (report_every < 1) fail("report_every < 1");
 }
 

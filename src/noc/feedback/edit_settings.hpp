@@ -33,6 +33,10 @@ struct EditSettings {
     // Where the target's field and the glyph's texture differ by less than this (in texels of
     // the pack's grid), L_rec keeps the glyph's own texture.
     double agree_texels = 0.1;
+    // Scene edits (cache mode): the texels the network may change are the pack's band widened by
+    // this many texels; beyond them a texture keeps its interior and exterior values, as
+    // batch-fused inference writes them (the network is unconstrained far from the outline).
+    int scene_band_texels = 2;
     AdamSettings adam;
     int report_every = 25;
     void validate() const; // throws InvalidArgument naming the setting

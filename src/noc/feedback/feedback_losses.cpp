@@ -3,6 +3,7 @@
 #include "noc/model/model_reference.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/sdf/texel_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@ FeedbackKernels::FeedbackKernels(Runtime& runtime) : runtime_(&runtime) {
     cl::Program p = runtime.program({"model/smooth_l1.cl", "feedback/feedback.cl"});
     smooth_l1_ = Kernel(runtime, p, "smooth_l1_rows");
     adam_ = Kernel(runtime, p, "texel_adam");
+    mask_ = Kernel(runtime, p, "mask_texels");
 }
 
 void FeedbackKernels::smooth_l1(const cl::Buffer& a, const cl::Buffer& b, std::uint32_t width,
@@ -44,6 +46,21 @@ void FeedbackKernels::texel_adam(const cl::Buffer& tex, const cl::Buffer& m, con
                  static_cast<float>(a.beta2), static_cast<float>(a.eps),
                  static_cast<float>(1 - std::pow(a.beta1, t)),
                  static_cast<float>(1 - std::pow(a.beta2, t)));
+}
+
+void FeedbackKernels::mask_texels(const cl::Buffer& tex, const cl::Buffer& masks, std::uint32_t n,
+                                  bool gradient) {
+    mask_.launch(cl::NDRange(round_up(n, 64)), cl::NDRange(64), tex, masks, n,
+                 static_cast<cl_uint>(gradient));
+}
+
+void mask_texels_reference(std::vector<float>& tex, const std::vector<std::uint8_t>& masks,
+                           bool gradient) {
+    if (tex.size() != masks.size())
+        throw Error(ErrorKind::InvalidArgument, "mask_texels: one mask byte per texel");
+    for (std::size_t i = 0; i < tex.size(); ++i)
+        if (masks[i] != mask_byte(MaskState::Band))
+            tex[i] = !gradient && masks[i] == mask_byte(MaskState::Interior) ? 1.0f : 0.0f;
 }
 
 double smooth_l1_reference(const std::vector<float>& a, const std::vector<float>& b, double beta,

@@ -31,14 +31,21 @@ class FeedbackKernels {
                     const cl::Buffer& grad, std::uint32_t n, double lr, int t,
                     const AdamSettings& adam);
 
+    // Holds n texels to their masks (MaskState bytes): band texels keep their value, interior
+    // ones become 1 and exterior ones 0 — or, for a gradient, 0 outside the band.
+    void mask_texels(const cl::Buffer& tex, const cl::Buffer& masks, std::uint32_t n,
+                     bool gradient);
+
   private:
     Runtime* runtime_;
-    Kernel smooth_l1_, adam_;
+    Kernel smooth_l1_, adam_, mask_;
 };
 
 // Twins. The loss scale * sum smoothL1(a - b), its gradient written (or added) into grad.
 double smooth_l1_reference(const std::vector<float>& a, const std::vector<float>& b, double beta,
                            double scale, bool accumulate, std::vector<double>& grad);
+void mask_texels_reference(std::vector<float>& tex, const std::vector<std::uint8_t>& masks,
+                           bool gradient);
 void texel_adam_reference(std::vector<float>& tex, std::vector<float>& m, std::vector<float>& v,
                           const std::vector<double>& grad, double lr, int t,
                           const AdamSettings& adam);

@@ -79,4 +79,23 @@ std::vector<std::uint8_t> masks_from_field(const std::vector<float>& textures, i
     return out;
 }
 
+std::vector<std::uint8_t> widen_band(const std::vector<std::uint8_t>& masks, int size, int texels) {
+    const std::size_t n = std::size_t(size) * size;
+    if (size < 1 || masks.size() % n || texels < 0 || texels > size)
+        throw Error(ErrorKind::InvalidArgument, "widen_band: sizes do not match");
+    std::vector<std::uint8_t> out = masks;
+    const std::uint8_t band = mask_byte(MaskState::Band);
+    for (std::size_t m = 0; m < masks.size() / n; ++m) {
+        const std::uint8_t* in = masks.data() + m * n;
+        for (int r = 0; r < size; ++r)
+            for (int c = 0; c < size; ++c) {
+                if (in[std::size_t(r) * size + c] != band) continue;
+                for (int y = std::max(0, r - texels); y <= std::min(size - 1, r + texels); ++y)
+                    for (int x = std::max(0, c - texels); x <= std::min(size - 1, c + texels); ++x)
+                        out[m * n + std::size_t(y) * size + x] = band;
+            }
+    }
+    return out;
+}
+
 } // namespace noc

@@ -23,4 +23,9 @@ std::vector<std::uint8_t> refine_masks(const std::vector<float>& textures,
 // elsewhere interior at >= 0.5, exterior below. textures: models × size² values.
 std::vector<std::uint8_t> masks_from_field(const std::vector<float>& textures, int size);
 
+// The masks with their bands widened by `texels` (Chebyshev distance): a texel within that
+// many texels of a band texel becomes band, so an edit can move an outline that far while the
+// texels beyond stay interior or exterior. masks: models × size² bytes.
+std::vector<std::uint8_t> widen_band(const std::vector<std::uint8_t>& masks, int size, int texels);
+
 } // namespace noc
