@@ -153,6 +153,7 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/dispatch.cpp
   ${NOC_SRC}/cli/progress.cpp
   ${NOC_SRC}/cli/style_options.cpp
+  ${NOC_SRC}/cli/scene_options.cpp
   ${NOC_SRC}/cli/pack_files.cpp
   ${NOC_SRC}/cli/cmd_devices.cpp
   ${NOC_SRC}/cli/cmd_sdf.cpp

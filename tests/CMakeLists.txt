@@ -47,8 +47,11 @@ add_test(NAME cli.edit COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DMAKE_TARGET=$<TARGET_FILE:make_edit_target>
   -DPSNR=$<TARGET_FILE:image_psnr> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-edit -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_edit.cmake)
+add_test(NAME cli.edit_scene COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-edit-scene -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_edit_scene.cmake)
 set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph cli.sdf_writes_files
-  cli.bake_info_infer cli.eval_files cli.edit
+  cli.bake_info_infer cli.eval_files cli.edit cli.edit_scene
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
 # The CLI's contract: one-line errors with their exit codes, listings, kernel build failures.

@@ -3,6 +3,7 @@
 #include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
 #include "noc/cli/pack_files.hpp"
+#include "noc/cli/scene_options.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/inference/pack_textures.hpp"
 #include "noc/render/rasterizer.hpp"
@@ -12,24 +13,16 @@
 namespace noc::cli {
 
 int cmd_scene(int argc, char** argv) {
-    Args args(argc, argv, 2,
-              {"--packs", "--instances", "--seed", "--min-size", "--max-size", "--width",
-               "--height", "-o", "--out", "--device", "--backend", "--frames"},
-              {"--no-rotation"}, {"--packs"});
+    std::set<std::string> options = scene_value_options();
+    options.insert({"--packs", "-o", "--out", "--device", "--backend", "--frames"});
+    Args args(argc, argv, 2, options, {kNoRotation}, {"--packs"});
     std::vector<std::string> paths = args.all("--packs");
     for (const std::string& p : args.positional())
         paths.push_back(p);
     if (paths.empty()) Args::fail("noc scene: --packs PACK... is required");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
     if (out.empty()) Args::fail("noc scene: -o FILE.png is required");
-    SceneSettings s;
-    s.instances = static_cast<std::uint32_t>(args.get_int("--instances", 5000, 0, 1 << 24));
-    s.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
-    s.min_size = static_cast<float>(args.get_int("--min-size", 8, 1, 4096));
-    s.max_size = static_cast<float>(args.get_int("--max-size", 64, 1, 4096));
-    s.width = static_cast<int>(args.get_int("--width", 1920, 1, 16384));
-    s.height = static_cast<int>(args.get_int("--height", 1080, 1, 16384));
-    s.rotate = !args.flag("--no-rotation");
+    const SceneSettings s = scene_settings(args);
     int frames = static_cast<int>(args.get_int("--frames", 1, 1, 100000));
     PendingOutput image_file(out, paths);
     std::vector<NocPack> packs = read_packs(paths);
@@ -37,7 +30,7 @@ int cmd_scene(int argc, char** argv) {
     for (const NocPack& p : packs)
         ptrs.push_back(&p);
     std::vector<PackGlyphRef> glyphs = all_pack_glyphs(ptrs);
-    Scene sc = generate_scene(s, static_cast<std::uint32_t>(glyphs.size()));
+    Scene sc = scene_from_options(args, static_cast<std::uint32_t>(glyphs.size()));
 
     Runtime rt(args.get("--device"));
     PoolBackend pb = parse_pool_backend(args.get("--backend"), rt.info());
