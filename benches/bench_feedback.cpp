@@ -1,11 +1,17 @@
 // Edit-feedback throughput on the device: ms per feedback step (texel_forward on the edit grid,
 // render, image loss, render backward, L_rec, texel_backward, Adam), steps/s, rendered Mpixels/s
 // and network Mtexels/s (forward and backward) for 1, 62 and 500 glyphs at once, beside the
-// training throughput of bench_train (62 glyphs, batch 16384) measured in the same run.
+// training throughput of bench_train (62 glyphs, batch 16384) measured in the same run; then the
+// frame form (a scene's frame back through the rasterizer to its 62 glyphs) at 500 and 5,000
+// instances on a 1920x1080 frame, beside the forward frame of the same scene.
 //
 //   bench_feedback [--device D] [--grid 256] [--iterations N] [--repeats N] [--max-glyphs 500]
+//                  [--max-instances 5000]
 #include "bench_util.hpp"
 #include "noc/feedback/glyph_edit.hpp"
+#include "noc/feedback/scene_edit.hpp"
+#include "noc/inference/pack_textures.hpp"
+#include "noc/render/rasterizer.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/model/trainer.hpp"
 #include "support/random_model.hpp"
@@ -56,7 +62,8 @@ int main(int argc, char** argv) {
     const std::string device = opt.get("--device");
     const int grid = opt.get_int("--grid", 256, 8), iterations = opt.get_int("--iterations", 5, 1),
               repeats = opt.get_int("--repeats", 3, 1),
-              max_glyphs = opt.get_int("--max-glyphs", 500, 1);
+              max_glyphs = opt.get_int("--max-glyphs", 500, 1),
+              max_instances = opt.get_int("--max-instances", 5000, 1);
     try {
         Runtime rt(device);
         std::printf("edit feedback throughput (cache mode), grid and frame %dx%d\n", grid, grid);
@@ -112,6 +119,47 @@ int main(int argc, char** argv) {
         std::printf("a feedback step runs the network forward on every texel of the grid and "
                     "backward on those with gradient; a training sample is one forward and one "
                     "backward\n");
+
+        // The frame form: 62 glyphs, a 1920x1080 frame, target = an all-black frame.
+        std::printf("\nframe feedback (noc edit --scene, cache mode): 62 glyphs, 1920x1080\n\n");
+        std::printf("| instances | ms/step | backward ms | forward frame ms | backward/forward | "
+                    "Mpixels/s |\n");
+        std::printf("|-----------|---------|-------------|------------------|------------------|"
+                    "-----------|\n");
+        const NocPack pack = synthetic_pack(62);
+        for (int n : {500, 5000}) {
+            if (n > max_instances) continue;
+            SceneSettings ss;
+            ss.instances = static_cast<std::uint32_t>(n);
+            Scene sc = generate_scene(ss, 62);
+            std::vector<std::uint32_t> target(std::size_t(sc.width) * sc.height, 0xFF000000u);
+            EditSettings s;
+            s.report_every = 1000000;
+            s.lr = 1e-3;
+            s.iterations = 1;
+            NocPack warm = pack;
+            edit_scene(rt, warm, sc, target, s);
+            s.iterations = iterations;
+            std::vector<double> step, back;
+            for (int r = 0; r < repeats; ++r) {
+                NocPack p = pack;
+                SceneEditResult res = edit_scene(rt, p, sc, target, s);
+                step.push_back(res.seconds_per_step);
+                back.push_back(res.backward_seconds_per_step);
+            }
+            // The forward frame of the same scene, as noc scene draws it.
+            PackTextures tex(rt, {&pack}, all_pack_glyphs({&pack}), 0, PoolBackend::Buffer);
+            Rasterizer raster(rt, PoolBackend::Buffer, FrameBackend::Buffer);
+            raster.set_scene(sc, tex.slots());
+            raster.render(tex.pool());
+            std::vector<double> fwd;
+            for (int r = 0; r < repeats; ++r)
+                fwd.push_back(raster.render(tex.pool()).total_s);
+            const double t = bench::median(step), b = bench::median(back), f = bench::median(fwd);
+            std::printf("| %9d | %7.1f | %11.1f | %16.1f | %16.1f | %9.2f |\n", n, t * 1e3, b * 1e3,
+                        f * 1e3, b / f, double(sc.width) * sc.height / t / 1e6);
+            std::fflush(stdout);
+        }
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_feedback: %s\n", e.what());

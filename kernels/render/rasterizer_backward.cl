@@ -2,9 +2,10 @@
 // a scene's frame and a target frame to d(loss)/d(texel) of the scene's textures, through each
 // pixel's premultiplied "over" of its instances, their effect layers, the opacity clamps and the
 // bilinear samples. Deterministic without atomics: every pixel writes its own cells of its
-// instances' gradient windows, then every texel gathers those cells in a fixed order. Requires
-// render/render_path.cl, render/rasterizer.cl (pool pages, binning, effects) and
-// render/render_backward.cl (bilinear weights) before it. Twin:
+// instances' gradient windows, every instance scatters its window into its own texel gradient in
+// row order, and every texel sums its texture's instances in index order. Requires
+// model/smooth_l1.cl, render/render_path.cl and render/rasterizer.cl (pool pages, binning,
+// effects) before it. Twin:
 // src/noc/render/scene_backward_reference.cpp.
 //
 // Instance i's window: the pixels of its bounding box on the frame, win_rect[i] = (x0, y0, x1, y1)
@@ -113,7 +114,10 @@ __kernel void raster_backward_pixels(__global const uint* list, __global const u
     const uint k0 = offsets[tile], k1 = offsets[tile + 1];
     NocLayers L;
     float4 acc[4];
-    // Forward: the frame and the number of covering instances.
+    // Forward: the frame and the number of covering instances; the frames behind the last
+    // NOC_BACKWARD_CHUNK of them kept in a ring (layer j at j % NOC_BACKWARD_CHUNK).
+    float4 behind[NOC_BACKWARD_CHUNK];
+    uint inst[NOC_BACKWARD_CHUNK];
     float4 c = background;
     uint n = 0;
     for (uint k = k0; k < k1; ++k) {
@@ -121,6 +125,8 @@ __kernel void raster_backward_pixels(__global const uint* list, __global const u
         if (!noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i], geo1[i],
                         color[i], p, &L))
             continue;
+        behind[n % NOC_BACKWARD_CHUNK] = c;
+        inst[n % NOC_BACKWARD_CHUNK] = i;
         float4 a4 = noc_layers_acc(&L, acc);
         c = a4 + (1.0f - a4.w) * c;
         ++n;
@@ -132,33 +138,34 @@ __kernel void raster_backward_pixels(__global const uint* list, __global const u
     float4 G = (float4)(gx, gy, gz, gw);
     pixel_loss[y * width + x] = scale * loss;
     G *= scale;
-    // Backward, near to far, a chunk at a time: the chunk's frames behind from a forward pass.
-    float4 behind[NOC_BACKWARD_CHUNK];
-    uint inst[NOC_BACKWARD_CHUNK];
+    // Backward, near to far, a chunk at a time; every chunk but the nearest recomputes its
+    // frames behind with a forward pass up to it.
     for (uint hi = n; hi > 0;) {
         uint lo = hi > NOC_BACKWARD_CHUNK ? hi - NOC_BACKWARD_CHUNK : 0;
-        c = background;
-        uint idx = 0;
-        for (uint k = k0; k < k1 && idx < hi; ++k) {
-            uint i = list[k];
-            if (!noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i], geo1[i],
-                            color[i], p, &L))
-                continue;
-            if (idx >= lo) {
-                behind[idx - lo] = c;
-                inst[idx - lo] = i;
+        if (hi < n) {
+            c = background;
+            uint idx = 0;
+            for (uint k = k0; k < k1 && idx < hi; ++k) {
+                uint i = list[k];
+                if (!noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i],
+                                geo1[i], color[i], p, &L))
+                    continue;
+                if (idx >= lo) {
+                    behind[idx % NOC_BACKWARD_CHUNK] = c;
+                    inst[idx % NOC_BACKWARD_CHUNK] = i;
+                }
+                float4 a4 = noc_layers_acc(&L, acc);
+                c = a4 + (1.0f - a4.w) * c;
+                ++idx;
             }
-            float4 a4 = noc_layers_acc(&L, acc);
-            c = a4 + (1.0f - a4.w) * c;
-            ++idx;
         }
         for (uint j = hi; j-- > lo;) {
-            uint i = inst[j - lo];
+            uint i = inst[j % NOC_BACKWARD_CHUNK];
             noc_layers(NOC_POOL_PASS, slot[i], size, threshold, spread, fx, geo0[i], geo1[i],
                        color[i], p, &L);
             float4 a4 = noc_layers_acc(&L, acc);
             // c = acc + (1 - acc.a) behind
-            float4 b = behind[j - lo];
+            float4 b = behind[j % NOC_BACKWARD_CHUNK];
             float4 H = G;
             H.w -= dot(G, b);
             G *= 1.0f - a4.w;
@@ -179,75 +186,69 @@ __kernel void raster_backward_pixels(__global const uint* list, __global const u
     }
 }
 
-// The screen pixels whose sample at (u, v) + shift can read texel (tx, ty) of instance g's
-// texture, clipped to its window r: (x0, y0, x1, y1), empty when x1 < x0.
-__attribute__((always_inline)) int4 noc_texel_pixels(int tx, int ty, uint size, float4 g0,
-                                                     float4 g1, float2 shift, int4 r) {
-    // Bilinear reads texel t from sample coordinates in (t - 1, t + 1) texels: u in
-    // ((t - 0.5) / size, (t + 1.5) / size), edge clamping included.
-    float u0 = ((float)tx - 0.5f) / (float)size + shift.x, u1 = u0 + 2.0f / (float)size;
-    float v0 = ((float)ty - 0.5f) / (float)size + shift.y, v1 = v0 + 2.0f / (float)size;
-    float h2 = 2.0f * g0.z;
-    float2 lo = (float2)(INFINITY), hi = (float2)(-INFINITY);
-    for (int c = 0; c < 4; ++c) {
-        float lx = (((c & 1) ? u1 : u0) - 0.5f) * h2, ly = (((c & 2) ? v1 : v0) - 0.5f) * h2;
-        float2 q = g0.xy + (float2)(g1.x * lx - g1.y * ly, g1.y * lx + g1.x * ly);
-        lo = fmin(lo, q);
-        hi = fmax(hi, q);
-    }
-    return (int4)(max(r.x, (int)floor(lo.x - 0.5f) - 1), max(r.y, (int)floor(lo.y - 0.5f) - 1),
-                  min(r.z, (int)ceil(hi.x - 0.5f) + 1), min(r.w, (int)ceil(hi.y - 0.5f) + 1));
+// Adds g times the bilinear weights of sample point (u, v) to the texels of `acc` it reads
+// (texel centres, clamp to edge), as noc_sample_buffer reads them.
+__attribute__((always_inline)) void noc_scatter_bilinear(__global float* acc, int size, float u,
+                                                         float v, float g) {
+    float x = u * (float)size - 0.5f, y = v * (float)size - 0.5f;
+    float fx0 = floor(x), fy0 = floor(y);
+    float fx = x - fx0, fy = y - fy0;
+    int x0 = clamp((int)fx0, 0, size - 1), x1 = clamp((int)fx0 + 1, 0, size - 1);
+    int y0 = clamp((int)fy0, 0, size - 1), y1 = clamp((int)fy0 + 1, 0, size - 1);
+    acc[y0 * size + x0] += g * (1.0f - fx) * (1.0f - fy);
+    acc[y0 * size + x1] += g * fx * (1.0f - fy);
+    acc[y1 * size + x0] += g * (1.0f - fx) * fy;
+    acc[y1 * size + x1] += g * fx * fy;
 }
 
-// Global: (size, size, textures). Texture t's instances are tex_instances[tex_offsets[t] ..
-// tex_offsets[t + 1]), in index order; dtex holds textures × size² floats, top row first.
-__kernel void raster_backward_texels(uint size, __global const float4* geo0,
-                                     __global const float4* geo1, __constant NocEffectParams* fx,
-                                     __global const uint* tex_offsets,
-                                     __global const uint* tex_instances,
-                                     __global const uint* win_offset, __global const int4* win_rect,
-                                     __global const float2* cells, __global float* dtex) {
-    int tx = (int)get_global_id(0), ty = (int)get_global_id(1);
-    uint t = get_global_id(2);
-    if (tx >= (int)size || ty >= (int)size) return;
-    float sum = 0.0f;
-    for (uint k = tex_offsets[t]; k < tex_offsets[t + 1]; ++k) {
-        uint i = tex_instances[k];
-        float4 g0 = geo0[i], g1 = geo1[i];
-        int4 r = win_rect[i];
-        int rw = r.z - r.x + 1;
-        __global const float2* win = cells + win_offset[i];
-        float2 shift = (float2)(0.0f);
-        int passes = 1;
+// Global: instances (rounded up). Instance i's texel gradient (size² floats at dinst + i size²):
+// its window's cells scattered to the texels their samples read, pixel by pixel in row order
+// (one work-item: a fixed order, no atomics). Most cells are 0 (saturated opacity) and skipped.
+__kernel void raster_backward_scatter(uint n, uint size, __global const float4* geo0,
+                                      __global const float4* geo1, __constant NocEffectParams* fx,
+                                      __global const uint* win_offset,
+                                      __global const int4* win_rect, __global const float2* cells,
+                                      __global float* dinst) {
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    __global float* acc = dinst + (size_t)i * size * size;
+    for (uint t = 0; t < size * size; ++t)
+        acc[t] = 0.0f;
+    float4 g0 = geo0[i], g1 = geo1[i];
+    int4 r = win_rect[i];
+    int rw = r.z - r.x + 1;
+    __global const float2* win = cells + win_offset[i];
+    float2 shift = (float2)(0.0f);
 #if NOC_EFFECTS
-        float ramp;
-        float4 ft = noc_fx_texels(fx, 2.0f * g0.z / (float)size, &ramp);
-        if (fx->shadow_color[3] > 0.0f) {
-            passes = 2;
-            shift = (float2)(ft.z, ft.w) / (float)size;
-        }
+    float ramp;
+    float4 ft = noc_fx_texels(fx, 2.0f * g0.z / (float)size, &ramp);
+    shift = (float2)(ft.z, ft.w) / (float)size;
 #endif
-        // Pass 0: the samples at the pixels' points; pass 1: at the shadow's.
-        for (int pass = 0; pass < passes; ++pass) {
-            int4 px = noc_texel_pixels(tx, ty, size, g0, g1, pass ? shift : (float2)(0.0f), r);
-            for (int y = px.y; y <= px.w; ++y)
-                for (int x = px.x; x <= px.z; ++x) {
-                    float2 d = (float2)((float)x + 0.5f, (float)y + 0.5f) - g0.xy;
-                    float lx = g1.x * d.x + g1.y * d.y, ly = -g1.y * d.x + g1.x * d.y;
-                    float u = lx / (2.0f * g0.z) + 0.5f, v = ly / (2.0f * g0.z) + 0.5f;
-                    if (u < 0.0f || u >= 1.0f || v < 0.0f || v >= 1.0f) continue;
-                    float2 cell = win[(y - r.y) * rw + (x - r.x)];
-                    float g = pass ? cell.y : cell.x;
-                    if (g == 0.0f) continue;
-                    if (pass) {
-                        u -= shift.x;
-                        v -= shift.y;
-                    }
-                    float w = noc_axis_weight(u * (float)size - 0.5f, tx, (int)size) *
-                              noc_axis_weight(v * (float)size - 0.5f, ty, (int)size);
-                    sum += g * w;
-                }
+    for (int y = r.y; y <= r.w; ++y)
+        for (int x = r.x; x <= r.z; ++x) {
+            float2 cell = win[(y - r.y) * rw + (x - r.x)];
+            if (cell.x == 0.0f && cell.y == 0.0f) continue;
+            // The pixel's sample point, as the pixel pass computed it.
+            float2 d = (float2)((float)x + 0.5f, (float)y + 0.5f) - g0.xy;
+            float lx = g1.x * d.x + g1.y * d.y, ly = -g1.y * d.x + g1.x * d.y;
+            float u = lx / (2.0f * g0.z) + 0.5f, v = ly / (2.0f * g0.z) + 0.5f;
+            if (cell.x != 0.0f) noc_scatter_bilinear(acc, (int)size, u, v, cell.x);
+            if (cell.y != 0.0f)
+                noc_scatter_bilinear(acc, (int)size, u - shift.x, v - shift.y, cell.y);
         }
-    }
-    dtex[((size_t)t * size + ty) * size + tx] = sum;
+}
+
+// Global: (size², textures). Texture t's texel gradient: the sum of its instances' (those in
+// tex_instances[tex_offsets[t] .. tex_offsets[t + 1]), in index order) into dtex (textures ×
+// size² floats).
+__kernel void raster_backward_reduce(uint size, __global const uint* tex_offsets,
+                                     __global const uint* tex_instances,
+                                     __global const float* dinst, __global float* dtex) {
+    uint j = get_global_id(0), t = get_global_id(1);
+    uint n = size * size;
+    if (j >= n) return;
+    float sum = 0.0f;
+    for (uint k = tex_offsets[t]; k < tex_offsets[t + 1]; ++k)
+        sum += dinst[(size_t)tex_instances[k] * n + j];
+    dtex[(size_t)t * n + j] = sum;
 }

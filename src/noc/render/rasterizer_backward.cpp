@@ -5,20 +5,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace noc {
 
 namespace {
 const std::vector<std::string> kSources = {"model/smooth_l1.cl", "render/render_path.cl",
-                                           "render/rasterizer.cl", "render/render_backward.cl",
-                                           "render/rasterizer_backward.cl"};
+                                           "render/rasterizer.cl", "render/rasterizer_backward.cl"};
 }
 
 RasterizerBackward::RasterizerBackward(Runtime& rt)
     : runtime_(&rt), raster_(rt, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel) {
     cl::Program prog = rt.program(kSources, raster_.build_options());
     pixels_ = Kernel(rt, prog, "raster_backward_pixels");
-    texels_ = Kernel(rt, prog, "raster_backward_texels");
+    scatter_ = Kernel(rt, prog, "raster_backward_scatter");
+    reduce_ = Kernel(rt, prog, "raster_backward_reduce");
 }
 
 void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
@@ -34,7 +36,7 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
     if (effects_ && !pixels_fx_) {
         cl::Program fx = rt.program(kSources, raster_.build_options() + " -DNOC_EFFECTS=1");
         pixels_fx_ = Kernel(rt, fx, "raster_backward_pixels");
-        texels_fx_ = Kernel(rt, fx, "raster_backward_texels");
+        scatter_fx_ = Kernel(rt, fx, "raster_backward_scatter");
     }
     width_ = scene.width;
     height_ = scene.height;
@@ -113,13 +115,28 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
                         b.effects_params, static_cast<cl_uint>(width_),
                         static_cast<cl_uint>(height_), target_, static_cast<float>(beta),
                         static_cast<float>(scale), win_offset_, win_rect_, cells_buf_, pixel_loss_);
+    const std::size_t texels = std::size_t(size) * size;
+    const std::size_t per_instance = std::max<std::size_t>(b.instances, 1) * texels;
+    if (per_instance > kMaxInstanceTexels)
+        throw Error(ErrorKind::InvalidArgument,
+                    "rasterizer backward: " + std::to_string(b.instances) + " instances of " +
+                        std::to_string(size) + "x" + std::to_string(size) +
+                        " textures are more texel gradients than 2^26");
+    if (dinst_bytes_ < per_instance * sizeof(float)) {
+        dinst_ = device_buffer(rt, per_instance * sizeof(float), "the instances' texel gradients");
+        dinst_bytes_ = per_instance * sizeof(float);
+    }
+    Kernel& scatter = effects_ ? scatter_fx_ : scatter_;
     cl::Event e2 =
-        texels().launch(cl::NDRange(size, size, textures_), cl::NullRange,
-                        static_cast<cl_uint>(size), b.geo0, b.geo1, b.effects_params, tex_offsets_,
-                        tex_instances_, win_offset_, win_rect_, cells_buf_, dtex);
+        scatter.launch(cl::NDRange(round_up(std::max<std::uint32_t>(b.instances, 1), 16)),
+                       cl::NDRange(16), b.instances, static_cast<cl_uint>(size), b.geo0, b.geo1,
+                       b.effects_params, win_offset_, win_rect_, cells_buf_, dinst_);
+    cl::Event e3 =
+        reduce_.launch(cl::NDRange(round_up(texels, 64), textures_), cl::NDRange(64, 1),
+                       static_cast<cl_uint>(size), tex_offsets_, tex_instances_, dinst_, dtex);
     std::vector<float> losses =
         download<float>(rt, pixel_loss_, std::size_t(width_) * height_, "the frame's loss");
-    seconds_ += event_seconds(e1) + event_seconds(e2);
+    seconds_ += event_seconds(e1) + event_seconds(e2) + event_seconds(e3);
     double loss = 0;
     for (float l : losses) // in order: the same sum every run
         loss += l;

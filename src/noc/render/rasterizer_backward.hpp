@@ -13,6 +13,10 @@
 
 namespace noc {
 
+// Each instance's texel gradient is summed on its own before the instances of a texture are
+// added up: instances × size² floats, at most this many.
+constexpr std::size_t kMaxInstanceTexels = std::size_t{1} << 26;
+
 class RasterizerBackward {
   public:
     explicit RasterizerBackward(Runtime& runtime);
@@ -40,17 +44,17 @@ class RasterizerBackward {
 
   private:
     Kernel& pixels() { return effects_ ? pixels_fx_ : pixels_; }
-    Kernel& texels() { return effects_ ? texels_fx_ : texels_; }
     Runtime* runtime_;
     Rasterizer raster_;
-    Kernel pixels_, texels_, pixels_fx_, texels_fx_;
+    Kernel pixels_, scatter_, reduce_, pixels_fx_, scatter_fx_;
     bool effects_ = false;
     int width_ = 0, height_ = 0;
     std::uint32_t textures_ = 0;
     std::uint64_t cells_ = 0;
     double seconds_ = 0;
+    std::size_t dinst_bytes_ = 0;
     cl::Buffer target_, win_offset_, win_rect_, cells_buf_, pixel_loss_, tex_offsets_,
-        tex_instances_;
+        tex_instances_, dinst_;
 };
 
 } // namespace noc
