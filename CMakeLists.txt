@@ -20,10 +20,9 @@ include(cmake/NocKernels.cmake)
 find_package(OpenCL REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(ZLIB REQUIRED)
-# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 (absent without OpenCV's -dev
-# package), so OIIO is found through pkg-config instead.
+find_package(PNG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 
 if(NOC_SANITIZE)
@@ -137,8 +136,9 @@ noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepa
 # noc::text: HarfBuzz shaping into glyph instances.
 noc_add_library(text SOURCES ${NOC_SRC}/text/text_layout.cpp PUBLIC noc_base noc_pack
   PRIVATE PkgConfig::HARFBUZZ)
-# noc::image: image files through OpenImageIO.
-noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base PRIVATE PkgConfig::OIIO)
+# noc::image: PNG through libpng, EXR through OpenEXR (what noc reads and writes, and no more).
+noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base
+  PRIVATE PNG::PNG OpenEXR::OpenEXR)
 # noc::noc: the library API (bake a font, infer a pack, render text, evaluate) over all of them.
 noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/bake.cpp

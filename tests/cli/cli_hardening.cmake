@@ -299,8 +299,8 @@ endforeach()
 
 # --- f. Whole-file read (finding 6): a 6 GB sparse non-pack is rejected from its header, with
 # at most 16 MiB more peak RSS and a second more wall time than a 100-byte non-pack. (The bounds
-# are relative because noc's own start-up, before main, already takes about 0.6 s and 130 MB:
-# the 260 libraries OpenImageIO pulls in. Reading the whole file took 50 s and 6.4 GB.)
+# are relative because noc's own start-up, before main, took about 0.6 s and 130 MB while noc
+# linked OpenImageIO's 260 libraries. Reading the whole file took 50 s and 6.4 GB.)
 file(MAKE_DIRECTORY "${D}/big")
 string(REPEAT "x" 100 junk)
 file(WRITE "${D}/big/small.nocpack" "${junk}")

@@ -68,3 +68,52 @@ TEST_CASE("a failed write keeps the previous file and leaves no temporary", "[im
     CHECK(files == 1); // no temporaries left behind
     CHECK_THROWS_WITH(read_image((d / "missing.png").string()), Catch::Contains("missing.png"));
 }
+
+TEST_CASE("every channel count and the packed frame round trip", "[image]") {
+    fs::path d = temp_dir();
+    for (int c = 1; c <= 4; ++c) {
+        INFO(c << " channels");
+        std::vector<float> img = ramp(5 * c, 7);
+        write_png((d / "c16.png").string(), img.data(), 5, 7, c, PngDepth::Bits16);
+        write_exr((d / "c.exr").string(), img.data(), 5, 7, c);
+        ImageData p = read_image((d / "c16.png").string()), e = read_image((d / "c.exr").string());
+        REQUIRE(p.channels == c);
+        REQUIRE(e.channels == c);
+        for (std::size_t i = 0; i < img.size(); ++i) {
+            CHECK(std::fabs(p.pixels[i] - img[i]) <= 0.5f / 65535 + 1e-7f);
+            CHECK(e.pixels[i] == img[i]);
+        }
+    }
+    Rgba8Image frame{3, 2, {0x11223344u, 0xFF000000u, 0x00FF00FFu, 1u, 2u, 0xFFFFFFFFu}};
+    write_png((d / "frame.png").string(), frame);
+    ImageData f = read_image((d / "frame.png").string());
+    REQUIRE(f.channels == 4);
+    for (std::size_t p = 0; p < frame.pixels.size(); ++p)
+        for (int ch = 0; ch < 4; ++ch)
+            CHECK(std::lround(f.pixels[p * 4 + ch] * 255) == ((frame.pixels[p] >> (8 * ch)) & 255));
+}
+
+TEST_CASE("broken and foreign image files are one clear error", "[image][errors]") {
+    fs::path d = temp_dir();
+    std::vector<float> img = ramp(64, 64);
+    write_png((d / "whole.png").string(), img.data(), 64, 64, 1);
+    write_exr((d / "whole.exr").string(), img.data(), 64, 64, 1);
+    auto truncate_copy = [&](const std::string& from, const std::string& to, std::size_t keep) {
+        std::ifstream in((d / from).string(), std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        std::ofstream((d / to).string(), std::ios::binary).write(bytes.data(), keep);
+        return (d / to).string();
+    };
+    CHECK_THROWS_WITH(read_image(truncate_copy("whole.png", "cut.png", 100)),
+                      Catch::Contains("cut.png") && Catch::Contains("not a readable PNG"));
+    CHECK_THROWS_WITH(read_image(truncate_copy("whole.exr", "cut.exr", 60)),
+                      Catch::Contains("cut.exr") && Catch::Contains("not a readable OpenEXR"));
+    std::ofstream((d / "text.png").string()) << "not an image at all";
+    CHECK_THROWS_WITH(read_image((d / "text.png").string()),
+                      Catch::Contains("text.png: not a PNG or OpenEXR image"));
+    try {
+        read_image((d / "cut.png").string());
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::Image);
+    }
+}
