@@ -1,5 +1,5 @@
 #pragma once
-// Image files through OpenImageIO: PNG (8- and 16-bit) and OpenEXR (float). Pixels are
+// Image files: PNG (8- and 16-bit, libpng) and OpenEXR (float, OpenEXR). Pixels are
 // floats in [0, 1] (PNG) or any float (EXR), row-major, top row first, channels interleaved.
 // Writes are atomic: a temporary file in the same directory, then a rename.
 #include "noc/runtime/atomic_file.hpp"
@@ -33,7 +33,7 @@ void write_png(PendingOutput& out, const float* pixels, int width, int height, i
                PngDepth depth = PngDepth::Bits16);
 void write_png(PendingOutput& out, const Rgba8Image& image);
 void write_exr(const std::string& path, const float* pixels, int width, int height, int channels);
-// Reads any format OIIO knows, converted to float.
+// Reads a PNG or an OpenEXR file (by its signature), converted to float; ErrorKind::Image otherwise.
 ImageData read_image(const std::string& path);
 
 } // namespace noc
