@@ -23,7 +23,8 @@ find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+# NOC_HARFBUZZ: the prefix the installed config uses too, so a consumer's HARFBUZZ_* stay theirs.
+pkg_check_modules(NOC_HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 
 if(NOC_SANITIZE)
   # Any undefined behaviour, float-to-int overflow included (GCC's `undefined` lacks it), stops
@@ -51,14 +52,22 @@ noc_embed_kernels(NOC_EMBEDDED FUNCTION noc::library_kernel_sources
   ROOT ${PROJECT_SOURCE_DIR}/kernels SOURCES ${NOC_KERNEL_SOURCES}
   EXTRA "kernel_contract.h=${NOC_SRC}/runtime/kernel_contract.h")
 
+# The version, for programs (noc/version.hpp, generated and installed).
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp @ONLY)
+
 # One library per set of dependencies: noc::<name>, headers rooted at src/ ("noc/<stage>/x.hpp").
+# Shared builds are versioned (SONAME libnoc_<name>.so.<major>.<minor>: the ABI may change with
+# every minor version before 1.0) and find their siblings beside them.
 function(noc_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(noc_${name} ${ARG_SOURCES})
   add_library(noc::${name} ALIAS noc_${name})
-  set_target_properties(noc_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME noc_${name})
+  set_target_properties(noc_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME noc_${name}
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    INSTALL_RPATH "$ORIGIN")
   target_include_directories(noc_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(noc_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
   target_compile_options(noc_${name} PRIVATE ${NOC_WARNINGS})
@@ -132,10 +141,10 @@ target_compile_definitions(noc_core PUBLIC
   CL_HPP_ENABLE_EXCEPTIONS)
 # noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
 noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
-  PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::HARFBUZZ)
+  PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::NOC_HARFBUZZ)
 # noc::text: HarfBuzz shaping into glyph instances.
 noc_add_library(text SOURCES ${NOC_SRC}/text/text_layout.cpp PUBLIC noc_base noc_pack
-  PRIVATE PkgConfig::HARFBUZZ)
+  PRIVATE PkgConfig::NOC_HARFBUZZ)
 # noc::image: PNG through libpng, EXR through OpenEXR (what noc reads and writes, and no more).
 noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base
   PRIVATE PNG::PNG OpenEXR::OpenEXR)
@@ -146,6 +155,8 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/text_renderer.cpp
   ${NOC_SRC}/eval/evaluation.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
+# The installed `noc` finds its libraries relative to itself (a prefix can move).
+file(RELATIVE_PATH NOC_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 add_library(noc::noc ALIAS noc_api)
 
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
@@ -169,6 +180,7 @@ target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/f
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 add_executable(noc ${NOC_SRC}/cli/main.cpp)
 target_link_libraries(noc PRIVATE noc_cli)
+set_target_properties(noc PROPERTIES INSTALL_RPATH "$ORIGIN/${NOC_BIN_TO_LIB}")
 target_compile_options(noc PRIVATE ${NOC_WARNINGS})
 
 # Where tests and benchmarks find data, and where PoCL keeps its kernel cache during tests.
@@ -191,14 +203,30 @@ if(NOC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-# --- install and find_package(noc) ---------------------------------------------------------
-install(TARGETS noc_base noc_pack noc_core noc_font noc_text noc_image noc_api EXPORT nocTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# --- install, find_package(noc) and pkg-config ------------------------------------------------
+# Each library is a component with its own exported targets file, and the config finds only the
+# dependencies of the components asked for (cmake/nocConfig.cmake.in).
+set(NOC_COMPONENTS base pack core font text image noc)
+set(NOC_TARGET_base noc_base)
+set(NOC_TARGET_pack noc_pack)
+set(NOC_TARGET_core noc_core)
+set(NOC_TARGET_font noc_font)
+set(NOC_TARGET_text noc_text)
+set(NOC_TARGET_image noc_image)
+set(NOC_TARGET_noc noc_api)
+foreach(c IN LISTS NOC_COMPONENTS)
+  install(TARGETS ${NOC_TARGET_${c}} EXPORT noc-${c}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT noc-${c} NAMESPACE noc:: FILE noc-${c}-targets.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
+endforeach()
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
   FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE)
-install(EXPORT nocTargets NAMESPACE noc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/noc)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/nocConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/nocConfig.cmake
@@ -208,3 +236,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nocConfigVersion.cm
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nocConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/nocConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
+include(cmake/NocPkgConfig.cmake)

@@ -69,6 +69,21 @@ add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_example.cmake)
 set_tests_properties(package.consumer_example PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
   TIMEOUT 900)
+# Components, pkg-config, and a shared build run from a moved prefix (tests/package/).
+add_test(NAME package.components COMMAND ${CMAKE_COMMAND}
+  -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-components -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
+  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
+add_test(NAME package.shared COMMAND ${CMAKE_COMMAND}
+  -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-shared -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
+  -DGENERATOR=${CMAKE_GENERATOR} -DSHARED=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
+add_test(NAME package.test_pack COMMAND make_test_pack ${NOC_FONT_DIR}/Arimo-Regular.ttf abc 64
+  ${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack)
+set_tests_properties(package.test_pack PROPERTIES FIXTURES_SETUP package_pack
+  ENVIRONMENT "${NOC_TEST_ENV}")
+set_tests_properties(package.components package.shared PROPERTIES FIXTURES_REQUIRED package_pack
+  ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 1500)
 
 # Hostile input and lost work (the hardening findings), end to end through `noc`: crafted fonts
 # (fontTools, tests/support/make_hostile_fonts.py) and packs (make_test_pack).

@@ -3,6 +3,7 @@
 #include "noc/cli/commands.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/version.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -52,6 +53,10 @@ int run(int argc, char** argv) {
         !std::strcmp(argv[1], "help")) {
         std::fputs(kUsage, argc < 2 ? stderr : stdout);
         return argc < 2 ? 2 : 0;
+    }
+    if (!std::strcmp(argv[1], "--version")) {
+        std::printf("noc %s\n", kVersion);
+        return 0;
     }
     std::string cmd = argv[1];
     install_temporary_cleanup(); // an interrupted command leaves no temporary behind

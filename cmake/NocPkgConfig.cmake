@@ -1,0 +1,37 @@
+# pkg-config files: noc.pc (the whole library) and noc-<component>.pc, installed beside the
+# libraries and relocatable (paths from the file's own place, ${pcfiledir}). A static build
+# requires the external packages publicly, so `pkg-config --libs noc` links them; a shared one
+# privately.
+set(NOC_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH pc_to_prefix ${CMAKE_INSTALL_PREFIX}/${NOC_PC_DIR} ${CMAKE_INSTALL_PREFIX})
+set(pc_requires_base "")
+set(pc_requires_pack noc-base zlib)
+set(pc_requires_core noc-base noc-pack OpenCL)
+set(pc_requires_font noc-base freetype2 harfbuzz)
+set(pc_requires_text noc-base noc-pack harfbuzz)
+set(pc_requires_image noc-base libpng OpenEXR)
+set(pc_requires_noc noc-core noc-font noc-pack noc-text noc-image)
+# The OpenCL C++ bindings' settings noc's headers are written for.
+set(pc_cflags_core "-DCL_TARGET_OPENCL_VERSION=300 -DCL_HPP_TARGET_OPENCL_VERSION=300 -DCL_HPP_MINIMUM_OPENCL_VERSION=110 -DCL_HPP_ENABLE_EXCEPTIONS")
+foreach(c IN LISTS NOC_COMPONENTS)
+  if(c STREQUAL "noc")
+    set(pc_name noc)
+    set(pc_lib noc)
+  else()
+    set(pc_name noc-${c})
+    set(pc_lib noc_${c})
+  endif()
+  set(pc_requires "")
+  set(pc_requires_private "")
+  foreach(r IN LISTS pc_requires_${c})
+    if(r MATCHES "^noc" OR NOT BUILD_SHARED_LIBS)
+      string(APPEND pc_requires " ${r}")
+    else()
+      string(APPEND pc_requires_private " ${r}")
+    endif()
+  endforeach()
+  set(pc_cflags "${pc_cflags_${c}}")
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/noc.pc.in
+    ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${pc_name}.pc @ONLY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${pc_name}.pc DESTINATION ${NOC_PC_DIR})
+endforeach()

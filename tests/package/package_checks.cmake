@@ -1,0 +1,93 @@
+# The installed package beyond the full consumer (consumer_example.cmake): components, pkg-config
+# and, with -DSHARED=ON, a shared build installed and run from its prefix.
+#   cmake -DBUILD=<noc build> -DSOURCE=<noc source> -DWORK=<scratch> -DPACK=<a .nocpack>
+#         -DGENERATOR=<generator> [-DSHARED=ON] -P package_checks.cmake
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+if(SHARED)
+  # A shared build of the libraries and `noc`, installed, run from the prefix with no help.
+  run("configuring a shared build" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${WORK}/shared"
+      -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DNOC_BUILD_TESTS=OFF
+      -DNOC_BUILD_BENCHES=OFF)
+  include(ProcessorCount)
+  ProcessorCount(jobs)
+  run("building it" ${CMAKE_COMMAND} --build "${WORK}/shared" -j ${jobs})
+  set(prefix "${WORK}/shared-prefix")
+  run("installing it" ${CMAKE_COMMAND} --install "${WORK}/shared" --prefix "${prefix}")
+  file(GLOB libs "${prefix}/lib/libnoc_pack.so*")
+  run("reading the SONAME" readelf -d "${prefix}/lib/libnoc_pack.so")
+  if(NOT out MATCHES "SONAME\\) +Library soname: \\[libnoc_pack\\.so\\.0\\.1\\]")
+    message(FATAL_ERROR "libnoc_pack.so has no versioned SONAME:\n${out}")
+  endif()
+  # Moved elsewhere, the prefix still runs: the RPATHs are relative.
+  file(RENAME "${prefix}" "${WORK}/moved")
+  run("the installed shared noc" env -u LD_LIBRARY_PATH "${WORK}/moved/bin/noc" --version)
+  if(NOT out MATCHES "^noc [0-9]+\\.[0-9]+\\.[0-9]+")
+    message(FATAL_ERROR "noc --version printed: ${out}")
+  endif()
+  run("the installed shared noc reading a pack" "${WORK}/moved/bin/noc" info "${PACK}")
+  message(STATUS "shared: ${libs}; the moved prefix runs")
+  return()
+endif()
+
+set(prefix "${WORK}/prefix")
+run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${prefix}")
+foreach(f include/noc/version.hpp share/doc/noc/LICENSE lib/pkgconfig/noc.pc
+          lib/pkgconfig/noc-pack.pc lib/cmake/noc/noc-pack-targets.cmake)
+  if(NOT EXISTS "${prefix}/${f}")
+    message(FATAL_ERROR "the install lacks ${f}")
+  endif()
+endforeach()
+# The pack component's files name none of the device, font or image libraries.
+foreach(f noc-pack-targets.cmake noc-base-targets.cmake)
+  file(READ "${prefix}/lib/cmake/noc/${f}" text)
+  foreach(dep OpenCL Freetype HarfBuzz HARFBUZZ OpenEXR PNG::)
+    if(text MATCHES "${dep}")
+      message(FATAL_ERROR "${f} references ${dep}")
+    endif()
+  endforeach()
+endforeach()
+
+# The pack component alone, with every other dependency made unfindable.
+run("configuring the pack-only consumer" ${CMAKE_COMMAND} -S "${SOURCE}/tests/package/pack_consumer"
+    -B "${WORK}/pack" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+    -DCMAKE_DISABLE_FIND_PACKAGE_OpenCL=ON -DCMAKE_DISABLE_FIND_PACKAGE_Freetype=ON
+    -DCMAKE_DISABLE_FIND_PACKAGE_PNG=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenEXR=ON
+    -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON)
+run("building it" ${CMAKE_COMMAND} --build "${WORK}/pack")
+run("running it" "${WORK}/pack/pack_consumer" "${PACK}")
+if(NOT out MATCHES "glyphs")
+  message(FATAL_ERROR "the pack-only consumer printed: ${out}")
+endif()
+run("ldd of the pack-only consumer" ldd "${WORK}/pack/pack_consumer")
+if(out MATCHES "OpenCL|freetype|harfbuzz|png|OpenEXR")
+  message(FATAL_ERROR "the pack-only consumer loads device, font or image libraries:\n${out}")
+endif()
+# Everything after the pack component, in one configure: the caller's variables survive.
+run("configuring it with every component" ${CMAKE_COMMAND} -S "${SOURCE}/tests/package/pack_consumer"
+    -B "${WORK}/all" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+    -DNOC_ALL=ON)
+
+# pkg-config: the same program compiled and linked from noc-pack.pc alone.
+find_program(PKG_CONFIG pkg-config REQUIRED)
+find_program(CXX NAMES c++ g++ REQUIRED)
+set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
+run("pkg-config --cflags --libs noc-pack" ${PKG_CONFIG} --cflags --libs noc-pack)
+string(STRIP "${out}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+run("compiling with pkg-config's flags" ${CXX} -std=c++17
+    "${SOURCE}/tests/package/pack_consumer/main.cpp" ${flags} -o "${WORK}/pc_consumer")
+run("running it" "${WORK}/pc_consumer" "${PACK}")
+run("pkg-config --libs noc" ${PKG_CONFIG} --libs noc)
+if(NOT out MATCHES "-lnoc( |$)" OR NOT out MATCHES "-lOpenCL")
+  message(FATAL_ERROR "pkg-config --libs noc: ${out}")
+endif()
+message(STATUS "package checks passed")
