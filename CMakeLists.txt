@@ -144,6 +144,19 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/eval/evaluation.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
 add_library(noc::noc ALIAS noc_api)
+# noc::atlas: glyph atlases for engines (layout, stb_rect_pack packing, fields from fonts and
+# packs, HarfBuzz kerning and metrics, msdf-atlas-gen / BMFont metadata), above noc::noc.
+find_path(NOC_STB_INCLUDE stb/stb_rect_pack.h REQUIRED DOC "Debian: libstb-dev")
+noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::HARFBUZZ SOURCES
+  ${NOC_SRC}/atlas/atlas_layout.cpp
+  ${NOC_SRC}/atlas/rect_packing.cpp
+  ${NOC_SRC}/atlas/atlas_fields.cpp
+  ${NOC_SRC}/atlas/harfbuzz_font.cpp
+  ${NOC_SRC}/atlas/line_metrics.cpp
+  ${NOC_SRC}/atlas/kerning_pairs.cpp
+  ${NOC_SRC}/atlas/atlas_builder.cpp
+  ${NOC_SRC}/atlas/atlas_metadata.cpp)
+target_include_directories(noc_atlas SYSTEM PRIVATE ${NOC_STB_INCLUDE})
 
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
 add_library(noc_cli STATIC
@@ -159,8 +172,9 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_eval.cpp
   ${NOC_SRC}/cli/cmd_render.cpp
   ${NOC_SRC}/cli/cmd_scene.cpp
-  ${NOC_SRC}/cli/cmd_edit.cpp)
-target_link_libraries(noc_cli PUBLIC noc_api)
+  ${NOC_SRC}/cli/cmd_edit.cpp
+  ${NOC_SRC}/cli/cmd_atlas.cpp)
+target_link_libraries(noc_cli PUBLIC noc_api noc_atlas)
 target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/fonts")
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 add_executable(noc ${NOC_SRC}/cli/main.cpp)
@@ -188,7 +202,8 @@ if(NOC_BUILD_FUZZERS)
 endif()
 
 # --- install and find_package(noc) ---------------------------------------------------------
-install(TARGETS noc_base noc_pack noc_core noc_font noc_text noc_image noc_api EXPORT nocTargets
+install(TARGETS noc_base noc_pack noc_core noc_font noc_text noc_image noc_api noc_atlas
+  EXPORT nocTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -4,7 +4,7 @@
 # src/noc (the umbrella header) may include any stage but the CLI.
 #   cmake -DROOT=<dir holding the stage folders> -P cmake/check_layers.cmake
 set(NOC_LAYERS runtime image geometry font sdf model pack inference render text eval feedback pipeline
-    cli)
+    atlas cli)
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=src/noc -P check_layers.cmake")
 endif()

@@ -5,7 +5,9 @@ include(Catch)
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(SORT NOC_TEST_SOURCES)
 add_executable(noc_tests support/test_main.cpp support/assertions.cpp ${NOC_TEST_SOURCES})
-target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2)
+target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2
+  PkgConfig::HARFBUZZ) # the kerning test's independent reference
+
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
 
 # PoCL's kernel cache inside the build tree, so CI builds each kernel once per run.
@@ -82,3 +84,21 @@ add_test(NAME cli.hardening COMMAND ${CMAKE_COMMAND}
   -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-hardening
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_hardening.cmake)
 set_tests_properties(cli.hardening PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 900)
+
+# noc atlas end to end (tests/cli/cli_atlas.cmake): metadata checked and the Python reader
+# compared with noc render; needs Debian's python3 with NumPy and Pillow.
+execute_process(COMMAND ${NOC_SYSTEM_PYTHON} -c "import numpy, PIL" RESULT_VARIABLE NOC_PY_OK
+                OUTPUT_QUIET ERROR_QUIET)
+if(NOT NOC_SYSTEM_PYTHON OR NOT NOC_PY_OK EQUAL 0)
+  message(FATAL_ERROR "the atlas tests need /usr/bin/python3 with NumPy and Pillow "
+                      "(Debian: python3-numpy python3-pil; tools/setup.sh installs them)")
+endif()
+add_executable(text_origin support/text_origin.cpp)
+target_link_libraries(text_origin PRIVATE noc_test_support)
+add_test(NAME cli.atlas COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON}
+  -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/atlas/check_atlas.py
+  -DREADER=${PROJECT_SOURCE_DIR}/examples/atlas_render.py -DORIGIN=$<TARGET_FILE:text_origin>
+  -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-atlas
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_atlas.cmake)
+set_tests_properties(cli.atlas PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 900)

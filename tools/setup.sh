@@ -13,6 +13,8 @@ NOC_PACKAGES=(build-essential cmake pkg-config
   libfreetype-dev zlib1g-dev libopenimageio-dev libharfbuzz-dev catch2
   fonts-freefont-otf  # FreeSans.otf: the CFF (cubic) font the tests load
   python3-fonttools   # crafted fonts for the hardening tests
+  libstb-dev          # stb_rect_pack.h: noc atlas packs its glyph boxes with it
+  python3-numpy python3-pil # examples/atlas_render.py, run by the atlas tests
   clang libclang-rt-14-dev) # the sanitizer and fuzzer builds
 
 missing=()

@@ -15,12 +15,13 @@ int cmd_infer(int argc, char** argv) {
     Args args(argc, argv, 2, {"--out", "--device", "--size"}, {});
     if (args.positional().size() != 1) Args::fail("noc infer: give one FILE.nocpack");
     if (!args.has("--out")) Args::fail("noc infer: --out DIR is required");
-    int size = static_cast<int>(args.get_int("--size", 0, 1, 4096));
+    int size = static_cast<int>(args.get_int("--size", 0, kMinInferSize, kMaxInferSize));
     // DIR/<the pack file's stem>: named by the command line, never by what the pack says.
     const std::string& pack_path = args.positional()[0];
     std::filesystem::path dir =
         std::filesystem::path(args.get("--out")) / std::filesystem::path(pack_path).stem();
     NocPack p = read_nocpack(pack_path);
+    check_infer_size(p, size); // before the folder and the device
     check_output_folder(dir.string());
     Runtime rt(args.get("--device"));
     InferredTextures tex = infer(rt, p, size);

@@ -41,6 +41,10 @@ const char* kUsage =
     "       [--mode cache|texture] [--image-weight 1] [--rec-weight 1] [--anchor-weight 1]\n"
     "       [--lr X] [--grid 512]\n"
     "                                fine-tune one glyph so its render matches TARGET\n"
+    "  atlas (PACK | FONT) -o ATLAS.png --json ATLAS.json [--size 32] [--pxrange 4] [--padding 0]\n"
+    "       [--fnt F.fnt] [--bmfont-json F.json] [--format png8|png16|exr] [--yorigin bottom|top]\n"
+    "       [--chars CHARS] [--max-page 2048] [--font FILE] [--no-kerning]\n"
+    "                                an SDF glyph atlas with msdf-atlas-gen / BMFont metadata\n"
     "\n"
     "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
     "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
@@ -65,6 +69,7 @@ int run(int argc, char** argv) {
         if (cmd == "render") return cmd_render(argc, argv);
         if (cmd == "scene") return cmd_scene(argc, argv);
         if (cmd == "edit") return cmd_edit(argc, argv);
+        if (cmd == "atlas") return cmd_atlas(argc, argv);
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;
     } catch (const noc::Error& e) {

@@ -7,9 +7,11 @@ namespace noc {
 
 namespace {
 
-// Near the outline, in normalised sdf, where re-inference runs the network (1.5 texels).
-double refine_band(const NocPack& pack) {
-    return 1.5 / (2 * pack.spread);
+// Near the outline, in normalised sdf, where re-inference runs the network.
+double refine_band(const NocPack& pack, double texels) {
+    if (!(texels > 0 && texels <= 1e6))
+        throw Error(ErrorKind::InvalidArgument, "pack textures: refinement band out of range");
+    return texels / (2 * pack.spread);
 }
 
 int checked_size(const std::vector<const NocPack*>& packs, int size) {
@@ -46,7 +48,7 @@ void check_packs_compatible(const std::vector<const NocPack*>& packs,
 
 PackTextures::PackTextures(Runtime& rt, const std::vector<const NocPack*>& packs,
                            std::vector<PackGlyphRef> glyphs, int size, PoolBackend backend,
-                           std::uint32_t slots_per_page)
+                           std::uint32_t slots_per_page, double refine_texels)
     : glyphs_(std::move(glyphs)), pool_(rt, checked_size(packs, size), backend, slots_per_page) {
     check_packs_compatible(packs);
     for (const PackGlyphRef& r : glyphs_)
@@ -78,7 +80,8 @@ PackTextures::PackTextures(Runtime& rt, const std::vector<const NocPack*>& packs
         BfiStats st = bfi.run(bfi.plan(cache, masks, S, cs), cache, coarse);
         seconds_ += st.seconds;
         launches_ += st.launches;
-        masks = refine_masks(coarse.read(cs), masks, S, pool_.size(), refine_band(first));
+        masks = refine_masks(coarse.read(cs), masks, S, pool_.size(),
+                             refine_band(first, refine_texels));
     }
     slots_ = pool_.allocate(N);
     plan_ = bfi.plan(cache, masks, pool_.size(), slots_);

@@ -29,10 +29,14 @@ void check_packs_compatible(const std::vector<const NocPack*>& packs,
 class PackTextures {
   public:
     // Texture t of the pool is glyphs[t]; size 0 means the packs' texture size;
-    // slots_per_page 0 means the pool's default page size.
+    // slots_per_page 0 means the pool's default page size. Re-inference at another size runs
+    // the network within refine_texels (texels of the trained grid) of the outline and leaves
+    // the rest 0 or 1; renders need kRefineTexels, an atlas with a wide range more.
+    static constexpr double kRefineTexels = 1.5;
     PackTextures(Runtime& runtime, const std::vector<const NocPack*>& packs,
                  std::vector<PackGlyphRef> glyphs, int size = 0,
-                 PoolBackend backend = PoolBackend::Buffer, std::uint32_t slots_per_page = 0);
+                 PoolBackend backend = PoolBackend::Buffer, std::uint32_t slots_per_page = 0,
+                 double refine_texels = kRefineTexels);
 
     int size() const { return pool_.size(); }
     std::size_t count() const { return glyphs_.size(); }

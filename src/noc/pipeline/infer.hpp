@@ -19,6 +19,14 @@ struct InferredTextures {
     }
 };
 
+// Sizes noc::infer accepts besides 0 (the pack's size): any N in kMinInferSize..kMaxInferSize,
+// powers of two or not, as long as the textures (glyphs × N² floats, held on the device and
+// read back) stay within kMaxInferBytes.
+constexpr int kMinInferSize = 8, kMaxInferSize = 2048;
+constexpr std::size_t kMaxInferBytes = std::size_t(2) << 30;
+// Throws InvalidArgument with the bound that `size` breaks, before any work.
+void check_infer_size(const NocPack& pack, int size);
+
 // size 0: the pack's texture size. The pool backend defaults to the device's.
 InferredTextures infer(Runtime& runtime, const NocPack& pack, int size = 0);
 InferredTextures infer(Runtime& runtime, const NocPack& pack, int size, PoolBackend backend);
