@@ -90,16 +90,19 @@ TEST_CASE("atlas boxes hold the ink, half the range and the padding at one scale
         CHECK(c.y * k == Approx(g.bottom + g.height - 0.5));
     }
     check_packed(L);
-    // One square power-of-two page, the smallest that holds the boxes' area.
+    // One page packed in a power-of-two square at least as large as the boxes' area, cut to
+    // the boxes' extent: some box touches its right and its bottom edge.
     REQUIRE(L.pages.size() == 1);
-    const int side = L.pages[0].width;
-    CHECK(L.pages[0].height == side);
-    CHECK((side & (side - 1)) == 0);
     double area = 0;
-    for (const AtlasGlyph& g : L.glyphs)
+    bool right = false, bottom = false;
+    for (const AtlasGlyph& g : L.glyphs) {
         area += double(g.width) * g.height;
-    CHECK(area <= double(side) * side);
-    CHECK(area > double(side / 2) * (side / 2));
+        right = right || (g.has_box() && g.x + g.width == L.pages[0].width);
+        bottom = bottom || (g.has_box() && g.y + g.height == L.pages[0].height);
+    }
+    CHECK(right);
+    CHECK(bottom);
+    CHECK(area <= double(L.pages[0].width) * L.pages[0].height);
 }
 
 TEST_CASE("atlas boxes spill onto more pages when one is full", "[atlas][layout]") {
@@ -142,6 +145,10 @@ TEST_CASE("atlas settings and oversized glyphs are refused", "[atlas][layout]") 
     CHECK(refused(s));
     s = ok, s.size = 1000, s.max_page = 512; // a 'W' wider than the page
     CHECK(refused(s));
+    // 200 'W's of a million pixels each: more pixels than the atlas may hold.
+    std::vector<AtlasGlyph> many(200, g[0]);
+    s = ok, s.size = 1000, s.max_page = 4096;
+    CHECK_THROWS_AS(layout_atlas(many, 2048, s), Error);
 }
 
 TEST_CASE("atlas distances encode as msdf-atlas-gen's sdf", "[atlas][layout]") {

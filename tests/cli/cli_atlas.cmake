@@ -93,6 +93,8 @@ refused("format vs name" "does not match" "${NOC}" atlas "${FONT}" -o "${OUT}/x.
 refused("yorigin" "yorigin" "${NOC}" atlas "${FONT}" -o "${OUT}/x.png" --json "${OUT}/x.json"
         --yorigin sideways)
 refused("no json" "--json" "${NOC}" atlas "${FONT}" -o "${OUT}/x.png")
+refused("font missing char" "no glyph for U\\+3041" "${NOC}" atlas "${FONT}" --chars "Aぁ"
+        -o "${OUT}/x.png" --json "${OUT}/x.json")
 refused("missing char" "no glyph" "${NOC}" atlas "${pack}" --font "${FONT}" --chars "Q"
         -o "${OUT}/x.png" --json "${OUT}/x.json")
 if(EXISTS "${OUT}/x.png" OR EXISTS "${OUT}/x.json")

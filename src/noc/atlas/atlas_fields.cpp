@@ -54,31 +54,39 @@ AtlasImages exact_atlas_fields(Runtime& rt, const AtlasLayout& layout,
     check_shapes(layout, shapes);
     std::vector<const PreparedShape*> ptrs;
     std::vector<std::size_t> boxed;
-    std::vector<Vec2> points;
-    std::vector<std::uint32_t> owner;
-    for (std::size_t i = 0; i < layout.glyphs.size(); ++i) {
-        const AtlasGlyph& g = layout.glyphs[i];
-        if (!g.has_box() || shapes[i].empty()) continue;
-        const std::uint32_t k = static_cast<std::uint32_t>(ptrs.size());
-        ptrs.push_back(&shapes[i]);
-        boxed.push_back(i);
-        for (int row = 0; row < g.height; ++row)
-            for (int col = 0; col < g.width; ++col) {
-                points.push_back({col + 0.5, g.height - row - 0.5});
-                owner.push_back(k);
-            }
-    }
+    for (std::size_t i = 0; i < layout.glyphs.size(); ++i)
+        if (layout.glyphs[i].has_box() && !shapes[i].empty()) {
+            ptrs.push_back(&shapes[i]);
+            boxed.push_back(i);
+        }
     AtlasImages out = blank_pages(layout);
     if (ptrs.empty()) return out;
     SdfSampler sampler(rt);
-    SdfSamples d = sampler.sample_points(sampler.upload(ptrs), points, owner);
-    std::size_t at = 0;
-    for (std::size_t i : boxed) {
-        const AtlasGlyph& g = layout.glyphs[i];
-        std::vector<float> box(std::size_t(g.width) * g.height);
-        for (float& v : box)
-            v = static_cast<float>(encode_atlas_distance(d.d[at++], layout.settings.pxrange));
-        place_box(layout, g, box, out);
+    DeviceShapes device = sampler.upload(ptrs);
+    // Launches of about 4M points each, so the host and device copies stay small.
+    constexpr std::size_t kChunkPoints = std::size_t(1) << 22;
+    for (std::size_t first = 0; first < boxed.size();) {
+        std::vector<Vec2> points;
+        std::vector<std::uint32_t> owner;
+        std::size_t last = first;
+        for (; last < boxed.size() && (last == first || points.size() < kChunkPoints); ++last) {
+            const AtlasGlyph& g = layout.glyphs[boxed[last]];
+            for (int row = 0; row < g.height; ++row)
+                for (int col = 0; col < g.width; ++col) {
+                    points.push_back({col + 0.5, g.height - row - 0.5});
+                    owner.push_back(static_cast<std::uint32_t>(last));
+                }
+        }
+        SdfSamples d = sampler.sample_points(device, points, owner);
+        std::size_t at = 0;
+        for (std::size_t k = first; k < last; ++k) {
+            const AtlasGlyph& g = layout.glyphs[boxed[k]];
+            std::vector<float> box(std::size_t(g.width) * g.height);
+            for (float& v : box)
+                v = static_cast<float>(encode_atlas_distance(d.d[at++], layout.settings.pxrange));
+            place_box(layout, g, box, out);
+        }
+        first = last;
     }
     return out;
 }

@@ -113,7 +113,13 @@ AtlasLayout layout_atlas(std::vector<AtlasGlyph> glyphs, double units_per_em,
             bool all = false;
             fill_page(glyphs, todo, side, 0, &all);
             if (all) {
-                out.pages.push_back({side, side});
+                // Cut to what the boxes use: a tight page, not always a square.
+                AtlasPage page{0, 0};
+                for (std::size_t i : todo) {
+                    page.width = std::max(page.width, glyphs[i].x + glyphs[i].width);
+                    page.height = std::max(page.height, glyphs[i].y + glyphs[i].height);
+                }
+                out.pages.push_back(page);
                 todo.clear();
                 break;
             }
@@ -132,6 +138,12 @@ AtlasLayout layout_atlas(std::vector<AtlasGlyph> glyphs, double units_per_em,
             todo = std::move(rest);
         }
     }
+    double pixels = 0;
+    for (const AtlasPage& p : out.pages)
+        pixels += double(p.width) * p.height;
+    if (pixels > kMaxAtlasPixels)
+        bad("the pages would hold " + num(pixels) + " pixels, more than " + num(kMaxAtlasPixels) +
+            "; lower --size or use fewer glyphs");
     out.glyphs = std::move(glyphs);
     return out;
 }

@@ -23,6 +23,8 @@ constexpr double kMinPxRange = 0.5, kMaxPxRange = 64;
 constexpr int kMaxPadding = 64;
 constexpr int kMinPageSide = 64, kMaxPageSide = 8192;
 constexpr int kMaxAtlasPages = 64;
+// All pages together (the field is held as floats while it is made: 256 MiB).
+constexpr double kMaxAtlasPixels = double(1 << 26);
 void check_atlas_settings(const AtlasSettings& settings);
 
 struct AtlasGlyph {
@@ -51,8 +53,10 @@ struct AtlasLayout {
 };
 
 // Sizes each glyph's box from its bounds (throws InvalidArgument when one is larger than a
-// page) and packs the boxes: one square power-of-two page as small as holds them all, else
-// pages of max_page² filled one after another (throws past kMaxAtlasPages).
+// page) and packs the boxes: into the smallest square power-of-two page that holds them all,
+// cut to the boxes' extent, else into
+// pages of max_page² filled one after another (throws past kMaxAtlasPages or kMaxAtlasPixels,
+// before any field is made).
 AtlasLayout layout_atlas(std::vector<AtlasGlyph> glyphs, double units_per_em,
                          const AtlasSettings& settings);
 

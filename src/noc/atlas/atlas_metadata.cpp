@@ -105,14 +105,31 @@ std::string msdf_atlas_json(const Atlas& a, YOrigin y_origin,
         w.key("advance").value(g.advance / em);
         if (g.has_box()) {
             QuadBounds p = plane_bounds_em(L, g), q = atlas_bounds_px(L, g, up);
-            w.key("planeBounds").begin_object();
-            w.key("left").value(p.left).key("bottom").value(yf * p.bottom);
-            w.key("right").value(p.right).key("top").value(yf * p.top);
-            w.end_object();
-            w.key("atlasBounds").begin_object();
-            w.key("left").value(q.left).key("bottom").value(q.bottom);
-            w.key("right").value(q.right).key("top").value(q.top);
-            w.end_object();
+            // In msdf-atlas-gen's key order: the first y key is the one nearer the origin.
+            auto bounds = [&](const char* name, double l, double b, double r, double t) {
+                w.key(name).begin_object();
+                if (up)
+                    w.key("left")
+                        .value(l)
+                        .key("bottom")
+                        .value(b)
+                        .key("right")
+                        .value(r)
+                        .key("top")
+                        .value(t);
+                else
+                    w.key("left")
+                        .value(l)
+                        .key("top")
+                        .value(t)
+                        .key("right")
+                        .value(r)
+                        .key("bottom")
+                        .value(b);
+                w.end_object();
+            };
+            bounds("planeBounds", p.left, yf * p.bottom, p.right, yf * p.top);
+            bounds("atlasBounds", q.left, q.bottom, q.right, q.top);
             if (several) w.key("page").value(static_cast<long long>(g.page));
         }
         w.end_object();

@@ -108,6 +108,11 @@ int cmd_atlas(int argc, char** argv) {
         chars = parse_char_set(" -~"); // printable ASCII
     }
     FontFace font(font_path, face);
+    if (!from_pack)
+        for (char32_t c : chars)
+            if (!font.has_char(c))
+                throw Error(ErrorKind::MissingGlyph,
+                            font_path + ": no glyph for " + codepoint_label(c));
     std::vector<std::string> inputs{input, font_path};
     std::vector<std::unique_ptr<PendingOutput>> meta;
     std::vector<std::string> meta_kinds;
@@ -116,6 +121,7 @@ int cmd_atlas(int argc, char** argv) {
             meta.push_back(std::make_unique<PendingOutput>(args.get(flag), inputs));
             meta_kinds.push_back(flag);
         }
+    // Page 0 now; further pages, known once the boxes are packed, beside it after the work.
     std::vector<std::unique_ptr<PendingOutput>> pages;
     pages.push_back(std::make_unique<PendingOutput>(out, inputs));
 
