@@ -60,9 +60,10 @@ endif()
 
 # The reader against noc render, same sentence, same size, same frame (the 16-pixel padding):
 # "render size;atlas;the per-pixel RMS (of 255) it keeps to". Measured (Arimo, 200 iterations):
-# 2.41 at 32 from the 32 px/em atlas (an SDF of 32 px/em is coarser than the 64-texel textures
-# noc render samples), 1.66 at 128 from the 128 px/em atlas, 1.18 at 32 from the 128 one.
-foreach(case "32;a32;2.6" "128;a128;1.9" "32;a128;1.4")
+# 2.41 at 32 from the 32 px/em atlas, 1.65 at 128 from the 128 px/em atlas, 1.02 at 32 from the
+# 128 one. 32 px/em is the format's own limit, not the models': the font's exact atlas at 32
+# px/em gives 2.20 against noc render and 2.67 against the exact 128 px/em atlas at 32 px.
+foreach(case "32;a32;2.6" "128;a128;1.9" "32;a128;1.3")
   list(GET case 0 size)
   list(GET case 1 atlas)
   list(GET case 2 limit)

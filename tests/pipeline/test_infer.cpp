@@ -8,6 +8,7 @@
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/model/model_reference.hpp"
 #include "noc/pipeline/infer.hpp"
+#include "noc/runtime/errors.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -66,21 +67,39 @@ TEST_CASE("infer at another size re-infers with refined masks", "[pipeline][infe
     std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'S'});
     NocPack p = random_pack(glyphs);
     InferredTextures coarse = infer(test::runtime(), p);
-    InferredTextures fine = infer(test::runtime(), p, 128);
-    REQUIRE(fine.size == 128);
-    // The masks noc::infer must have used, from the coarse texture (1.5 texels of band).
-    std::vector<std::uint8_t> masks =
-        refine_masks(coarse.texels, p.masks, 64, 128, 1.5 / (2 * p.spread));
-    std::vector<float> want = reference_texture(
-        p.config, CacheBufferLayout(p.config, 1).gather_model(0, p.params), masks, 128);
-    double worst = 0;
-    int band = 0;
-    for (std::size_t i = 0; i < want.size(); ++i) {
-        worst = test::worst_of(worst, double(std::fabs(fine.texels[i] - want[i])));
-        band += masks[i] == mask_byte(MaskState::Band);
+    // A power of two and sizes that are not (finer and coarser than the trained 64).
+    for (int size : {128, 100, 40}) {
+        InferredTextures fine = infer(test::runtime(), p, size);
+        REQUIRE(fine.size == size);
+        // The masks noc::infer must have used, from the coarse texture (1.5 texels of band).
+        std::vector<std::uint8_t> masks =
+            refine_masks(coarse.texels, p.masks, 64, size, 1.5 / (2 * p.spread));
+        std::vector<float> want = reference_texture(
+            p.config, CacheBufferLayout(p.config, 1).gather_model(0, p.params), masks, size);
+        double worst = 0;
+        int band = 0;
+        for (std::size_t i = 0; i < want.size(); ++i) {
+            worst = test::worst_of(worst, double(std::fabs(fine.texels[i] - want[i])));
+            band += masks[i] == mask_byte(MaskState::Band);
+        }
+        INFO("size " << size);
+        CHECK(band > 4 * size);
+        CHECK(worst <= 1e-5);
     }
-    CHECK(band > 500);
-    CHECK(worst <= 1e-5);
+}
+
+TEST_CASE("infer refuses sizes out of bounds before any work", "[pipeline][infer]") {
+    NocPack p;
+    p.glyphs.resize(200);
+    CHECK_NOTHROW(check_infer_size(p, 0));
+    CHECK_NOTHROW(check_infer_size(p, 8));
+    CHECK_NOTHROW(check_infer_size(p, 100));
+    for (int bad : {-1, 1, 7, kMaxInferSize + 1})
+        CHECK_THROWS_AS(check_infer_size(p, bad), Error);
+    // 200 glyphs at 2048² floats are 3.2 GiB of textures: over the bound.
+    CHECK_THROWS_AS(check_infer_size(p, 2048), Error);
+    p.glyphs.resize(100);
+    CHECK_NOTHROW(check_infer_size(p, 2048));
 }
 
 TEST_CASE("re-inference at 512 agrees with the twin on the refined band", "[pipeline][infer]") {
