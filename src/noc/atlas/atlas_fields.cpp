@@ -147,6 +147,10 @@ void resample_model_box(const AtlasLayout& layout, const AtlasGlyph& g, const Pa
             // Into the model's domain (S-grid texels, y up), then the N grid's texel indices.
             double X = (pg.fit_scale * f.x + pg.fit_offset_x) * to_n;
             double Y = (pg.fit_scale * f.y + pg.fit_offset_y) * to_n;
+            // Clamped first (the same samples: clamp to edge), so an absurd fit from a hostile
+            // pack cannot overflow the sampler's integer conversion.
+            X = std::isfinite(X) ? std::clamp(X, -1.0, N + 1.0) : -1.0;
+            Y = std::isfinite(Y) ? std::clamp(Y, -1.0, N + 1.0) : -1.0;
             double v = bilinear_reference(texture, N, X - 0.5, N - Y - 0.5);
             // Where the model is saturated (its range, r texels of the fit square, ends there)
             // the distance is only known to be beyond that range: fully outside or inside.
