@@ -41,6 +41,13 @@ run("noc atlas 128" "${NOC}" atlas "${pack}" --font "${FONT}" -o "${OUT}/a128.pn
     --json "${OUT}/a128.json" --size 128 --pxrange 8 --padding 2 --yorigin top --format png16)
 run("check json 128" "${PYTHON}" "${CHECK}" json "${OUT}/a128.json" "${OUT}/a128.png" 128 8 top)
 
+# Both texture pool backends infer the same atlas (images: the default on GPUs).
+foreach(backend image buffer)
+  run("noc atlas ${backend}" "${NOC}" atlas "${pack}" --font "${FONT}" -o "${OUT}/${backend}.png"
+      --json "${OUT}/${backend}.json" --size 64 --format png16 --backend ${backend})
+endforeach()
+run("backends agree" "${PYTHON}" "${CHECK}" rms "${OUT}/image.png" "${OUT}/buffer.png" 0.01)
+
 # A font's exact atlas, both y origins, and several pages when one is full.
 run("noc atlas font" "${NOC}" atlas "${FONT}" --chars "${chars}" -o "${OUT}/f.png"
     --json "${OUT}/f.json" --size 32)
