@@ -48,6 +48,12 @@ foreach(backend image buffer)
 endforeach()
 run("backends agree" "${PYTHON}" "${CHECK}" rms "${OUT}/image.png" "${OUT}/buffer.png" 0.01)
 
+# A pack is known by its contents, not its name.
+configure_file("${pack}" "${OUT}/renamed.bin" COPYONLY)
+run("noc atlas renamed pack" "${NOC}" atlas "${OUT}/renamed.bin" --font "${FONT}" -o "${OUT}/rn.png"
+    --json "${OUT}/rn.json" --size 32)
+run("renamed pack's atlas" "${PYTHON}" "${CHECK}" rms "${OUT}/rn.png" "${OUT}/a32.png" 0.01)
+
 # A font's exact atlas, both y origins, and several pages when one is full.
 run("noc atlas font" "${NOC}" atlas "${FONT}" --chars "${chars}" -o "${OUT}/f.png"
     --json "${OUT}/f.json" --size 32)

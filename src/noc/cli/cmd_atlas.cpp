@@ -10,7 +10,9 @@
 #include "noc/runtime/atomic_file.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -43,6 +45,13 @@ AtlasFormat parse_format(const Args& args, const std::string& out) {
     if ((format == AtlasFormat::Exr) != (ext == ".exr"))
         Args::fail("noc atlas: --format " + f + " does not match the file name " + out);
     return format;
+}
+
+// A pack by its magic ("NOCPACK\0"), whatever its file is called; anything else is a font.
+bool starts_like_pack(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[8] = {};
+    return in.read(magic, 8) && std::memcmp(magic, "NOCPACK", 8) == 0;
 }
 
 // Page 0 is the -o file; page i > 0 is "<stem>-<i><ext>" beside it.
@@ -98,7 +107,7 @@ int cmd_atlas(int argc, char** argv) {
     }
 
     // Inputs read and outputs reserved before any device work.
-    const bool from_pack = extension(input) == ".nocpack";
+    const bool from_pack = extension(input) == ".nocpack" || starts_like_pack(input);
     std::optional<NocPack> pack;
     std::string font_path = input;
     if (from_pack) {
