@@ -158,6 +158,19 @@ set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
 # The installed `noc` finds its libraries relative to itself (a prefix can move).
 file(RELATIVE_PATH NOC_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 add_library(noc::noc ALIAS noc_api)
+# noc::atlas: glyph atlases for engines (layout, stb_rect_pack packing, fields from fonts and
+# packs, HarfBuzz kerning and metrics, msdf-atlas-gen / BMFont metadata), above noc::noc.
+find_path(NOC_STB_INCLUDE stb/stb_rect_pack.h REQUIRED DOC "Debian: libstb-dev")
+noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
+  ${NOC_SRC}/atlas/atlas_layout.cpp
+  ${NOC_SRC}/atlas/rect_packing.cpp
+  ${NOC_SRC}/atlas/atlas_fields.cpp
+  ${NOC_SRC}/atlas/harfbuzz_font.cpp
+  ${NOC_SRC}/atlas/line_metrics.cpp
+  ${NOC_SRC}/atlas/kerning_pairs.cpp
+  ${NOC_SRC}/atlas/atlas_builder.cpp
+  ${NOC_SRC}/atlas/atlas_metadata.cpp)
+target_include_directories(noc_atlas SYSTEM PRIVATE ${NOC_STB_INCLUDE})
 
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
 add_library(noc_cli STATIC
@@ -174,8 +187,9 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_eval.cpp
   ${NOC_SRC}/cli/cmd_render.cpp
   ${NOC_SRC}/cli/cmd_scene.cpp
-  ${NOC_SRC}/cli/cmd_edit.cpp)
-target_link_libraries(noc_cli PUBLIC noc_api)
+  ${NOC_SRC}/cli/cmd_edit.cpp
+  ${NOC_SRC}/cli/cmd_atlas.cpp)
+target_link_libraries(noc_cli PUBLIC noc_api noc_atlas)
 target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/fonts")
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 add_executable(noc ${NOC_SRC}/cli/main.cpp)
@@ -206,7 +220,7 @@ endif()
 # --- install, find_package(noc) and pkg-config ------------------------------------------------
 # Each library is a component with its own exported targets file, and the config finds only the
 # dependencies of the components asked for (cmake/nocConfig.cmake.in).
-set(NOC_COMPONENTS base pack core font text image noc)
+set(NOC_COMPONENTS base pack core font text image noc atlas)
 set(NOC_TARGET_base noc_base)
 set(NOC_TARGET_pack noc_pack)
 set(NOC_TARGET_core noc_core)
@@ -214,6 +228,7 @@ set(NOC_TARGET_font noc_font)
 set(NOC_TARGET_text noc_text)
 set(NOC_TARGET_image noc_image)
 set(NOC_TARGET_noc noc_api)
+set(NOC_TARGET_atlas noc_atlas)
 foreach(c IN LISTS NOC_COMPONENTS)
   install(TARGETS ${NOC_TARGET_${c}} EXPORT noc-${c}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

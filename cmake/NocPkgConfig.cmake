@@ -11,6 +11,7 @@ set(pc_requires_font noc-base freetype2 harfbuzz)
 set(pc_requires_text noc-base noc-pack harfbuzz)
 set(pc_requires_image noc-base libpng OpenEXR)
 set(pc_requires_noc noc-core noc-font noc-pack noc-text noc-image)
+set(pc_requires_atlas noc harfbuzz)
 # The OpenCL C++ bindings' settings noc's headers are written for.
 set(pc_cflags_core "-DCL_TARGET_OPENCL_VERSION=300 -DCL_HPP_TARGET_OPENCL_VERSION=300 -DCL_HPP_MINIMUM_OPENCL_VERSION=110 -DCL_HPP_ENABLE_EXCEPTIONS")
 foreach(c IN LISTS NOC_COMPONENTS)
