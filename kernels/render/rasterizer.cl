@@ -312,7 +312,8 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
         __global const float* tex = noc_pool_texture(NOC_POOL_PASS, slot[i], size);
         float16 sdf = noc_span_sample(tex, size, u, v);
         float kpx = 2.0f * g0.z / (float)size;
-        float16 o = clamp((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 0.0f, 1.0f);
+        float16 o =
+            clamp((sdf - threshold) * 2.0f * spread * noc_fill_k(kpx, spread) + 0.5f, 0.0f, 1.0f);
         o = select((float16)(0.0f), o, inside);
         float4 col = color[i];
 #if !NOC_EFFECTS

@@ -74,8 +74,8 @@ __attribute__((always_inline)) int noc_layers(NOC_POOL_ARG, uint word, uint size
     }
 #endif
     L->col[L->n] = col;
-    L->op[L->n] =
-        noc_clamp01((sdf - threshold) * 2.0f * spread * kpx + 0.5f, 2.0f * spread * kpx, &dd);
+    L->op[L->n] = noc_clamp01((sdf - threshold) * 2.0f * spread * noc_fill_k(kpx, spread) + 0.5f,
+                              2.0f * spread * noc_fill_k(kpx, spread), &dd);
     L->dm[L->n] = dd;
     L->ds[L->n++] = 0.0f;
     return 1;

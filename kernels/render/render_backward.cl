@@ -36,7 +36,7 @@ __kernel void render_alpha_backward_buffer(__global const float* page, uint slot
     dout += (size_t)z * out_w * out_h;
     __global const float* tex = page + (size_t)slot * size * size;
     int2 xr = noc_pixel_range(tx, (int)size, out_w), yr = noc_pixel_range(ty, (int)size, out_h);
-    float slope = 2.0f * spread * k;
+    float slope = 2.0f * spread * noc_fill_k(k, spread);
     float acc = 0.0f;
     for (int py = yr.x; py <= yr.y; ++py) {
         float v = ((float)py + 0.5f) / (float)out_h;

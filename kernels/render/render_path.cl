@@ -5,9 +5,16 @@
 // samples the texture at the matching point of the unit square with bilinear filtering,
 // texel-centre convention and clamp to edge; k = output pixels per texel.
 
+// The fill's pixels per texel: k, but never below 1 / (2 r). A saturated texel says "r texels or
+// more from the outline", so below that a texel of pure exterior would still draw a faint square
+// (0.5 - r k > 0) around a glyph drawn small; the ramp gets sharper than a pixel instead.
+__attribute__((always_inline)) float noc_fill_k(float k, float spread) {
+    return fmax(k, 0.5f / spread);
+}
+
 __attribute__((always_inline)) float noc_opacity(float sdf, float threshold, float spread,
                                                  float k) {
-    return clamp((sdf - threshold) * 2.0f * spread * k + 0.5f, 0.0f, 1.0f);
+    return clamp((sdf - threshold) * 2.0f * spread * noc_fill_k(k, spread) + 0.5f, 0.0f, 1.0f);
 }
 
 __attribute__((always_inline)) float noc_blend(float fore, float back, float o) {

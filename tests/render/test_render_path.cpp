@@ -56,15 +56,22 @@ TEST_CASE("render reference follows the alpha-test formula", "[render]") {
         for (int c = 0; c < 4; ++c)
             tex[r * 4 + c] = 0.25f * static_cast<float>(c) + 0.125f;
     RenderSettings s;
-    s.pixels_per_texel = 1.0f / 16.0f; // o = (sdf - 0.5) * 0.5 + 0.5, never clipped here
+    s.pixels_per_texel = 1.0f / 16.0f; // below 1/(2r) = 1/8: the fill takes k = 1/8, o = sdf
     std::vector<float> out = render_alpha_reference(tex, 4, 8, 1, s);
     // Pixel x samples u = (x + 0.5) / 2 - 0.5 texels: x = 0 is left of texel 0's centre (clamp).
-    auto o = [](double sdf) { return (sdf - 0.5) * 0.5 + 0.5; };
+    auto o = [](double sdf) { return (sdf - 0.5) * 8 * 0.125 + 0.5; };
     CHECK(out[0] == Approx(o(0.125)));
     CHECK(out[1] == Approx(o(0.125 + 0.25 * 0.25)));
     CHECK(out[7] == Approx(o(0.875)));
     // Default k: 8 pixels per texel for 64 -> 512.
     CHECK(render_pixels_per_texel(RenderSettings{}, 64, 512, 512) == 8.0f);
+    // Drawn ever smaller, a texture of pure exterior draws nothing and pure interior everything
+    // (with k below 1/(2r) they would draw 0.5 -+ r k).
+    for (float k : {0.01f, 0.1f, 0.125f, 1.0f}) {
+        s.pixels_per_texel = k;
+        CHECK(render_alpha_reference(std::vector<float>(16, 0.0f), 4, 8, 8, s)[9] == 0.0f);
+        CHECK(render_alpha_reference(std::vector<float>(16, 1.0f), 4, 8, 8, s)[9] == 1.0f);
+    }
     // The opacity crosses 0.5 on the outline and is clipped a texel's 1/(2rk) away.
     std::vector<float> flat(64 * 64, 0.5f);
     CHECK(render_alpha_reference(flat, 64, 16, 16)[0] == Approx(0.5));

@@ -37,7 +37,9 @@ std::vector<float> render_alpha_reference(const std::vector<float>& texture, int
             double sdf =
                 bilinear_reference(texture.data(), tex_size, (x + 0.5) / out_w * tex_size - 0.5,
                                    (y + 0.5) / out_h * tex_size - 0.5);
-            double o = std::clamp((sdf - s.threshold) * 2.0 * s.spread * k + 0.5, 0.0, 1.0);
+            double o = std::clamp(
+                (sdf - s.threshold) * 2.0 * s.spread * fill_pixels_per_texel(k, s.spread) + 0.5,
+                0.0, 1.0);
             out[static_cast<std::size_t>(y) * out_w + x] =
                 static_cast<float>(s.foreground * o + s.background * (1 - o));
         }
@@ -50,7 +52,9 @@ std::vector<double> render_alpha_backward_reference(const std::vector<float>& te
     check_render_sizes(texture.size(), tex_size, out_w, out_h);
     if (dout.size() != static_cast<std::size_t>(out_w) * out_h)
         throw Error(ErrorKind::InvalidArgument, "render backward: one gradient per pixel");
-    const double slope = 2.0 * s.spread * render_pixels_per_texel(s, tex_size, out_w, out_h);
+    const double slope =
+        2.0 * s.spread *
+        fill_pixels_per_texel(render_pixels_per_texel(s, tex_size, out_w, out_h), s.spread);
     std::vector<double> dtex(texture.size(), 0.0);
     for (int y = 0; y < out_h; ++y)
         for (int x = 0; x < out_w; ++x) {

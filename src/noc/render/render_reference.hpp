@@ -5,6 +5,7 @@
 // blend(fore, back, o). The settings, and the plain C++ twin of kernels/render/render_path.cl.
 #include "noc/sdf/texel_grid.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace noc {
@@ -17,6 +18,13 @@ struct RenderSettings {
     float foreground = 1.0f; // white on black, as the evaluation renders
     float background = 0.0f;
 };
+
+// The fill's pixels per texel for a render at k: k, but never below 1 / (2 r), where a saturated
+// exterior texel (r texels or more outside) would still draw (0.5 − r k > 0); the twin of
+// noc_fill_k in kernels/render/render_path.cl.
+inline double fill_pixels_per_texel(double k, double spread) {
+    return std::max(k, 0.5 / spread);
+}
 
 // k used for a render of a tex_size texture into out_w × out_h pixels.
 float render_pixels_per_texel(const RenderSettings& s, int tex_size, int out_w, int out_h);

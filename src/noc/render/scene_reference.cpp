@@ -1,5 +1,7 @@
 #include "noc/render/scene_reference.hpp"
 
+#include "noc/render/render_reference.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -63,7 +65,8 @@ bool instance_layers_reference(const GlyphInstance& g, const EffectStyle& fx,
         double o = clamp01((d + ft.outline) * k + 0.5, &dd, 2 * spread * k);
         add(fx.outline_color, o, dd, 0);
     }
-    double o = clamp01((sdf - threshold) * 2 * spread * k + 0.5, &dd, 2 * spread * k);
+    const double kf = fill_pixels_per_texel(k, spread);
+    double o = clamp01((sdf - threshold) * 2 * spread * kf + 0.5, &dd, 2 * spread * kf);
     add(g.color, o, dd, 0);
     return true;
 }
