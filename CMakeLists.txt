@@ -20,6 +20,7 @@ include(cmake/NocKernels.cmake)
 find_package(OpenCL REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto) # SHA-256 of font files
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 (absent without OpenCV's -dev
 # package), so OIIO is found through pkg-config instead.
 find_package(PkgConfig REQUIRED)
@@ -79,6 +80,9 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/geometry/shape_preprocess.cpp
   ${NOC_SRC}/geometry/glyph_fit.cpp
   ${NOC_SRC}/font/char_set.cpp
+  ${NOC_SRC}/font/charset_file.cpp
+  ${NOC_SRC}/font/glyph_ranges.cpp
+  ${NOC_SRC}/font/font_file.cpp
   ${NOC_SRC}/sdf/texel_grid.cpp
   ${NOC_SRC}/sdf/sdf_reference.cpp
   ${NOC_SRC}/sdf/coverage_distance.cpp
@@ -130,15 +134,17 @@ target_compile_definitions(noc_core PUBLIC
   CL_HPP_ENABLE_EXCEPTIONS)
 # noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
 noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
-  PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::HARFBUZZ)
+  ${NOC_SRC}/font/sha256.cpp ${NOC_SRC}/font/glyph_set.cpp
+  PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::HARFBUZZ OpenSSL::Crypto)
 # noc::text: HarfBuzz shaping into glyph instances.
-noc_add_library(text SOURCES ${NOC_SRC}/text/text_layout.cpp PUBLIC noc_base noc_pack
-  PRIVATE PkgConfig::HARFBUZZ)
+noc_add_library(text SOURCES ${NOC_SRC}/text/shaping_font.cpp ${NOC_SRC}/text/text_layout.cpp
+  PUBLIC noc_base noc_pack PRIVATE PkgConfig::HARFBUZZ)
 # noc::image: image files through OpenImageIO.
 noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base PRIVATE PkgConfig::OIIO)
 # noc::noc: the library API (bake a font, infer a pack, render text, evaluate) over all of them.
 noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/bake.cpp
+  ${NOC_SRC}/pipeline/pack_font.cpp
   ${NOC_SRC}/pipeline/infer.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
   ${NOC_SRC}/eval/evaluation.cpp)
@@ -161,7 +167,6 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_scene.cpp
   ${NOC_SRC}/cli/cmd_edit.cpp)
 target_link_libraries(noc_cli PUBLIC noc_api)
-target_compile_definitions(noc_cli PRIVATE NOC_FONT_DIR="${PROJECT_SOURCE_DIR}/fonts")
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 add_executable(noc ${NOC_SRC}/cli/main.cpp)
 target_link_libraries(noc PRIVATE noc_cli)

@@ -32,11 +32,13 @@ std::uint32_t crc(const std::uint8_t* p, std::size_t n) {
 }
 
 // Layout of nocpack.cpp: header 64 bytes (total size at 16, section count at 24, CRC at 28),
-// then 32-byte section entries (offset at 8, length at 16, CRC at 24).
+// then 32-byte section entries (offset at 8, length at 16, CRC at 24): 4 of them in versions
+// 1 and 2, 5 (FONT added) from version 3.
 void repair(std::vector<std::uint8_t>& f) {
-    if (f.size() < 64 + 4 * 32) return;
+    if (f.size() < 64 + 5 * 32) return;
     put64(f.data() + 16, f.size());
-    for (int s = 0; s < 4; ++s) {
+    const int sections = f[8] >= 3 ? 5 : 4;
+    for (int s = 0; s < sections; ++s) {
         std::uint8_t* e = f.data() + 64 + 32 * s;
         std::uint64_t off = get64(e + 8), len = get64(e + 16);
         if (off <= f.size() && len <= f.size() - off) put32(e + 24, crc(f.data() + off, len));

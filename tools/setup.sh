@@ -10,7 +10,7 @@ NOC_SANITIZE_BUILD="${NOC_SANITIZE_BUILD:-$NOC_ROOT/build-sanitize}"
 
 NOC_PACKAGES=(build-essential cmake pkg-config
   opencl-headers opencl-clhpp-headers ocl-icd-opencl-dev pocl-opencl-icd
-  libfreetype-dev zlib1g-dev libopenimageio-dev libharfbuzz-dev catch2
+  libfreetype-dev zlib1g-dev libopenimageio-dev libharfbuzz-dev libssl-dev catch2
   fonts-freefont-otf  # FreeSans.otf: the CFF (cubic) font the tests load
   python3-fonttools   # crafted fonts for the hardening tests
   clang libclang-rt-14-dev) # the sanitizer and fuzzer builds

@@ -22,7 +22,8 @@ using Bytes = std::vector<std::uint8_t>;
 
 // Byte offsets the tests patch (see the layout comment in nocpack.cpp).
 constexpr std::size_t kTable = 64, kEntry = 32;
-enum { kConf, kGlyp, kMask, kParm };
+enum { kConf, kGlyp, kMask, kParm, kFont };
+const char* const kTags[] = {"CONF", "GLYP", "MASK", "PARM", "FONT"};
 constexpr std::size_t kConfLevels = 0, kConfBase = 8, kConfScale = 12, kConfTexture = 32,
                       kConfGlyphs = 60, kConfName = 64;
 
@@ -60,7 +61,25 @@ NocPack sample_pack() {
     t.samples.near = 1000;
     t.samples.band = 500;
     t.samples.near_offset = 0.25;
-    const std::uint32_t cps[] = {'A', 'g', 0x1F600};
+    // The font's identity and a stand-in for its file (the pack stores bytes, never parses them).
+    p.has_font_identity = true;
+    p.font.style = "Bold Italic";
+    p.font.postscript_name = "Test-BoldItalic";
+    p.font.face_index = 3;
+    p.font.ascender = 1854;
+    p.font.descender = -434.5;
+    p.font.line_gap = 67;
+    p.font.line_height = 2355.5;
+    p.font.underline_position = -292;
+    p.font.underline_thickness = 150.25;
+    p.font.file_size = 1001;
+    for (std::size_t i = 0; i < p.font.sha256.size(); ++i)
+        p.font.sha256[i] = static_cast<std::uint8_t>(0xA0 + i);
+    p.font_file.resize(1001);
+    for (std::size_t i = 0; i < p.font_file.size(); ++i)
+        p.font_file[i] = static_cast<std::uint8_t>(i * 7 + 3);
+    // A character, one past the BMP, and a glyph without a code point (a ligature).
+    const std::uint32_t cps[] = {'A', 0x1F600, kNoCodepoint};
     for (std::uint32_t i = 0; i < 3; ++i) {
         PackGlyph g;
         g.codepoint = cps[i];
@@ -149,7 +168,8 @@ std::uint32_t crc32_of(const std::uint8_t* p, std::size_t n) {
 void fix_crcs(Bytes& b) {
     put_u32(b, 28, 0);
     put_u32(b, 28, crc32_of(b.data(), 64));
-    for (int s = 0; s < 4; ++s) {
+    const int sections = get_u32(b, 8) >= 3 ? 5 : 4;
+    for (int s = 0; s < sections && kTable + kEntry * (s + 1) <= b.size(); ++s) {
         std::uint64_t off = get_u64(b, kTable + kEntry * s + 8);
         std::uint64_t len = get_u64(b, kTable + kEntry * s + 16);
         if (off <= b.size() && len <= b.size() - off)
@@ -202,6 +222,22 @@ void check_equal(const NocPack& a, const NocPack& b) {
     CHECK(a.spread == b.spread);
     CHECK(a.notes == b.notes);
     CHECK(a.has_training == b.has_training);
+    CHECK(a.has_font_identity == b.has_font_identity);
+    if (a.has_font_identity && b.has_font_identity) {
+        const PackFontIdentity &x = a.font, &y = b.font;
+        CHECK(x.style == y.style);
+        CHECK(x.postscript_name == y.postscript_name);
+        CHECK(x.face_index == y.face_index);
+        CHECK(x.ascender == y.ascender);
+        CHECK(x.descender == y.descender);
+        CHECK(x.line_gap == y.line_gap);
+        CHECK(x.line_height == y.line_height);
+        CHECK(x.underline_position == y.underline_position);
+        CHECK(x.underline_thickness == y.underline_thickness);
+        CHECK(x.file_size == y.file_size);
+        CHECK(x.sha256 == y.sha256);
+    }
+    CHECK(a.font_file == b.font_file);
     if (a.has_training && b.has_training) {
         const TrainSettings &x = a.training, &y = b.training;
         CHECK(x.iterations == y.iterations);
@@ -260,19 +296,24 @@ TEST_CASE("nocpack round trip is bit-exact", "[nocpack]") {
     Bytes b = read_bytes(file);
     REQUIRE(b.size() >= 256);
     CHECK(std::memcmp(b.data(), "NOCPACK\0", 8) == 0);
-    CHECK(get_u32(b, 8) == 2);
+    CHECK(get_u32(b, 8) == 3);
     CHECK(get_u32(b, 12) == 64);
     CHECK(get_u64(b, 16) == b.size());
-    CHECK(get_u32(b, 24) == 4);
-    const char* tags[] = {"CONF", "GLYP", "MASK", "PARM"};
-    for (int s = 0; s < 4; ++s) {
-        CHECK(std::memcmp(b.data() + kTable + kEntry * s, tags[s], 4) == 0);
+    CHECK(get_u32(b, 24) == 5);
+    for (int s = 0; s < 5; ++s) {
+        CHECK(std::memcmp(b.data() + kTable + kEntry * s, kTags[s], 4) == 0);
         CHECK(section_offset(b, s) % 256 == 0);
     }
     CHECK(section_length(b, kGlyp) == 3 * 72);
     CHECK(section_length(b, kMask) == a.masks.size());
     CHECK(section_length(b, kParm) == a.params.size() * 4);
-    CHECK(section_offset(b, kParm) + section_length(b, kParm) == b.size());
+    // FONT: flag, "Bold Italic", "Test-BoldItalic", face, 6 metrics, size, SHA-256, embedded
+    // flag, the file.
+    CHECK(section_length(b, kFont) == 4 + (4 + 11) + (4 + 15) + 4 + 6 * 8 + 8 + 32 + 4 + 1001);
+    CHECK(section_offset(b, kFont) + section_length(b, kFont) == b.size());
+    CHECK(get_u32(b, section_offset(b, kFont)) == 1);
+    CHECK(b[b.size() - 1001] == a.font_file[0]);
+    CHECK(get_u32(b, section_offset(b, kGlyp) + 2 * 72) == 0xFFFFFFFFu); // no code point
     std::uint32_t bits;
     std::memcpy(&bits, &a.params[0], 4);
     CHECK(get_u32(b, section_offset(b, kParm)) == bits);
@@ -290,31 +331,95 @@ TEST_CASE("nocpack round trip is bit-exact", "[nocpack]") {
     CHECK(CacheBufferLayout(e.config, 0).total_floats() == 0);
     write_nocpack((d / "empty.nocpack").string(), e);
     check_equal(e, read_nocpack((d / "empty.nocpack").string()));
+    // The identity without the font file (noc bake --no-embed-font).
+    NocPack n = sample_pack();
+    n.font_file.clear();
+    write_nocpack((d / "no-font.nocpack").string(), n);
+    NocPack r = read_nocpack((d / "no-font.nocpack").string());
+    CHECK(r.has_font_identity);
+    CHECK(r.font_file.empty());
+    check_equal(n, r);
+    CHECK(fs::file_size(d / "no-font.nocpack") == fs::file_size(file) - 1001);
 }
 
-TEST_CASE("nocpack: version 1 files still read", "[nocpack]") {
-    // Version 1 is version 2 without the training block at the end of CONF: drop the block's
-    // "absent" flag from a version-2 file of a pack without training, and call it version 1.
-    fs::path d = temp_dir("version1");
+// A file of format version 1 or 2, written here byte by byte from the payloads of a version-3
+// file (the fixture writer of the old formats): CONF, GLYP, MASK and PARM are the same in all
+// versions, except that version 1 has no training block at the end of CONF; neither has FONT.
+Bytes old_version_file(const Bytes& v3, std::uint32_t version) {
+    Bytes payload[4];
+    for (int s = 0; s < 4; ++s) {
+        auto at = v3.begin() + static_cast<std::ptrdiff_t>(section_offset(v3, s));
+        payload[s].assign(at, at + static_cast<std::ptrdiff_t>(section_length(v3, s)));
+    }
+    if (version == 1) {
+        REQUIRE(get_u32(payload[kConf], payload[kConf].size() - 4) == 0); // "no training"
+        payload[kConf].resize(payload[kConf].size() - 4);
+    }
+    Bytes f(kTable + 4 * kEntry, 0);
+    std::memcpy(f.data(), "NOCPACK\0", 8);
+    put_u32(f, 8, version);
+    put_u32(f, 12, 64);
+    put_u32(f, 24, 4);
+    for (int s = 0; s < 4; ++s) {
+        f.resize((f.size() + 255) / 256 * 256, 0);
+        std::size_t e = kTable + kEntry * s;
+        std::memcpy(f.data() + e, kTags[s], 4);
+        put_u64(f, e + 8, f.size());
+        put_u64(f, e + 16, payload[s].size());
+        f.insert(f.end(), payload[s].begin(), payload[s].end());
+    }
+    put_u64(f, 16, f.size());
+    fix_crcs(f);
+    return f;
+}
+
+// sample_pack() as an old version can hold it: no identity, every glyph with a code point.
+NocPack old_sample_pack(bool training) {
     NocPack a = sample_pack();
-    a.has_training = false;
-    write_nocpack((d / "v2.nocpack").string(), a);
-    Bytes b = read_bytes(d / "v2.nocpack");
-    std::size_t conf_end = section_offset(b, kConf) + section_length(b, kConf);
-    REQUIRE(get_u32(b, conf_end - 4) == 0);
-    REQUIRE(section_offset(b, kGlyp) >= conf_end); // the next payload stays where it is
-    put_u32(b, 8, 1);
-    put_u64(b, kTable + kConf * kEntry + 16, section_length(b, kConf) - 4);
-    fix_crcs(b);
-    write_bytes(d / "v1.nocpack", b);
-    NocPack r = read_nocpack((d / "v1.nocpack").string());
-    CHECK_FALSE(r.has_training);
-    check_equal(a, r);
+    a.has_training = training;
+    a.has_font_identity = false;
+    a.font = {};
+    a.font_file.clear();
+    a.glyphs[2].codepoint = 'g';
+    return a;
+}
+
+TEST_CASE("nocpack: version 1 and 2 files still read", "[nocpack]") {
+    fs::path d = temp_dir("version1");
+    for (std::uint32_t version : {1u, 2u}) {
+        INFO("version " << version);
+        NocPack a = old_sample_pack(version == 2);
+        write_nocpack((d / "v3.nocpack").string(), a);
+        Bytes b = old_version_file(read_bytes(d / "v3.nocpack"), version);
+        write_bytes(d / "old.nocpack", b);
+        NocPack r = read_nocpack((d / "old.nocpack").string());
+        CHECK_FALSE(r.has_font_identity);
+        CHECK(r.font_file.empty());
+        check_equal(a, r);
+        // Written again, it is a version-3 file with the same content.
+        write_nocpack((d / "again.nocpack").string(), r);
+        CHECK(get_u32(read_bytes(d / "again.nocpack"), 8) == 3);
+        check_equal(a, read_nocpack((d / "again.nocpack").string()));
+    }
     // A version-1 file with the version-2 flag left in is rejected, not misread.
-    put_u64(b, kTable + kConf * kEntry + 16, section_length(b, kConf) + 4);
+    NocPack a = old_sample_pack(false);
+    write_nocpack((d / "v3.nocpack").string(), a);
+    Bytes b = old_version_file(read_bytes(d / "v3.nocpack"), 2);
+    put_u32(b, 8, 1);
     fix_crcs(b);
     write_bytes(d / "v1-extra.nocpack", b);
     check_rejected(d / "v1-extra.nocpack", "unexpected bytes");
+    // "No code point" is a version-3 value: in an older file it is a bad codepoint.
+    a.glyphs[2].codepoint = kNoCodepoint;
+    write_nocpack((d / "v3.nocpack").string(), a);
+    write_bytes(d / "v2-none.nocpack", old_version_file(read_bytes(d / "v3.nocpack"), 2));
+    check_rejected(d / "v2-none.nocpack", "codepoint");
+    // A version-3 header over a version-2 body (4 sections) is refused by its section count.
+    Bytes v2 = old_version_file(read_bytes(d / "v3.nocpack"), 2);
+    put_u32(v2, 8, 3);
+    fix_crcs(v2);
+    write_bytes(d / "v3-short.nocpack", v2);
+    check_rejected(d / "v3-short.nocpack", "4 sections, version 3 has 5");
 }
 
 TEST_CASE("nocpack: truncated or extended files are rejected", "[nocpack]") {
@@ -337,13 +442,12 @@ TEST_CASE("nocpack: truncated or extended files are rejected", "[nocpack]") {
 TEST_CASE("nocpack: a flipped byte is caught by a checksum", "[nocpack]") {
     fs::path d = temp_dir("flipped");
     Bytes good = good_bytes(d);
-    const char* tags[] = {"CONF", "GLYP", "MASK", "PARM"};
-    for (int s = 0; s < 4; ++s) {
+    for (int s = 0; s < 5; ++s) {
         for (std::size_t at :
              {std::size_t{0}, section_length(good, s) / 2, section_length(good, s) - 1}) {
-            INFO("section " << tags[s] << " byte " << at);
+            INFO("section " << kTags[s] << " byte " << at);
             check_patched(
-                d, good, std::string("section ") + tags[s] + ": checksum mismatch",
+                d, good, std::string("section ") + kTags[s] + ": checksum mismatch",
                 [&](Bytes& b) { b[section_offset(good, s) + at] ^= 0x10; }, false);
         }
     }
@@ -357,7 +461,7 @@ TEST_CASE("nocpack: a flipped byte is caught by a checksum", "[nocpack]") {
     check_patched(
         d, good, "section MASK: checksum mismatch",
         [](Bytes& b) { b[kTable + kEntry * kMask + 24] ^= 0x80; }, false);
-    for (std::size_t at = kTable; at < kTable + 4 * kEntry; ++at) {
+    for (std::size_t at = kTable; at < kTable + 5 * kEntry; ++at) {
         INFO("table byte " << at);
         check_patched(
             d, good, "", [&](Bytes& b) { b[at] ^= 0x04; }, false);
@@ -371,8 +475,8 @@ TEST_CASE("nocpack: wrong magic and other versions are rejected", "[nocpack]") {
     Bytes good = good_bytes(d);
     check_patched(d, good, "magic", [](Bytes& b) { b[0] = 'X'; });
     check_patched(d, good, "magic", [](Bytes& b) { b[7] = '!'; });
-    check_patched(d, good, "format version 3, this noc reads versions 1 to 2",
-                  [](Bytes& b) { put_u32(b, 8, 3); });
+    check_patched(d, good, "format version 4, this noc reads versions 1 to 3",
+                  [](Bytes& b) { put_u32(b, 8, 4); });
     check_patched(d, good, "format version 0", [](Bytes& b) { put_u32(b, 8, 0); });
     check_patched(d, good, "header size", [](Bytes& b) { put_u32(b, 12, 65); });
     check_patched(d, good, "reserved", [](Bytes& b) { b[50] = 1; });
@@ -392,12 +496,13 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
     SECTION("header counts and sizes") {
         check_patched(d, good, "sections", [](Bytes& b) { put_u32(b, 24, 0xFFFFFFFFu); });
         check_patched(d, good, "sections", [](Bytes& b) { put_u32(b, 24, 3); });
+        check_patched(d, good, "sections", [](Bytes& b) { put_u32(b, 24, 4); });
         check_patched(d, good, "truncated",
                       [](Bytes& b) { put_u64(b, 16, 0xFFFFFFFFFFFFFFFFull); });
         check_patched(d, good, "trailing bytes", [](Bytes& b) { put_u64(b, 16, 65); });
     }
     SECTION("section table") {
-        for (int s = 0; s < 4; ++s) {
+        for (int s = 0; s < 5; ++s) {
             std::size_t e = kTable + kEntry * s;
             check_patched(d, good, "past the end",
                           [=](Bytes& b) { put_u64(b, e + 8, 0xFFFFFFFFFFFFFF00ull); });
@@ -475,7 +580,7 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
     }
     SECTION("GLYP values") {
         check_patched(d, good, "codepoint", [=](Bytes& b) { put_u32(b, glyp + 72, 0x110000); });
-        check_patched(d, good, "codepoint", [=](Bytes& b) { put_u32(b, glyp, 0xFFFFFFFFu); });
+        check_patched(d, good, "codepoint", [=](Bytes& b) { put_u32(b, glyp, 0xFFFFFFFEu); });
         check_patched(d, good, "fit scale", [=](Bytes& b) { put_f64(b, glyp + 8, 0.0); });
         // Finite but absurd: arithmetic on it would overflow into NaN and bad integer casts.
         check_patched(d, good, "fit scale out of range",
@@ -490,13 +595,53 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
         check_patched(d, good, "mask",
                       [=](Bytes& b) { b[mask + section_length(good, kMask) - 1] = 3; });
         check_patched(d, good, "not finite", [=](Bytes& b) { put_u32(b, parm + 40, 0x7FC00000u); });
+        const std::size_t parm_end = parm + section_length(good, kParm);
         check_patched(d, good, "not finite",
-                      [=](Bytes& b) { put_u32(b, b.size() - 4, 0xFF800000u); });
-        // One float short, the file and table consistent with it.
+                      [=](Bytes& b) { put_u32(b, parm_end - 4, 0xFF800000u); });
+        // One float short, the file and table consistent with it: the last float becomes
+        // padding before FONT, which stays where it is.
+        REQUIRE((parm_end - 4 + 255) / 256 * 256 == section_offset(good, kFont));
         check_patched(d, good, "section PARM", [=](Bytes& b) {
-            b.resize(b.size() - 4);
-            put_u64(b, 16, b.size());
+            std::fill(b.begin() + static_cast<std::ptrdiff_t>(parm_end - 4),
+                      b.begin() + static_cast<std::ptrdiff_t>(parm_end), 0);
             put_u64(b, kTable + kEntry * kParm + 16, section_length(b, kParm) - 4);
+        });
+    }
+    SECTION("FONT values") {
+        // Offsets in FONT (see the layout comment in nocpack.cpp) for sample_pack's strings.
+        const std::size_t font = section_offset(good, kFont);
+        const std::size_t style = font + 4, ps = style + 4 + 11, face = ps + 4 + 15;
+        const std::size_t metrics = face + 4, size = metrics + 48, digest = size + 8;
+        const std::size_t embedded = digest + 32;
+        auto font_u32 = [&](std::size_t at, std::uint32_t v) {
+            return [=](Bytes& b) { put_u32(b, at, v); };
+        };
+        check_patched(d, good, "identity flag", font_u32(font, 2));
+        check_patched(d, good, "unexpected bytes after the font", font_u32(font, 0));
+        check_patched(d, good, "font style", font_u32(style, 0xFFFFFFFFu));
+        check_patched(d, good, "font style", font_u32(style, 5000));
+        check_patched(d, good, "control characters", [=](Bytes& b) { b[style + 4 + 4] = 0x1b; });
+        check_patched(d, good, "PostScript name", font_u32(ps, 4097));
+        check_patched(d, good, "face index", font_u32(face, 65536));
+        check_patched(d, good, "line metric", [=](Bytes& b) {
+            put_f64(b, metrics + 8, std::numeric_limits<double>::quiet_NaN());
+        });
+        check_patched(d, good, "line metric", [=](Bytes& b) { put_f64(b, metrics + 40, 1e300); });
+        // A huge size is refused before it sizes anything; a wrong one no longer fits.
+        check_patched(d, good, "font file size",
+                      [=](Bytes& b) { put_u64(b, size, 0xFFFFFFFFFFFFFFFFull); });
+        check_patched(d, good, "font file size", [=](Bytes& b) { put_u64(b, size, 0); });
+        check_patched(d, good, "font file size",
+                      [=](Bytes& b) { put_u64(b, size, (std::uint64_t{256} << 20) + 1); });
+        check_patched(d, good, "truncated", [=](Bytes& b) { put_u64(b, size, 1002); });
+        check_patched(d, good, "unexpected bytes", [=](Bytes& b) { put_u64(b, size, 1000); });
+        check_patched(d, good, "embedded flag", font_u32(embedded, 2));
+        check_patched(d, good, "unexpected bytes", font_u32(embedded, 0));
+        // A FONT section cut short inside the digest.
+        check_patched(d, good, "section FONT", [=](Bytes& b) {
+            b.resize(digest + 10);
+            put_u64(b, 16, b.size());
+            put_u64(b, kTable + kEntry * kFont + 16, digest + 10 - font);
         });
     }
     SECTION("random corruption with fixed checksums never crashes") {
@@ -564,6 +709,18 @@ TEST_CASE("nocpack: write_nocpack rejects inconsistent packs", "[nocpack]") {
     q = p;
     q.glyphs[1].codepoint = 0x110000;
     check_invalid(q, "codepoint");
+    q = p;
+    q.has_font_identity = false;
+    check_invalid(q, "without the font's identity");
+    q = p;
+    q.font_file.pop_back();
+    check_invalid(q, "embedded font file of 1000 bytes");
+    q = p;
+    q.font.face_index = 70000;
+    check_invalid(q, "face index");
+    q = p;
+    q.font.line_gap = std::numeric_limits<double>::infinity();
+    check_invalid(q, "line metric");
     q = p;
     q.font_name.assign(5000, 'x');
     check_invalid(q, "font name");

@@ -3,13 +3,17 @@
 #include "noc/cli/commands.hpp"
 #include "noc/cli/progress.hpp"
 #include "noc/font/char_set.hpp"
+#include "noc/font/charset_file.hpp"
+#include "noc/font/glyph_set.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 namespace noc::cli {
 
@@ -74,11 +78,58 @@ ModelConfig model_options(const Args& args, const std::vector<PreparedGlyph>& gl
     return m;
 }
 
+// What --chars, --charset, --closure, --glyphs and --all-glyphs ask for (--chars A-Za-z0-9
+// when none is given).
+GlyphSetSpec glyph_set_options(const Args& args) {
+    GlyphSetSpec spec;
+    const bool other = args.has("--charset") || args.has("--closure") || args.has("--glyphs") ||
+                       args.flag("--all-glyphs");
+    if (args.has("--chars") || !other) {
+        spec.chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
+        if (spec.chars.empty()) Args::fail("noc bake: --chars is empty");
+    }
+    if (args.has("--charset")) {
+        std::vector<char32_t> more = read_charset_file(args.get("--charset"));
+        if (more.empty()) Args::fail("noc bake: the --charset file lists no character");
+        std::set<char32_t> have(spec.chars.begin(), spec.chars.end());
+        for (char32_t c : more)
+            if (have.insert(c).second) spec.chars.push_back(c);
+    }
+    if (args.has("--closure")) {
+        spec.closure = args.get("--closure");
+        if (spec.closure.empty()) Args::fail("noc bake: --closure is empty");
+    }
+    if (args.has("--glyphs")) spec.glyph_indices = parse_glyph_ranges(args.get("--glyphs"));
+    spec.all_glyphs = args.flag("--all-glyphs");
+    spec.skip_missing = args.flag("--skip-missing");
+    return spec;
+}
+
+// "U+0378-U+0379, U+0380": consecutive code points as ranges.
+std::string codepoint_ranges(std::vector<char32_t> cps) {
+    std::sort(cps.begin(), cps.end());
+    cps.erase(std::unique(cps.begin(), cps.end()), cps.end());
+    std::string out;
+    for (std::size_t i = 0; i < cps.size();) {
+        std::size_t j = i;
+        while (j + 1 < cps.size() && cps[j + 1] == cps[j] + 1)
+            ++j;
+        if (!out.empty()) out += ", ";
+        out += codepoint_label(cps[i]);
+        if (j > i) out += "-" + codepoint_label(cps[j]);
+        i = j + 1;
+    }
+    return out;
+}
+
 } // namespace
 
 int cmd_bake(int argc, char** argv) {
     Args args(argc, argv, 2,
               {"--chars",
+               "--charset",
+               "--closure",
+               "--glyphs",
                "-o",
                "--out",
                "--iterations",
@@ -98,22 +149,28 @@ int cmd_bake(int argc, char** argv) {
                "--hidden",
                "--hidden-layers",
                "--model"},
-              {"--no-error-report"});
+              {"--no-error-report", "--all-glyphs", "--skip-missing", "--no-embed-font"});
     if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
     if (out.empty()) Args::fail("noc bake: -o FILE.nocpack is required");
-    std::vector<char32_t> chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
-    if (chars.empty()) Args::fail("noc bake: --chars is empty");
+    const GlyphSetSpec spec = glyph_set_options(args);
     BakeOptions options;
+    options.embed_font = !args.flag("--no-embed-font");
     options.training = training_options(args);
     options.group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));
     options.measure_accuracy = !args.flag("--no-error-report");
     int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
     // The output is reserved before the font is read or anything trained.
-    PendingOutput pack_file(out, {args.positional()[0]});
+    std::vector<std::string> inputs = {args.positional()[0]};
+    if (args.has("--charset")) inputs.push_back(args.get("--charset"));
+    PendingOutput pack_file(out, inputs);
 
     FontFace font(args.positional()[0], face);
-    std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, chars);
+    const GlyphSet set = select_glyphs(font, spec);
+    if (!set.skipped.empty())
+        std::printf("skipped %zu characters %s lacks: %s\n", set.skipped.size(),
+                    font.stem().c_str(), codepoint_ranges(set.skipped).c_str());
+    std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, set.glyphs);
     options.model = model_options(args, glyphs);
 
     Runtime rt(args.get("--device"));

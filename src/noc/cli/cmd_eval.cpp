@@ -6,6 +6,7 @@
 #include "noc/eval/evaluation.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
 #include <cstdio>
@@ -53,8 +54,10 @@ int cmd_eval(int argc, char** argv) {
 
     // Packs by font name, when given.
     std::map<std::string, NocPack> packs;
+    std::map<std::string, std::string> pack_paths;
     for (const std::string& p : args.all("--packs")) {
         NocPack pack = read_nocpack(p);
+        pack_paths[pack.font_name] = p;
         packs[pack.font_name] = std::move(pack);
     }
     std::vector<EvalFont> runs;
@@ -64,7 +67,8 @@ int cmd_eval(int argc, char** argv) {
         run.stem = font.stem();
         auto it = packs.find(run.stem);
         if (it != packs.end()) {
-            // The references are fitted as the pack's models were.
+            // The references are fitted as the pack's models were, from the same font file.
+            check_pack_font(it->second, pack_paths[run.stem], font.bytes(), path);
             run.pack = it->second;
             run.glyphs = prepare_glyphs(font, chars, static_cast<int>(run.pack.texture_size),
                                         run.pack.margin);

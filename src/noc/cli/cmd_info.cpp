@@ -2,10 +2,12 @@
 #include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
 #include "noc/font/font_face.hpp"
+#include "noc/font/sha256.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/runtime/text_checks.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace noc::cli {
@@ -20,6 +22,22 @@ int cmd_info(int argc, char** argv) {
     std::printf("%s\n", printable(args.positional()[0]).c_str());
     std::printf("  font: %s (%s), %g units per em\n", printable(p.font_name).c_str(),
                 printable(p.font_family).c_str(), p.units_per_em);
+    if (p.has_font_identity) {
+        const PackFontIdentity& f = p.font;
+        Sha256 digest;
+        std::copy(f.sha256.begin(), f.sha256.end(), digest.begin());
+        std::printf("  font style: %s, PostScript name %s, face %u\n", printable(f.style).c_str(),
+                    printable(f.postscript_name).c_str(), f.face_index);
+        std::printf("  line metrics (font units): ascender %g, descender %g, line gap %g, line "
+                    "height %g, underline position %g, thickness %g\n",
+                    f.ascender, f.descender, f.line_gap, f.line_height, f.underline_position,
+                    f.underline_thickness);
+        std::printf("  font file: %llu bytes, SHA-256 %s, %s\n",
+                    static_cast<unsigned long long>(f.file_size), sha256_hex(digest).c_str(),
+                    p.font_file.empty() ? "not embedded" : "embedded");
+    } else {
+        std::printf("  font file: not recorded (a pack of format version 1 or 2)\n");
+    }
     std::printf("  glyphs: %zu, textures %ux%u, margin %g, spread %g texels\n", p.glyphs.size(),
                 p.texture_size, p.texture_size, p.margin, p.spread);
     std::printf("  model: %s\n", p.config.describe().c_str());
@@ -41,7 +59,9 @@ int cmd_info(int argc, char** argv) {
     std::string cps;
     for (const PackGlyph& g : p.glyphs) {
         char32_t c = g.codepoint;
-        if (c >= 0x20 && c < 0x7F)
+        if (c == kNoCodepoint)
+            cps += "[glyph " + std::to_string(g.glyph_index) + "]";
+        else if (c >= 0x20 && c < 0x7F)
             cps += static_cast<char>(c);
         else
             cps += "[" + codepoint_label(c) + "]";
@@ -51,9 +71,10 @@ int cmd_info(int argc, char** argv) {
         for (const PackGlyph& g : p.glyphs)
             std::printf("  %s glyph %u: advance %g, bearing (%g, %g), size %gx%g, fit scale %g "
                         "offset (%g, %g)\n",
-                        codepoint_label(g.codepoint).c_str(), g.glyph_index, g.advance, g.bearing_x,
-                        g.bearing_y, g.width, g.height, g.fit_scale, g.fit_offset_x,
-                        g.fit_offset_y);
+                        g.codepoint == kNoCodepoint ? "(no code point)"
+                                                    : codepoint_label(g.codepoint).c_str(),
+                        g.glyph_index, g.advance, g.bearing_x, g.bearing_y, g.width, g.height,
+                        g.fit_scale, g.fit_offset_x, g.fit_offset_y);
     return 0;
 }
 

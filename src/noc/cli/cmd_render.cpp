@@ -5,6 +5,7 @@
 #include "noc/cli/pack_files.hpp"
 #include "noc/cli/style_options.hpp"
 #include "noc/image/image_io.hpp"
+#include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/text_renderer.hpp"
 
 #include <cstdio>
@@ -30,17 +31,19 @@ int cmd_render(int argc, char** argv) {
     frame.padding = static_cast<float>(args.get_int("--padding", 16, 0, 4096));
     parse_effect_options(args, frame.effects);
     TextRendererOptions options;
-    options.face_index = static_cast<int>(args.get_int("--face", 0, 0, 65535));
+    const int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
 
     std::vector<NocPack> packs = read_packs(args.positional());
-    std::string font = args.has("--font") ? args.get("--font")
-                                          : find_font(args.positional()[0], packs[0].font_name);
+    const std::string& pack_path = args.positional()[0];
+    // The font: --font, else the one embedded in the pack, else one beside it; verified by hash.
+    const std::string font = find_pack_font(packs[0], pack_path, args.get("--font"));
     std::vector<std::string> inputs = args.positional();
-    inputs.push_back(font);
+    if (!font.empty()) inputs.push_back(font);
     PendingOutput image_file(out, inputs);
+    ShapingFont shaping = open_pack_font(packs[0], pack_path, font, face);
     Runtime rt(args.get("--device"));
     options.backend = parse_pool_backend(args.get("--backend"), rt.info());
-    TextRenderer renderer(rt, std::move(packs), font, options);
+    TextRenderer renderer(rt, std::move(packs), std::move(shaping), options);
     Rgba8Image image = renderer.render(args.get("--text"), style, frame);
     write_png(image_file, image);
     const TextRenderTimings& t = renderer.timings();

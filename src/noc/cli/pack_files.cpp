@@ -3,8 +3,6 @@
 #include "noc/inference/pack_textures.hpp"
 #include "noc/runtime/errors.hpp"
 
-#include <filesystem>
-
 namespace noc::cli {
 
 std::vector<NocPack> read_packs(const std::vector<std::string>& paths) {
@@ -16,18 +14,6 @@ std::vector<NocPack> read_packs(const std::vector<std::string>& paths) {
         ptrs.push_back(&p);
     check_packs_compatible(ptrs, paths);
     return packs;
-}
-
-std::string find_font(const std::string& pack_path, const std::string& name) {
-    namespace fs = std::filesystem;
-    for (const fs::path& dir : {fs::path(pack_path).parent_path(), fs::path(NOC_FONT_DIR)})
-        for (const char* ext : {".ttf", ".otf", ".ttc"}) {
-            fs::path p = dir / (name + ext);
-            std::error_code ec;
-            if (fs::exists(p, ec)) return p.string();
-        }
-    throw Error(ErrorKind::FileNotFound, "noc render: cannot find the font file of " + name +
-                                             " for shaping; pass --font FILE");
 }
 
 } // namespace noc::cli

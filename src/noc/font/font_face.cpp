@@ -1,5 +1,6 @@
 #include "noc/font/font_face.hpp"
 
+#include "noc/font/font_file.hpp"
 #include "noc/geometry/glyph_fit.hpp"
 #include "noc/runtime/errors.hpp"
 
@@ -13,13 +14,13 @@
 #include <hb-ot.h>
 #include <hb.h>
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace noc {
 
@@ -289,7 +290,7 @@ struct FontFace::Impl {
     FT_Face face = nullptr;
     std::string path;
     int index = 0;
-    std::vector<std::uint8_t> bytes; // the font's bytes when opened from memory (kept alive)
+    std::vector<std::uint8_t> bytes; // the font's bytes (FreeType reads them in place)
     // CFF and CFF2 faces only: HarfBuzz over FreeType's tables, drawing in font units.
     hb_face_t* hb_face = nullptr;
     hb_font_t* hb_font = nullptr;
@@ -363,20 +364,8 @@ struct FontFace::Impl {
     GlyphOutline outline(std::uint32_t gid, char32_t cp, bool exact_cff) const;
 };
 
-FontFace::FontFace(const std::string& path, int face_index) : impl_(std::make_unique<Impl>()) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        throw Error(ErrorKind::FileNotFound, path + ": font file not found");
-    if (std::filesystem::is_directory(path, ec))
-        throw Error(ErrorKind::NotAFont, path + ": is a directory, not a font file");
-    if (!std::filesystem::is_regular_file(path, ec)) // a FIFO or device would block or stream
-        throw Error(ErrorKind::NotAFont, path + ": is not a regular file");
-    {
-        std::ifstream probe(path, std::ios::binary);
-        if (!probe) throw Error(ErrorKind::FileNotFound, path + ": cannot open font file");
-    }
-    open(path, face_index);
-}
+FontFace::FontFace(const std::string& path, int face_index)
+    : FontFace(read_font_file(path), path, face_index) {}
 
 FontFace::FontFace(std::vector<std::uint8_t> bytes, const std::string& label, int face_index)
     : impl_(std::make_unique<Impl>()) {
@@ -395,10 +384,8 @@ void FontFace::open(const std::string& label, int face_index) {
         throw Error(ErrorKind::FaceIndex,
                     path + ": face index " + std::to_string(face_index) + " is negative");
     auto new_face = [&](FT_Long index, FT_Face* face) {
-        if (!impl_->bytes.empty())
-            return FT_New_Memory_Face(impl_->lib, impl_->bytes.data(),
-                                      static_cast<FT_Long>(impl_->bytes.size()), index, face);
-        return FT_New_Face(impl_->lib, path.c_str(), index, face);
+        return FT_New_Memory_Face(impl_->lib, impl_->bytes.data(),
+                                  static_cast<FT_Long>(impl_->bytes.size()), index, face);
     };
     // Index -1 only asks how many faces the file holds.
     FT_Face probe_face = nullptr;
@@ -407,7 +394,7 @@ void FontFace::open(const std::string& label, int face_index) {
         if (e == FT_Err_Unknown_File_Format || e == FT_Err_Invalid_File_Format)
             throw Error(ErrorKind::NotAFont,
                         path + ": not a font file FreeType can read (" + ft_error(e) + ")");
-        throw Error(ErrorKind::NotAFont, path + ": cannot open as a font: " + ft_error(e));
+        throw Error(ErrorKind::NotAFont, path + ": cannot open as a font (" + ft_error(e) + ")");
     }
     long faces = probe_face->num_faces;
     FT_Done_Face(probe_face);
@@ -446,8 +433,37 @@ int FontFace::face_index() const {
 int FontFace::face_count() const {
     return static_cast<int>(impl_->face->num_faces);
 }
+std::string FontFace::postscript_name() const {
+    const char* name = FT_Get_Postscript_Name(impl_->face);
+    return name ? name : "";
+}
 int FontFace::units_per_em() const {
     return impl_->face->units_per_EM;
+}
+FaceLineMetrics FontFace::line_metrics() const {
+    const FT_Face f = impl_->face;
+    FaceLineMetrics m;
+    m.ascender = f->ascender;
+    m.descender = f->descender;
+    m.line_height = f->height;
+    m.line_gap = m.line_height - (m.ascender - m.descender);
+    m.underline_position = f->underline_position;
+    m.underline_thickness = f->underline_thickness;
+    return m;
+}
+const std::vector<std::uint8_t>& FontFace::bytes() const {
+    return impl_->bytes;
+}
+std::vector<char32_t> FontFace::glyph_codepoints() const {
+    std::vector<char32_t> out(
+        static_cast<std::size_t>(std::max<FT_Long>(impl_->face->num_glyphs, 0)), 0);
+    if (!impl_->face->charmap || impl_->face->charmap->encoding != FT_ENCODING_UNICODE) return out;
+    FT_UInt gid = 0;
+    for (FT_ULong c = FT_Get_First_Char(impl_->face, &gid); gid != 0;
+         c = FT_Get_Next_Char(impl_->face, c, &gid))
+        if (gid < out.size() && (out[gid] == 0 || c < out[gid]))
+            out[gid] = static_cast<char32_t>(c);
+    return out;
 }
 long FontFace::glyph_count() const {
     return impl_->face->num_glyphs;

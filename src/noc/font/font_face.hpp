@@ -24,6 +24,14 @@ struct GlyphMetrics { // font units
     double height = 0;
 };
 
+// The face's line metrics in font units, as FreeType reports them (hhea, else OS/2; post for
+// the underline): descender negative below the baseline, line_height the baseline-to-baseline
+// distance, line_gap = line_height - (ascender - descender).
+struct FaceLineMetrics {
+    double ascender = 0, descender = 0, line_gap = 0, line_height = 0;
+    double underline_position = 0, underline_thickness = 0;
+};
+
 struct GlyphOutline {
     char32_t codepoint = 0;
     std::uint32_t glyph_index = 0;
@@ -34,7 +42,8 @@ struct GlyphOutline {
 
 class FontFace {
   public:
-    // Throws FileNotFound, NotAFont or FaceIndex.
+    // Reads the whole file (font_file.hpp), then opens it from memory. Throws FileNotFound,
+    // NotAFont or FaceIndex.
     explicit FontFace(const std::string& path, int face_index = 0);
     // A font held in memory (embedded, fuzzed); `label` names it in errors.
     FontFace(std::vector<std::uint8_t> bytes, const std::string& label, int face_index = 0);
@@ -50,8 +59,15 @@ class FontFace {
     std::string style() const;
     int face_index() const;
     int face_count() const;
+    std::string postscript_name() const; // empty when the font has none
     int units_per_em() const;
+    FaceLineMetrics line_metrics() const;
     long glyph_count() const;
+    // The font file's bytes, as FreeType reads them.
+    const std::vector<std::uint8_t>& bytes() const;
+    // For each glyph index (glyph_count() entries), the lowest code point the Unicode cmap maps
+    // to it; 0 for none.
+    std::vector<char32_t> glyph_codepoints() const;
     bool is_cff() const; // PostScript (cubic) outlines
 
     bool has_char(char32_t codepoint) const;

@@ -16,14 +16,19 @@ PreparedGlyph prepare_glyph(GlyphOutline outline, int size, double margin) {
 }
 
 PreparedGlyph prepare_glyph(const FontFace& font, char32_t codepoint, int size, double margin) {
-    GlyphOutline outline = font.load_char(codepoint);
-    std::uint32_t index = outline.glyph_index;
+    return prepare_glyph_index(font, font.glyph_index(codepoint), codepoint, size, margin);
+}
+
+PreparedGlyph prepare_glyph_index(const FontFace& font, std::uint32_t index, char32_t codepoint,
+                                  int size, double margin) {
+    GlyphOutline outline = font.load_glyph(index, codepoint);
     try {
         return prepare_glyph(std::move(outline), size, margin);
     } catch (const Error& e) {
         // Name the glyph: the geometry stage does not know where its shape came from.
-        throw Error(e.kind(), font.path() + ": glyph " + std::to_string(index) + " (" +
-                                  codepoint_label(codepoint) + "): " + e.what());
+        throw Error(e.kind(), font.path() + ": glyph " + std::to_string(index) +
+                                  (codepoint ? " (" + codepoint_label(codepoint) + ")" : "") +
+                                  ": " + e.what());
     }
 }
 

@@ -15,6 +15,10 @@ struct PreparedGlyph {
 
 PreparedGlyph prepare_glyph(const FontFace& font, char32_t codepoint,
                             int size = kDefaultTextureSize, double margin = kDefaultMargin);
+// A glyph by index; `codepoint` (0 for none) is recorded with it.
+PreparedGlyph prepare_glyph_index(const FontFace& font, std::uint32_t glyph_index,
+                                  char32_t codepoint = 0, int size = kDefaultTextureSize,
+                                  double margin = kDefaultMargin);
 PreparedGlyph prepare_glyph(GlyphOutline outline, int size = kDefaultTextureSize,
                             double margin = kDefaultMargin);
 

@@ -1,20 +1,20 @@
-// The .nocpack file, format version 2 (version 1 files still read). All integers and floats are
+// The .nocpack file, format version 3 (versions 1 and 2 still read). All integers and floats are
 // little-endian whatever the host; floats and doubles are stored as their IEEE-754 bit patterns
 // (u32 / u64).
 //
 //   Header, 64 bytes at offset 0:
 //     0  char[8] magic "NOCPACK\0"
-//     8  u32     format version (2; 1 is read too)
+//     8  u32     format version (3; 1 and 2 are read too)
 //    12  u32     header size (64)
 //    16  u64     total file size in bytes
-//    24  u32     section count (4)
+//    24  u32     section count (5; 4 in versions 1 and 2, which have no FONT)
 //    28  u32     CRC-32 of the 64 header bytes with this field zeroed
 //    32  u8[32]  reserved, zero
-//   Section table, 4 x 32 bytes at offset 64:
+//   Section table, 5 (or 4) x 32 bytes at offset 64:
 //     0  char[4] tag      8  u64 offset from the file start    24  u32 CRC-32 of the payload
 //     4  u32 flags (0)   16  u64 payload length in bytes       28  u32 reserved (0)
 //   Payloads, in table order, each at the next 256-byte boundary after the previous one (the
-//   first at 256), zero padding between them; the file ends where PARM ends:
+//   first at 256), zero padding between them; the file ends where the last one ends:
 //     CONF  i32 levels, features, base_resolution; f64 per_level_scale; i32 log2_table_size,
 //           hidden, hidden_layers; u32 texture_size S; f64 margin, spread, units_per_em;
 //           u32 glyph count N; string font_name, font_family; u32 notes count (<= 256) and
@@ -24,16 +24,24 @@
 //           smooth_l1_beta; u64 seed; f64 frac_centres, frac_near; i32 near samples, band
 //           samples; f64 near_offset.
 //     GLYP  N x 72 bytes: u32 codepoint, glyph_index; f64 fit_scale, fit_offset_x,
-//           fit_offset_y, advance, bearing_x, bearing_y, width, height.
+//           fit_offset_y, advance, bearing_x, bearing_y, width, height. The codepoint is
+//           0xFFFFFFFF (kNoCodepoint) for a glyph baked by index alone (version 3 on).
 //     MASK  N x S x S bytes, one MaskState (0, 1, 2) per texel, top row first.
 //     PARM  f32 x CacheBufferLayout(config, N).total_floats(): all models' parameters in the
 //           cache buffer layout. The 256-byte alignment lets a loader read the payload straight
 //           into a device-upload buffer.
+//     FONT  (version 3 on) the font's identity and, optionally, the font file: u32 identity
+//           present (0 or 1); when 1: string style, postscript_name; u32 face_index (<= 65535);
+//           f64 ascender, descender, line_gap, line_height, underline_position,
+//           underline_thickness (font units); u64 font file size (1..256 MiB); u8[32] SHA-256 of
+//           the font file; u32 embedded (0 or 1), and when 1 the font file's bytes (the size
+//           above). Family and units per em stay in CONF.
 //
 // A reader validates every field before it trusts it: sizes are bounded before anything sized
 // by the file is allocated, and every payload byte is covered by its section's CRC.
 #include "noc/pack/nocpack.hpp"
 
+#include "noc/font/font_file.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
@@ -56,10 +64,10 @@ namespace noc {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'O', 'C', 'P', 'A', 'C', 'K', '\0'};
-constexpr std::uint32_t kVersion = 2;       // written
+constexpr std::uint32_t kVersion = 3;       // written
 constexpr std::uint32_t kOldestVersion = 1; // still read
 constexpr std::uint32_t kHeaderSize = 64;
-constexpr std::uint32_t kSectionCount = 4;
+constexpr std::uint32_t kSectionCount = 5; // written; versions 1 and 2 have the first 4
 constexpr std::uint32_t kEntrySize = 32;
 constexpr std::uint64_t kAlign = 256;
 constexpr std::uint64_t kGlyphRecord = 72;
@@ -67,8 +75,13 @@ constexpr std::uint32_t kMaxGlyphs = 1000000;
 constexpr std::uint32_t kMaxTexture = 4096;
 constexpr std::uint32_t kMaxString = 4096;
 constexpr std::uint32_t kMaxSettings = 256;
-const char* const kTags[kSectionCount] = {"CONF", "GLYP", "MASK", "PARM"};
-enum Section { kConf, kGlyp, kMask, kParm };
+constexpr std::uint32_t kMaxFaceIndex = 65535;
+const char* const kTags[kSectionCount] = {"CONF", "GLYP", "MASK", "PARM", "FONT"};
+enum Section { kConf, kGlyp, kMask, kParm, kFont };
+
+std::uint32_t section_count(std::uint32_t version) {
+    return version >= 3 ? 5 : 4;
+}
 
 std::uint64_t align_up(std::uint64_t n) {
     return (n + kAlign - 1) / kAlign * kAlign;
@@ -145,9 +158,9 @@ void check_font_name(const Fail& fail, const std::string& v) {
         fail("font name '" + printable(v) + "' is not a plain file name");
 }
 
-void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g) {
+void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g, std::uint32_t version) {
     std::string where = "glyph " + std::to_string(i) + ": ";
-    if (g.codepoint > 0x10FFFF)
+    if (g.codepoint > 0x10FFFF && !(g.codepoint == kNoCodepoint && version >= 3))
         fail(where + "codepoint " + std::to_string(g.codepoint) + " is past U+10FFFF");
     const double values[] = {g.fit_scale, g.fit_offset_x, g.fit_offset_y, g.advance,
                              g.bearing_x, g.bearing_y,    g.width,        g.height};
@@ -158,6 +171,29 @@ void check_glyph(const Fail& fail, std::size_t i, const PackGlyph& g) {
     if (!(g.fit_scale >= 1e-9 && g.fit_scale <= 1e9)) fail(where + "fit scale out of range");
     for (double v : values)
         if (std::fabs(v) > 1e9) fail(where + "fit or metric beyond 1e9");
+}
+
+void check_font_identity(const Fail& fail, const NocPack& p) {
+    if (!p.has_font_identity) {
+        if (!p.font_file.empty()) fail("font file embedded without the font's identity");
+        return;
+    }
+    const PackFontIdentity& f = p.font;
+    check_text(fail, "font style", f.style);
+    check_text(fail, "PostScript name", f.postscript_name);
+    if (f.face_index > kMaxFaceIndex)
+        fail("face index " + std::to_string(f.face_index) + " exceeds " +
+             std::to_string(kMaxFaceIndex));
+    for (double v : {f.ascender, f.descender, f.line_gap, f.line_height, f.underline_position,
+                     f.underline_thickness})
+        if (!(std::isfinite(v) && std::fabs(v) <= 1e9))
+            fail("font line metric not finite or beyond 1e9");
+    if (f.file_size < 1 || f.file_size > kMaxFontFileBytes)
+        fail("font file size " + std::to_string(f.file_size) + " is not in 1.." +
+             std::to_string(kMaxFontFileBytes));
+    if (!p.font_file.empty() && p.font_file.size() != f.file_size)
+        fail("embedded font file of " + std::to_string(p.font_file.size()) +
+             " bytes, the identity says " + std::to_string(f.file_size));
 }
 
 void check_training(const Fail& fail, const TrainSettings& t) {
@@ -268,6 +304,7 @@ std::string hex(std::uint64_t v) {
 // The 64-byte header of a file of `size` bytes: magic, version, sizes and checksum. Checked
 // before anything else, so a file that is no pack is refused after reading 64 bytes.
 void check_header(const Fail& fail, const std::uint8_t* h, std::uint64_t size) {
+    // (The section count a version has is checked last, after the file size.)
     if (std::memcmp(h, kMagic, 8) != 0) fail("not a .nocpack file (bad magic)");
     std::uint32_t version = load_u32(h + 8);
     if (version < kOldestVersion || version > kVersion)
@@ -289,8 +326,9 @@ void check_header(const Fail& fail, const std::uint8_t* h, std::uint64_t size) {
         fail((total > size ? "truncated: header says " : "trailing bytes: header says ") +
              std::to_string(total) + " bytes, file has " + std::to_string(size));
     std::uint32_t sections = load_u32(h + 24);
-    if (sections != kSectionCount)
-        fail(std::to_string(sections) + " sections, expected " + std::to_string(kSectionCount));
+    if (sections != section_count(version))
+        fail(std::to_string(sections) + " sections, version " + std::to_string(version) + " has " +
+             std::to_string(section_count(version)));
 }
 
 } // namespace
@@ -317,8 +355,9 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
         check_text(fail, "note value", kv.second);
     }
     if (pack.has_training) check_training(fail, pack.training);
+    check_font_identity(fail, pack);
     for (std::size_t i = 0; i < pack.glyphs.size(); ++i)
-        check_glyph(fail, i, pack.glyphs[i]);
+        check_glyph(fail, i, pack.glyphs[i], kVersion);
     const std::uint64_t count = pack.glyphs.size();
     const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
     if (pack.masks.size() != count * texels)
@@ -391,6 +430,24 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
     }
     payload[kMask] = pack.masks;
     {
+        Writer w{payload[kFont]};
+        w.u32(pack.has_font_identity ? 1 : 0);
+        if (pack.has_font_identity) {
+            const PackFontIdentity& f = pack.font;
+            w.str(f.style);
+            w.str(f.postscript_name);
+            w.u32(f.face_index);
+            for (double v : {f.ascender, f.descender, f.line_gap, f.line_height,
+                             f.underline_position, f.underline_thickness})
+                w.f64(v);
+            w.u64(f.file_size);
+            payload[kFont].insert(payload[kFont].end(), f.sha256.begin(), f.sha256.end());
+            w.u32(pack.font_file.empty() ? 0 : 1);
+            payload[kFont].insert(payload[kFont].end(), pack.font_file.begin(),
+                                  pack.font_file.end());
+        }
+    }
+    {
         payload[kParm].resize(pack.params.size() * 4);
         for (std::size_t i = 0; i < pack.params.size(); ++i)
             store_u32(payload[kParm].data() + 4 * i, f32_bits(pack.params[i]));
@@ -439,15 +496,16 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
     const std::uint8_t* h = file.data();
     check_header(fail, h, size);
     const std::uint32_t version = load_u32(h + 8);
-    const std::uint64_t table_end = kHeaderSize + kSectionCount * kEntrySize;
+    const std::uint32_t sections = section_count(version);
+    const std::uint64_t table_end = kHeaderSize + sections * kEntrySize;
     if (size < table_end) fail("truncated: file ends inside the section table");
 
     // Section table: tags in order, each payload in bounds, at its aligned place after the
     // previous one, zero padding between them, and the file ending where the last one ends.
-    const std::uint8_t* data[kSectionCount];
-    std::uint64_t length[kSectionCount];
+    const std::uint8_t* data[kSectionCount] = {};
+    std::uint64_t length[kSectionCount] = {};
     std::uint64_t end = table_end;
-    for (std::uint32_t s = 0; s < kSectionCount; ++s) {
+    for (std::uint32_t s = 0; s < sections; ++s) {
         const std::uint8_t* e = h + kHeaderSize + s * kEntrySize;
         std::string name = std::string("section ") + kTags[s];
         if (std::memcmp(e, kTags[s], 4) != 0)
@@ -554,7 +612,7 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
             for (double* v : {&g.fit_scale, &g.fit_offset_x, &g.fit_offset_y, &g.advance,
                               &g.bearing_x, &g.bearing_y, &g.width, &g.height})
                 *v = r.f64();
-            check_glyph(gf, i, g);
+            check_glyph(gf, i, g, version);
         }
     }
 
@@ -588,6 +646,34 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
             if (!std::isfinite(v)) pf("param " + std::to_string(i) + " is not finite");
             pack.params[i] = v;
         }
+    }
+    // FONT.
+    if (version >= 3) {
+        Fail ff{ErrorKind::PackFormat, path + ": section FONT"};
+        Reader r{ff, data[kFont], static_cast<std::size_t>(length[kFont])};
+        std::uint32_t present = r.u32();
+        if (present > 1) ff("identity flag " + std::to_string(present) + " is not 0 or 1");
+        pack.has_font_identity = present == 1;
+        if (pack.has_font_identity) {
+            PackFontIdentity& f = pack.font;
+            f.style = r.str("font style");
+            f.postscript_name = r.str("PostScript name");
+            f.face_index = r.u32();
+            for (double* v : {&f.ascender, &f.descender, &f.line_gap, &f.line_height,
+                              &f.underline_position, &f.underline_thickness})
+                *v = r.f64();
+            f.file_size = r.u64();
+            const std::uint8_t* digest = r.take(f.sha256.size());
+            std::copy(digest, digest + f.sha256.size(), f.sha256.begin());
+            check_font_identity(ff, pack); // bounds file_size before it sizes anything
+            std::uint32_t embedded = r.u32();
+            if (embedded > 1) ff("embedded flag " + std::to_string(embedded) + " is not 0 or 1");
+            if (embedded == 1) {
+                const std::uint8_t* font_bytes = r.take(static_cast<std::size_t>(f.file_size));
+                pack.font_file.assign(font_bytes, font_bytes + f.file_size);
+            }
+        }
+        if (r.at != r.size) ff(std::to_string(r.size - r.at) + " unexpected bytes after the font");
     }
     return pack;
 }

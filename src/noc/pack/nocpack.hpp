@@ -4,19 +4,35 @@
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace noc {
 
+// A pack glyph baked by glyph index alone (a ligature, a contextual form) has no code point.
+constexpr std::uint32_t kNoCodepoint = 0xFFFFFFFF;
+
 struct PackGlyph {
-    std::uint32_t codepoint = 0;
+    std::uint32_t codepoint = 0; // kNoCodepoint for none
     std::uint32_t glyph_index = 0;
     // Glyph fit: texel = scale * font_units + offset (texel units of the S×S grid, y up).
     double fit_scale = 1, fit_offset_x = 0, fit_offset_y = 0;
     // Metrics in font units.
     double advance = 0, bearing_x = 0, bearing_y = 0, width = 0, height = 0;
+};
+
+// Which font the pack was baked from (format version 3 on): enough to find and verify it, and
+// its line metrics for layout. Font units throughout.
+struct PackFontIdentity {
+    std::string style;           // FreeType style name, e.g. "Regular"
+    std::string postscript_name; // empty when the font has none
+    std::uint32_t face_index = 0;
+    double ascender = 0, descender = 0, line_gap = 0, line_height = 0;
+    double underline_position = 0, underline_thickness = 0;
+    std::uint64_t file_size = 0;              // bytes of the whole font file
+    std::array<std::uint8_t, 32> sha256 = {}; // SHA-256 of the whole font file
 };
 
 struct NocPack {
@@ -32,6 +48,12 @@ struct NocPack {
     TrainSettings training;
     // Free-form notes (device, training time, ...), kept for `noc info`.
     std::vector<std::pair<std::string, std::string>> notes;
+    // The font's identity (format version 3 on; false for older files and packs made without
+    // a font file), and the font file itself when embedded (empty otherwise): exactly
+    // font.file_size bytes whose SHA-256 is font.sha256.
+    bool has_font_identity = false;
+    PackFontIdentity font;
+    std::vector<std::uint8_t> font_file;
     std::vector<PackGlyph> glyphs;
     // glyphs.size() masks of S*S bytes (MaskState: 0 exterior, 1 band, 2 interior), top row first.
     std::vector<std::uint8_t> masks;

@@ -1,7 +1,9 @@
 #include "noc/pipeline/bake.hpp"
 
+#include "noc/font/sha256.hpp"
 #include "noc/runtime/errors.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace noc {
@@ -23,7 +25,7 @@ std::string number(double v) {
 
 PackGlyph pack_glyph(const PreparedGlyph& g) {
     PackGlyph pg;
-    pg.codepoint = g.outline.codepoint;
+    pg.codepoint = g.outline.codepoint != 0 ? g.outline.codepoint : kNoCodepoint;
     pg.glyph_index = g.outline.glyph_index;
     pg.fit_scale = g.fit.scale;
     pg.fit_offset_x = g.fit.offset.x;
@@ -43,6 +45,33 @@ std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vecto
     for (char32_t c : chars)
         glyphs.push_back(prepare_glyph(font, c, size, margin));
     return glyphs;
+}
+
+std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<GlyphRef>& refs,
+                                          int size, double margin) {
+    std::vector<PreparedGlyph> glyphs;
+    glyphs.reserve(refs.size());
+    for (const GlyphRef& r : refs)
+        glyphs.push_back(prepare_glyph_index(font, r.glyph_index, r.codepoint, size, margin));
+    return glyphs;
+}
+
+PackFontIdentity pack_font_identity(const FontFace& font) {
+    PackFontIdentity id;
+    id.style = font.style();
+    id.postscript_name = font.postscript_name();
+    id.face_index = static_cast<std::uint32_t>(font.face_index());
+    const FaceLineMetrics m = font.line_metrics();
+    id.ascender = m.ascender;
+    id.descender = m.descender;
+    id.line_gap = m.line_gap;
+    id.line_height = m.line_height;
+    id.underline_position = m.underline_position;
+    id.underline_thickness = m.underline_thickness;
+    id.file_size = font.bytes().size();
+    const Sha256 digest = sha256(font.bytes().data(), font.bytes().size());
+    std::copy(digest.begin(), digest.end(), id.sha256.begin());
+    return id;
 }
 
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<char32_t>& chars,
@@ -82,6 +111,9 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
     pack.font_name = font.stem();
     pack.font_family = font.family();
     pack.units_per_em = font.units_per_em();
+    pack.has_font_identity = true;
+    pack.font = pack_font_identity(font);
+    if (options.embed_font) pack.font_file = font.bytes();
     pack.texture_size = kDefaultTextureSize;
     pack.margin = kDefaultMargin;
     pack.spread = kDefaultSpread;
@@ -98,7 +130,9 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
         std::vector<std::uint32_t> keys;
         for (std::uint32_t g = first; g < last; ++g) {
             shapes.push_back(&glyphs[g].shape);
-            keys.push_back(glyphs[g].outline.codepoint);
+            // A glyph without a code point is keyed past U+10FFFF by its glyph index.
+            const GlyphOutline& o = glyphs[g].outline;
+            keys.push_back(o.codepoint != 0 ? o.codepoint : 0x110000u + o.glyph_index);
         }
         auto report = [&](const TrainProgress& p) {
             if (progress) progress({first, last, N, p});

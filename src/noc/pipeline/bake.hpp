@@ -4,6 +4,7 @@
 // NocPack with the font's metrics and the training settings, and optionally each model's
 // measured accuracy. What `noc bake` runs; a consumer calls it the same way.
 #include "noc/eval/model_accuracy.hpp"
+#include "noc/font/glyph_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/model/trainer.hpp"
 #include "noc/pack/nocpack.hpp"
@@ -19,6 +20,7 @@ struct BakeOptions {
     TrainSettings training;
     int group = 0;                // glyphs trained per launch set; 0 = all at once
     bool measure_accuracy = true; // fill BakeResult::accuracy
+    bool embed_font = true;       // the font file's bytes go into the pack (its identity always)
 };
 
 // Where a bake is: the group of glyphs [first, last) of `glyphs`, and its training progress.
@@ -34,12 +36,19 @@ struct BakeResult {
     double train_seconds = 0;
 };
 
-// A prepared glyph's entry in a pack: codepoint, glyph index, fit and metrics.
+// A prepared glyph's entry in a pack: codepoint (kNoCodepoint for none), glyph index, fit and
+// metrics.
 PackGlyph pack_glyph(const PreparedGlyph& glyph);
+// The font's identity as a pack records it: style, names, face, line metrics, size, SHA-256.
+PackFontIdentity pack_font_identity(const FontFace& font);
 
 // The glyphs of `chars` prepared for training; throws MissingGlyph (naming the character)
 // before any work when the font lacks one.
 std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,
+                                          int size = kDefaultTextureSize,
+                                          double margin = kDefaultMargin);
+// The glyphs of a glyph set (font/glyph_set.hpp), by glyph index.
+std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs,
                                           int size = kDefaultTextureSize,
                                           double margin = kDefaultMargin);
 

@@ -7,10 +7,14 @@
 
 namespace noc {
 
-TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string font_path,
+TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, const std::string& font_path,
                            const TextRendererOptions& options)
-    : runtime_(&rt), packs_(std::move(packs)), font_path_(std::move(font_path)),
-      face_index_(options.face_index) {
+    : TextRenderer(rt, std::move(packs), ShapingFont::from_file(font_path, options.face_index),
+                   options) {}
+
+TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, ShapingFont font,
+                           const TextRendererOptions& options)
+    : runtime_(&rt), packs_(std::move(packs)), font_(std::move(font)) {
     const PoolBackend backend = options.backend.value_or(default_pool_backend(rt.info()));
     if (packs_.empty()) throw Error(ErrorKind::InvalidArgument, "text renderer: no packs");
     std::vector<const NocPack*> ptrs;
@@ -19,6 +23,11 @@ TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, std::string 
             throw Error(ErrorKind::InvalidArgument,
                         "text renderer: the packs hold different fonts (" + packs_[0].font_name +
                             ", " + p.font_name + "); text is shaped with one font");
+        if (p.has_font_identity && packs_[0].has_font_identity &&
+            p.font.sha256 != packs_[0].font.sha256)
+            throw Error(ErrorKind::InvalidArgument,
+                        "text renderer: the packs of " + p.font_name +
+                            " were baked from different font files (their SHA-256 differ)");
         ptrs.push_back(&p);
     }
     check_packs_compatible(ptrs);
@@ -40,7 +49,7 @@ Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
                                 const FrameStyle& frame) {
     if (!(frame.padding >= 0 && frame.padding <= 4096))
         throw Error(ErrorKind::InvalidArgument, "text renderer: padding out of range");
-    TextLayout lay = layout_text(font_path_, face_index_, all_, text, style);
+    TextLayout lay = layout_text(font_, all_, text, style);
     if (lay.instances.empty())
         throw Error(ErrorKind::InvalidArgument, "text renderer: the text has no visible glyph");
     double w = std::ceil(lay.x1 - lay.x0) + 2 * frame.padding,

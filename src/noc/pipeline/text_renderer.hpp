@@ -21,7 +21,7 @@ struct FrameStyle {
 };
 
 struct TextRendererOptions {
-    int face_index = 0;                 // of the font file
+    int face_index = 0;                 // of the font file (the constructor taking a path)
     std::optional<PoolBackend> backend; // default: the device's
     std::uint32_t slots_per_page = 0;   // texture pool page size; 0: the pool's default
 };
@@ -33,9 +33,13 @@ struct TextRenderTimings {
 
 class TextRenderer {
   public:
-    // `packs`: glyphs of one font (any number of packs); `font_path`: that font's file, for
-    // shaping. Throws before any device work when the packs disagree.
-    TextRenderer(Runtime& runtime, std::vector<NocPack> packs, std::string font_path,
+    // `packs`: glyphs of one font (any number of packs); `font`: that font, for shaping
+    // (pipeline/pack_font.hpp finds and verifies it). Throws before any device work when the
+    // packs disagree.
+    TextRenderer(Runtime& runtime, std::vector<NocPack> packs, ShapingFont font,
+                 const TextRendererOptions& options = {});
+    // The same with the font read from a file.
+    TextRenderer(Runtime& runtime, std::vector<NocPack> packs, const std::string& font_path,
                  const TextRendererOptions& options = {});
 
     // Lays out `text` (UTF-8) and renders it; throws InvalidArgument for a text with no
@@ -49,8 +53,7 @@ class TextRenderer {
   private:
     Runtime* runtime_;
     std::vector<NocPack> packs_;
-    std::string font_path_;
-    int face_index_;
+    ShapingFont font_;
     NocPack all_;
     std::unique_ptr<PackTextures> textures_;
     std::unique_ptr<Rasterizer> rasterizer_;

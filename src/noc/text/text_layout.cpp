@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -20,9 +19,6 @@ namespace {
 template <typename T, void (*F)(T*)> struct Deleter {
     void operator()(T* p) const { F(p); }
 };
-using Blob = std::unique_ptr<hb_blob_t, Deleter<hb_blob_t, hb_blob_destroy>>;
-using Face = std::unique_ptr<hb_face_t, Deleter<hb_face_t, hb_face_destroy>>;
-using Font = std::unique_ptr<hb_font_t, Deleter<hb_font_t, hb_font_destroy>>;
 using Buffer = std::unique_ptr<hb_buffer_t, Deleter<hb_buffer_t, hb_buffer_destroy>>;
 
 std::vector<hb_feature_t> parse_features(const std::string& list) {
@@ -47,12 +43,12 @@ std::vector<hb_feature_t> parse_features(const std::string& list) {
 
 TextLayout layout_text(const std::string& font_path, int face_index, const NocPack& pack,
                        const std::string& utf8, const TextStyle& style, float x, float y) {
-    std::error_code ec;
-    if (!std::filesystem::exists(font_path, ec))
-        throw Error(ErrorKind::FileNotFound,
-                    font_path + ": font file not found (needed for shaping)");
-    if (!std::filesystem::is_regular_file(font_path, ec))
-        throw Error(ErrorKind::NotAFont, font_path + ": is not a regular file");
+    return layout_text(ShapingFont::from_file(font_path, face_index), pack, utf8, style, x, y);
+}
+
+TextLayout layout_text(const ShapingFont& shaping, const NocPack& pack, const std::string& utf8,
+                       const TextStyle& style, float x, float y) {
+    const std::string& font_path = shaping.label();
     if (!(style.size_px > 0) || style.size_px > 100000)
         throw Error(ErrorKind::InvalidArgument, "text: size out of range");
     if (utf8.size() > (1u << 20)) throw Error(ErrorKind::InvalidArgument, "text: more than 1 MiB");
@@ -61,29 +57,19 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
     } catch (const Error& e) {
         throw Error(ErrorKind::InvalidArgument, std::string("text: ") + e.what());
     }
-    Blob blob(hb_blob_create_from_file_or_fail(font_path.c_str()));
-    if (!blob) throw Error(ErrorKind::FileNotFound, font_path + ": cannot read the font file");
-    unsigned faces = hb_face_count(blob.get());
-    if (faces == 0) throw Error(ErrorKind::NotAFont, font_path + ": not a font HarfBuzz can read");
-    if (face_index < 0 || static_cast<unsigned>(face_index) >= faces)
-        throw Error(ErrorKind::FaceIndex, font_path + ": face index " + std::to_string(face_index) +
-                                              " is out of range (the file has " +
-                                              std::to_string(faces) + ")");
-    Face face(hb_face_create(blob.get(), static_cast<unsigned>(face_index)));
-    unsigned upem = hb_face_get_upem(face.get());
-    if (upem == 0 || std::abs(double(upem) - pack.units_per_em) > 1e-6)
+    const unsigned upem = shaping.units_per_em();
+    if (std::abs(double(upem) - pack.units_per_em) > 1e-6)
         throw Error(ErrorKind::InvalidArgument,
                     font_path + ": its units per em (" + std::to_string(upem) +
                         ") differ from the pack's: not the font the pack was baked from");
-    Font font(hb_font_create(face.get()));
-    hb_font_set_scale(font.get(), static_cast<int>(upem), static_cast<int>(upem));
+    hb_font_t* font = shaping.hb();
     // The same units per em is not the same font: every glyph of the pack must have the same
     // glyph index and advance in this font as in the one the pack was baked from.
     for (const PackGlyph& pg : pack.glyphs) {
-        if (pg.codepoint == 0) continue;
+        if (pg.codepoint == 0 || pg.codepoint == kNoCodepoint) continue;
         hb_codepoint_t gid = 0;
-        bool has = hb_font_get_nominal_glyph(font.get(), pg.codepoint, &gid);
-        double advance = has ? hb_font_get_glyph_h_advance(font.get(), gid) : 0;
+        bool has = hb_font_get_nominal_glyph(font, pg.codepoint, &gid);
+        double advance = has ? hb_font_get_glyph_h_advance(font, gid) : 0;
         if (!has || gid != pg.glyph_index || std::fabs(advance - pg.advance) > 0.5) {
             char buf[160];
             std::snprintf(buf, sizeof buf,
@@ -99,7 +85,7 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
     hb_buffer_add_utf8(buf.get(), utf8.data(), static_cast<int>(utf8.size()), 0, -1);
     hb_buffer_guess_segment_properties(buf.get());
     std::vector<hb_feature_t> feats = parse_features(style.features);
-    hb_shape(font.get(), buf.get(), feats.data(), static_cast<unsigned>(feats.size()));
+    hb_shape(font, buf.get(), feats.data(), static_cast<unsigned>(feats.size()));
     unsigned n = 0;
     hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf.get(), &n);
     hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf.get(), &n);
@@ -119,7 +105,7 @@ TextLayout layout_text(const std::string& font_path, int face_index, const NocPa
         auto it = by_gid.find(info[g].codepoint); // after shaping: the glyph index
         if (it == by_gid.end()) {
             hb_glyph_extents_t ext;
-            bool has_ink = hb_font_get_glyph_extents(font.get(), info[g].codepoint, &ext) &&
+            bool has_ink = hb_font_get_glyph_extents(font, info[g].codepoint, &ext) &&
                            (ext.width != 0 || ext.height != 0);
             if (!has_ink) continue; // a space or another blank glyph
             char buf8[64];

@@ -4,6 +4,7 @@
 // glyph instances with the pack's glyph fits.
 #include "noc/pack/nocpack.hpp"
 #include "noc/render/scene.hpp"
+#include "noc/text/shaping_font.hpp"
 
 #include <string>
 #include <vector>
@@ -24,9 +25,16 @@ struct TextLayout {
     float advance = 0;
 };
 
-// Shapes `utf8` with the font file the pack was baked from and places it with its baseline
-// starting at (x, y) in pixels (y down). Glyphs without an outline (spaces) take their advance
-// only; a shaped glyph the pack lacks is an error naming it and its character.
+// Shapes `utf8` with the font the pack was baked from and places it with its baseline starting
+// at (x, y) in pixels (y down). Shaped glyphs are found in the pack by glyph index, so
+// ligatures and other glyphs without a code point render when baked. Glyphs without an outline
+// (spaces) take their advance only; a shaped glyph the pack lacks is an error naming it and its
+// character. The font must agree with the pack on units per em and on every baked character's
+// glyph index and advance (the content hash is checked where the font is chosen:
+// pipeline/pack_font.hpp).
+TextLayout layout_text(const ShapingFont& font, const NocPack& pack, const std::string& utf8,
+                       const TextStyle& style, float x = 0, float y = 0);
+// The same with the font read from a file.
 TextLayout layout_text(const std::string& font_path, int face_index, const NocPack& pack,
                        const std::string& utf8, const TextStyle& style, float x = 0, float y = 0);
 

@@ -1,0 +1,23 @@
+#pragma once
+// Character sets in msdf-atlas-gen's charset syntax (`noc bake --charset FILE`), so a charset
+// written for it works here: items separated by commas, semicolons or white space, each one of
+//   'A'        one character (UTF-8; escapes \0 \n \r \s (space) \t, any other \c is c)
+//   "text"     every character of the string (same escapes)
+//   65  0x41   a code point, decimal or hexadecimal
+//   [a, b]     the inclusive range between two of the above single forms
+// msdf-atlas-gen's @include "file" is not supported (refused with a clear error). Duplicates
+// are dropped, first occurrence kept; surrogates and code points past U+10FFFF are refused.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace noc {
+
+constexpr std::size_t kMaxCharsetFileBytes = std::size_t{1} << 20; // 1 MiB
+
+// `label` names the text in errors (the file), which also give line and column.
+std::vector<char32_t> parse_charset(const std::string& text, const std::string& label);
+// Reads and parses a file of at most kMaxCharsetFileBytes.
+std::vector<char32_t> read_charset_file(const std::string& path);
+
+} // namespace noc

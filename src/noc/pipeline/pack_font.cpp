@@ -1,0 +1,70 @@
+#include "noc/pipeline/pack_font.hpp"
+
+#include "noc/font/font_file.hpp"
+#include "noc/font/sha256.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/runtime/text_checks.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace noc {
+
+std::string find_pack_font(const NocPack& pack, const std::string& pack_path,
+                           const std::string& font_option) {
+    if (!font_option.empty()) return font_option;
+    if (!pack.font_file.empty()) return {};
+    namespace fs = std::filesystem;
+    // font_name is one plain path component (checked when the pack is read).
+    const fs::path dir = fs::path(pack_path).parent_path();
+    for (const char* ext : {".ttf", ".otf", ".ttc"}) {
+        fs::path p = dir / (pack.font_name + ext);
+        std::error_code ec;
+        if (fs::exists(p, ec)) return p.string();
+    }
+    throw Error(ErrorKind::FileNotFound, pack_path + ": the pack embeds no font and there is no " +
+                                             printable(pack.font_name) +
+                                             ".ttf/.otf/.ttc beside it for shaping; pass "
+                                             "--font FILE");
+}
+
+namespace {
+
+// Why `bytes` are not the pack's font ("" when they are, or the pack records no hash).
+std::string hash_mismatch(const NocPack& pack, const std::string& pack_label,
+                          const std::vector<std::uint8_t>& bytes, const std::string& font_label) {
+    if (!pack.has_font_identity) return {};
+    const Sha256 have = sha256(bytes.data(), bytes.size());
+    if (std::equal(have.begin(), have.end(), pack.font.sha256.begin())) return {};
+    Sha256 want;
+    std::copy(pack.font.sha256.begin(), pack.font.sha256.end(), want.begin());
+    return font_label + ": not the font the pack was baked from (" + pack_label + "; SHA-256 " +
+           sha256_hex(have) + ", " + std::to_string(bytes.size()) + " bytes; the pack's font " +
+           printable(pack.font_name) + " has " + sha256_hex(want) + ", " +
+           std::to_string(pack.font.file_size) + " bytes)";
+}
+
+} // namespace
+
+void check_pack_font(const NocPack& pack, const std::string& pack_label,
+                     const std::vector<std::uint8_t>& bytes, const std::string& font_label) {
+    std::string why = hash_mismatch(pack, pack_label, bytes, font_label);
+    if (!why.empty()) throw Error(ErrorKind::InvalidArgument, why);
+}
+
+ShapingFont open_pack_font(const NocPack& pack, const std::string& pack_path,
+                           const std::string& font_path, int face_index) {
+    const int face = pack.has_font_identity ? static_cast<int>(pack.font.face_index) : face_index;
+    if (font_path.empty() && pack.font_file.empty())
+        throw Error(ErrorKind::FileNotFound, pack_path + ": the pack embeds no font");
+    const std::string label = font_path.empty() ? pack_path + " (embedded font)" : font_path;
+    std::vector<std::uint8_t> bytes =
+        font_path.empty() ? pack.font_file : read_font_file(font_path);
+    // A file that is no font is reported as such, before the hash says it is another one.
+    std::string why = hash_mismatch(pack, pack_path, bytes, label);
+    ShapingFont font(std::move(bytes), label, face);
+    if (!why.empty()) throw Error(ErrorKind::InvalidArgument, why);
+    return font;
+}
+
+} // namespace noc
