@@ -82,3 +82,15 @@ add_test(NAME cli.hardening COMMAND ${CMAKE_COMMAND}
   -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-hardening
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_hardening.cmake)
 set_tests_properties(cli.hardening PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 900)
+
+# Self-contained packs (the embedded font, the font's hash) and glyph sets (by index, every
+# glyph, msdf-atlas-gen charsets, shaping closures with ligatures, skipped characters).
+add_test(NAME cli.pack_font COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOTHER=${NOC_FONT_DIR}/CarterOne-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-pack-font
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_pack_font.cmake)
+add_test(NAME cli.glyph_sets COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON} -DFONT_DIR=${NOC_FONT_DIR}
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-glyph-sets
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_glyph_sets.cmake)
+set_tests_properties(cli.pack_font cli.glyph_sets PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
