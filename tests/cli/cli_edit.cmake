@@ -75,7 +75,24 @@ if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/texture.png")
   message(FATAL_ERROR "noc edit --mode texture failed\n${log}")
 endif()
 
+# The same glyph chosen by its glyph index (how a ligature without a character is edited)
+# gives the same render.
+run_noc(info "${pack}" --glyphs)
+string(REGEX MATCH "U\\+006F glyph ([0-9]+):" _ "${out}")
+set(o_index "${CMAKE_MATCH_1}")
+run_noc(edit "${pack}" --glyph "${o_index}" --target "${OUT}/bold.png" -o "${OUT}/texture-gid.png"
+        --mode texture --iterations 40)
+file(SHA256 "${OUT}/texture.png" by_char)
+file(SHA256 "${OUT}/texture-gid.png" by_index)
+if(NOT rc EQUAL 0 OR "${o_index}" STREQUAL "" OR NOT by_char STREQUAL by_index)
+  message(FATAL_ERROR "noc edit --glyph ${o_index} is not noc edit --char o\n${log}")
+endif()
+
 # Bad input: one line, the right kind, nothing written.
+expect_one_line_error(1 "missing glyph" "the pack has no glyph 65000"
+  edit "${pack}" --glyph 65000 --target "${OUT}/bold.png" -o "${OUT}/g.nocpack")
+expect_one_line_error(2 "invalid argument" "--char C or --glyph INDEX"
+  edit "${pack}" --char o --glyph 3 --target "${OUT}/bold.png" -o "${OUT}/g.nocpack")
 expect_one_line_error(1 "missing glyph" "U+005A"
   edit "${pack}" --char Z --target "${OUT}/bold.png" -o "${OUT}/z.nocpack")
 expect_one_line_error(2 "invalid argument" "--mode"

@@ -107,6 +107,17 @@ TEST_CASE("glyph sets: the closure of a text holds its ligatures", "[font][glyph
                                                                      font.glyph_index(U' '),
                                                                      font.glyph_index(U'i')});
     CHECK_THROWS_WITH(shaped_glyphs(font, "a\xC3"), Catch::Contains("malformed UTF-8"));
+    // A character the font lacks shapes to .notdef: an error naming it, or skipped.
+    spec = {};
+    spec.closure = "f\xE3\x81\x81"
+                   "f"; // fぁf
+    CHECK_THROWS_WITH(select_glyphs(font, spec),
+                      Catch::Contains("no glyph for U+3041") && Catch::Contains("--closure"));
+    spec.skip_missing = true;
+    set = select_glyphs(font, spec);
+    REQUIRE(set.glyphs.size() == 1);
+    CHECK(set.glyphs[0].codepoint == U'f');
+    CHECK(set.skipped == std::vector<char32_t>{0x3041});
 }
 
 TEST_CASE("a font's identity: bytes, SHA-256, names and line metrics", "[font][identity]") {

@@ -6,6 +6,7 @@
 #include "noc/font/sha256.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/pipeline/pack_font.hpp"
+#include "noc/pipeline/text_renderer.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/text/text_layout.hpp"
 
@@ -109,6 +110,18 @@ TEST_CASE("a font with another hash is refused, naming both files", "[pipeline][
     bytes[bytes.size() / 2] ^= 1;
     CHECK_THROWS_WITH(check_pack_font(p, pack_path, bytes, "changed.ttf"),
                       Catch::StartsWith("changed.ttf: not the font the pack was baked from"));
+    // An embedded font that is not the one the identity names: the pack is corrupt, and its
+    // bytes are never parsed.
+    NocPack tampered = font_pack("Arimo-Regular.ttf", {U'A'}, true);
+    tampered.font_file[100] ^= 1;
+    try {
+        open_pack_font(tampered, pack_path, "");
+        FAIL_CHECK("no error");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::PackFormat);
+        CHECK_THAT(std::string(e.what()),
+                   Catch::StartsWith(pack_path + " (embedded font): not the font the pack"));
+    }
     // A file that is no font is reported as such first.
     CHECK(test::error_kind_of([&] {
               open_pack_font(p, pack_path, test::font_path("Arimo-OFL.txt"));
@@ -161,4 +174,13 @@ TEST_CASE("a ligature without a code point is laid out by its glyph index",
     REQUIRE(apart.instances.size() == 3);
     CHECK(apart.instances[0].texture == 0);
     CHECK(apart.instances[2].texture == 1);
+}
+
+TEST_CASE("packs of one font name but different font files do not render together",
+          "[pipeline][pack_font]") {
+    NocPack a = font_pack("Arimo-Regular.ttf", {U'A'}, false);
+    NocPack b = a;
+    b.font.sha256[0] ^= 1;
+    CHECK_THROWS_WITH(TextRenderer(test::runtime(), {a, b}, test::font_path("Arimo-Regular.ttf")),
+                      Catch::Contains("different font files"));
 }

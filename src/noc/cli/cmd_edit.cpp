@@ -35,7 +35,7 @@ std::vector<float> read_target(const std::string& path, int size) {
 
 int cmd_edit(int argc, char** argv) {
     Args args(argc, argv, 2,
-              {"--char", "--target", "-o", "--out", "--mode", "--device", "--iterations",
+              {"--char", "--glyph", "--target", "-o", "--out", "--mode", "--device", "--iterations",
                "--image-weight", "--rec-weight", "--anchor-weight", "--lr", "--grid"},
               {});
     if (args.positional().size() != 1) Args::fail("noc edit: give exactly one PACK file");
@@ -43,8 +43,18 @@ int cmd_edit(int argc, char** argv) {
     const std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
     if (out.empty()) Args::fail("noc edit: -o OUT is required");
     if (!args.has("--target")) Args::fail("noc edit: --target TARGET.png is required");
-    std::vector<char32_t> chars = parse_char_set(args.get("--char"));
-    if (chars.size() != 1) Args::fail("noc edit: --char takes exactly one character");
+    // The glyph: by character, or by glyph index (a ligature baked with --closure has no
+    // character).
+    if (args.has("--char") == args.has("--glyph"))
+        Args::fail("noc edit: give --char C or --glyph INDEX (one of them)");
+    std::vector<char32_t> chars;
+    long glyph_index = -1;
+    if (args.has("--char")) {
+        chars = parse_char_set(args.get("--char"));
+        if (chars.size() != 1) Args::fail("noc edit: --char takes exactly one character");
+    } else {
+        glyph_index = args.get_int("--glyph", 0, 0, 0xFFFFFFFFL);
+    }
     EditSettings s;
     s.iterations = static_cast<int>(args.get_int("--iterations", s.iterations, 1, 1000000));
     s.image_weight = args.get_double("--image-weight", s.image_weight, 0, 1e6);
@@ -73,18 +83,22 @@ int cmd_edit(int argc, char** argv) {
 
     NocPack pack = read_nocpack(pack_path);
     std::uint32_t glyph = 0;
-    while (glyph < pack.glyphs.size() && pack.glyphs[glyph].codepoint != chars[0])
+    auto wanted = [&](const PackGlyph& g) {
+        return chars.empty() ? g.glyph_index == glyph_index : g.codepoint == chars[0];
+    };
+    while (glyph < pack.glyphs.size() && !wanted(pack.glyphs[glyph]))
         ++glyph;
+    const std::string what =
+        chars.empty() ? "glyph " + std::to_string(glyph_index) : codepoint_label(chars[0]);
     if (glyph == pack.glyphs.size())
-        throw Error(ErrorKind::MissingGlyph,
-                    pack_path + ": the pack has no " + codepoint_label(chars[0]));
+        throw Error(ErrorKind::MissingGlyph, pack_path + ": the pack has no " + what);
     std::vector<float> target = read_target(target_path, s.render_size);
 
     Runtime rt(args.get("--device"));
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
-    std::printf("editing %s of %s (%s mode): %d iterations at %dx%d\n",
-                codepoint_label(chars[0]).c_str(), pack_path.c_str(),
-                s.mode == EditMode::Cache ? "cache" : "texture", s.iterations, s.grid, s.grid);
+    std::printf("editing %s of %s (%s mode): %d iterations at %dx%d\n", what.c_str(),
+                pack_path.c_str(), s.mode == EditMode::Cache ? "cache" : "texture", s.iterations,
+                s.grid, s.grid);
     std::fflush(stdout);
     EditResult r = edit_glyph(rt, pack, glyph, target, s, [](const EditProgress& p) {
         std::printf("  iteration %d/%d: loss %.4g (image %.4g, rec %.4g), %.1f s\n", p.iteration,

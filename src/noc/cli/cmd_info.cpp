@@ -36,7 +36,7 @@ int cmd_info(int argc, char** argv) {
                     static_cast<unsigned long long>(f.file_size), sha256_hex(digest).c_str(),
                     p.font_file.empty() ? "not embedded" : "embedded");
     } else {
-        std::printf("  font file: not recorded (a pack of format version 1 or 2)\n");
+        std::printf("  font file: not recorded (format version 1 or 2, or made without a font)\n");
     }
     std::printf("  glyphs: %zu, textures %ux%u, margin %g, spread %g texels\n", p.glyphs.size(),
                 p.texture_size, p.texture_size, p.margin, p.spread);

@@ -5,6 +5,7 @@
 
 #include <hb.h>
 
+#include <algorithm>
 #include <memory>
 #include <set>
 
@@ -18,7 +19,14 @@ template <typename T, void (*F)(T*)> struct Deleter {
 
 } // namespace
 
-std::vector<std::uint32_t> shaped_glyphs(const FontFace& font, const std::string& utf8) {
+namespace {
+
+struct Shaped {
+    std::uint32_t glyph;
+    std::uint32_t cluster; // byte offset of the glyph's first character in the text
+};
+
+std::vector<Shaped> shape(const FontFace& font, const std::string& utf8) {
     if (utf8.size() > (1u << 20))
         throw Error(ErrorKind::InvalidArgument, "--closure: text of more than 1 MiB");
     try {
@@ -39,10 +47,19 @@ std::vector<std::uint32_t> shaped_glyphs(const FontFace& font, const std::string
     hb_shape(hb.get(), buf.get(), nullptr, 0);
     unsigned n = 0;
     const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf.get(), &n);
+    std::vector<Shaped> out;
+    for (unsigned i = 0; i < n; ++i)
+        out.push_back({info[i].codepoint, info[i].cluster});
+    return out;
+}
+
+} // namespace
+
+std::vector<std::uint32_t> shaped_glyphs(const FontFace& font, const std::string& utf8) {
     std::vector<std::uint32_t> out;
     std::set<std::uint32_t> seen;
-    for (unsigned i = 0; i < n; ++i)
-        if (seen.insert(info[i].codepoint).second) out.push_back(info[i].codepoint);
+    for (const Shaped& g : shape(font, utf8))
+        if (seen.insert(g.glyph).second) out.push_back(g.glyph);
     return out;
 }
 
@@ -74,8 +91,20 @@ GlyphSet select_glyphs(const FontFace& font, const GlyphSetSpec& spec) {
         return gid < codepoints.size() ? codepoints[gid] : char32_t{0};
     };
     if (!spec.closure.empty())
-        for (std::uint32_t gid : shaped_glyphs(font, spec.closure))
-            add(gid, codepoint_of(gid));
+        for (const Shaped& g : shape(font, spec.closure)) {
+            if (g.glyph == 0) { // .notdef: the font lacks the character
+                const char32_t c = decode_utf8(spec.closure.substr(g.cluster)).at(0);
+                if (!spec.skip_missing)
+                    throw Error(ErrorKind::MissingGlyph,
+                                font.path() + ": the font has no glyph for " + codepoint_label(c) +
+                                    " (in --closure; --skip-missing leaves out the characters "
+                                    "a font lacks)");
+                if (std::find(set.skipped.begin(), set.skipped.end(), c) == set.skipped.end())
+                    set.skipped.push_back(c);
+                continue;
+            }
+            add(g.glyph, codepoint_of(g.glyph));
+        }
     for (std::uint32_t gid : spec.glyph_indices) {
         if (gid >= static_cast<std::uint64_t>(count))
             throw Error(ErrorKind::InvalidArgument,

@@ -31,9 +31,10 @@ struct GlyphSet {
 };
 
 // Glyphs chosen by index or by shaping take the lowest code point the cmap maps to them, if
-// any. Throws before any work: MissingGlyph naming the first character the font lacks (unless
-// skip_missing), InvalidArgument for a glyph index past the font's glyphs, an empty set or one
-// of more than kMaxBakeGlyphs glyphs.
+// any. Throws before any work: MissingGlyph naming the first character the font lacks, in
+// `chars` or in the closure's text (unless skip_missing: then it is listed in `skipped`),
+// InvalidArgument for a glyph index past the font's glyphs, an empty set or one of more than
+// kMaxBakeGlyphs glyphs.
 GlyphSet select_glyphs(const FontFace& font, const GlyphSetSpec& spec);
 
 // The glyphs, in order of first appearance, that HarfBuzz's shaping of `utf8` with the font's

@@ -60,8 +60,10 @@ ShapingFont open_pack_font(const NocPack& pack, const std::string& pack_path,
     const std::string label = font_path.empty() ? pack_path + " (embedded font)" : font_path;
     std::vector<std::uint8_t> bytes =
         font_path.empty() ? pack.font_file : read_font_file(font_path);
-    // A file that is no font is reported as such, before the hash says it is another one.
+    // A file that is no font is reported as such, before the hash says it is another one;
+    // embedded bytes are parsed only once their hash matched.
     std::string why = hash_mismatch(pack, pack_path, bytes, label);
+    if (font_path.empty() && !why.empty()) throw Error(ErrorKind::PackFormat, why);
     ShapingFont font(std::move(bytes), label, face);
     if (!why.empty()) throw Error(ErrorKind::InvalidArgument, why);
     return font;

@@ -111,9 +111,10 @@ TextLayout layout_text(const ShapingFont& shaping, const NocPack& pack, const st
             char buf8[64];
             std::snprintf(buf8, sizeof buf8, "glyph %u (from byte %u of the text)",
                           info[g].codepoint, info[g].cluster);
-            throw Error(ErrorKind::MissingGlyph,
-                        "text: the pack of " + printable(pack.font_name) + " has no " + buf8 +
-                            "; bake that character (or, for a ligature, shape with -liga)");
+            throw Error(ErrorKind::MissingGlyph, "text: the pack of " + printable(pack.font_name) +
+                                                     " has no " + buf8 +
+                                                     "; bake that character (a ligature with noc "
+                                                     "bake --closure, or shape with -liga)");
         }
         const PackGlyph& pg = pack.glyphs[it->second];
         // The texture square [0, S]^2 in texels is, in font units about the glyph origin,
