@@ -7,7 +7,7 @@ file(RELATIVE_PATH pc_to_prefix ${CMAKE_INSTALL_PREFIX}/${NOC_PC_DIR} ${CMAKE_IN
 set(pc_requires_base "")
 set(pc_requires_pack noc-base zlib)
 set(pc_requires_core noc-base noc-pack OpenCL)
-set(pc_requires_font noc-base freetype2 harfbuzz)
+set(pc_requires_font noc-base freetype2 harfbuzz libcrypto)
 set(pc_requires_text noc-base noc-pack harfbuzz)
 set(pc_requires_image noc-base libpng OpenEXR)
 set(pc_requires_noc noc-core noc-font noc-pack noc-text noc-image)
