@@ -171,7 +171,6 @@ noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
   ${NOC_SRC}/atlas/atlas_layout.cpp
   ${NOC_SRC}/atlas/rect_packing.cpp
   ${NOC_SRC}/atlas/atlas_fields.cpp
-  ${NOC_SRC}/atlas/harfbuzz_font.cpp
   ${NOC_SRC}/atlas/line_metrics.cpp
   ${NOC_SRC}/atlas/kerning_pairs.cpp
   ${NOC_SRC}/atlas/atlas_builder.cpp

@@ -5,6 +5,7 @@
 #include "noc/atlas/kerning_pairs.hpp"
 #include "noc/atlas/line_metrics.hpp"
 #include "noc/font/font_face.hpp"
+#include "noc/text/shaping_font.hpp"
 
 #include <catch2/catch.hpp>
 #include <hb.h>
@@ -49,7 +50,8 @@ TEST_CASE("kerning pairs are HarfBuzz's GPOS adjustments", "[atlas][kerning]") {
     for (const char* file : {"Arimo-Regular.ttf", "EBGaramond-Regular.ttf"}) {
         const std::string path = test::font_path(file);
         FontFace font(path);
-        std::vector<KerningPair> pairs = kerning_pairs(path, 0, glyphs_of(font, U"AVToa"));
+        std::vector<KerningPair> pairs =
+            kerning_pairs(ShapingFont::from_file(path), glyphs_of(font, U"AVToa"));
         auto find = [&](char32_t a, char32_t b) -> const KerningPair* {
             for (const KerningPair& k : pairs)
                 if (k.first == a && k.second == b) return &k;
@@ -85,22 +87,22 @@ TEST_CASE("kerning takes at most kMaxKerningGlyphs glyphs", "[atlas][kerning]") 
     FontFace font(path);
     std::vector<KerningGlyph> g = glyphs_of(font, U"AV");
     bool truncated = true;
-    kerning_pairs(path, 0, g, &truncated);
+    kerning_pairs(ShapingFont::from_file(path), g, &truncated);
     CHECK_FALSE(truncated);
     // Glyphs without a code point take no part and do not count.
     g.push_back({0, 5});
-    kerning_pairs(path, 0, g, &truncated);
+    kerning_pairs(ShapingFont::from_file(path), g, &truncated);
     CHECK_FALSE(truncated);
     std::vector<KerningGlyph> many(kMaxKerningGlyphs + 1,
                                    KerningGlyph{U'A', font.glyph_index(U'A')});
     many[0] = {U'V', font.glyph_index(U'V')};
-    std::vector<KerningPair> pairs = kerning_pairs(path, 0, many, &truncated);
+    std::vector<KerningPair> pairs = kerning_pairs(ShapingFont::from_file(path), many, &truncated);
     CHECK(truncated);
     CHECK(pairs.size() <= kMaxKerningGlyphs * kMaxKerningGlyphs);
 }
 
 TEST_CASE("line metrics are the font's, in font units", "[atlas][kerning]") {
-    LineMetrics m = line_metrics(test::font_path("Arimo-Regular.ttf"), 0);
+    LineMetrics m = line_metrics(ShapingFont::from_file(test::font_path("Arimo-Regular.ttf")));
     CHECK(m.units_per_em == 2048);
     CHECK(m.ascender > 1000);
     CHECK(m.descender < 0);

@@ -1,5 +1,7 @@
 #include "noc/atlas/atlas_builder.hpp"
 
+#include "noc/text/shaping_font.hpp"
+
 #include "noc/runtime/errors.hpp"
 
 #include <cmath>
@@ -31,12 +33,13 @@ AtlasGlyph glyph_of(const GlyphOutline& o) {
 
 void add_metrics_and_kerning(Atlas& a, const FontFace& font, const AtlasOptions& options) {
     a.font_family = font.family();
-    a.metrics = line_metrics(font.path(), font.face_index());
+    const ShapingFont shaping(font.bytes(), font.path(), font.face_index());
+    a.metrics = line_metrics(shaping);
     if (!options.kerning) return;
     std::vector<KerningGlyph> kg;
     for (const AtlasGlyph& g : a.layout.glyphs)
         kg.push_back({g.codepoint, g.glyph_index});
-    a.kerning = kerning_pairs(font.path(), font.face_index(), kg, &a.kerning_truncated);
+    a.kerning = kerning_pairs(shaping, kg, &a.kerning_truncated);
 }
 
 std::vector<char32_t> unique_chars(const std::vector<char32_t>& chars) {
@@ -85,7 +88,8 @@ Atlas atlas_from_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
     std::vector<char32_t> blanks;
     std::map<std::uint32_t, std::uint32_t> by_cp;
     for (std::uint32_t i = 0; i < pack.glyphs.size(); ++i)
-        if (pack.glyphs[i].codepoint) by_cp.emplace(pack.glyphs[i].codepoint, i);
+        if (pack.glyphs[i].codepoint && pack.glyphs[i].codepoint != kNoCodepoint)
+            by_cp.emplace(pack.glyphs[i].codepoint, i);
     auto is_blank = [&](char32_t c) {
         return font.has_char(c) && font.load_char(c).shape.contours.empty();
     };
@@ -120,14 +124,15 @@ Atlas atlas_from_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
             continue;
         }
         const PackGlyph& pg = pack.glyphs[i];
-        GlyphOutline o = font.load_glyph(pg.glyph_index, pg.codepoint);
+        // The atlas's glyphs without a code point (ligatures, glyphs baked by index) hold 0.
+        const char32_t cp = pg.codepoint == kNoCodepoint ? 0 : pg.codepoint;
+        GlyphOutline o = font.load_glyph(pg.glyph_index, cp);
         bool same = std::fabs(o.metrics.advance - pg.advance) <= 0.5 &&
-                    (pg.codepoint == 0 || (font.has_char(pg.codepoint) &&
-                                           font.glyph_index(pg.codepoint) == pg.glyph_index));
+                    (cp == 0 || (font.has_char(cp) && font.glyph_index(cp) == pg.glyph_index));
         if (!same) {
             char buf[96];
             std::snprintf(buf, sizeof buf, "glyph %u (%s) differs", pg.glyph_index,
-                          codepoint_label(pg.codepoint).c_str());
+                          cp ? codepoint_label(cp).c_str() : "no code point");
             throw Error(ErrorKind::InvalidArgument,
                         font.path() + ": not the font the pack was baked from (" + buf + ")");
         }

@@ -1,14 +1,16 @@
 #include "noc/atlas/kerning_pairs.hpp"
 
-#include "noc/atlas/harfbuzz_font.hpp"
+#include "noc/text/shaping_font.hpp"
+
+#include <hb.h>
 
 #include <array>
 
 namespace noc {
 
-std::vector<KerningPair> kerning_pairs(const std::string& font_path, int face_index,
+std::vector<KerningPair> kerning_pairs(const ShapingFont& shaping,
                                        const std::vector<KerningGlyph>& glyphs, bool* truncated) {
-    HbFont font = open_hb_font(font_path, face_index);
+    hb_font_t* font = shaping.hb();
     std::vector<KerningGlyph> set;
     for (const KerningGlyph& g : glyphs)
         if (g.codepoint != 0 && set.size() < kMaxKerningGlyphs) set.push_back(g);
@@ -23,14 +25,14 @@ std::vector<KerningPair> kerning_pairs(const std::string& font_path, int face_in
     hb_buffer_t* buf = hb_buffer_create();
     std::vector<KerningPair> out;
     for (const KerningGlyph& a : set) {
-        const double nominal = hb_font_get_glyph_h_advance(font.get(), a.glyph_index);
+        const double nominal = hb_font_get_glyph_h_advance(font, a.glyph_index);
         for (const KerningGlyph& b : set) {
             hb_buffer_clear_contents(buf);
             const std::uint32_t text[2] = {a.codepoint, b.codepoint};
             hb_buffer_add_utf32(buf, text, 2, 0, 2);
             hb_buffer_set_direction(buf, HB_DIRECTION_LTR);
             hb_buffer_guess_segment_properties(buf);
-            hb_shape(font.get(), buf, features.data(), static_cast<unsigned>(features.size()));
+            hb_shape(font, buf, features.data(), static_cast<unsigned>(features.size()));
             unsigned n = 0;
             const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
             const hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);

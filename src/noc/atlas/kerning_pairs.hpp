@@ -11,6 +11,8 @@
 
 namespace noc {
 
+class ShapingFont;
+
 struct KerningGlyph {
     std::uint32_t codepoint = 0;
     std::uint32_t glyph_index = 0;
@@ -24,7 +26,7 @@ struct KerningPair {
 // n glyphs make n² shapings: only the first kMaxKerningGlyphs glyphs with code points take
 // part (262,144 shapings, about a second); `truncated` tells whether any were left out.
 constexpr std::size_t kMaxKerningGlyphs = 512;
-std::vector<KerningPair> kerning_pairs(const std::string& font_path, int face_index,
+std::vector<KerningPair> kerning_pairs(const ShapingFont& font,
                                        const std::vector<KerningGlyph>& glyphs,
                                        bool* truncated = nullptr);
 

@@ -1,20 +1,20 @@
 #include "noc/atlas/line_metrics.hpp"
 
-#include "noc/atlas/harfbuzz_font.hpp"
+#include "noc/text/shaping_font.hpp"
 
 #include <hb-ot.h>
 
 namespace noc {
 
-LineMetrics line_metrics(const std::string& font_path, int face_index) {
-    HbFont font = open_hb_font(font_path, face_index);
+LineMetrics line_metrics(const ShapingFont& shaping) {
+    hb_font_t* font = shaping.hb();
     auto get = [&](hb_ot_metrics_tag_t tag) {
         hb_position_t v = 0;
-        hb_ot_metrics_get_position_with_fallback(font.get(), tag, &v);
+        hb_ot_metrics_get_position_with_fallback(font, tag, &v);
         return double(v);
     };
     LineMetrics m;
-    m.units_per_em = hb_face_get_upem(hb_font_get_face(font.get()));
+    m.units_per_em = hb_face_get_upem(hb_font_get_face(font));
     m.ascender = get(HB_OT_METRICS_TAG_HORIZONTAL_ASCENDER);
     m.descender = get(HB_OT_METRICS_TAG_HORIZONTAL_DESCENDER);
     m.line_height = m.ascender - m.descender + get(HB_OT_METRICS_TAG_HORIZONTAL_LINE_GAP);

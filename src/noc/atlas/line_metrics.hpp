@@ -12,6 +12,7 @@ struct LineMetrics {
     double underline_y = 0, underline_thickness = 0;
 };
 
-LineMetrics line_metrics(const std::string& font_path, int face_index);
+class ShapingFont;
+LineMetrics line_metrics(const ShapingFont& font);
 
 } // namespace noc

@@ -7,6 +7,8 @@
 #include "noc/cli/pack_files.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/image/image_io.hpp"
+#include "noc/pipeline/pack_font.hpp"
+#include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
 #include <cstdio>
@@ -112,17 +114,26 @@ int cmd_atlas(int argc, char** argv) {
     std::string font_path = input;
     if (from_pack) {
         pack = read_nocpack(input);
-        font_path = args.has("--font") ? args.get("--font") : find_font(input, pack->font_name);
+        // --font, else the pack's embedded font (""), else a file beside the pack.
+        font_path = find_pack_font(*pack, input, args.get("--font"));
     } else if (chars.empty()) {
         chars = parse_char_set(" -~"); // printable ASCII
     }
-    FontFace font(font_path, face);
+    const FontFace font =
+        from_pack && font_path.empty()
+            ? FontFace(pack->font_file, input + " (embedded font)",
+                       pack->has_font_identity ? static_cast<int>(pack->font.face_index) : face)
+            : FontFace(font_path, pack && pack->has_font_identity
+                                      ? static_cast<int>(pack->font.face_index)
+                                      : face);
+    if (from_pack) check_pack_font(*pack, input, font.bytes(), font.path());
     if (!from_pack)
         for (char32_t c : chars)
             if (!font.has_char(c))
                 throw Error(ErrorKind::MissingGlyph,
                             font_path + ": no glyph for " + codepoint_label(c));
-    std::vector<std::string> inputs{input, font_path};
+    std::vector<std::string> inputs{input};
+    if (!font_path.empty() && font_path != input) inputs.push_back(font_path);
     std::vector<std::unique_ptr<PendingOutput>> meta;
     std::vector<std::string> meta_kinds;
     for (const char* flag : {"--json", "--fnt", "--bmfont-json"})
