@@ -54,6 +54,13 @@ file(SHA256 "${OUT}/no-liga.png" b)
 if(a STREQUAL b OR liga_size LESS 200)
   message(FATAL_ERROR "the ligature render is empty or the same as the one without ligatures")
 endif()
+# noc infer names the glyphs without a code point by their index: one file each.
+run_noc(infer "${lig}" --out "${OUT}/inferred")
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/inferred/ligatures/glyph-${ffi}.png"
+   OR NOT EXISTS "${OUT}/inferred/ligatures/glyph-${fl}.png"
+   OR NOT EXISTS "${OUT}/inferred/ligatures/U+0066.png")
+  message(FATAL_ERROR "noc infer did not write the ligatures by glyph index:\n${log}")
+endif()
 # The ligatures alone: "ffi fl" renders; without ligatures f, i and l are missing.
 run_noc(bake "${garamond}" --closure "ffi fl" -o "${OUT}/only.nocpack" ${quick})
 run_noc(render "${OUT}/only.nocpack" --text "ffi fl" -o "${OUT}/only.png")

@@ -27,7 +27,12 @@ int cmd_infer(int argc, char** argv) {
     InferredTextures tex = infer(rt, p, size);
     const int S = tex.size;
     for (std::size_t g = 0; g < p.glyphs.size(); ++g) {
-        std::string base = (dir / codepoint_label(p.glyphs[g].codepoint)).string();
+        // By character; a glyph without one (a ligature, a glyph baked by index) by its index.
+        const PackGlyph& pg = p.glyphs[g];
+        const std::string name = pg.codepoint == kNoCodepoint
+                                     ? "glyph-" + std::to_string(pg.glyph_index)
+                                     : codepoint_label(pg.codepoint);
+        std::string base = (dir / name).string();
         write_png(base + ".png", tex.texture(g), S, S, 1, PngDepth::Bits16);
         write_exr(base + ".exr", tex.texture(g), S, S, 1);
     }
