@@ -49,6 +49,10 @@ add_test(NAME cli.edit COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DMAKE_TARGET=$<TARGET_FILE:make_edit_target>
   -DPSNR=$<TARGET_FILE:image_psnr> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-edit -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_edit.cmake)
+add_test(NAME cli.pages COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-pages -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_pages.cmake)
+set_tests_properties(cli.pages PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 900)
 add_test(NAME cli.edit_scene COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-edit-scene -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_edit_scene.cmake)

@@ -43,6 +43,17 @@ TrainSettings training_options(const Args& args) {
         ts.frac_near = n / 100;
     }
     ts.samples.near_offset = args.get_double("--near-offset", ts.samples.near_offset, 1e-6, 64);
+    if (args.has("--samples")) {
+        // NEAR,BAND: the points drawn once per glyph near the outline and in the band (most of a
+        // bake's set-up time and memory for thousands of glyphs; fewer for quick bakes).
+        long near = -1, band = -1;
+        char tail = 0;
+        if (std::sscanf(args.get("--samples").c_str(), "%ld,%ld%c", &near, &band, &tail) != 2 ||
+            near < 1 || band < 1 || near > (1L << 22) || band > (1L << 22))
+            Args::fail("noc bake: --samples wants NEAR,BAND point counts, each 1..4194304");
+        ts.samples.near = static_cast<int>(near);
+        ts.samples.band = static_cast<int>(band);
+    }
     ts.validate();
     return ts;
 }
@@ -141,6 +152,7 @@ int cmd_bake(int argc, char** argv) {
                "--lr",
                "--mix",
                "--near-offset",
+               "--samples",
                "--levels",
                "--features",
                "--base-resolution",

@@ -25,7 +25,7 @@ const char* kUsage =
     "  bake FONT -o FILE.nocpack [--chars CHARS] [--charset FILE] [--closure TEXT]\n"
     "       [--glyphs 3-120] [--all-glyphs] [--skip-missing] [--no-embed-font]\n"
     "       [--iterations 3000] [--batch 16384] [--seed N]\n"
-    "       [--group N] [--face N] [--lr X] [--mix C,N,B] [--device D]\n"
+    "       [--group N] [--face N] [--lr X] [--mix C,N,B] [--samples 32768,16384] [--device D]\n"
     "       [--levels 4] [--features 2] [--base-resolution 16] [--level-scale 1.5]\n"
     "       [--log2-table-size 14] [--hidden 64] [--hidden-layers 2] [--model auto|large]\n"
     "                                train one neural outline cache per glyph into a pack\n"
