@@ -49,27 +49,6 @@ Fixture fixture(const std::u32string& chars, double size, double pxrange = 4) {
     return f;
 }
 
-NocPack random_pack(const std::vector<PreparedGlyph>& glyphs) {
-    std::vector<SdfGrid> grids = test::exact_grids(test::runtime(), glyphs, 64);
-    NocPack p;
-    p.units_per_em = 2048;
-    CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(glyphs.size()));
-    p.params.assign(layout.total_floats(), 0.0f);
-    for (std::uint32_t g = 0; g < glyphs.size(); ++g) {
-        PackGlyph pg;
-        pg.codepoint = glyphs[g].outline.codepoint;
-        pg.glyph_index = glyphs[g].outline.glyph_index;
-        pg.fit_scale = glyphs[g].fit.scale;
-        pg.fit_offset_x = glyphs[g].fit.offset.x;
-        pg.fit_offset_y = glyphs[g].fit.offset.y;
-        pg.advance = glyphs[g].outline.metrics.advance;
-        p.glyphs.push_back(pg);
-        p.masks.insert(p.masks.end(), grids[g].mask.begin(), grids[g].mask.end());
-        layout.scatter_model(g, test::random_model(p.config, 70 + g, 0.2), p.params);
-    }
-    return p;
-}
-
 std::vector<std::uint32_t> identity(std::size_t n) {
     std::vector<std::uint32_t> out(n);
     for (std::uint32_t i = 0; i < n; ++i)
@@ -113,7 +92,7 @@ TEST_CASE("the exact atlas field agrees with its C++ twin", "[atlas][fields]") {
 TEST_CASE("a pack's atlas field is its inference resampled into the boxes", "[atlas][fields]") {
     for (double size : {20.0, 96.0}) {
         Fixture f = fixture(U"aW", size);
-        NocPack p = random_pack(f.glyphs);
+        NocPack p = test::random_glyph_pack(kFont, f.glyphs, 70);
         const int N = atlas_infer_size(f.layout, p, identity(2));
         INFO("size " << size << ", inferred at " << N);
         if (size < 30)
@@ -154,7 +133,7 @@ TEST_CASE("atlas pixels map into the model's fit domain", "[atlas][fields]") {
     // the exact atlas field up to bilinear error, within the model's range.
     Fixture f = fixture(U"Rg", 48);
     AtlasImages exact = exact_atlas_fields_reference(f.layout, f.shapes);
-    NocPack p = random_pack(f.glyphs); // only its glyph table is used
+    NocPack p = test::random_glyph_pack(kFont, f.glyphs, 70); // only its glyph table is used
     for (int N : {96, 384}) {
         std::vector<PreparedGlyph> atN;
         for (const PreparedGlyph& g : f.glyphs)

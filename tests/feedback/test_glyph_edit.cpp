@@ -23,15 +23,7 @@ namespace {
 constexpr int kFrame = 128; // pixels: k = 2 for the pack's 64 texels (fast on 2 cores)
 
 const NocPack& pack() {
-    static const NocPack p = [] {
-        BakeOptions o;
-        o.training.iterations = 400;
-        o.training.batch = 4096;
-        o.training.seed = 3;
-        o.measure_accuracy = false;
-        FontFace font(test::font_path("Arimo-Regular.ttf"));
-        return bake(test::runtime(), font, std::vector<char32_t>{U'o', U'l'}, o).pack;
-    }();
+    static const NocPack p = test::quick_bake("Arimo-Regular.ttf", {U'o', U'l'}, 3);
     return p;
 }
 

@@ -20,15 +20,7 @@ using namespace noc;
 namespace {
 
 const NocPack& pack() {
-    static const NocPack p = [] {
-        BakeOptions o;
-        o.training.iterations = 400;
-        o.training.batch = 4096;
-        o.training.seed = 5;
-        o.measure_accuracy = false;
-        FontFace font(test::font_path("Arimo-Regular.ttf"));
-        return bake(test::runtime(), font, std::vector<char32_t>{U'o', U'l', U'e', U'x'}, o).pack;
-    }();
+    static const NocPack p = test::quick_bake("Arimo-Regular.ttf", {U'o', U'l', U'e', U'x'}, 5);
     return p;
 }
 

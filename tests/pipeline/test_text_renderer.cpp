@@ -22,27 +22,8 @@ const std::string kFont = "Arimo-Regular.ttf";
 
 // A pack of `chars` with the font's glyph table and masks and random models.
 NocPack glyph_pack(const std::u32string& chars) {
-    FontFace font(test::font_path(kFont));
-    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs(kFont, {chars.begin(), chars.end()});
-    std::vector<SdfGrid> grids = test::exact_grids(test::runtime(), glyphs, 64);
-    NocPack p;
-    p.font_name = font.stem();
-    p.units_per_em = font.units_per_em();
-    CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(glyphs.size()));
-    p.params.assign(layout.total_floats(), 0.0f);
-    for (std::uint32_t g = 0; g < glyphs.size(); ++g) {
-        PackGlyph pg;
-        pg.codepoint = glyphs[g].outline.codepoint;
-        pg.glyph_index = glyphs[g].outline.glyph_index;
-        pg.fit_scale = glyphs[g].fit.scale;
-        pg.fit_offset_x = glyphs[g].fit.offset.x;
-        pg.fit_offset_y = glyphs[g].fit.offset.y;
-        pg.advance = glyphs[g].outline.metrics.advance;
-        p.glyphs.push_back(pg);
-        p.masks.insert(p.masks.end(), grids[g].mask.begin(), grids[g].mask.end());
-        layout.scatter_model(g, test::random_model(p.config, 40 + g, 0.2), p.params);
-    }
-    return p;
+    return test::random_glyph_pack(kFont,
+                                   test::prepared_glyphs(kFont, {chars.begin(), chars.end()}), 40);
 }
 
 } // namespace

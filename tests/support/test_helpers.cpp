@@ -1,5 +1,9 @@
 #include "support/test_helpers.hpp"
 
+#include "support/random_model.hpp"
+
+#include "noc/model/cache_buffer_layout.hpp"
+#include "noc/pipeline/bake.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
 
 #include <filesystem>
@@ -69,6 +73,41 @@ cl::Program test_program(const std::vector<std::string>& library_sources,
     for (const std::string& s : test_sources)
         extra.push_back({s.c_str(), set.find(s)});
     return runtime().program(library_sources, options, extra);
+}
+
+NocPack random_glyph_pack(const std::string& font_file, const std::vector<PreparedGlyph>& glyphs,
+                          std::uint64_t seed) {
+    FontFace font(font_path(font_file));
+    std::vector<SdfGrid> grids = exact_grids(runtime(), glyphs, 64);
+    NocPack p;
+    p.font_name = font.stem();
+    p.units_per_em = font.units_per_em();
+    CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(glyphs.size()));
+    p.params.assign(layout.total_floats(), 0.0f);
+    for (std::uint32_t g = 0; g < glyphs.size(); ++g) {
+        PackGlyph pg;
+        pg.codepoint = glyphs[g].outline.codepoint;
+        pg.glyph_index = glyphs[g].outline.glyph_index;
+        pg.fit_scale = glyphs[g].fit.scale;
+        pg.fit_offset_x = glyphs[g].fit.offset.x;
+        pg.fit_offset_y = glyphs[g].fit.offset.y;
+        pg.advance = glyphs[g].outline.metrics.advance;
+        p.glyphs.push_back(pg);
+        p.masks.insert(p.masks.end(), grids[g].mask.begin(), grids[g].mask.end());
+        layout.scatter_model(g, random_model(p.config, seed + g, 0.2), p.params);
+    }
+    return p;
+}
+
+NocPack quick_bake(const std::string& font_file, const std::vector<char32_t>& chars,
+                   std::uint64_t seed) {
+    BakeOptions o;
+    o.training.iterations = 400;
+    o.training.batch = 4096;
+    o.training.seed = seed;
+    o.measure_accuracy = false;
+    FontFace font(font_path(font_file));
+    return bake(runtime(), font, chars, o).pack;
 }
 
 } // namespace noc::test

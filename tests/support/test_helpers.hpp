@@ -2,6 +2,7 @@
 // Shared fixtures. The OpenCL runtime is created on first use, never during static
 // initialisation (Catch2 lists tests before any of them run).
 #include "noc/font/prepared_glyph.hpp"
+#include "noc/pack/nocpack.hpp"
 #include "noc/runtime/launch.hpp"
 #include "noc/sdf/sdf_reference.hpp"
 
@@ -27,6 +28,14 @@ std::vector<PreparedGlyph> dataset_glyphs(const std::string& font_file);
 std::vector<const PreparedShape*> shapes_of(const std::vector<PreparedGlyph>& glyphs);
 // Their exact size×size grids from the SDF kernel (one launch).
 std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<PreparedGlyph>& glyphs, int size);
+
+// Packs for the tests of what comes after training. random_glyph_pack: `glyphs` (of the font
+// `font_file` in fonts/) with their glyph table, fits, exact masks at 64 and seeded random models
+// (seed + glyph). quick_bake: `chars` baked for real with few iterations (400, batch 4096).
+NocPack random_glyph_pack(const std::string& font_file, const std::vector<PreparedGlyph>& glyphs,
+                          std::uint64_t seed);
+NocPack quick_bake(const std::string& font_file, const std::vector<char32_t>& chars,
+                   std::uint64_t seed);
 
 // The kernels of tests/ (tests/**/*.cl), embedded at build time, never in the library.
 KernelSourceSet test_kernel_sources();
