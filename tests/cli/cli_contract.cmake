@@ -1,6 +1,7 @@
 # The command line's contract through the real `noc` binary: every error is exactly one line
 # "noc <command>: error (<kind>): <message>" on stderr with exit code 1 (2 for bad arguments),
-# `noc --help` prints the usage and exits 0, `noc info --glyphs` prints a line per glyph, and a
+# `noc --help` and `noc <command> --help` print the usage and exit 0, `noc --version` the
+# version, `noc info --glyphs` prints a line per glyph, and a
 # kernel that does not build is reported with its build log.
 #
 #   cmake -DNOC=build/noc -DFONT=fonts/Arimo-Regular.ttf -DOUT=scratch -P cli_contract.cmake
@@ -68,8 +69,26 @@ run_noc(--help)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "^usage: noc ")
   message(FATAL_ERROR "noc --help should print the usage on stdout and exit 0:\n${log}")
 endif()
-# `noc bake --help` is not checked: subcommands take no --help today (it is an unknown option,
-# exit 2).
+# Every command answers --help (or -h, anywhere after it) with its own usage and exit 0, before
+# it reads anything; the usage names every form of the command.
+foreach(cmd devices sdf bake info infer eval render scene edit atlas)
+  run_noc(${cmd} --help)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "^usage: noc ${cmd}")
+    message(FATAL_ERROR "noc ${cmd} --help should print its usage and exit 0:\n${log}")
+  endif()
+endforeach()
+run_noc(bake "${OUT}/no-such-font.ttf" -o "${OUT}/x.nocpack" -h)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "--all-glyphs" OR EXISTS "${OUT}/x.nocpack")
+  message(FATAL_ERROR "noc bake ... -h should print the usage before any work:\n${log}")
+endif()
+run_noc(edit --help)
+if(NOT out MATCHES "--glyph INDEX" OR NOT out MATCHES "--scene")
+  message(FATAL_ERROR "noc edit --help lacks a form:\n${log}")
+endif()
+run_noc(--version)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^noc [0-9]+\\.[0-9]+\\.[0-9]+\n$")
+  message(FATAL_ERROR "noc --version should print the version:\n${log}")
+endif()
 
 # --- a kernel that does not build ---------------------------------------------------------------
 # NOC_CL_BUILD_OPTIONS is appended to every program's build options; -Dfloat=( turns every

@@ -40,11 +40,16 @@ const char* kUsage =
     "                                text shaped with HarfBuzz (--font, else the pack's own font,\n"
     "                                else one beside it), through the real-time renderer\n"
     "  scene --packs PACK... --instances N -o OUT.png [--seed S] [--min-size 8] [--max-size 64]\n"
+    "       [--width 1920] [--height 1080] [--frames N] [--no-rotation] [--backend ...]\n"
+    "       [--outline PX[,#color]] [--glow PX[,#color]] [--shadow DX,DY[,SOFT][,#color]]\n"
     "                                a benchmark scene of N random glyph instances at 1080p\n"
     "  edit PACK (--char C | --glyph INDEX) --target TARGET.png -o OUT.nocpack [--iterations 300]\n"
     "       [--mode cache|texture] [--image-weight 1] [--rec-weight 1] [--anchor-weight 1]\n"
     "       [--lr X] [--grid 512]\n"
     "                                fine-tune one glyph so its render matches TARGET\n"
+    "  edit PACK --scene [scene's options] --target FRAME.png -o OUT.nocpack [--iterations 300]\n"
+    "       [--mode cache|texture] [--image-weight 1] [--rec-weight 1] [--lr 0.002]\n"
+    "                                fine-tune every glyph of a scene so its frame matches FRAME\n"
     "  atlas (PACK | FONT) -o ATLAS.png --json ATLAS.json [--size 32] [--pxrange 4] [--padding 0]\n"
     "       [--fnt F.fnt] [--bmfont-json F.json] [--format png8|png16|exr] [--yorigin bottom|top]\n"
     "       [--chars CHARS] [--max-page 2048] [--font FILE] [--no-kerning]\n"
@@ -52,6 +57,27 @@ const char* kUsage =
     "\n"
     "--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or a name\n"
     "substring (default: $NOC_DEVICE, else the first GPU, else the first CPU device).\n";
+
+// The usage lines of one command (its blocks in kUsage: the line naming it and those indented
+// under it), for `noc <command> --help`; empty for an unknown command.
+std::string command_usage(const std::string& cmd) {
+    std::string out, usage = kUsage;
+    bool in = false;
+    for (std::size_t pos = 0; pos < usage.size();) {
+        std::size_t end = usage.find('\n', pos);
+        std::string line = usage.substr(pos, end - pos);
+        pos = end == std::string::npos ? usage.size() : end + 1;
+        if (line.rfind("  " + cmd + " ", 0) == 0 || line == "  " + cmd)
+            in = true;
+        else if (line.rfind("       ", 0) != 0)
+            in = false;
+        if (in)
+            out += (out.empty() || line.rfind("  " + cmd, 0) == 0 ? "usage: noc " + line.substr(2)
+                                                                  : line) +
+                   "\n";
+    }
+    return out;
+}
 
 } // namespace
 
@@ -66,6 +92,18 @@ int run(int argc, char** argv) {
         return 0;
     }
     std::string cmd = argv[1];
+    for (int i = 2; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+            const std::string usage = command_usage(cmd);
+            if (usage.empty()) break; // an unknown command: its error below
+            std::fputs(usage.c_str(), stdout);
+            std::fputs(
+                "\n--chars takes UTF-8 text and ranges such as A-Z; --device takes an index or "
+                "a name\nsubstring (default: $NOC_DEVICE, else the first GPU, else the first "
+                "CPU device).\n",
+                stdout);
+            return 0;
+        }
     install_temporary_cleanup(); // an interrupted command leaves no temporary behind
     try {
         if (cmd == "devices") return cmd_devices(argc, argv);
