@@ -85,6 +85,12 @@ run_noc(edit --help)
 if(NOT out MATCHES "--glyph INDEX" OR NOT out MATCHES "--scene")
   message(FATAL_ERROR "noc edit --help lacks a form:\n${log}")
 endif()
+# An image output is written in the format its name says, or refused before any work.
+expect_one_line_error(2 "invalid argument" "x.jpg"
+                      scene "${pack}" --instances 3 -o "${OUT}/x.jpg")
+if(EXISTS "${OUT}/x.jpg")
+  message(FATAL_ERROR "noc scene -o x.jpg wrote a file")
+endif()
 run_noc(--version)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "^noc [0-9]+\\.[0-9]+\\.[0-9]+\n$")
   message(FATAL_ERROR "noc --version should print the version:\n${log}")

@@ -209,10 +209,10 @@ file(SHA256 "${font_copy}" sha)
 if(NOT sha STREQUAL font_sha)
   message(FATAL_ERROR "noc bake FONT -o FONT changed the font\n${log}")
 endif()
-# Output = input: render of a pack onto the pack.
+# Output = input: render of a pack onto the pack (refused by its name first: a render is a PNG).
 file(SHA256 "${space_pack}" pack_sha)
 run_noc(render "${space_pack}" --font "${polygons}" --text a -o "${space_pack}")
-expect_refused("noc render P -o P" "also an input")
+expect_refused("noc render P -o P" "name the file *.png")
 file(SHA256 "${space_pack}" sha)
 if(NOT sha STREQUAL pack_sha)
   message(FATAL_ERROR "noc render P -o P changed the pack\n${log}")

@@ -21,6 +21,7 @@ int cmd_render(int argc, char** argv) {
     if (args.positional().empty()) Args::fail("noc render: give at least one PACK");
     if (!args.has("--text")) Args::fail("noc render: --text is required");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
+    if (!out.empty()) require_image_extension(out, ".png"); // a PNG frame, named so
     if (out.empty()) Args::fail("noc render: -o FILE.png is required");
     TextStyle style;
     style.size_px = static_cast<float>(args.get_int("--size", 64, 1, 4096));

@@ -21,6 +21,7 @@ int cmd_scene(int argc, char** argv) {
         paths.push_back(p);
     if (paths.empty()) Args::fail("noc scene: --packs PACK... is required");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
+    if (!out.empty()) require_image_extension(out, ".png"); // a PNG frame, named so
     if (out.empty()) Args::fail("noc scene: -o FILE.png is required");
     const SceneSettings s = scene_settings(args);
     int frames = static_cast<int>(args.get_int("--frames", 1, 1, 100000));

@@ -11,6 +11,7 @@
 #include <png.h>
 
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
@@ -94,6 +95,7 @@ void encode_png(const std::string& tmp, const std::string& label, const std::uin
 
 void write_png_samples(PendingOutput& target, const std::uint8_t* data, int width, int height,
                        int channels, int bits) {
+    require_image_extension(target.path(), ".png");
     check(target.path(), width, height, channels);
     target.commit_with(
         [&](const std::string& tmp) {
@@ -218,6 +220,21 @@ ImageData read_exr(const std::string& path) {
 
 } // namespace
 
+void require_image_extension(const std::string& path, const std::string& extension) {
+    auto lower = [](std::string s) {
+        for (char& ch : s)
+            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        return s;
+    };
+    const std::string p = lower(path);
+    if (p.size() <= extension.size() ||
+        p.compare(p.size() - extension.size(), extension.size(), lower(extension)) != 0)
+        throw Error(ErrorKind::InvalidArgument,
+                    path + ": this is written as " +
+                        (lower(extension) == ".exr" ? std::string("OpenEXR") : "PNG") +
+                        ": name the file *" + extension);
+}
+
 void write_png(const std::string& path, const float* pixels, int width, int height, int channels,
                PngDepth depth) {
     PendingOutput out(path);
@@ -275,6 +292,7 @@ void write_png(PendingOutput& path, const Rgba8Image& image) {
 }
 
 void write_exr(const std::string& path, const float* pixels, int width, int height, int channels) {
+    require_image_extension(path, ".exr");
     PendingOutput out(path);
     check(path, width, height, channels);
     out.commit_with(

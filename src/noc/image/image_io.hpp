@@ -24,6 +24,10 @@ struct Rgba8Image {
     std::vector<std::uint32_t> pixels;
 };
 
+// Throws InvalidArgument unless `path` ends in `extension` (".png", ".exr"; any case): a file is
+// written in the format its name says, so the callers check it before any work.
+void require_image_extension(const std::string& path, const std::string& extension);
+
 void write_png(const std::string& path, const float* pixels, int width, int height, int channels,
                PngDepth depth = PngDepth::Bits16);
 // 8-bit RGBA PNG straight from packed pixels (no float copy).
