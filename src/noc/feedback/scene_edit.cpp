@@ -28,13 +28,13 @@ std::vector<float> unpack_rgba(const std::vector<std::uint32_t>& frame) {
 }
 
 // The frame `noc scene` draws of `scene` (textures remapped to the edited glyphs) from the
-// pack's glyphs `refs`, inferred as the renderer infers them.
-std::vector<std::uint32_t> draw_frame(Runtime& rt, const NocPack& pack,
-                                      const std::vector<PackGlyphRef>& refs, const Scene& scene) {
-    PackTextures textures(rt, {&pack}, refs, 0, PoolBackend::Buffer);
+// textures in `slots` of `pool`.
+std::vector<std::uint32_t> draw_frame(Runtime& rt, const TexturePool& pool,
+                                      const std::vector<PoolSlot>& slots, const Scene& scene,
+                                      float spread) {
     Rasterizer raster(rt, PoolBackend::Buffer, FrameBackend::Buffer);
-    raster.set_scene(scene, textures.slots());
-    raster.render(textures.pool(), 0.5f, static_cast<float>(pack.spread));
+    raster.set_scene(scene, slots);
+    raster.render(pool, 0.5f, spread);
     return raster.read_frame();
 }
 
@@ -81,15 +81,17 @@ SceneEditResult edit_scene(Runtime& rt, NocPack& pack, const Scene& scene_in,
     SceneEditResult result;
     result.glyphs = G;
     const std::vector<float> target_f = unpack_rgba(target);
-    result.psnr_before = psnr(unpack_rgba(draw_frame(rt, pack, refs, scene)), target_f);
+    // The glyphs as the pack renders them now: the frame before, and L_rec's target.
+    const PackTextures before(rt, {&pack}, refs, 0, PoolBackend::Buffer);
+    const std::vector<float> own = before.read();
+    result.psnr_before =
+        psnr(unpack_rgba(draw_frame(rt, before.pool(), before.slots(), scene, spread)), target_f);
 
     RasterizerBackward backward(rt);
     backward.set_scene(scene, G);
     backward.set_target(target_f);
     FeedbackKernels losses(rt);
     LossRows rec_rows;
-    // L_rec's target: each glyph's texture as the pack infers it now.
-    const std::vector<float> own = PackTextures(rt, {&pack}, refs, 0, PoolBackend::Buffer).read();
     const std::string what = "an edit of a scene of " + std::to_string(G) + " glyphs";
     cl::Buffer rec = upload(rt, own, what);
     cl::Buffer dtex = device_buffer(rt, G * texels * sizeof(float), what);
@@ -164,7 +166,8 @@ SceneEditResult edit_scene(Runtime& rt, NocPack& pack, const Scene& scene_in,
             std::copy(edited.begin() + g * texels, edited.begin() + (g + 1) * texels,
                       pack.masks.begin() + std::size_t(refs[g].glyph) * texels);
         }
-        result.frame = draw_frame(rt, pack, refs, scene);
+        const PackTextures after(rt, {&pack}, refs, 0, PoolBackend::Buffer);
+        result.frame = draw_frame(rt, after.pool(), after.slots(), scene, spread);
     } else {
         cl::Buffer tex = upload(rt, own, what);
         const std::size_t bytes = G * texels * sizeof(float);
@@ -183,10 +186,7 @@ SceneEditResult edit_scene(Runtime& rt, NocPack& pack, const Scene& scene_in,
         TexturePool pool(rt, S, PoolBackend::Buffer);
         std::vector<PoolSlot> slots = pool.allocate(G);
         copy_bytes(rt, tex, 0, pool.buffer_page(0), 0, bytes, what);
-        Rasterizer raster(rt, PoolBackend::Buffer, FrameBackend::Buffer);
-        raster.set_scene(scene, slots);
-        raster.render(pool, 0.5f, spread);
-        result.frame = raster.read_frame();
+        result.frame = draw_frame(rt, pool, slots, scene, spread);
     }
     result.seconds_per_step = result.seconds / s.iterations;
     result.backward_seconds_per_step = backward_s / s.iterations;

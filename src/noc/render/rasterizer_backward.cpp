@@ -29,6 +29,7 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
     for (std::uint32_t t = 0; t < textures; ++t)
         slots[t] = {0, t};
     raster_.set_scene(scene, slots); // validates the frame and every instance
+    raster_.bin(); // once: the instances stay where they are for every loss_gradient
     Runtime& rt = *runtime_;
     effects_ = scene.effects.any();
     if (effects_ && !pixels_fx_) {
@@ -100,7 +101,6 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
     if (size < 1 || size > 4096)
         throw Error(ErrorKind::InvalidArgument, "rasterizer backward: texture size out of range");
     Runtime& rt = *runtime_;
-    seconds_ = raster_.bin();
     const RasterBins b = raster_.bins();
     const float a = b.background[3];
     const cl_float4 bg = {{b.background[0] * a, b.background[1] * a, b.background[2] * a, a}};
@@ -134,7 +134,7 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
                        static_cast<cl_uint>(size), tex_offsets_, tex_instances_, dinst_, dtex);
     std::vector<float> losses =
         download<float>(rt, pixel_loss_, std::size_t(width_) * height_, "the frame's loss");
-    seconds_ += event_seconds(e1) + event_seconds(e2) + event_seconds(e3);
+    seconds_ = event_seconds(e1) + event_seconds(e2) + event_seconds(e3);
     double loss = 0;
     for (float l : losses) // in order: the same sum every run
         loss += l;

@@ -21,7 +21,8 @@ class RasterizerBackward {
   public:
     explicit RasterizerBackward(Runtime& runtime);
 
-    // Bins `scene` and sizes the gradient windows; scene texture t is texture t (t < textures)
+    // Bins `scene` (once: the instances do not move between steps) and sizes the gradient
+    // windows; scene texture t is texture t (t < textures)
     // of the buffers given to loss_gradient. Throws InvalidArgument before any allocation for a
     // scene the rasterizer refuses or whose windows exceed 2^27 pixels in all.
     void set_scene(const Scene& scene, std::uint32_t textures);
@@ -39,7 +40,8 @@ class RasterizerBackward {
                                     double beta, double scale, float threshold = 0.5f,
                                     float spread = static_cast<float>(kDefaultSpread));
 
-    // Device seconds of the last loss_gradient: binning, pixels, texels.
+    // Device seconds of the last loss_gradient: pixels, scatter, reduce (the scene is binned
+    // once, by set_scene).
     double last_seconds() const { return seconds_; }
 
   private:
