@@ -14,6 +14,8 @@ NOC_PACKAGES=(build-essential cmake pkg-config
   fonts-freefont-otf  # FreeSans.otf: the CFF (cubic) font the tests load
   python3-fonttools   # crafted fonts for the hardening tests
   libstb-dev          # stb_rect_pack.h: noc atlas packs its glyph boxes with it
+  libcli11-dev        # the command line's parser
+  pybind11-dev python3-dev # the Python module
   python3-numpy python3-pil # examples/atlas_render.py, run by the atlas tests
   clang libclang-rt-14-dev) # the sanitizer and fuzzer builds
 
