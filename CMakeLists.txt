@@ -108,7 +108,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/render/scene_reference.cpp
   ${NOC_SRC}/render/scene_backward_reference.cpp
   ${NOC_SRC}/eval/metrics.cpp
-  ${NOC_SRC}/eval/coverage_reference.cpp)
+  ${NOC_SRC}/geometry/coverage_reference.cpp)
 # noc::pack: the .nocpack file (zlib for CRC-32); no OpenCL.
 noc_add_library(pack SOURCES ${NOC_SRC}/pack/nocpack.cpp PUBLIC noc_base PRIVATE ZLIB::ZLIB)
 # noc::core: the OpenCL runtime and the device side of every stage.

@@ -4,7 +4,7 @@
 // its own renders, and every error kind giving its exit code and leaving no file behind.
 // Bakes are tiny (20 iterations, batch 256, two glyphs).
 #include "noc/cli/commands.hpp"
-#include "noc/eval/coverage_reference.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/eval/metrics.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pack/nocpack.hpp"

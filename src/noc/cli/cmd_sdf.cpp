@@ -2,7 +2,7 @@
 // vector (exact coverage) reference.
 #include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
-#include "noc/eval/coverage_reference.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/image/image_io.hpp"

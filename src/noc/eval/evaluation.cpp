@@ -1,6 +1,6 @@
 #include "noc/eval/evaluation.hpp"
 
-#include "noc/eval/coverage_reference.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/eval/json_writer.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/inference/pack_textures.hpp"

@@ -1,4 +1,4 @@
-#include "noc/eval/coverage_reference.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/geometry/shape_preprocess.hpp"
 #include "noc/sdf/sdf_reference.hpp"
 

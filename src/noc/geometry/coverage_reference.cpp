@@ -1,4 +1,4 @@
-#include "noc/eval/coverage_reference.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 
 #include "noc/geometry/winding.hpp"
 #include "noc/runtime/errors.hpp"
