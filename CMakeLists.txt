@@ -100,6 +100,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/model/model_reference.cpp
   ${NOC_SRC}/model/training_settings.cpp
   ${NOC_SRC}/model/train_reference.cpp
+  ${NOC_SRC}/model/pixel_samples.cpp
   ${NOC_SRC}/inference/mask_refinement.cpp
   ${NOC_SRC}/inference/reference_texture.cpp
   ${NOC_SRC}/render/render_reference.cpp
@@ -158,6 +159,7 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/bake.cpp
   ${NOC_SRC}/pipeline/pack_font.cpp
   ${NOC_SRC}/pipeline/infer.cpp
+  ${NOC_SRC}/pipeline/refine.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
   ${NOC_SRC}/eval/evaluation.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
@@ -193,6 +195,7 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_render.cpp
   ${NOC_SRC}/cli/cmd_scene.cpp
   ${NOC_SRC}/cli/cmd_edit.cpp
+  ${NOC_SRC}/cli/cmd_refine.cpp
   ${NOC_SRC}/cli/cmd_atlas.cpp)
 target_link_libraries(noc_cli PUBLIC noc_api noc_atlas)
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})

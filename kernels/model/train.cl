@@ -19,17 +19,31 @@ __attribute__((always_inline)) uint noc_hash(uint x) {
 
 // pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
 // pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
+// pixels: the image phase's samples (docs/design.md, "Image-space training"), float4 (x, y,
+// target coverage, slope) per pixel centre, where slope = 2 r k turns the network's normalised
+// output into the pixel's opacity clamp(slope (out - 0.5) + 0.5, 0, 1) at k pixels per texel,
+// or (x, y, target sdf, -weight) for a texel centre near the outline, an SDF sample of that weight;
+// pixel_info per glyph: begin, count. Batch positions [take_centres + take_near, ... +
+// take_pixels) take pixels, with the image loss weighted by image_weight; take_pixels = 0 is
+// the SDF training alone.
 __kernel void train_step(__global const float* P, __global const float* PT,
                          __global const uint* dir, __global float* Gr, __global const uint* gdir,
                          __global const float4* pool, __global const uint* pool_info,
+                         __global const float4* pixels, __global const uint* pixel_info,
                          __global const uint* glyph_seed, uint step, uint batch, float huber_beta,
-                         uint take_centres, uint take_near, __global float* loss_out) {
+                         uint take_centres, uint take_near, uint take_pixels, float image_weight,
+                         __global float* loss_out) {
     uint c = get_global_id(0);
     uint g = get_global_id(1);
     if (c >= NOC_CHUNKS) return;
     uint per = batch / NOC_CHUNKS;
     uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
          nb = pool_info[4 * g + 3];
+    uint pbegin = 0, np = 0;
+    if (take_pixels > 0) {
+        pbegin = pixel_info[2 * g];
+        np = pixel_info[2 * g + 1];
+    }
     uint gmodel = g * NOC_CHUNKS + c;
     if (nc + nn + nb == 0) {
         // A glyph without band texels (a space, a degenerate outline): nothing to learn, and
@@ -46,7 +60,7 @@ __kernel void train_step(__global const float* P, __global const float* PT,
     for (uint s0 = c * per; s0 < (c + 1) * per; s0 += NOC_TILE) {
         uint cidx[NOC_TILE][NOC_CELLS];
         float cw[NOC_TILE][NOC_CELLS];
-        float target[NOC_TILE];
+        float target[NOC_TILE], slope[NOC_TILE];
         float x[NOC_TILE * NOC_INPUTS];
         float act[NOC_HIDDEN_LAYERS * NOC_TILE * NOC_HIDDEN];
         float out[NOC_TILE], dout[NOC_TILE], dx[NOC_TILE * NOC_INPUTS];
@@ -54,23 +68,38 @@ __kernel void train_step(__global const float* P, __global const float* PT,
             uint s = s0 + (uint)t;
             uint r = noc_hash(seed ^ noc_hash(s));
             // The batch is split in fixed proportions between the pool's sections.
-            uint idx;
+            float4 p;
             if (s < take_centres && nc > 0)
-                idx = r % nc;
+                p = pool[begin + r % nc];
             else if (s < take_centres + take_near && nn > 0)
-                idx = nc + r % nn;
+                p = pool[begin + nc + r % nn];
+            else if (s < take_centres + take_near + take_pixels && np > 0)
+                p = pixels[pbegin + r % np];
             else
-                idx = nb > 0 ? nc + nn + r % nb : r % max(nc + nn, 1u);
-            float4 p = pool[begin + idx];
+                p = pool[begin + (nb > 0 ? nc + nn + r % nb : r % max(nc + nn, 1u))];
             target[t] = p.z;
+            slope[t] = p.w;
             noc_cells(p.xy, cidx[t], cw[t]);
             noc_encode_cells(P, level_off, cidx[t], cw[t], x + t * NOC_INPUTS);
         }
         noc_mlp_forward(P, dir, g, x, act, out);
         for (int t = 0; t < NOC_TILE; ++t) {
             float gr;
-            loss += noc_smooth_l1(out[t] - target[t], huber_beta, &gr);
-            dout[t] = gr * inv_batch;
+            if (slope[t] > 0.0f) {
+                // A pixel: its opacity against the target coverage; the clamp passes no gradient
+                // where it saturates.
+                float o = slope[t] * (out[t] - 0.5f) + 0.5f;
+                float inside = o > 0.0f && o < 1.0f ? 1.0f : 0.0f;
+                loss +=
+                    image_weight * noc_smooth_l1(clamp(o, 0.0f, 1.0f) - target[t], huber_beta, &gr);
+                dout[t] = image_weight * gr * slope[t] * inside * inv_batch;
+            } else {
+                // An SDF sample; the image phase's texel centres at the outline carry a weight
+                // as a negative slope.
+                float w = slope[t] < 0.0f ? -slope[t] : 1.0f;
+                loss += w * noc_smooth_l1(out[t] - target[t], huber_beta, &gr);
+                dout[t] = w * gr * inv_batch;
+            }
         }
         noc_mlp_backward(P, PT, dir, g, Gr, gdir, gmodel, x, act, dout, dx);
         for (int t = 0; t < NOC_TILE; ++t)

@@ -8,6 +8,7 @@
 #include "noc/pack/nocpack.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/pipeline/infer.hpp"
+#include "noc/pipeline/refine.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/text_renderer.hpp"
 #include "noc/runtime/runtime.hpp"

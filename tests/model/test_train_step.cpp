@@ -1,6 +1,7 @@
 // train_step against its C++ twin: the kernel's gradient blocks of a glyph, summed, equal the
 // double-precision gradient of the same batch — the sample choice replayed on the host — and
-// the loss it reports; a glyph without samples gets nothing.
+// the loss it reports, with the image phase's pixels in the batch; a glyph without samples gets
+// nothing.
 #include "support/assertions.hpp"
 #include "support/random_model.hpp"
 #include "support/test_helpers.hpp"
@@ -46,8 +47,24 @@ TEST_CASE("train_step's gradient equals the C++ twin's", "[model][kernel][train]
             models.push_back(test::random_model(c, 90 + g, 0.3));
             layout.scatter_model(g, models.back(), params);
         }
+        // The image phase's pixels: glyph 0 has some, the others none (they fall back to the
+        // band). Slopes small enough that the opacity clamp both passes and saturates.
+        const std::uint32_t pixel_counts[G] = {90, 0, 0};
+        std::vector<float> pixels;
+        std::vector<std::uint32_t> pixel_info;
+        for (std::uint32_t n : pixel_counts) {
+            pixel_info.insert(pixel_info.end(), {static_cast<std::uint32_t>(pixels.size() / 4), n});
+            for (std::uint32_t i = 0; i < n; ++i) {
+                // Every third one a weighted texel centre (an SDF sample, negative slope).
+                float w = i % 3 == 2 ? -float(0.5 + 2 * r.uniform()) : float(0.5 + 4 * r.uniform());
+                pixels.insert(pixels.end(),
+                              {float(r.uniform()), float(r.uniform()), float(r.uniform()), w});
+            }
+        }
         const std::vector<std::uint32_t> seed32 = {0x12345678u, 0x9abcdef0u, 0x0badf00du};
-        const std::uint32_t step = 7, batch = 256, take_centres = 218, take_near = 26;
+        const std::uint32_t step = 7, batch = 256, take_centres = 118, take_near = 26,
+                            take_pixels = 80;
+        const float image_weight = 0.7f;
         const float beta = 0.05f; // both branches of smooth L1 occur
         auto up = [&](const auto& v) {
             return upload(rt, v, "train_step test", Access::ReadWrite);
@@ -55,11 +72,13 @@ TEST_CASE("train_step's gradient equals the C++ twin's", "[model][kernel][train]
         std::vector<float> zeros(glayout.total_floats(), 0.0f);
         cl::Buffer bp = up(params), bpt = up(layout.transposed_weights(params)),
                    bdir = up(layout.directory()), bg = up(zeros), bgdir = up(glayout.directory()),
-                   bs = up(samples), binfo = up(info), bseed = up(seed32);
+                   bs = up(samples), binfo = up(info), bpx = up(pixels), bpinfo = up(pixel_info),
+                   bseed = up(seed32);
         cl::Buffer bloss = device_buffer(rt, G * NOC_CHUNKS * 4, "losses");
         Kernel(rt, training_program(rt, c), "train_step")
             .launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, bpt, bdir, bg, bgdir, bs,
-                    binfo, bseed, step, batch, beta, take_centres, take_near, bloss);
+                    binfo, bpx, bpinfo, bseed, step, batch, beta, take_centres, take_near,
+                    take_pixels, image_weight, bloss);
         std::vector<float> grads = download<float>(rt, bg, zeros.size(), "gradients");
         std::vector<float> losses = download<float>(rt, bloss, G * NOC_CHUNKS, "losses");
 
@@ -68,9 +87,14 @@ TEST_CASE("train_step's gradient equals the C++ twin's", "[model][kernel][train]
             std::vector<float> own(samples.begin() + 4 * info[4 * g],
                                    samples.begin() + 4 * (info[4 * g] + sections[g][0] +
                                                           sections[g][1] + sections[g][2]));
+            PixelBatch px;
+            px.pixels.assign(pixels.begin() + 4 * pixel_info[2 * g],
+                             pixels.begin() + 4 * (pixel_info[2 * g] + pixel_counts[g]));
+            px.take = take_pixels;
+            px.weight = image_weight;
             TrainStepReference ref = reference_train_step(
                 c, models[g], own, sections[g][0], sections[g][1], sections[g][2], seed32[g], step,
-                batch, beta, take_centres, take_near);
+                batch, beta, take_centres, take_near, px);
             std::vector<double> sum(c.total_params(), 0.0);
             double loss = 0;
             for (std::uint32_t k = 0; k < NOC_CHUNKS; ++k) {
@@ -118,4 +142,18 @@ TEST_CASE("the sample choice covers the sections in the batch's shares", "[model
         same += train_sample_index(5, 3, s, 870, 102, 100, 50, 25) ==
                 train_sample_index(5, 4, s, 870, 102, 100, 50, 25);
     CHECK(same < 10);
+    // The image phase: the positions after the near ones take pixels (indices past the band),
+    // the rest band samples; without pixels those positions fall through to the band.
+    std::uint32_t pixels = 0, band = 0;
+    for (std::uint32_t s = 0; s < 1024; ++s) {
+        std::uint32_t i = train_sample_index(5, 3, s, 400, 100, 100, 50, 25, 300, 40);
+        REQUIRE(i < 215);
+        pixels += i >= 175;
+        band += i >= 150 && i < 175;
+        if (s >= 500 && s < 800) CHECK(i >= 175);
+    }
+    CHECK(pixels == 300);
+    CHECK(band == 224);
+    for (std::uint32_t s = 500; s < 800; ++s)
+        CHECK(train_sample_index(5, 3, s, 400, 100, 100, 50, 25, 300, 0) >= 150);
 }

@@ -54,6 +54,21 @@ TrainSettings training_options(const Args& args) {
         ts.samples.near = static_cast<int>(near);
         ts.samples.band = static_cast<int>(band);
     }
+    // The image phase (--image-loss): its steps after the SDF steps, and its settings.
+    ImagePhaseSettings& im = ts.image;
+    if (args.flag("--image-loss") || args.has("--image-iterations")) {
+        im.iterations = static_cast<int>(args.get_int("--image-iterations", 1000, 1, 1000000));
+        im.weight = args.get_double("--image-weight", im.weight, 0, 1e6);
+        im.lr = args.get_double("--image-lr", im.lr, 1e-9, 1);
+        im.frac_pixels = args.get_double("--image-pixels", im.frac_pixels, 0.01, 0.99);
+        im.display_size = static_cast<int>(args.get_int("--image-size", im.display_size, 16, 4096));
+        im.random_sizes =
+            static_cast<int>(args.get_int("--image-random-sizes", im.random_sizes, 0, 16));
+    } else {
+        for (const char* f : {"--image-weight", "--image-lr", "--image-pixels", "--image-size",
+                              "--image-random-sizes"})
+            if (args.has(f)) Args::fail(std::string("noc bake: ") + f + " needs --image-loss");
+    }
     ts.validate();
     return ts;
 }
@@ -136,32 +151,39 @@ std::string codepoint_ranges(std::vector<char32_t> cps) {
 } // namespace
 
 int cmd_bake(int argc, char** argv) {
-    Args args(argc, argv, 2,
-              {"--chars",
-               "--charset",
-               "--closure",
-               "--glyphs",
-               "-o",
-               "--out",
-               "--iterations",
-               "--batch",
-               "--seed",
-               "--device",
-               "--face",
-               "--group",
-               "--lr",
-               "--mix",
-               "--near-offset",
-               "--samples",
-               "--levels",
-               "--features",
-               "--base-resolution",
-               "--level-scale",
-               "--log2-table-size",
-               "--hidden",
-               "--hidden-layers",
-               "--model"},
-              {"--no-error-report", "--all-glyphs", "--skip-missing", "--no-embed-font"});
+    Args args(
+        argc, argv, 2,
+        {"--chars",
+         "--charset",
+         "--closure",
+         "--glyphs",
+         "-o",
+         "--out",
+         "--iterations",
+         "--batch",
+         "--seed",
+         "--device",
+         "--face",
+         "--group",
+         "--lr",
+         "--mix",
+         "--near-offset",
+         "--samples",
+         "--levels",
+         "--features",
+         "--base-resolution",
+         "--level-scale",
+         "--log2-table-size",
+         "--hidden",
+         "--hidden-layers",
+         "--model",
+         "--image-iterations",
+         "--image-weight",
+         "--image-lr",
+         "--image-pixels",
+         "--image-size",
+         "--image-random-sizes"},
+        {"--no-error-report", "--all-glyphs", "--skip-missing", "--no-embed-font", "--image-loss"});
     if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
     std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
     if (out.empty()) Args::fail("noc bake: -o FILE.nocpack is required");

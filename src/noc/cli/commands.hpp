@@ -11,6 +11,7 @@ int cmd_eval(int argc, char** argv);
 int cmd_render(int argc, char** argv);
 int cmd_scene(int argc, char** argv);
 int cmd_edit(int argc, char** argv);
+int cmd_refine(int argc, char** argv);
 int cmd_atlas(int argc, char** argv);
 // Dispatches argv[1]; what main() runs.
 int run(int argc, char** argv);

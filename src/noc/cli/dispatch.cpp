@@ -28,6 +28,8 @@ const char* kUsage =
     "       [--group N] [--face N] [--lr X] [--mix C,N,B] [--samples 32768,16384] [--device D]\n"
     "       [--levels 4] [--features 2] [--base-resolution 16] [--level-scale 1.5]\n"
     "       [--log2-table-size 14] [--hidden 64] [--hidden-layers 2] [--model auto|large]\n"
+    "       [--image-loss] [--image-iterations 1000] [--image-weight 1] [--image-lr 0.001]\n"
+    "       [--image-pixels 0.5] [--image-size 512] [--image-random-sizes 2]\n"
     "                                train one neural outline cache per glyph into a pack\n"
     "  info FILE.nocpack [--glyphs]  what a pack holds (its glyphs, model and font)\n"
     "  infer FILE.nocpack --out DIR [--size N] [--device D]\n"
@@ -50,6 +52,9 @@ const char* kUsage =
     "  edit PACK --scene [scene's options] --target FRAME.png -o OUT.nocpack [--iterations 300]\n"
     "       [--mode cache|texture] [--image-weight 1] [--rec-weight 1] [--lr 0.002]\n"
     "                                fine-tune every glyph of a scene so its frame matches FRAME\n"
+    "  refine PACK -o OUT.nocpack [--iterations 1000] [--weight 1] [--lr 0.001] [--pixels 0.5]\n"
+    "       [--size 512] [--random-sizes 2] [--group N] [--font FILE] [--device D]\n"
+    "                                the image phase on a baked pack: crisp at display sizes\n"
     "  atlas (PACK | FONT) -o ATLAS.png --json ATLAS.json [--size 32] [--pxrange 4] [--padding 0]\n"
     "       [--fnt F.fnt] [--bmfont-json F.json] [--format png8|png16|exr] [--yorigin bottom|top]\n"
     "       [--chars CHARS] [--max-page 2048] [--font FILE] [--no-kerning]\n"
@@ -115,6 +120,7 @@ int run(int argc, char** argv) {
         if (cmd == "render") return cmd_render(argc, argv);
         if (cmd == "scene") return cmd_scene(argc, argv);
         if (cmd == "edit") return cmd_edit(argc, argv);
+        if (cmd == "refine") return cmd_refine(argc, argv);
         if (cmd == "atlas") return cmd_atlas(argc, argv);
         std::fprintf(stderr, "noc: unknown command '%s'\n\n%s", cmd.c_str(), kUsage);
         return 2;

@@ -12,16 +12,27 @@ namespace noc {
 
 std::uint32_t train_hash(std::uint32_t x);
 
-// The sample (an index into the glyph's sections: centres, then near, then band) that batch
-// position s of step `step` takes. seed32: the high 32 bits of the glyph's seed.
+// The sample that batch position s of step `step` takes: an index into the glyph's sections
+// (centres, then near, then band, then the image phase's pixels). seed32: the high 32 bits of
+// the glyph's seed.
 std::uint32_t train_sample_index(std::uint32_t seed32, std::uint32_t step, std::uint32_t s,
                                  std::uint32_t take_centres, std::uint32_t take_near,
                                  std::uint32_t n_centres, std::uint32_t n_near,
-                                 std::uint32_t n_band);
+                                 std::uint32_t n_band, std::uint32_t take_pixels = 0,
+                                 std::uint32_t n_pixels = 0);
 
 struct TrainStepReference {
     double loss = 0;          // mean smooth L1 over the batch
     std::vector<double> grad; // d(loss)/d(params), packed order
+};
+
+// The image phase's part of a step: the glyph's pixels ((x, y, coverage, slope) each, or
+// (x, y, sdf, -weight) for a weighted texel centre), how many batch positions take them, and the
+// image loss's weight.
+struct PixelBatch {
+    std::vector<float> pixels;
+    std::uint32_t take = 0;
+    double weight = 1.0;
 };
 
 // samples: (x, y, sdf, unused) per sample of this glyph, its three sections back to back.
@@ -30,7 +41,8 @@ TrainStepReference reference_train_step(const ModelConfig& config, const std::ve
                                         std::uint32_t n_near, std::uint32_t n_band,
                                         std::uint32_t seed32, std::uint32_t step,
                                         std::uint32_t batch, double huber_beta,
-                                        std::uint32_t take_centres, std::uint32_t take_near);
+                                        std::uint32_t take_centres, std::uint32_t take_near,
+                                        const PixelBatch& pixels = {});
 
 // The twins of kernels/model/texel_feedback.cl for one model: the clamped network output at the
 // texel centres of a size×size grid (top row first), and d(loss)/d(params) for d(loss)/d(texel)

@@ -2,6 +2,7 @@
 
 #include "noc/model/model_init.hpp"
 #include "noc/model/model_program.hpp"
+#include "noc/model/pixel_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
@@ -21,7 +22,8 @@ Trainer::Trainer(Runtime& runtime, const ModelConfig& config, const TrainSetting
 
 TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                            const std::vector<std::uint32_t>& keys, int size, double spread,
-                           const std::function<void(const TrainProgress&)>& progress) {
+                           const std::function<void(const TrainProgress&)>& progress,
+                           const std::vector<float>* initial) {
     if (shapes.size() != keys.size())
         throw Error(ErrorKind::InvalidArgument, "train: one key per glyph");
     if (shapes.size() > 1000000)
@@ -45,8 +47,21 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     // One gradient block per (glyph, chunk), laid out like G * NOC_CHUNKS models.
     CacheBufferLayout glayout(config_, G * static_cast<std::uint32_t>(NOC_CHUNKS));
     std::vector<float> params(layout.total_floats(), 0.0f);
-    for (std::uint32_t g = 0; g < G; ++g)
-        layout.scatter_model(g, init_model(config_, seeds[g]), params);
+    if (initial) {
+        if (initial->size() != params.size())
+            throw Error(ErrorKind::InvalidArgument, "train: the initial parameters do not fit " +
+                                                        std::to_string(G) +
+                                                        " models of this configuration");
+        params = *initial;
+    } else {
+        for (std::uint32_t g = 0; g < G; ++g)
+            layout.scatter_model(g, init_model(config_, seeds[g]), params);
+    }
+    const ImagePhaseSettings& image = settings_.image;
+    PixelSamples pixels;
+    if (image.iterations > 0) pixels = build_pixel_samples(shapes, size, spread, seeds, image);
+    if (pixels.pixels.empty()) pixels.pixels.assign(4, 0.0f); // a buffer the kernel never reads
+    if (pixels.info.empty()) pixels.info.assign(2 * std::size_t(G), 0u);
     std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
     std::vector<std::uint32_t> seed32(G);
     for (std::uint32_t g = 0; g < G; ++g)
@@ -55,6 +70,12 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     const int batch = settings_.batch;
     cl_uint take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
     cl_uint take_near = static_cast<cl_uint>(std::lround(batch * settings_.frac_near));
+    // The image phase gives frac_pixels of the batch to pixels; the SDF sections keep their ratios.
+    const double keep = 1.0 - image.frac_pixels;
+    cl_uint image_centres =
+        static_cast<cl_uint>(std::lround(batch * keep * settings_.frac_centres));
+    cl_uint image_near = static_cast<cl_uint>(std::lround(batch * keep * settings_.frac_near));
+    cl_uint take_pixels = static_cast<cl_uint>(std::lround(batch * image.frac_pixels));
     std::vector<float> losses(static_cast<std::size_t>(G) * NOC_CHUNKS);
     result.last_loss.assign(G, 0.0);
 
@@ -70,6 +91,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     cl::Buffer bdir = upload(rt, dir, what), bgdir = upload(rt, gdir, what);
     cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
     cl::Buffer binfo = upload(rt, samples.info, "training samples");
+    cl::Buffer bpixels = upload(rt, pixels.pixels, "the image phase's pixels");
+    cl::Buffer bpinfo = upload(rt, pixels.info, "the image phase's pixels");
     cl::Buffer bseed = upload(rt, seed32, what);
     cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
 
@@ -79,7 +102,7 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     const cl::NDRange adam_global(round_up(params.size(), adam_local));
     const AdamSettings& adam = settings_.adam;
 
-    const int iters = settings_.iterations;
+    const int sdf_iters = settings_.iterations, iters = sdf_iters + image.iterations;
     finish(rt, "uploading " + what); // time the training loop only
     auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] {
@@ -87,14 +110,18 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     };
     for (int t = 0; t < iters; ++t) {
         // A work-item per (chunk, glyph): the chunks' gradient blocks keep the sum ordered.
+        const bool img = t >= sdf_iters;
         step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, bpt, bdir, bg, bgdir,
-                      bsamples, binfo, bseed, static_cast<cl_uint>(t), static_cast<cl_uint>(batch),
-                      static_cast<float>(settings_.huber_beta), take_centres, take_near, bloss);
+                      bsamples, binfo, bpixels, bpinfo, bseed, static_cast<cl_uint>(t),
+                      static_cast<cl_uint>(batch), static_cast<float>(settings_.huber_beta),
+                      img ? image_centres : take_centres, img ? image_near : take_near,
+                      img ? take_pixels : 0u, static_cast<float>(image.weight), bloss);
+        const double lr =
+            img ? image_learning_rate(image, t - sdf_iters) : learning_rate(settings_, t);
         adam_k.launch(adam_global, cl::NDRange(adam_local), bp, bpt, bm, bv, bg, bdir, bgdir,
                       static_cast<cl_uint>(dir.size() / 3), static_cast<cl_uint>(G),
-                      static_cast<float>(learning_rate(settings_, t)),
-                      static_cast<float>(adam.beta1), static_cast<float>(adam.beta2),
-                      static_cast<float>(adam.eps),
+                      static_cast<float>(lr), static_cast<float>(adam.beta1),
+                      static_cast<float>(adam.beta2), static_cast<float>(adam.eps),
                       static_cast<float>(1 - std::pow(adam.beta1, t + 1)),
                       static_cast<float>(1 - std::pow(adam.beta2, t + 1)));
         bool last = t + 1 == iters;

@@ -35,11 +35,15 @@ class Trainer {
   public:
     Trainer(Runtime& runtime, const ModelConfig& config, const TrainSettings& settings);
 
-    // keys[g] (the codepoint) seeds glyph g together with settings.seed.
+    // keys[g] (the codepoint) seeds glyph g together with settings.seed. settings.iterations SDF
+    // steps, then settings.image.iterations steps of the image phase with the same Adam state.
+    // `initial` (packed parameters of the G glyphs in their cache buffer layout) starts from a
+    // trained model instead of the seeded initialisation: a refine of a baked pack.
     TrainResult train(const std::vector<const PreparedShape*>& shapes,
                       const std::vector<std::uint32_t>& keys, int size = 64,
                       double spread = kDefaultSpread,
-                      const std::function<void(const TrainProgress&)>& progress = {});
+                      const std::function<void(const TrainProgress&)>& progress = {},
+                      const std::vector<float>* initial = nullptr);
 
   private:
     Runtime* runtime_;

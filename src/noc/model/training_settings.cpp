@@ -2,6 +2,7 @@
 
 #include "noc/runtime/errors.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -30,10 +31,28 @@ void TrainSettings::validate() const {
     if (!(samples.near_offset > 0 && samples.near_offset <= 64))
         bad("near offset must be in (0, 64] texels");
     if (report_every < 1) bad("report interval must be positive");
+    const ImagePhaseSettings& im = image;
+    if (im.iterations < 0 || im.iterations > 10000000) bad("image iterations out of range");
+    if (!(im.weight >= 0 && im.weight <= 1e6)) bad("image weight must be in [0, 1e6]");
+    if (!(im.lr > 0 && im.lr <= 1) || !(im.lr_final > 0 && im.lr_final <= 1))
+        bad("image-phase learning rate invalid");
+    if (!(im.frac_pixels > 0 && im.frac_pixels < 1))
+        bad("image-phase pixel fraction must be in (0, 1)");
+    if (im.display_size < 16 || im.display_size > 4096)
+        bad("image-phase display size must be 16 to 4096 pixels");
+    if (im.random_sizes < 0 || im.random_sizes > 16) bad("image-phase random sizes: 0 to 16");
+    if (im.subrows < 1 || im.subrows > 256) bad("image-phase sub-scanlines: 1 to 256");
+    if (im.max_pixels < 1 || im.max_pixels > (1 << 22)) bad("image-phase pixels out of range");
+    if (!(im.edge_texels >= 0 && im.edge_texels <= 64)) bad("image-phase edge texels: 0 to 64");
+    if (!(im.edge_weight >= 0 && im.edge_weight <= 1e6)) bad("image-phase edge weight: 0 to 1e6");
 }
 
 double learning_rate(const TrainSettings& s, int step) {
     return s.lr * std::pow(s.lr_decay, step / s.decay_every);
+}
+
+double image_learning_rate(const ImagePhaseSettings& s, int step) {
+    return s.lr * std::pow(s.lr_final, double(step) / std::max(1, s.iterations - 1));
 }
 
 } // namespace noc

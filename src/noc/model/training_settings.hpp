@@ -18,6 +18,34 @@ struct SampleSettings {
     double near_offset = 0.1; // texels: half of the near points lie this close to the outline
 };
 
+// The image phase (docs/design.md, "Image-space training"): after the SDF steps, more steps in
+// which part of each batch is pixel centres of the glyph rendered at display sizes, with the
+// image loss between their opacity and the outline's exact area coverage — what a reader sees at
+// that magnification — beside the SDF samples (L_rec). Adam's state carries over.
+enum class ImageTarget {
+    Coverage, // the pixel's exact area coverage (the vector reference)
+    ExactSdf  // the exact signed distance alpha-tested at the pixel's centre
+};
+
+struct ImagePhaseSettings {
+    int iterations = 0; // 0: no image phase
+    ImageTarget target = ImageTarget::Coverage;
+    double weight = 1.0; // w_image; the SDF samples keep weight 1
+    double lr = 1e-3;    // decayed exponentially to lr * lr_final over the phase
+    double lr_final = 0.1;
+    double frac_pixels = 0.5; // of each batch; the SDF sections share the rest in their ratios
+    int display_size = 512;   // the frame's side in pixels (noc eval's), always one of the sizes
+    int random_sizes = 2;     // more frames per glyph at sizes drawn from [display/2, 2 display]
+    int subrows = 64;         // the coverage's sub-scanlines per pixel
+    int max_pixels = 1 << 17; // per glyph (a deterministic subset beyond it)
+    // The texture's own texel centres within edge_texels of the outline join the pixels as SDF
+    // samples weighted edge_weight * weight * (2 r k)^2 at the display size's k: what a unit
+    // error costs a display pixel, so the texture at its own size (magnified, as Table 1
+    // renders it) keeps its accuracy while the phase sharpens the field between its texels.
+    double edge_texels = 1.5;
+    double edge_weight = 1.0;
+};
+
 // A batch is split into NOC_CHUNKS gradient blocks of NOC_TILE-sample steps.
 constexpr int kBatchQuantum = NOC_CHUNKS * NOC_TILE;
 
@@ -33,6 +61,7 @@ struct TrainSettings {
     double frac_centres = 0.85; // of each batch, from the band texel centres
     double frac_near = 0.10;    // from the near-outline section; the rest from the band
     SampleSettings samples;
+    ImagePhaseSettings image;
     int report_every = 100; // steps between progress reports (each one syncs)
     // Throws InvalidArgument naming the first setting out of range.
     void validate() const;
@@ -40,5 +69,7 @@ struct TrainSettings {
 
 // The learning rate of step t (0-based): lr * lr_decay^floor(t / decay_every).
 double learning_rate(const TrainSettings& settings, int step);
+// The learning rate of the image phase's step t (0-based).
+double image_learning_rate(const ImagePhaseSettings& settings, int step);
 
 } // namespace noc

@@ -1,6 +1,7 @@
 #include "noc/pipeline/bake.hpp"
 
 #include "noc/font/sha256.hpp"
+#include "noc/pipeline/refine.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <algorithm>
@@ -74,6 +75,12 @@ PackFontIdentity pack_font_identity(const FontFace& font) {
     return id;
 }
 
+std::uint32_t bake_key(const PreparedGlyph& glyph) {
+    // A glyph without a code point is keyed past U+10FFFF by its glyph index.
+    const GlyphOutline& o = glyph.outline;
+    return o.codepoint != 0 ? o.codepoint : 0x110000u + o.glyph_index;
+}
+
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<char32_t>& chars,
                 const BakeOptions& options, const BakeProgressFn& progress) {
     return bake(rt, font, prepare_glyphs(font, chars), options, progress);
@@ -130,9 +137,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
         std::vector<std::uint32_t> keys;
         for (std::uint32_t g = first; g < last; ++g) {
             shapes.push_back(&glyphs[g].shape);
-            // A glyph without a code point is keyed past U+10FFFF by its glyph index.
-            const GlyphOutline& o = glyphs[g].outline;
-            keys.push_back(o.codepoint != 0 ? o.codepoint : 0x110000u + o.glyph_index);
+            keys.push_back(bake_key(glyphs[g]));
         }
         auto report = [&](const TrainProgress& p) {
             if (progress) progress({first, last, N, p});
@@ -151,6 +156,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
         }
     }
     pack.notes = {{"device", rt.info().name}, {"train_seconds", number(b.train_seconds)}};
+    if (ts.image.iterations > 0) pack.notes.push_back({"image_phase", image_phase_note(ts.image)});
     return b;
 }
 

@@ -42,6 +42,10 @@ PackGlyph pack_glyph(const PreparedGlyph& glyph);
 // The font's identity as a pack records it: style, names, face, line metrics, size, SHA-256.
 PackFontIdentity pack_font_identity(const FontFace& font);
 
+// The key that seeds a glyph's training (with the settings' seed): its code point, or for a
+// glyph without one U+10FFFF + 1 + its glyph index.
+std::uint32_t bake_key(const PreparedGlyph& glyph);
+
 // The glyphs of `chars` prepared for training; throws MissingGlyph (naming the character)
 // before any work when the font lacks one.
 std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,

@@ -52,20 +52,45 @@ void check_pack_font(const NocPack& pack, const std::string& pack_label,
     if (!why.empty()) throw Error(ErrorKind::InvalidArgument, why);
 }
 
-ShapingFont open_pack_font(const NocPack& pack, const std::string& pack_path,
-                           const std::string& font_path, int face_index) {
-    const int face = pack.has_font_identity ? static_cast<int>(pack.font.face_index) : face_index;
+namespace {
+
+// The bytes of the font open_pack_font* opens, and its label; what is wrong with them in `why`.
+struct PackFontBytes {
+    std::vector<std::uint8_t> bytes;
+    std::string label, why;
+    int face = 0;
+};
+
+PackFontBytes pack_font_bytes(const NocPack& pack, const std::string& pack_path,
+                              const std::string& font_path, int face_index) {
+    PackFontBytes f;
+    f.face = pack.has_font_identity ? static_cast<int>(pack.font.face_index) : face_index;
     if (font_path.empty() && pack.font_file.empty())
         throw Error(ErrorKind::FileNotFound, pack_path + ": the pack embeds no font");
-    const std::string label = font_path.empty() ? pack_path + " (embedded font)" : font_path;
-    std::vector<std::uint8_t> bytes =
-        font_path.empty() ? pack.font_file : read_font_file(font_path);
+    f.label = font_path.empty() ? pack_path + " (embedded font)" : font_path;
+    f.bytes = font_path.empty() ? pack.font_file : read_font_file(font_path);
     // A file that is no font is reported as such, before the hash says it is another one;
     // embedded bytes are parsed only once their hash matched.
-    std::string why = hash_mismatch(pack, pack_path, bytes, label);
-    if (font_path.empty() && !why.empty()) throw Error(ErrorKind::PackFormat, why);
-    ShapingFont font(std::move(bytes), label, face);
-    if (!why.empty()) throw Error(ErrorKind::InvalidArgument, why);
+    f.why = hash_mismatch(pack, pack_path, f.bytes, f.label);
+    if (font_path.empty() && !f.why.empty()) throw Error(ErrorKind::PackFormat, f.why);
+    return f;
+}
+
+} // namespace
+
+ShapingFont open_pack_font(const NocPack& pack, const std::string& pack_path,
+                           const std::string& font_path, int face_index) {
+    PackFontBytes f = pack_font_bytes(pack, pack_path, font_path, face_index);
+    ShapingFont font(std::move(f.bytes), f.label, f.face);
+    if (!f.why.empty()) throw Error(ErrorKind::InvalidArgument, f.why);
+    return font;
+}
+
+FontFace open_pack_font_face(const NocPack& pack, const std::string& pack_path,
+                             const std::string& font_path, int face_index) {
+    PackFontBytes f = pack_font_bytes(pack, pack_path, font_path, face_index);
+    FontFace font(std::move(f.bytes), f.label, f.face);
+    if (!f.why.empty()) throw Error(ErrorKind::InvalidArgument, f.why);
     return font;
 }
 

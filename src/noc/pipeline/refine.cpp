@@ -1,0 +1,88 @@
+#include "noc/pipeline/refine.hpp"
+
+#include "noc/pipeline/pack_font.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace noc {
+
+std::string image_phase_note(const ImagePhaseSettings& s) {
+    std::ostringstream o;
+    o << s.iterations << " iterations, weight " << s.weight << ", lr " << s.lr << " x "
+      << s.lr_final << ", pixels " << s.frac_pixels << " of each batch, frames " << s.display_size
+      << " px + " << s.random_sizes << " random sizes";
+    return o.str();
+}
+
+NocPack refine_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
+                    const RefineOptions& options, const BakeProgressFn& progress) {
+    if (!pack.has_training)
+        throw Error(ErrorKind::InvalidArgument,
+                    "refine: the pack records no training settings to refine with");
+    if (options.image.iterations < 1)
+        throw Error(ErrorKind::InvalidArgument, "refine: the image phase needs iterations");
+    if (options.group < 0) throw Error(ErrorKind::InvalidArgument, "refine: negative group size");
+    TrainSettings ts = pack.training;
+    ts.iterations = 0;
+    ts.image = options.image;
+    Trainer trainer(rt, pack.config, ts); // validates before any work
+    const int S = static_cast<int>(pack.texture_size);
+    const double spread = pack.spread;
+
+    // The pack's font (by its SHA-256 where the pack records one), and its glyphs again from
+    // it, fitted as the pack fitted them (which also catches another font for older packs).
+    check_pack_font(pack, "the pack", font.bytes(), font.path());
+    std::vector<PreparedGlyph> glyphs;
+    glyphs.reserve(pack.glyphs.size());
+    for (const PackGlyph& pg : pack.glyphs) {
+        const char32_t cp = pg.codepoint == kNoCodepoint ? 0 : pg.codepoint;
+        glyphs.push_back(prepare_glyph_index(font, pg.glyph_index, cp, S, pack.margin));
+        const GlyphFit& fit = glyphs.back().fit;
+        auto near = [](double a, double b) {
+            return std::fabs(a - b) <= 1e-6 * std::max(1.0, std::fabs(b));
+        };
+        if (!near(fit.scale, pg.fit_scale) || !near(fit.offset.x, pg.fit_offset_x) ||
+            !near(fit.offset.y, pg.fit_offset_y))
+            throw Error(ErrorKind::InvalidArgument,
+                        font.path() + ": glyph " + std::to_string(pg.glyph_index) +
+                            " fits differently from the pack's (another font?)");
+    }
+
+    NocPack out = pack;
+    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
+    const CacheBufferLayout layout(pack.config, N);
+    const std::uint32_t step = options.group > 0 ? static_cast<std::uint32_t>(options.group) : N;
+    double seconds = 0;
+    for (std::uint32_t first = 0; first < N; first += step) {
+        const std::uint32_t last = std::min(N, first + step);
+        std::vector<const PreparedShape*> shapes;
+        std::vector<std::uint32_t> keys;
+        const CacheBufferLayout group(pack.config, last - first);
+        std::vector<float> initial(group.total_floats(), 0.0f);
+        for (std::uint32_t g = first; g < last; ++g) {
+            shapes.push_back(&glyphs[g].shape);
+            keys.push_back(bake_key(glyphs[g]));
+            group.scatter_model(g - first, layout.gather_model(g, pack.params), initial);
+        }
+        auto report = [&](const TrainProgress& p) {
+            if (progress) progress({first, last, N, p});
+        };
+        TrainResult r = trainer.train(shapes, keys, S, spread, report, &initial);
+        seconds += r.seconds;
+        for (std::uint32_t g = first; g < last; ++g)
+            layout.scatter_model(g, r.layout.gather_model(g - first, r.params), out.params);
+    }
+    out.notes.erase(std::remove_if(out.notes.begin(), out.notes.end(),
+                                   [](const auto& n) { return n.first == "image_phase"; }),
+                    out.notes.end());
+    out.notes.push_back({"image_phase", image_phase_note(options.image)});
+    std::ostringstream o;
+    o << seconds;
+    out.notes.push_back({"refine_seconds", o.str()});
+    return out;
+}
+
+} // namespace noc
