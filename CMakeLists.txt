@@ -178,8 +178,12 @@ noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
 target_include_directories(noc_atlas SYSTEM PRIVATE ${NOC_STB_INCLUDE})
 
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
+find_package(CLI11 2.1 REQUIRED CONFIG) # Debian's libcli11-dev (header-only)
 add_library(noc_cli STATIC
   ${NOC_SRC}/cli/dispatch.cpp
+  ${NOC_SRC}/cli/options.cpp
+  ${NOC_SRC}/cli/help.cpp
+  ${NOC_SRC}/cli/info_json.cpp
   ${NOC_SRC}/cli/progress.cpp
   ${NOC_SRC}/cli/style_options.cpp
   ${NOC_SRC}/cli/scene_options.cpp
@@ -194,7 +198,7 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_scene.cpp
   ${NOC_SRC}/cli/cmd_edit.cpp
   ${NOC_SRC}/cli/cmd_atlas.cpp)
-target_link_libraries(noc_cli PUBLIC noc_api noc_atlas)
+target_link_libraries(noc_cli PUBLIC noc_api noc_atlas CLI11::CLI11)
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 add_executable(noc ${NOC_SRC}/cli/main.cpp)
 target_link_libraries(noc PRIVATE noc_cli)

@@ -120,5 +120,5 @@ run("noc infer 100" "${NOC}" infer "${pack}" --out "${OUT}/inf" --size 100)
 run("infer size" "${PYTHON}" -c
     "from PIL import Image; import sys; im = Image.open(sys.argv[1]); assert im.size == (100, 100), im.size; print(im.size)"
     "${OUT}/inf/arimo/U+0041.png")
-refused("infer 4" "--size must be in 8\\.\\.2048" "${NOC}" infer "${pack}" --out "${OUT}/inf4" --size 4)
-refused("infer 5000" "--size must be in 8\\.\\.2048" "${NOC}" infer "${pack}" --out "${OUT}/inf5" --size 5000)
+refused("infer 4" "--size: must be in 8\\.\\.2048" "${NOC}" infer "${pack}" --out "${OUT}/inf4" --size 4)
+refused("infer 5000" "--size: must be in 8\\.\\.2048" "${NOC}" infer "${pack}" --out "${OUT}/inf5" --size 5000)

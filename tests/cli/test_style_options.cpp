@@ -1,6 +1,6 @@
 // Colours and effects as the command line spells them: accepted spellings give the right
 // numbers, everything else is an InvalidArgument naming the option.
-#include "noc/cli/args.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/cli/style_options.hpp"
 #include "noc/runtime/errors.hpp"
 
@@ -37,20 +37,41 @@ void check_color(const float c[4], float r, float g, float b, float a) {
     CHECK(c[3] == Approx(a));
 }
 
-// An Args from a command line ("noc render ..."), options from the first argument on.
+// The effect options parsed from a command line ("noc render ..." after the command), as the
+// commands parse them.
 struct CommandLine {
-    std::vector<std::string> words;
-    std::vector<char*> argv;
-    explicit CommandLine(std::vector<std::string> w) : words(std::move(w)) {
-        words.insert(words.begin(), {"noc", "render"});
-        for (std::string& s : words)
-            argv.push_back(s.data());
+    CLI::App app;
+    cli::EffectOptions options;
+    std::vector<std::string> positional;
+    explicit CommandLine(std::vector<std::string> words) {
+        cli::add_effect_options(app, options);
+        app.add_option("TEXT", positional);
+        std::vector<char*> argv;
+        std::string name = "render";
+        argv.push_back(name.data());
+        for (std::string& w : words)
+            argv.push_back(w.data());
+        app.parse(static_cast<int>(argv.size()), argv.data());
     }
-    cli::Args args() {
-        return cli::Args(static_cast<int>(argv.size()), argv.data(), 2,
-                         {"--outline", "--glow", "--shadow"}, {});
-    }
+    const cli::EffectOptions& args() const { return options; }
 };
+
+// Parses `words` with `define`'s options; returns CLI11's message, or "" when they parse.
+template <typename F> std::string parse_error(F&& define, std::vector<std::string> words) {
+    CLI::App app;
+    define(app);
+    std::vector<char*> argv;
+    std::string name = "noc";
+    argv.push_back(name.data());
+    for (std::string& w : words)
+        argv.push_back(w.data());
+    try {
+        app.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const CLI::ParseError& e) {
+        return e.what();
+    }
+    return {};
+}
 
 } // namespace
 
@@ -180,12 +201,37 @@ TEST_CASE("component colours take no trailing characters", "[cli][style]") {
 }
 
 TEST_CASE("numbers are taken whole and within their range", "[cli][args]") {
-    const char* argv[] = {"noc", "bake", "--lr", "0.02x", "--near-offset", "0.25", "--x", "inf"};
-    noc::cli::Args args(8, const_cast<char**>(argv), 2, {"--lr", "--near-offset", "--x"}, {});
-    CHECK_THROWS_WITH(args.get_double("--lr", 1, 0, 10),
-                      Catch::Contains("--lr") && Catch::Contains("0.02x"));
-    CHECK(args.get_double("--near-offset", 1, 0, 64) == 0.25);
-    CHECK_THROWS_WITH(args.get_double("--near-offset", 1, 0.5, 64), Catch::Contains("must be in"));
-    CHECK_THROWS_AS(args.get_double("--x", 1, 0, 10), noc::Error);
-    CHECK(args.get_double("--absent", 3.5, 0, 10) == 3.5);
+    double lr = 1, offset = 1;
+    int size = 64;
+    auto define = [&](CLI::App& app) {
+        cli::add_number(app, "--lr", lr, 1e-12, 1e30, "");
+        cli::add_number(app, "--near-offset", offset, 0.5, 64, "");
+        cli::add_int(app, "--size", size, 8, 2048, "");
+    };
+    CHECK_THAT(parse_error(define, {"--lr", "0.02x"}),
+               Catch::Contains("--lr") && Catch::Contains("expects a number, got '0.02x'"));
+    CHECK_THAT(parse_error(define, {"--lr", "abc"}), Catch::Contains("--lr"));
+    CHECK_THAT(parse_error(define, {"--lr", "-1"}),
+               Catch::Contains("--lr") && Catch::Contains("must be in 1e-12..1e+30"));
+    CHECK_THAT(parse_error(define, {"--lr=inf"}), Catch::Contains("--lr"));
+    CHECK_THAT(parse_error(define, {"--lr", "nan"}), Catch::Contains("--lr"));
+    CHECK_THAT(parse_error(define, {"--near-offset", "0.25"}),
+               Catch::Contains("--near-offset") && Catch::Contains("must be in 0.5..64"));
+    CHECK_THAT(parse_error(define, {"--size", "4"}),
+               Catch::Contains("--size") && Catch::Contains("must be in 8..2048"));
+    CHECK_THAT(parse_error(define, {"--size", "1.5"}),
+               Catch::Contains("--size") && Catch::Contains("expects an integer"));
+    CHECK(parse_error(define, {"--lr", "0.25", "--size=100"}).empty());
+    CHECK(lr == 0.25);
+    CHECK(size == 100);
+    CHECK(offset == 1); // absent: the default stays
+}
+
+TEST_CASE("a mistyped name finds the name meant", "[cli][args]") {
+    const std::vector<std::string> names = {"--iterations", "--batch", "--size", "--seed"};
+    CHECK(cli::closest_name("--iteratons", names) == "--iterations");
+    CHECK(cli::closest_name("--itreations", names) == "--iterations");
+    CHECK(cli::closest_name("--bacth", names) == "--batch");
+    CHECK(cli::closest_name("--frobnicate", names).empty());
+    CHECK(cli::closest_name("rendr", {"render", "scene", "edit"}) == "render");
 }

@@ -2,12 +2,11 @@
 // msdf-atlas-gen JSON and BMFont metadata (atlas/atlas_metadata.hpp).
 #include "noc/atlas/atlas_builder.hpp"
 #include "noc/atlas/atlas_metadata.hpp"
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/cli/pack_files.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/image/image_io.hpp"
-#include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
@@ -31,10 +30,20 @@ std::string extension(const std::string& path) {
     return e;
 }
 
-AtlasFormat parse_format(const Args& args, const std::string& out) {
+struct AtlasArgs {
+    std::string input, out, json, fnt, bmfont_json, format, yorigin = "bottom", chars, font,
+        device, backend;
+    double size = 32, pxrange = 4;
+    int padding = 0, max_page = 2048, face = 0;
+    bool no_kerning = false;
+    CLI::Option* chars_option = nullptr;
+};
+
+AtlasFormat parse_format(const AtlasArgs& a) {
+    const std::string& out = a.out;
     const std::string ext = extension(out);
-    if (ext != ".png" && ext != ".exr") Args::fail("noc atlas: -o must name a .png or .exr file");
-    std::string f = args.get("--format", ext == ".exr" ? "exr" : "png8");
+    if (ext != ".png" && ext != ".exr") fail("-o must name a .png or .exr file, not " + out);
+    std::string f = !a.format.empty() ? a.format : ext == ".exr" ? "exr" : "png8";
     AtlasFormat format;
     if (f == "png8")
         format = AtlasFormat::Png8;
@@ -43,9 +52,9 @@ AtlasFormat parse_format(const Args& args, const std::string& out) {
     else if (f == "exr")
         format = AtlasFormat::Exr;
     else
-        Args::fail("noc atlas: --format takes png8, png16 or exr, not '" + f + "'");
+        fail("--format takes png8, png16 or exr, not '" + f + "'");
     if ((format == AtlasFormat::Exr) != (ext == ".exr"))
-        Args::fail("noc atlas: --format " + f + " does not match the file name " + out);
+        fail("--format " + f + " does not match the file name " + out);
     return format;
 }
 
@@ -76,36 +85,22 @@ void write_page(PendingOutput& out, const std::vector<float>& pixels, const Atla
                   format == AtlasFormat::Png8 ? PngDepth::Bits8 : PngDepth::Bits16);
 }
 
-} // namespace
-
-int cmd_atlas(int argc, char** argv) {
-    Args args(argc, argv, 2,
-              {"-o", "--out", "--json", "--fnt", "--bmfont-json", "--size", "--pxrange",
-               "--padding", "--format", "--yorigin", "--chars", "--max-page", "--font", "--face",
-               "--device", "--backend"},
-              {"--no-kerning"});
-    if (args.positional().size() != 1) Args::fail("noc atlas: give one PACK or FONT");
-    const std::string input = args.positional()[0];
-    std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
-    if (out.empty()) Args::fail("noc atlas: -o ATLAS.png is required");
-    if (!args.has("--json")) Args::fail("noc atlas: --json ATLAS.json is required");
-    const AtlasFormat format = parse_format(args, out);
+int run_atlas(const AtlasArgs& a) {
+    const std::string& input = a.input;
+    const std::string& out = a.out;
+    const AtlasFormat format = parse_format(a);
     AtlasOptions options;
-    options.settings.size = args.get_double("--size", 32, kMinAtlasSize, kMaxAtlasSize);
-    options.settings.pxrange = args.get_double("--pxrange", 4, kMinPxRange, kMaxPxRange);
-    options.settings.padding = static_cast<int>(args.get_int("--padding", 0, 0, kMaxPadding));
-    options.settings.max_page =
-        static_cast<int>(args.get_int("--max-page", 2048, kMinPageSide, kMaxPageSide));
-    options.kerning = !args.flag("--no-kerning");
-    std::string yo = args.get("--yorigin", "bottom");
-    if (yo != "bottom" && yo != "top")
-        Args::fail("noc atlas: --yorigin takes bottom or top, not '" + yo + "'");
-    const YOrigin y_origin = yo == "top" ? YOrigin::Top : YOrigin::Bottom;
-    const int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
+    options.settings.size = a.size;
+    options.settings.pxrange = a.pxrange;
+    options.settings.padding = a.padding;
+    options.settings.max_page = a.max_page;
+    options.kerning = !a.no_kerning;
+    const YOrigin y_origin = a.yorigin == "top" ? YOrigin::Top : YOrigin::Bottom;
+    const int face = a.face;
     std::vector<char32_t> chars;
-    if (args.has("--chars")) {
-        chars = parse_char_set(args.get("--chars"));
-        if (chars.empty()) Args::fail("noc atlas: --chars is empty");
+    if (given(a.chars_option)) {
+        chars = parse_char_set(a.chars);
+        if (chars.empty()) fail("--chars is empty");
     }
 
     // Inputs read and outputs reserved before any device work.
@@ -115,7 +110,7 @@ int cmd_atlas(int argc, char** argv) {
     if (from_pack) {
         pack = read_nocpack(input);
         // --font, else the pack's embedded font (""), else a file beside the pack.
-        font_path = find_pack_font(*pack, input, args.get("--font"));
+        font_path = find_pack_font(*pack, input, a.font);
     } else if (chars.empty()) {
         chars = parse_char_set(" -~"); // printable ASCII
     }
@@ -136,18 +131,20 @@ int cmd_atlas(int argc, char** argv) {
     if (!font_path.empty() && font_path != input) inputs.push_back(font_path);
     std::vector<std::unique_ptr<PendingOutput>> meta;
     std::vector<std::string> meta_kinds;
-    for (const char* flag : {"--json", "--fnt", "--bmfont-json"})
-        if (args.has(flag)) {
-            meta.push_back(std::make_unique<PendingOutput>(args.get(flag), inputs));
+    for (const auto& [flag, path] : {std::pair<std::string, std::string>{"--json", a.json},
+                                     {"--fnt", a.fnt},
+                                     {"--bmfont-json", a.bmfont_json}})
+        if (!path.empty()) {
+            meta.push_back(std::make_unique<PendingOutput>(path, inputs));
             meta_kinds.push_back(flag);
         }
     // Page 0 now; further pages, known once the boxes are packed, beside it after the work.
     std::vector<std::unique_ptr<PendingOutput>> pages;
     pages.push_back(std::make_unique<PendingOutput>(out, inputs));
 
-    Runtime rt(args.get("--device"));
+    Runtime rt(a.device);
     Atlas atlas = from_pack ? atlas_from_pack(rt, *pack, font, chars, options,
-                                              parse_pool_backend(args.get("--backend"), rt.info()))
+                                              parse_pool_backend(a.backend, rt.info()))
                             : atlas_from_font(rt, font, chars, options);
     std::vector<std::string> names;
     for (std::size_t i = 0; i < atlas.layout.pages.size(); ++i) {
@@ -172,6 +169,46 @@ int cmd_atlas(int argc, char** argv) {
                 atlas.layout.pages[0].height, atlas.kerning.size(),
                 atlas.kerning_truncated ? " (kerning: first 512 glyphs only)" : "");
     return 0;
+}
+
+} // namespace
+
+Command atlas_command() {
+    return {"atlas", "an SDF glyph atlas with msdf-atlas-gen JSON and BMFont metadata",
+            "From a pack every glyph is re-inferred at the atlas's scale; from a font the SDF is\n"
+            "exact. A pack's font (for bounds, metrics and kerning) is found as noc render finds\n"
+            "it. Pages beyond the first are written beside it: atlas-1.png, atlas-2.png, ...\n",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<AtlasArgs>();
+                app.add_option("INPUT", a->input, "a pack, or a font file")->required();
+                add_out(app, a->out, "ATLAS.png", "the page image (.png or .exr)");
+                add_text(app, "--json", a->json, "msdf-atlas-gen's JSON", "ATLAS.json")
+                    ->required();
+                add_text(app, "--fnt", a->fnt, "BMFont text too", "F.fnt");
+                add_text(app, "--bmfont-json", a->bmfont_json, "BMFont JSON too", "F.json");
+                add_number(app, "--size", a->size, kMinAtlasSize, kMaxAtlasSize,
+                           "atlas pixels per em", "PX");
+                add_number(app, "--pxrange", a->pxrange, kMinPxRange, kMaxPxRange,
+                           "the distance range's full width, in atlas pixels", "PX");
+                add_int(app, "--padding", a->padding, 0, kMaxPadding,
+                        "empty pixels around each box beyond the range", "PX");
+                add_choice(app, "--format", a->format, {"png8", "png16", "exr"},
+                           "the page's pixels (default: png8, exr for an .exr name)");
+                add_choice(app, "--yorigin", a->yorigin, {"bottom", "top"},
+                           "where y = 0 is, and which way y grows");
+                a->chars_option = add_text(app, "--chars", a->chars,
+                                           "the characters (default: a pack's glyphs, a font's "
+                                           "printable ASCII)",
+                                           "CHARS");
+                add_int(app, "--max-page", a->max_page, kMinPageSide, kMaxPageSide,
+                        "the largest page side", "PX");
+                add_text(app, "--font", a->font, "a pack's font", "FILE");
+                add_face(app, a->face);
+                app.add_flag("--no-kerning", a->no_kerning, "no kerning pairs");
+                add_backend(app, a->backend);
+                add_device(app, a->device);
+                return [a] { return run_atlas(*a); };
+            }};
 }
 
 } // namespace noc::cli

@@ -1,6 +1,6 @@
 // noc bake: train one NOC per glyph of a font into a .nocpack.
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/cli/progress.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/charset_file.hpp"
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <set>
 
 namespace noc::cli {
@@ -26,31 +27,96 @@ void print_accuracy(const char* label, const ModelAccuracy& r) {
                 r.random.rms, r.random.max, r.random_near.rms, r.random_near.max);
 }
 
-TrainSettings training_options(const Args& args) {
-    TrainSettings ts;
-    ts.iterations = static_cast<int>(args.get_int("--iterations", ts.iterations, 1, 1000000));
-    ts.batch = static_cast<int>(args.get_int("--batch", ts.batch, 32, 1 << 24));
-    ts.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
-    ts.lr = args.get_double("--lr", ts.lr, 1e-12, 1e30);
-    if (args.has("--mix")) {
+struct BakeArgs {
+    std::string font, out, chars = "A-Za-z0-9", charset, closure, glyphs, device, mix, samples;
+    std::string model = "default";
+    bool all_glyphs = false, skip_missing = false, no_embed_font = false, no_error_report = false;
+    int face = 0, group = 0;
+    long seed = 1;
+    TrainSettings training;
+    ModelConfig config;
+    CLI::Option *chars_option = nullptr, *charset_option = nullptr, *closure_option = nullptr,
+                *glyphs_option = nullptr, *mix_option = nullptr, *samples_option = nullptr;
+    std::vector<CLI::Option*> capacity; // the model's capacity options
+};
+
+void define_bake(CLI::App& app, BakeArgs& a) {
+    app.add_option("FONT", a.font, "the font file")->required();
+    add_out(app, a.out, "FILE.nocpack", "the pack to write");
+    a.chars_option = add_text(app, "--chars", a.chars,
+                              "characters: UTF-8 and ranges such as A-Z (the default when no "
+                              "other set is given)",
+                              "CHARS");
+    a.charset_option = add_text(app, "--charset", a.charset,
+                                "characters from a file in msdf-atlas-gen's charset syntax", "FILE");
+    a.closure_option = add_text(app, "--closure", a.closure,
+                                "every glyph HarfBuzz shapes TEXT into (ligatures included)",
+                                "TEXT");
+    a.glyphs_option =
+        add_text(app, "--glyphs", a.glyphs, "glyph indices and ranges: 3-120,200", "RANGES");
+    app.add_flag("--all-glyphs", a.all_glyphs, "every glyph of the font");
+    app.add_flag("--skip-missing", a.skip_missing,
+                 "leave out the characters the font lacks (listed), rather than refuse");
+    app.add_flag("--no-embed-font", a.no_embed_font,
+                 "record the font's identity only, not the file itself");
+    TrainSettings& t = a.training;
+    add_int(app, "--iterations", t.iterations, 1, 1000000, "training steps");
+    add_int(app, "--batch", t.batch, 32, 1 << 24,
+            "samples per glyph per step (a multiple of " + std::to_string(kBatchQuantum) + ")");
+    add_long(app, "--seed", a.seed, 0, 0x7FFFFFFF, "the training's random seed", "S");
+    add_int(app, "--group", a.group, 0, 1000000, "glyphs trained per launch set (0: all at once)");
+    add_number(app, "--lr", t.lr, 1e-12, 1e30, "Adam's learning rate");
+    a.mix_option = add_text(app, "--mix", a.mix, "percentages of each batch: band texel centres, "
+                            "near the outline, the band (summing to 100)", "C,N,B");
+    a.mix_option->default_str("85,10,5");
+    add_number(app, "--near-offset", t.samples.near_offset, 1e-6, 64,
+               "texels: half of the near points lie this close to the outline");
+    a.samples_option = add_text(app, "--samples", a.samples,
+                                "points drawn once per glyph near the outline and in the band",
+                                "NEAR,BAND");
+    a.samples_option->default_str(std::to_string(t.samples.near) + "," +
+                                  std::to_string(t.samples.band));
+    add_face(app, a.face);
+    add_device(app, a.device);
+    app.add_flag("--no-error-report", a.no_error_report, "skip measuring the models' errors");
+    ModelConfig& m = a.config;
+    a.capacity = {
+        add_int(app, "--levels", m.levels, 1, 16, "hash grid levels"),
+        add_int(app, "--features", m.features, 1, 8, "features per level"),
+        add_int(app, "--base-resolution", m.base_resolution, 1, 4096, "level 0's cells per side"),
+        add_number(app, "--level-scale", m.per_level_scale, 1, 4, "each level's resolution "
+                   "over the previous one's"),
+        add_int(app, "--log2-table-size", m.log2_table_size, 4, 24, "log2 of a level's hash "
+                "table entries"),
+        add_int(app, "--hidden", m.hidden, 16, 256, "hidden layer width (a multiple of 16)"),
+        add_int(app, "--hidden-layers", m.hidden_layers, 1, 8, "hidden layers")};
+    add_choice(app, "--model", a.model, {"default", "large", "auto"},
+               "the capacity: the options above, the large model, or the large one for long "
+               "outlines only");
+}
+
+TrainSettings training_options(const BakeArgs& a) {
+    TrainSettings ts = a.training;
+    ts.seed = static_cast<std::uint64_t>(a.seed);
+    if (given(a.mix_option)) {
         // CENTRES,NEAR,BAND percentages of each batch (the band takes the rest).
         double c = -1, n = -1, b = -1;
         char tail = 0;
-        if (std::sscanf(args.get("--mix").c_str(), "%lf,%lf,%lf%c", &c, &n, &b, &tail) != 3 ||
-            c < 0 || n < 0 || b < 0 || std::fabs(c + n + b - 100) > 1e-6)
-            Args::fail("noc bake: --mix wants CENTRES,NEAR,BAND percentages summing to 100");
+        if (std::sscanf(a.mix.c_str(), "%lf,%lf,%lf%c", &c, &n, &b, &tail) != 3 || c < 0 ||
+            n < 0 || b < 0 || std::fabs(c + n + b - 100) > 1e-6)
+            fail("--mix wants CENTRES,NEAR,BAND percentages summing to 100, not '" + a.mix + "'");
         ts.frac_centres = c / 100;
         ts.frac_near = n / 100;
     }
-    ts.samples.near_offset = args.get_double("--near-offset", ts.samples.near_offset, 1e-6, 64);
-    if (args.has("--samples")) {
+    if (given(a.samples_option)) {
         // NEAR,BAND: the points drawn once per glyph near the outline and in the band (most of a
         // bake's set-up time and memory for thousands of glyphs; fewer for quick bakes).
         long near = -1, band = -1;
         char tail = 0;
-        if (std::sscanf(args.get("--samples").c_str(), "%ld,%ld%c", &near, &band, &tail) != 2 ||
-            near < 1 || band < 1 || near > (1L << 22) || band > (1L << 22))
-            Args::fail("noc bake: --samples wants NEAR,BAND point counts, each 1..4194304");
+        if (std::sscanf(a.samples.c_str(), "%ld,%ld%c", &near, &band, &tail) != 2 || near < 1 ||
+            band < 1 || near > (1L << 22) || band > (1L << 22))
+            fail("--samples wants NEAR,BAND point counts, each 1..4194304, not '" + a.samples +
+                 "'");
         ts.samples.near = static_cast<int>(near);
         ts.samples.band = static_cast<int>(band);
     }
@@ -59,60 +125,46 @@ TrainSettings training_options(const Args& args) {
 }
 
 // The model's capacity, per pack (stored in it; packs of one configuration render together).
-ModelConfig model_options(const Args& args, const std::vector<PreparedGlyph>& glyphs) {
-    const std::string choice = args.get("--model", "default");
-    if (choice != "default" && choice != "large" && choice != "auto")
-        Args::fail("noc bake: --model is default, large or auto");
-    if (choice != "default") {
-        for (const char* f : {"--levels", "--features", "--base-resolution", "--level-scale",
-                              "--log2-table-size", "--hidden", "--hidden-layers"})
-            if (args.has(f))
-                Args::fail(std::string("noc bake: --model ") + choice +
-                           " chooses the model; leave out " + f);
-        return choice == "large" ? large_model() : choose_model(glyphs);
+ModelConfig model_options(const BakeArgs& a, const std::vector<PreparedGlyph>& glyphs) {
+    if (a.model != "default") {
+        for (const CLI::Option* f : a.capacity)
+            if (given(f))
+                fail("--model " + a.model + " chooses the model; leave out " + f->get_name());
+        return a.model == "large" ? large_model() : choose_model(glyphs);
     }
-    ModelConfig m;
-    m.levels = static_cast<int>(args.get_int("--levels", m.levels, 1, 16));
-    m.features = static_cast<int>(args.get_int("--features", m.features, 1, 8));
-    m.base_resolution =
-        static_cast<int>(args.get_int("--base-resolution", m.base_resolution, 1, 4096));
-    m.per_level_scale = args.get_double("--level-scale", m.per_level_scale, 1, 4);
-    m.log2_table_size =
-        static_cast<int>(args.get_int("--log2-table-size", m.log2_table_size, 4, 24));
-    m.hidden = static_cast<int>(args.get_int("--hidden", m.hidden, 16, 256));
-    m.hidden_layers = static_cast<int>(args.get_int("--hidden-layers", m.hidden_layers, 1, 8));
+    ModelConfig m = a.config;
     try {
         m.validate();
     } catch (const Error& e) {
-        Args::fail(e.what());
+        fail(e.what());
     }
     return m;
 }
 
 // What --chars, --charset, --closure, --glyphs and --all-glyphs ask for (--chars A-Za-z0-9
 // when none is given).
-GlyphSetSpec glyph_set_options(const Args& args) {
+GlyphSetSpec glyph_set_options(const BakeArgs& a) {
     GlyphSetSpec spec;
-    const bool other = args.has("--charset") || args.has("--closure") || args.has("--glyphs") ||
-                       args.flag("--all-glyphs");
-    if (args.has("--chars") || !other) {
-        spec.chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
-        if (spec.chars.empty()) Args::fail("noc bake: --chars is empty");
+    const bool other = given(a.charset_option) || given(a.closure_option) ||
+                       given(a.glyphs_option) || a.all_glyphs;
+    if (given(a.chars_option) || !other) {
+        spec.chars = parse_char_set(a.chars);
+        if (spec.chars.empty()) fail("--chars is empty");
     }
-    if (args.has("--charset")) {
-        std::vector<char32_t> more = read_charset_file(args.get("--charset"));
-        if (more.empty()) Args::fail("noc bake: the --charset file lists no character");
+    if (given(a.charset_option)) {
+        std::vector<char32_t> more = read_charset_file(a.charset);
+        if (more.empty()) fail("the --charset file lists no character");
         std::set<char32_t> have(spec.chars.begin(), spec.chars.end());
         for (char32_t c : more)
             if (have.insert(c).second) spec.chars.push_back(c);
     }
-    if (args.has("--closure")) {
-        spec.closure = args.get("--closure");
-        if (spec.closure.empty()) Args::fail("noc bake: --closure is empty");
+    if (given(a.closure_option)) {
+        spec.closure = a.closure;
+        if (spec.closure.empty()) fail("--closure is empty");
     }
-    if (args.has("--glyphs")) spec.glyph_indices = parse_glyph_ranges(args.get("--glyphs"));
-    spec.all_glyphs = args.flag("--all-glyphs");
-    spec.skip_missing = args.flag("--skip-missing");
+    if (given(a.glyphs_option)) spec.glyph_indices = parse_glyph_ranges(a.glyphs);
+    spec.all_glyphs = a.all_glyphs;
+    spec.skip_missing = a.skip_missing;
     return spec;
 }
 
@@ -133,59 +185,28 @@ std::string codepoint_ranges(std::vector<char32_t> cps) {
     return out;
 }
 
-} // namespace
-
-int cmd_bake(int argc, char** argv) {
-    Args args(argc, argv, 2,
-              {"--chars",
-               "--charset",
-               "--closure",
-               "--glyphs",
-               "-o",
-               "--out",
-               "--iterations",
-               "--batch",
-               "--seed",
-               "--device",
-               "--face",
-               "--group",
-               "--lr",
-               "--mix",
-               "--near-offset",
-               "--samples",
-               "--levels",
-               "--features",
-               "--base-resolution",
-               "--level-scale",
-               "--log2-table-size",
-               "--hidden",
-               "--hidden-layers",
-               "--model"},
-              {"--no-error-report", "--all-glyphs", "--skip-missing", "--no-embed-font"});
-    if (args.positional().size() != 1) Args::fail("noc bake: give exactly one FONT file");
-    std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
-    if (out.empty()) Args::fail("noc bake: -o FILE.nocpack is required");
-    const GlyphSetSpec spec = glyph_set_options(args);
+int run_bake(const BakeArgs& a) {
+    const std::string& out = a.out;
+    const GlyphSetSpec spec = glyph_set_options(a);
     BakeOptions options;
-    options.embed_font = !args.flag("--no-embed-font");
-    options.training = training_options(args);
-    options.group = static_cast<int>(args.get_int("--group", 0, 0, 1000000));
-    options.measure_accuracy = !args.flag("--no-error-report");
-    int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
+    options.embed_font = !a.no_embed_font;
+    options.training = training_options(a);
+    options.group = a.group;
+    options.measure_accuracy = !a.no_error_report;
     // The output is reserved before the font is read or anything trained.
-    std::vector<std::string> inputs = {args.positional()[0]};
-    if (args.has("--charset")) inputs.push_back(args.get("--charset"));
+    std::vector<std::string> inputs = {a.font};
+    if (given(a.charset_option)) inputs.push_back(a.charset);
     PendingOutput pack_file(out, inputs);
 
-    FontFace font(args.positional()[0], face);
+    FontFace font(a.font, a.face);
     const GlyphSet set = select_glyphs(font, spec);
     if (!set.skipped.empty())
         std::printf("skipped %zu characters %s lacks: %s\n", set.skipped.size(),
                     font.stem().c_str(), codepoint_ranges(set.skipped).c_str());
     std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, set.glyphs);
-    options.model = model_options(args, glyphs);
+    options.model = model_options(a, glyphs);
 
-    Runtime rt(args.get("--device"));
+    Runtime rt(a.device);
     const TrainSettings& ts = options.training;
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("outline: %.0f texels long on average\n", mean_outline_length(glyphs));
@@ -205,6 +226,20 @@ int cmd_bake(int argc, char** argv) {
                 format_duration(b.train_seconds).c_str());
     if (!b.accuracy.empty()) print_accuracy(font.stem().c_str(), merge_accuracy(b.accuracy));
     return 0;
+}
+
+} // namespace
+
+Command bake_command() {
+    return {"bake", "train one neural outline cache per glyph of a font into a pack",
+            "The glyph sets add up in the order --chars, --charset, --closure, --glyphs,\n"
+            "--all-glyphs, each glyph once. A character the font lacks is an error before any\n"
+            "training, unless --skip-missing.\n",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<BakeArgs>();
+                define_bake(app, *a);
+                return [a] { return run_bake(*a); };
+            }};
 }
 
 } // namespace noc::cli

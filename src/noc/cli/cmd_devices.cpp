@@ -1,19 +1,22 @@
-#include "noc/cli/args.hpp"
+// noc devices: the OpenCL platforms and devices, and the one a command would use.
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/runtime/device.hpp"
 
 #include <cstdio>
+#include <memory>
 
 namespace noc::cli {
 
-int cmd_devices(int argc, char** argv) {
-    Args args(argc, argv, 2, {}, {});
+namespace {
+
+int list(const std::string& device) {
     std::vector<DeviceInfo> devices = list_devices();
     if (devices.empty()) {
         std::printf("no OpenCL devices found\n");
         return 1;
     }
-    DeviceInfo chosen = select_device();
+    DeviceInfo chosen = select_device(device);
     int platform = -1;
     for (const DeviceInfo& d : devices) {
         if (d.platform_index != platform) {
@@ -35,8 +38,21 @@ int cmd_devices(int argc, char** argv) {
         else
             std::printf("       images: no\n");
     }
-    std::printf("* = the default device (NOC_DEVICE or --device overrides)\n");
+    std::printf("* = the device a command uses %s\n",
+                device.empty() ? "by default (NOC_DEVICE or --device overrides)"
+                               : "with this --device");
     return 0;
+}
+
+} // namespace
+
+Command devices_command() {
+    return {"devices", "list the OpenCL platforms and devices", "",
+            [](CLI::App& app) -> std::function<int()> {
+                auto device = std::make_shared<std::string>();
+                add_device(app, *device);
+                return [device] { return list(*device); };
+            }};
 }
 
 } // namespace noc::cli

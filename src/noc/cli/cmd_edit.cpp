@@ -1,7 +1,7 @@
 // noc edit: fine-tune one glyph of a pack so that its render matches a target image (edit
 // feedback, docs/design.md "Edit feedback").
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/cli/scene_options.hpp"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/feedback/scene_edit.hpp"
@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace noc::cli {
 
@@ -67,14 +68,24 @@ void print_progress(const EditProgress& p) {
     std::fflush(stdout);
 }
 
+struct EditArgs {
+    std::string pack, out, target, chars, mode = "cache", device;
+    long glyph = 0;
+    bool scene = false;
+    EditSettings settings;
+    SceneOptions scene_options;
+    CLI::Option *char_option = nullptr, *glyph_option = nullptr, *grid_option = nullptr;
+};
+
 // The scene form: a target frame of `noc scene`'s scene with the same options.
-int edit_scene_command(const Args& args, const std::string& pack_path, const std::string& out,
+int edit_scene_command(const EditArgs& args, const std::string& pack_path, const std::string& out,
                        const std::string& target_path, const EditSettings& s,
                        PendingOutput& output) {
     NocPack pack = read_nocpack(pack_path);
-    const Scene scene = scene_from_options(args, static_cast<std::uint32_t>(pack.glyphs.size()));
+    const Scene scene =
+        scene_from_options(args.scene_options, static_cast<std::uint32_t>(pack.glyphs.size()));
     std::vector<std::uint32_t> target = read_target_frame(target_path, scene.width, scene.height);
-    Runtime rt(args.get("--device"));
+    Runtime rt(args.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("editing the glyphs of %s through a scene of %zu instances, %dx%d (%s mode): %d "
                 "iterations\n",
@@ -95,65 +106,42 @@ int edit_scene_command(const Args& args, const std::string& pack_path, const std
     return 0;
 }
 
-} // namespace
-
-int cmd_edit(int argc, char** argv) {
-    std::set<std::string> options = scene_value_options();
-    options.insert({"--char", "--glyph", "--target", "-o", "--out", "--mode", "--device",
-                    "--iterations", "--image-weight", "--rec-weight", "--anchor-weight", "--lr",
-                    "--grid"});
-    Args args(argc, argv, 2, options, {"--scene", kNoRotation});
-    if (args.positional().size() != 1) Args::fail("noc edit: give exactly one PACK file");
-    const std::string pack_path = args.positional()[0];
-    const std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
-    if (out.empty()) Args::fail("noc edit: -o OUT is required");
-    if (!args.has("--target")) Args::fail("noc edit: --target TARGET.png is required");
-    const bool scene = args.flag("--scene");
-    if (scene && (args.has("--char") || args.has("--glyph")))
-        Args::fail("noc edit: --scene edits every glyph the scene draws; leave out --char/--glyph");
-    if (!scene) {
-        for (const std::string& o : scene_value_options())
-            if (args.has(o)) Args::fail("noc edit: " + o + " describes a scene: add --scene");
-        if (args.flag(kNoRotation))
-            Args::fail("noc edit: --no-rotation describes a scene: add --scene");
-    }
-    if (scene && args.has("--grid"))
-        Args::fail("noc edit: --grid is the glyph form's; a scene samples the pack's textures");
+int run_edit(const EditArgs& args) {
+    const std::string& pack_path = args.pack;
+    const std::string& out = args.out;
+    const bool scene = args.scene;
+    const bool by_char = given(args.char_option), by_glyph = given(args.glyph_option);
+    if (scene && (by_char || by_glyph))
+        fail("--scene edits every glyph the scene draws; leave out --char/--glyph");
+    if (!scene)
+        if (const CLI::Option* o = first_scene_option(args.scene_options))
+            fail(o->get_name() + " describes a scene: add --scene");
+    if (scene && given(args.grid_option))
+        fail("--grid is the glyph form's; a scene samples the pack's textures");
     // The glyph: by character, or by glyph index (a ligature baked with --closure has no
     // character).
-    if (!scene && args.has("--char") == args.has("--glyph"))
-        Args::fail("noc edit: give --char C or --glyph INDEX (one of them)");
+    if (!scene && by_char == by_glyph) fail("give --char C or --glyph INDEX (one of them)");
     std::vector<char32_t> chars;
-    long glyph_index = -1;
-    if (args.has("--char")) {
-        chars = parse_char_set(args.get("--char"));
-        if (chars.size() != 1) Args::fail("noc edit: --char takes exactly one character");
-    } else if (args.has("--glyph")) {
-        glyph_index = args.get_int("--glyph", 0, 0, 0xFFFFFFFFL);
+    const long glyph_index = by_glyph ? args.glyph : -1;
+    if (by_char) {
+        chars = parse_char_set(args.chars);
+        if (chars.size() != 1) fail("--char takes exactly one character, not '" + args.chars + "'");
     }
-    EditSettings s;
-    s.iterations = static_cast<int>(args.get_int("--iterations", s.iterations, 1, 1000000));
-    s.image_weight = args.get_double("--image-weight", s.image_weight, 0, 1e6);
-    s.rec_weight = args.get_double("--rec-weight", s.rec_weight, 0, 1e6);
-    s.anchor_weight = args.get_double("--anchor-weight", s.anchor_weight, 0, 1e6);
-    s.lr = args.get_double("--lr", scene ? kSceneLr : 0, 0, 10);
-    s.grid = static_cast<int>(args.get_int("--grid", s.grid, 8, 2048));
+    EditSettings s = args.settings;
+    if (s.lr == 0 && scene) s.lr = kSceneLr;
     if (s.image_weight == 0 && s.rec_weight == 0)
-        Args::fail("noc edit: --image-weight and --rec-weight are both 0: nothing to minimise");
-    const std::string mode = args.get("--mode", "cache");
-    if (mode != "cache" && mode != "texture")
-        Args::fail("noc edit: --mode is cache (the model, persistent) or texture (the texels)");
-    s.mode = parse_edit_mode(mode);
+        fail("--image-weight and --rec-weight are both 0: nothing to minimise");
+    s.mode = parse_edit_mode(args.mode);
     s.validate();
-    const std::string target_path = args.get("--target");
+    const std::string& target_path = args.target;
     auto ends_with = [&](const std::string& suffix) {
         return out.size() >= suffix.size() &&
                out.compare(out.size() - suffix.size(), suffix.size(), suffix) == 0;
     };
     if (s.mode == EditMode::Texture && !ends_with(".png"))
-        Args::fail("noc edit: --mode texture writes the edited render: -o OUT.png");
+        fail("--mode texture writes the edited render: -o OUT.png");
     if (s.mode == EditMode::Cache && ends_with(".png"))
-        Args::fail("noc edit: cache mode writes a pack: -o OUT.nocpack (texture mode writes PNGs)");
+        fail("cache mode writes a pack: -o OUT.nocpack (texture mode writes PNGs)");
     // Cache mode writes a pack; texture mode (not persistent) the edited render.
     PendingOutput output(out, {pack_path, target_path});
     if (scene) return edit_scene_command(args, pack_path, out, target_path, s, output);
@@ -171,7 +159,7 @@ int cmd_edit(int argc, char** argv) {
         throw Error(ErrorKind::MissingGlyph, pack_path + ": the pack has no " + what);
     std::vector<float> target = read_target(target_path, s.render_size);
 
-    Runtime rt(args.get("--device"));
+    Runtime rt(args.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("editing %s of %s (%s mode): %d iterations at %dx%d\n", what.c_str(),
                 pack_path.c_str(), s.mode == EditMode::Cache ? "cache" : "texture", s.iterations,
@@ -188,6 +176,49 @@ int cmd_edit(int argc, char** argv) {
                 r.psnr_before, r.psnr_after, r.seconds, 1e3 * r.seconds_per_step);
     std::printf("wrote %s\n", out.c_str());
     return 0;
+}
+
+} // namespace
+
+Command edit_command() {
+    return {"edit", "fine-tune glyphs so that their render matches a target image",
+            "Two forms. The glyph form (--char C or --glyph INDEX): TARGET is a 512x512 grayscale\n"
+            "PNG (1 = ink) in the frame noc eval renders that glyph in. The scene form (--scene\n"
+            "and noc scene's scene options): TARGET is a frame of that scene (RGB or RGBA, its\n"
+            "size). Cache mode writes the pack with the edited models; texture mode (not\n"
+            "persistent) writes the edited render or frame as a PNG.\n",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<EditArgs>();
+                EditSettings& s = a->settings;
+                app.add_option("PACK", a->pack, "the pack to edit (never written)")->required();
+                a->char_option = add_text(app, "--char", a->chars, "the glyph form: the "
+                                          "character to edit", "C");
+                a->glyph_option = add_long(app, "--glyph", a->glyph, 0, 0xFFFFFFFFL,
+                                           "the glyph form: the glyph index to edit", "INDEX");
+                a->glyph_option->default_str("");
+                app.add_flag("--scene", a->scene, "the scene form: every glyph the scene draws");
+                add_text(app, "--target", a->target, "the target image", "TARGET.png")
+                    ->required();
+                add_out(app, a->out, "OUT", "the edited pack (.nocpack), or in texture mode "
+                        "the edited render (.png)");
+                add_int(app, "--iterations", s.iterations, 1, 1000000, "feedback steps");
+                add_choice(app, "--mode", a->mode, {"cache", "texture"},
+                           "edit the models (persistent) or the texels");
+                add_number(app, "--image-weight", s.image_weight, 0, 1e6,
+                           "the image loss's weight");
+                add_number(app, "--rec-weight", s.rec_weight, 0, 1e6,
+                           "the reconstruction loss's weight");
+                add_number(app, "--anchor-weight", s.anchor_weight, 0, 1e6,
+                           "cache mode: the reconstruction loss's weight on the pack's own grid");
+                add_number(app, "--lr", s.lr, 0, 10,
+                           "Adam's learning rate (default: 0.01; 0.002 with --scene)")
+                    ->default_str("");
+                a->grid_option = add_int(app, "--grid", s.grid, 8, 2048,
+                                         "the glyph form: texels of the grid the edit infers");
+                add_scene_options(app, a->scene_options);
+                add_device(app, a->device);
+                return [a] { return run_edit(*a); };
+            }};
 }
 
 } // namespace noc::cli

@@ -1,8 +1,8 @@
 // noc eval: the offline evaluation (the paper's Table 1) of eval/evaluation.hpp. Bakes the fonts
 // unless --packs gives their packs, then writes renders, residuals, metrics.json and the figure,
 // and prints the table.
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/eval/evaluation.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/pipeline/bake.hpp"
@@ -12,50 +12,54 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 
 namespace noc::cli {
 
-int cmd_eval(int argc, char** argv) {
-    Args args(argc, argv, 2,
-              {"--fonts", "--packs", "--chars", "--out", "--iterations", "--batch", "--seed",
-               "--infer-size", "--device", "--backend", "--word"},
-              {}, {"--fonts", "--packs"});
-    std::vector<std::string> fonts = args.all("--fonts");
-    for (const std::string& p : args.positional())
-        fonts.push_back(p);
+namespace {
+
+struct EvalArgs {
+    std::vector<std::string> fonts, fonts_after, packs;
+    std::string out, chars = "A-Za-z0-9", device, backend, word = "Neuro";
+    int infer_size = 0;
+    long seed = 1;
+    TrainSettings training;
+};
+
+int run_eval(const EvalArgs& a) {
+    std::vector<std::string> fonts = a.fonts;
+    fonts.insert(fonts.end(), a.fonts_after.begin(), a.fonts_after.end());
     if (fonts.empty())
-        Args::fail("noc eval: --fonts FONT... is required (the outlines are the references)");
-    if (!args.has("--out")) Args::fail("noc eval: --out DIR is required");
-    std::vector<char32_t> chars = parse_char_set(args.get("--chars", "A-Za-z0-9"));
+        fail("--fonts FONT... is required (the outlines are the references)");
+    std::vector<char32_t> chars = parse_char_set(a.chars);
     EvalSettings settings;
-    settings.infer_size = static_cast<int>(args.get_int("--infer-size", 0, 8, 2048));
+    settings.infer_size = a.infer_size;
     BakeOptions bake_options;
     bake_options.measure_accuracy = false;
     TrainSettings& ts = bake_options.training;
-    ts.iterations = static_cast<int>(args.get_int("--iterations", ts.iterations, 1, 1000000));
-    ts.batch = static_cast<int>(args.get_int("--batch", ts.batch, 32, 1 << 24));
-    ts.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
+    ts = a.training;
+    ts.seed = static_cast<std::uint64_t>(a.seed);
     ts.validate();
     std::u32string word;
-    for (char32_t c : decode_utf8(args.get("--word", "Neuro")))
+    for (char32_t c : decode_utf8(a.word))
         word += c;
-    const std::string out_dir = args.get("--out");
+    const std::string& out_dir = a.out;
     // Outputs checked before any bake: the folder, and metrics.json reserved in it.
     check_output_folder(out_dir);
     std::vector<std::string> inputs = fonts;
-    for (const std::string& p : args.all("--packs"))
+    for (const std::string& p : a.packs)
         inputs.push_back(p);
     PendingOutput metrics_file((std::filesystem::path(out_dir) / "metrics.json").string(), inputs);
 
-    Runtime rt(args.get("--device"));
-    settings.backend = parse_pool_backend(args.get("--backend"), rt.info());
+    Runtime rt(a.device);
+    settings.backend = parse_pool_backend(a.backend, rt.info());
     std::printf("device: %s (%s); texture pool backend: %s\n", rt.info().name.c_str(),
                 rt.info().platform.c_str(), pool_backend_name(settings.backend));
 
     // Packs by font name, when given.
     std::map<std::string, NocPack> packs;
     std::map<std::string, std::string> pack_paths;
-    for (const std::string& p : args.all("--packs")) {
+    for (const std::string& p : a.packs) {
         NocPack pack = read_nocpack(p);
         pack_paths[pack.font_name] = p;
         packs[pack.font_name] = std::move(pack);
@@ -75,7 +79,7 @@ int cmd_eval(int argc, char** argv) {
         } else {
             run.glyphs = prepare_glyphs(font, chars);
             if (!packs.empty())
-                throw Error(ErrorKind::InvalidArgument, "noc eval: no pack for font " + run.stem);
+                throw Error(ErrorKind::InvalidArgument, "no pack for font " + run.stem);
             std::printf("baking %s (%zu glyphs, %d iterations)\n", run.stem.c_str(),
                         run.glyphs.size(), ts.iterations);
             std::fflush(stdout);
@@ -109,6 +113,37 @@ int cmd_eval(int argc, char** argv) {
                 figure ? ", and figure3.png"
                        : " (no figure: no character of --word was evaluated)");
     return 0;
+}
+
+} // namespace
+
+Command eval_command() {
+    return {"eval", "the offline evaluation (the paper's Table 1), with metrics.json",
+            "Bakes each font unless --packs gives its pack, then writes DIR/<font stem>/U+XXXX.png,\n"
+            "U+XXXX.residual.png, metrics.json and figure3.png, and prints the table.\n",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<EvalArgs>();
+                app.add_option("FONT", a->fonts_after, "more font files (as --fonts)");
+                // Not CLI11-required: the fonts may come as positionals instead.
+                app.add_option("--fonts", a->fonts, "the font files (the references)")
+                    ->type_name("FONT");
+                add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
+                app.add_option("--packs", a->packs, "their packs, matched by font name (default: "
+                               "bake each font)")->type_name("PACK");
+                add_text(app, "--chars", a->chars, "characters: UTF-8 and ranges such as A-Z",
+                         "CHARS");
+                TrainSettings& t = a->training;
+                add_int(app, "--iterations", t.iterations, 1, 1000000, "training steps of a bake");
+                add_int(app, "--batch", t.batch, 32, 1 << 24, "samples per glyph per step");
+                add_long(app, "--seed", a->seed, 0, 0x7FFFFFFF, "the bakes' random seed", "S");
+                add_int(app, "--infer-size", a->infer_size, 8, 2048,
+                        "the inferred textures' size (default: the packs' texture size)")
+                    ->default_str("");
+                add_backend(app, a->backend);
+                add_text(app, "--word", a->word, "the word figure3.png shows", "TEXT");
+                add_device(app, a->device);
+                return [a] { return run_eval(*a); };
+            }};
 }
 
 } // namespace noc::cli

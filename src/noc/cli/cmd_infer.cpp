@@ -1,6 +1,6 @@
 // noc infer: a pack's textures, inferred by batch-fused inference, as PNG and EXR files.
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/font/font_face.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pipeline/infer.hpp"
@@ -8,22 +8,28 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 namespace noc::cli {
 
-int cmd_infer(int argc, char** argv) {
-    Args args(argc, argv, 2, {"--out", "--device", "--size"}, {});
-    if (args.positional().size() != 1) Args::fail("noc infer: give one FILE.nocpack");
-    if (!args.has("--out")) Args::fail("noc infer: --out DIR is required");
-    int size = static_cast<int>(args.get_int("--size", 0, kMinInferSize, kMaxInferSize));
+namespace {
+
+struct InferArgs {
+    std::string pack, out, device;
+    int size = 0;
+    CLI::Option* size_option = nullptr;
+};
+
+int run_infer(const InferArgs& a) {
+    const int size = given(a.size_option) ? a.size : 0; // 0: the pack's size
     // DIR/<the pack file's stem>: named by the command line, never by what the pack says.
-    const std::string& pack_path = args.positional()[0];
+    const std::string& pack_path = a.pack;
     std::filesystem::path dir =
-        std::filesystem::path(args.get("--out")) / std::filesystem::path(pack_path).stem();
+        std::filesystem::path(a.out) / std::filesystem::path(pack_path).stem();
     NocPack p = read_nocpack(pack_path);
     check_infer_size(p, size); // before the folder and the device
     check_output_folder(dir.string());
-    Runtime rt(args.get("--device"));
+    Runtime rt(a.device);
     InferredTextures tex = infer(rt, p, size);
     const int S = tex.size;
     for (std::size_t g = 0; g < p.glyphs.size(); ++g) {
@@ -39,6 +45,24 @@ int cmd_infer(int argc, char** argv) {
     std::printf("device: %s\n%zu textures (%dx%d) -> %s\n", rt.info().name.c_str(), p.glyphs.size(),
                 S, S, dir.string().c_str());
     return 0;
+}
+
+} // namespace
+
+Command infer_command() {
+    return {"infer", "every glyph's texture inferred from a pack (PNG 16-bit and EXR)",
+            "Writes DIR/<pack file's stem>/U+XXXX.png and .exr (a glyph without a code point as\n"
+            "glyph-<index>); a size whose textures would pass 2 GiB is refused before any work.\n",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<InferArgs>();
+                app.add_option("PACK", a->pack, "the pack file")->required();
+                add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
+                a->size_option = add_int(app, "--size", a->size, kMinInferSize, kMaxInferSize,
+                                         "texture size, any N (default: the pack's)");
+                a->size_option->default_str("");
+                add_device(app, a->device);
+                return [a] { return run_infer(*a); };
+            }};
 }
 
 } // namespace noc::cli

@@ -1,6 +1,7 @@
-// noc info: what a pack holds.
-#include "noc/cli/args.hpp"
+// noc info: what a pack holds, as text or (--json) as JSON for programs.
 #include "noc/cli/commands.hpp"
+#include "noc/cli/info_json.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/font/font_face.hpp"
 #include "noc/font/sha256.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
@@ -9,17 +10,27 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 
 namespace noc::cli {
 
-int cmd_info(int argc, char** argv) {
-    Args args(argc, argv, 2, {}, {"--glyphs"});
-    if (args.positional().size() != 1) Args::fail("noc info: give one FILE.nocpack");
-    NocPack p = read_nocpack(args.positional()[0]);
+namespace {
+
+struct InfoArgs {
+    std::string pack;
+    bool glyphs = false, json = false;
+};
+
+int run_info(const InfoArgs& a) {
+    NocPack p = read_nocpack(a.pack);
+    if (a.json) {
+        std::fputs(pack_info_json(a.pack, p).c_str(), stdout);
+        return 0;
+    }
     CacheBufferLayout layout(p.config, static_cast<std::uint32_t>(p.glyphs.size()));
     // Pack strings are validated on read; printable() is the second line of defence for a
     // terminal, and the path came from the user's shell.
-    std::printf("%s\n", printable(args.positional()[0]).c_str());
+    std::printf("%s\n", printable(a.pack).c_str());
     std::printf("  font: %s (%s), %g units per em\n", printable(p.font_name).c_str(),
                 printable(p.font_family).c_str(), p.units_per_em);
     if (p.has_font_identity) {
@@ -67,7 +78,7 @@ int cmd_info(int argc, char** argv) {
             cps += "[" + codepoint_label(c) + "]";
     }
     std::printf("  characters: %s\n", cps.c_str());
-    if (args.flag("--glyphs"))
+    if (a.glyphs)
         for (const PackGlyph& g : p.glyphs)
             std::printf("  %s glyph %u: advance %g, bearing (%g, %g), size %gx%g, fit scale %g "
                         "offset (%g, %g)\n",
@@ -76,6 +87,20 @@ int cmd_info(int argc, char** argv) {
                         g.glyph_index, g.advance, g.bearing_x, g.bearing_y, g.width, g.height,
                         g.fit_scale, g.fit_offset_x, g.fit_offset_y);
     return 0;
+}
+
+} // namespace
+
+Command info_command() {
+    return {"info", "what a pack holds: its glyphs, model, training and font", "",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<InfoArgs>();
+                app.add_option("PACK", a->pack, "the pack file")->required();
+                app.add_flag("--glyphs", a->glyphs, "a line per glyph: its metrics and fit");
+                app.add_flag("--json", a->json,
+                             "everything as one JSON object (glyphs included), for programs");
+                return [a] { return run_info(*a); };
+            }};
 }
 
 } // namespace noc::cli

@@ -1,7 +1,7 @@
 // noc scene: a benchmark scene of many random glyph instances (render/scene.hpp) through the
 // real-time renderer into an RGBA8 PNG.
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/cli/pack_files.hpp"
 #include "noc/cli/scene_options.hpp"
 #include "noc/image/image_io.hpp"
@@ -9,37 +9,42 @@
 #include "noc/render/rasterizer.hpp"
 
 #include <cstdio>
+#include <memory>
 
 namespace noc::cli {
 
-int cmd_scene(int argc, char** argv) {
-    std::set<std::string> options = scene_value_options();
-    options.insert({"--packs", "-o", "--out", "--device", "--backend", "--frames"});
-    Args args(argc, argv, 2, options, {kNoRotation}, {"--packs"});
-    std::vector<std::string> paths = args.all("--packs");
-    for (const std::string& p : args.positional())
-        paths.push_back(p);
-    if (paths.empty()) Args::fail("noc scene: --packs PACK... is required");
-    std::string out = args.has("-o") ? args.get("-o") : args.get("--out");
-    if (!out.empty()) require_image_extension(out, ".png"); // a PNG frame, named so
-    if (out.empty()) Args::fail("noc scene: -o FILE.png is required");
-    const SceneSettings s = scene_settings(args);
-    int frames = static_cast<int>(args.get_int("--frames", 1, 1, 100000));
+namespace {
+
+struct SceneArgs {
+    std::vector<std::string> packs, packs_after;
+    std::string out, device, backend;
+    int frames = 1;
+    SceneOptions scene;
+};
+
+int run_scene(const SceneArgs& a) {
+    std::vector<std::string> paths = a.packs;
+    paths.insert(paths.end(), a.packs_after.begin(), a.packs_after.end());
+    if (paths.empty()) fail("--packs PACK... is required");
+    const std::string& out = a.out;
+    require_image_extension(out, ".png"); // a PNG frame, named so
+    const SceneSettings s = scene_settings(a.scene);
+    const int frames = a.frames;
     PendingOutput image_file(out, paths);
     std::vector<NocPack> packs = read_packs(paths);
     std::vector<const NocPack*> ptrs;
     for (const NocPack& p : packs)
         ptrs.push_back(&p);
     std::vector<PackGlyphRef> glyphs = all_pack_glyphs(ptrs);
-    Scene sc = scene_from_options(args, static_cast<std::uint32_t>(glyphs.size()));
+    Scene sc = scene_from_options(a.scene, static_cast<std::uint32_t>(glyphs.size()));
 
-    Runtime rt(args.get("--device"));
-    PoolBackend pb = parse_pool_backend(args.get("--backend"), rt.info());
+    Runtime rt(a.device);
+    PoolBackend pb = parse_pool_backend(a.backend, rt.info());
     // Every glyph is in the scene; a frame samples at most NOC_FRAME_PAGES pool pages.
     const std::uint64_t most =
         std::uint64_t(TexturePool(rt, 64, pb).slots_per_page()) * kFramePages;
     if (glyphs.size() > most)
-        Args::fail("noc scene: " + std::to_string(glyphs.size()) +
+        fail(std::to_string(glyphs.size()) +
                    " glyphs are more than a frame samples (" + std::to_string(most) + ", " +
                    std::to_string(kFramePages) + " texture pool pages)");
     PackTextures textures(rt, ptrs, glyphs, 0, pb);
@@ -57,6 +62,26 @@ int cmd_scene(int argc, char** argv) {
                 sc.width, sc.height, out.c_str(), textures.seconds() * 1e3, t.total_s * 1e3,
                 t.bin_s * 1e3, t.shade_s * 1e3);
     return 0;
+}
+
+} // namespace
+
+Command scene_command() {
+    return {"scene", "a benchmark scene of N random glyph instances through the real-time "
+            "renderer", "",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<SceneArgs>();
+                app.add_option("PACK", a->packs_after, "more packs (as --packs)");
+                // Not CLI11-required: the packs may come as positionals instead.
+                app.add_option("--packs", a->packs, "the packs whose glyphs the scene draws")
+                    ->type_name("PACK");
+                add_out(app, a->out, "OUT.png", "the last frame (RGBA PNG)");
+                add_scene_options(app, a->scene);
+                add_int(app, "--frames", a->frames, 1, 100000, "frames drawn (the last is timed)");
+                add_backend(app, a->backend);
+                add_device(app, a->device);
+                return [a] { return run_scene(*a); };
+            }};
 }
 
 } // namespace noc::cli

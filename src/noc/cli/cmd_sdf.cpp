@@ -1,7 +1,7 @@
 // noc sdf: exact SDF textures of glyphs, and optionally their alpha-tested renders and the
 // vector (exact coverage) reference.
-#include "noc/cli/args.hpp"
 #include "noc/cli/commands.hpp"
+#include "noc/cli/options.hpp"
 #include "noc/eval/coverage_reference.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
@@ -13,20 +13,23 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 namespace noc::cli {
 
-int cmd_sdf(int argc, char** argv) {
-    Args args(argc, argv, 2, {"--chars", "--out", "--size", "--render", "--face", "--device"}, {});
-    if (args.positional().empty()) Args::fail("noc sdf: give at least one FONT file");
-    if (!args.has("--chars")) Args::fail("noc sdf: --chars is required (e.g. --chars A-Z)");
-    if (!args.has("--out")) Args::fail("noc sdf: --out DIR is required");
-    int size = static_cast<int>(args.get_int("--size", kDefaultTextureSize, 16, 1024));
-    int render = static_cast<int>(args.get_int("--render", 0, 0, 8192));
-    int face = static_cast<int>(args.get_int("--face", 0, 0, 65535));
-    std::vector<char32_t> chars = parse_char_set(args.get("--chars"));
-    if (chars.empty()) Args::fail("noc sdf: --chars is empty");
-    std::string out_dir = args.get("--out");
+namespace {
+
+struct SdfArgs {
+    std::vector<std::string> fonts;
+    std::string chars, out, device;
+    int size = kDefaultTextureSize, render = 0, face = 0;
+};
+
+int run_sdf(const SdfArgs& a) {
+    const int size = a.size, render = a.render, face = a.face;
+    std::vector<char32_t> chars = parse_char_set(a.chars);
+    if (chars.empty()) fail("--chars is empty");
+    const std::string& out_dir = a.out;
 
     // Load every font and glyph before any output, so bad input fails before writing.
     struct FontJob {
@@ -34,11 +37,11 @@ int cmd_sdf(int argc, char** argv) {
         std::vector<PreparedGlyph> glyphs;
     };
     std::vector<FontJob> jobs;
-    for (const std::string& path : args.positional()) {
+    for (const std::string& path : a.fonts) {
         FontFace font(path, face);
         for (const FontJob& other : jobs)
             if (other.stem == font.stem())
-                Args::fail("noc sdf: two fonts named " + font.stem() +
+                fail("two fonts named " + font.stem() +
                            " would write the same folder; give them different file names");
         FontJob job{font.stem(), {}};
         for (char32_t c : chars)
@@ -49,7 +52,7 @@ int cmd_sdf(int argc, char** argv) {
     for (const FontJob& job : jobs)
         check_output_folder((std::filesystem::path(out_dir) / job.stem).string());
 
-    Runtime rt(args.get("--device"));
+    Runtime rt(a.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     SdfSampler sampler(rt);
     std::unique_ptr<RenderPath> renderer;
@@ -83,6 +86,30 @@ int cmd_sdf(int argc, char** argv) {
                     dir.string().c_str(), s);
     }
     return 0;
+}
+
+} // namespace
+
+Command sdf_command() {
+    return {"sdf", "exact SDF textures (and renders) of glyphs",
+            "Writes per glyph DIR/<font stem>/U+XXXX.png (16-bit normalised SDF, top row first) and\n"
+            ".exr; with --render also .render.png (alpha-tested) and .vector.png (exact coverage).\n",
+            [](CLI::App& app) -> std::function<int()> {
+                auto a = std::make_shared<SdfArgs>();
+                app.add_option("FONT", a->fonts, "font files")->required();
+                add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
+                add_text(app, "--chars", a->chars,
+                         "characters: UTF-8 and ranges such as A-Z (a hyphen at either end is "
+                         "literal)",
+                         "CHARS")
+                    ->required();
+                add_int(app, "--size", a->size, 16, 1024, "texture size in texels");
+                add_int(app, "--render", a->render, 0, 8192,
+                        "also an alpha-tested render and the vector reference, N x N (0: none)");
+                add_face(app, a->face);
+                add_device(app, a->device);
+                return [a] { return run_sdf(*a); };
+            }};
 }
 
 } // namespace noc::cli

@@ -1,17 +1,39 @@
 #pragma once
-// The `noc` subcommands: each parses its arguments, calls the library and prints; errors
-// propagate as noc::Error to main(), which prints one message.
+// The `noc` subcommands. Each one's file defines its options on a CLI11 app (through
+// cli/options.hpp) bound to its own state, and the work that runs once they parse: read the
+// inputs, reserve the outputs, call the library, print. Errors propagate as noc::Error to run(),
+// which prints one message.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace noc::cli {
-int cmd_devices(int argc, char** argv);
-int cmd_sdf(int argc, char** argv);
-int cmd_bake(int argc, char** argv);
-int cmd_info(int argc, char** argv);
-int cmd_infer(int argc, char** argv);
-int cmd_eval(int argc, char** argv);
-int cmd_render(int argc, char** argv);
-int cmd_scene(int argc, char** argv);
-int cmd_edit(int argc, char** argv);
-int cmd_atlas(int argc, char** argv);
-// Dispatches argv[1]; what main() runs.
+
+struct Command {
+    std::string name;
+    std::string summary; // one line, for `noc --help`
+    std::string notes;   // what the options cannot say, after them in `noc <command> --help`
+    // Adds the command's options to `app`; returns what runs after a successful parse.
+    std::function<std::function<int()>(CLI::App& app)> define;
+};
+
+Command devices_command();
+Command sdf_command();
+Command bake_command();
+Command info_command();
+Command infer_command();
+Command eval_command();
+Command render_command();
+Command scene_command();
+Command edit_command();
+Command atlas_command();
+
+// Every command, in the order `noc --help` lists them.
+const std::vector<Command>& all_commands();
+
+// Runs `noc argv[1] argv[2...]`: what main() does; returns the exit code.
 int run(int argc, char** argv);
+
 } // namespace noc::cli

@@ -1,32 +1,45 @@
 #include "noc/cli/scene_options.hpp"
 
-#include "noc/cli/args.hpp"
-#include "noc/cli/style_options.hpp"
+#include "noc/cli/options.hpp"
 
 namespace noc::cli {
 
-const std::set<std::string>& scene_value_options() {
-    static const std::set<std::string> names = {"--instances", "--seed",  "--min-size",
-                                                "--max-size",  "--width", "--height",
-                                                "--outline",   "--glow",  "--shadow"};
-    return names;
+void add_scene_options(CLI::App& app, SceneOptions& o) {
+    o.options = {
+        add_int(app, "--instances", o.instances, 0, 1 << 24, "glyph instances in the scene"),
+        add_long(app, "--seed", o.seed, 0, 0x7FFFFFFF, "the scene's random seed", "S"),
+        add_int(app, "--min-size", o.min_size, 1, 4096, "the smallest instance, in pixels", "PX"),
+        add_int(app, "--max-size", o.max_size, 1, 4096, "the largest instance, in pixels", "PX"),
+        add_int(app, "--width", o.width, 1, 16384, "the frame's width", "PX"),
+        add_int(app, "--height", o.height, 1, 16384, "the frame's height", "PX"),
+        app.add_flag("--no-rotation", o.no_rotation, "every instance upright")};
+    add_effect_options(app, o.effects);
+    for (CLI::Option* e : {o.effects.outline_option, o.effects.glow_option,
+                           o.effects.shadow_option})
+        o.options.push_back(e);
 }
 
-SceneSettings scene_settings(const Args& args) {
+const CLI::Option* first_scene_option(const SceneOptions& o) {
+    for (const CLI::Option* opt : o.options)
+        if (given(opt)) return opt;
+    return nullptr;
+}
+
+SceneSettings scene_settings(const SceneOptions& o) {
     SceneSettings s;
-    s.instances = static_cast<std::uint32_t>(args.get_int("--instances", 5000, 0, 1 << 24));
-    s.seed = static_cast<std::uint64_t>(args.get_int("--seed", 1, 0, 0x7FFFFFFF));
-    s.min_size = static_cast<float>(args.get_int("--min-size", 8, 1, 4096));
-    s.max_size = static_cast<float>(args.get_int("--max-size", 64, 1, 4096));
-    s.width = static_cast<int>(args.get_int("--width", 1920, 1, 16384));
-    s.height = static_cast<int>(args.get_int("--height", 1080, 1, 16384));
-    s.rotate = !args.flag(kNoRotation);
+    s.instances = static_cast<std::uint32_t>(o.instances);
+    s.seed = static_cast<std::uint64_t>(o.seed);
+    s.min_size = static_cast<float>(o.min_size);
+    s.max_size = static_cast<float>(o.max_size);
+    s.width = o.width;
+    s.height = o.height;
+    s.rotate = !o.no_rotation;
     return s;
 }
 
-Scene scene_from_options(const Args& args, std::uint32_t glyphs) {
-    Scene sc = generate_scene(scene_settings(args), glyphs);
-    parse_effect_options(args, sc.effects);
+Scene scene_from_options(const SceneOptions& o, std::uint32_t glyphs) {
+    Scene sc = generate_scene(scene_settings(o), glyphs);
+    parse_effect_options(o.effects, sc.effects);
     return sc;
 }
 

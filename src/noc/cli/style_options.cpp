@@ -1,6 +1,6 @@
 #include "noc/cli/style_options.hpp"
 
-#include "noc/cli/args.hpp"
+#include "noc/cli/options.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -14,7 +14,7 @@ namespace noc::cli {
 // "#RRGGBB", "#RRGGBBAA" or "r,g,b[,a]" with components in [0, 1].
 void parse_color(const std::string& s, float out[4], const char* what) {
     auto bad = [&] {
-        Args::fail(std::string(what) + " '" + s + "': expected #RRGGBB[AA] or r,g,b[,a]");
+        fail(std::string(what) + " '" + s + "': expected #RRGGBB[AA] or r,g,b[,a]");
     };
     out[3] = 1.0f;
     if (!s.empty() && s[0] == '#') {
@@ -47,7 +47,7 @@ void parse_color(const std::string& s, float out[4], const char* what) {
 void parse_effect(const std::string& s, int numbers, int optional, float* values, float color[4],
                   const char* what) {
     auto bad = [&] {
-        Args::fail(std::string(what) + " '" + s + "': expected " + std::to_string(numbers) +
+        fail(std::string(what) + " '" + s + "': expected " + std::to_string(numbers) +
                    (optional ? " to " + std::to_string(numbers + optional) : "") +
                    " numbers, then an optional #RRGGBB[AA]");
     };
@@ -72,18 +72,26 @@ void parse_effect(const std::string& s, int numbers, int optional, float* values
     if (!tail.empty()) parse_color(tail, color, what);
 }
 
-void parse_effect_options(const Args& args, EffectStyle& fx) {
-    if (args.has("--outline"))
-        parse_effect(args.get("--outline"), 1, 0, &fx.outline_width, fx.outline_color,
+void add_effect_options(CLI::App& app, EffectOptions& o) {
+    o.outline_option = app.add_option("--outline", o.outline, "an outline of WIDTH pixels "
+                                      "(default colour black)")->type_name("PX[,#color]");
+    o.glow_option = app.add_option("--glow", o.glow, "a glow of RADIUS pixels (default colour "
+                                   "white)")->type_name("PX[,#color]");
+    o.shadow_option = app.add_option("--shadow", o.shadow, "a drop shadow offset by DX, DY "
+                                     "pixels, SOFT pixels soft (default black at 60 %)")
+                          ->type_name("DX,DY[,SOFT][,#color]");
+}
+
+void parse_effect_options(const EffectOptions& o, EffectStyle& fx) {
+    if (given(o.outline_option))
+        parse_effect(o.outline, 1, 0, &fx.outline_width, fx.outline_color,
                      "--outline WIDTH[,#color]");
-    if (args.has("--glow"))
-        parse_effect(args.get("--glow"), 1, 0, &fx.glow_radius, fx.glow_color,
-                     "--glow RADIUS[,#color]");
-    if (args.has("--shadow")) {
+    if (given(o.glow_option))
+        parse_effect(o.glow, 1, 0, &fx.glow_radius, fx.glow_color, "--glow RADIUS[,#color]");
+    if (given(o.shadow_option)) {
         float v[3] = {0, 0, 0};
         fx.shadow_color[3] = 0.6f; // a default shadow: black at 60 %
-        parse_effect(args.get("--shadow"), 2, 1, v, fx.shadow_color,
-                     "--shadow DX,DY[,SOFT][,#color]");
+        parse_effect(o.shadow, 2, 1, v, fx.shadow_color, "--shadow DX,DY[,SOFT][,#color]");
         fx.shadow_offset[0] = v[0], fx.shadow_offset[1] = v[1], fx.shadow_softness = v[2];
     }
     fx.validate();
