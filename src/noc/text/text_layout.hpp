@@ -20,16 +20,18 @@ struct TextStyle {
 
 struct TextLayout {
     std::vector<GlyphInstance> instances; // texture = glyph's index in the pack
-    // Pixel bounds of the instances' texture squares, and the pen's final advance.
+    // Pixel bounds of the instances' texture squares, and the widest line's advance.
     float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     float advance = 0;
 };
 
 // Shapes `utf8` with the font the pack was baked from and places it with its baseline starting
-// at (x, y) in pixels (y down). Shaped glyphs are found in the pack by glyph index, so
+// at (x, y) in pixels (y down). Each '\n' (or "\r\n") starts a new line, shaped on its own,
+// whose baseline is one line height lower: the pack's recorded line height (the font's own for
+// packs without a font identity) at the style's size, rounded to whole pixels. Shaped glyphs are found in the pack by glyph index, so
 // ligatures and other glyphs without a code point render when baked. Glyphs without an outline
 // (spaces) take their advance only; a shaped glyph the pack lacks is an error naming it and its
-// character. The font must agree with the pack on units per em and on every baked character's
+// characters. The font must agree with the pack on units per em and on every baked character's
 // glyph index and advance (the content hash is checked where the font is chosen:
 // pipeline/pack_font.hpp).
 TextLayout layout_text(const ShapingFont& font, const NocPack& pack, const std::string& utf8,
