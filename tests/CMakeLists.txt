@@ -136,3 +136,14 @@ add_test(NAME cli.glyph_sets COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-glyph-sets
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_glyph_sets.cmake)
 set_tests_properties(cli.pack_font cli.glyph_sets PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+
+# Several lines of text in noc render, checked against each line's own render, and noc info
+# --json read back by Python.
+add_test(NAME cli.text_lines COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON}
+  -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/cli/check_lines.py -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-text-lines -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_text_lines.cmake)
+add_test(NAME cli.info_json COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON} -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-info-json -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_info_json.cmake)
+set_tests_properties(cli.text_lines cli.info_json PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
