@@ -96,6 +96,77 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "^noc [0-9]+\\.[0-9]+\\.[0-9]+\n$")
   message(FATAL_ERROR "noc --version should print the version:\n${log}")
 endif()
 
+# --- the conventions every command shares -------------------------------------------------------
+# Numbers are typed and range-checked, floats included, and the message names the option.
+expect_one_line_error(2 "invalid argument" "--lr: expects a number, got 'abc'"
+                      bake "${FONT}" --chars a --lr abc -o "${OUT}/lr/p.nocpack")
+expect_one_line_error(2 "invalid argument" "--lr: must be in"
+                      bake "${FONT}" --chars a --lr -1 -o "${OUT}/lr/p.nocpack")
+expect_one_line_error(2 "invalid argument" "--lr" edit "${pack}" --char a --lr 11
+                      --target "${OUT}/t.png" -o "${OUT}/lr/e.nocpack")
+expect_one_line_error(2 "invalid argument" "--size: must be in 1..4096"
+                      render "${pack}" --text a --size 0 -o "${OUT}/lr/x.png")
+no_files("${OUT}/lr")
+# A mistyped option is named with the one meant; so is a mistyped command.
+expect_one_line_error(2 "invalid argument" "unknown option --iteratons (did you mean --iterations?)"
+                      bake "${FONT}" --iteratons 5 -o "${OUT}/typo.nocpack")
+expect_one_line_error(2 "invalid argument" "unknown option --txt (did you mean --text?)"
+                      render "${pack}" --txt a -o "${OUT}/typo.png")
+run_noc(rendr "${pack}")
+if(NOT rc EQUAL 2 OR NOT err STREQUAL
+   "noc: error (invalid argument): unknown command 'rendr' (did you mean 'render'?); noc --help lists the commands\n")
+  message(FATAL_ERROR "a mistyped command should be named with the one meant:\n${log}")
+endif()
+# One prefix, never doubled: the message itself does not repeat "noc <command>:".
+foreach(args "bake;${FONT};--chars;a"  "render;${pack};-o;${OUT}/p.png"  "sdf;${FONT};-o;${OUT}/sdf"
+             "infer;${pack}"  "edit;${pack};--target;t.png;-o;${OUT}/e.nocpack"
+             "atlas;${FONT};-o;${OUT}/a.png"  "scene;-o;${OUT}/s.png"
+             "bake;${FONT};-o;${OUT}/m.nocpack;--mix;1,2,3")
+  run_noc(${args})
+  list(GET args 0 cmd)
+  string(REGEX MATCHALL "noc ${cmd}:" prefixes "${err}")
+  list(LENGTH prefixes n)
+  if(rc EQUAL 0 OR NOT n EQUAL 1 OR NOT err MATCHES "^noc ${cmd}: error \\(invalid argument\\): ")
+    message(FATAL_ERROR "expected one 'noc ${cmd}: error (invalid argument): ...':\n${log}")
+  endif()
+endforeach()
+# -o and --out on every command that writes (sdf, infer and eval write into a folder).
+foreach(flag -o --out)
+  run_noc(sdf "${FONT}" --chars a ${flag} "${OUT}/sdf${flag}")
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/sdf${flag}/Arimo-Regular/U+0061.png")
+    message(FATAL_ERROR "noc sdf ${flag} DIR wrote no texture:\n${log}")
+  endif()
+  run_noc(infer "${pack}" ${flag} "${OUT}/infer${flag}")
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/infer${flag}/tiny/U+0061.png")
+    message(FATAL_ERROR "noc infer ${flag} DIR wrote no texture:\n${log}")
+  endif()
+  run_noc(render "${pack}" --text ab ${flag} "${OUT}/render${flag}.png")
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/render${flag}.png")
+    message(FATAL_ERROR "noc render ${flag} FILE wrote no image:\n${log}")
+  endif()
+endforeach()
+run_noc(eval --fonts "${FONT}" --packs "${pack}" --chars ab -o "${OUT}/eval")
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/eval/metrics.json")
+  message(FATAL_ERROR "noc eval -o DIR wrote no metrics.json:\n${log}")
+endif()
+# The same --device everywhere a device is used; an unknown one fails before any output.
+foreach(cmd devices sdf bake infer eval render scene edit atlas)
+  run_noc(${cmd} --help)
+  if(NOT out MATCHES "\n  --device D  ")
+    message(FATAL_ERROR "noc ${cmd} --help lists no --device D:\n${log}")
+  endif()
+endforeach()
+file(MAKE_DIRECTORY "${OUT}/dev")
+expect_one_line_error(1 "no OpenCL device" "no-such-device"
+                      render "${pack}" --text ab --device no-such-device -o "${OUT}/dev/x.png")
+no_files("${OUT}/dev")
+# --help shows each option's default.
+run_noc(bake --help)
+if(NOT out MATCHES "--iterations N +training steps \\(default: 3000\\)"
+   OR NOT out MATCHES "--lr X +Adam's learning rate \\(default: 0.01\\)")
+  message(FATAL_ERROR "noc bake --help does not show the defaults:\n${log}")
+endif()
+
 # --- a kernel that does not build ---------------------------------------------------------------
 # NOC_CL_BUILD_OPTIONS is appended to every program's build options; -Dfloat=( turns every
 # `float` into a syntax error, so the first build fails (-DBROKEN=( would not: the kernels never
