@@ -31,8 +31,8 @@ std::string extension(const std::string& path) {
 }
 
 struct AtlasArgs {
-    std::string input, out, json, fnt, bmfont_json, format, yorigin = "bottom", chars, font,
-        device, backend;
+    std::string input, out, json, fnt, bmfont_json, format, yorigin = "bottom", chars, font, device,
+                                                            backend;
     double size = 32, pxrange = 4;
     int padding = 0, max_page = 2048, face = 0;
     bool no_kerning = false;
@@ -182,8 +182,7 @@ Command atlas_command() {
                 auto a = std::make_shared<AtlasArgs>();
                 app.add_option("INPUT", a->input, "a pack, or a font file")->required();
                 add_out(app, a->out, "ATLAS.png", "the page image (.png or .exr)");
-                add_text(app, "--json", a->json, "msdf-atlas-gen's JSON", "ATLAS.json")
-                    ->required();
+                add_text(app, "--json", a->json, "msdf-atlas-gen's JSON", "ATLAS.json")->required();
                 add_text(app, "--fnt", a->fnt, "BMFont text too", "F.fnt");
                 add_text(app, "--bmfont-json", a->bmfont_json, "BMFont JSON too", "F.json");
                 add_number(app, "--size", a->size, kMinAtlasSize, kMaxAtlasSize,

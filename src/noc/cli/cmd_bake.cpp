@@ -47,11 +47,12 @@ void define_bake(CLI::App& app, BakeArgs& a) {
                               "characters: UTF-8 and ranges such as A-Z (the default when no "
                               "other set is given)",
                               "CHARS");
-    a.charset_option = add_text(app, "--charset", a.charset,
-                                "characters from a file in msdf-atlas-gen's charset syntax", "FILE");
-    a.closure_option = add_text(app, "--closure", a.closure,
-                                "every glyph HarfBuzz shapes TEXT into (ligatures included)",
-                                "TEXT");
+    a.charset_option =
+        add_text(app, "--charset", a.charset,
+                 "characters from a file in msdf-atlas-gen's charset syntax", "FILE");
+    a.closure_option =
+        add_text(app, "--closure", a.closure,
+                 "every glyph HarfBuzz shapes TEXT into (ligatures included)", "TEXT");
     a.glyphs_option =
         add_text(app, "--glyphs", a.glyphs, "glyph indices and ranges: 3-120,200", "RANGES");
     app.add_flag("--all-glyphs", a.all_glyphs, "every glyph of the font");
@@ -66,14 +67,16 @@ void define_bake(CLI::App& app, BakeArgs& a) {
     add_long(app, "--seed", a.seed, 0, 0x7FFFFFFF, "the training's random seed", "S");
     add_int(app, "--group", a.group, 0, 1000000, "glyphs trained per launch set (0: all at once)");
     add_number(app, "--lr", t.lr, 1e-12, 1e30, "Adam's learning rate");
-    a.mix_option = add_text(app, "--mix", a.mix, "percentages of each batch: band texel centres, "
-                            "near the outline, the band (summing to 100)", "C,N,B");
+    a.mix_option = add_text(app, "--mix", a.mix,
+                            "percentages of each batch: band texel centres, "
+                            "near the outline, the band (summing to 100)",
+                            "C,N,B");
     a.mix_option->default_str("85,10,5");
     add_number(app, "--near-offset", t.samples.near_offset, 1e-6, 64,
                "texels: half of the near points lie this close to the outline");
-    a.samples_option = add_text(app, "--samples", a.samples,
-                                "points drawn once per glyph near the outline and in the band",
-                                "NEAR,BAND");
+    a.samples_option =
+        add_text(app, "--samples", a.samples,
+                 "points drawn once per glyph near the outline and in the band", "NEAR,BAND");
     a.samples_option->default_str(std::to_string(t.samples.near) + "," +
                                   std::to_string(t.samples.band));
     add_face(app, a.face);
@@ -84,9 +87,11 @@ void define_bake(CLI::App& app, BakeArgs& a) {
         add_int(app, "--levels", m.levels, 1, 16, "hash grid levels"),
         add_int(app, "--features", m.features, 1, 8, "features per level"),
         add_int(app, "--base-resolution", m.base_resolution, 1, 4096, "level 0's cells per side"),
-        add_number(app, "--level-scale", m.per_level_scale, 1, 4, "each level's resolution "
+        add_number(app, "--level-scale", m.per_level_scale, 1, 4,
+                   "each level's resolution "
                    "over the previous one's"),
-        add_int(app, "--log2-table-size", m.log2_table_size, 4, 24, "log2 of a level's hash "
+        add_int(app, "--log2-table-size", m.log2_table_size, 4, 24,
+                "log2 of a level's hash "
                 "table entries"),
         add_int(app, "--hidden", m.hidden, 16, 256, "hidden layer width (a multiple of 16)"),
         add_int(app, "--hidden-layers", m.hidden_layers, 1, 8, "hidden layers")};
@@ -102,8 +107,8 @@ TrainSettings training_options(const BakeArgs& a) {
         // CENTRES,NEAR,BAND percentages of each batch (the band takes the rest).
         double c = -1, n = -1, b = -1;
         char tail = 0;
-        if (std::sscanf(a.mix.c_str(), "%lf,%lf,%lf%c", &c, &n, &b, &tail) != 3 || c < 0 ||
-            n < 0 || b < 0 || std::fabs(c + n + b - 100) > 1e-6)
+        if (std::sscanf(a.mix.c_str(), "%lf,%lf,%lf%c", &c, &n, &b, &tail) != 3 || c < 0 || n < 0 ||
+            b < 0 || std::fabs(c + n + b - 100) > 1e-6)
             fail("--mix wants CENTRES,NEAR,BAND percentages summing to 100, not '" + a.mix + "'");
         ts.frac_centres = c / 100;
         ts.frac_near = n / 100;

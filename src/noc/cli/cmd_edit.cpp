@@ -191,15 +191,17 @@ Command edit_command() {
                 auto a = std::make_shared<EditArgs>();
                 EditSettings& s = a->settings;
                 app.add_option("PACK", a->pack, "the pack to edit (never written)")->required();
-                a->char_option = add_text(app, "--char", a->chars, "the glyph form: the "
-                                          "character to edit", "C");
+                a->char_option = add_text(app, "--char", a->chars,
+                                          "the glyph form: the "
+                                          "character to edit",
+                                          "C");
                 a->glyph_option = add_long(app, "--glyph", a->glyph, 0, 0xFFFFFFFFL,
                                            "the glyph form: the glyph index to edit", "INDEX");
                 a->glyph_option->default_str("");
                 app.add_flag("--scene", a->scene, "the scene form: every glyph the scene draws");
-                add_text(app, "--target", a->target, "the target image", "TARGET.png")
-                    ->required();
-                add_out(app, a->out, "OUT", "the edited pack (.nocpack), or in texture mode "
+                add_text(app, "--target", a->target, "the target image", "TARGET.png")->required();
+                add_out(app, a->out, "OUT",
+                        "the edited pack (.nocpack), or in texture mode "
                         "the edited render (.png)");
                 add_int(app, "--iterations", s.iterations, 1, 1000000, "feedback steps");
                 add_choice(app, "--mode", a->mode, {"cache", "texture"},

@@ -29,8 +29,7 @@ struct EvalArgs {
 int run_eval(const EvalArgs& a) {
     std::vector<std::string> fonts = a.fonts;
     fonts.insert(fonts.end(), a.fonts_after.begin(), a.fonts_after.end());
-    if (fonts.empty())
-        fail("--fonts FONT... is required (the outlines are the references)");
+    if (fonts.empty()) fail("--fonts FONT... is required (the outlines are the references)");
     std::vector<char32_t> chars = parse_char_set(a.chars);
     EvalSettings settings;
     settings.infer_size = a.infer_size;
@@ -118,32 +117,34 @@ int run_eval(const EvalArgs& a) {
 } // namespace
 
 Command eval_command() {
-    return {"eval", "the offline evaluation (the paper's Table 1), with metrics.json",
-            "Bakes each font unless --packs gives its pack, then writes DIR/<font stem>/U+XXXX.png,\n"
-            "U+XXXX.residual.png, metrics.json and figure3.png, and prints the table.\n",
-            [](CLI::App& app) -> std::function<int()> {
-                auto a = std::make_shared<EvalArgs>();
-                app.add_option("FONT", a->fonts_after, "more font files (as --fonts)");
-                // Not CLI11-required: the fonts may come as positionals instead.
-                app.add_option("--fonts", a->fonts, "the font files (the references)")
-                    ->type_name("FONT");
-                add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
-                app.add_option("--packs", a->packs, "their packs, matched by font name (default: "
-                               "bake each font)")->type_name("PACK");
-                add_text(app, "--chars", a->chars, "characters: UTF-8 and ranges such as A-Z",
-                         "CHARS");
-                TrainSettings& t = a->training;
-                add_int(app, "--iterations", t.iterations, 1, 1000000, "training steps of a bake");
-                add_int(app, "--batch", t.batch, 32, 1 << 24, "samples per glyph per step");
-                add_long(app, "--seed", a->seed, 0, 0x7FFFFFFF, "the bakes' random seed", "S");
-                add_int(app, "--infer-size", a->infer_size, 8, 2048,
-                        "the inferred textures' size (default: the packs' texture size)")
-                    ->default_str("");
-                add_backend(app, a->backend);
-                add_text(app, "--word", a->word, "the word figure3.png shows", "TEXT");
-                add_device(app, a->device);
-                return [a] { return run_eval(*a); };
-            }};
+    return {
+        "eval", "the offline evaluation (the paper's Table 1), with metrics.json",
+        "Bakes each font unless --packs gives its pack, then writes DIR/<font stem>/U+XXXX.png,\n"
+        "U+XXXX.residual.png, metrics.json and figure3.png, and prints the table.\n",
+        [](CLI::App& app) -> std::function<int()> {
+            auto a = std::make_shared<EvalArgs>();
+            app.add_option("FONT", a->fonts_after, "more font files (as --fonts)");
+            // Not CLI11-required: the fonts may come as positionals instead.
+            app.add_option("--fonts", a->fonts, "the font files (the references)")
+                ->type_name("FONT");
+            add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
+            app.add_option("--packs", a->packs,
+                           "their packs, matched by font name (default: "
+                           "bake each font)")
+                ->type_name("PACK");
+            add_text(app, "--chars", a->chars, "characters: UTF-8 and ranges such as A-Z", "CHARS");
+            TrainSettings& t = a->training;
+            add_int(app, "--iterations", t.iterations, 1, 1000000, "training steps of a bake");
+            add_int(app, "--batch", t.batch, 32, 1 << 24, "samples per glyph per step");
+            add_long(app, "--seed", a->seed, 0, 0x7FFFFFFF, "the bakes' random seed", "S");
+            add_int(app, "--infer-size", a->infer_size, 8, 2048,
+                    "the inferred textures' size (default: the packs' texture size)")
+                ->default_str("");
+            add_backend(app, a->backend);
+            add_text(app, "--word", a->word, "the word figure3.png shows", "TEXT");
+            add_device(app, a->device);
+            return [a] { return run_eval(*a); };
+        }};
 }
 
 } // namespace noc::cli

@@ -89,9 +89,10 @@ Command render_command() {
                          "COLOR");
                 add_text(app, "--background", a->background, "the background's colour", "COLOR");
                 add_text(app, "--font", a->font, "the font to shape with", "FILE");
-                add_face(app, a->face)->description(
-                    "the face of a font collection (packs of format 1 and 2 only; later packs "
-                    "record theirs)");
+                add_face(app, a->face)
+                    ->description(
+                        "the face of a font collection (packs of format 1 and 2 only; later packs "
+                        "record theirs)");
                 add_text(app, "--features", a->features,
                          "HarfBuzz features, comma-separated: -liga,+smcp", "LIST");
                 add_int(app, "--padding", a->padding, 0, 4096, "pixels around the text", "PX");

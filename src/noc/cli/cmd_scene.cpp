@@ -44,9 +44,8 @@ int run_scene(const SceneArgs& a) {
     const std::uint64_t most =
         std::uint64_t(TexturePool(rt, 64, pb).slots_per_page()) * kFramePages;
     if (glyphs.size() > most)
-        fail(std::to_string(glyphs.size()) +
-                   " glyphs are more than a frame samples (" + std::to_string(most) + ", " +
-                   std::to_string(kFramePages) + " texture pool pages)");
+        fail(std::to_string(glyphs.size()) + " glyphs are more than a frame samples (" +
+             std::to_string(most) + ", " + std::to_string(kFramePages) + " texture pool pages)");
     PackTextures textures(rt, ptrs, glyphs, 0, pb);
     Rasterizer raster(rt, pb,
                       pb == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
@@ -67,9 +66,10 @@ int run_scene(const SceneArgs& a) {
 } // namespace
 
 Command scene_command() {
-    return {"scene", "a benchmark scene of N random glyph instances through the real-time "
-            "renderer", "",
-            [](CLI::App& app) -> std::function<int()> {
+    return {"scene",
+            "a benchmark scene of N random glyph instances through the real-time "
+            "renderer",
+            "", [](CLI::App& app) -> std::function<int()> {
                 auto a = std::make_shared<SceneArgs>();
                 app.add_option("PACK", a->packs_after, "more packs (as --packs)");
                 // Not CLI11-required: the packs may come as positionals instead.

@@ -42,7 +42,7 @@ int run_sdf(const SdfArgs& a) {
         for (const FontJob& other : jobs)
             if (other.stem == font.stem())
                 fail("two fonts named " + font.stem() +
-                           " would write the same folder; give them different file names");
+                     " would write the same folder; give them different file names");
         FontJob job{font.stem(), {}};
         for (char32_t c : chars)
             job.glyphs.push_back(prepare_glyph(font, c, size));
@@ -91,25 +91,26 @@ int run_sdf(const SdfArgs& a) {
 } // namespace
 
 Command sdf_command() {
-    return {"sdf", "exact SDF textures (and renders) of glyphs",
-            "Writes per glyph DIR/<font stem>/U+XXXX.png (16-bit normalised SDF, top row first) and\n"
-            ".exr; with --render also .render.png (alpha-tested) and .vector.png (exact coverage).\n",
-            [](CLI::App& app) -> std::function<int()> {
-                auto a = std::make_shared<SdfArgs>();
-                app.add_option("FONT", a->fonts, "font files")->required();
-                add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
-                add_text(app, "--chars", a->chars,
-                         "characters: UTF-8 and ranges such as A-Z (a hyphen at either end is "
-                         "literal)",
-                         "CHARS")
-                    ->required();
-                add_int(app, "--size", a->size, 16, 1024, "texture size in texels");
-                add_int(app, "--render", a->render, 0, 8192,
-                        "also an alpha-tested render and the vector reference, N x N (0: none)");
-                add_face(app, a->face);
-                add_device(app, a->device);
-                return [a] { return run_sdf(*a); };
-            }};
+    return {
+        "sdf", "exact SDF textures (and renders) of glyphs",
+        "Writes per glyph DIR/<font stem>/U+XXXX.png (16-bit normalised SDF, top row first) and\n"
+        ".exr; with --render also .render.png (alpha-tested) and .vector.png (exact coverage).\n",
+        [](CLI::App& app) -> std::function<int()> {
+            auto a = std::make_shared<SdfArgs>();
+            app.add_option("FONT", a->fonts, "font files")->required();
+            add_out(app, a->out, "DIR", "the folder to write into (made if missing)");
+            add_text(app, "--chars", a->chars,
+                     "characters: UTF-8 and ranges such as A-Z (a hyphen at either end is "
+                     "literal)",
+                     "CHARS")
+                ->required();
+            add_int(app, "--size", a->size, 16, 1024, "texture size in texels");
+            add_int(app, "--render", a->render, 0, 8192,
+                    "also an alpha-tested render and the vector reference, N x N (0: none)");
+            add_face(app, a->face);
+            add_device(app, a->device);
+            return [a] { return run_sdf(*a); };
+        }};
 }
 
 } // namespace noc::cli

@@ -20,9 +20,8 @@ namespace noc::cli {
 
 const std::vector<Command>& all_commands() {
     static const std::vector<Command> commands = {
-        devices_command(), sdf_command(),    bake_command(),  info_command(),
-        infer_command(),   eval_command(),   render_command(), scene_command(),
-        edit_command(),    atlas_command()};
+        devices_command(), sdf_command(),    bake_command(),  info_command(), infer_command(),
+        eval_command(),    render_command(), scene_command(), edit_command(), atlas_command()};
     return commands;
 }
 
@@ -65,8 +64,7 @@ void check_leftovers(const CLI::App& app) {
         const std::string near = closest_name(name, names);
         fail("unknown option " + name + (near.empty() ? "" : " (did you mean " + near + "?)"));
     }
-    if (!app.remaining().empty())
-        fail("unexpected argument '" + app.remaining()[0] + "'");
+    if (!app.remaining().empty()) fail("unexpected argument '" + app.remaining()[0] + "'");
 }
 
 std::vector<std::string> command_names() {
@@ -121,7 +119,8 @@ int run(int argc, char** argv) {
                      "noc: error (invalid argument): unknown %s '%s'%s%s%s; noc --help lists the "
                      "commands\n",
                      looks_like_option(cmd) ? "option" : "command", cmd.c_str(),
-                     near.empty() ? "" : " (did you mean '", near.c_str(), near.empty() ? "" : "'?)");
+                     near.empty() ? "" : " (did you mean '", near.c_str(),
+                     near.empty() ? "" : "'?)");
         return 2;
     }
     install_temporary_cleanup(); // an interrupted command leaves no temporary behind

@@ -20,7 +20,9 @@ std::vector<const CLI::Option*> listed(const CLI::App& app) {
     return out;
 }
 
-bool is_list(const CLI::Option* o) { return o->get_items_expected_max() > 1; }
+bool is_list(const CLI::Option* o) {
+    return o->get_items_expected_max() > 1;
+}
 
 // "-o" for -o/--out (as typed most), else the long name.
 std::string key(const CLI::Option* o) {

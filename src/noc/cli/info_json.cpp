@@ -41,7 +41,9 @@ long long format_version(const std::string& path) {
     return h[8] | (h[9] << 8) | (h[10] << 16) | (static_cast<long long>(h[11]) << 24);
 }
 
-long long n(std::uint64_t v) { return static_cast<long long>(v); }
+long long n(std::uint64_t v) {
+    return static_cast<long long>(v);
+}
 
 } // namespace
 

@@ -70,11 +70,9 @@ CLI::Option* add_long(CLI::App& app, const std::string& name, long& target, long
 }
 
 CLI::Option* add_number(CLI::App& app, const std::string& name, double& target, double lo,
-                        double hi, const std::string& description,
-                        const std::string& placeholder) {
-    CLI::Option* o = app.add_option(name, target, description)
-                         ->check(number_in(lo, hi))
-                         ->type_name(placeholder);
+                        double hi, const std::string& description, const std::string& placeholder) {
+    CLI::Option* o =
+        app.add_option(name, target, description)->check(number_in(lo, hi))->type_name(placeholder);
     o->default_str(number_text(target)); // 0.01, not CLI11's 0.010000
     return o;
 }

@@ -43,7 +43,9 @@ CLI::Option* add_face(CLI::App& app, int& target);
 CLI::Option* add_backend(CLI::App& app, std::string& target);
 
 // Whether the option was on the command line.
-inline bool given(const CLI::Option* o) { return o && o->count() > 0; }
+inline bool given(const CLI::Option* o) {
+    return o && o->count() > 0;
+}
 
 // The closest of `names` to `typed` when it is close enough to be a typo, else "".
 std::string closest_name(const std::string& typed, const std::vector<std::string>& names);

@@ -14,8 +14,8 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
         add_int(app, "--height", o.height, 1, 16384, "the frame's height", "PX"),
         app.add_flag("--no-rotation", o.no_rotation, "every instance upright")};
     add_effect_options(app, o.effects);
-    for (CLI::Option* e : {o.effects.outline_option, o.effects.glow_option,
-                           o.effects.shadow_option})
+    for (CLI::Option* e :
+         {o.effects.outline_option, o.effects.glow_option, o.effects.shadow_option})
         o.options.push_back(e);
 }
 

@@ -13,9 +13,7 @@ namespace noc::cli {
 
 // "#RRGGBB", "#RRGGBBAA" or "r,g,b[,a]" with components in [0, 1].
 void parse_color(const std::string& s, float out[4], const char* what) {
-    auto bad = [&] {
-        fail(std::string(what) + " '" + s + "': expected #RRGGBB[AA] or r,g,b[,a]");
-    };
+    auto bad = [&] { fail(std::string(what) + " '" + s + "': expected #RRGGBB[AA] or r,g,b[,a]"); };
     out[3] = 1.0f;
     if (!s.empty() && s[0] == '#') {
         if (s.size() != 7 && s.size() != 9) bad();
@@ -48,8 +46,8 @@ void parse_effect(const std::string& s, int numbers, int optional, float* values
                   const char* what) {
     auto bad = [&] {
         fail(std::string(what) + " '" + s + "': expected " + std::to_string(numbers) +
-                   (optional ? " to " + std::to_string(numbers + optional) : "") +
-                   " numbers, then an optional #RRGGBB[AA]");
+             (optional ? " to " + std::to_string(numbers + optional) : "") +
+             " numbers, then an optional #RRGGBB[AA]");
     };
     std::size_t hash = s.find('#');
     std::string head = s.substr(0, hash), tail = hash == std::string::npos ? "" : s.substr(hash);
@@ -73,11 +71,16 @@ void parse_effect(const std::string& s, int numbers, int optional, float* values
 }
 
 void add_effect_options(CLI::App& app, EffectOptions& o) {
-    o.outline_option = app.add_option("--outline", o.outline, "an outline of WIDTH pixels "
-                                      "(default colour black)")->type_name("PX[,#color]");
-    o.glow_option = app.add_option("--glow", o.glow, "a glow of RADIUS pixels (default colour "
-                                   "white)")->type_name("PX[,#color]");
-    o.shadow_option = app.add_option("--shadow", o.shadow, "a drop shadow offset by DX, DY "
+    o.outline_option = app.add_option("--outline", o.outline,
+                                      "an outline of WIDTH pixels "
+                                      "(default colour black)")
+                           ->type_name("PX[,#color]");
+    o.glow_option = app.add_option("--glow", o.glow,
+                                   "a glow of RADIUS pixels (default colour "
+                                   "white)")
+                        ->type_name("PX[,#color]");
+    o.shadow_option = app.add_option("--shadow", o.shadow,
+                                     "a drop shadow offset by DX, DY "
                                      "pixels, SOFT pixels soft (default black at 60 %)")
                           ->type_name("DX,DY[,SOFT][,#color]");
 }

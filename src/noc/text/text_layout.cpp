@@ -144,8 +144,7 @@ TextLayout layout_text(const ShapingFont& shaping, const NocPack& pack, const st
                 for (unsigned j = 0; j < n; ++j)
                     if (info[j].cluster > first && info[j].cluster < last) last = info[j].cluster;
                 char where[96];
-                std::snprintf(where, sizeof where, ", byte %zu of the text)",
-                              line_start + first);
+                std::snprintf(where, sizeof where, ", byte %zu of the text)", line_start + first);
                 throw Error(ErrorKind::MissingGlyph,
                             "text: the pack of " + printable(pack.font_name) + " has no glyph " +
                                 std::to_string(info[g].codepoint) + " for " +
