@@ -21,7 +21,12 @@ add_test(NAME layers.include_order COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOU
 add_test(NAME layers.reversed_include_fails COMMAND ${CMAKE_COMMAND}
          -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/reversed_layers/noc
          -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
-set_tests_properties(layers.reversed_include_fails PROPERTIES WILL_FAIL TRUE)
+# Nor does a top layer (cli, capi, python) include another.
+add_test(NAME layers.top_layer_include_fails COMMAND ${CMAKE_COMMAND}
+         -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/crossed_top_layers/noc
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layers.reversed_include_fails layers.top_layer_include_fails PROPERTIES
+  WILL_FAIL TRUE)
 
 # The CLI: bad input gives one clear message and a non-zero exit.
 set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
