@@ -159,6 +159,7 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/pack_font.cpp
   ${NOC_SRC}/pipeline/infer.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
+  ${NOC_SRC}/pipeline/exact_sdf.cpp
   ${NOC_SRC}/eval/evaluation.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
 # The installed `noc` finds its libraries relative to itself (a prefix can move).
