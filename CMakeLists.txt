@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(noc VERSION 0.1.0 LANGUAGES CXX)
+project(noc VERSION 0.1.0 LANGUAGES C CXX) # C: the C API's tests and consumers
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,7 +53,8 @@ noc_embed_kernels(NOC_EMBEDDED FUNCTION noc::library_kernel_sources
   ROOT ${PROJECT_SOURCE_DIR}/kernels SOURCES ${NOC_KERNEL_SOURCES}
   EXTRA "kernel_contract.h=${NOC_SRC}/runtime/kernel_contract.h")
 
-# The version, for programs (noc/version.hpp, generated and installed).
+# The version, for programs (noc/version.h for C, noc/version.hpp; generated and installed).
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.h @ONLY)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp @ONLY)
 
 # One library per set of dependencies: noc::<name>, headers rooted at src/ ("noc/<stage>/x.hpp").
@@ -177,6 +178,22 @@ noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
   ${NOC_SRC}/atlas/atlas_builder.cpp
   ${NOC_SRC}/atlas/atlas_metadata.cpp)
 target_include_directories(noc_atlas SYSTEM PRIVATE ${NOC_STB_INCLUDE})
+# noc::capi: the C API (noc/capi/noc_c.h) over noc::noc. Only its entry points are exported
+# from a shared build; noc::noc stays a private dependency (linked, never included).
+noc_add_library(capi PRIVATE noc_api SOURCES
+  ${NOC_SRC}/capi/capi_call.cpp
+  ${NOC_SRC}/capi/capi_context.cpp
+  ${NOC_SRC}/capi/capi_pack.cpp
+  ${NOC_SRC}/capi/capi_bake.cpp
+  ${NOC_SRC}/capi/capi_textures.cpp
+  ${NOC_SRC}/capi/capi_render.cpp)
+set_target_properties(noc_capi PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(noc_capi PRIVATE NOC_CAPI_BUILDING)
+# A C program links the C++ runtime through noc::capi (static builds; shared ones need nothing).
+if(NOT BUILD_SHARED_LIBS)
+  set_property(TARGET noc_capi APPEND PROPERTY INTERFACE_LINK_LIBRARIES stdc++ m)
+endif()
 
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
 add_library(noc_cli STATIC
@@ -225,7 +242,7 @@ endif()
 # --- install, find_package(noc) and pkg-config ------------------------------------------------
 # Each library is a component with its own exported targets file, and the config finds only the
 # dependencies of the components asked for (cmake/nocConfig.cmake.in).
-set(NOC_COMPONENTS base pack core font text image noc atlas)
+set(NOC_COMPONENTS base pack core font text image noc atlas capi)
 set(NOC_TARGET_base noc_base)
 set(NOC_TARGET_pack noc_pack)
 set(NOC_TARGET_core noc_core)
@@ -234,6 +251,7 @@ set(NOC_TARGET_text noc_text)
 set(NOC_TARGET_image noc_image)
 set(NOC_TARGET_noc noc_api)
 set(NOC_TARGET_atlas noc_atlas)
+set(NOC_TARGET_capi noc_capi)
 foreach(c IN LISTS NOC_COMPONENTS)
   install(TARGETS ${NOC_TARGET_${c}} EXPORT noc-${c}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -243,8 +261,9 @@ foreach(c IN LISTS NOC_COMPONENTS)
 endforeach()
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
-  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.h
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/noc)
 include(CMakePackageConfigHelpers)

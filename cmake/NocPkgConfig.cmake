@@ -12,6 +12,12 @@ set(pc_requires_text noc-base noc-pack harfbuzz)
 set(pc_requires_image noc-base libpng OpenEXR)
 set(pc_requires_noc noc-core noc-font noc-pack noc-text noc-image)
 set(pc_requires_atlas noc harfbuzz)
+set(pc_requires_capi noc)
+# Static libraries are C++ and need its runtime, which a C program (over noc-capi) does not link
+# by itself: noc-base, below every other component, names it, so it comes after them all.
+if(NOT BUILD_SHARED_LIBS)
+  set(pc_libs_base " -lstdc++ -lm")
+endif()
 # The OpenCL C++ bindings' settings noc's headers are written for.
 set(pc_cflags_core "-DCL_TARGET_OPENCL_VERSION=300 -DCL_HPP_TARGET_OPENCL_VERSION=300 -DCL_HPP_MINIMUM_OPENCL_VERSION=110 -DCL_HPP_ENABLE_EXCEPTIONS")
 foreach(c IN LISTS NOC_COMPONENTS)
@@ -32,6 +38,7 @@ foreach(c IN LISTS NOC_COMPONENTS)
     endif()
   endforeach()
   set(pc_cflags "${pc_cflags_${c}}")
+  set(pc_libs "${pc_libs_${c}}")
   configure_file(${PROJECT_SOURCE_DIR}/cmake/noc.pc.in
     ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${pc_name}.pc @ONLY)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/${pc_name}.pc DESTINATION ${NOC_PC_DIR})
