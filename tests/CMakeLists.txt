@@ -71,6 +71,17 @@ add_test(NAME cli.contract COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-contract -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_contract.cmake)
 set_tests_properties(cli.contract PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
+# The C API from a C99 program (tests/capi/): bakes, infers and renders, and checks the statuses
+# and messages of bad input.
+add_executable(capi_test capi/test_capi.c)
+set_target_properties(capi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_test PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion)
+target_link_libraries(capi_test PRIVATE noc_capi m)
+set(CAPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/capi-out)
+file(MAKE_DIRECTORY ${CAPI_OUT})
+add_test(NAME capi.c_program COMMAND capi_test ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CAPI_OUT})
+set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+
 # The installed package: `cmake --install` into a temporary prefix, then examples/ built
 # against it with find_package(noc) and run (bakes a word and renders it to a PNG).
 add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}

@@ -1,0 +1,309 @@
+/* The C API from a C99 program: a couple of glyphs baked with few iterations, saved, read back,
+ * inferred, their exact SDF and a line of text rendered; bad input (missing font, missing glyph,
+ * NULL handles, sizes out of range, small buffers) answered by a status and a message naming it.
+ *   capi_test FONT.ttf OUT_DIR */
+#include "noc/capi/noc_c.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures = 0;
+
+#define CHECK(cond)                                                                             \
+    do {                                                                                        \
+        if (!(cond)) {                                                                          \
+            fprintf(stderr, "%s:%d: CHECK(%s) failed; last error: %s\n", __FILE__, __LINE__,   \
+                    #cond, noc_last_error());                                                   \
+            ++failures;                                                                         \
+        }                                                                                       \
+    } while (0)
+
+/* A call that fails with `status` and a message holding `needle`. */
+#define CHECK_FAILS(call, status, needle)                                                       \
+    do {                                                                                        \
+        noc_status got_ = (call);                                                               \
+        if (got_ != (status) || !strstr(noc_last_error(), (needle))) {                          \
+            fprintf(stderr, "%s:%d: %s gave %s (\"%s\"), expected %s with \"%s\"\n", __FILE__,   \
+                    __LINE__, #call, noc_status_name(got_), noc_last_error(),                   \
+                    noc_status_name(status), (needle));                                          \
+            ++failures;                                                                         \
+        }                                                                                       \
+    } while (0)
+
+static noc_bake_settings quick_settings(void) {
+    noc_bake_settings s = noc_bake_settings_default();
+    s.iterations = 20;
+    s.batch = 256;
+    s.near_samples = 2048;
+    s.band_samples = 1024;
+    s.seed = 7;
+    return s;
+}
+
+static void check_errors_without_a_device(const char* font) {
+    noc_pack* pack = (noc_pack*)1; /* set to NULL by every failing constructor */
+    noc_pack_info info;
+    size_t n = 0;
+    int w = 0, h = 0;
+    CHECK(strcmp(noc_version(), NOC_VERSION_STRING) == 0);
+    CHECK(strcmp(noc_status_name(NOC_ERROR_MISSING_GLYPH), "missing glyph") == 0);
+    CHECK(strcmp(noc_status_name((noc_status)999), "unknown status") == 0);
+    CHECK_FAILS(noc_context_create(NULL, NULL), NOC_ERROR_INVALID_ARGUMENT,
+                "noc_context_create: out is NULL");
+    CHECK_FAILS(noc_pack_open(NULL, &pack), NOC_ERROR_INVALID_ARGUMENT, "path is NULL");
+    CHECK(pack == NULL);
+    CHECK_FAILS(noc_pack_open("no-such.nocpack", &pack), NOC_ERROR_FILE_NOT_FOUND,
+                "no-such.nocpack");
+    CHECK_FAILS(noc_pack_open(font, &pack), NOC_ERROR_PACK_FORMAT, font);
+    CHECK_FAILS(noc_pack_get_info(NULL, &info), NOC_ERROR_INVALID_ARGUMENT, "pack is NULL");
+    CHECK_FAILS(noc_pack_save(NULL, "x.nocpack"), NOC_ERROR_INVALID_ARGUMENT, "pack is NULL");
+    CHECK_FAILS(noc_infer_texel_count(NULL, 0, &n), NOC_ERROR_INVALID_ARGUMENT, "pack");
+    CHECK_FAILS(noc_infer(NULL, NULL, 0, NULL, 0), NOC_ERROR_INVALID_ARGUMENT, "context");
+    CHECK_FAILS(noc_bake(NULL, font, "a", NULL, &pack), NOC_ERROR_INVALID_ARGUMENT,
+                "noc_bake: context is NULL");
+    CHECK_FAILS(noc_render_text(NULL, "a", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "renderer is NULL");
+    CHECK_FAILS(noc_renderer_create(NULL, NULL, NULL, NULL), NOC_ERROR_INVALID_ARGUMENT, "out");
+    /* Destroying NULL does nothing. */
+    noc_pack_destroy(NULL);
+    noc_context_destroy(NULL);
+    noc_renderer_destroy(NULL);
+    noc_free(NULL);
+    {
+        /* A string past the bound is refused without being read to its end. */
+        size_t len = (size_t)NOC_MAX_STRING_BYTES + 10;
+        char* long_path = (char*)malloc(len + 1);
+        CHECK(long_path != NULL);
+        if (long_path) {
+            memset(long_path, 'a', len);
+            long_path[len] = '\0';
+            CHECK_FAILS(noc_pack_open(long_path, &pack), NOC_ERROR_INVALID_ARGUMENT,
+                        "path is longer than");
+            free(long_path);
+        }
+    }
+}
+
+static void check_bake_errors(noc_context* ctx, const char* font) {
+    noc_pack* pack = NULL;
+    noc_bake_settings s = quick_settings();
+    CHECK_FAILS(noc_bake(ctx, "no-such-font.ttf", "ab", &s, &pack), NOC_ERROR_FILE_NOT_FOUND,
+                "no-such-font.ttf");
+    CHECK(pack == NULL);
+    /* U+3041 (HIRAGANA SMALL A), which Arimo lacks: named before any training. */
+    CHECK_FAILS(noc_bake(ctx, font, "a\xe3\x81\x81", &s, &pack), NOC_ERROR_MISSING_GLYPH,
+                "U+3041");
+    CHECK_FAILS(noc_bake(ctx, font, "", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "chars is empty");
+    CHECK_FAILS(noc_bake(ctx, font, "\xff", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "UTF-8");
+    CHECK_FAILS(noc_bake(ctx, font, NULL, &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "chars is NULL");
+    s.iterations = -1;
+    CHECK_FAILS(noc_bake(ctx, font, "a", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "iterations");
+    s = quick_settings();
+    s.batch = 1000;
+    CHECK_FAILS(noc_bake(ctx, font, "a", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "batch");
+    s = quick_settings();
+    s.face_index = 5;
+    CHECK_FAILS(noc_bake(ctx, font, "a", &s, &pack), NOC_ERROR_FACE_INDEX, "face");
+    s = quick_settings();
+    s.model = 9;
+    CHECK_FAILS(noc_bake(ctx, font, "a", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "model");
+}
+
+/* Normalised SDF texels: within [0, 1], ink (> 0.5) and background (< 0.5) in every glyph. */
+static void check_textures(const float* t, size_t glyphs, size_t size) {
+    size_t g, i;
+    for (g = 0; g < glyphs; ++g) {
+        size_t inside = 0, outside = 0, bad = 0;
+        for (i = 0; i < size * size; ++i) {
+            float v = t[g * size * size + i];
+            if (!(v >= 0 && v <= 1)) ++bad;
+            if (v > 0.5f) ++inside;
+            if (v < 0.5f) ++outside;
+        }
+        CHECK(bad == 0);
+        CHECK(inside > 0);
+        CHECK(outside > size * size / 4);
+    }
+}
+
+static noc_pack* check_bake_and_pack(noc_context* ctx, const char* font, const char* out_path) {
+    noc_pack* pack = NULL;
+    noc_pack* again = NULL;
+    noc_pack_info info, info2;
+    noc_bake_settings s = quick_settings();
+    uint32_t cps[2] = {0, 0}, cps2[2] = {0, 0};
+    CHECK(noc_bake(ctx, font, "ab", &s, &pack) == NOC_OK);
+    CHECK(strcmp(noc_last_error(), "") == 0);
+    if (!pack) return NULL;
+    CHECK(noc_pack_get_info(pack, &info) == NOC_OK);
+    CHECK(info.glyph_count == 2);
+    CHECK(info.texture_size == 64);
+    CHECK(strcmp(info.font_name, "Arimo-Regular") == 0);
+    CHECK(info.embeds_font == 1);
+    CHECK(info.config.levels == 4 && info.config.hidden == 64 && info.config.hidden_layers == 2);
+    CHECK(info.config.parameters_per_glyph > 0);
+    CHECK(noc_pack_codepoints(pack, cps, 2) == NOC_OK);
+    CHECK(cps[0] == 'a' && cps[1] == 'b');
+    CHECK_FAILS(noc_pack_codepoints(pack, cps, 1), NOC_ERROR_BUFFER_TOO_SMALL, "needs 2");
+
+    CHECK(noc_pack_save(pack, out_path) == NOC_OK);
+    CHECK_FAILS(noc_pack_save(pack, "/no-such-dir/x.nocpack"), NOC_ERROR_IO, "no-such-dir");
+    CHECK(noc_pack_open(out_path, &again) == NOC_OK);
+    if (again) {
+        CHECK(noc_pack_get_info(again, &info2) == NOC_OK);
+        CHECK(info2.glyph_count == 2 && info2.texture_size == 64);
+        CHECK(info2.config.levels == info.config.levels &&
+              info2.config.log2_table_size == info.config.log2_table_size &&
+              info2.config.per_level_scale == info.config.per_level_scale &&
+              info2.config.parameters_per_glyph == info.config.parameters_per_glyph);
+        CHECK(noc_pack_codepoints(again, cps2, 2) == NOC_OK);
+        CHECK(cps2[0] == 'a' && cps2[1] == 'b');
+        noc_pack_destroy(again);
+    }
+    return pack;
+}
+
+static void check_infer(noc_context* ctx, const noc_pack* pack) {
+    size_t n = 0, count = 0;
+    float* mine;
+    float* theirs = NULL;
+    CHECK(noc_infer_texel_count(pack, 0, &n) == NOC_OK);
+    CHECK(n == 2 * 64 * 64);
+    CHECK(noc_infer_texel_count(pack, 32, &n) == NOC_OK);
+    CHECK(n == 2 * 32 * 32);
+    CHECK_FAILS(noc_infer_texel_count(pack, 4096, &n), NOC_ERROR_INVALID_ARGUMENT, "8..2048");
+    CHECK_FAILS(noc_infer_texel_count(pack, -1, &n), NOC_ERROR_INVALID_ARGUMENT, "-1");
+    CHECK_FAILS(noc_infer_alloc(ctx, pack, 1 << 30, &theirs, &count), NOC_ERROR_INVALID_ARGUMENT,
+                "inference size");
+    CHECK(theirs == NULL && count == 0);
+
+    mine = (float*)malloc(2 * 32 * 32 * sizeof(float));
+    if (!mine) return;
+    CHECK_FAILS(noc_infer(ctx, pack, 32, mine, 2 * 32 * 32 - 1), NOC_ERROR_BUFFER_TOO_SMALL,
+                "texels (floats) holds 2047");
+    CHECK(noc_infer(ctx, pack, 32, mine, 2 * 32 * 32) == NOC_OK);
+    check_textures(mine, 2, 32);
+    CHECK(noc_infer_alloc(ctx, pack, 32, &theirs, &count) == NOC_OK);
+    CHECK(count == 2 * 32 * 32);
+    if (theirs) CHECK(memcmp(mine, theirs, count * sizeof(float)) == 0);
+    noc_free(theirs);
+    free(mine);
+    CHECK(noc_infer_alloc(ctx, pack, 0, &theirs, &count) == NOC_OK);
+    CHECK(count == 2 * 64 * 64);
+    if (theirs) check_textures(theirs, 2, 64);
+    noc_free(theirs);
+}
+
+static void check_exact_sdf(noc_context* ctx, const char* font) {
+    float* t = NULL;
+    size_t glyphs = 0;
+    CHECK(noc_exact_sdf_alloc(ctx, font, 0, "abc", 32, &t, &glyphs) == NOC_OK);
+    CHECK(glyphs == 3);
+    if (t) check_textures(t, 3, 32);
+    noc_free(t);
+    CHECK_FAILS(noc_exact_sdf_alloc(ctx, font, 0, "a", 5000, &t, &glyphs),
+                NOC_ERROR_INVALID_ARGUMENT, "16..1024");
+    CHECK(t == NULL && glyphs == 0);
+    CHECK_FAILS(noc_exact_sdf_alloc(ctx, "no-such-font.ttf", 0, "a", 32, &t, &glyphs),
+                NOC_ERROR_FILE_NOT_FOUND, "no-such-font.ttf");
+    CHECK_FAILS(noc_exact_sdf_alloc(ctx, font, 0, "\xe3\x81\x81", 32, &t, &glyphs),
+                NOC_ERROR_MISSING_GLYPH, "U+3041");
+}
+
+static void check_render(noc_context* ctx, const noc_pack* pack) {
+    noc_renderer* r = NULL;
+    noc_render_settings s = noc_render_settings_default();
+    int w = 0, h = 0, w2 = 0, h2 = 0;
+    size_t i, bright = 0;
+    unsigned char* rgba;
+    unsigned char* gray;
+    CHECK_FAILS(noc_renderer_create(ctx, pack, "no-such-font.ttf", &r), NOC_ERROR_FILE_NOT_FOUND,
+                "no-such-font.ttf");
+    CHECK(noc_renderer_create(ctx, pack, NULL, &r) == NOC_OK);
+    if (!r) return;
+    CHECK(noc_render_text(r, "abba", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h) == NOC_OK);
+    CHECK(w > 2 * 16 && h > 2 * 16 && w < 400 && h < 200);
+    rgba = (unsigned char*)malloc((size_t)w * h * 4);
+    gray = (unsigned char*)malloc((size_t)w * h);
+    if (rgba && gray) {
+        CHECK_FAILS(noc_render_text(r, "abba", 32, NULL, NOC_PIXELS_RGBA8, rgba,
+                                    (size_t)w * h * 4 - 1, &w2, &h2),
+                    NOC_ERROR_BUFFER_TOO_SMALL, "pixels (bytes)");
+        CHECK(w2 == w && h2 == h); /* the size, still */
+        CHECK(noc_render_text(r, "abba", 32, &s, NOC_PIXELS_RGBA8, rgba, (size_t)w * h * 4, &w2,
+                              &h2) == NOC_OK);
+        CHECK(noc_render_text(r, "abba", 32, &s, NOC_PIXELS_GRAY8, gray, (size_t)w * h, &w2,
+                              &h2) == NOC_OK);
+        /* White text on opaque black: the padding is background, the text's core is white. */
+        CHECK(rgba[0] == 0 && rgba[1] == 0 && rgba[2] == 0 && rgba[3] == 255);
+        for (i = 0; i < (size_t)w * h; ++i) {
+            if (gray[i] > 250) ++bright;
+            if (gray[i] != rgba[4 * i]) break; /* gray of white-on-black is the red channel */
+        }
+        CHECK(i == (size_t)w * h);
+        CHECK(bright > 20);
+    }
+    free(rgba);
+    free(gray);
+    CHECK_FAILS(noc_render_text(r, "abz", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
+                NOC_ERROR_MISSING_GLYPH, "from byte 2 of the text");
+    CHECK(w == 0 && h == 0);
+    CHECK_FAILS(noc_render_text(r, "a", 1e9f, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "pixel height");
+    CHECK_FAILS(noc_render_text(r, "a", (float)NAN, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "pixel height");
+    CHECK_FAILS(noc_render_text(r, "a", 32, NULL, (noc_pixel_format)3, NULL, 0, &w, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "format");
+    s.padding = -1;
+    CHECK_FAILS(noc_render_text(r, "a", 32, &s, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "padding");
+    CHECK_FAILS(noc_render_text(r, "a", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, NULL, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "width is NULL");
+    noc_renderer_destroy(r);
+}
+
+int main(int argc, char** argv) {
+    noc_context* ctx = NULL;
+    noc_pack* pack;
+    const char* name = NULL;
+    char path[4096];
+    if (argc != 3) {
+        fprintf(stderr, "usage: capi_test FONT.ttf OUT_DIR\n");
+        return 2;
+    }
+    snprintf(path, sizeof path, "%s/capi.nocpack", argv[2]);
+    check_errors_without_a_device(argv[1]);
+    CHECK_FAILS(noc_context_create("no-such-device-name", &ctx), NOC_ERROR_NO_DEVICE,
+                "no-such-device-name");
+    CHECK(ctx == NULL);
+    if (noc_context_create(NULL, &ctx) != NOC_OK) {
+        fprintf(stderr, "no device: %s\n", noc_last_error());
+        return 1;
+    }
+    CHECK(noc_context_device_name(ctx, &name) == NOC_OK && name && name[0]);
+    check_bake_errors(ctx, argv[1]);
+    pack = check_bake_and_pack(ctx, argv[1], path);
+    if (pack) {
+        check_infer(ctx, pack);
+        check_render(ctx, pack);
+    }
+    check_exact_sdf(ctx, argv[1]);
+    /* The renderer keeps its device: a renderer outlives the context it was made with. */
+    if (pack) {
+        noc_renderer* r = NULL;
+        int w = 0, h = 0;
+        CHECK(noc_renderer_create(ctx, pack, NULL, &r) == NOC_OK);
+        noc_context_destroy(ctx);
+        ctx = NULL;
+        CHECK(noc_render_text(r, "ab", 24, NULL, NOC_PIXELS_GRAY8, NULL, 0, &w, &h) == NOC_OK);
+        CHECK(w > 0 && h > 0);
+        noc_renderer_destroy(r);
+    }
+    noc_pack_destroy(pack);
+    noc_context_destroy(ctx);
+    if (failures) fprintf(stderr, "%d checks failed\n", failures);
+    else printf("capi_test: all checks passed\n");
+    return failures ? 1 : 0;
+}
