@@ -1,0 +1,197 @@
+// noc.bake, noc.infer, noc.exact_sdf, noc.Renderer and noc.render: the device work, each with
+// the GIL released and its device's lock held.
+#include "noc/font/char_set.hpp"
+#include "noc/font/font_face.hpp"
+#include "noc/font/glyph_ranges.hpp"
+#include "noc/pipeline/bake.hpp"
+#include "noc/pipeline/exact_sdf.hpp"
+#include "noc/pipeline/infer.hpp"
+#include "noc/pipeline/pack_font.hpp"
+#include "noc/pipeline/text_renderer.hpp"
+#include "noc/python/bindings.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <pybind11/stl.h>
+
+#include <array>
+#include <optional>
+
+namespace noc::python {
+
+namespace {
+
+using Color = std::array<float, 4>;
+
+std::vector<char32_t> chars_arg(const std::string& spec) {
+    std::vector<char32_t> chars = parse_char_set(spec); // "A-Z" ranges, as noc bake --chars
+    if (chars.empty()) throw Error(ErrorKind::InvalidArgument, "no characters in '" + spec + "'");
+    if (chars.size() > kMaxBakeGlyphs)
+        throw Error(ErrorKind::InvalidArgument,
+                    "more than " + std::to_string(kMaxBakeGlyphs) + " characters");
+    return chars;
+}
+
+Pack bake_pack(const std::string& font_path, const std::string& chars, BakeOptions options,
+               const std::string& model, int face, const std::string& spec) {
+    if (model != "default" && model != "auto" && model != "large")
+        throw Error(ErrorKind::InvalidArgument,
+                    "model '" + model + "' is not one of default, auto, large");
+    options.training.validate();
+    const std::vector<char32_t> codepoints = chars_arg(chars);
+    FontFace font(font_path, face);
+    const std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, codepoints);
+    if (model == "auto") options.model = choose_model(glyphs);
+    if (model == "large") options.model = large_model();
+    Device& d = device(spec);
+    std::lock_guard<std::mutex> hold(d.lock);
+    return Pack{std::make_shared<const NocPack>(bake(d.runtime, font, glyphs, options).pack), {}};
+}
+
+// A pack's text renderer: its textures inferred once on a device, then any text drawn.
+class Renderer {
+  public:
+    Renderer(const Pack& pack, const std::string& font_path, const std::string& spec)
+        : device_(&device(spec)) {
+        const std::string font = find_pack_font(*pack.pack, pack.path, font_path);
+        ShapingFont shaping = open_pack_font(*pack.pack, pack.path, font);
+        std::lock_guard<std::mutex> hold(device_->lock);
+        renderer_ = std::make_unique<TextRenderer>(
+            device_->runtime, std::vector<NocPack>{*pack.pack}, std::move(shaping));
+    }
+
+    // RGBA8 (height, width, 4), top row first.
+    py::array_t<std::uint8_t> render(const std::string& text, float px, const Color& color,
+                                     const Color& background, float padding) {
+        if (!(px >= 1 && px <= 4096))
+            throw Error(ErrorKind::InvalidArgument, "pixel size outside 1..4096");
+        TextStyle style;
+        style.size_px = px;
+        std::copy(color.begin(), color.end(), style.color);
+        FrameStyle frame;
+        std::copy(background.begin(), background.end(), frame.background);
+        frame.padding = padding;
+        Rgba8Image image;
+        {
+            py::gil_scoped_release release;
+            std::lock_guard<std::mutex> hold(device_->lock);
+            image = renderer_->render(text, style, frame);
+        }
+        std::vector<std::uint8_t> bytes(image.pixels.size() * 4);
+        for (std::size_t i = 0; i < image.pixels.size(); ++i)
+            for (int c = 0; c < 4; ++c) // R in the low byte
+                bytes[4 * i + c] = std::uint8_t(image.pixels[i] >> (8 * c));
+        return to_array(std::move(bytes), {image.height, image.width, 4});
+    }
+
+  private:
+    Device* device_;
+    std::unique_ptr<TextRenderer> renderer_;
+};
+
+std::string spec_of(const std::optional<std::string>& device) {
+    return device ? *device : std::string();
+}
+
+} // namespace
+
+void bind_work(py::module_& m) {
+    const BakeOptions defaults;
+    m.def(
+        "bake",
+        [](const std::string& font, const std::string& chars, int iterations, int batch,
+           double lr, std::uint64_t seed, int near_samples, int band_samples, int group,
+           const std::string& model, int face, bool embed_font,
+           const std::optional<std::string>& device) {
+            BakeOptions o;
+            o.training.iterations = iterations;
+            o.training.batch = batch;
+            o.training.lr = lr;
+            o.training.seed = seed;
+            o.training.samples.near = near_samples;
+            o.training.samples.band = band_samples;
+            o.group = group;
+            o.embed_font = embed_font;
+            o.measure_accuracy = false;
+            py::gil_scoped_release release;
+            return bake_pack(font, chars, o, model, face, spec_of(device));
+        },
+        py::arg("font"), py::arg("chars"), py::arg("iterations") = defaults.training.iterations,
+        py::arg("batch") = defaults.training.batch, py::arg("lr") = defaults.training.lr,
+        py::arg("seed") = defaults.training.seed,
+        py::arg("near_samples") = defaults.training.samples.near,
+        py::arg("band_samples") = defaults.training.samples.band,
+        py::arg("group") = defaults.group, py::arg("model") = "default", py::arg("face") = 0,
+        py::arg("embed_font") = defaults.embed_font, py::arg("device") = py::none(),
+        "bakes the characters of `chars` (UTF-8, \"A-Z\" ranges) from a font file into a Pack");
+
+    m.def(
+        "infer",
+        [](const Pack& pack, int size, const std::optional<std::string>& device) {
+            InferredTextures t;
+            {
+                py::gil_scoped_release release;
+                check_infer_size(*pack.pack, size);
+                Device& d = python::device(spec_of(device));
+                std::lock_guard<std::mutex> hold(d.lock);
+                t = infer(d.runtime, *pack.pack, size);
+            }
+            const py::ssize_t g = py::ssize_t(t.count), s = t.size;
+            return to_array(std::move(t.texels), {g, s, s});
+        },
+        py::arg("pack"), py::arg("size") = 0, py::arg("device") = py::none(),
+        "float32 (glyphs, size, size): each glyph's SDF texture by batch-fused inference, as "
+        "noc infer writes it (size 0: the pack's)");
+
+    m.def(
+        "exact_sdf",
+        [](const std::string& font, const std::string& chars, int size, int face,
+           const std::optional<std::string>& device) {
+            std::vector<float> t;
+            std::size_t n = 0;
+            {
+                py::gil_scoped_release release;
+                const std::vector<char32_t> codepoints = chars_arg(chars);
+                n = codepoints.size();
+                FontFace f(font, face);
+                Device& d = python::device(spec_of(device));
+                std::lock_guard<std::mutex> hold(d.lock);
+                t = exact_sdf(d.runtime, f, codepoints, size);
+            }
+            return to_array(std::move(t), {py::ssize_t(n), size, size});
+        },
+        py::arg("font"), py::arg("chars"), py::arg("size") = 64, py::arg("face") = 0,
+        py::arg("device") = py::none(),
+        "float32 (glyphs, size, size): the exact SDF of each character, as noc sdf writes it");
+
+    py::class_<Renderer>(m, "Renderer", "a pack's textures on a device, ready to draw text")
+        .def(py::init([](const Pack& pack, const std::optional<std::string>& font,
+                         const std::optional<std::string>& device) {
+                 py::gil_scoped_release release;
+                 return std::make_unique<Renderer>(pack, font ? *font : std::string(),
+                                                   spec_of(device));
+             }),
+             py::arg("pack"), py::arg("font") = py::none(), py::arg("device") = py::none())
+        .def("render", &Renderer::render, py::arg("text"), py::arg("px") = 64.0f,
+             py::arg("color") = Color{1, 1, 1, 1}, py::arg("background") = Color{0, 0, 0, 1},
+             py::arg("padding") = 16.0f, "uint8 (height, width, 4): straight RGBA, top row first");
+
+    m.def(
+        "render",
+        [](const Pack& pack, const std::string& text, float px,
+           const std::optional<std::string>& font, const Color& color, const Color& background,
+           float padding, const std::optional<std::string>& device) {
+            std::unique_ptr<Renderer> r;
+            {
+                py::gil_scoped_release release;
+                r = std::make_unique<Renderer>(pack, font ? *font : std::string(),
+                                               spec_of(device));
+            }
+            return r->render(text, px, color, background, padding);
+        },
+        py::arg("pack"), py::arg("text"), py::arg("px") = 64.0f, py::arg("font") = py::none(),
+        py::arg("color") = Color{1, 1, 1, 1}, py::arg("background") = Color{0, 0, 0, 1},
+        py::arg("padding") = 16.0f, py::arg("device") = py::none(),
+        "renders UTF-8 text with the pack (font: the pack's embedded one unless given)");
+}
+
+} // namespace noc::python
