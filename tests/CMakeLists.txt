@@ -82,6 +82,23 @@ file(MAKE_DIRECTORY ${CAPI_OUT})
 add_test(NAME capi.c_program COMMAND capi_test ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CAPI_OUT})
 set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
+# The Python module (tests/python/), against the files `noc infer` and `noc sdf` write. Not in
+# instrumented builds, which build no module.
+if(NOC_BUILD_PYTHON)
+  add_test(NAME python.module COMMAND ${NOC_PYTHON_EXECUTABLE}
+           ${CMAKE_CURRENT_SOURCE_DIR}/python/test_noc.py)
+  set_tests_properties(python.module PROPERTIES ENVIRONMENT
+    "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;NOC_EXE=$<TARGET_FILE:noc>;NOC_FONT_DIR=${NOC_FONT_DIR};NOC_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/python-out")
+  # The README's Python example, with a quicker bake.
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python-example)
+  add_test(NAME python.example COMMAND ${NOC_PYTHON_EXECUTABLE}
+           ${PROJECT_SOURCE_DIR}/examples/python_bindings.py ${NOC_FONT_DIR}/Arimo-Regular.ttf
+           ${CMAKE_CURRENT_BINARY_DIR}/python-example 30)
+  set_tests_properties(python.example PROPERTIES
+    ENVIRONMENT "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+    PASS_REGULAR_EXPRESSION "rendered [0-9]+ x [0-9]+")
+endif()
+
 # The installed package: `cmake --install` into a temporary prefix, then examples/ built
 # against it with find_package(noc) and run (bakes a word and renders it to a PNG).
 add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}
