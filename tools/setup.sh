@@ -33,7 +33,8 @@ fi
 
 if [ "${1:-}" = "--sanitize-only" ]; then
   cmake -S "$NOC_ROOT" -B "$NOC_SANITIZE_BUILD" -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-gline-tables-only \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-gline-tables-only \
+    -DCMAKE_C_FLAGS=-gline-tables-only \
     -DNOC_SANITIZE=ON -DNOC_BUILD_FUZZERS=ON -DNOC_BUILD_BENCHES=OFF >/dev/null
   cmake --build "$NOC_SANITIZE_BUILD" -j"$(nproc)"
 else
