@@ -261,7 +261,31 @@ static void check_render(noc_context* ctx, const noc_pack* pack) {
                 NOC_ERROR_INVALID_ARGUMENT, "padding");
     CHECK_FAILS(noc_render_text(r, "a", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, NULL, &h),
                 NOC_ERROR_INVALID_ARGUMENT, "width is NULL");
+    s = noc_render_settings_default();
+    s.color[1] = 2;
+    CHECK_FAILS(noc_render_text(r, "a", 32, &s, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
+                NOC_ERROR_INVALID_ARGUMENT, "colour");
     noc_renderer_destroy(r);
+}
+
+/* A pack baked without its font renders with the font named, and says so without one. */
+static void check_render_without_embedded_font(noc_context* ctx, const char* font) {
+    noc_pack* pack = NULL;
+    noc_renderer* r = NULL;
+    noc_bake_settings s = quick_settings();
+    int w = 0, h = 0;
+    s.iterations = 0; /* untrained models draw too */
+    s.embed_font = 0;
+    CHECK(noc_bake(ctx, font, "a", &s, &pack) == NOC_OK);
+    if (!pack) return;
+    CHECK_FAILS(noc_renderer_create(ctx, pack, NULL, &r), NOC_ERROR_FILE_NOT_FOUND,
+                "baked without its font");
+    CHECK(r == NULL);
+    CHECK(noc_renderer_create(ctx, pack, font, &r) == NOC_OK);
+    CHECK(noc_render_text(r, "aa", 16, NULL, NOC_PIXELS_GRAY8, NULL, 0, &w, &h) == NOC_OK);
+    CHECK(w > 0 && h > 0);
+    noc_renderer_destroy(r);
+    noc_pack_destroy(pack);
 }
 
 int main(int argc, char** argv) {
@@ -289,6 +313,7 @@ int main(int argc, char** argv) {
         check_infer(ctx, pack);
         check_render(ctx, pack);
     }
+    check_render_without_embedded_font(ctx, argv[1]);
     check_exact_sdf(ctx, argv[1]);
     /* The renderer keeps its device: a renderer outlives the context it was made with. */
     if (pack) {

@@ -155,8 +155,19 @@ class NocModule(unittest.TestCase):
             noc.bake(FONT, "a", iterations=-1)
         with self.assertRaises(noc.Error):
             noc.exact_sdf(FONT, "a", 5000)
+        with self.assertRaises(noc.Error) as e:
+            noc.render(self.pack, "a", 32, color=(2, 0, 0, 1))
+        self.assertIn("colour", str(e.exception))
         with self.assertRaises(TypeError):
             noc.infer(None)
+
+    def test_render_without_embedded_font(self):
+        bare = noc.bake(FONT, "a", **dict(QUICK, iterations=0), embed_font=False)
+        self.assertFalse(bare.embeds_font)
+        with self.assertRaises(noc.Error) as e:
+            noc.render(bare, "a", 16)
+        self.assertIn("baked without its font", str(e.exception))
+        self.assertEqual(noc.render(bare, "aa", 16, font=FONT).ndim, 3)
 
 
 if __name__ == "__main__":

@@ -67,6 +67,10 @@ noc_status noc_renderer_create(noc_context* context, const noc_pack* pack, const
         noc::capi::require(context, "context");
         noc::capi::require(pack, "pack");
         const std::string option = font_path ? noc::capi::string_arg(font_path, "font_path") : "";
+        // A baked pack has no file to look beside (not the working directory).
+        if (option.empty() && pack->pack.font_file.empty() && pack->path.empty())
+            throw Error(ErrorKind::FileNotFound,
+                        "the pack was baked without its font (embed_font 0); give font_path");
         // As noc render finds it: the named file, else the embedded font, else one beside the
         // pack's file; verified by the pack's hash.
         const std::string font = noc::find_pack_font(pack->pack, pack->path, option);

@@ -5,8 +5,9 @@
  * - Every function returns a noc_status (NOC_OK = 0) unless it only frees or reports. No C++
  *   exception crosses this boundary; a failure's message, naming the file, glyph or OpenCL
  *   error as the library's own errors do, is noc_last_error() on the calling thread.
- * - Handles are opaque. A handle may be used by one thread at a time; distinct handles from
- *   distinct threads. Destroying NULL does nothing.
+ * - Handles are opaque. A handle may be used by one thread at a time, and so may a context
+ *   together with the renderers made from it (they share its device); other handles from other
+ *   threads. Destroying NULL does nothing.
  * - Pointers are checked: NULL where an object is needed is NOC_ERROR_INVALID_ARGUMENT. Sizes
  *   and counts are bounded as the library bounds them (below); strings are UTF-8 and at most
  *   NOC_MAX_STRING_BYTES long.
@@ -176,8 +177,9 @@ typedef struct noc_render_settings {
 
 NOC_C_API noc_render_settings noc_render_settings_default(void);
 /* Infers the pack's textures onto the context's device once. The font shapes text: font_path
- * when not NULL, else the font embedded in the pack; either is verified against the pack. The
- * renderer keeps the device open: it may outlive the context. */
+ * when not NULL, else the font embedded in the pack, else (for a pack opened from a file) a font
+ * file named after the pack's font beside it; whichever it is, it is verified against the pack.
+ * The renderer keeps the device open: it may outlive the context. */
 NOC_C_API noc_status noc_renderer_create(noc_context* context, const noc_pack* pack,
                                          const char* font_path, noc_renderer** out);
 NOC_C_API void noc_renderer_destroy(noc_renderer* renderer);

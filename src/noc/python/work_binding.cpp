@@ -52,6 +52,10 @@ class Renderer {
   public:
     Renderer(const Pack& pack, const std::string& font_path, const std::string& spec)
         : device_(&device(spec)) {
+        // A baked pack has no file to look beside (not the working directory).
+        if (font_path.empty() && pack.pack->font_file.empty() && pack.path.empty())
+            throw Error(ErrorKind::FileNotFound,
+                        "the pack was baked without its font (embed_font=False); pass font=");
         const std::string font = find_pack_font(*pack.pack, pack.path, font_path);
         ShapingFont shaping = open_pack_font(*pack.pack, pack.path, font);
         std::lock_guard<std::mutex> hold(device_->lock);
@@ -64,6 +68,9 @@ class Renderer {
                                      const Color& background, float padding) {
         if (!(px >= 1 && px <= 4096))
             throw Error(ErrorKind::InvalidArgument, "pixel size outside 1..4096");
+        for (int c = 0; c < 4; ++c)
+            if (!(color[c] >= 0 && color[c] <= 1 && background[c] >= 0 && background[c] <= 1))
+                throw Error(ErrorKind::InvalidArgument, "colour channel outside 0..1");
         TextStyle style;
         style.size_px = px;
         std::copy(color.begin(), color.end(), style.color);
