@@ -109,14 +109,20 @@ add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}
 set_tests_properties(package.consumer_example PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
   TIMEOUT 900)
 # Components, pkg-config, and a shared build run from a moved prefix (tests/package/).
+set(NOC_PACKAGE_PYTHON "")
+if(NOC_BUILD_PYTHON)
+  set(NOC_PACKAGE_PYTHON -DPYTHON=${NOC_PYTHON_EXECUTABLE} -DPYTHON_SITE=${NOC_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME package.components COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-components -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
-  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
+  -DGENERATOR=${CMAKE_GENERATOR} ${NOC_PACKAGE_PYTHON}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
 add_test(NAME package.shared COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-shared -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
-  -DGENERATOR=${CMAKE_GENERATOR} -DSHARED=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
+  -DGENERATOR=${CMAKE_GENERATOR} -DSHARED=ON ${NOC_PACKAGE_PYTHON}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
 add_test(NAME package.test_pack COMMAND make_test_pack ${NOC_FONT_DIR}/Arimo-Regular.ttf abc 64
   ${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack)
 set_tests_properties(package.test_pack PROPERTIES FIXTURES_SETUP package_pack

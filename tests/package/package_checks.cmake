@@ -1,7 +1,10 @@
 # The installed package beyond the full consumer (consumer_example.cmake): components, pkg-config
 # and, with -DSHARED=ON, a shared build installed and run from its prefix.
+# The C API is consumed from C through find_package and through pkg-config, and the Python module
+# imported from the prefix (-DPYTHON and -DPYTHON_SITE, the install folder, when it is built).
 #   cmake -DBUILD=<noc build> -DSOURCE=<noc source> -DWORK=<scratch> -DPACK=<a .nocpack>
-#         -DGENERATOR=<generator> [-DSHARED=ON] -P package_checks.cmake
+#         -DGENERATOR=<generator> [-DSHARED=ON] [-DPYTHON=<python3> -DPYTHON_SITE=<lib/...>]
+#         -P package_checks.cmake
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 function(run what)
@@ -34,6 +37,25 @@ if(SHARED)
     message(FATAL_ERROR "noc --version printed: ${out}")
   endif()
   run("the installed shared noc reading a pack" "${WORK}/moved/bin/noc" info "${PACK}")
+  # The C API's library exports its entry points and no other function of its own.
+  run("listing libnoc_capi.so's symbols" nm -D --defined-only "${WORK}/moved/lib/libnoc_capi.so")
+  string(REGEX MATCHALL "[^\n]* T [^\n]*" functions "${out}")
+  foreach(f IN LISTS functions)
+    if(NOT f MATCHES " T noc_")
+      message(FATAL_ERROR "libnoc_capi.so exports ${f}")
+    endif()
+  endforeach()
+  if(NOT out MATCHES " T noc_bake\n" OR NOT out MATCHES " T noc_last_error\n")
+    message(FATAL_ERROR "libnoc_capi.so lacks the C API:\n${out}")
+  endif()
+  # The shared Python module loads its libraries from the moved prefix too.
+  file(GLOB_RECURSE module "${WORK}/moved/lib/python*/noc.cpython*.so")
+  if(PYTHON AND module)
+    get_filename_component(site "${module}" DIRECTORY)
+    run("importing the moved shared module" env -u LD_LIBRARY_PATH "PYTHONPATH=${site}" ${PYTHON}
+        -c "import noc, sys\nprint(noc.__file__, noc.read_pack(sys.argv[1]).glyph_count)" "${PACK}")
+    message(STATUS "shared Python module: ${out}")
+  endif()
   message(STATUS "shared: ${libs}; the moved prefix runs")
   return()
 endif()
@@ -89,5 +111,35 @@ run("running it" "${WORK}/pc_consumer" "${PACK}")
 run("pkg-config --libs noc" ${PKG_CONFIG} --libs noc)
 if(NOT out MATCHES "-lnoc( |$)" OR NOT out MATCHES "-lOpenCL")
   message(FATAL_ERROR "pkg-config --libs noc: ${out}")
+endif()
+
+# The C API from C: find_package(noc COMPONENTS capi) in a C-only project, then pkg-config.
+run("configuring the C API consumer" ${CMAKE_COMMAND} -S "${SOURCE}/tests/package/capi_consumer"
+    -B "${WORK}/capi" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
+run("building it" ${CMAKE_COMMAND} --build "${WORK}/capi")
+run("running it" "${WORK}/capi/capi_consumer" "${PACK}")
+if(NOT out MATCHES "glyphs, [0-9]+ texels inferred")
+  message(FATAL_ERROR "the C API consumer printed: ${out}")
+endif()
+find_program(CC NAMES cc gcc REQUIRED)
+run("pkg-config --cflags --libs noc-capi" ${PKG_CONFIG} --cflags --libs noc-capi)
+string(STRIP "${out}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+run("compiling C with pkg-config's flags" ${CC} -std=c99
+    "${SOURCE}/tests/package/capi_consumer/main.c" ${flags} -o "${WORK}/pc_capi_consumer")
+run("running it" "${WORK}/pc_capi_consumer" "${PACK}")
+
+# The Python module, imported from the prefix's site folder.
+if(PYTHON)
+  if(NOT EXISTS "${prefix}/${PYTHON_SITE}")
+    message(FATAL_ERROR "the install lacks the Python module's folder ${PYTHON_SITE}")
+  endif()
+  # (No semicolons: CMake would split the argument there.)
+  run("importing noc from the prefix" env "PYTHONPATH=${prefix}/${PYTHON_SITE}" ${PYTHON} -c
+      "import noc, sys\nprint(noc.__file__)\nprint(noc.__version__, noc.read_pack(sys.argv[1]).glyph_count)"
+      "${PACK}")
+  if(NOT out MATCHES "^${prefix}/${PYTHON_SITE}/noc\\.cpython[^\n]*\\.so\n[0-9.]+ [0-9]+")
+    message(FATAL_ERROR "import noc from the prefix printed: ${out}")
+  endif()
 endif()
 message(STATUS "package checks passed")
