@@ -11,25 +11,25 @@
 
 static int failures = 0;
 
-#define CHECK(cond)                                                                             \
-    do {                                                                                        \
-        if (!(cond)) {                                                                          \
-            fprintf(stderr, "%s:%d: CHECK(%s) failed; last error: %s\n", __FILE__, __LINE__,   \
-                    #cond, noc_last_error());                                                   \
-            ++failures;                                                                         \
-        }                                                                                       \
+#define CHECK(cond)                                                                                \
+    do {                                                                                           \
+        if (!(cond)) {                                                                             \
+            fprintf(stderr, "%s:%d: CHECK(%s) failed; last error: %s\n", __FILE__, __LINE__,       \
+                    #cond, noc_last_error());                                                      \
+            ++failures;                                                                            \
+        }                                                                                          \
     } while (0)
 
 /* A call that fails with `status` and a message holding `needle`. */
-#define CHECK_FAILS(call, status, needle)                                                       \
-    do {                                                                                        \
-        noc_status got_ = (call);                                                               \
-        if (got_ != (status) || !strstr(noc_last_error(), (needle))) {                          \
-            fprintf(stderr, "%s:%d: %s gave %s (\"%s\"), expected %s with \"%s\"\n", __FILE__,   \
-                    __LINE__, #call, noc_status_name(got_), noc_last_error(),                   \
-                    noc_status_name(status), (needle));                                          \
-            ++failures;                                                                         \
-        }                                                                                       \
+#define CHECK_FAILS(call, status, needle)                                                          \
+    do {                                                                                           \
+        noc_status got_ = (call);                                                                  \
+        if (got_ != (status) || !strstr(noc_last_error(), (needle))) {                             \
+            fprintf(stderr, "%s:%d: %s gave %s (\"%s\"), expected %s with \"%s\"\n", __FILE__,     \
+                    __LINE__, #call, noc_status_name(got_), noc_last_error(),                      \
+                    noc_status_name(status), (needle));                                            \
+            ++failures;                                                                            \
+        }                                                                                          \
     } while (0)
 
 static noc_bake_settings quick_settings(void) {
@@ -93,8 +93,7 @@ static void check_bake_errors(noc_context* ctx, const char* font) {
                 "no-such-font.ttf");
     CHECK(pack == NULL);
     /* U+3041 (HIRAGANA SMALL A), which Arimo lacks: named before any training. */
-    CHECK_FAILS(noc_bake(ctx, font, "a\xe3\x81\x81", &s, &pack), NOC_ERROR_MISSING_GLYPH,
-                "U+3041");
+    CHECK_FAILS(noc_bake(ctx, font, "a\xe3\x81\x81", &s, &pack), NOC_ERROR_MISSING_GLYPH, "U+3041");
     CHECK_FAILS(noc_bake(ctx, font, "", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "chars is empty");
     CHECK_FAILS(noc_bake(ctx, font, "\xff", &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "UTF-8");
     CHECK_FAILS(noc_bake(ctx, font, NULL, &s, &pack), NOC_ERROR_INVALID_ARGUMENT, "chars is NULL");
@@ -234,8 +233,8 @@ static void check_render(noc_context* ctx, const noc_pack* pack) {
         CHECK(w2 == w && h2 == h); /* the size, still */
         CHECK(noc_render_text(r, "abba", 32, &s, NOC_PIXELS_RGBA8, rgba, (size_t)w * h * 4, &w2,
                               &h2) == NOC_OK);
-        CHECK(noc_render_text(r, "abba", 32, &s, NOC_PIXELS_GRAY8, gray, (size_t)w * h, &w2,
-                              &h2) == NOC_OK);
+        CHECK(noc_render_text(r, "abba", 32, &s, NOC_PIXELS_GRAY8, gray, (size_t)w * h, &w2, &h2) ==
+              NOC_OK);
         /* White text on opaque black: the padding is background, the text's core is white. */
         CHECK(rgba[0] == 0 && rgba[1] == 0 && rgba[2] == 0 && rgba[3] == 255);
         for (i = 0; i < (size_t)w * h; ++i) {
@@ -328,7 +327,9 @@ int main(int argc, char** argv) {
     }
     noc_pack_destroy(pack);
     noc_context_destroy(ctx);
-    if (failures) fprintf(stderr, "%d checks failed\n", failures);
-    else printf("capi_test: all checks passed\n");
+    if (failures)
+        fprintf(stderr, "%d checks failed\n", failures);
+    else
+        printf("capi_test: all checks passed\n");
     return failures ? 1 : 0;
 }

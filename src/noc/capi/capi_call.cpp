@@ -18,18 +18,30 @@ struct BufferTooSmall : std::runtime_error {
 
 noc_status status_of(ErrorKind kind) {
     switch (kind) {
-    case ErrorKind::InvalidArgument: return NOC_ERROR_INVALID_ARGUMENT;
-    case ErrorKind::FileNotFound: return NOC_ERROR_FILE_NOT_FOUND;
-    case ErrorKind::NotAFont: return NOC_ERROR_NOT_A_FONT;
-    case ErrorKind::FaceIndex: return NOC_ERROR_FACE_INDEX;
-    case ErrorKind::MissingGlyph: return NOC_ERROR_MISSING_GLYPH;
-    case ErrorKind::FontData: return NOC_ERROR_FONT_DATA;
-    case ErrorKind::OpenCL: return NOC_ERROR_OPENCL;
-    case ErrorKind::KernelBuild: return NOC_ERROR_KERNEL_BUILD;
-    case ErrorKind::NoDevice: return NOC_ERROR_NO_DEVICE;
-    case ErrorKind::Image: return NOC_ERROR_IMAGE;
-    case ErrorKind::PackFormat: return NOC_ERROR_PACK_FORMAT;
-    case ErrorKind::Io: return NOC_ERROR_IO;
+    case ErrorKind::InvalidArgument:
+        return NOC_ERROR_INVALID_ARGUMENT;
+    case ErrorKind::FileNotFound:
+        return NOC_ERROR_FILE_NOT_FOUND;
+    case ErrorKind::NotAFont:
+        return NOC_ERROR_NOT_A_FONT;
+    case ErrorKind::FaceIndex:
+        return NOC_ERROR_FACE_INDEX;
+    case ErrorKind::MissingGlyph:
+        return NOC_ERROR_MISSING_GLYPH;
+    case ErrorKind::FontData:
+        return NOC_ERROR_FONT_DATA;
+    case ErrorKind::OpenCL:
+        return NOC_ERROR_OPENCL;
+    case ErrorKind::KernelBuild:
+        return NOC_ERROR_KERNEL_BUILD;
+    case ErrorKind::NoDevice:
+        return NOC_ERROR_NO_DEVICE;
+    case ErrorKind::Image:
+        return NOC_ERROR_IMAGE;
+    case ErrorKind::PackFormat:
+        return NOC_ERROR_PACK_FORMAT;
+    case ErrorKind::Io:
+        return NOC_ERROR_IO;
     }
     return NOC_ERROR_INTERNAL;
 }

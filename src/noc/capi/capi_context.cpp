@@ -13,22 +13,38 @@ const char* noc_version(void) {
 
 const char* noc_status_name(noc_status status) {
     switch (status) {
-    case NOC_OK: return "ok";
-    case NOC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case NOC_ERROR_FILE_NOT_FOUND: return "file not found";
-    case NOC_ERROR_NOT_A_FONT: return "not a font";
-    case NOC_ERROR_FACE_INDEX: return "face index out of range";
-    case NOC_ERROR_MISSING_GLYPH: return "missing glyph";
-    case NOC_ERROR_FONT_DATA: return "font data error";
-    case NOC_ERROR_OPENCL: return "OpenCL error";
-    case NOC_ERROR_KERNEL_BUILD: return "kernel build failed";
-    case NOC_ERROR_NO_DEVICE: return "no device";
-    case NOC_ERROR_IMAGE: return "image error";
-    case NOC_ERROR_PACK_FORMAT: return "bad pack file";
-    case NOC_ERROR_IO: return "I/O error";
-    case NOC_ERROR_BUFFER_TOO_SMALL: return "buffer too small";
-    case NOC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case NOC_ERROR_INTERNAL: return "internal error";
+    case NOC_OK:
+        return "ok";
+    case NOC_ERROR_INVALID_ARGUMENT:
+        return "invalid argument";
+    case NOC_ERROR_FILE_NOT_FOUND:
+        return "file not found";
+    case NOC_ERROR_NOT_A_FONT:
+        return "not a font";
+    case NOC_ERROR_FACE_INDEX:
+        return "face index out of range";
+    case NOC_ERROR_MISSING_GLYPH:
+        return "missing glyph";
+    case NOC_ERROR_FONT_DATA:
+        return "font data error";
+    case NOC_ERROR_OPENCL:
+        return "OpenCL error";
+    case NOC_ERROR_KERNEL_BUILD:
+        return "kernel build failed";
+    case NOC_ERROR_NO_DEVICE:
+        return "no device";
+    case NOC_ERROR_IMAGE:
+        return "image error";
+    case NOC_ERROR_PACK_FORMAT:
+        return "bad pack file";
+    case NOC_ERROR_IO:
+        return "I/O error";
+    case NOC_ERROR_BUFFER_TOO_SMALL:
+        return "buffer too small";
+    case NOC_ERROR_OUT_OF_MEMORY:
+        return "out of memory";
+    case NOC_ERROR_INTERNAL:
+        return "internal error";
     }
     return "unknown status";
 }

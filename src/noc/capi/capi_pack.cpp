@@ -46,8 +46,8 @@ noc_status noc_pack_get_info(const noc_pack* pack, noc_pack_info* info) {
         i.font_family = p.font_family.c_str();
         i.embeds_font = p.font_file.empty() ? 0 : 1;
         const noc::ModelConfig& c = p.config;
-        i.config = {c.levels,          c.features, c.base_resolution,  c.per_level_scale,
-                    c.log2_table_size, c.hidden,   c.hidden_layers,    c.total_params()};
+        i.config = {c.levels,          c.features, c.base_resolution, c.per_level_scale,
+                    c.log2_table_size, c.hidden,   c.hidden_layers,   c.total_params()};
         *info = i;
         return NOC_OK;
     });

@@ -99,7 +99,7 @@ typedef struct noc_pack_info {
     size_t glyph_count;
     uint32_t texture_size; /* S: the pack's textures are S × S */
     double units_per_em;
-    double spread; /* r, texels */
+    double spread;           /* r, texels */
     const char* font_name;   /* file stem; valid while the pack lives */
     const char* font_family; /* valid while the pack lives */
     int embeds_font;         /* the font file is inside the pack */
@@ -151,8 +151,8 @@ NOC_C_API noc_status noc_bake(noc_context* context, const char* font_path, const
 NOC_C_API noc_status noc_infer_texel_count(const noc_pack* pack, int size, size_t* texels);
 /* Every glyph's texture by batch-fused inference (what noc infer writes) into the caller's
  * buffer of `capacity` floats. */
-NOC_C_API noc_status noc_infer(noc_context* context, const noc_pack* pack, int size,
-                               float* texels, size_t capacity);
+NOC_C_API noc_status noc_infer(noc_context* context, const noc_pack* pack, int size, float* texels,
+                               size_t capacity);
 /* The same into memory the library allocates (free it with noc_free); *count: floats. */
 NOC_C_API noc_status noc_infer_alloc(noc_context* context, const noc_pack* pack, int size,
                                      float** texels, size_t* count);

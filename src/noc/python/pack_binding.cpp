@@ -10,7 +10,8 @@ namespace {
 
 // A Python str of UCS-4 code points (a code point Python refuses raises its ValueError).
 py::str text_of(const std::u32string& s) {
-    PyObject* text = PyUnicode_FromKindAndData(PyUnicode_4BYTE_KIND, s.data(), py::ssize_t(s.size()));
+    PyObject* text =
+        PyUnicode_FromKindAndData(PyUnicode_4BYTE_KIND, s.data(), py::ssize_t(s.size()));
     if (!text) throw py::error_already_set();
     return py::reinterpret_steal<py::str>(text);
 }
@@ -65,11 +66,13 @@ void bind_pack(py::module_& m) {
     py::class_<Pack>(m, "Pack", "A baked font: one neural outline cache per glyph (.nocpack)")
         .def_property_readonly("glyph_count", [](const Pack& p) { return p.pack->glyphs.size(); })
         .def("__len__", [](const Pack& p) { return p.pack->glyphs.size(); })
-        .def_property_readonly("glyphs", [](const Pack& p) { return glyph_list(*p.pack); },
-                               "per glyph: codepoint (None for none), char, glyph_index, "
-                               "metrics in font units, fit (scale, offset x, offset y)")
-        .def_property_readonly("chars", [](const Pack& p) { return chars_of(*p.pack); },
-                               "the glyphs' characters in pack order (glyphs without one left out)")
+        .def_property_readonly(
+            "glyphs", [](const Pack& p) { return glyph_list(*p.pack); },
+            "per glyph: codepoint (None for none), char, glyph_index, "
+            "metrics in font units, fit (scale, offset x, offset y)")
+        .def_property_readonly(
+            "chars", [](const Pack& p) { return chars_of(*p.pack); },
+            "the glyphs' characters in pack order (glyphs without one left out)")
         .def_property_readonly(
             "codepoints",
             [](const Pack& p) {
@@ -113,9 +116,8 @@ void bind_pack(py::module_& m) {
             },
             py::arg("path"), "writes the pack atomically (a temporary file, then a rename)")
         .def("__repr__", [](const Pack& p) {
-            return "<noc.Pack " + p.pack->font_name + ": " +
-                   std::to_string(p.pack->glyphs.size()) + " glyphs, " +
-                   std::to_string(p.pack->texture_size) + "x" +
+            return "<noc.Pack " + p.pack->font_name + ": " + std::to_string(p.pack->glyphs.size()) +
+                   " glyphs, " + std::to_string(p.pack->texture_size) + "x" +
                    std::to_string(p.pack->texture_size) + ">";
         });
 

@@ -105,8 +105,8 @@ void bind_work(py::module_& m) {
     const BakeOptions defaults;
     m.def(
         "bake",
-        [](const std::string& font, const std::string& chars, int iterations, int batch,
-           double lr, std::uint64_t seed, int near_samples, int band_samples, int group,
+        [](const std::string& font, const std::string& chars, int iterations, int batch, double lr,
+           std::uint64_t seed, int near_samples, int band_samples, int group,
            const std::string& model, int face, bool embed_font,
            const std::optional<std::string>& device) {
             BakeOptions o;
@@ -126,8 +126,8 @@ void bind_work(py::module_& m) {
         py::arg("batch") = defaults.training.batch, py::arg("lr") = defaults.training.lr,
         py::arg("seed") = defaults.training.seed,
         py::arg("near_samples") = defaults.training.samples.near,
-        py::arg("band_samples") = defaults.training.samples.band,
-        py::arg("group") = defaults.group, py::arg("model") = "default", py::arg("face") = 0,
+        py::arg("band_samples") = defaults.training.samples.band, py::arg("group") = defaults.group,
+        py::arg("model") = "default", py::arg("face") = 0,
         py::arg("embed_font") = defaults.embed_font, py::arg("device") = py::none(),
         "bakes the characters of `chars` (UTF-8, \"A-Z\" ranges) from a font file into a Pack");
 
@@ -190,8 +190,7 @@ void bind_work(py::module_& m) {
             std::unique_ptr<Renderer> r;
             {
                 py::gil_scoped_release release;
-                r = std::make_unique<Renderer>(pack, font ? *font : std::string(),
-                                               spec_of(device));
+                r = std::make_unique<Renderer>(pack, font ? *font : std::string(), spec_of(device));
             }
             return r->render(text, px, color, background, padding);
         },
