@@ -7,6 +7,7 @@
 #include "noc/image/image_io.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/pipeline/exact_sdf.hpp"
 #include "noc/pipeline/infer.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/text_renderer.hpp"
