@@ -5,6 +5,7 @@
 #include "noc/capi/noc_c.h"
 
 #include <cstddef>
+#include <cstring>
 #include <string>
 
 namespace noc::capi {
@@ -20,6 +21,15 @@ template <class Body> noc_status guarded(const char* function, Body&& body) noex
     } catch (...) {
         return current_exception_status(function);
     }
+}
+
+// The int a C caller passed for an enum. C allows any int there, but C++ gives an enum without
+// a fixed type only the range of its enumerators' bits, so the bytes are read, not the enum.
+template <class Enum> int c_enum_value(const Enum& e) {
+    static_assert(sizeof(Enum) == sizeof(int), "a C enum is an int");
+    int v = 0;
+    std::memcpy(&v, &e, sizeof v);
+    return v;
 }
 
 // Throws InvalidArgument naming `what` when `p` is NULL.

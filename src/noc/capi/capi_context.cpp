@@ -12,7 +12,7 @@ const char* noc_version(void) {
 }
 
 const char* noc_status_name(noc_status status) {
-    switch (status) {
+    switch (noc::capi::c_enum_value(status)) {
     case NOC_OK:
         return "ok";
     case NOC_ERROR_INVALID_ARGUMENT:

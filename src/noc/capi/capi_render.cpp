@@ -99,7 +99,8 @@ noc_status noc_render_text(noc_renderer* renderer, const char* text, float pixel
         const std::string utf8 = noc::capi::string_arg(text, "text");
         if (!(pixel_height >= 1 && pixel_height <= 4096))
             throw Error(ErrorKind::InvalidArgument, "pixel height outside 1..4096");
-        if (format != NOC_PIXELS_GRAY8 && format != NOC_PIXELS_RGBA8)
+        const int channels = noc::capi::c_enum_value(format); // 1 or 4
+        if (channels != NOC_PIXELS_GRAY8 && channels != NOC_PIXELS_RGBA8)
             throw Error(ErrorKind::InvalidArgument, "format is not a noc_pixel_format");
         const noc_render_settings s = settings ? *settings : noc_render_settings_default();
         check_settings(s);
