@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(noc VERSION 0.1.0 LANGUAGES CXX)
+project(noc VERSION 0.1.0 LANGUAGES C CXX) # C: the C API's tests and consumers
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,6 +13,26 @@ option(NOC_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(NOC_BUILD_BENCHES "Build the benchmarks" ON)
 option(NOC_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(NOC_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module: on when pybind11 is found, off in instrumented builds (an ASan runtime
+# cannot be loaded into an uninstrumented interpreter). Debian's python3 by default: the one
+# python3-dev and python3-numpy belong to (-DPYTHON_EXECUTABLE=... for another).
+if(NOT NOC_SANITIZE AND NOT NOC_BUILD_FUZZERS)
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(pybind11 CONFIG QUIET)
+endif()
+set(NOC_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND)
+  set(NOC_PYTHON_DEFAULT ON)
+endif()
+option(NOC_BUILD_PYTHON "Build the Python module (pybind11)" ${NOC_PYTHON_DEFAULT})
+if(NOC_BUILD_PYTHON AND (NOC_SANITIZE OR NOC_BUILD_FUZZERS))
+  message(FATAL_ERROR "NOC_BUILD_PYTHON needs a build without NOC_SANITIZE and NOC_BUILD_FUZZERS")
+endif()
+if(NOC_BUILD_PYTHON AND NOT pybind11_FOUND)
+  find_package(pybind11 CONFIG REQUIRED) # says what is missing (Debian: pybind11-dev)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/NocKernels.cmake)
@@ -53,7 +73,8 @@ noc_embed_kernels(NOC_EMBEDDED FUNCTION noc::library_kernel_sources
   ROOT ${PROJECT_SOURCE_DIR}/kernels SOURCES ${NOC_KERNEL_SOURCES}
   EXTRA "kernel_contract.h=${NOC_SRC}/runtime/kernel_contract.h")
 
-# The version, for programs (noc/version.hpp, generated and installed).
+# The version, for programs (noc/version.h for C, noc/version.hpp; generated and installed).
+configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.h @ONLY)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp @ONLY)
 
 # One library per set of dependencies: noc::<name>, headers rooted at src/ ("noc/<stage>/x.hpp").
@@ -161,6 +182,7 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/infer.cpp
   ${NOC_SRC}/pipeline/refine.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
+  ${NOC_SRC}/pipeline/exact_sdf.cpp
   ${NOC_SRC}/eval/evaluation.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
 # The installed `noc` finds its libraries relative to itself (a prefix can move).
@@ -178,6 +200,22 @@ noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
   ${NOC_SRC}/atlas/atlas_builder.cpp
   ${NOC_SRC}/atlas/atlas_metadata.cpp)
 target_include_directories(noc_atlas SYSTEM PRIVATE ${NOC_STB_INCLUDE})
+# noc::capi: the C API (noc/capi/noc_c.h) over noc::noc. Only its entry points are exported
+# from a shared build; noc::noc stays a private dependency (linked, never included).
+noc_add_library(capi PRIVATE noc_api SOURCES
+  ${NOC_SRC}/capi/capi_call.cpp
+  ${NOC_SRC}/capi/capi_context.cpp
+  ${NOC_SRC}/capi/capi_pack.cpp
+  ${NOC_SRC}/capi/capi_bake.cpp
+  ${NOC_SRC}/capi/capi_textures.cpp
+  ${NOC_SRC}/capi/capi_render.cpp)
+set_target_properties(noc_capi PROPERTIES CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(noc_capi PRIVATE NOC_CAPI_BUILDING)
+# A C program links the C++ runtime through noc::capi (static builds; shared ones need nothing).
+if(NOT BUILD_SHARED_LIBS)
+  set_property(TARGET noc_capi APPEND PROPERTY INTERFACE_LINK_LIBRARIES stdc++ m)
+endif()
 
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
 find_package(CLI11 2.1 REQUIRED CONFIG) # Debian's libcli11-dev (header-only)
@@ -227,11 +265,14 @@ endif()
 if(NOC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+if(NOC_BUILD_PYTHON)
+  add_subdirectory(src/noc/python)
+endif()
 
 # --- install, find_package(noc) and pkg-config ------------------------------------------------
 # Each library is a component with its own exported targets file, and the config finds only the
 # dependencies of the components asked for (cmake/nocConfig.cmake.in).
-set(NOC_COMPONENTS base pack core font text image noc atlas)
+set(NOC_COMPONENTS base pack core font text image noc atlas capi)
 set(NOC_TARGET_base noc_base)
 set(NOC_TARGET_pack noc_pack)
 set(NOC_TARGET_core noc_core)
@@ -240,6 +281,7 @@ set(NOC_TARGET_text noc_text)
 set(NOC_TARGET_image noc_image)
 set(NOC_TARGET_noc noc_api)
 set(NOC_TARGET_atlas noc_atlas)
+set(NOC_TARGET_capi noc_capi)
 foreach(c IN LISTS NOC_COMPONENTS)
   install(TARGETS ${NOC_TARGET_${c}} EXPORT noc-${c}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -249,8 +291,9 @@ foreach(c IN LISTS NOC_COMPONENTS)
 endforeach()
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
-  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.h
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/noc)
 include(CMakePackageConfigHelpers)

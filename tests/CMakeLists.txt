@@ -21,7 +21,12 @@ add_test(NAME layers.include_order COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOU
 add_test(NAME layers.reversed_include_fails COMMAND ${CMAKE_COMMAND}
          -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/reversed_layers/noc
          -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
-set_tests_properties(layers.reversed_include_fails PROPERTIES WILL_FAIL TRUE)
+# Nor does a top layer (cli, capi, python) include another.
+add_test(NAME layers.top_layer_include_fails COMMAND ${CMAKE_COMMAND}
+         -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/support/crossed_top_layers/noc
+         -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(layers.reversed_include_fails layers.top_layer_include_fails PROPERTIES
+  WILL_FAIL TRUE)
 
 # The CLI: bad input gives one clear message and a non-zero exit.
 set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
@@ -66,6 +71,34 @@ add_test(NAME cli.contract COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-contract -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_contract.cmake)
 set_tests_properties(cli.contract PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
+# The C API from a C99 program (tests/capi/): bakes, infers and renders, and checks the statuses
+# and messages of bad input.
+add_executable(capi_test capi/test_capi.c)
+set_target_properties(capi_test PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_test PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion)
+target_link_libraries(capi_test PRIVATE noc_capi m)
+set(CAPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/capi-out)
+file(MAKE_DIRECTORY ${CAPI_OUT})
+add_test(NAME capi.c_program COMMAND capi_test ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CAPI_OUT})
+set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+
+# The Python module (tests/python/), against the files `noc infer` and `noc sdf` write. Not in
+# instrumented builds, which build no module.
+if(NOC_BUILD_PYTHON)
+  add_test(NAME python.module COMMAND ${NOC_PYTHON_EXECUTABLE}
+           ${CMAKE_CURRENT_SOURCE_DIR}/python/test_noc.py)
+  set_tests_properties(python.module PROPERTIES ENVIRONMENT
+    "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;NOC_EXE=$<TARGET_FILE:noc>;NOC_FONT_DIR=${NOC_FONT_DIR};NOC_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/python-out")
+  # The README's Python example, with a quicker bake.
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python-example)
+  add_test(NAME python.example COMMAND ${NOC_PYTHON_EXECUTABLE}
+           ${PROJECT_SOURCE_DIR}/examples/python_bindings.py ${NOC_FONT_DIR}/Arimo-Regular.ttf
+           ${CMAKE_CURRENT_BINARY_DIR}/python-example 30)
+  set_tests_properties(python.example PROPERTIES
+    ENVIRONMENT "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+    PASS_REGULAR_EXPRESSION "rendered [0-9]+ x [0-9]+")
+endif()
+
 # The installed package: `cmake --install` into a temporary prefix, then examples/ built
 # against it with find_package(noc) and run (bakes a word and renders it to a PNG).
 add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}
@@ -76,14 +109,20 @@ add_test(NAME package.consumer_example COMMAND ${CMAKE_COMMAND}
 set_tests_properties(package.consumer_example PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
   TIMEOUT 900)
 # Components, pkg-config, and a shared build run from a moved prefix (tests/package/).
+set(NOC_PACKAGE_PYTHON "")
+if(NOC_BUILD_PYTHON)
+  set(NOC_PACKAGE_PYTHON -DPYTHON=${NOC_PYTHON_EXECUTABLE} -DPYTHON_SITE=${NOC_PYTHON_INSTALL_DIR})
+endif()
 add_test(NAME package.components COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-components -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
-  -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
+  -DGENERATOR=${CMAKE_GENERATOR} ${NOC_PACKAGE_PYTHON}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
 add_test(NAME package.shared COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-shared -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
-  -DGENERATOR=${CMAKE_GENERATOR} -DSHARED=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
+  -DGENERATOR=${CMAKE_GENERATOR} -DSHARED=ON ${NOC_PACKAGE_PYTHON}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
 add_test(NAME package.test_pack COMMAND make_test_pack ${NOC_FONT_DIR}/Arimo-Regular.ttf abc 64
   ${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack)
 set_tests_properties(package.test_pack PROPERTIES FIXTURES_SETUP package_pack
