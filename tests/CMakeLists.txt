@@ -61,8 +61,12 @@ set_tests_properties(cli.pages PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 
 add_test(NAME cli.edit_scene COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-edit-scene -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_edit_scene.cmake)
+add_test(NAME cli.refine COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/EBGaramond-Regular.ttf
+  -DFONT2=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-refine -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_refine.cmake)
 set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph cli.sdf_writes_files
-  cli.bake_info_infer cli.eval_files cli.edit cli.edit_scene
+  cli.bake_info_infer cli.eval_files cli.edit cli.edit_scene cli.refine
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
 # The CLI's contract: one-line errors with their exit codes, listings, kernel build failures.

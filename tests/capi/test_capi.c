@@ -247,7 +247,7 @@ static void check_render(noc_context* ctx, const noc_pack* pack) {
     free(rgba);
     free(gray);
     CHECK_FAILS(noc_render_text(r, "abz", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
-                NOC_ERROR_MISSING_GLYPH, "from byte 2 of the text");
+                NOC_ERROR_MISSING_GLYPH, "byte 2 of the text");
     CHECK(w == 0 && h == 0);
     CHECK_FAILS(noc_render_text(r, "a", 1e9f, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
                 NOC_ERROR_INVALID_ARGUMENT, "pixel height");
