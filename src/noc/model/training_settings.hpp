@@ -33,7 +33,7 @@ struct ImagePhaseSettings {
     // w_image; the SDF samples keep weight 1. A pixel's error is 2rk (64 at 512) times the
     // field's, so a small weight balances them (docs/measurements.md, "Image-space training").
     double weight = 0.005;
-    double lr = 3e-3;    // decayed exponentially to lr * lr_final over the phase
+    double lr = 3e-3; // decayed exponentially to lr * lr_final over the phase
     double lr_final = 0.1;
     double frac_pixels = 0.5; // of each batch; the SDF sections share the rest in their ratios
     int display_size = 512;   // the frame's side in pixels (noc eval's), always one of the sizes
