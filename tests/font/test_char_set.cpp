@@ -29,3 +29,11 @@ TEST_CASE("a range across the surrogates holds scalar values only", "[font][char
     std::vector<char32_t> set = parse_char_set("\xED\x9F\xBF-\xEE\x80\x80");
     CHECK(set == std::vector<char32_t>{0xD7FF, 0xE000});
 }
+
+TEST_CASE("encode_utf8 round-trips through decode_utf8", "[font][char_set]") {
+    for (char32_t c : {U'A', U'\u00E9', U'\u20AC', U'\u6C38', U'\U0001F600', U'\U0010FFFF'}) {
+        const std::string s = noc::encode_utf8(c);
+        CHECK(s.size() == (c < 0x80 ? 1u : c < 0x800 ? 2u : c < 0x10000 ? 3u : 4u));
+        CHECK(noc::decode_utf8(s) == std::vector<char32_t>{c});
+    }
+}

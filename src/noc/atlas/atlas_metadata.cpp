@@ -1,6 +1,7 @@
 #include "noc/atlas/atlas_metadata.hpp"
 
 #include "noc/eval/json_writer.hpp"
+#include "noc/font/char_set.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <cmath>
@@ -17,26 +18,6 @@ void check_pages(const Atlas& a, const std::vector<std::string>& pages) {
 
 long long px(double v) {
     return static_cast<long long>(std::lround(v));
-}
-
-std::string utf8(std::uint32_t c) {
-    std::string s;
-    if (c < 0x80) {
-        s += static_cast<char>(c);
-    } else if (c < 0x800) {
-        s += static_cast<char>(0xC0 | (c >> 6));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    } else if (c < 0x10000) {
-        s += static_cast<char>(0xE0 | (c >> 12));
-        s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    } else {
-        s += static_cast<char>(0xF0 | (c >> 18));
-        s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-        s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    }
-    return s;
 }
 
 // BMFont's integer pixel metrics of one glyph (y down from the line's top).
@@ -213,7 +194,7 @@ std::string bmfont_json(const Atlas& a, const std::vector<std::string>& pages) {
         w.begin_object();
         w.key("id").value(static_cast<long long>(g.codepoint));
         w.key("index").value(static_cast<long long>(g.glyph_index));
-        w.key("char").value(utf8(g.codepoint));
+        w.key("char").value(encode_utf8(g.codepoint));
         w.key("width").value(c.w).key("height").value(c.h);
         w.key("xoffset").value(c.xoffset).key("yoffset").value(c.yoffset);
         w.key("xadvance").value(c.xadvance);
@@ -229,7 +210,7 @@ std::string bmfont_json(const Atlas& a, const std::vector<std::string>& pages) {
     w.key("bold").value(0LL).key("italic").value(0LL);
     w.key("charset").begin_array();
     for (const AtlasGlyph& g : L.glyphs)
-        if (g.codepoint) w.value(utf8(g.codepoint));
+        if (g.codepoint) w.value(encode_utf8(g.codepoint));
     w.end_array();
     w.key("unicode").value(1LL).key("stretchH").value(100LL);
     w.key("smooth").value(1LL).key("aa").value(1LL);

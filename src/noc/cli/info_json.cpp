@@ -1,6 +1,7 @@
 #include "noc/cli/info_json.hpp"
 
 #include "noc/eval/json_writer.hpp"
+#include "noc/font/char_set.hpp"
 #include "noc/font/font_face.hpp"
 #include "noc/font/sha256.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
@@ -12,26 +13,6 @@
 namespace noc::cli {
 
 namespace {
-
-std::string utf8(char32_t c) {
-    std::string s;
-    if (c < 0x80) {
-        s += static_cast<char>(c);
-    } else if (c < 0x800) {
-        s += static_cast<char>(0xC0 | (c >> 6));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    } else if (c < 0x10000) {
-        s += static_cast<char>(0xE0 | (c >> 12));
-        s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    } else {
-        s += static_cast<char>(0xF0 | (c >> 18));
-        s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-        s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    }
-    return s;
-}
 
 // The header's format version (bytes 8..11, little-endian); read_nocpack has checked it.
 long long format_version(const std::string& path) {
@@ -57,7 +38,7 @@ std::string pack_info_json(const std::string& path, const NocPack& p) {
     j.key("glyph_count").value(n(p.glyphs.size()));
     std::string chars;
     for (const PackGlyph& g : p.glyphs)
-        if (g.codepoint != kNoCodepoint) chars += utf8(g.codepoint);
+        if (g.codepoint != kNoCodepoint) chars += encode_utf8(g.codepoint);
     j.key("chars").value(chars);
     j.key("texture_size").value(n(p.texture_size));
     j.key("margin").value(p.margin);
@@ -133,7 +114,7 @@ std::string pack_info_json(const std::string& path, const NocPack& p) {
         // A glyph baked by index alone (a ligature) has no code point: the key is absent.
         if (g.codepoint != kNoCodepoint) {
             j.key("codepoint").value(n(g.codepoint));
-            j.key("char").value(utf8(g.codepoint));
+            j.key("char").value(encode_utf8(g.codepoint));
         }
         j.key("glyph_index").value(n(g.glyph_index));
         j.key("advance").value(g.advance);

@@ -8,6 +8,7 @@
 namespace noc {
 
 std::vector<char32_t> decode_utf8(const std::string& text); // throws on malformed UTF-8
+std::string encode_utf8(char32_t c);                        // one code point's bytes
 std::vector<char32_t> parse_char_set(const std::string& spec);
 
 } // namespace noc
