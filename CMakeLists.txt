@@ -252,6 +252,11 @@ set(NOC_CFF_TEST_FONT /usr/share/fonts/opentype/freefont/FreeSans.otf CACHE FILE
     "A CFF-flavoured OpenType font for the cubic-outline tests (Debian: fonts-freefont-otf)")
 set(NOC_POCL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/pocl-cache)
 
+# The module before the tests: they read the Python and the install folder it sets (on a first
+# configure too).
+if(NOC_BUILD_PYTHON)
+  add_subdirectory(src/noc/python)
+endif()
 if(NOC_BUILD_TESTS OR NOC_BUILD_BENCHES)
   add_subdirectory(tests/support)
 endif()
@@ -264,9 +269,6 @@ if(NOC_BUILD_BENCHES)
 endif()
 if(NOC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
-endif()
-if(NOC_BUILD_PYTHON)
-  add_subdirectory(src/noc/python)
 endif()
 
 # --- install, find_package(noc) and pkg-config ------------------------------------------------
