@@ -79,14 +79,18 @@ configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/ve
 
 # One library per set of dependencies: noc::<name>, headers rooted at src/ ("noc/<stage>/x.hpp").
 # Shared builds are versioned (SONAME libnoc_<name>.so.<major>.<minor>: the ABI may change with
-# every minor version before 1.0) and find their siblings beside them.
+# every minor version before 1.0) and find their siblings beside them. Symbols are hidden unless
+# a header marks them NOC_<NAME>_EXPORT (the generated noc/export/noc_<name>_export.h).
+include(GenerateExportHeader)
 function(noc_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(noc_${name} ${ARG_SOURCES})
   add_library(noc::${name} ALIAS noc_${name})
   set_target_properties(noc_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME noc_${name}
     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
-    INSTALL_RPATH "$ORIGIN")
+    INSTALL_RPATH "$ORIGIN" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  generate_export_header(noc_${name} BASE_NAME noc_${name}
+    EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/export/noc_${name}_export.h)
   target_include_directories(noc_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
@@ -162,9 +166,8 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/feedback/scene_edit.cpp
   ${NOC_SRC}/eval/model_accuracy.cpp
   ${NOC_EMBEDDED})
-target_compile_definitions(noc_core PUBLIC
-  CL_TARGET_OPENCL_VERSION=300 CL_HPP_TARGET_OPENCL_VERSION=300 CL_HPP_MINIMUM_OPENCL_VERSION=110
-  CL_HPP_ENABLE_EXCEPTIONS)
+# No compile definitions reach consumers: noc/runtime/opencl.hpp configures the OpenCL C++
+# bindings for the library's own sources, and no installed header includes it.
 # noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
 noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
   ${NOC_SRC}/font/sha256.cpp ${NOC_SRC}/font/glyph_set.cpp
@@ -209,8 +212,6 @@ noc_add_library(capi PRIVATE noc_api SOURCES
   ${NOC_SRC}/capi/capi_bake.cpp
   ${NOC_SRC}/capi/capi_textures.cpp
   ${NOC_SRC}/capi/capi_render.cpp)
-set_target_properties(noc_capi PROPERTIES CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
 target_compile_definitions(noc_capi PRIVATE NOC_CAPI_BUILDING)
 # A C program links the C++ runtime through noc::capi (static builds; shared ones need nothing).
 if(NOT BUILD_SHARED_LIBS)
@@ -292,8 +293,30 @@ foreach(c IN LISTS NOC_COMPONENTS)
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/noc)
 endforeach()
 install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The headers of the device side (those that name OpenCL types; docs/architecture.md, "The
+# library boundary") and the C API's internals stay in the source tree: programs see OpenCL only
+# through their own headers. tests/package checks that the installed ones compile together with
+# a consumer's own CL_HPP_* settings.
+set(NOC_INTERNAL_HEADERS
+  runtime/opencl.hpp runtime/runtime_cl.hpp runtime/device_memory.hpp runtime/launch.hpp
+  runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp
+  model/training_samples.hpp model/fine_tuner.hpp inference/cache_buffer.hpp
+  inference/texture_pool.hpp inference/batch_fused_inference.hpp inference/pack_textures.hpp
+  render/render_path.hpp render/render_backward.hpp render/rasterizer.hpp
+  render/rasterizer_backward.hpp feedback/feedback_losses.hpp capi/capi_call.hpp
+  capi/capi_handles.hpp)
+set(NOC_INTERNAL_HEADER_PATTERNS "")
+foreach(h IN LISTS NOC_INTERNAL_HEADERS)
+  if(NOT EXISTS ${NOC_SRC}/${h})
+    message(FATAL_ERROR "NOC_INTERNAL_HEADERS names ${h}, which src/noc lacks")
+  endif()
+  list(APPEND NOC_INTERNAL_HEADER_PATTERNS REGEX "/${h}$" EXCLUDE)
+endforeach()
 install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
-  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE)
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE
+  ${NOC_INTERNAL_HEADER_PATTERNS})
+install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/export
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.h
   ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)

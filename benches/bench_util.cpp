@@ -57,7 +57,7 @@ template <typename F> double median_launch_s(Runtime& rt, F&& launch, int runs) 
 
 Kernel limit_kernel(Runtime& rt, const char* name) {
     KernelSourceSet set = bench_kernel_sources();
-    cl::Program p = rt.program({}, {}, {{"device_limits.cl", set.find("device_limits.cl")}});
+    cl::Program p = build_program(rt, {}, {}, {{"device_limits.cl", set.find("device_limits.cl")}});
     return Kernel(rt, p, name);
 }
 } // namespace

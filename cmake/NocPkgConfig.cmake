@@ -18,8 +18,6 @@ set(pc_requires_capi noc)
 if(NOT BUILD_SHARED_LIBS)
   set(pc_libs_base " -lstdc++ -lm")
 endif()
-# The OpenCL C++ bindings' settings noc's headers are written for.
-set(pc_cflags_core "-DCL_TARGET_OPENCL_VERSION=300 -DCL_HPP_TARGET_OPENCL_VERSION=300 -DCL_HPP_MINIMUM_OPENCL_VERSION=110 -DCL_HPP_ENABLE_EXCEPTIONS")
 foreach(c IN LISTS NOC_COMPONENTS)
   if(c STREQUAL "noc")
     set(pc_name noc)

@@ -38,6 +38,9 @@ foreach(f IN LISTS files)
     if(target STREQUAL line)
       continue() # "noc/x.hpp" at the root: the umbrella header, included by no stage
     endif()
+    if(target STREQUAL "export")
+      continue() # the generated export macros (noc/export/), below every stage, include nothing
+    endif()
     list(FIND NOC_LAYERS ${target} trank)
     if(target STREQUAL stage AND target IN_LIST NOC_TOP_LAYERS)
       set(trank ${top_rank}) # a top layer's own headers

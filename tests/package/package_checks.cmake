@@ -48,6 +48,30 @@ if(SHARED)
   if(NOT out MATCHES " T noc_bake\n" OR NOT out MATCHES " T noc_last_error\n")
     message(FATAL_ERROR "libnoc_capi.so lacks the C API:\n${out}")
   endif()
+  # Hidden visibility: the libraries export noc's own symbols (and the standard library's
+  # template instantiations, which libstdc++ declares visible), never the OpenCL bindings',
+  # stb's or a source file's helpers.
+  file(GLOB shared_libs "${WORK}/moved/lib/libnoc*.so")
+  foreach(lib IN LISTS shared_libs)
+    run("listing ${lib}'s symbols" nm -D --defined-only -C "${lib}")
+    string(REPLACE "\n" ";" symbols "${out}")
+    set(exported 0)
+    foreach(line IN LISTS symbols)
+      if(NOT line MATCHES "^[0-9a-f]+ [TWVDBRiu] (.*)$")
+        continue()
+      endif()
+      set(sym "${CMAKE_MATCH_1}")
+      math(EXPR exported "${exported} + 1")
+      if(sym MATCHES "noc::|^noc_")
+        continue()
+      endif()
+      if(NOT sym MATCHES "^((typeinfo|typeinfo name|vtable|VTT|guard variable) for )?([a-z ]+ )?(std::|__gnu_cxx::)")
+        message(FATAL_ERROR "${lib} exports ${sym}")
+      endif()
+    endforeach()
+    get_filename_component(name "${lib}" NAME)
+    message(STATUS "${name}: ${exported} symbols exported")
+  endforeach()
   # The shared Python module loads its libraries from the moved prefix too.
   file(GLOB_RECURSE module "${WORK}/moved/lib/python*/noc.cpython*.so")
   if(PYTHON AND module)
@@ -77,6 +101,31 @@ foreach(f noc-pack-targets.cmake noc-base-targets.cmake)
     endif()
   endforeach()
 endforeach()
+
+# OpenCL C++ types stay inside the library: no installed header includes the bindings, and no
+# exported target or .pc file sets CL_HPP_* for its consumers.
+file(GLOB_RECURSE installed_headers "${prefix}/include/noc/*.hpp" "${prefix}/include/noc/*.h")
+foreach(h IN LISTS installed_headers)
+  file(READ "${h}" text)
+  if(text MATCHES "#include [<\"](CL/|noc/runtime/opencl\\.hpp|noc/runtime/runtime_cl\\.hpp)")
+    message(FATAL_ERROR "the installed header ${h} includes OpenCL's C++ bindings")
+  endif()
+endforeach()
+file(GLOB installed_configs "${prefix}/lib/cmake/noc/*.cmake" "${prefix}/lib/pkgconfig/*.pc")
+foreach(f IN LISTS installed_configs)
+  file(READ "${f}" text)
+  if(text MATCHES "CL_HPP_|CL_TARGET_OPENCL_VERSION")
+    message(FATAL_ERROR "${f} sets the OpenCL bindings' settings for consumers")
+  endif()
+endforeach()
+run("configuring the every-header consumer" ${CMAKE_COMMAND}
+    -S "${SOURCE}/tests/package/headers_consumer" -B "${WORK}/headers" -G "${GENERATOR}"
+    -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
+run("building it (its own CL_HPP_* settings)" ${CMAKE_COMMAND} --build "${WORK}/headers")
+run("running it" "${WORK}/headers/headers_consumer")
+if(NOT out MATCHES "^noc [0-9.]+, [0-9]+ devices, [0-9]+ OpenCL platforms")
+  message(FATAL_ERROR "the every-header consumer printed: ${out}")
+endif()
 
 # The pack component alone, with every other dependency made unfindable.
 run("configuring the pack-only consumer" ${CMAKE_COMMAND} -S "${SOURCE}/tests/package/pack_consumer"

@@ -31,7 +31,7 @@ __kernel void noc_test_launch_timed(__global float* x) {
 )CL";
 
 cl::Program args_program() {
-    return test::runtime().program_from_source("test_launch.cl", kArgsSource);
+    return build_program_from_source(test::runtime(), "test_launch.cl", kArgsSource);
 }
 
 // Expects `f` to throw noc::Error of kind OpenCL whose message holds every string of `parts`.

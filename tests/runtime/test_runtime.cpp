@@ -40,17 +40,18 @@ TEST_CASE("a selection that matches nothing is a clear error", "[runtime][errors
 TEST_CASE("programs are built once per runtime and option string", "[runtime]") {
     Runtime& rt = test::runtime();
     std::size_t before = rt.programs_built();
-    rt.program({"render/render_path.cl"}, "-DNOC_CACHE_TEST=1");
-    rt.program({"render/render_path.cl"}, "-DNOC_CACHE_TEST=1");
+    build_program(rt, {"render/render_path.cl"}, "-DNOC_CACHE_TEST=1");
+    build_program(rt, {"render/render_path.cl"}, "-DNOC_CACHE_TEST=1");
     CHECK(rt.programs_built() == before + 1);
-    rt.program({"render/render_path.cl"}, "-DNOC_CACHE_TEST=2");
+    build_program(rt, {"render/render_path.cl"}, "-DNOC_CACHE_TEST=2");
     CHECK(rt.programs_built() == before + 2);
 }
 
 TEST_CASE("a kernel that fails to build reports the device's build log", "[runtime][errors]") {
     Runtime& rt = test::runtime();
     try {
-        rt.program_from_source("broken.cl", "__kernel void k(__global float* x) { x[0] = y; }");
+        build_program_from_source(rt, "broken.cl",
+                                  "__kernel void k(__global float* x) { x[0] = y; }");
         FAIL("expected a build error");
     } catch (const Error& e) {
         CHECK(e.kind() == ErrorKind::KernelBuild);
@@ -63,7 +64,7 @@ TEST_CASE("a kernel that fails to build reports the device's build log", "[runti
 }
 
 TEST_CASE("unknown embedded sources and OpenCL errors are named", "[runtime][errors]") {
-    CHECK_THROWS_WITH(test::runtime().program({"nope.cl"}), Catch::Contains("nope.cl"));
+    CHECK_THROWS_WITH(build_program(test::runtime(), {"nope.cl"}), Catch::Contains("nope.cl"));
     CHECK(cl_error_name(-5) == "CL_OUT_OF_RESOURCES");
     CHECK(cl_error_name(-12345) == "CL_ERROR(-12345)");
     try {

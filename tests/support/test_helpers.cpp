@@ -72,7 +72,7 @@ cl::Program test_program(const std::vector<std::string>& library_sources,
     std::vector<KernelSource> extra;
     for (const std::string& s : test_sources)
         extra.push_back({s.c_str(), set.find(s)});
-    return runtime().program(library_sources, options, extra);
+    return build_program(runtime(), library_sources, options, extra);
 }
 
 NocPack random_glyph_pack(const std::string& font_file, const std::vector<PreparedGlyph>& glyphs,

@@ -5,6 +5,7 @@
 #include "noc/atlas/atlas_layout.hpp"
 #include "noc/atlas/kerning_pairs.hpp"
 #include "noc/atlas/line_metrics.hpp"
+#include "noc/export/noc_atlas_export.h"
 #include "noc/font/font_face.hpp"
 
 #include <string>
@@ -12,7 +13,7 @@
 
 namespace noc {
 
-struct Atlas {
+struct NOC_ATLAS_EXPORT Atlas {
     std::string font_family;
     AtlasLayout layout;
     AtlasImages images;
@@ -21,23 +22,24 @@ struct Atlas {
     bool kerning_truncated = false;
 };
 
-struct AtlasOptions {
+struct NOC_ATLAS_EXPORT AtlasOptions {
     AtlasSettings settings;
     bool kerning = true;
 };
 
 // Every character of `chars` must be in the font (MissingGlyph otherwise); blank glyphs
 // (spaces) get an advance and no box. Layout and settings are checked before device work.
-Atlas atlas_from_font(Runtime& runtime, const FontFace& font, const std::vector<char32_t>& chars,
-                      const AtlasOptions& options);
+NOC_ATLAS_EXPORT Atlas atlas_from_font(Runtime& runtime, const FontFace& font,
+                                       const std::vector<char32_t>& chars,
+                                       const AtlasOptions& options);
 
 // The pack's glyphs (all of them and the space for an empty `chars`, else those characters,
 // each of which the pack must hold unless the font's glyph for it is blank: a space gets its
 // advance and no box), with the font the pack was baked from: the font gives the ink bounds,
 // the metrics and the kerning and must agree with the pack (units per em, glyph index and
 // advance of every glyph; InvalidArgument otherwise); the pack gives the fields.
-Atlas atlas_from_pack(Runtime& runtime, const NocPack& pack, const FontFace& font,
-                      const std::vector<char32_t>& chars, const AtlasOptions& options,
-                      PoolBackend backend);
+NOC_ATLAS_EXPORT Atlas atlas_from_pack(Runtime& runtime, const NocPack& pack, const FontFace& font,
+                                       const std::vector<char32_t>& chars,
+                                       const AtlasOptions& options, PoolBackend backend);
 
 } // namespace noc

@@ -3,6 +3,7 @@
 // (`size` atlas pixels per em, msdf-atlas-gen's meaning), each glyph's box of whole pixels
 // around its ink bounds widened by half the distance range and the padding, with the glyph
 // origin on a pixel corner, and the boxes packed into pages (stb_rect_pack).
+#include "noc/export/noc_atlas_export.h"
 #include "noc/geometry/shape.hpp"
 
 #include <cstdint>
@@ -10,7 +11,7 @@
 
 namespace noc {
 
-struct AtlasSettings {
+struct NOC_ATLAS_EXPORT AtlasSettings {
     double size = 32;    // atlas pixels per em
     double pxrange = 4;  // distance range in atlas pixels: values 0..1 span ±pxrange/2
     int padding = 0;     // extra pixels around each box beyond the range
@@ -25,9 +26,9 @@ constexpr int kMinPageSide = 64, kMaxPageSide = 8192;
 constexpr int kMaxAtlasPages = 64;
 // All pages together (the field is held as floats while it is made: 256 MiB).
 constexpr double kMaxAtlasPixels = double(1 << 26);
-void check_atlas_settings(const AtlasSettings& settings);
+NOC_ATLAS_EXPORT void check_atlas_settings(const AtlasSettings& settings);
 
-struct AtlasGlyph {
+struct NOC_ATLAS_EXPORT AtlasGlyph {
     std::uint32_t codepoint = 0; // 0: none
     std::uint32_t glyph_index = 0;
     double advance = 0; // font units
@@ -40,11 +41,11 @@ struct AtlasGlyph {
     bool has_box() const { return width > 0 && height > 0; }
 };
 
-struct AtlasPage {
+struct NOC_ATLAS_EXPORT AtlasPage {
     int width = 0, height = 0;
 };
 
-struct AtlasLayout {
+struct NOC_ATLAS_EXPORT AtlasLayout {
     AtlasSettings settings;
     double units_per_em = 0;
     std::vector<AtlasGlyph> glyphs;
@@ -57,23 +58,25 @@ struct AtlasLayout {
 // cut to the boxes' extent, else into
 // pages of max_page² filled one after another (throws past kMaxAtlasPages or kMaxAtlasPixels,
 // before any field is made).
-AtlasLayout layout_atlas(std::vector<AtlasGlyph> glyphs, double units_per_em,
-                         const AtlasSettings& settings);
+NOC_ATLAS_EXPORT AtlasLayout layout_atlas(std::vector<AtlasGlyph> glyphs, double units_per_em,
+                                          const AtlasSettings& settings);
 
 // The centre of box pixel (col, row from the box's top) in font units about the glyph origin.
-Vec2 atlas_pixel_centre(const AtlasLayout& layout, const AtlasGlyph& g, int col, int row);
+NOC_ATLAS_EXPORT Vec2 atlas_pixel_centre(const AtlasLayout& layout, const AtlasGlyph& g, int col,
+                                         int row);
 
 // msdf-atlas-gen's single-channel `sdf` encoding: 0.5 + d / pxrange, clamped to [0, 1]; d in
 // atlas pixels, positive inside.
-double encode_atlas_distance(double d_pixels, double pxrange);
+NOC_ATLAS_EXPORT double encode_atlas_distance(double d_pixels, double pxrange);
 
 // Quad bounds as msdf-atlas-gen writes them: plane bounds in em about the glyph origin (y up),
 // atlas bounds in pixels of the page, both through the centres of the box's edge pixels.
-struct QuadBounds {
+struct NOC_ATLAS_EXPORT QuadBounds {
     double left = 0, bottom = 0, right = 0, top = 0;
 };
-QuadBounds plane_bounds_em(const AtlasLayout& layout, const AtlasGlyph& g);
+NOC_ATLAS_EXPORT QuadBounds plane_bounds_em(const AtlasLayout& layout, const AtlasGlyph& g);
 // y_up: atlas y measured up from the page's bottom (yOrigin bottom); else down from its top.
-QuadBounds atlas_bounds_px(const AtlasLayout& layout, const AtlasGlyph& g, bool y_up);
+NOC_ATLAS_EXPORT QuadBounds atlas_bounds_px(const AtlasLayout& layout, const AtlasGlyph& g,
+                                            bool y_up);
 
 } // namespace noc

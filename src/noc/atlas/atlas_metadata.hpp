@@ -8,6 +8,7 @@
 //  - BMFont text (.fnt) and BMFont JSON (the dialect of msdf-bmfont-xml that web MSDF
 //    libraries read, with distanceField): integer pixels at the atlas size, y down.
 #include "noc/atlas/atlas_builder.hpp"
+#include "noc/export/noc_atlas_export.h"
 
 #include <string>
 #include <vector>
@@ -17,9 +18,9 @@ namespace noc {
 enum class YOrigin { Bottom, Top };
 
 // `pages`: the file name of each page as the metadata names it (beside the metadata file).
-std::string msdf_atlas_json(const Atlas& atlas, YOrigin y_origin,
-                            const std::vector<std::string>& pages);
-std::string bmfont_text(const Atlas& atlas, const std::vector<std::string>& pages);
-std::string bmfont_json(const Atlas& atlas, const std::vector<std::string>& pages);
+NOC_ATLAS_EXPORT std::string msdf_atlas_json(const Atlas& atlas, YOrigin y_origin,
+                                             const std::vector<std::string>& pages);
+NOC_ATLAS_EXPORT std::string bmfont_text(const Atlas& atlas, const std::vector<std::string>& pages);
+NOC_ATLAS_EXPORT std::string bmfont_json(const Atlas& atlas, const std::vector<std::string>& pages);
 
 } // namespace noc

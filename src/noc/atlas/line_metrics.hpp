@@ -1,11 +1,13 @@
 #pragma once
 // A font's line metrics as atlas metadata needs them, in font units (y up), from HarfBuzz's
 // OpenType metrics (OS/2 typographic values where the font asks for them, else hhea).
+#include "noc/export/noc_atlas_export.h"
+
 #include <string>
 
 namespace noc {
 
-struct LineMetrics {
+struct NOC_ATLAS_EXPORT LineMetrics {
     double units_per_em = 0;
     double ascender = 0, descender = 0; // descender negative below the baseline
     double line_height = 0;             // ascender - descender + line gap
@@ -13,6 +15,6 @@ struct LineMetrics {
 };
 
 class ShapingFont;
-LineMetrics line_metrics(const ShapingFont& font);
+NOC_ATLAS_EXPORT LineMetrics line_metrics(const ShapingFont& font);
 
 } // namespace noc

@@ -1,10 +1,12 @@
 #pragma once
 // Rectangle packing through Debian's stb_rect_pack.h (libstb-dev): the one place that includes it.
+#include "noc/export/noc_atlas_export.h"
+
 #include <vector>
 
 namespace noc {
 
-struct PackRect {
+struct NOC_ATLAS_EXPORT PackRect {
     int w = 0, h = 0;
     int x = 0, y = 0; // where it went (top-left, y down)
     bool packed = false;
@@ -12,6 +14,6 @@ struct PackRect {
 
 // Packs as many of `rects` as fit into a width×height bin (Skyline, bottom-left heuristic);
 // true when all fit.
-bool pack_rects(std::vector<PackRect>& rects, int width, int height);
+NOC_ATLAS_EXPORT bool pack_rects(std::vector<PackRect>& rects, int width, int height);
 
 } // namespace noc

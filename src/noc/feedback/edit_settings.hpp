@@ -1,6 +1,7 @@
 #pragma once
 // The settings of an edit (docs/design.md, "Edit feedback"): mode, loss weights, the learning
 // rate's schedule, the grid and frame.
+#include "noc/export/noc_core_export.h"
 #include "noc/model/training_settings.hpp"
 
 #include <string>
@@ -9,9 +10,9 @@ namespace noc {
 
 enum class EditMode { Cache, Texture };
 // "cache" / "texture"; throws InvalidArgument.
-EditMode parse_edit_mode(const std::string& name);
+NOC_CORE_EXPORT EditMode parse_edit_mode(const std::string& name);
 
-struct EditSettings {
+struct NOC_CORE_EXPORT EditSettings {
     EditMode mode = EditMode::Cache;
     int iterations = 300;
     double image_weight = 1.0; // w_image

@@ -11,7 +11,7 @@
 namespace noc {
 
 FeedbackKernels::FeedbackKernels(Runtime& runtime) : runtime_(&runtime) {
-    cl::Program p = runtime.program({"model/smooth_l1.cl", "feedback/feedback.cl"});
+    cl::Program p = build_program(runtime, {"model/smooth_l1.cl", "feedback/feedback.cl"});
     smooth_l1_ = Kernel(runtime, p, "smooth_l1_rows");
     adam_ = Kernel(runtime, p, "texel_adam");
     mask_ = Kernel(runtime, p, "mask_texels");

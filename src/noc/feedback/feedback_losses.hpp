@@ -2,6 +2,7 @@
 // Host side of kernels/feedback/feedback.cl: the smooth L1 losses of image feedback (the image
 // term against a target image, the reconstruction term against a target field) and Adam on
 // texels, with their C++ twins.
+#include "noc/export/noc_core_export.h"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/launch.hpp"
 
@@ -10,12 +11,12 @@
 
 namespace noc {
 
-struct LossRows {
+struct NOC_CORE_EXPORT LossRows {
     cl::Buffer row_loss; // one float per row
     std::uint32_t rows = 0;
 };
 
-class FeedbackKernels {
+class NOC_CORE_EXPORT FeedbackKernels {
   public:
     explicit FeedbackKernels(Runtime& runtime);
 
@@ -42,12 +43,13 @@ class FeedbackKernels {
 };
 
 // Twins. The loss scale * sum smoothL1(a - b), its gradient written (or added) into grad.
-double smooth_l1_reference(const std::vector<float>& a, const std::vector<float>& b, double beta,
-                           double scale, bool accumulate, std::vector<double>& grad);
-void mask_texels_reference(std::vector<float>& tex, const std::vector<std::uint8_t>& masks,
-                           bool gradient);
-void texel_adam_reference(std::vector<float>& tex, std::vector<float>& m, std::vector<float>& v,
-                          const std::vector<double>& grad, double lr, int t,
-                          const AdamSettings& adam);
+NOC_CORE_EXPORT double smooth_l1_reference(const std::vector<float>& a, const std::vector<float>& b,
+                                           double beta, double scale, bool accumulate,
+                                           std::vector<double>& grad);
+NOC_CORE_EXPORT void mask_texels_reference(std::vector<float>& tex,
+                                           const std::vector<std::uint8_t>& masks, bool gradient);
+NOC_CORE_EXPORT void texel_adam_reference(std::vector<float>& tex, std::vector<float>& m,
+                                          std::vector<float>& v, const std::vector<double>& grad,
+                                          double lr, int t, const AdamSettings& adam);
 
 } // namespace noc

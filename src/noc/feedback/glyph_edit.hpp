@@ -8,6 +8,7 @@
 // with it, the target's signed distance (sdf/coverage_distance.hpp) where it does not — so the
 // edit can move an outline far from where the render has gradient, and the outline stays where
 // the edit does not speak.
+#include "noc/export/noc_core_export.h"
 #include "noc/feedback/edit_frame.hpp"
 #include "noc/feedback/edit_settings.hpp"
 #include "noc/pack/nocpack.hpp"
@@ -18,14 +19,14 @@
 
 namespace noc {
 
-struct EditProgress {
+struct NOC_CORE_EXPORT EditProgress {
     int iteration = 0, iterations = 0;
     std::uint32_t glyphs = 0;
     double loss = 0, image_loss = 0, rec_loss = 0, anchor_loss = 0; // means over the glyphs
     double elapsed_s = 0;
 };
 
-struct EditResult {
+struct NOC_CORE_EXPORT EditResult {
     double psnr_before = 0, psnr_after = 0; // the render against the target, dB
     double seconds = 0;                     // the feedback loop
     double seconds_per_step = 0;
@@ -36,13 +37,13 @@ struct EditResult {
 // One glyph of a batch edit: the model to edit, its target image (render_size² coverage) and
 // optionally L_rec's target field (grid² normalised SDF values; empty: the glyph's own texture
 // where the target agrees with it, the target's signed distance elsewhere).
-struct EditTarget {
+struct NOC_CORE_EXPORT EditTarget {
     std::uint32_t glyph = 0;
     std::vector<float> image;
     std::vector<float> field;
 };
 
-struct EditBatchResult {
+struct NOC_CORE_EXPORT EditBatchResult {
     std::vector<double> psnr_before, psnr_after; // per target
     double seconds = 0, seconds_per_step = 0;
     double first_loss = 0, last_loss = 0; // means over the glyphs
@@ -54,14 +55,16 @@ struct EditBatchResult {
 // stays bit-identical); texture mode leaves `pack` as it is and returns the texture. Throws
 // InvalidArgument on a glyph out of range or a target of the wrong size or with values outside
 // [0, 1], before any work.
-EditResult edit_glyph(Runtime& runtime, NocPack& pack, std::uint32_t glyph,
-                      const std::vector<float>& target, const EditSettings& settings,
-                      const std::function<void(const EditProgress&)>& progress = {});
+NOC_CORE_EXPORT EditResult
+edit_glyph(Runtime& runtime, NocPack& pack, std::uint32_t glyph,
+           NOC_CORE_EXPORT const std::vector<float>& target, const EditSettings& settings,
+           NOC_CORE_EXPORT const std::function<void(const EditProgress&)>& progress = {});
 
 // The same for several glyphs at once (distinct glyphs of `pack`): one launch per stage for all
 // of them, each glyph's result independent of the others (fixed-order sums, no atomics).
-EditBatchResult edit_glyphs(Runtime& runtime, NocPack& pack, const std::vector<EditTarget>& targets,
-                            const EditSettings& settings,
-                            const std::function<void(const EditProgress&)>& progress = {});
+NOC_CORE_EXPORT EditBatchResult
+edit_glyphs(Runtime& runtime, NocPack& pack, const std::vector<EditTarget>& targets,
+            NOC_CORE_EXPORT const EditSettings& settings,
+            NOC_CORE_EXPORT const std::function<void(const EditProgress&)>& progress = {});
 
 } // namespace noc

@@ -6,6 +6,7 @@
 // draws — and, in `cache` mode, on through the network into their models. L_image is smooth L1
 // over the frame's premultiplied RGBA, a mean over pixels; L_rec keeps each glyph's texture where
 // the frame does not speak (its texels against the texture the pack infers now).
+#include "noc/export/noc_core_export.h"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/render/scene.hpp"
 
@@ -18,7 +19,7 @@ namespace noc {
 // Different glyphs one scene edit fine-tunes at once (one texture pool page).
 constexpr std::uint32_t kMaxSceneEditGlyphs = 2048;
 
-struct SceneEditResult {
+struct NOC_CORE_EXPORT SceneEditResult {
     std::uint32_t glyphs = 0;               // distinct glyphs the scene draws (all edited)
     double psnr_before = 0, psnr_after = 0; // the frame as `noc scene` draws it vs the target
     double first_loss = 0, last_loss = 0;   // the objective at the first and last step
@@ -33,8 +34,9 @@ struct SceneEditResult {
 // frame shows the edit). Uses settings' mode, iterations, weights, learning rate and Adam; the
 // grid is the pack's texture size (what the rasterizer samples). Throws InvalidArgument before
 // any work on a texture out of range, a target of the wrong size or a scene with no instance.
-SceneEditResult edit_scene(Runtime& runtime, NocPack& pack, const Scene& scene,
-                           const std::vector<std::uint32_t>& target, const EditSettings& settings,
-                           const std::function<void(const EditProgress&)>& progress = {});
+NOC_CORE_EXPORT SceneEditResult
+edit_scene(Runtime& runtime, NocPack& pack, const Scene& scene,
+           NOC_CORE_EXPORT const std::vector<std::uint32_t>& target, const EditSettings& settings,
+           NOC_CORE_EXPORT const std::function<void(const EditProgress&)>& progress = {});
 
 } // namespace noc

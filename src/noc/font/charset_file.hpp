@@ -7,6 +7,8 @@
 //   [a, b]     the inclusive range between two of the above single forms
 // msdf-atlas-gen's @include "file" is not supported (refused with a clear error). Duplicates
 // are dropped, first occurrence kept; surrogates and code points past U+10FFFF are refused.
+#include "noc/export/noc_base_export.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -16,8 +18,9 @@ namespace noc {
 constexpr std::size_t kMaxCharsetFileBytes = std::size_t{1} << 20; // 1 MiB
 
 // `label` names the text in errors (the file), which also give line and column.
-std::vector<char32_t> parse_charset(const std::string& text, const std::string& label);
+NOC_BASE_EXPORT std::vector<char32_t> parse_charset(const std::string& text,
+                                                    const std::string& label);
 // Reads and parses a file of at most kMaxCharsetFileBytes.
-std::vector<char32_t> read_charset_file(const std::string& path);
+NOC_BASE_EXPORT std::vector<char32_t> read_charset_file(const std::string& path);
 
 } // namespace noc

@@ -5,6 +5,7 @@
 // FT_Outline_Decompose, which rounds them to whole font units. OpenType CFF and CFF2 outlines
 // are drawn by HarfBuzz, which keeps the charstrings' fractions (FreeType cuts them to whole
 // units); metrics stay FreeType's.
+#include "noc/export/noc_font_export.h"
 #include "noc/geometry/shape.hpp"
 
 #include <cstdint>
@@ -16,7 +17,7 @@ namespace noc {
 
 struct GlyphFit;
 
-struct GlyphMetrics { // font units
+struct NOC_FONT_EXPORT GlyphMetrics { // font units
     double advance = 0;
     double bearing_x = 0; // left side bearing
     double bearing_y = 0; // top of the box above the baseline
@@ -27,12 +28,12 @@ struct GlyphMetrics { // font units
 // The face's line metrics in font units, as FreeType reports them (hhea, else OS/2; post for
 // the underline): descender negative below the baseline, line_height the baseline-to-baseline
 // distance, line_gap = line_height - (ascender - descender).
-struct FaceLineMetrics {
+struct NOC_FONT_EXPORT FaceLineMetrics {
     double ascender = 0, descender = 0, line_gap = 0, line_height = 0;
     double underline_position = 0, underline_thickness = 0;
 };
 
-struct GlyphOutline {
+struct NOC_FONT_EXPORT GlyphOutline {
     char32_t codepoint = 0;
     std::uint32_t glyph_index = 0;
     Shape shape; // font units, y up
@@ -40,7 +41,7 @@ struct GlyphOutline {
     GlyphMetrics metrics;
 };
 
-class FontFace {
+class NOC_FONT_EXPORT FontFace {
   public:
     // Reads the whole file (font_file.hpp), then opens it from memory. Throws FileNotFound,
     // NotAFont or FaceIndex.
@@ -92,6 +93,6 @@ class FontFace {
 };
 
 // "U+0041"
-std::string codepoint_label(char32_t codepoint);
+NOC_FONT_EXPORT std::string codepoint_label(char32_t codepoint);
 
 } // namespace noc

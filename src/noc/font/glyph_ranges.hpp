@@ -2,6 +2,8 @@
 // Glyph indices as users write them (`noc bake --glyphs`): decimal indices and inclusive
 // ranges separated by commas, e.g. "3-120,200,250-251". Duplicates are dropped, first
 // occurrence kept.
+#include "noc/export/noc_base_export.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -14,6 +16,6 @@ constexpr std::uint32_t kMaxGlyphIndex = 65535;
 constexpr std::size_t kMaxBakeGlyphs = 65536;
 
 // Throws InvalidArgument naming the bad item.
-std::vector<std::uint32_t> parse_glyph_ranges(const std::string& spec);
+NOC_BASE_EXPORT std::vector<std::uint32_t> parse_glyph_ranges(const std::string& spec);
 
 } // namespace noc

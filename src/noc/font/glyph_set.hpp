@@ -3,6 +3,7 @@
 // indices, every glyph of the font, and the glyphs HarfBuzz produces when shaping a text
 // (ligatures and contextual forms, which no character maps to). One list, in that order of
 // sources, without duplicate glyph indices (the first entry of a glyph stays).
+#include "noc/export/noc_font_export.h"
 #include "noc/font/font_face.hpp"
 #include "noc/font/glyph_ranges.hpp"
 
@@ -12,12 +13,12 @@
 
 namespace noc {
 
-struct GlyphRef {
+struct NOC_FONT_EXPORT GlyphRef {
     std::uint32_t glyph_index = 0;
     char32_t codepoint = 0; // 0: none (a glyph no character maps to)
 };
 
-struct GlyphSetSpec {
+struct NOC_FONT_EXPORT GlyphSetSpec {
     std::vector<char32_t> chars;              // --chars, --charset
     std::string closure;                      // --closure: UTF-8 text, shaped with default features
     std::vector<std::uint32_t> glyph_indices; // --glyphs
@@ -25,7 +26,7 @@ struct GlyphSetSpec {
     bool skip_missing = false;                // characters the font lacks are skipped, not errors
 };
 
-struct GlyphSet {
+struct NOC_FONT_EXPORT GlyphSet {
     std::vector<GlyphRef> glyphs;
     std::vector<char32_t> skipped; // characters the font maps to no glyph (skip_missing)
 };
@@ -35,10 +36,11 @@ struct GlyphSet {
 // `chars` or in the closure's text (unless skip_missing: then it is listed in `skipped`),
 // InvalidArgument for a glyph index past the font's glyphs, an empty set or one of more than
 // kMaxBakeGlyphs glyphs.
-GlyphSet select_glyphs(const FontFace& font, const GlyphSetSpec& spec);
+NOC_FONT_EXPORT GlyphSet select_glyphs(const FontFace& font, const GlyphSetSpec& spec);
 
 // The glyphs, in order of first appearance, that HarfBuzz's shaping of `utf8` with the font's
 // default features (ligatures included) produces.
-std::vector<std::uint32_t> shaped_glyphs(const FontFace& font, const std::string& utf8);
+NOC_FONT_EXPORT std::vector<std::uint32_t> shaped_glyphs(const FontFace& font,
+                                                         const std::string& utf8);
 
 } // namespace noc

@@ -2,19 +2,20 @@
 // What the SDF stage consumes: a shape as lines and quadratics only, each monotone in y (a
 // horizontal ray crosses each at most once), split wherever two pieces cross, each flagged
 // `visible` when it lies on the boundary of the filled region (shape_preprocess.hpp makes them).
+#include "noc/export/noc_base_export.h"
 #include "noc/geometry/shape.hpp"
 
 #include <vector>
 
 namespace noc {
 
-struct PreparedSegment {
+struct NOC_BASE_EXPORT PreparedSegment {
     Vec2 p0, p1, p2;        // a line has p1 = (p0 + p2) / 2
     bool quadratic = false; // false: a line from p0 to p2
     bool visible = true;    // on the boundary of the filled region
 };
 
-struct PreparedShape {
+struct NOC_BASE_EXPORT PreparedShape {
     std::vector<PreparedSegment> segments;
     FillRule fill_rule = FillRule::NonZero;
     bool empty() const { return segments.empty(); }
@@ -24,6 +25,6 @@ struct PreparedShape {
 };
 
 // A point of a prepared segment at parameter t.
-Vec2 prepared_point(const PreparedSegment& s, double t);
+NOC_BASE_EXPORT Vec2 prepared_point(const PreparedSegment& s, double t);
 
 } // namespace noc

@@ -4,13 +4,14 @@
 // cross, touch or overlap, and each piece is classified by the fill on its two sides. The
 // distance is measured to visible pieces only, so overlapping contours leave no seam; the
 // winding number is taken over all pieces, which still form the original closed contours.
+#include "noc/export/noc_base_export.h"
 #include "noc/geometry/prepared_shape.hpp"
 
 #include <cstddef>
 
 namespace noc {
 
-struct PrepareOptions {
+struct NOC_BASE_EXPORT PrepareOptions {
     // Largest distance between a cubic and the quadratics that replace it, in shape units.
     // The default suits shapes in texels of a 64×64 grid (1e-4 texel ≈ 1.6e-6 em at the
     // default fit); pass a tolerance in the units of the shape you prepare.
@@ -27,6 +28,6 @@ struct PrepareOptions {
     std::size_t max_winding_tests = 100000000;
 };
 
-PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {});
+NOC_BASE_EXPORT PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {});
 
 } // namespace noc

@@ -4,6 +4,7 @@
 // and all layers fused, written straight into the texture pool; interior and exterior texels
 // are written as exactly 1 and 0 without the network. The serial baseline (one launch per
 // model, same kernels and math) is kept for tests and benchmarks. Twin: reference_texture.hpp.
+#include "noc/export/noc_core_export.h"
 #include "noc/inference/cache_buffer.hpp"
 #include "noc/inference/texture_pool.hpp"
 #include "noc/runtime/launch.hpp"
@@ -13,16 +14,16 @@
 
 namespace noc {
 
-struct BfiOptions {
+struct NOC_CORE_EXPORT BfiOptions {
     bool stage_local = false; // stage each work-group's MLP in __local
     std::size_t local_size = 16;
     bool infer_all = false; // run the network on every texel (to measure what the mask saves)
 };
 // From the device's row of runtime/launch_params.hpp.
-BfiOptions default_bfi_options(const DeviceInfo& device);
+NOC_CORE_EXPORT BfiOptions default_bfi_options(const DeviceInfo& device);
 
 // The work lists of one inference: built once on the host, uploaded, reused by every run.
-struct BfiPlan {
+struct NOC_CORE_EXPORT BfiPlan {
     int size = 0;
     std::uint32_t models = 0;
     std::uint64_t band_texels = 0;  // texels the network runs on
@@ -38,12 +39,12 @@ struct BfiPlan {
     cl::Buffer entries, band, masked_models, masks;
 };
 
-struct BfiStats {
+struct NOC_CORE_EXPORT BfiStats {
     double seconds = 0;
     std::size_t launches = 0;
 };
 
-class BatchFusedInference {
+class NOC_CORE_EXPORT BatchFusedInference {
   public:
     BatchFusedInference(Runtime& runtime, const ModelConfig& config, PoolBackend backend,
                         const BfiOptions& options);

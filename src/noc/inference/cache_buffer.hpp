@@ -3,22 +3,23 @@
 // group's parameters are uploaded in one transfer with their directory. Groups larger than one
 // allocation (or than max_group_bytes) are split into several, transparently: model i lives in
 // group group_of(i) at index i - first_model.
+#include "noc/export/noc_core_export.h"
 #include "noc/model/cache_buffer_layout.hpp"
-#include "noc/runtime/runtime.hpp"
+#include "noc/runtime/runtime_cl.hpp"
 
 #include <functional>
 #include <vector>
 
 namespace noc {
 
-struct CacheGroup {
+struct NOC_CORE_EXPORT CacheGroup {
     CacheBufferLayout layout;
     std::uint32_t first_model = 0;
     cl::Buffer params;
     cl::Buffer directory;
 };
 
-class CacheBuffer {
+class NOC_CORE_EXPORT CacheBuffer {
   public:
     // model(i) returns the packed parameters of model i (ModelConfig::total_params floats).
     CacheBuffer(Runtime& runtime, const ModelConfig& config, std::uint32_t models,

@@ -3,6 +3,7 @@
 // buffer and inferred by batch-fused inference into a texture pool (any number of pages), at
 // the packs' texture size or another one (coarse to fine: inferred at the trained size first,
 // the mask refined from that texture, then re-inferred; mask_refinement.hpp).
+#include "noc/export/noc_core_export.h"
 #include "noc/inference/batch_fused_inference.hpp"
 #include "noc/inference/texture_pool.hpp"
 #include "noc/pack/nocpack.hpp"
@@ -13,20 +14,20 @@
 
 namespace noc {
 
-struct PackGlyphRef {
+struct NOC_CORE_EXPORT PackGlyphRef {
     std::uint32_t pack = 0;  // index into the packs
     std::uint32_t glyph = 0; // index into that pack's glyphs
 };
 
 // Every glyph of every pack, in pack order.
-std::vector<PackGlyphRef> all_pack_glyphs(const std::vector<const NocPack*>& packs);
+NOC_CORE_EXPORT std::vector<PackGlyphRef> all_pack_glyphs(const std::vector<const NocPack*>& packs);
 
 // Throws InvalidArgument unless the packs share one model configuration and texture size;
 // `labels` (file names) name the offending pack.
-void check_packs_compatible(const std::vector<const NocPack*>& packs,
-                            const std::vector<std::string>& labels = {});
+NOC_CORE_EXPORT void check_packs_compatible(const std::vector<const NocPack*>& packs,
+                                            const std::vector<std::string>& labels = {});
 
-class PackTextures {
+class NOC_CORE_EXPORT PackTextures {
   public:
     // Texture t of the pool is glyphs[t]; size 0 means the packs' texture size;
     // slots_per_page 0 means the pool's default page size. Re-inference at another size runs

@@ -7,7 +7,9 @@
 //            hardware (the default where runtime/launch_params.hpp says so: GPUs);
 //  - Buffer: each page is a float buffer of slots×S×S, sampled with manual bilinear (the
 //            default on CPU devices, where PoCL emulates images ~10× slower).
-#include "noc/runtime/runtime.hpp"
+#include "noc/export/noc_core_export.h"
+#include "noc/inference/pool_backend.hpp"
+#include "noc/runtime/runtime_cl.hpp"
 
 #include <cstdint>
 #include <string>
@@ -15,18 +17,11 @@
 
 namespace noc {
 
-enum class PoolBackend { Image, Buffer };
-
-const char* pool_backend_name(PoolBackend b);
-PoolBackend default_pool_backend(const DeviceInfo& device);
-// Parses "image" / "buffer" / "auto" (the device default); throws InvalidArgument.
-PoolBackend parse_pool_backend(const std::string& name, const DeviceInfo& device);
-
-struct PoolSlot {
+struct NOC_CORE_EXPORT PoolSlot {
     std::uint32_t page = 0, slot = 0;
 };
 
-class TexturePool {
+class NOC_CORE_EXPORT TexturePool {
   public:
     // slots_per_page 0: the device's image-array limit for images (≤ 2048), 2048 for buffers;
     // always capped so a page fits the device's largest allocation. Nothing is allocated here.

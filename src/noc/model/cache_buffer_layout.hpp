@@ -5,6 +5,7 @@
 // * stride, the stride being the component's size rounded up to 256 bytes. The directory (component
 // offsets, strides, count) describes the whole buffer, so it is uploaded in one transfer and
 // indexed without per-model pointers. All offsets and strides are in floats (4 bytes).
+#include "noc/export/noc_base_export.h"
 #include "noc/model/model_config.hpp"
 
 #include <cstdint>
@@ -14,13 +15,13 @@ namespace noc {
 
 constexpr std::uint32_t kCblAlignBytes = 256;
 
-struct CblComponent {
+struct NOC_BASE_EXPORT CblComponent {
     std::uint64_t offset = 0; // floats from the start of the buffer
     std::uint32_t size = 0;   // floats used by one model
     std::uint32_t stride = 0; // floats between two models' blocks (multiple of 64)
 };
 
-class CacheBufferLayout {
+class NOC_BASE_EXPORT CacheBufferLayout {
   public:
     CacheBufferLayout() = default;
     CacheBufferLayout(const ModelConfig& config, std::uint32_t models);

@@ -5,6 +5,7 @@
 // the network, step() takes d(loss)/d(texel) and applies one Adam step through the trainer's
 // gradient blocks and adam_step. Deterministic (no atomics); a model's result does not depend on
 // the others.
+#include "noc/export/noc_core_export.h"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/launch.hpp"
@@ -14,7 +15,7 @@
 
 namespace noc {
 
-class FineTuner {
+class NOC_CORE_EXPORT FineTuner {
   public:
     // models: packed parameters (ModelConfig::total_params floats each).
     FineTuner(Runtime& runtime, const ModelConfig& config,

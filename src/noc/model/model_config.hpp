@@ -2,13 +2,15 @@
 // One configuration object for a NOC model (docs/design.md, "Model"): the multi-resolution grid
 // encoding and the ReLU MLP. Kernels are built with it as compile-time defines (to_defines());
 // nothing in the kernels hard-codes these numbers.
+#include "noc/export/noc_base_export.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace noc {
 
-struct ModelConfig {
+struct NOC_BASE_EXPORT ModelConfig {
     // Encoding
     int levels = 4;
     int features = 2;             // per level

@@ -7,12 +7,13 @@ std::string model_build_options(const ModelConfig& config) {
 }
 
 cl::Program training_program(Runtime& runtime, const ModelConfig& config) {
-    return runtime.program({"model/smooth_l1.cl", "model/model.cl", "model/train.cl"},
-                           model_build_options(config));
+    return build_program(runtime, {"model/smooth_l1.cl", "model/model.cl", "model/train.cl"},
+                         model_build_options(config));
 }
 
 cl::Program feedback_program(Runtime& runtime, const ModelConfig& config) {
-    return runtime.program(
+    return build_program(
+        runtime,
         {"model/smooth_l1.cl", "model/model.cl", "model/train.cl", "model/texel_feedback.cl"},
         model_build_options(config));
 }

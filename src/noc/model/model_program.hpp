@@ -1,19 +1,20 @@
 #pragma once
 // The OpenCL programs of the NOC model: kernels/model/model.cl (the encoding and MLP as inline
 // functions) built with a configuration's defines, plus kernels/model/train.cl for training.
+#include "noc/export/noc_core_export.h"
 #include "noc/model/model_config.hpp"
-#include "noc/runtime/runtime.hpp"
+#include "noc/runtime/runtime_cl.hpp"
 
 #include <string>
 
 namespace noc {
 
 // The build options of every program that includes model.cl (the configuration as defines).
-std::string model_build_options(const ModelConfig& config);
+NOC_CORE_EXPORT std::string model_build_options(const ModelConfig& config);
 
 // model.cl + train.cl (train_step, adam_step), built once per runtime and configuration.
-cl::Program training_program(Runtime& runtime, const ModelConfig& config);
+NOC_CORE_EXPORT cl::Program training_program(Runtime& runtime, const ModelConfig& config);
 // training_program + kernels/model/texel_feedback.cl (texel_forward, texel_backward).
-cl::Program feedback_program(Runtime& runtime, const ModelConfig& config);
+NOC_CORE_EXPORT cl::Program feedback_program(Runtime& runtime, const ModelConfig& config);
 
 } // namespace noc

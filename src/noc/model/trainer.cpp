@@ -3,6 +3,7 @@
 #include "noc/model/model_init.hpp"
 #include "noc/model/model_program.hpp"
 #include "noc/model/pixel_samples.hpp"
+#include "noc/model/training_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"

@@ -3,17 +3,19 @@
 // parameters of G glyphs live in one buffer in the cache buffer layout, and each step is one
 // train_step and one adam_step launch for all G. Seeded and repeatable on a given device; a
 // glyph's model does not depend on the other glyphs of its batch.
+#include "noc/export/noc_core_export.h"
+#include "noc/geometry/prepared_shape.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
-#include "noc/model/training_samples.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/runtime.hpp"
+#include "noc/sdf/sdf_reference.hpp"
 
 #include <functional>
 #include <vector>
 
 namespace noc {
 
-struct TrainProgress {
+struct NOC_CORE_EXPORT TrainProgress {
     int iteration = 0; // steps done
     int iterations = 0;
     double loss = 0; // mean over glyphs of the last step's batch loss
@@ -23,7 +25,7 @@ struct TrainProgress {
     double eta_s = 0;
 };
 
-struct TrainResult {
+struct NOC_CORE_EXPORT TrainResult {
     CacheBufferLayout layout;      // N = glyphs
     std::vector<float> params;     // in `layout`
     std::vector<SdfGrid> exact;    // exact S×S grids (masks, references)
@@ -31,7 +33,7 @@ struct TrainResult {
     double seconds = 0;            // training loop only
 };
 
-class Trainer {
+class NOC_CORE_EXPORT Trainer {
   public:
     Trainer(Runtime& runtime, const ModelConfig& config, const TrainSettings& settings);
 

@@ -1,18 +1,19 @@
 #pragma once
 // Every setting of a training run in one place (defaults = the paper's offline settings,
 // docs/design.md "Training"), stored in packs as numbers so a pack records how to re-bake it.
+#include "noc/export/noc_base_export.h"
 #include "noc/runtime/kernel_contract.h"
 
 #include <cstdint>
 
 namespace noc {
 
-struct AdamSettings {
+struct NOC_BASE_EXPORT AdamSettings {
     double beta1 = 0.9, beta2 = 0.99, eps = 1e-15;
 };
 
 // The per-glyph sample sections drawn once before training (training_samples.hpp).
-struct SampleSettings {
+struct NOC_BASE_EXPORT SampleSettings {
     int near = 32768;         // points near the visible curves
     int band = 16384;         // uniform points in the band texels
     double near_offset = 0.1; // texels: half of the near points lie this close to the outline
@@ -27,7 +28,7 @@ enum class ImageTarget {
     ExactSdf  // the exact signed distance alpha-tested at the pixel's centre
 };
 
-struct ImagePhaseSettings {
+struct NOC_BASE_EXPORT ImagePhaseSettings {
     int iterations = 0; // 0: no image phase
     ImageTarget target = ImageTarget::Coverage;
     // w_image; the SDF samples keep weight 1. A pixel's error is 2rk (64 at 512) times the
@@ -51,7 +52,7 @@ struct ImagePhaseSettings {
 // A batch is split into NOC_CHUNKS gradient blocks of NOC_TILE-sample steps.
 constexpr int kBatchQuantum = NOC_CHUNKS * NOC_TILE;
 
-struct TrainSettings {
+struct NOC_BASE_EXPORT TrainSettings {
     int iterations = 3000;
     int batch = 16384; // samples per glyph per step; a multiple of kBatchQuantum
     double lr = 1e-2;
@@ -70,8 +71,8 @@ struct TrainSettings {
 };
 
 // The learning rate of step t (0-based): lr * lr_decay^floor(t / decay_every).
-double learning_rate(const TrainSettings& settings, int step);
+NOC_BASE_EXPORT double learning_rate(const TrainSettings& settings, int step);
 // The learning rate of the image phase's step t (0-based).
-double image_learning_rate(const ImagePhaseSettings& settings, int step);
+NOC_BASE_EXPORT double image_learning_rate(const ImagePhaseSettings& settings, int step);
 
 } // namespace noc

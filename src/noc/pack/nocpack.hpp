@@ -1,5 +1,6 @@
 #pragma once
 // The .nocpack file: one baked font. See nocpack.cpp for the byte layout.
+#include "noc/export/noc_pack_export.h"
 #include "noc/model/model_config.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/atomic_file.hpp"
@@ -14,7 +15,7 @@ namespace noc {
 // A pack glyph baked by glyph index alone (a ligature, a contextual form) has no code point.
 constexpr std::uint32_t kNoCodepoint = 0xFFFFFFFF;
 
-struct PackGlyph {
+struct NOC_PACK_EXPORT PackGlyph {
     std::uint32_t codepoint = 0; // kNoCodepoint for none
     std::uint32_t glyph_index = 0;
     // Glyph fit: texel = scale * font_units + offset (texel units of the S×S grid, y up).
@@ -25,7 +26,7 @@ struct PackGlyph {
 
 // Which font the pack was baked from (format version 3 on): enough to find and verify it, and
 // its line metrics for layout. Font units throughout.
-struct PackFontIdentity {
+struct NOC_PACK_EXPORT PackFontIdentity {
     std::string style;           // FreeType style name, e.g. "Regular"
     std::string postscript_name; // empty when the font has none
     std::uint32_t face_index = 0;
@@ -35,7 +36,7 @@ struct PackFontIdentity {
     std::array<std::uint8_t, 32> sha256 = {}; // SHA-256 of the whole font file
 };
 
-struct NocPack {
+struct NOC_PACK_EXPORT NocPack {
     ModelConfig config;
     std::string font_name;   // file stem, e.g. "Arimo-Regular"
     std::string font_family; // FreeType family name
@@ -63,13 +64,14 @@ struct NocPack {
 };
 
 // Writes atomically: a temporary file in the same directory, then a rename. Throws noc::Error.
-void write_nocpack(const std::string& path, const NocPack& pack);
+NOC_PACK_EXPORT void write_nocpack(const std::string& path, const NocPack& pack);
 // The same into an output reserved before the work that made the pack.
-void write_nocpack(PendingOutput& out, const NocPack& pack);
+NOC_PACK_EXPORT void write_nocpack(PendingOutput& out, const NocPack& pack);
 // Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
 // and what is wrong.
-NocPack read_nocpack(const std::string& path);
+NOC_PACK_EXPORT NocPack read_nocpack(const std::string& path);
 // The same checks on a file's bytes already in memory; `name` labels errors.
-NocPack parse_nocpack(const std::uint8_t* data, std::size_t size, const std::string& name);
+NOC_PACK_EXPORT NocPack parse_nocpack(const std::uint8_t* data, std::size_t size,
+                                      const std::string& name);
 
 } // namespace noc

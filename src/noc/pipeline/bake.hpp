@@ -4,6 +4,7 @@
 // NocPack with the font's metrics and the training settings, and optionally each model's
 // measured accuracy. What `noc bake` runs; a consumer calls it the same way.
 #include "noc/eval/model_accuracy.hpp"
+#include "noc/export/noc_api_export.h"
 #include "noc/font/glyph_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/model/trainer.hpp"
@@ -15,7 +16,7 @@
 
 namespace noc {
 
-struct BakeOptions {
+struct NOC_API_EXPORT BakeOptions {
     ModelConfig model;
     TrainSettings training;
     int group = 0;                // glyphs trained per launch set; 0 = all at once
@@ -24,13 +25,13 @@ struct BakeOptions {
 };
 
 // Where a bake is: the group of glyphs [first, last) of `glyphs`, and its training progress.
-struct BakeProgress {
+struct NOC_API_EXPORT BakeProgress {
     std::uint32_t first = 0, last = 0, glyphs = 0;
     TrainProgress training;
 };
 using BakeProgressFn = std::function<void(const BakeProgress&)>;
 
-struct BakeResult {
+struct NOC_API_EXPORT BakeResult {
     NocPack pack;
     std::vector<ModelAccuracy> accuracy; // per glyph (empty unless measured)
     double train_seconds = 0;
@@ -38,36 +39,41 @@ struct BakeResult {
 
 // A prepared glyph's entry in a pack: codepoint (kNoCodepoint for none), glyph index, fit and
 // metrics.
-PackGlyph pack_glyph(const PreparedGlyph& glyph);
+NOC_API_EXPORT PackGlyph pack_glyph(const PreparedGlyph& glyph);
 // The font's identity as a pack records it: style, names, face, line metrics, size, SHA-256.
-PackFontIdentity pack_font_identity(const FontFace& font);
+NOC_API_EXPORT PackFontIdentity pack_font_identity(const FontFace& font);
 
 // The key that seeds a glyph's training (with the settings' seed): its code point, or for a
 // glyph without one U+10FFFF + 1 + its glyph index.
-std::uint32_t bake_key(const PreparedGlyph& glyph);
+NOC_API_EXPORT std::uint32_t bake_key(const PreparedGlyph& glyph);
 
 // The glyphs of `chars` prepared for training; throws MissingGlyph (naming the character)
 // before any work when the font lacks one.
-std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<char32_t>& chars,
-                                          int size = kDefaultTextureSize,
-                                          double margin = kDefaultMargin);
+NOC_API_EXPORT std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font,
+                                                         const std::vector<char32_t>& chars,
+                                                         int size = kDefaultTextureSize,
+                                                         double margin = kDefaultMargin);
 // The glyphs of a glyph set (font/glyph_set.hpp), by glyph index.
-std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs,
-                                          int size = kDefaultTextureSize,
-                                          double margin = kDefaultMargin);
+NOC_API_EXPORT std::vector<PreparedGlyph> prepare_glyphs(const FontFace& font,
+                                                         const std::vector<GlyphRef>& glyphs,
+                                                         int size = kDefaultTextureSize,
+                                                         double margin = kDefaultMargin);
 
 // The model a set of glyphs needs (`noc bake --model auto`): the default configuration, or a
 // larger one (8 grid levels to 273 cells, a 2^15 table: about 11× the bytes per glyph) when the
 // glyphs' visible outlines are long — CJK ideographs, shaded display faces. Measured in
 // docs/measurements.md ("Model capacity").
-ModelConfig large_model();
-double mean_outline_length(const std::vector<PreparedGlyph>& glyphs); // texels of the 64 grid
-ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs);
+NOC_API_EXPORT ModelConfig large_model();
+NOC_API_EXPORT double
+mean_outline_length(const std::vector<PreparedGlyph>& glyphs); // texels of the 64 grid
+NOC_API_EXPORT ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs);
 
 // Bakes the given glyphs (from `font`) or characters.
-BakeResult bake(Runtime& runtime, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
-                const BakeOptions& options, const BakeProgressFn& progress = {});
-BakeResult bake(Runtime& runtime, const FontFace& font, const std::vector<char32_t>& chars,
-                const BakeOptions& options, const BakeProgressFn& progress = {});
+NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
+                               const std::vector<PreparedGlyph>& glyphs, const BakeOptions& options,
+                               const BakeProgressFn& progress = {});
+NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
+                               const std::vector<char32_t>& chars, const BakeOptions& options,
+                               const BakeProgressFn& progress = {});
 
 } // namespace noc

@@ -1,7 +1,8 @@
 #pragma once
 // A pack's textures on the host: every glyph inferred by batch-fused inference at the pack's
 // texture size or any other (coarse to fine). What `noc infer` writes.
-#include "noc/inference/texture_pool.hpp"
+#include "noc/export/noc_api_export.h"
+#include "noc/inference/pool_backend.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/runtime/runtime.hpp"
 
@@ -10,7 +11,7 @@
 
 namespace noc {
 
-struct InferredTextures {
+struct NOC_API_EXPORT InferredTextures {
     int size = 0;
     std::size_t count = 0;
     std::vector<float> texels; // count × size² floats, texture after texture, top row first
@@ -25,10 +26,11 @@ struct InferredTextures {
 constexpr int kMinInferSize = 8, kMaxInferSize = 2048;
 constexpr std::size_t kMaxInferBytes = std::size_t(2) << 30;
 // Throws InvalidArgument with the bound that `size` breaks, before any work.
-void check_infer_size(const NocPack& pack, int size);
+NOC_API_EXPORT void check_infer_size(const NocPack& pack, int size);
 
 // size 0: the pack's texture size. The pool backend defaults to the device's.
-InferredTextures infer(Runtime& runtime, const NocPack& pack, int size = 0);
-InferredTextures infer(Runtime& runtime, const NocPack& pack, int size, PoolBackend backend);
+NOC_API_EXPORT InferredTextures infer(Runtime& runtime, const NocPack& pack, int size = 0);
+NOC_API_EXPORT InferredTextures infer(Runtime& runtime, const NocPack& pack, int size,
+                                      PoolBackend backend);
 
 } // namespace noc

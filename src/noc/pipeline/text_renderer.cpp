@@ -1,5 +1,7 @@
 #include "noc/pipeline/text_renderer.hpp"
 
+#include "noc/inference/pack_textures.hpp"
+#include "noc/render/rasterizer.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <cmath>
@@ -45,6 +47,10 @@ TextRenderer::TextRenderer(Runtime& rt, std::vector<NocPack> packs, ShapingFont 
     rasterizer_ = std::make_unique<Rasterizer>(
         rt, backend, backend == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
 }
+
+TextRenderer::~TextRenderer() = default;
+TextRenderer::TextRenderer(TextRenderer&&) noexcept = default;
+TextRenderer& TextRenderer::operator=(TextRenderer&&) noexcept = default;
 
 Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
                                 const FrameStyle& frame) {

@@ -2,9 +2,14 @@
 // Text in baked fonts through the real-time renderer: the packs' textures inferred once into
 // a texture pool (any number of pages), then each text shaped with HarfBuzz, placed, and
 // rasterized into an RGBA8 image sized to it. What `noc render` runs.
+#include "noc/export/noc_api_export.h"
 #include "noc/image/image_io.hpp"
-#include "noc/inference/pack_textures.hpp"
-#include "noc/render/rasterizer.hpp"
+#include "noc/inference/pool_backend.hpp"
+#include "noc/pack/nocpack.hpp"
+#include "noc/render/effect_style.hpp"
+#include "noc/render/raster_timings.hpp"
+#include "noc/runtime/runtime.hpp"
+#include "noc/text/shaping_font.hpp"
 #include "noc/text/text_layout.hpp"
 
 #include <memory>
@@ -14,24 +19,27 @@
 
 namespace noc {
 
-struct FrameStyle {
+class PackTextures;
+class Rasterizer;
+
+struct NOC_API_EXPORT FrameStyle {
     float background[4] = {0, 0, 0, 1}; // straight RGBA
     float padding = 16;                 // pixels around the text
     EffectStyle effects;
 };
 
-struct TextRendererOptions {
+struct NOC_API_EXPORT TextRendererOptions {
     int face_index = 0;                 // of the font file (the constructor taking a path)
     std::optional<PoolBackend> backend; // default: the device's
     std::uint32_t slots_per_page = 0;   // texture pool page size; 0: the pool's default
 };
 
-struct TextRenderTimings {
+struct NOC_API_EXPORT TextRenderTimings {
     double inference_s = 0; // batch-fused inference of the packs (once, at construction)
     RasterTimings frame;    // the last render
 };
 
-class TextRenderer {
+class NOC_API_EXPORT TextRenderer {
   public:
     // `packs`: glyphs of one font (any number of packs); `font`: that font, for shaping
     // (pipeline/pack_font.hpp finds and verifies it). Throws before any device work when the
@@ -41,6 +49,9 @@ class TextRenderer {
     // The same with the font read from a file.
     TextRenderer(Runtime& runtime, std::vector<NocPack> packs, const std::string& font_path,
                  const TextRendererOptions& options = {});
+    ~TextRenderer();
+    TextRenderer(TextRenderer&&) noexcept;
+    TextRenderer& operator=(TextRenderer&&) noexcept;
 
     // Lays out `text` (UTF-8) and renders it; throws InvalidArgument for a text with no
     // visible glyph and MissingGlyph for one the packs lack.

@@ -6,11 +6,12 @@
 // whose textures have different scales (the glyph fit); each instance turns them into its own
 // texels and clamps them to what its SDF holds (the NOC_FX_MAX_* values of the contract: the
 // SDF is clamped at r = 4 texels and the glyph fit leaves a 4-texel margin).
+#include "noc/export/noc_base_export.h"
 #include "noc/runtime/kernel_contract.h"
 
 namespace noc {
 
-struct EffectStyle {
+struct NOC_BASE_EXPORT EffectStyle {
     float outline_width = 0;               // pixels outside the outline; 0 = none
     float outline_color[4] = {0, 0, 0, 1}; // straight RGBA
     float glow_radius = 0;                 // pixels; opacity (1 - distance / radius)^2 outside
@@ -28,9 +29,9 @@ struct EffectStyle {
 
 // An instance's effect sizes in its texels, clamped to what its SDF holds, for an instance drawn
 // at k output pixels per texel (the same arithmetic as noc_fx_texels in the rasterizer).
-struct EffectTexels {
+struct NOC_BASE_EXPORT EffectTexels {
     double outline = 0, glow = 0, shadow_dx = 0, shadow_dy = 0, shadow_ramp = 0;
 };
-EffectTexels effect_texels(const EffectStyle& style, double k);
+NOC_BASE_EXPORT EffectTexels effect_texels(const EffectStyle& style, double k);
 
 } // namespace noc

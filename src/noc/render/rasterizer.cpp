@@ -36,7 +36,8 @@ Rasterizer::Rasterizer(Runtime& rt, PoolBackend pool_backend, FrameBackend frame
                     "rasterizer: the span shading shape needs the buffer pool and buffer frame");
     options_ = std::string("-DNOC_POOL_IMAGE=") + (pool_backend == PoolBackend::Image ? "1" : "0") +
                " -DNOC_FRAME_IMAGE=" + (frame_backend == FrameBackend::Image ? "1" : "0");
-    cl::Program prog = rt.program({"render/render_path.cl", "render/rasterizer.cl"}, options_);
+    cl::Program prog =
+        build_program(rt, {"render/render_path.cl", "render/rasterizer.cl"}, options_);
     count_ = Kernel(rt, prog, "bin_count");
     scan_ = Kernel(rt, prog, "scan_tiles");
     scatter_ = Kernel(rt, prog, "bin_scatter");
@@ -56,8 +57,8 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     effects_ = scene.effects.any();
     if (effects_ && !shade_fx_) {
         // Scenes with effects shade with the NOC_EFFECTS build, made here, outside the frames.
-        cl::Program fx = runtime_->program({"render/render_path.cl", "render/rasterizer.cl"},
-                                           options_ + " -DNOC_EFFECTS=1");
+        cl::Program fx = build_program(*runtime_, {"render/render_path.cl", "render/rasterizer.cl"},
+                                       options_ + " -DNOC_EFFECTS=1");
         shade_fx_ = Kernel(*runtime_, fx, shape_ == ShadeShape::Span ? "shade_span" : "shade");
     }
     tiles_x_ = static_cast<std::uint32_t>((width_ + kRasterTile - 1) / kRasterTile);

@@ -5,7 +5,9 @@
 // pixel by compositing its tile's instances far to near, premultiplied "over", sampling the
 // texture pool through its backend, into an RGBA8 frame (an image2d or a packed buffer, per
 // runtime/launch_params.hpp). Twin: scene_reference.hpp.
+#include "noc/export/noc_core_export.h"
 #include "noc/inference/texture_pool.hpp"
+#include "noc/render/raster_timings.hpp"
 #include "noc/render/scene.hpp"
 #include "noc/runtime/launch.hpp"
 #include "noc/runtime/launch_params.hpp"
@@ -18,19 +20,13 @@
 namespace noc {
 
 enum class FrameBackend { Image, Buffer };
-FrameBackend default_frame_backend(const DeviceInfo& device);
+NOC_CORE_EXPORT FrameBackend default_frame_backend(const DeviceInfo& device);
 
 // The shading kernel's shape: a work-item per pixel (GPUs), or per NOC_SPAN-pixel span with
 // explicit float16 vectors (CPU devices; needs the buffer pool and the buffer frame).
 enum class ShadeShape { Pixel, Span };
-ShadeShape default_shade_shape(const DeviceInfo& device, PoolBackend pool, FrameBackend frame);
-
-struct RasterTimings {
-    double bin_s = 0;        // counting, prefix sum, scatter and per-tile depth sort
-    double shade_s = 0;      // pixels
-    double total_s = 0;      // wall time of the frame, launches to completion
-    std::uint64_t pairs = 0; // (instance, tile) pairs binned
-};
+NOC_CORE_EXPORT ShadeShape default_shade_shape(const DeviceInfo& device, PoolBackend pool,
+                                               FrameBackend frame);
 
 constexpr int kRasterTile = NOC_RASTER_TILE;
 // Texture pool pages one frame samples (the shading kernel's page arguments).
@@ -38,7 +34,7 @@ constexpr std::uint32_t kFramePages = NOC_FRAME_PAGES;
 
 // A binned scene on the device, as the shading kernels read it (set_scene() and bin() made it;
 // valid while the rasterizer keeps that scene). Edit feedback's backward pass reads the same.
-struct RasterBins {
+struct NOC_CORE_EXPORT RasterBins {
     const cl::Buffer &list, &tile_offsets, &geo0, &geo1, &color, &slot, &effects_params;
     std::uint32_t tiles_x = 0, instances = 0;
     int width = 0, height = 0;
@@ -46,7 +42,7 @@ struct RasterBins {
     float background[4] = {0, 0, 0, 1}; // straight RGBA
 };
 
-class Rasterizer {
+class NOC_CORE_EXPORT Rasterizer {
   public:
     Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend);
     Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend,

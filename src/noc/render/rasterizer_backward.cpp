@@ -15,7 +15,7 @@ const std::vector<std::string> kSources = {"model/smooth_l1.cl", "render/render_
 
 RasterizerBackward::RasterizerBackward(Runtime& rt)
     : runtime_(&rt), raster_(rt, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel) {
-    cl::Program prog = rt.program(kSources, raster_.build_options());
+    cl::Program prog = build_program(rt, kSources, raster_.build_options());
     pixels_ = Kernel(rt, prog, "raster_backward_pixels");
     scatter_ = Kernel(rt, prog, "raster_backward_scatter");
     reduce_ = Kernel(rt, prog, "raster_backward_reduce");
@@ -33,7 +33,7 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
     Runtime& rt = *runtime_;
     effects_ = scene.effects.any();
     if (effects_ && !pixels_fx_) {
-        cl::Program fx = rt.program(kSources, raster_.build_options() + " -DNOC_EFFECTS=1");
+        cl::Program fx = build_program(rt, kSources, raster_.build_options() + " -DNOC_EFFECTS=1");
         pixels_fx_ = Kernel(rt, fx, "raster_backward_pixels");
         scatter_fx_ = Kernel(rt, fx, "raster_backward_scatter");
     }

@@ -5,6 +5,7 @@
 // premultiplied "over" of each pixel's instances and their effect layers. Buffer pool only (the
 // textures being edited live in one buffer). Deterministic: fixed-order sums, no atomics.
 // Twin: scene_backward_reference.hpp.
+#include "noc/export/noc_core_export.h"
 #include "noc/render/rasterizer.hpp"
 #include "noc/render/scene_backward_reference.hpp"
 
@@ -17,7 +18,7 @@ namespace noc {
 // added up: instances × size² floats, at most this many.
 constexpr std::size_t kMaxInstanceTexels = std::size_t{1} << 26;
 
-class RasterizerBackward {
+class NOC_CORE_EXPORT RasterizerBackward {
   public:
     explicit RasterizerBackward(Runtime& runtime);
 

@@ -6,7 +6,8 @@
 namespace noc {
 
 RenderBackward::RenderBackward(Runtime& runtime) : runtime_(&runtime) {
-    cl::Program program = runtime.program({"render/render_path.cl", "render/render_backward.cl"});
+    cl::Program program =
+        build_program(runtime, {"render/render_path.cl", "render/render_backward.cl"});
     kernel_ = Kernel(runtime, program, "render_alpha_backward_buffer");
 }
 

@@ -2,6 +2,7 @@
 // Host side of kernels/render/render_backward.cl: the render path's backward pass, from a
 // gradient on the rendered image to the texels of a buffer-pool texture (docs/design.md, "Edit
 // feedback"). Twin: render_alpha_backward_reference() in render_reference.hpp.
+#include "noc/export/noc_core_export.h"
 #include "noc/render/render_reference.hpp"
 #include "noc/runtime/launch.hpp"
 
@@ -10,7 +11,7 @@
 
 namespace noc {
 
-class RenderBackward {
+class NOC_CORE_EXPORT RenderBackward {
   public:
     explicit RenderBackward(Runtime& runtime);
 

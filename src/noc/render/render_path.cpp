@@ -18,7 +18,7 @@ void RenderPath::require_images() const {
 }
 
 RenderPath::RenderPath(Runtime& runtime) : runtime_(&runtime) {
-    cl::Program program = runtime.program({"render/render_path.cl"});
+    cl::Program program = build_program(runtime, {"render/render_path.cl"});
     buffer_kernel_ = Kernel(runtime, program, "render_alpha_buffer");
     // The image kernels only where the device has images; the buffer path works everywhere.
     if (runtime.info().image_support) {

@@ -2,6 +2,7 @@
 // Host side of kernels/render/render_path.cl: the alpha test and blend of render_reference.hpp
 // on the device, through an image2d_t, a layer of an image2d_array_t, or a texture pool slot
 // with either backend.
+#include "noc/export/noc_core_export.h"
 #include "noc/inference/texture_pool.hpp"
 #include "noc/render/render_reference.hpp"
 #include "noc/runtime/launch.hpp"
@@ -10,7 +11,7 @@
 
 namespace noc {
 
-class RenderPath {
+class NOC_CORE_EXPORT RenderPath {
   public:
     explicit RenderPath(Runtime& runtime);
 

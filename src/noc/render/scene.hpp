@@ -2,6 +2,7 @@
 // A real-time text scene (docs/design.md, "Real-time renderer"): glyph instances with a
 // texture, a 2D transform, a depth and a colour in a frame (1920×1080 by default), and the
 // seeded generator of benchmark scenes.
+#include "noc/export/noc_base_export.h"
 #include "noc/render/effect_style.hpp"
 
 #include <cstdint>
@@ -9,7 +10,7 @@
 
 namespace noc {
 
-struct GlyphInstance {
+struct NOC_BASE_EXPORT GlyphInstance {
     std::uint32_t texture = 0;     // index into the scene's textures (a model / pool slot)
     float x = 0, y = 0;            // centre of the texture square on screen, pixels (y down)
     float size = 64;               // on-screen side of the texture square, pixels
@@ -18,14 +19,14 @@ struct GlyphInstance {
     float color[4] = {1, 1, 1, 1}; // straight RGBA in [0, 1]
 };
 
-struct Scene {
+struct NOC_BASE_EXPORT Scene {
     int width = 1920, height = 1080;
     float background[4] = {0, 0, 0, 1}; // straight RGBA
     std::vector<GlyphInstance> instances;
     EffectStyle effects;
 };
 
-struct SceneSettings {
+struct NOC_BASE_EXPORT SceneSettings {
     std::uint32_t instances = 5000;
     std::uint64_t seed = 1;
     float min_size = 8, max_size = 64; // on-screen size, log-uniform (game UI, labels, numbers)
@@ -35,6 +36,6 @@ struct SceneSettings {
 
 // Random textures of [0, textures), positions anywhere in the frame (instances may hang over
 // its edges), sizes log-uniform, rotations and depths uniform, opaque random colours.
-Scene generate_scene(const SceneSettings& settings, std::uint32_t textures);
+NOC_BASE_EXPORT Scene generate_scene(const SceneSettings& settings, std::uint32_t textures);
 
 } // namespace noc

@@ -5,6 +5,7 @@
 // flushed. A failure at any point leaves an existing target as it was; temporaries are
 // removed when the output is dropped, on SIGINT, SIGTERM, SIGQUIT and SIGHUP once the
 // handlers are installed, and left by dead processes they are removed the next time.
+#include "noc/export/noc_base_export.h"
 #include "noc/runtime/errors.hpp"
 
 #include <cstddef>
@@ -14,7 +15,7 @@
 
 namespace noc {
 
-class PendingOutput {
+class NOC_BASE_EXPORT PendingOutput {
   public:
     // Checks now that `path` can be written: its folder exists (or is made, with
     // create_folders), the target is not a folder and not the same file as any of `inputs`,
@@ -47,24 +48,26 @@ class PendingOutput {
 };
 
 // Writes bytes to path atomically; throws ErrorKind::Io.
-void write_file_atomically(const std::string& path, const void* data, std::size_t size);
+NOC_BASE_EXPORT void write_file_atomically(const std::string& path, const void* data,
+                                           std::size_t size);
 
 // Throws ErrorKind::Io unless `folder` exists (or can be made, with create) and a file can be
 // created in it: for commands that write many files into a folder.
-void check_output_folder(const std::string& folder, bool create = true);
+NOC_BASE_EXPORT void check_output_folder(const std::string& folder, bool create = true);
 
 // A hidden temporary name in the target's folder that keeps its extension:
 // "dir/.stem.tmp<pid>-<n>.ext".
-std::string temporary_path_beside(const std::string& path);
+NOC_BASE_EXPORT std::string temporary_path_beside(const std::string& path);
 
 // Renames tmp onto path (flushing the folder); on failure removes tmp and throws `kind`.
-void move_into_place(const std::string& tmp, const std::string& path, ErrorKind kind);
+NOC_BASE_EXPORT void move_into_place(const std::string& tmp, const std::string& path,
+                                     ErrorKind kind);
 
 // Removes, in `folder`, the temporaries of noc processes that no longer run.
-void remove_stale_temporaries(const std::string& folder);
+NOC_BASE_EXPORT void remove_stale_temporaries(const std::string& folder);
 
 // Makes SIGINT, SIGTERM, SIGQUIT and SIGHUP remove every live temporary and then end the
 // process as they would have. Call it first thing in main, before any thread is started.
-void install_temporary_cleanup();
+NOC_BASE_EXPORT void install_temporary_cleanup();
 
 } // namespace noc

@@ -1,6 +1,6 @@
 #include "noc/runtime/cl_error.hpp"
 
-#include <CL/cl.h>
+#include "noc/runtime/opencl.hpp"
 
 namespace noc {
 

@@ -1,7 +1,7 @@
 #pragma once
 // OpenCL device discovery and selection: every device of every platform, and the choice of
 // one by index, name or the NOC_DEVICE variable. Nothing here touches OpenCL until called.
-#include <CL/opencl.hpp>
+#include "noc/export/noc_core_export.h"
 
 #include <cstdint>
 #include <string>
@@ -9,7 +9,7 @@
 
 namespace noc {
 
-struct DeviceInfo {
+struct NOC_CORE_EXPORT DeviceInfo {
     int index = -1; // position in the global list, across all platforms
     int platform_index = -1;
     std::string platform;
@@ -33,16 +33,11 @@ struct DeviceInfo {
 
 // Every device of every platform, in platform order. An ICD with no platforms gives an empty
 // list, not an error.
-std::vector<DeviceInfo> list_devices();
+NOC_CORE_EXPORT std::vector<DeviceInfo> list_devices();
 
 // Picks a device: `spec` is an index into list_devices() or a case-insensitive substring of
 // "<platform> <device>"; empty means $NOC_DEVICE, and if that is unset too, the first GPU,
 // else the first CPU device, else the first device. Throws ErrorKind::NoDevice.
-DeviceInfo select_device(const std::string& spec = {});
-
-namespace detail {
-// select_device() together with the OpenCL handle (for Runtime).
-cl::Device open_device(const std::string& spec, DeviceInfo& info);
-} // namespace detail
+NOC_CORE_EXPORT DeviceInfo select_device(const std::string& spec = {});
 
 } // namespace noc

@@ -45,7 +45,7 @@ void check_allocation(Runtime& rt, std::size_t bytes, const std::string& what) {
 cl::Buffer device_buffer(Runtime& rt, std::size_t bytes, const std::string& what, Access a) {
     check_allocation(rt, bytes, what);
     try {
-        return cl::Buffer(rt.context(), flags(a), bytes > 0 ? bytes : 1);
+        return cl::Buffer(cl_context(rt), flags(a), bytes > 0 ? bytes : 1);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "allocating " + what + " (" + std::to_string(bytes) + " bytes)");
     }
@@ -56,7 +56,7 @@ cl::Buffer upload_bytes(Runtime& rt, const void* data, std::size_t bytes, const 
     if (bytes == 0) return device_buffer(rt, 1, what, a);
     check_allocation(rt, bytes, what);
     try {
-        return cl::Buffer(rt.context(), flags(a) | CL_MEM_COPY_HOST_PTR, bytes,
+        return cl::Buffer(cl_context(rt), flags(a) | CL_MEM_COPY_HOST_PTR, bytes,
                           const_cast<void*>(data));
     } catch (const cl::Error& e) {
         rethrow_cl(e, "uploading " + what + " (" + mib(bytes) + ")");
@@ -66,7 +66,7 @@ cl::Buffer upload_bytes(Runtime& rt, const void* data, std::size_t bytes, const 
 void download_bytes(Runtime& rt, const cl::Buffer& b, std::size_t offset, std::size_t bytes,
                     void* out, const std::string& what, bool blocking) {
     try {
-        rt.queue().enqueueReadBuffer(b, blocking ? CL_TRUE : CL_FALSE, offset, bytes, out);
+        cl_queue(rt).enqueueReadBuffer(b, blocking ? CL_TRUE : CL_FALSE, offset, bytes, out);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "reading " + what);
     }
@@ -75,7 +75,7 @@ void download_bytes(Runtime& rt, const cl::Buffer& b, std::size_t offset, std::s
 void write_bytes(Runtime& rt, const cl::Buffer& b, std::size_t offset, std::size_t bytes,
                  const void* data, const std::string& what) {
     try {
-        rt.queue().enqueueWriteBuffer(b, CL_TRUE, offset, bytes, data);
+        cl_queue(rt).enqueueWriteBuffer(b, CL_TRUE, offset, bytes, data);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "writing " + what);
     }
@@ -83,7 +83,7 @@ void write_bytes(Runtime& rt, const cl::Buffer& b, std::size_t offset, std::size
 
 void fill_zero(Runtime& rt, const cl::Buffer& b, std::size_t bytes, const std::string& what) {
     try {
-        rt.queue().enqueueFillBuffer(b, cl_uint(0), 0, bytes);
+        cl_queue(rt).enqueueFillBuffer(b, cl_uint(0), 0, bytes);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "clearing " + what);
     }
@@ -92,7 +92,7 @@ void fill_zero(Runtime& rt, const cl::Buffer& b, std::size_t bytes, const std::s
 void copy_bytes(Runtime& rt, const cl::Buffer& from, std::size_t from_offset, const cl::Buffer& to,
                 std::size_t to_offset, std::size_t bytes, const std::string& what) {
     try {
-        rt.queue().enqueueCopyBuffer(from, to, from_offset, to_offset, bytes);
+        cl_queue(rt).enqueueCopyBuffer(from, to, from_offset, to_offset, bytes);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "copying " + what);
     }
@@ -100,7 +100,7 @@ void copy_bytes(Runtime& rt, const cl::Buffer& from, std::size_t from_offset, co
 
 void finish(Runtime& rt, const std::string& what) {
     try {
-        rt.queue().finish();
+        cl_queue(rt).finish();
     } catch (const cl::Error& e) {
         rethrow_cl(e, "waiting for " + what);
     }
@@ -110,8 +110,8 @@ cl::Image2D device_image2d(Runtime& rt, const cl::ImageFormat& format, std::size
                            const std::string& what, Access a, const void* host) {
     check_allocation(rt, w * h * 16, what); // at most 16 bytes a pixel
     try {
-        return cl::Image2D(rt.context(), flags(a) | (host ? CL_MEM_COPY_HOST_PTR : 0), format, w, h,
-                           0, const_cast<void*>(host));
+        return cl::Image2D(cl_context(rt), flags(a) | (host ? CL_MEM_COPY_HOST_PTR : 0), format, w,
+                           h, 0, const_cast<void*>(host));
     } catch (const cl::Error& e) {
         rethrow_cl(e, "allocating " + what + " (image2d " + std::to_string(w) + "x" +
                           std::to_string(h) + ")");
@@ -123,8 +123,8 @@ cl::Image2DArray device_image2d_array(Runtime& rt, const cl::ImageFormat& format
                                       const std::string& what, Access a, const void* host) {
     check_allocation(rt, layers * w * h * 4, what); // CL_R / CL_FLOAT pages
     try {
-        return cl::Image2DArray(rt.context(), flags(a) | (host ? CL_MEM_COPY_HOST_PTR : 0), format,
-                                layers, w, h, 0, 0, const_cast<void*>(host));
+        return cl::Image2DArray(cl_context(rt), flags(a) | (host ? CL_MEM_COPY_HOST_PTR : 0),
+                                format, layers, w, h, 0, 0, const_cast<void*>(host));
     } catch (const cl::Error& e) {
         rethrow_cl(e, "allocating " + what + " (image2d_array of " + std::to_string(layers) +
                           " layers of " + std::to_string(w) + "x" + std::to_string(h) + ")");
@@ -134,8 +134,8 @@ cl::Image2DArray device_image2d_array(Runtime& rt, const cl::ImageFormat& format
 void read_image_layer(Runtime& rt, const cl::Image& image, std::size_t layer, std::size_t w,
                       std::size_t h, void* out, const std::string& what, bool blocking) {
     try {
-        rt.queue().enqueueReadImage(image, blocking ? CL_TRUE : CL_FALSE, origin(layer),
-                                    region(w, h), 0, 0, out);
+        cl_queue(rt).enqueueReadImage(image, blocking ? CL_TRUE : CL_FALSE, origin(layer),
+                                      region(w, h), 0, 0, out);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "reading " + what);
     }
@@ -144,8 +144,8 @@ void read_image_layer(Runtime& rt, const cl::Image& image, std::size_t layer, st
 void write_image_layer(Runtime& rt, const cl::Image& image, std::size_t layer, std::size_t w,
                        std::size_t h, const void* data, const std::string& what) {
     try {
-        rt.queue().enqueueWriteImage(image, CL_TRUE, origin(layer), region(w, h), 0, 0,
-                                     const_cast<void*>(data));
+        cl_queue(rt).enqueueWriteImage(image, CL_TRUE, origin(layer), region(w, h), 0, 0,
+                                       const_cast<void*>(data));
     } catch (const cl::Error& e) {
         rethrow_cl(e, "writing " + what);
     }
@@ -155,7 +155,7 @@ void copy_image_layer(Runtime& rt, const cl::Image& from, std::size_t from_layer
                       const cl::Image& to, std::size_t to_layer, std::size_t w, std::size_t h,
                       const std::string& what) {
     try {
-        rt.queue().enqueueCopyImage(from, to, origin(from_layer), origin(to_layer), region(w, h));
+        cl_queue(rt).enqueueCopyImage(from, to, origin(from_layer), origin(to_layer), region(w, h));
     } catch (const cl::Error& e) {
         rethrow_cl(e, "copying " + what);
     }

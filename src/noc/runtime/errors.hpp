@@ -1,6 +1,8 @@
 #pragma once
 // Exceptions thrown at noc's library boundaries. Each carries a kind (so callers and tests can
 // tell a missing file from a missing glyph) and a message naming what failed and where.
+#include "noc/export/noc_base_export.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -21,9 +23,9 @@ enum class ErrorKind {
     Io,              // other file-system errors
 };
 
-const char* error_kind_name(ErrorKind kind);
+NOC_BASE_EXPORT const char* error_kind_name(ErrorKind kind);
 
-class Error : public std::runtime_error {
+class NOC_BASE_EXPORT Error : public std::runtime_error {
   public:
     Error(ErrorKind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
     ErrorKind kind() const noexcept { return kind_; }

@@ -46,13 +46,13 @@ std::string describe(const cl::NDRange& r) {
 cl::Event Kernel::enqueue(const cl::NDRange& global, const cl::NDRange& local) {
     cl::Event event;
     try {
-        runtime_->queue().enqueueNDRangeKernel(kernel_, cl::NullRange, global, local, nullptr,
-                                               &event);
+        cl_queue(*runtime_).enqueueNDRangeKernel(kernel_, cl::NullRange, global, local, nullptr,
+                                                 &event);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "launching kernel " + name_ + " over " + describe(global) +
                           " in work-groups of " + describe(local));
     }
-    runtime_->record_launch(name_, event);
+    record_launch(*runtime_, name_, event);
     return event;
 }
 

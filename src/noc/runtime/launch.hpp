@@ -4,7 +4,8 @@
 // under the kernel's name. Every OpenCL failure here and in device_memory.hpp becomes one
 // noc::Error naming the OpenCL call, its error name and what noc was doing, so no other file
 // catches cl::Error.
-#include "noc/runtime/runtime.hpp"
+#include "noc/export/noc_core_export.h"
+#include "noc/runtime/runtime_cl.hpp"
 
 #include <string>
 
@@ -16,12 +17,12 @@ constexpr std::size_t round_up(std::size_t n, std::size_t multiple) {
 }
 
 // Converts a cl::Error thrown by the C++ bindings into noc::Error (ErrorKind::OpenCL).
-[[noreturn]] void rethrow_cl(const cl::Error& e, const std::string& context);
+[[noreturn]] NOC_CORE_EXPORT void rethrow_cl(const cl::Error& e, const std::string& context);
 
 // Device seconds between an event's start and end (waits for it).
-double event_seconds(const cl::Event& event);
+NOC_CORE_EXPORT double event_seconds(const cl::Event& event);
 
-class Kernel {
+class NOC_CORE_EXPORT Kernel {
   public:
     Kernel() = default;
     // Creates kernel `name` of `program`; throws naming it if the program has no such kernel.

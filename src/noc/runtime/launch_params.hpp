@@ -4,6 +4,7 @@
 // place. The CPU row is measured on PoCL (docs/measurements.md); the GPU rows start from the
 // shapes GPUs are built for (hardware sampling, __local staging, a pixel per work-item) and
 // are the place to record what a device run measures.
+#include "noc/export/noc_core_export.h"
 #include "noc/runtime/device.hpp"
 
 #include <cstddef>
@@ -11,10 +12,10 @@
 namespace noc {
 
 enum class DeviceClass { Cpu, NvidiaGpu, AmdGpu, IntelGpu, OtherGpu, Other };
-DeviceClass device_class(const DeviceInfo& device);
-const char* device_class_name(DeviceClass c);
+NOC_CORE_EXPORT DeviceClass device_class(const DeviceInfo& device);
+NOC_CORE_EXPORT const char* device_class_name(DeviceClass c);
 
-struct LaunchParams {
+struct NOC_CORE_EXPORT LaunchParams {
     // Texture pool pages and real-time frames as images (hardware sampling, image writes)
     // rather than buffers with manual bilinear (PoCL emulates images ~10x slower).
     bool pool_images = false;
@@ -34,6 +35,6 @@ struct LaunchParams {
     std::size_t span_local_x = 2;   // spans across, in the span shape
 };
 
-const LaunchParams& launch_params(const DeviceInfo& device);
+NOC_CORE_EXPORT const LaunchParams& launch_params(const DeviceInfo& device);
 
 } // namespace noc

@@ -1,4 +1,4 @@
-#include "noc/runtime/runtime.hpp"
+#include "noc/runtime/runtime_cl.hpp"
 
 #include "noc/runtime/cl_error.hpp"
 #include "noc/runtime/launch.hpp"
@@ -18,7 +18,7 @@ std::string trim_log(std::string s) {
 }
 } // namespace
 
-struct Runtime::State {
+struct detail::RuntimeState {
     DeviceInfo info;
     cl::Device device;
     cl::Context context;
@@ -30,7 +30,8 @@ struct Runtime::State {
     std::vector<std::pair<std::string, cl::Event>> launches;
 };
 
-Runtime::Runtime(const std::string& device_spec) : state_(std::make_shared<State>()) {
+Runtime::Runtime(const std::string& device_spec)
+    : state_(std::make_shared<detail::RuntimeState>()) {
     state_->device = detail::open_device(device_spec, state_->info);
     try {
         state_->context = cl::Context(state_->device);
@@ -44,14 +45,14 @@ Runtime::Runtime(const std::string& device_spec) : state_(std::make_shared<State
 const DeviceInfo& Runtime::info() const {
     return state_->info;
 }
-const cl::Device& Runtime::device() const {
-    return state_->device;
+const cl::Device& cl_device(const Runtime& runtime) {
+    return runtime.state().device;
 }
-const cl::Context& Runtime::context() const {
-    return state_->context;
+const cl::Context& cl_context(const Runtime& runtime) {
+    return runtime.state().context;
 }
-cl::CommandQueue& Runtime::queue() const {
-    return state_->queue;
+cl::CommandQueue& cl_queue(const Runtime& runtime) {
+    return runtime.state().queue;
 }
 
 std::size_t Runtime::programs_built() const {
@@ -59,8 +60,8 @@ std::size_t Runtime::programs_built() const {
     return state_->built;
 }
 
-cl::Program Runtime::program(const std::vector<std::string>& sources, const std::string& options,
-                             const std::vector<KernelSource>& extra) {
+cl::Program build_program(Runtime& runtime, const std::vector<std::string>& sources,
+                          const std::string& options, const std::vector<KernelSource>& extra) {
     KernelSourceSet lib = library_kernel_sources();
     std::string names;
     std::string text = "// ---- kernel_contract.h\n";
@@ -74,42 +75,43 @@ cl::Program Runtime::program(const std::vector<std::string>& sources, const std:
         add(s, lib.find(s));
     for (const KernelSource& s : extra)
         add(s.name, s.text);
-    return program_from_source(names, text, options);
+    return build_program_from_source(runtime, names, text, options);
 }
 
-cl::Program Runtime::program_from_source(const std::string& label, const std::string& text,
-                                         const std::string& options_in) {
+cl::Program build_program_from_source(Runtime& runtime, const std::string& label,
+                                      const std::string& text, const std::string& options_in) {
+    detail::RuntimeState& state = runtime.state();
     // NOC_CL_BUILD_OPTIONS adds to every build (e.g. -cl-fast-relaxed-math, or a define while
     // debugging a kernel); it is part of the cache key like the rest.
     std::string options = options_in;
     if (const char* extra = std::getenv("NOC_CL_BUILD_OPTIONS"))
         options += std::string(options.empty() ? "" : " ") + extra;
     std::string key = text + "\n|" + options;
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    auto it = state_->programs.find(key);
-    if (it != state_->programs.end()) return it->second;
+    std::lock_guard<std::mutex> lock(state.mutex);
+    auto it = state.programs.find(key);
+    if (it != state.programs.end()) return it->second;
     cl::Program prog;
     try {
-        prog = cl::Program(state_->context, text);
+        prog = cl::Program(state.context, text);
     } catch (const cl::Error& e) {
         rethrow_cl(e, "creating program " + label);
     }
     try {
-        prog.build({state_->device}, options.c_str());
+        prog.build({state.device}, options.c_str());
     } catch (const cl::Error& e) {
         std::string log;
         try {
-            log = prog.getBuildInfo<CL_PROGRAM_BUILD_LOG>(state_->device);
+            log = prog.getBuildInfo<CL_PROGRAM_BUILD_LOG>(state.device);
         } catch (const cl::Error&) {
             log = "(no build log available)";
         }
         throw Error(ErrorKind::KernelBuild, "building OpenCL program " + label + " for " +
-                                                state_->info.name + " failed with " +
+                                                state.info.name + " failed with " +
                                                 cl_error_name(e.err()) + " (options: '" + options +
                                                 "'); build log:\n" + trim_log(log));
     }
-    ++state_->built;
-    state_->programs.emplace(key, prog);
+    ++state.built;
+    state.programs.emplace(key, prog);
     return prog;
 }
 
@@ -123,9 +125,10 @@ bool Runtime::recording_launch_times() const {
     return state_->record;
 }
 
-void Runtime::record_launch(const std::string& kernel, const cl::Event& event) {
-    std::lock_guard<std::mutex> lock(state_->mutex);
-    if (state_->record) state_->launches.emplace_back(kernel, event);
+void record_launch(Runtime& runtime, const std::string& kernel, const cl::Event& event) {
+    detail::RuntimeState& state = runtime.state();
+    std::lock_guard<std::mutex> lock(state.mutex);
+    if (state.record) state.launches.emplace_back(kernel, event);
 }
 
 std::map<std::string, LaunchTime> Runtime::launch_times() const {

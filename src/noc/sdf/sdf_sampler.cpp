@@ -32,7 +32,7 @@ std::vector<float> pack_segments(const PreparedShape& shape) {
 
 SdfSampler::SdfSampler(Runtime& runtime)
     : runtime_(&runtime), local_(launch_params(runtime.info()).sdf_local) {
-    cl::Program program = runtime.program({"sdf/sdf.cl"});
+    cl::Program program = build_program(runtime, {"sdf/sdf.cl"});
     points_kernel_ = Kernel(runtime, program, "sdf_points");
     grid_kernel_ = Kernel(runtime, program, "sdf_grid");
 }

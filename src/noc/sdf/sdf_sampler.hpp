@@ -1,6 +1,7 @@
 #pragma once
 // Host side of kernels/sdf/sdf.cl: uploads many prepared shapes as one flat segment buffer with
 // per-glyph offsets, and samples exact signed distances for all of them in one launch.
+#include "noc/export/noc_core_export.h"
 #include "noc/runtime/launch.hpp"
 #include "noc/sdf/sdf_reference.hpp"
 
@@ -10,7 +11,7 @@
 namespace noc {
 
 // Shapes resident on the device: segments of glyph g are [offsets[g], offsets[g + 1]).
-struct DeviceShapes {
+struct NOC_CORE_EXPORT DeviceShapes {
     cl::Buffer segments;   // NOC_SEGMENT_FLOATS floats per segment
     cl::Buffer offsets;    // uint, glyphs + 1
     cl::Buffer fill_rules; // uint per glyph: 0 nonzero, 1 even-odd
@@ -18,13 +19,13 @@ struct DeviceShapes {
     std::uint32_t segment_count = 0;
 };
 
-struct SdfSamples {
+struct NOC_CORE_EXPORT SdfSamples {
     std::vector<float> d;           // texels, positive inside
     std::vector<float> sdf;         // normalised
     std::vector<std::uint8_t> mask; // MaskState values
 };
 
-class SdfSampler {
+class NOC_CORE_EXPORT SdfSampler {
   public:
     explicit SdfSampler(Runtime& runtime);
 
@@ -47,6 +48,6 @@ class SdfSampler {
 };
 
 // The flat layout the kernel reads (NOC_SEGMENT_FLOATS per segment), for tests and packing.
-std::vector<float> pack_segments(const PreparedShape& shape);
+NOC_CORE_EXPORT std::vector<float> pack_segments(const PreparedShape& shape);
 
 } // namespace noc

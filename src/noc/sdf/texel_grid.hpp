@@ -3,6 +3,7 @@
 // centres, the spread r, the normalised SDF, the three-state valid-region mask and bilinear
 // sampling with the texel-centre convention. The numbers the kernels use come from
 // runtime/kernel_contract.h.
+#include "noc/export/noc_base_export.h"
 #include "noc/geometry/shape.hpp"
 #include "noc/runtime/kernel_contract.h"
 
@@ -28,13 +29,13 @@ inline Vec2 texel_centre(int col, int row, int size) {
 }
 
 // sdf = clamp(0.5 + d / (2 r), 0, 1)
-double normalized_sdf(double d, double spread);
+NOC_BASE_EXPORT double normalized_sdf(double d, double spread);
 // Exterior for d <= -(r + 1), interior for d >= r + 1, band otherwise.
-MaskState mask_state(double d, double spread);
+NOC_BASE_EXPORT MaskState mask_state(double d, double spread);
 
 // Bilinear sampling in double precision (the C++ references' one sampler): texture
 // size×size, top row first; (x, y) in texel units with texel i's value at x = i (so a point
 // p of the unit square is at p * size - 0.5), clamp to edge.
-double bilinear_reference(const float* texture, int size, double x, double y);
+NOC_BASE_EXPORT double bilinear_reference(const float* texture, int size, double x, double y);
 
 } // namespace noc

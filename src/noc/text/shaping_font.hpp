@@ -1,6 +1,8 @@
 #pragma once
 // A font opened for shaping with HarfBuzz, from its bytes in memory (a file read whole, or the
 // font embedded in a pack). Opened once, shapes any number of texts.
+#include "noc/export/noc_text_export.h"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -10,7 +12,7 @@ struct hb_font_t;
 
 namespace noc {
 
-class ShapingFont {
+class NOC_TEXT_EXPORT ShapingFont {
   public:
     // `label` names the font in errors (its path, or "PACK (embedded font)"). Throws NotAFont or
     // FaceIndex.
