@@ -1,4 +1,5 @@
 #include "noc/model/cache_buffer_layout.hpp"
+#include "noc/pack/half_float.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/runtime/errors.hpp"
 
@@ -271,6 +272,7 @@ void check_equal(const NocPack& a, const NocPack& b) {
         CHECK(x.height == y.height);
     }
     CHECK(a.masks == b.masks);
+    CHECK(a.storage == b.storage);
     REQUIRE(a.params.size() == b.params.size());
     if (!a.params.empty())
         CHECK(std::memcmp(a.params.data(), b.params.data(), a.params.size() * sizeof(float)) == 0);
@@ -475,8 +477,8 @@ TEST_CASE("nocpack: wrong magic and other versions are rejected", "[nocpack]") {
     Bytes good = good_bytes(d);
     check_patched(d, good, "magic", [](Bytes& b) { b[0] = 'X'; });
     check_patched(d, good, "magic", [](Bytes& b) { b[7] = '!'; });
-    check_patched(d, good, "format version 4, this noc reads versions 1 to 3",
-                  [](Bytes& b) { put_u32(b, 8, 4); });
+    check_patched(d, good, "format version 5, this noc reads versions 1 to 4",
+                  [](Bytes& b) { put_u32(b, 8, 5); });
     check_patched(d, good, "format version 0", [](Bytes& b) { put_u32(b, 8, 0); });
     check_patched(d, good, "header size", [](Bytes& b) { put_u32(b, 12, 65); });
     check_patched(d, good, "reserved", [](Bytes& b) { b[50] = 1; });
@@ -524,6 +526,9 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
                       [](Bytes& b) { std::memcpy(b.data() + kTable + kEntry * kMask, "PARM", 4); });
         check_patched(d, good, "flags",
                       [](Bytes& b) { put_u32(b, kTable + kEntry * kGlyp + 4, 1); });
+        // PARM's storage flags need version 4.
+        check_patched(d, good, "not allowed in version 3",
+                      [](Bytes& b) { put_u32(b, kTable + kEntry * kParm + 4, 1); });
     }
     SECTION("CONF values") {
         check_patched(d, good, "glyph count", conf_u32(kConfGlyphs, 0xFFFFFFFFu));
@@ -815,4 +820,95 @@ TEST_CASE("nocpack: a huge file that is no pack is refused from its header", "[n
     // Only the header was read: the peak memory grew by far less than the file's size.
     CHECK(after.ru_maxrss - before.ru_maxrss < 100 * 1024); // KiB
     fs::remove(f);
+}
+
+TEST_CASE("nocpack: fp16 and zlib storage round trip", "[nocpack]") {
+    fs::path d = temp_dir("storage");
+    const NocPack plain = sample_pack();
+    fs::path plain_file = d / "plain.nocpack";
+    write_nocpack(plain_file.string(), plain);
+    const std::size_t plain_parm = section_length(read_bytes(plain_file), kParm);
+
+    for (ParamPrecision precision : {ParamPrecision::Fp32, ParamPrecision::Fp16})
+        for (bool compressed : {false, true}) {
+            INFO(param_precision_name(precision) << (compressed ? " zlib" : ""));
+            NocPack a = plain;
+            a.storage = {precision, compressed};
+            fs::path file = d / "a.nocpack";
+            write_nocpack(file.string(), a);
+            const Bytes b = read_bytes(file);
+            const std::uint32_t flags = get_u32(b, kTable + kEntry * kParm + 4);
+            CHECK(flags == (precision == ParamPrecision::Fp16 ? 1u : 0u) + (compressed ? 2u : 0u));
+            // Version 3 (byte for byte what older noc wrote) unless a flag needs 4.
+            CHECK(get_u32(b, 8) == (flags != 0 ? 4u : 3u));
+            if (!compressed)
+                CHECK(section_length(b, kParm) ==
+                      plain.params.size() * (precision == ParamPrecision::Fp16 ? 2 : 4));
+            NocPack back = read_nocpack(file.string());
+            // Everything as written, the parameters as the storage holds them.
+            NocPack expected = a;
+            expected.params = stored_params(a.params, precision);
+            check_equal(expected, back);
+            if (precision == ParamPrecision::Fp16) {
+                for (std::size_t i = 0; i < a.params.size(); ++i)
+                    CHECK(std::fabs(back.params[i] - a.params[i]) <=
+                          std::fabs(a.params[i]) * (1.0f / 2048) + 6e-8f);
+                CHECK(std::signbit(back.params[1])); // -0 stays -0
+            }
+            // Rewriting a pack read keeps its storage: the same bytes again.
+            fs::path again = d / "again.nocpack";
+            write_nocpack(again.string(), back);
+            CHECK(read_bytes(again) == b);
+        }
+    (void)plain_parm;
+
+    // Compression pays on parameters with structure (a trained model's zero hash entries).
+    NocPack sparse = plain;
+    for (std::size_t i = 0; i < sparse.params.size(); i += 2)
+        sparse.params[i] = 0;
+    sparse.storage.compressed = true;
+    write_nocpack((d / "sparse.nocpack").string(), sparse);
+    CHECK(section_length(read_bytes(d / "sparse.nocpack"), kParm) < plain_parm * 3 / 4);
+}
+
+TEST_CASE("nocpack: bad fp16 and zlib payloads are rejected", "[nocpack]") {
+    fs::path d = temp_dir("storage-bad");
+    NocPack a = sample_pack();
+    a.storage = {ParamPrecision::Fp16, true};
+    fs::path file = d / "z.nocpack";
+    write_nocpack(file.string(), a);
+    const Bytes good = read_bytes(file);
+    const std::size_t parm = section_offset(good, kParm);
+    const std::size_t parm_len = section_length(good, kParm);
+    const std::size_t parm_flags = kTable + kEntry * kParm + 4;
+
+    // A corrupt stream (checksums fixed, so zlib is what must notice).
+    check_patched(d, good, "zlib stream is corrupt", [=](Bytes& b) { b[parm + 2] ^= 0xFF; });
+    check_patched(d, good, "zlib stream", [=](Bytes& b) { b[parm + parm_len / 2] ^= 0x5A; });
+    // Flag the stream as fp32: it inflates to half the bytes the layout needs.
+    check_patched(d, good, "inflates to", [=](Bytes& b) { put_u32(b, parm_flags, 2); });
+    // An unknown flag bit.
+    check_patched(d, good, "flags", [=](Bytes& b) { put_u32(b, parm_flags, 7); });
+    // Uncompressed values must be exactly 2 (fp16) or 4 (fp32) bytes a parameter.
+    NocPack h = sample_pack();
+    h.storage = {ParamPrecision::Fp16, false};
+    write_nocpack(file.string(), h);
+    const Bytes half = read_bytes(file);
+    check_patched(d, half, "fp32 values (", [=](Bytes& b) { put_u32(b, parm_flags, 0); });
+    // A half infinity.
+    check_patched(d, half, "not finite", [=](Bytes& b) {
+        const std::size_t at = section_offset(b, kParm) + 2 * 5;
+        b[at] = 0x00;
+        b[at + 1] = 0x7C;
+    });
+
+    // The writer refuses a parameter fp16 cannot hold, naming it, and writes nothing.
+    NocPack big = sample_pack();
+    big.params[3] = 70000.0f;
+    big.storage.precision = ParamPrecision::Fp16;
+    fs::path none = d / "none.nocpack";
+    CHECK_THROWS_WITH(write_nocpack(none.string(), big),
+                      Catch::Contains("param 3") && Catch::Contains("fp16"));
+    CHECK_FALSE(fs::exists(none));
+    CHECK_THROWS_WITH(parse_param_precision("fp8"), Catch::Contains("fp8"));
 }

@@ -30,7 +30,8 @@ void print_accuracy(const char* label, const ModelAccuracy& r) {
 
 struct BakeArgs {
     std::string font, out, chars = "A-Za-z0-9", charset, closure, glyphs, device, mix, samples;
-    std::string model = "default";
+    std::string model = "default", precision = "fp32";
+    bool compress = false;
     bool all_glyphs = false, skip_missing = false, no_embed_font = false, no_error_report = false;
     int face = 0, group = 0;
     long seed = 1;
@@ -87,6 +88,9 @@ void define_bake(CLI::App& app, BakeArgs& a) {
     add_face(app, a.face);
     add_device(app, a.device);
     app.add_flag("--no-error-report", a.no_error_report, "skip measuring the models' errors");
+    add_choice(app, "--precision", a.precision, {"fp32", "fp16"},
+               "how the pack stores the parameters (fp16: half the bytes)");
+    app.add_flag("--compress", a.compress, "zlib-compress the pack's parameters");
     ModelConfig& m = a.config;
     a.capacity = {
         add_int(app, "--levels", m.levels, 1, 16, "hash grid levels"),
@@ -254,10 +258,14 @@ int run_bake(const BakeArgs& a) {
     ProgressReporter reporter(font.stem());
     BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));
     reporter.finish();
+    b.pack.storage.precision = parse_param_precision(a.precision);
+    b.pack.storage.compressed = a.compress;
     write_nocpack(pack_file, b.pack);
     CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
-    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters, trained in %s\n", out.c_str(),
+    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s%s), trained in %s\n", out.c_str(),
                 b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),
+                param_precision_name(b.pack.storage.precision),
+                b.pack.storage.compressed ? ", zlib" : "",
                 format_duration(b.train_seconds).c_str());
     if (!b.accuracy.empty()) print_accuracy(font.stem().c_str(), merge_accuracy(b.accuracy));
     return 0;

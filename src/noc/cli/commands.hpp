@@ -29,6 +29,7 @@ Command render_command();
 Command scene_command();
 Command edit_command();
 Command refine_command();
+Command convert_command();
 Command atlas_command();
 
 // Every command, in the order `noc --help` lists them.

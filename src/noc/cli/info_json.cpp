@@ -82,6 +82,10 @@ std::string pack_info_json(const std::string& path, const NocPack& p) {
     j.key("components").value(n(layout.components().size()));
     j.key("bytes").value(n(layout.total_bytes()));
     j.end_object();
+    j.key("parameter_storage").begin_object();
+    j.key("precision").value(param_precision_name(p.storage.precision));
+    j.key("compressed").value(p.storage.compressed);
+    j.end_object();
 
     if (p.has_training) {
         const TrainSettings& t = p.training;

@@ -42,6 +42,11 @@ class JsonWriter {
         out_ += std::to_string(v);
         return *this;
     }
+    JsonWriter& value(bool v) {
+        value_prefix();
+        out_ += v ? "true" : "false";
+        return *this;
+    }
     const std::string& str() const { return out_; }
 
   private:

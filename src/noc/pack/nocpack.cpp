@@ -1,10 +1,11 @@
-// The .nocpack file, format version 3 (versions 1 and 2 still read). All integers and floats are
-// little-endian whatever the host; floats and doubles are stored as their IEEE-754 bit patterns
-// (u32 / u64).
+// The .nocpack file, format version 4 (versions 1 to 3 still read; a pack whose parameters are
+// stored as fp32 without compression is written as version 3, byte for byte as before). All
+// integers and floats are little-endian whatever the host; floats and doubles are stored as their
+// IEEE-754 bit patterns (u32 / u64).
 //
 //   Header, 64 bytes at offset 0:
 //     0  char[8] magic "NOCPACK\0"
-//     8  u32     format version (3; 1 and 2 are read too)
+//     8  u32     format version (4, or 3 for fp32 uncompressed parameters; 1 and 2 are read too)
 //    12  u32     header size (64)
 //    16  u64     total file size in bytes
 //    24  u32     section count (5; 4 in versions 1 and 2, which have no FONT)
@@ -12,7 +13,9 @@
 //    32  u8[32]  reserved, zero
 //   Section table, 5 (or 4) x 32 bytes at offset 64:
 //     0  char[4] tag      8  u64 offset from the file start    24  u32 CRC-32 of the payload
-//     4  u32 flags (0)   16  u64 payload length in bytes       28  u32 reserved (0)
+//     4  u32 flags      16  u64 payload length in bytes       28  u32 reserved (0)
+//   Flags are 0, except PARM's from version 4 on: bit 0 (1) the values are fp16, bit 1 (2) the
+//   payload is a zlib stream of them.
 //   Payloads, in table order, each at the next 256-byte boundary after the previous one (the
 //   first at 256), zero padding between them; the file ends where the last one ends:
 //     CONF  i32 levels, features, base_resolution; f64 per_level_scale; i32 log2_table_size,
@@ -29,7 +32,9 @@
 //     MASK  N x S x S bytes, one MaskState (0, 1, 2) per texel, top row first.
 //     PARM  f32 x CacheBufferLayout(config, N).total_floats(): all models' parameters in the
 //           cache buffer layout. The 256-byte alignment lets a loader read the payload straight
-//           into a device-upload buffer.
+//           into a device-upload buffer. With flag 1 each value is an IEEE binary16 (u16)
+//           instead; with flag 2 the payload is the zlib stream (RFC 1950) of those values,
+//           which must inflate to exactly their byte count.
 //     FONT  (version 3 on) the font's identity and, optionally, the font file: u32 identity
 //           present (0 or 1); when 1: string style, postscript_name; u32 face_index (<= 65535);
 //           f64 ascender, descender, line_gap, line_height, underline_position,
@@ -43,6 +48,7 @@
 
 #include "noc/font/font_file.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
+#include "noc/pack/half_float.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/text_checks.hpp"
@@ -64,7 +70,12 @@ namespace noc {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'O', 'C', 'P', 'A', 'C', 'K', '\0'};
-constexpr std::uint32_t kVersion = 3;       // written
+constexpr std::uint32_t kVersion = 4;                 // written (3 when PARM has no flags)
+constexpr std::uint32_t kPlainVersion = 3;            // written for fp32 uncompressed parameters
+constexpr std::uint32_t kParmFp16 = 1, kParmZlib = 2; // PARM flags, version 4 on
+// zlib's deflate expands at most about 1032:1; a stream claiming more is refused before the
+// inflated bytes are allocated.
+constexpr std::uint64_t kMaxInflateRatio = 1100;
 constexpr std::uint32_t kOldestVersion = 1; // still read
 constexpr std::uint32_t kHeaderSize = 64;
 constexpr std::uint32_t kSectionCount = 5; // written; versions 1 and 2 have the first 4
@@ -338,9 +349,65 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
     write_nocpack(out, pack);
 }
 
+// PARM's values before compression: fp32 bit patterns or fp16, little-endian.
+std::vector<std::uint8_t> param_bytes(const std::vector<float>& params, ParamPrecision precision) {
+    std::vector<std::uint8_t> out;
+    if (precision == ParamPrecision::Fp16) {
+        out.resize(params.size() * 2);
+        for (std::size_t i = 0; i < params.size(); ++i) {
+            const std::uint16_t h = float_to_half(params[i]);
+            out[2 * i] = static_cast<std::uint8_t>(h & 0xFF);
+            out[2 * i + 1] = static_cast<std::uint8_t>(h >> 8);
+        }
+    } else {
+        out.resize(params.size() * 4);
+        for (std::size_t i = 0; i < params.size(); ++i)
+            store_u32(out.data() + 4 * i, f32_bits(params[i]));
+    }
+    return out;
+}
+
+// zlib at its default level, in one call (payloads fit in memory anyway).
+std::vector<std::uint8_t> deflate_bytes(const Fail& fail, const std::vector<std::uint8_t>& in) {
+    uLongf size = compressBound(static_cast<uLong>(in.size()));
+    std::vector<std::uint8_t> out(size);
+    if (compress2(out.data(), &size, in.data(), static_cast<uLong>(in.size()),
+                  Z_DEFAULT_COMPRESSION) != Z_OK)
+        fail("zlib could not compress the parameters");
+    out.resize(size);
+    return out;
+}
+
+// Inflates a zlib stream that must hold exactly `expected` bytes.
+std::vector<std::uint8_t> inflate_bytes(const Fail& fail, const std::uint8_t* in, std::size_t size,
+                                        std::size_t expected) {
+    std::vector<std::uint8_t> out(expected);
+    uLongf got = static_cast<uLongf>(expected);
+    uLong used = static_cast<uLong>(size);
+    const int rc = uncompress2(out.data(), &got, in, &used);
+    if (rc == Z_BUF_ERROR && got == expected)
+        fail("the zlib stream holds more than the " + std::to_string(expected) +
+             " bytes of the parameters");
+    if (rc != Z_OK)
+        fail(std::string("the zlib stream is corrupt (") +
+             (rc == Z_DATA_ERROR  ? "bad data"
+              : rc == Z_BUF_ERROR ? "truncated"
+                                  : "zlib error") +
+             ")");
+    if (got != expected || used != size)
+        fail("the zlib stream inflates to " + std::to_string(got) + " bytes from " +
+             std::to_string(used) + " of its " + std::to_string(size) + ", " +
+             std::to_string(expected) + " expected");
+    return out;
+}
+
 void write_nocpack(PendingOutput& out, const NocPack& pack) {
     const std::string& path = out.path();
     Fail fail{ErrorKind::InvalidArgument, path};
+    const std::uint32_t parm_flags =
+        (pack.storage.precision == ParamPrecision::Fp16 ? kParmFp16 : 0) |
+        (pack.storage.compressed ? kParmZlib : 0);
+    const std::uint32_t version = parm_flags != 0 ? kVersion : kPlainVersion;
     // Refuse anything read_nocpack would reject, so every written file can be read back.
     check_config(fail, pack.config);
     check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em,
@@ -357,7 +424,7 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
     if (pack.has_training) check_training(fail, pack.training);
     check_font_identity(fail, pack);
     for (std::size_t i = 0; i < pack.glyphs.size(); ++i)
-        check_glyph(fail, i, pack.glyphs[i], kVersion);
+        check_glyph(fail, i, pack.glyphs[i], version);
     const std::uint64_t count = pack.glyphs.size();
     const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
     if (pack.masks.size() != count * texels)
@@ -370,8 +437,12 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
              " floats, the cache buffer "
              "layout of " +
              std::to_string(count) + " models needs " + std::to_string(layout.total_floats()));
-    for (std::size_t i = 0; i < pack.params.size(); ++i)
+    for (std::size_t i = 0; i < pack.params.size(); ++i) {
         if (!std::isfinite(pack.params[i])) fail("param " + std::to_string(i) + " is not finite");
+        if (pack.storage.precision == ParamPrecision::Fp16 && std::fabs(pack.params[i]) > kHalfMax)
+            fail("param " + std::to_string(i) + " (" + std::to_string(pack.params[i]) +
+                 ") is beyond fp16's range (" + std::to_string(kHalfMax) + "): store it as fp32");
+    }
 
     // Payloads first, then the header and table that describe them.
     std::vector<std::uint8_t> payload[kSectionCount];
@@ -447,11 +518,8 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
                                   pack.font_file.end());
         }
     }
-    {
-        payload[kParm].resize(pack.params.size() * 4);
-        for (std::size_t i = 0; i < pack.params.size(); ++i)
-            store_u32(payload[kParm].data() + 4 * i, f32_bits(pack.params[i]));
-    }
+    payload[kParm] = param_bytes(pack.params, pack.storage.precision);
+    if (pack.storage.compressed) payload[kParm] = deflate_bytes(fail, payload[kParm]);
 
     std::uint64_t offsets[kSectionCount];
     std::uint64_t end = kHeaderSize + kSectionCount * kEntrySize;
@@ -462,7 +530,7 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
     std::vector<std::uint8_t> file(end, 0);
     std::uint8_t* h = file.data();
     std::memcpy(h, kMagic, 8);
-    store_u32(h + 8, kVersion);
+    store_u32(h + 8, version);
     store_u32(h + 12, kHeaderSize);
     store_u64(h + 16, end);
     store_u32(h + 24, kSectionCount);
@@ -470,6 +538,7 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
     for (std::uint32_t s = 0; s < kSectionCount; ++s) {
         std::uint8_t* e = h + kHeaderSize + s * kEntrySize;
         std::memcpy(e, kTags[s], 4);
+        if (s == kParm) store_u32(e + 4, parm_flags);
         store_u64(e + 8, offsets[s]);
         store_u64(e + 16, payload[s].size());
         store_u32(e + 24, crc(payload[s].data(), payload[s].size()));
@@ -504,14 +573,19 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
     // previous one, zero padding between them, and the file ending where the last one ends.
     const std::uint8_t* data[kSectionCount] = {};
     std::uint64_t length[kSectionCount] = {};
+    std::uint32_t parm_flags = 0;
     std::uint64_t end = table_end;
     for (std::uint32_t s = 0; s < sections; ++s) {
         const std::uint8_t* e = h + kHeaderSize + s * kEntrySize;
         std::string name = std::string("section ") + kTags[s];
         if (std::memcmp(e, kTags[s], 4) != 0)
             fail("section " + std::to_string(s) + " is not " + kTags[s]);
-        if (load_u32(e + 4) != 0 || load_u32(e + 28) != 0)
-            fail(name + ": flags or reserved field not zero");
+        const std::uint32_t flags = load_u32(e + 4);
+        const std::uint32_t allowed = s == kParm && version >= 4 ? kParmFp16 | kParmZlib : 0;
+        if ((flags & ~allowed) != 0 || load_u32(e + 28) != 0)
+            fail(name + ": flags " + hex(flags) + " or reserved field not allowed in version " +
+                 std::to_string(version));
+        if (s == kParm) parm_flags = flags;
         std::uint64_t off = load_u64(e + 8);
         std::uint64_t len = load_u64(e + 16);
         if (off > size || len > size - off) // overflow-safe off + len > size
@@ -633,16 +707,41 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
     {
         Fail pf{ErrorKind::PackFormat, path + ": section PARM"};
         CacheBufferLayout layout(pack.config, count);
-        std::uint64_t floats = layout.total_floats();
-        if (length[kParm] / 4 != floats || length[kParm] % 4 != 0)
-            pf("length " + std::to_string(length[kParm]) + ", the cache buffer layout of " +
-               std::to_string(count) + " models needs " + std::to_string(floats) + " floats (" +
-               std::to_string(floats * 4) + " bytes)");
+        const std::uint64_t floats = layout.total_floats();
+        pack.storage.precision =
+            (parm_flags & kParmFp16) != 0 ? ParamPrecision::Fp16 : ParamPrecision::Fp32;
+        pack.storage.compressed = (parm_flags & kParmZlib) != 0;
+        const std::uint64_t value_bytes = pack.storage.precision == ParamPrecision::Fp16 ? 2 : 4;
+        const std::uint8_t* values = data[kParm];
+        std::uint64_t stored = length[kParm];
+        std::vector<std::uint8_t> inflated;
+        // floats is at most 1e6 models of a bounded configuration: no overflow below.
+        if (pack.storage.compressed) {
+            if (floats * value_bytes > kMaxInflateRatio * stored + 1024)
+                pf("a zlib stream of " + std::to_string(stored) + " bytes cannot hold the " +
+                   std::to_string(floats * value_bytes) + " bytes of " + std::to_string(floats) +
+                   " parameters");
+            inflated = inflate_bytes(pf, values, static_cast<std::size_t>(stored),
+                                     static_cast<std::size_t>(floats * value_bytes));
+            values = inflated.data();
+            stored = inflated.size();
+        }
+        if (stored % value_bytes != 0 || stored / value_bytes != floats)
+            pf(std::string(pack.storage.compressed ? "inflated length " : "length ") +
+               std::to_string(stored) + ", the cache buffer layout of " + std::to_string(count) +
+               " models needs " + std::to_string(floats) + " " +
+               param_precision_name(pack.storage.precision) + " values (" +
+               std::to_string(floats * value_bytes) + " bytes)");
         pack.params.resize(static_cast<std::size_t>(floats));
         for (std::size_t i = 0; i < pack.params.size(); ++i) {
-            std::uint32_t u = load_u32(data[kParm] + 4 * i);
             float v;
-            std::memcpy(&v, &u, 4);
+            if (value_bytes == 2) {
+                v = half_to_float(
+                    static_cast<std::uint16_t>(values[2 * i] | values[2 * i + 1] << 8));
+            } else {
+                std::uint32_t u = load_u32(values + 4 * i);
+                std::memcpy(&v, &u, 4);
+            }
             if (!std::isfinite(v)) pf("param " + std::to_string(i) + " is not finite");
             pack.params[i] = v;
         }
@@ -676,6 +775,25 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
         if (r.at != r.size) ff(std::to_string(r.size - r.at) + " unexpected bytes after the font");
     }
     return pack;
+}
+
+const char* param_precision_name(ParamPrecision p) {
+    return p == ParamPrecision::Fp16 ? "fp16" : "fp32";
+}
+
+ParamPrecision parse_param_precision(const std::string& name) {
+    if (name == "fp32") return ParamPrecision::Fp32;
+    if (name == "fp16") return ParamPrecision::Fp16;
+    throw Error(ErrorKind::InvalidArgument,
+                "parameter precision '" + name + "' is not fp32 or fp16");
+}
+
+std::vector<float> stored_params(const std::vector<float>& params, ParamPrecision precision) {
+    if (precision == ParamPrecision::Fp32) return params;
+    std::vector<float> out(params.size());
+    for (std::size_t i = 0; i < params.size(); ++i)
+        out[i] = half_to_float(float_to_half(params[i]));
+    return out;
 }
 
 NocPack read_nocpack(const std::string& path) {

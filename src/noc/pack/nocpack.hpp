@@ -36,6 +36,22 @@ struct NOC_PACK_EXPORT PackFontIdentity {
     std::array<std::uint8_t, 32> sha256 = {}; // SHA-256 of the whole font file
 };
 
+// How a pack stores its parameters (format version 4 on; older files are fp32, uncompressed):
+// as fp32 or rounded to fp16 (half the bytes; pack/half_float.hpp), and optionally
+// zlib-compressed. The models are inferred in fp32 either way. A pack read keeps its storage, so
+// a command that rewrites it stores it the same way.
+enum class ParamPrecision { Fp32, Fp16 };
+struct NOC_PACK_EXPORT ParamStorage {
+    ParamPrecision precision = ParamPrecision::Fp32;
+    bool compressed = false;
+    bool operator==(const ParamStorage& o) const {
+        return precision == o.precision && compressed == o.compressed;
+    }
+};
+NOC_PACK_EXPORT const char* param_precision_name(ParamPrecision p); // "fp32", "fp16"
+// Parses "fp32" / "fp16"; throws InvalidArgument.
+NOC_PACK_EXPORT ParamPrecision parse_param_precision(const std::string& name);
+
 struct NOC_PACK_EXPORT NocPack {
     ModelConfig config;
     std::string font_name;   // file stem, e.g. "Arimo-Regular"
@@ -61,7 +77,15 @@ struct NOC_PACK_EXPORT NocPack {
     // Parameters of all glyphs' models in the cache buffer layout (docs/design.md) with
     // N = glyphs.size(), exactly as they are uploaded to the device.
     std::vector<float> params;
+    // How write_nocpack stores `params` (read_nocpack sets it from the file). Writing at fp16
+    // rounds each parameter to the nearest half; one beyond ±65504 is refused.
+    ParamStorage storage;
 };
+
+// The bytes of a pack's parameter section as `storage` writes them (before any compression),
+// and read back: the parameters a pack written that way holds (fp16 rounds each one).
+NOC_PACK_EXPORT std::vector<float> stored_params(const std::vector<float>& params,
+                                                 ParamPrecision precision);
 
 // Writes atomically: a temporary file in the same directory, then a rename. Throws noc::Error.
 NOC_PACK_EXPORT void write_nocpack(const std::string& path, const NocPack& pack);
