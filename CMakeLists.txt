@@ -178,6 +178,16 @@ noc_add_library(text SOURCES ${NOC_SRC}/text/shaping_font.cpp ${NOC_SRC}/text/te
 # noc::image: PNG through libpng, EXR through OpenEXR (what noc reads and writes, and no more).
 noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base
   PRIVATE PNG::PNG OpenEXR::OpenEXR)
+# Optionally every other format through OpenImageIO (Debian: libopenimageio-dev): off by default,
+# since it loads some 240 more shared libraries (README, "Library").
+option(NOC_WITH_OPENIMAGEIO "Read and write image formats beyond PNG and EXR with OpenImageIO" OFF)
+if(NOC_WITH_OPENIMAGEIO)
+  # Through pkg-config: Debian 12's OpenImageIOConfig.cmake names tools and OpenCV headers that
+  # other packages install.
+  pkg_check_modules(NOC_OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+  target_link_libraries(noc_image PRIVATE PkgConfig::NOC_OIIO)
+  target_compile_definitions(noc_image PRIVATE NOC_HAVE_OPENIMAGEIO=1)
+endif()
 # noc::noc: the library API (bake a font, infer a pack, render text, evaluate) over all of them.
 noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/bake.cpp

@@ -126,6 +126,7 @@ add_test(NAME package.shared COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-shared -DPACK=${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack
   -DGENERATOR=${CMAKE_GENERATOR} -DSHARED=ON ${NOC_PACKAGE_PYTHON}
+  -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_checks.cmake)
 add_test(NAME package.test_pack COMMAND make_test_pack ${NOC_FONT_DIR}/Arimo-Regular.ttf abc 64
   ${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack)

@@ -117,3 +117,48 @@ TEST_CASE("broken and foreign image files are one clear error", "[image][errors]
         CHECK(e.kind() == ErrorKind::Image);
     }
 }
+
+TEST_CASE("frames in other formats: through OpenImageIO where the build has it", "[image]") {
+    fs::path d = temp_dir();
+    Rgba8Image frame{3, 2, {}};
+    for (std::uint32_t i = 0; i < 6; ++i)
+        frame.pixels.push_back(0xFF000000u | (i * 40) | ((255 - i * 30) << 8) | (i * 7) << 16);
+    // PNG always, any case.
+    CHECK_NOTHROW(require_frame_extension((d / "f.png").string()));
+    CHECK_NOTHROW(require_frame_extension((d / "F.PNG").string()));
+    {
+        PendingOutput out((d / "f.png").string());
+        write_image(out, frame);
+    }
+    ImageData png = read_image((d / "f.png").string());
+    REQUIRE(png.channels == 4);
+    CHECK(png.pixels[4 * 1 + 0] == Approx(40 / 255.0f));
+
+    const std::string tif = (d / "f.tif").string();
+    if (openimageio_available()) {
+        CHECK_NOTHROW(require_frame_extension(tif));
+        {
+            PendingOutput out(tif);
+            write_image(out, frame);
+        }
+        std::ifstream in(tif, std::ios::binary);
+        char magic[4] = {};
+        in.read(magic, 4);
+        CHECK(std::string(magic, 2) == "II"); // a little-endian TIFF, not PNG bytes
+        ImageData back = read_image(tif);     // read by OpenImageIO (no PNG/EXR signature)
+        REQUIRE(back.width == 3);
+        REQUIRE(back.height == 2);
+        REQUIRE(back.channels == 4);
+        for (std::size_t i = 0; i < 6; ++i)
+            for (int c = 0; c < 4; ++c)
+                CHECK(back.pixels[4 * i + c] * 255.0f ==
+                      Approx(float((frame.pixels[i] >> (8 * c)) & 0xFF)).margin(1e-3));
+        CHECK_THROWS_WITH(require_frame_extension((d / "f.nosuchformat").string()),
+                          Catch::Contains("no writer"));
+    } else {
+        CHECK_THROWS_WITH(require_frame_extension(tif),
+                          Catch::Contains("f.tif") && Catch::Contains("NOC_WITH_OPENIMAGEIO"));
+        PendingOutput out(tif);
+        CHECK_THROWS_AS(write_image(out, frame), Error);
+    }
+}

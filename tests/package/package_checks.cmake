@@ -3,6 +3,7 @@
 # The C API is consumed from C through find_package and through pkg-config, and the Python module
 # imported from the prefix (-DPYTHON and -DPYTHON_SITE, the install folder, when it is built).
 #   cmake -DBUILD=<noc build> -DSOURCE=<noc source> -DWORK=<scratch> -DPACK=<a .nocpack>
+#         -DFONT=<its font>
 #         -DGENERATOR=<generator> [-DSHARED=ON] [-DPYTHON=<python3> -DPYTHON_SITE=<lib/...>]
 #         -P package_checks.cmake
 file(REMOVE_RECURSE "${WORK}")
@@ -17,9 +18,17 @@ endfunction()
 
 if(SHARED)
   # A shared build of the libraries and `noc`, installed, run from the prefix with no help.
+  # With OpenImageIO where the machine has it (libopenimageio-dev), so the optional image
+  # formats are built and run somewhere.
+  execute_process(COMMAND pkg-config --exists OpenImageIO RESULT_VARIABLE no_oiio)
+  if(no_oiio EQUAL 0)
+    set(oiio ON)
+  else()
+    set(oiio OFF)
+  endif()
   run("configuring a shared build" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${WORK}/shared"
       -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DNOC_BUILD_TESTS=OFF
-      -DNOC_BUILD_BENCHES=OFF)
+      -DNOC_BUILD_BENCHES=OFF -DNOC_WITH_OPENIMAGEIO=${oiio})
   include(ProcessorCount)
   ProcessorCount(jobs)
   run("building it" ${CMAKE_COMMAND} --build "${WORK}/shared" -j ${jobs})
@@ -37,6 +46,18 @@ if(SHARED)
     message(FATAL_ERROR "noc --version printed: ${out}")
   endif()
   run("the installed shared noc reading a pack" "${WORK}/moved/bin/noc" info "${PACK}")
+  if(oiio)
+    # A frame in the format its name says, through OpenImageIO: a TIFF, not PNG bytes.
+    run("noc render -o x.tif with OpenImageIO" "${WORK}/moved/bin/noc" render "${PACK}"
+        --font "${FONT}" --text "abc" -o "${WORK}/frame.tif")
+    file(READ "${WORK}/frame.tif" magic LIMIT 4 HEX)
+    if(NOT magic STREQUAL "49492a00")
+      message(FATAL_ERROR "noc render -o frame.tif wrote bytes starting ${magic}, not a TIFF")
+    endif()
+    message(STATUS "shared build with OpenImageIO: noc render wrote a TIFF")
+  else()
+    message(STATUS "no OpenImageIO on this machine: the shared build is without it")
+  endif()
   # The C API's library exports its entry points and no other function of its own.
   run("listing libnoc_capi.so's symbols" nm -D --defined-only "${WORK}/moved/lib/libnoc_capi.so")
   string(REGEX MATCHALL "[^\n]* T [^\n]*" functions "${out}")

@@ -40,7 +40,7 @@ std::string unescape_text(const std::string& s) {
 
 int run_render(const RenderArgs& a) {
     const std::string& out = a.out;
-    require_image_extension(out, ".png"); // a PNG frame, named so
+    require_frame_extension(out); // a PNG frame (or another format with OpenImageIO)
     TextStyle style;
     style.size_px = static_cast<float>(a.size);
     parse_color(a.color, style.color, "--color");
@@ -64,7 +64,7 @@ int run_render(const RenderArgs& a) {
     options.backend = parse_pool_backend(a.backend, rt.info());
     TextRenderer renderer(rt, std::move(packs), std::move(shaping), options);
     Rgba8Image image = renderer.render(text, style, frame);
-    write_png(image_file, image);
+    write_image(image_file, image);
     const TextRenderTimings& t = renderer.timings();
     std::printf("device: %s\n%zu glyphs, %dx%d -> %s (inference %.1f ms, frame %.1f ms)\n",
                 rt.info().name.c_str(), renderer.glyphs().glyphs.size(), image.width, image.height,

@@ -27,7 +27,7 @@ int run_scene(const SceneArgs& a) {
     paths.insert(paths.end(), a.packs_after.begin(), a.packs_after.end());
     if (paths.empty()) fail("--packs PACK... is required");
     const std::string& out = a.out;
-    require_image_extension(out, ".png"); // a PNG frame, named so
+    require_frame_extension(out); // a PNG frame (or another format with OpenImageIO)
     const SceneSettings s = scene_settings(a.scene);
     const int frames = a.frames;
     PendingOutput image_file(out, paths);
@@ -53,7 +53,7 @@ int run_scene(const SceneArgs& a) {
     RasterTimings t;
     for (int f = 0; f < frames; ++f)
         t = raster.render(textures.pool(), 0.5f, static_cast<float>(packs[0].spread));
-    write_png(image_file, Rgba8Image{sc.width, sc.height, raster.read_frame()});
+    write_image(image_file, Rgba8Image{sc.width, sc.height, raster.read_frame()});
     std::printf("device: %s\n%u instances of %zu glyphs on %zu pool pages, %dx%d -> %s\nwarm-up "
                 "(BFI) %.1f ms; last "
                 "frame %.1f ms (binning %.1f ms, shading %.1f ms)\n",

@@ -9,6 +9,9 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <png.h>
+#ifdef NOC_HAVE_OPENIMAGEIO
+#include <OpenImageIO/imageio.h>
+#endif
 
 #include <array>
 #include <cctype>
@@ -319,6 +322,93 @@ void write_exr(const std::string& path, const float* pixels, int width, int heig
         ErrorKind::Image);
 }
 
+bool openimageio_available() {
+#ifdef NOC_HAVE_OPENIMAGEIO
+    return true;
+#else
+    return false;
+#endif
+}
+
+namespace {
+
+bool ends_with_png(const std::string& path) {
+    if (path.size() < 4) return false;
+    std::string ext = path.substr(path.size() - 4);
+    for (char& ch : ext)
+        ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return ext == ".png";
+}
+
+} // namespace
+
+void require_frame_extension(const std::string& path) {
+    if (ends_with_png(path)) return;
+#ifdef NOC_HAVE_OPENIMAGEIO
+    // create() picks the writer by the extension without touching the file.
+    if (OIIO::ImageOutput::create(path)) return;
+    (void)OIIO::geterror(); // clears OpenImageIO's message for this thread
+    throw Error(ErrorKind::InvalidArgument,
+                path + ": OpenImageIO has no writer for this extension (.png, .tif, .jpg, "
+                       ".bmp, .tga, .exr, ... are written)");
+#else
+    throw Error(ErrorKind::InvalidArgument,
+                path + ": this build writes frames as PNG only: name the file *.png (other "
+                       "formats need noc built with NOC_WITH_OPENIMAGEIO=ON)");
+#endif
+}
+
+void write_image(PendingOutput& out, const Rgba8Image& image) {
+    require_frame_extension(out.path());
+    if (ends_with_png(out.path())) {
+        write_png(out, image);
+        return;
+    }
+#ifdef NOC_HAVE_OPENIMAGEIO
+    check(out.path(), image.width, image.height, 4);
+    if (image.pixels.size() != std::size_t(image.width) * image.height)
+        throw Error(ErrorKind::Image, out.path() + ": the image holds " +
+                                          std::to_string(image.pixels.size()) + " pixels");
+    std::vector<std::uint8_t> bytes(image.pixels.size() * 4);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            bytes[4 * i + c] = static_cast<std::uint8_t>(image.pixels[i] >> (8 * c));
+    out.commit_with(
+        [&](const std::string& tmp) {
+            auto file = OIIO::ImageOutput::create(tmp); // the temporary keeps the extension
+            const OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+            if (!file || !file->open(tmp, spec) ||
+                !file->write_image(OIIO::TypeDesc::UINT8, bytes.data()) || !file->close())
+                throw Error(ErrorKind::Image, out.path() + ": OpenImageIO could not write it: " +
+                                                  (file ? file->geterror() : OIIO::geterror()));
+        },
+        ErrorKind::Image);
+#endif
+}
+
+#ifdef NOC_HAVE_OPENIMAGEIO
+namespace {
+ImageData read_with_openimageio(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in)
+        throw Error(ErrorKind::Image,
+                    path + ": not a PNG or OpenEXR image, nor one OpenImageIO reads (" +
+                        OIIO::geterror() + ")");
+    const OIIO::ImageSpec& spec = in->spec();
+    check(path, spec.width, spec.height, spec.nchannels); // bounded before allocating
+    ImageData img;
+    img.width = spec.width;
+    img.height = spec.height;
+    img.channels = spec.nchannels;
+    img.pixels.resize(std::size_t(img.width) * img.height * img.channels);
+    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+        throw Error(ErrorKind::Image, path + ": " + in->geterror());
+    in->close();
+    return img;
+}
+} // namespace
+#endif
+
 ImageData read_image(const std::string& path) {
     File f = open_file(path, "rb", path);
     unsigned char magic[8] = {};
@@ -331,7 +421,12 @@ ImageData read_image(const std::string& path) {
         f.reset();
         return read_exr(path);
     }
+#ifdef NOC_HAVE_OPENIMAGEIO
+    f.reset();
+    return read_with_openimageio(path);
+#else
     throw Error(ErrorKind::Image, path + ": not a PNG or OpenEXR image");
+#endif
 }
 
 } // namespace noc

@@ -1,6 +1,8 @@
 #pragma once
-// Image files: PNG (8- and 16-bit, libpng) and OpenEXR (float, OpenEXR). Pixels are
-// floats in [0, 1] (PNG) or any float (EXR), row-major, top row first, channels interleaved.
+// Image files: PNG (8- and 16-bit, libpng) and OpenEXR (float, OpenEXR); with OpenImageIO
+// (built with NOC_WITH_OPENIMAGEIO=ON, off by default) also every other format it reads, and
+// RGBA frames in every format it writes. Pixels are floats in [0, 1] (PNG) or any float (EXR),
+// row-major, top row first, channels interleaved.
 // Writes are atomic: a temporary file in the same directory, then a rename.
 #include "noc/export/noc_image_export.h"
 #include "noc/runtime/atomic_file.hpp"
@@ -38,10 +40,18 @@ NOC_IMAGE_EXPORT void write_png(const std::string& path, const Rgba8Image& image
 NOC_IMAGE_EXPORT void write_png(PendingOutput& out, const float* pixels, int width, int height,
                                 int channels, PngDepth depth = PngDepth::Bits16);
 NOC_IMAGE_EXPORT void write_png(PendingOutput& out, const Rgba8Image& image);
+// Whether this build has OpenImageIO for the formats beyond PNG and OpenEXR.
+NOC_IMAGE_EXPORT bool openimageio_available();
+// Throws InvalidArgument unless write_image can write `path`: a .png, or with OpenImageIO any
+// extension it has a writer for. The message says what is missing; callers check before work.
+NOC_IMAGE_EXPORT void require_frame_extension(const std::string& path);
+// An RGBA8 frame in the format its file's extension names: PNG through libpng, other formats
+// through OpenImageIO (8 bits a channel).
+NOC_IMAGE_EXPORT void write_image(PendingOutput& out, const Rgba8Image& image);
 NOC_IMAGE_EXPORT void write_exr(const std::string& path, const float* pixels, int width, int height,
                                 int channels);
-// Reads a PNG or an OpenEXR file (by its signature), converted to float; ErrorKind::Image
-// otherwise.
+// Reads a PNG or an OpenEXR file (by its signature), or with OpenImageIO any format it reads,
+// converted to float (8- and 16-bit samples to [0, 1]); ErrorKind::Image otherwise.
 NOC_IMAGE_EXPORT ImageData read_image(const std::string& path);
 
 } // namespace noc
