@@ -349,6 +349,8 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
     write_nocpack(out, pack);
 }
 
+namespace {
+
 // PARM's values before compression: fp32 bit patterns or fp16, little-endian.
 std::vector<std::uint8_t> param_bytes(const std::vector<float>& params, ParamPrecision precision) {
     std::vector<std::uint8_t> out;
@@ -400,6 +402,8 @@ std::vector<std::uint8_t> inflate_bytes(const Fail& fail, const std::uint8_t* in
              std::to_string(expected) + " expected");
     return out;
 }
+
+} // namespace
 
 void write_nocpack(PendingOutput& out, const NocPack& pack) {
     const std::string& path = out.path();
