@@ -262,10 +262,9 @@ int run_bake(const BakeArgs& a) {
     b.pack.storage.compressed = a.compress;
     write_nocpack(pack_file, b.pack);
     CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
-    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s%s), trained in %s\n", out.c_str(),
+    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s), trained in %s\n", out.c_str(),
                 b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),
-                param_precision_name(b.pack.storage.precision),
-                b.pack.storage.compressed ? ", zlib" : "",
+                param_storage_name(b.pack.storage).c_str(),
                 format_duration(b.train_seconds).c_str());
     if (!b.accuracy.empty()) print_accuracy(font.stem().c_str(), merge_accuracy(b.accuracy));
     return 0;

@@ -28,11 +28,10 @@ int run_convert(const ConvertArgs& a) {
     const auto in_bytes = std::filesystem::file_size(a.pack);
     const auto out_bytes = std::filesystem::file_size(a.out);
     const double glyphs = pack.glyphs.empty() ? 1.0 : double(pack.glyphs.size());
-    std::printf("wrote %s: %zu glyphs, parameters %s%s -> %s%s, %llu -> %llu bytes (%.0f -> %.0f "
+    std::printf("wrote %s: %zu glyphs, parameters %s -> %s, %llu -> %llu bytes (%.0f -> %.0f "
                 "a glyph)\n",
-                a.out.c_str(), pack.glyphs.size(), param_precision_name(before.precision),
-                before.compressed ? "+zlib" : "", param_precision_name(pack.storage.precision),
-                pack.storage.compressed ? "+zlib" : "", static_cast<unsigned long long>(in_bytes),
+                a.out.c_str(), pack.glyphs.size(), param_storage_name(before).c_str(),
+                param_storage_name(pack.storage).c_str(), static_cast<unsigned long long>(in_bytes),
                 static_cast<unsigned long long>(out_bytes), double(in_bytes) / glyphs,
                 double(out_bytes) / glyphs);
     return 0;

@@ -54,8 +54,7 @@ int run_info(const InfoArgs& a) {
     std::printf("  model: %s\n", p.config.describe().c_str());
     std::printf("  cache buffer: %zu components, %.2f MiB\n", layout.components().size(),
                 double(layout.total_bytes()) / (1 << 20));
-    std::printf("  parameters stored as %s%s\n", param_precision_name(p.storage.precision),
-                p.storage.compressed ? ", zlib-compressed" : "");
+    std::printf("  parameters stored as %s\n", param_storage_name(p.storage).c_str());
     if (p.has_training) {
         const TrainSettings& t = p.training;
         std::printf("  training: %d iterations, batch %d, seed %llu, lr %g x %g every %d, Adam "

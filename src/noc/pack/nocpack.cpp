@@ -785,6 +785,10 @@ const char* param_precision_name(ParamPrecision p) {
     return p == ParamPrecision::Fp16 ? "fp16" : "fp32";
 }
 
+std::string param_storage_name(const ParamStorage& s) {
+    return std::string(param_precision_name(s.precision)) + (s.compressed ? "+zlib" : "");
+}
+
 ParamPrecision parse_param_precision(const std::string& name) {
     if (name == "fp32") return ParamPrecision::Fp32;
     if (name == "fp16") return ParamPrecision::Fp16;

@@ -49,6 +49,8 @@ struct NOC_PACK_EXPORT ParamStorage {
     }
 };
 NOC_PACK_EXPORT const char* param_precision_name(ParamPrecision p); // "fp32", "fp16"
+// "fp32", "fp16", "fp32+zlib", "fp16+zlib": how noc's commands name a storage.
+NOC_PACK_EXPORT std::string param_storage_name(const ParamStorage& s);
 // Parses "fp32" / "fp16"; throws InvalidArgument.
 NOC_PACK_EXPORT ParamPrecision parse_param_precision(const std::string& name);
 

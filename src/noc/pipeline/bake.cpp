@@ -104,6 +104,41 @@ ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs) {
     return mean_outline_length(glyphs) > kLargeModelOutline ? large_model() : ModelConfig{};
 }
 
+double train_in_groups(Trainer& trainer, const ModelConfig& config,
+                       const std::vector<PreparedGlyph>& glyphs, int group, int size, double spread,
+                       const std::vector<float>* initial, std::vector<float>& params,
+                       const BakeProgressFn& progress, const GroupDoneFn& done) {
+    if (group < 0) throw Error(ErrorKind::InvalidArgument, "negative group size");
+    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
+    const CacheBufferLayout layout(config, N);
+    const std::uint32_t step = group > 0 ? static_cast<std::uint32_t>(group) : N;
+    double seconds = 0;
+    for (std::uint32_t first = 0; first < N; first += step) {
+        const std::uint32_t last = std::min(N, first + step);
+        std::vector<const PreparedShape*> shapes;
+        std::vector<std::uint32_t> keys;
+        const CacheBufferLayout group_layout(config, last - first);
+        std::vector<float> start;
+        if (initial) start.assign(group_layout.total_floats(), 0.0f);
+        for (std::uint32_t g = first; g < last; ++g) {
+            shapes.push_back(&glyphs[g].shape);
+            keys.push_back(bake_key(glyphs[g]));
+            if (initial)
+                group_layout.scatter_model(g - first, layout.gather_model(g, *initial), start);
+        }
+        auto report = [&](const TrainProgress& p) {
+            if (progress) progress({first, last, N, p});
+        };
+        TrainResult r =
+            trainer.train(shapes, keys, size, spread, report, initial ? &start : nullptr);
+        seconds += r.seconds;
+        for (std::uint32_t g = first; g < last; ++g)
+            layout.scatter_model(g, r.layout.gather_model(g - first, r.params), params);
+        if (done) done(r, shapes);
+    }
+    return seconds;
+}
+
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
                 const BakeOptions& options, const BakeProgressFn& progress) {
     if (options.group < 0) throw Error(ErrorKind::InvalidArgument, "bake: negative group size");
@@ -130,31 +165,18 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
     for (const PreparedGlyph& g : glyphs)
         pack.glyphs.push_back(pack_glyph(g));
 
-    const std::uint32_t step = options.group > 0 ? static_cast<std::uint32_t>(options.group) : N;
-    for (std::uint32_t first = 0; first < N; first += step) {
-        const std::uint32_t last = std::min(N, first + step);
-        std::vector<const PreparedShape*> shapes;
-        std::vector<std::uint32_t> keys;
-        for (std::uint32_t g = first; g < last; ++g) {
-            shapes.push_back(&glyphs[g].shape);
-            keys.push_back(bake_key(glyphs[g]));
-        }
-        auto report = [&](const TrainProgress& p) {
-            if (progress) progress({first, last, N, p});
-        };
-        TrainResult r = trainer.train(shapes, keys, kDefaultTextureSize, kDefaultSpread, report);
-        b.train_seconds += r.seconds;
-        for (std::uint32_t g = first; g < last; ++g) {
-            layout.scatter_model(g, r.layout.gather_model(g - first, r.params), pack.params);
-            const SdfGrid& grid = r.exact[g - first];
-            pack.masks.insert(pack.masks.end(), grid.mask.begin(), grid.mask.end());
-        }
-        if (options.measure_accuracy) {
-            std::vector<ModelAccuracy> acc =
-                measure_model_accuracy(rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
-            b.accuracy.insert(b.accuracy.end(), acc.begin(), acc.end());
-        }
-    }
+    b.train_seconds = train_in_groups(
+        trainer, config, glyphs, options.group, kDefaultTextureSize, kDefaultSpread, nullptr,
+        pack.params, progress,
+        [&](const TrainResult& r, const std::vector<const PreparedShape*>& shapes) {
+            for (const SdfGrid& grid : r.exact)
+                pack.masks.insert(pack.masks.end(), grid.mask.begin(), grid.mask.end());
+            if (options.measure_accuracy) {
+                std::vector<ModelAccuracy> acc =
+                    measure_model_accuracy(rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
+                b.accuracy.insert(b.accuracy.end(), acc.begin(), acc.end());
+            }
+        });
     pack.notes = {{"device", rt.info().name}, {"train_seconds", number(b.train_seconds)}};
     if (ts.image.iterations > 0) pack.notes.push_back({"image_phase", image_phase_note(ts.image)});
     return b;

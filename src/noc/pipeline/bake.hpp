@@ -68,6 +68,19 @@ NOC_API_EXPORT double
 mean_outline_length(const std::vector<PreparedGlyph>& glyphs); // texels of the 64 grid
 NOC_API_EXPORT ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs);
 
+// The one training loop of bake and refine: `glyphs` in groups of `group` (0: all at once), each
+// group trained by `trainer` — from its glyphs' models in `initial` (all glyphs' parameters in the
+// cache buffer layout of `config`) when given, else from the seeded initialisation — and its
+// models scattered into `params` (the same layout); `done(result, shapes)` sees each
+// group's result. Returns the training seconds.
+using GroupDoneFn =
+    std::function<void(const TrainResult& result, const std::vector<const PreparedShape*>& shapes)>;
+NOC_API_EXPORT double train_in_groups(Trainer& trainer, const ModelConfig& config,
+                                      const std::vector<PreparedGlyph>& glyphs, int group, int size,
+                                      double spread, const std::vector<float>* initial,
+                                      std::vector<float>& params, const BakeProgressFn& progress,
+                                      const GroupDoneFn& done = {});
+
 // Bakes the given glyphs (from `font`) or characters.
 NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
                                const std::vector<PreparedGlyph>& glyphs, const BakeOptions& options,

@@ -52,29 +52,8 @@ NocPack refine_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
     }
 
     NocPack out = pack;
-    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
-    const CacheBufferLayout layout(pack.config, N);
-    const std::uint32_t step = options.group > 0 ? static_cast<std::uint32_t>(options.group) : N;
-    double seconds = 0;
-    for (std::uint32_t first = 0; first < N; first += step) {
-        const std::uint32_t last = std::min(N, first + step);
-        std::vector<const PreparedShape*> shapes;
-        std::vector<std::uint32_t> keys;
-        const CacheBufferLayout group(pack.config, last - first);
-        std::vector<float> initial(group.total_floats(), 0.0f);
-        for (std::uint32_t g = first; g < last; ++g) {
-            shapes.push_back(&glyphs[g].shape);
-            keys.push_back(bake_key(glyphs[g]));
-            group.scatter_model(g - first, layout.gather_model(g, pack.params), initial);
-        }
-        auto report = [&](const TrainProgress& p) {
-            if (progress) progress({first, last, N, p});
-        };
-        TrainResult r = trainer.train(shapes, keys, S, spread, report, &initial);
-        seconds += r.seconds;
-        for (std::uint32_t g = first; g < last; ++g)
-            layout.scatter_model(g, r.layout.gather_model(g - first, r.params), out.params);
-    }
+    const double seconds = train_in_groups(trainer, pack.config, glyphs, options.group, S, spread,
+                                           &pack.params, out.params, progress);
     out.notes.erase(std::remove_if(out.notes.begin(), out.notes.end(),
                                    [](const auto& n) { return n.first == "image_phase"; }),
                     out.notes.end());
