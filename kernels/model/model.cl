@@ -5,7 +5,7 @@
 //
 // Built with ModelConfig::to_defines(): NOC_LEVELS, NOC_FEATURES, NOC_INPUTS, NOC_HIDDEN,
 // NOC_HIDDEN_LAYERS, NOC_TABLE_SIZE, NOC_RES_LIST, NOC_DENSE_LIST; NOC_TILE comes from the
-// host/kernel contract.
+// host/kernel contract. Needs model/vector_sum.cl before it.
 //
 // Parameters live in the cache buffer layout (docs/design.md, "Cache buffer layout"). `dir` holds
 // per component (grid levels, then layers) its offset, stride and size in floats; model m's block
@@ -128,13 +128,6 @@ __attribute__((always_inline)) void noc_encode_backward(__global float* Gr,
     noc_level_offsets(dir, model, off);
     noc_cells(pos, idx, w);
     noc_encode_backward_cells(Gr, off, idx, w, denc);
-}
-
-__attribute__((always_inline)) float noc_hsum16(float16 v) {
-    float8 a = v.lo + v.hi;
-    float4 b = a.lo + a.hi;
-    float2 c = b.lo + b.hi;
-    return c.x + c.y;
 }
 
 // Forward over a tile, reading layer l's block at W + off[l] (weights [in][out], then biases)

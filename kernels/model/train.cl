@@ -1,21 +1,12 @@
 // Batched training of G NOC models (docs/design.md, "Training"): one train_step launch serves
-// every glyph, then one adam_step launch. Requires model/smooth_l1.cl and model/model.cl before it.
+// every glyph, then one adam_step launch. Requires model/smooth_l1.cl, model/adam.cl,
+// model/batch_samples.cl and model/model.cl before it.
 //
 // Determinism without float atomics: work-item (chunk c, glyph g) owns the gradient block
 // g * NOC_CHUNKS + c of a gradient buffer laid out like the parameters (CBL with
 // G * NOC_CHUNKS models), accumulating its samples in a fixed order; adam_step sums the
 // NOC_CHUNKS blocks of a glyph in a fixed order and zeroes them for the next step. A glyph's
 // result therefore does not depend on which other glyphs train beside it.
-
-// Twin: train_hash and train_sample_index in src/noc/model/train_reference.cpp.
-__attribute__((always_inline)) uint noc_hash(uint x) {
-    x ^= x >> 16;
-    x *= NOC_HASH_MUL1;
-    x ^= x >> 15;
-    x *= NOC_HASH_MUL2;
-    x ^= x >> 16;
-    return x;
-}
 
 // pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
 // pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
@@ -51,7 +42,7 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         loss_out[gmodel] = 0.0f;
         return;
     }
-    uint seed = glyph_seed[g] ^ noc_hash(step * NOC_STEP_MUL + NOC_STEP_ADD);
+    uint seed = noc_step_seed(glyph_seed[g], step);
     float loss = 0.0f;
     float inv_batch = 1.0f / (float)batch;
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];
@@ -65,18 +56,8 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         float act[NOC_HIDDEN_LAYERS * NOC_TILE * NOC_HIDDEN];
         float out[NOC_TILE], dout[NOC_TILE], dx[NOC_TILE * NOC_INPUTS];
         for (int t = 0; t < NOC_TILE; ++t) {
-            uint s = s0 + (uint)t;
-            uint r = noc_hash(seed ^ noc_hash(s));
-            // The batch is split in fixed proportions between the pool's sections.
-            float4 p;
-            if (s < take_centres && nc > 0)
-                p = pool[begin + r % nc];
-            else if (s < take_centres + take_near && nn > 0)
-                p = pool[begin + nc + r % nn];
-            else if (s < take_centres + take_near + take_pixels && np > 0)
-                p = pixels[pbegin + r % np];
-            else
-                p = pool[begin + (nb > 0 ? nc + nn + r % nb : r % max(nc + nn, 1u))];
+            float4 p = noc_batch_sample(pool, begin, nc, nn, nb, pixels, pbegin, np, seed,
+                                        s0 + (uint)t, take_centres, take_near, take_pixels);
             target[t] = p.z;
             slope[t] = p.w;
             noc_cells(p.xy, cidx[t], cw[t]);
@@ -129,11 +110,7 @@ __kernel void adam_step(__global float* P, __global float* PT, __global float* M
             grad += Gr[j];
             Gr[j] = 0.0f;
         }
-        float mm = beta1 * M[i] + (1.0f - beta1) * grad;
-        float vv = beta2 * V[i] + (1.0f - beta2) * grad * grad;
-        M[i] = mm;
-        V[i] = vv;
-        float p = P[i] - lr * (mm / bc1) / (sqrt(vv / bc2) + eps);
+        float p = noc_adam_update(P[i], grad, M + i, V + i, lr, beta1, beta2, eps, bc1, bc2);
         P[i] = p;
         uint t = i;
         if (c >= NOC_LEVELS) {

@@ -32,8 +32,9 @@ struct Fixture {
         model = test::random_model(c, 2);
         layout.scatter_model(0, m0, params);
         layout.scatter_model(1, model, params);
-        program = test::test_program({"model/smooth_l1.cl", "model/model.cl"},
-                                     {"model/model_test_kernels.cl"}, model_build_options(c));
+        program =
+            test::test_program({"model/smooth_l1.cl", "model/vector_sum.cl", "model/model.cl"},
+                               {"model/model_test_kernels.cl"}, model_build_options(c));
     }
     Kernel kernel(const char* name) { return Kernel(test::runtime(), program, name); }
     template <typename T> cl::Buffer buffer(const std::vector<T>& v, Access a = Access::ReadOnly) {

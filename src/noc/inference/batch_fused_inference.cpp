@@ -28,8 +28,8 @@ BatchFusedInference::BatchFusedInference(Runtime& rt, const ModelConfig& config,
     std::string opts = model_build_options(config) +
                        " -DNOC_POOL_IMAGE=" + (backend == PoolBackend::Image ? "1" : "0") +
                        " -DNOC_STAGE_LOCAL=" + (options.stage_local ? "1" : "0");
-    cl::Program prog =
-        build_program(rt, {"model/model.cl", "inference/batch_fused_inference.cl"}, opts);
+    cl::Program prog = build_program(
+        rt, {"model/vector_sum.cl", "model/model.cl", "inference/batch_fused_inference.cl"}, opts);
     mask_texels_ = Kernel(rt, prog, "bfi_mask_texels");
     infer_ = Kernel(rt, prog, "bfi_infer");
 }
