@@ -134,7 +134,12 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/render/scene_reference.cpp
   ${NOC_SRC}/render/scene_backward_reference.cpp
   ${NOC_SRC}/eval/metrics.cpp
-  ${NOC_SRC}/geometry/coverage_reference.cpp)
+  ${NOC_SRC}/geometry/coverage_reference.cpp
+  ${NOC_SRC}/baseline/nerf_config.cpp
+  ${NOC_SRC}/baseline/nerf_reference.cpp
+  ${NOC_SRC}/baseline/gaussian_config.cpp
+  ${NOC_SRC}/baseline/gaussian_reference.cpp
+  ${NOC_SRC}/baseline/scene_opacity_reference.cpp)
 # noc::pack: the .nocpack file (zlib for CRC-32); no OpenCL.
 noc_add_library(pack SOURCES ${NOC_SRC}/pack/nocpack.cpp ${NOC_SRC}/pack/half_float.cpp PUBLIC noc_base PRIVATE ZLIB::ZLIB)
 # noc::core: the OpenCL runtime and the device side of every stage.
@@ -165,6 +170,12 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/feedback/glyph_edit.cpp
   ${NOC_SRC}/feedback/scene_edit.cpp
   ${NOC_SRC}/eval/model_accuracy.cpp
+  ${NOC_SRC}/baseline/nerf_trainer.cpp
+  ${NOC_SRC}/baseline/nerf_render.cpp
+  ${NOC_SRC}/baseline/gaussian_trainer.cpp
+  ${NOC_SRC}/baseline/gaussian_render.cpp
+  ${NOC_SRC}/baseline/nerf_scene.cpp
+  ${NOC_SRC}/baseline/gaussian_scene.cpp
   ${NOC_EMBEDDED})
 # No compile definitions reach consumers: noc/runtime/opencl.hpp configures the OpenCL C++
 # bindings for the library's own sources, and no installed header includes it.
@@ -196,7 +207,8 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/refine.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
   ${NOC_SRC}/pipeline/exact_sdf.cpp
-  ${NOC_SRC}/eval/evaluation.cpp)
+  ${NOC_SRC}/eval/evaluation.cpp
+  ${NOC_SRC}/eval/baseline_eval.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
 # The installed `noc` finds its libraries relative to itself (a prefix can move).
 file(RELATIVE_PATH NOC_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
@@ -309,6 +321,7 @@ install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # through their own headers. tests/package checks that the installed ones compile together with
 # a consumer's own CL_HPP_* settings.
 set(NOC_INTERNAL_HEADERS
+  baseline/gaussian_device.hpp
   runtime/opencl.hpp runtime/runtime_cl.hpp runtime/device_memory.hpp runtime/launch.hpp
   runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp
   model/training_samples.hpp model/fine_tuner.hpp inference/cache_buffer.hpp

@@ -3,26 +3,95 @@
 // Prints the warm-up (BFI of the textures), frame times (median, min, max over the frames)
 // and FPS, the binning vs shading split, pixels shaded per second and bytes moved — beside the
 // device's measured limits (FMA peak, copy bandwidth), so each row says how far it is from them.
+// Then the same scenes drawn by the baselines (src/noc/baseline/): the NeRF-MLP runs its network
+// at every covered pixel of every instance each frame, 2D Gaussian splatting splats every
+// instance's Gaussians each frame; one row per method and count, the NOC's frame as the ratio's
+// baseline.
 //
 //   bench_render [--device D] [--frames 50] [--counts 500,5000,50000] [--min-size 8]
-//                [--max-size 64] [--pack FILE.nocpack]
+//                [--max-size 64] [--methods noc,nerf,gauss] [--baseline-frames 3]
 #include "bench_util.hpp"
+#include "noc/baseline/gaussian_reference.hpp"
+#include "noc/baseline/gaussian_scene.hpp"
+#include "noc/baseline/nerf_reference.hpp"
+#include "noc/baseline/nerf_scene.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/inference/batch_fused_inference.hpp"
+#include "noc/model/model_init.hpp"
 #include "noc/render/rasterizer.hpp"
+#include "support/test_helpers.hpp"
 #include "support/workloads.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <sstream>
 
 using namespace noc;
 
+namespace {
+
+struct FrameStats {
+    double median = 0, bin = 0, shade = 0;
+};
+
+// `frames` timed frames after one warm-up frame.
+FrameStats time_frames(int frames, const std::function<RasterTimings()>& frame) {
+    frame();
+    std::vector<double> ft, bin, shade;
+    for (int f = 0; f < frames; ++f) {
+        RasterTimings t = frame();
+        ft.push_back(t.total_s);
+        bin.push_back(t.bin_s);
+        shade.push_back(t.shade_s);
+    }
+    return {bench::median(ft), bench::median(bin), bench::median(shade)};
+}
+
+// The 62 Arimo glyphs' NeRF-MLP baselines at their initialisation (a frame's cost does not
+// depend on the weights) with the glyphs' masks.
+NerfModels nerf_models(const workload::BfiModels& m, std::uint32_t T) {
+    NerfModels n;
+    n.glyphs = T;
+    n.size = m.size;
+    n.masks.assign(m.masks.begin(), m.masks.begin() + std::ptrdiff_t(T) * m.size * m.size);
+    for (std::uint32_t g = 0; g < T; ++g) {
+        std::vector<float> p = nerf_init(n.config, glyph_seed(1, g));
+        n.params.insert(n.params.end(), p.begin(), p.end());
+    }
+    return n;
+}
+
+// Their Gaussians as training starts them (means drawn by coverage, sizes from the covered area):
+// the splat count and footprint of a fitted model. Coverage from the glyphs' outlines.
+GaussianModels gauss_models(std::uint32_t T, int size) {
+    GaussianModels g;
+    g.glyphs = T;
+    g.size = size;
+    GaussianSettings gs;
+    std::vector<PreparedGlyph> glyphs = test::dataset_glyphs("Arimo-Regular.ttf");
+    for (std::uint32_t i = 0; i < T; ++i) {
+        const int side = 128;
+        std::vector<float> cover =
+            coverage_reference(glyphs[i % glyphs.size()].shape, size, side, side, 16);
+        std::vector<float> p = init_gaussians(g.config, gs, cover, side, size, glyph_seed(1, i));
+        g.params.insert(g.params.end(), p.begin(), p.end());
+    }
+    return g;
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     bench::Options opt(argc, argv);
     std::string device = opt.get("--device"), counts = opt.get("--counts", "500,5000,50000");
+    std::string methods = opt.get("--methods", "noc,nerf,gauss");
     int frames = opt.get_int("--frames", 50, 1);
+    int baseline_frames = opt.get_int("--baseline-frames", 3, 1);
     float min_size = opt.get_float("--min-size", 8), max_size = opt.get_float("--max-size", 64);
+    const bool with_nerf = methods.find("nerf") != std::string::npos,
+               with_gauss = methods.find("gauss") != std::string::npos;
     try {
         Runtime rt(device);
         PoolBackend pb = default_pool_backend(rt.info());
@@ -58,6 +127,19 @@ int main(int argc, char** argv) {
                     "pairs | covered px | Mpx shaded/s | MB moved/frame | GB/s | %% of bandwidth | "
                     "GFLOP/s (est.) | %% of peak |\n");
         std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        std::unique_ptr<NerfSceneRenderer> nerf;
+        std::unique_ptr<GaussianSceneRenderer> gauss;
+        NerfModels nm;
+        GaussianModels gm;
+        if (with_nerf) {
+            nm = nerf_models(models, T);
+            nerf = std::make_unique<NerfSceneRenderer>(rt, nm);
+        }
+        if (with_gauss) {
+            gm = gauss_models(T, S);
+            gauss = std::make_unique<GaussianSceneRenderer>(rt, gm);
+        }
+        std::string comparison;
         std::stringstream ss(counts);
         std::string tok;
         while (std::getline(ss, tok, ',')) {
@@ -90,6 +172,39 @@ int main(int argc, char** argv) {
                         1920.0 * 1080 / sm / 1e6, bytes / 1e6, gbs, 100 * gbs / bandwidth, gflops,
                         100 * gflops / peak);
             std::fflush(stdout);
+            auto row = [&](const char* method, std::uint64_t params, const FrameStats& f) {
+                char buf[512];
+                std::snprintf(buf, sizeof buf,
+                              "| %s | %llu | %u | %.2f | %.2f | %.0f%% | %.0f%% | %.1fM | %.1f | "
+                              "%.2fx |\n",
+                              method, static_cast<unsigned long long>(params), s.instances,
+                              f.median * 1e3, 1 / f.median, 100 * f.bin / (f.bin + f.shade),
+                              100 * f.shade / (f.bin + f.shade), covered / 1e6,
+                              covered / f.shade / 1e6, f.median / fm);
+                comparison += buf;
+            };
+            row("NOC", config.total_params(), {fm, bm, sm});
+            if (nerf) {
+                nerf->set_scene(sc);
+                row("NeRF-MLP", nm.config.total_params(),
+                    time_frames(baseline_frames, [&] { return nerf->render(); }));
+            }
+            if (gauss) {
+                gauss->set_scene(sc);
+                row("2D GS", gm.config.total_params(),
+                    time_frames(baseline_frames, [&] { return gauss->render(); }));
+            }
+        }
+        if (!comparison.empty() && (nerf || gauss)) {
+            std::printf("\nthe methods on the same scenes (%d frames per baseline row): the NOC "
+                        "samples its cached textures, the NeRF-MLP runs its network at every "
+                        "covered band pixel, 2D Gaussian splatting blends every instance's "
+                        "Gaussians\n",
+                        baseline_frames);
+            std::printf("| method | parameters/glyph | instances | frame ms (median) | FPS | "
+                        "binning | shading | covered px | Mpx covered/s (shading) | frame time "
+                        "vs NOC |\n|---|---|---|---|---|---|---|---|---|---|\n%s",
+                        comparison.c_str());
         }
         return 0;
     } catch (const std::exception& e) {

@@ -69,6 +69,18 @@ set_tests_properties(cli.missing_font cli.missing_font_message cli.missing_glyph
   cli.bake_info_infer cli.eval_files cli.edit cli.edit_scene cli.refine
   PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 
+# noc eval with the baselines: a bad method is refused before any work, and a tiny run of both
+# baselines without packs prints their column groups.
+add_test(NAME cli.eval_bad_method COMMAND noc eval --fonts ${NOC_FONT_DIR}/Arimo-Regular.ttf
+         --method noc,nerfs -o ${CMAKE_CURRENT_BINARY_DIR}/cli-eval-methods)
+set_tests_properties(cli.eval_bad_method PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown method 'nerfs' \\(known: noc, nerf, gauss\\)")
+add_test(NAME cli.eval_baselines COMMAND noc eval --fonts ${NOC_FONT_DIR}/Arimo-Regular.ttf
+         --chars o --method nerf,gauss --iterations 20 --batch 256 --gauss-iterations 20
+         --gauss-count 200 --gauss-train-size 64 -o ${CMAKE_CURRENT_BINARY_DIR}/cli-eval-methods)
+set_tests_properties(cli.eval_baselines PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "NeRF-MLP PSNR \\(vector\\).*2D GS PSNR \\(vector\\).*exact SDF PSNR")
+
 # The CLI's contract: one-line errors with their exit codes, listings, kernel build failures.
 add_test(NAME cli.contract COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf

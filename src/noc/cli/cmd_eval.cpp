@@ -9,6 +9,7 @@
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -20,10 +21,11 @@ namespace {
 
 struct EvalArgs {
     std::vector<std::string> fonts, fonts_after, packs;
-    std::string out, chars = "A-Za-z0-9", device, backend, word = "Neuro";
+    std::string out, chars = "A-Za-z0-9", device, backend, word = "Neuro", method = "noc";
     int infer_size = 0;
     long seed = 1;
     TrainSettings training;
+    BaselineOptions baselines;
 };
 
 int run_eval(const EvalArgs& a) {
@@ -31,6 +33,12 @@ int run_eval(const EvalArgs& a) {
     fonts.insert(fonts.end(), a.fonts_after.begin(), a.fonts_after.end());
     if (fonts.empty()) fail("--fonts FONT... is required (the outlines are the references)");
     std::vector<char32_t> chars = parse_char_set(a.chars);
+    const std::vector<EvalMethod> methods = parse_eval_methods(a.method);
+    const bool noc = std::find(methods.begin(), methods.end(), EvalMethod::Noc) != methods.end();
+    BaselineOptions baselines = a.baselines;
+    baselines.nerf.validate();
+    baselines.gauss.validate();
+    baselines.gauss_training.validate();
     EvalSettings settings;
     settings.infer_size = a.infer_size;
     BakeOptions bake_options;
@@ -39,6 +47,8 @@ int run_eval(const EvalArgs& a) {
     ts = a.training;
     ts.seed = static_cast<std::uint64_t>(a.seed);
     ts.validate();
+    // The NeRF-MLP learns from the NOC's samples with the NOC's settings.
+    baselines.nerf_training = ts;
     std::u32string word;
     for (char32_t c : decode_utf8(a.word))
         word += c;
@@ -77,6 +87,10 @@ int run_eval(const EvalArgs& a) {
                                         run.pack.margin);
         } else {
             run.glyphs = prepare_glyphs(font, chars);
+            if (!noc) {
+                runs.push_back(std::move(run)); // the baselines need no pack
+                continue;
+            }
             if (!packs.empty())
                 throw Error(ErrorKind::InvalidArgument, "no pack for font " + run.stem);
             std::printf("baking %s (%zu glyphs, %d iterations)\n", run.stem.c_str(),
@@ -87,27 +101,48 @@ int run_eval(const EvalArgs& a) {
         runs.push_back(std::move(run));
     }
 
-    if (settings.infer_size == 0) settings.infer_size = static_cast<int>(runs[0].pack.texture_size);
-    EvalReport report = evaluate(rt, runs, settings);
-    std::printf("batch-fused inference at %dx%d: %zu models, %llu band texels of %llu, %.3f s (%zu "
-                "launches)\n",
-                settings.infer_size, settings.infer_size, report.glyphs.size(),
-                static_cast<unsigned long long>(report.inference.band_texels),
-                static_cast<unsigned long long>(report.inference.total_texels),
-                report.inference.seconds, report.inference.launches);
+    if (settings.infer_size == 0)
+        settings.infer_size =
+            noc ? static_cast<int>(runs[0].pack.texture_size) : runs[0].glyphs.at(0).fit.size;
+    for (EvalMethod m : methods)
+        if (m != EvalMethod::Noc) {
+            std::printf("training the %s baseline on every font's glyphs\n", eval_method_title(m));
+            std::fflush(stdout);
+        }
+    EvalReport report = evaluate(rt, runs, settings, methods, baselines);
+    if (noc)
+        std::printf("batch-fused inference at %dx%d: %zu models, %llu band texels of %llu, %.3f s "
+                    "(%zu launches)\n",
+                    settings.infer_size, settings.infer_size, report.glyphs.size(),
+                    static_cast<unsigned long long>(report.inference.band_texels),
+                    static_cast<unsigned long long>(report.inference.total_texels),
+                    report.inference.seconds, report.inference.launches);
 
     namespace fs = std::filesystem;
     write_glyph_images(out_dir, report, settings);
     std::string json = metrics_json(rt.info().name, settings, runs, report);
     metrics_file.commit(json.data(), json.size());
-    std::printf("\n%s", table1_markdown(report.summary).c_str());
-    const QualityScores& g = report.summary.reference_gap;
+    if (report.baselines.empty()) {
+        std::printf("\n%s", table1_markdown(report.summary).c_str());
+    } else {
+        std::printf("\n%s\n%s", table1_methods_markdown(report, true).c_str(),
+                    table1_methods_markdown(report, false).c_str());
+        if (noc)
+            std::printf("\n%s: %s\n", eval_method_title(EvalMethod::Noc),
+                        runs[0].pack.config.describe().c_str());
+        for (const MethodReport& b : report.baselines)
+            std::printf("%s: %s; trained in %.1f s, rendered in %.2f s\n",
+                        eval_method_title(b.result.method), b.result.model.c_str(),
+                        b.result.train_seconds, b.result.render_seconds);
+    }
+    const QualityScores& g =
+        noc ? report.summary.reference_gap : report.baselines.at(0).summary.reference_gap;
     std::printf(
         "\nthe exact SDF at these texel centres (cache reference) against the vector reference: "
         "PSNR %.2f dB, SSIM %.4f, PxRMSE %.4f x1e-3\n",
         g.psnr, g.ssim, g.rmse * 1e3);
     bool figure =
-        write_figure((fs::path(out_dir) / "figure3.png").string(), word, report, settings);
+        noc && write_figure((fs::path(out_dir) / "figure3.png").string(), word, report, settings);
     std::printf("\nwrote %s/metrics.json, renders and residuals per glyph%s\n", out_dir.c_str(),
                 figure ? ", and figure3.png"
                        : " (no figure: no character of --word was evaluated)");
@@ -142,6 +177,24 @@ Command eval_command() {
                 ->default_str("");
             add_backend(app, a->backend);
             add_text(app, "--word", a->word, "the word figure3.png shows", "TEXT");
+            add_text(app, "--method", a->method,
+                     "the methods to compare, comma-separated: noc (the bakes or --packs), nerf "
+                     "(a NeRF-style MLP), gauss (2D Gaussian splatting)",
+                     "LIST");
+            NerfConfig& n = a->baselines.nerf;
+            add_int(app, "--nerf-frequencies", n.frequencies, 0, 16,
+                    "the NeRF-MLP's encoding octaves");
+            add_int(app, "--nerf-hidden", n.hidden, 16, 256,
+                    "the NeRF-MLP's hidden width (a multiple of 16)");
+            add_int(app, "--nerf-layers", n.hidden_layers, 1, 12, "the NeRF-MLP's hidden layers");
+            add_int(app, "--nerf-skip", n.skip, 0, 11, "the NeRF-MLP's skip layer (0: none)");
+            add_int(app, "--gauss-count", a->baselines.gauss.count, 1, kMaxGaussians,
+                    "2D Gaussians per glyph");
+            GaussianSettings& g = a->baselines.gauss_training;
+            add_int(app, "--gauss-iterations", g.iterations, 1, 1000000,
+                    "the Gaussians' training steps");
+            add_int(app, "--gauss-train-size", g.train_size, 8, kMaxGaussianImageSide,
+                    "the side of the coverage image the Gaussians are fitted to");
             add_device(app, a->device);
             return [a] { return run_eval(*a); };
         }};

@@ -1,7 +1,8 @@
 #include "noc/eval/evaluation.hpp"
 
-#include "noc/geometry/coverage_reference.hpp"
+#include "noc/eval/eval_methods.hpp"
 #include "noc/eval/json_writer.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/inference/pack_textures.hpp"
 #include "noc/render/render_path.hpp"
@@ -55,6 +56,49 @@ void put_training(JsonWriter& j, const TrainSettings& t) {
     j.key("near_samples").value(static_cast<long long>(t.samples.near));
     j.key("band_samples").value(static_cast<long long>(t.samples.band));
     j.key("near_offset").value(t.samples.near_offset);
+    j.end_object();
+}
+
+// The texture size the evaluated glyphs are fitted to (one for all).
+int fit_size(const std::vector<EvalFont>& fonts, const std::vector<EvalGlyph>& glyphs) {
+    if (glyphs.empty())
+        throw Error(ErrorKind::InvalidArgument, "evaluation: no glyphs to evaluate");
+    const int S = fonts.at(glyphs[0].font).glyphs.at(glyphs[0].glyph).fit.size;
+    for (const EvalGlyph& g : glyphs)
+        if (fonts[g.font].glyphs[g.glyph].fit.size != S)
+            throw Error(ErrorKind::InvalidArgument,
+                        "evaluation: the glyphs are fitted to different texture sizes");
+    return S;
+}
+
+// A method's scores: per glyph, per font and overall.
+void put_method_scores(JsonWriter& j, const std::vector<GlyphScore>& scores,
+                       const EvalSummary& summary) {
+    j.key("glyphs").begin_array();
+    for (const GlyphScore& s : scores) {
+        j.begin_object().key("font").value(s.font);
+        j.key("codepoint").value(static_cast<long long>(s.codepoint));
+        j.key("cache");
+        put_scores(j, s.cache);
+        j.key("vector");
+        put_scores(j, s.vector);
+        j.end_object();
+    }
+    j.end_array();
+    j.key("fonts").begin_object();
+    for (const std::string& f : summary.fonts) {
+        const ScoreMeans& m = summary.per_font.at(f);
+        j.key(f).begin_object().key("cache");
+        put_scores(j, m.cache);
+        j.key("vector");
+        put_scores(j, m.vector);
+        j.end_object();
+    }
+    j.end_object();
+    j.key("overall").begin_object().key("cache");
+    put_scores(j, summary.overall.cache);
+    j.key("vector");
+    put_scores(j, summary.overall.vector);
     j.end_object();
 }
 
@@ -142,21 +186,43 @@ EvalRenders render_glyphs(Runtime& rt, const std::vector<EvalFont>& fonts,
     }
     TexturePool& pool = textures.pool();
     const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
-    std::vector<PoolSlot> ref_slots = pool.allocate(N);
-    std::vector<SdfGrid> exact = exact_grids(rt, fonts, glyphs, settings.infer_size, S);
-    for (std::uint32_t i = 0; i < N; ++i)
-        pool.write(ref_slots[i], exact[i].sdf);
-
     RenderPath path(rt);
     RenderSettings rs;
     rs.pixels_per_texel = float(R) / float(S); // k in texels of the model's grid
     EvalRenders out;
     out.candidate.resize(N);
-    out.cache_reference.resize(N);
-    for (std::uint32_t i = 0; i < N; ++i) {
+    for (std::uint32_t i = 0; i < N; ++i)
         out.candidate[i] = path.render_slot(pool, textures.slots()[i], R, R, rs);
-        out.cache_reference[i] = path.render_slot(pool, ref_slots[i], R, R, rs);
-    }
+    out.cache_reference = render_cache_references(rt, fonts, glyphs, settings);
+    return out;
+}
+
+std::vector<EvalGlyph> all_glyphs(const std::vector<EvalFont>& fonts) {
+    std::vector<EvalGlyph> out;
+    for (std::size_t f = 0; f < fonts.size(); ++f)
+        for (std::size_t g = 0; g < fonts[f].glyphs.size(); ++g)
+            out.push_back({f, g, 0});
+    fit_size(fonts, out);
+    return out;
+}
+
+std::vector<std::vector<float>> render_cache_references(Runtime& rt,
+                                                        const std::vector<EvalFont>& fonts,
+                                                        const std::vector<EvalGlyph>& glyphs,
+                                                        const EvalSettings& settings) {
+    const int S = fit_size(fonts, glyphs), R = settings.render_size;
+    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
+    TexturePool pool(rt, settings.infer_size, settings.backend);
+    std::vector<PoolSlot> slots = pool.allocate(N);
+    std::vector<SdfGrid> exact = exact_grids(rt, fonts, glyphs, settings.infer_size, S);
+    for (std::uint32_t i = 0; i < N; ++i)
+        pool.write(slots[i], exact[i].sdf);
+    RenderPath path(rt);
+    RenderSettings rs;
+    rs.pixels_per_texel = float(R) / float(S);
+    std::vector<std::vector<float>> out(N);
+    for (std::uint32_t i = 0; i < N; ++i)
+        out[i] = path.render_slot(pool, slots[i], R, R, rs);
     return out;
 }
 
@@ -166,7 +232,7 @@ std::vector<GlyphScore> score_glyphs(const std::vector<EvalFont>& fonts,
     const std::size_t N = glyphs.size();
     if (renders.candidate.size() != N || renders.cache_reference.size() != N)
         throw Error(ErrorKind::InvalidArgument, "evaluation: renders do not match the glyphs");
-    const int S = static_cast<int>(fonts[0].pack.texture_size);
+    const int S = fit_size(fonts, glyphs);
     const int R = settings.render_size;
     std::vector<GlyphScore> scores(N);
     unsigned threads = std::max(1u, std::thread::hardware_concurrency());
@@ -210,12 +276,28 @@ EvalSummary summarize(const std::vector<EvalFont>& fonts, const std::vector<Glyp
     return out;
 }
 
-EvalReport evaluate(Runtime& rt, const std::vector<EvalFont>& fonts, const EvalSettings& settings) {
+EvalReport evaluate(Runtime& rt, const std::vector<EvalFont>& fonts, const EvalSettings& settings,
+                    const std::vector<EvalMethod>& methods, const BaselineOptions& options) {
     EvalReport r;
-    r.glyphs = match_glyphs(fonts);
-    r.renders = render_glyphs(rt, fonts, r.glyphs, settings, &r.inference);
-    r.scores = score_glyphs(fonts, r.glyphs, r.renders, settings);
-    r.summary = summarize(fonts, r.scores);
+    r.noc = std::find(methods.begin(), methods.end(), EvalMethod::Noc) != methods.end();
+    if (r.noc) {
+        r.glyphs = match_glyphs(fonts);
+        r.renders = render_glyphs(rt, fonts, r.glyphs, settings, &r.inference);
+        r.scores = score_glyphs(fonts, r.glyphs, r.renders, settings);
+        r.summary = summarize(fonts, r.scores);
+    } else {
+        r.glyphs = all_glyphs(fonts);
+        r.renders.cache_reference = render_cache_references(rt, fonts, r.glyphs, settings);
+    }
+    for (EvalMethod m : methods) {
+        if (m == EvalMethod::Noc) continue;
+        MethodReport b;
+        b.result = render_baseline(rt, fonts, r.glyphs, m, options, settings);
+        EvalRenders renders{b.result.candidate, r.renders.cache_reference};
+        b.scores = score_glyphs(fonts, r.glyphs, renders, settings);
+        b.summary = summarize(fonts, b.scores);
+        r.baselines.push_back(std::move(b));
+    }
     return r;
 }
 
@@ -241,34 +323,32 @@ std::string metrics_json(const std::string& device, const EvalSettings& settings
         j.end_object();
     }
     j.end_object().end_object();
-    j.key("glyphs").begin_array();
-    for (const GlyphScore& s : report.scores) {
-        j.begin_object().key("font").value(s.font);
-        j.key("codepoint").value(static_cast<long long>(s.codepoint));
-        j.key("cache");
-        put_scores(j, s.cache);
-        j.key("vector");
-        put_scores(j, s.vector);
+    if (report.noc) put_method_scores(j, report.scores, report.summary);
+    if (!report.baselines.empty()) {
+        // Every method in one place, with its size and times; the NOC's scores stay above too.
+        j.key("methods").begin_object();
+        if (report.noc) {
+            j.key("noc").begin_object();
+            j.key("model").value(fonts[0].pack.config.describe());
+            j.key("parameters_per_glyph")
+                .value(static_cast<long long>(fonts[0].pack.config.total_params()));
+            put_method_scores(j, report.scores, report.summary);
+            j.end_object();
+        }
+        for (const MethodReport& b : report.baselines) {
+            j.key(eval_method_name(b.result.method)).begin_object();
+            j.key("model").value(b.result.model);
+            j.key("parameters_per_glyph").value(static_cast<long long>(b.result.params_per_glyph));
+            j.key("train_seconds").value(b.result.train_seconds);
+            j.key("render_seconds").value(b.result.render_seconds);
+            put_method_scores(j, b.scores, b.summary);
+            j.end_object();
+        }
         j.end_object();
     }
-    j.end_array();
-    j.key("fonts").begin_object();
-    for (const std::string& f : report.summary.fonts) {
-        const ScoreMeans& m = report.summary.per_font.at(f);
-        j.key(f).begin_object().key("cache");
-        put_scores(j, m.cache);
-        j.key("vector");
-        put_scores(j, m.vector);
-        j.end_object();
-    }
-    j.end_object();
-    j.key("overall").begin_object().key("cache");
-    put_scores(j, report.summary.overall.cache);
-    j.key("vector");
-    put_scores(j, report.summary.overall.vector);
-    j.end_object();
     j.key("cache_reference_vs_vector");
-    put_scores(j, report.summary.reference_gap);
+    put_scores(j, report.noc ? report.summary.reference_gap
+                             : report.baselines.at(0).summary.reference_gap);
     j.end_object();
     return j.str() + "\n";
 }
@@ -290,25 +370,90 @@ std::string table1_markdown(const EvalSummary& s) {
     return out;
 }
 
+std::string table1_methods_markdown(const EvalReport& report, bool vector) {
+    struct Column {
+        std::string title;
+        const EvalSummary* summary;
+    };
+    std::vector<Column> cols;
+    if (report.noc) cols.push_back({eval_method_title(EvalMethod::Noc), &report.summary});
+    for (const MethodReport& b : report.baselines)
+        cols.push_back({eval_method_title(b.result.method), &b.summary});
+    if (cols.empty()) return {};
+    // Against the vector reference the classical row too: the exact SDF at the texel centres
+    // (the cache reference itself), alpha-tested the same way.
+    EvalSummary exact;
+    if (vector) {
+        const std::vector<GlyphScore>& scores =
+            report.noc ? report.scores : report.baselines[0].scores;
+        std::map<std::string, Mean> per_font;
+        Mean all;
+        for (const GlyphScore& g : scores) {
+            per_font[g.font].add(g.reference_gap);
+            all.add(g.reference_gap);
+        }
+        exact.fonts = cols[0].summary->fonts;
+        for (const std::string& f : exact.fonts)
+            exact.per_font[f].vector = per_font[f].get();
+        exact.overall.vector = all.get();
+        cols.push_back({"exact SDF", &exact});
+    }
+    const char* ref = vector ? "vector" : "cache";
+    std::string out = "| font |", rule = "|---|";
+    for (const Column& c : cols) {
+        out += " " + c.title + " PSNR (" + ref + ") | SSIM | PxRMSE x1e3 |";
+        rule += "---|---|---|";
+    }
+    out += "\n" + rule + "\n";
+    auto row = [&](const std::string& name,
+                   const ScoreMeans& (*pick)(const EvalSummary&, const std::string&)) {
+        out += "| " + name + " |";
+        for (const Column& c : cols) {
+            const ScoreMeans& m = pick(*c.summary, name);
+            const QualityScores& q = vector ? m.vector : m.cache;
+            char buf[128];
+            std::snprintf(buf, sizeof buf, " %.2f | %.4f | %.4f |", q.psnr, q.ssim, q.rmse * 1e3);
+            out += buf;
+        }
+        out += "\n";
+    };
+    const EvalSummary& first = *cols[0].summary;
+    for (const std::string& f : first.fonts)
+        row(f, [](const EvalSummary& s, const std::string& n) -> const ScoreMeans& {
+            return s.per_font.at(n);
+        });
+    row("Overall",
+        [](const EvalSummary& s, const std::string&) -> const ScoreMeans& { return s.overall; });
+    return out;
+}
+
 void write_glyph_images(const std::string& dir, const EvalReport& report,
                         const EvalSettings& settings) {
     namespace fs = std::filesystem;
     const int R = settings.render_size;
-    for (std::size_t i = 0; i < report.scores.size(); ++i) {
-        fs::path d = fs::path(dir) / report.scores[i].font;
-        std::error_code ec;
-        fs::create_directories(d, ec);
-        if (ec)
-            throw Error(ErrorKind::Io, d.string() + ": cannot create directory: " + ec.message());
-        std::string base = (d / codepoint_label(report.scores[i].codepoint)).string();
-        const std::vector<float>& cand = report.renders.candidate[i];
-        const std::vector<float>& cref = report.renders.cache_reference[i];
-        write_png(base + ".png", cand.data(), R, R, 1, PngDepth::Bits16);
-        std::vector<float> res(cand.size());
-        for (std::size_t k = 0; k < res.size(); ++k)
-            res[k] = std::fabs(cand[k] - cref[k]);
-        write_png(base + ".residual.png", res.data(), R, R, 1, PngDepth::Bits16);
-    }
+    // The NOC's as U+XXXX.png, a baseline's as U+XXXX.<method>.png; residuals beside each.
+    auto write = [&](const std::vector<GlyphScore>& scores,
+                     const std::vector<std::vector<float>>& candidate, const std::string& suffix) {
+        for (std::size_t i = 0; i < scores.size(); ++i) {
+            fs::path d = fs::path(dir) / scores[i].font;
+            std::error_code ec;
+            fs::create_directories(d, ec);
+            if (ec)
+                throw Error(ErrorKind::Io,
+                            d.string() + ": cannot create directory: " + ec.message());
+            std::string base = (d / codepoint_label(scores[i].codepoint)).string() + suffix;
+            const std::vector<float>& cand = candidate[i];
+            const std::vector<float>& cref = report.renders.cache_reference[i];
+            write_png(base + ".png", cand.data(), R, R, 1, PngDepth::Bits16);
+            std::vector<float> res(cand.size());
+            for (std::size_t k = 0; k < res.size(); ++k)
+                res[k] = std::fabs(cand[k] - cref[k]);
+            write_png(base + ".residual.png", res.data(), R, R, 1, PngDepth::Bits16);
+        }
+    };
+    if (report.noc) write(report.scores, report.renders.candidate, "");
+    for (const MethodReport& b : report.baselines)
+        write(b.scores, b.result.candidate, std::string(".") + eval_method_name(b.result.method));
 }
 
 bool write_figure(const std::string& path, const std::u32string& word, const EvalReport& report,

@@ -4,6 +4,7 @@
 // texture pool, render candidates and cache references through the render path, score them
 // against the cache reference and the vector reference, average per font and overall, and
 // write the renders, residuals, metrics.json and the figure. evaluate() runs them in order.
+#include "noc/eval/eval_methods.hpp"
 #include "noc/eval/metrics.hpp"
 #include "noc/export/noc_api_export.h"
 #include "noc/font/prepared_glyph.hpp"
@@ -65,12 +66,21 @@ struct NOC_API_EXPORT EvalInference {
     std::size_t launches = 0;
 };
 
-struct NOC_API_EXPORT EvalReport {
-    std::vector<EvalGlyph> glyphs;
-    EvalInference inference;
-    EvalRenders renders;
+// A baseline's renders scored like the NOC's.
+struct NOC_API_EXPORT MethodReport {
+    MethodResult result;
     std::vector<GlyphScore> scores;
     EvalSummary summary;
+};
+
+struct NOC_API_EXPORT EvalReport {
+    bool noc = true; // the NOC was evaluated (inference, renders.candidate, scores, summary)
+    std::vector<EvalGlyph> glyphs;
+    EvalInference inference;
+    EvalRenders renders; // cache_reference: always
+    std::vector<GlyphScore> scores;
+    EvalSummary summary;
+    std::vector<MethodReport> baselines; // in the order asked for
 };
 
 // Step 1. Throws InvalidArgument when a pack lacks a glyph, was baked from another outline of
@@ -82,6 +92,17 @@ NOC_API_EXPORT EvalRenders render_glyphs(Runtime& runtime, const std::vector<Eva
                                          const std::vector<EvalGlyph>& glyphs,
                                          const EvalSettings& settings,
                                          EvalInference* inference = nullptr);
+// Step 2 without the NOC: every glyph of every font (no packs needed) and the cache references.
+NOC_API_EXPORT std::vector<EvalGlyph> all_glyphs(const std::vector<EvalFont>& fonts);
+NOC_API_EXPORT std::vector<std::vector<float>>
+render_cache_references(Runtime& runtime, const std::vector<EvalFont>& fonts,
+                        const std::vector<EvalGlyph>& glyphs, const EvalSettings& settings);
+// A baseline trained on each font's evaluated glyphs (its outlines, keyed by codepoint) and
+// rendered at settings.render_size (baseline_eval.cpp).
+NOC_API_EXPORT MethodResult render_baseline(Runtime& runtime, const std::vector<EvalFont>& fonts,
+                                            const std::vector<EvalGlyph>& glyphs, EvalMethod method,
+                                            const BaselineOptions& options,
+                                            const EvalSettings& settings);
 // Step 3: scores against both references (the vector reference computed here), over the cores.
 NOC_API_EXPORT std::vector<GlyphScore> score_glyphs(const std::vector<EvalFont>& fonts,
                                                     const std::vector<EvalGlyph>& glyphs,
@@ -91,14 +112,21 @@ NOC_API_EXPORT std::vector<GlyphScore> score_glyphs(const std::vector<EvalFont>&
 NOC_API_EXPORT EvalSummary summarize(const std::vector<EvalFont>& fonts,
                                      const std::vector<GlyphScore>& scores);
 
+// Every step for `methods` (the NOC unless left out; its packs are needed only then).
 NOC_API_EXPORT EvalReport evaluate(Runtime& runtime, const std::vector<EvalFont>& fonts,
-                                   const EvalSettings& settings);
+                                   const EvalSettings& settings,
+                                   const std::vector<EvalMethod>& methods = {EvalMethod::Noc},
+                                   const BaselineOptions& options = {});
 
 // Outputs. metrics.json's text; the table laid out like the paper's Table 1 (PxRMSE × 1e3).
 NOC_API_EXPORT std::string metrics_json(const std::string& device, const EvalSettings& settings,
                                         const std::vector<EvalFont>& fonts,
                                         const EvalReport& report);
 NOC_API_EXPORT std::string table1_markdown(const EvalSummary& summary);
+// Table 1 with a column group per method (the NOC first when evaluated, then the baselines),
+// against the vector reference (vector = true; then with the exact SDF's own group, the
+// classical texture the cache reference is) or the cache reference.
+NOC_API_EXPORT std::string table1_methods_markdown(const EvalReport& report, bool vector);
 // <dir>/<font>/U+XXXX.png (candidate) and .residual.png (|candidate - cache reference|), 16-bit.
 NOC_API_EXPORT void write_glyph_images(const std::string& dir, const EvalReport& report,
                                        const EvalSettings& settings);

@@ -1,0 +1,143 @@
+#include "noc/baseline/nerf_trainer.hpp"
+
+#include "noc/baseline/nerf_reference.hpp"
+#include "noc/model/model_init.hpp"
+#include "noc/model/training_samples.hpp"
+#include "noc/runtime/device_memory.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch.hpp"
+#include "noc/runtime/launch_params.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace noc {
+
+NerfTrainer::NerfTrainer(Runtime& runtime, const NerfConfig& config, const TrainSettings& settings)
+    : runtime_(&runtime), config_(config), settings_(settings) {
+    config_.validate();
+    settings_.validate();
+    if (settings_.image.iterations > 0)
+        throw Error(ErrorKind::InvalidArgument,
+                    "the NeRF-MLP baseline trains on the SDF samples only (no image phase)");
+}
+
+NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
+                              const std::vector<std::uint32_t>& keys, int size, double spread,
+                              const std::function<void(const TrainProgress&)>& progress) {
+    if (shapes.size() != keys.size())
+        throw Error(ErrorKind::InvalidArgument, "NeRF-MLP training: one key per glyph");
+    if (shapes.size() > 100000)
+        throw Error(ErrorKind::InvalidArgument, "NeRF-MLP training: too many glyphs in one run");
+    const std::uint32_t G = static_cast<std::uint32_t>(shapes.size());
+    const std::uint32_t P = config_.total_params();
+    NerfModels result;
+    result.config = config_;
+    result.glyphs = G;
+    result.size = size;
+    if (G == 0) return result;
+    Runtime& rt = *runtime_;
+
+    // The NOC trainer's samples: exact grids for the masks, then the three sections.
+    SdfSampler sampler(rt);
+    DeviceShapes dev_shapes = sampler.upload(shapes);
+    std::vector<SdfGrid> exact = sampler.sample_grids(dev_shapes, size, spread);
+    for (const SdfGrid& e : exact)
+        result.masks.insert(result.masks.end(), e.mask.begin(), e.mask.end());
+    std::vector<std::uint64_t> seeds(G);
+    std::vector<std::uint32_t> seed32(G);
+    for (std::uint32_t g = 0; g < G; ++g) {
+        seeds[g] = glyph_seed(settings_.seed, keys[g]);
+        seed32[g] = static_cast<std::uint32_t>(seeds[g] >> 32);
+    }
+    TrainingSamples samples = build_training_samples(sampler, dev_shapes, shapes, exact, spread,
+                                                     seeds, settings_.samples);
+    std::vector<float> params(std::size_t(G) * P);
+    for (std::uint32_t g = 0; g < G; ++g) {
+        std::vector<float> m = nerf_init(config_, seeds[g]);
+        std::copy(m.begin(), m.end(), params.begin() + std::ptrdiff_t(g) * P);
+    }
+
+    const std::string what = "the training state of " + std::to_string(G) + " NeRF-MLP models";
+    const std::size_t bytes = params.size() * sizeof(float);
+    const std::size_t gbytes = bytes * NOC_CHUNKS;
+    cl::Buffer bp = upload(rt, params, what, Access::ReadWrite);
+    cl::Buffer bm = device_buffer(rt, bytes, what), bv = device_buffer(rt, bytes, what);
+    cl::Buffer bg = device_buffer(rt, gbytes, what);
+    fill_zero(rt, bm, bytes, what);
+    fill_zero(rt, bv, bytes, what);
+    fill_zero(rt, bg, gbytes, what);
+    cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
+    cl::Buffer binfo = upload(rt, samples.info, "training samples");
+    cl::Buffer bseed = upload(rt, seed32, what);
+    std::vector<float> losses(std::size_t(G) * NOC_CHUNKS);
+    cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
+
+    cl::Program prog =
+        build_program(rt,
+                      {"model/smooth_l1.cl", "model/adam.cl", "model/batch_samples.cl",
+                       "model/vector_sum.cl", "baseline/nerf.cl", "baseline/nerf_train.cl"},
+                      config_.to_defines());
+    Kernel step_k(rt, prog, "nerf_train_step"), adam_k(rt, prog, "adam_flat_step");
+    const std::size_t adam_local = launch_params(rt.info()).adam_local;
+    const cl::NDRange adam_global(round_up(params.size(), adam_local));
+    const AdamSettings& adam = settings_.adam;
+    const int batch = settings_.batch, iters = settings_.iterations;
+    const cl_uint take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
+    const cl_uint take_near = static_cast<cl_uint>(std::lround(batch * settings_.frac_near));
+    result.last_loss.assign(G, 0.0);
+
+    finish(rt, "uploading " + what);
+    auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    for (int t = 0; t < iters; ++t) {
+        step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, bg, bsamples, binfo, bseed,
+                      static_cast<cl_uint>(t), static_cast<cl_uint>(batch),
+                      static_cast<float>(settings_.huber_beta), take_centres, take_near, bloss);
+        adam_k.launch(adam_global, cl::NDRange(adam_local), bp, bm, bv, bg, static_cast<cl_uint>(P),
+                      static_cast<cl_uint>(G), static_cast<cl_uint>(NOC_CHUNKS),
+                      static_cast<float>(learning_rate(settings_, t)),
+                      static_cast<float>(adam.beta1), static_cast<float>(adam.beta2),
+                      static_cast<float>(adam.eps),
+                      static_cast<float>(1 - std::pow(adam.beta1, t + 1)),
+                      static_cast<float>(1 - std::pow(adam.beta2, t + 1)));
+        if (t + 1 == iters || (t + 1) % settings_.report_every == 0) {
+            download_bytes(rt, bloss, 0, losses.size() * sizeof(float), losses.data(),
+                           "the training losses");
+            double mean = 0;
+            for (std::uint32_t g = 0; g < G; ++g) {
+                double l = 0;
+                for (int c = 0; c < NOC_CHUNKS; ++c)
+                    l += losses[g * NOC_CHUNKS + c];
+                result.last_loss[g] = l;
+                mean += l / G;
+                if (!std::isfinite(l))
+                    throw Error(ErrorKind::InvalidArgument,
+                                "NeRF-MLP training diverged at iteration " + std::to_string(t + 1) +
+                                    " on glyph " + std::to_string(g) +
+                                    " (lower the learning rate)");
+            }
+            if (progress) {
+                TrainProgress p;
+                p.iteration = t + 1;
+                p.iterations = iters;
+                p.loss = mean;
+                p.elapsed_s = elapsed();
+                const double per_step = p.elapsed_s / (t + 1);
+                p.samples_per_s = double(batch) * G / per_step;
+                p.glyphs_per_s = G / (per_step * iters);
+                p.eta_s = per_step * (iters - t - 1);
+                progress(p);
+            }
+        }
+    }
+    download_bytes(rt, bp, 0, bytes, params.data(), "the trained NeRF-MLP parameters");
+    result.seconds = elapsed();
+    result.params = std::move(params);
+    return result;
+}
+
+} // namespace noc
