@@ -2,6 +2,7 @@
 
 #include "noc/baseline/nerf_reference.hpp"
 #include "noc/model/model_init.hpp"
+#include "noc/model/train_report.hpp"
 #include "noc/model/training_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
@@ -10,7 +11,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 namespace noc {
 
@@ -107,31 +107,8 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
         if (t + 1 == iters || (t + 1) % settings_.report_every == 0) {
             download_bytes(rt, bloss, 0, losses.size() * sizeof(float), losses.data(),
                            "the training losses");
-            double mean = 0;
-            for (std::uint32_t g = 0; g < G; ++g) {
-                double l = 0;
-                for (int c = 0; c < NOC_CHUNKS; ++c)
-                    l += losses[g * NOC_CHUNKS + c];
-                result.last_loss[g] = l;
-                mean += l / G;
-                if (!std::isfinite(l))
-                    throw Error(ErrorKind::InvalidArgument,
-                                "NeRF-MLP training diverged at iteration " + std::to_string(t + 1) +
-                                    " on glyph " + std::to_string(g) +
-                                    " (lower the learning rate)");
-            }
-            if (progress) {
-                TrainProgress p;
-                p.iteration = t + 1;
-                p.iterations = iters;
-                p.loss = mean;
-                p.elapsed_s = elapsed();
-                const double per_step = p.elapsed_s / (t + 1);
-                p.samples_per_s = double(batch) * G / per_step;
-                p.glyphs_per_s = G / (per_step * iters);
-                p.eta_s = per_step * (iters - t - 1);
-                progress(p);
-            }
+            const double mean = gather_chunk_losses(losses, keys, t + 1, result.last_loss);
+            if (progress) progress(train_progress(t + 1, iters, mean, elapsed(), batch, G));
         }
     }
     download_bytes(rt, bp, 0, bytes, params.data(), "the trained NeRF-MLP parameters");

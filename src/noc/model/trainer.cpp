@@ -3,6 +3,7 @@
 #include "noc/model/model_init.hpp"
 #include "noc/model/model_program.hpp"
 #include "noc/model/pixel_samples.hpp"
+#include "noc/model/train_report.hpp"
 #include "noc/model/training_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
@@ -11,7 +12,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 
 namespace noc {
 
@@ -129,35 +129,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
         if (last || (t + 1) % settings_.report_every == 0) {
             download_bytes(rt, bloss, 0, losses.size() * sizeof(float), losses.data(),
                            "the training losses");
-            double mean = 0;
-            for (std::uint32_t g = 0; g < G; ++g) {
-                double l = 0;
-                for (int c = 0; c < NOC_CHUNKS; ++c)
-                    l += losses[g * NOC_CHUNKS + c];
-                result.last_loss[g] = l;
-                mean += l / G;
-                if (!std::isfinite(l)) {
-                    // Stop at once: every later step would only spread NaN through Adam.
-                    char key[16];
-                    std::snprintf(key, sizeof key, "U+%04X", static_cast<unsigned>(keys[g]));
-                    throw Error(ErrorKind::InvalidArgument,
-                                "training diverged at iteration " + std::to_string(t + 1) +
-                                    ": the loss of glyph " + key + " is " + std::to_string(l) +
-                                    " (lower the learning rate)");
-                }
-            }
-            if (progress) {
-                TrainProgress p;
-                p.iteration = t + 1;
-                p.iterations = iters;
-                p.loss = mean;
-                p.elapsed_s = elapsed();
-                double per_step = p.elapsed_s / (t + 1);
-                p.samples_per_s = double(batch) * G / per_step;
-                p.glyphs_per_s = G / (per_step * iters);
-                p.eta_s = per_step * (iters - t - 1);
-                progress(p);
-            }
+            const double mean = gather_chunk_losses(losses, keys, t + 1, result.last_loss);
+            if (progress) progress(train_progress(t + 1, iters, mean, elapsed(), batch, G));
         }
     }
     download_bytes(rt, bp, 0, bytes, params.data(), "the trained parameters");
