@@ -10,6 +10,16 @@
 
 namespace noc {
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+} // namespace
+
 const char* eval_method_name(EvalMethod m) {
     switch (m) {
     case EvalMethod::Noc:
@@ -89,15 +99,15 @@ MethodResult render_baseline(Runtime& rt, const std::vector<EvalFont>& fonts,
         if (which.empty()) continue;
         const int S = fonts[f].glyphs[glyphs[which[0]].glyph].fit.size;
         std::vector<std::vector<float>> images;
-        std::chrono::steady_clock::time_point t0;
         if (method == EvalMethod::Nerf) {
             NerfModels m =
                 NerfTrainer(rt, options.nerf, options.nerf_training).train(shapes, keys, S);
             r.train_seconds += m.seconds;
             RenderSettings rs;
             rs.pixels_per_texel = float(R) / float(S); // as the NOC's renders
-            t0 = std::chrono::steady_clock::now();
+            const auto t0 = Clock::now();
             images = render_nerf(rt, m, R, R, rs);
+            r.render_seconds += seconds_since(t0);
         } else {
             // In runs of what one training run holds (2^24 training pixels); a glyph's splats
             // do not depend on the glyphs beside it.
@@ -105,27 +115,19 @@ MethodResult render_baseline(Runtime& rt, const std::vector<EvalFont>& fonts,
             const std::size_t per_run =
                 std::max<std::size_t>(1, (std::size_t(1) << 24) / (side * side));
             GaussianTrainer trainer(rt, options.gauss, options.gauss_training);
-            double render_s = 0;
             for (std::size_t b = 0; b < shapes.size(); b += per_run) {
-                const std::size_t e = std::min(shapes.size(), b + per_run);
+                const auto from = std::ptrdiff_t(b),
+                           to = std::ptrdiff_t(std::min(shapes.size(), b + per_run));
                 GaussianModels m = trainer.train(
-                    std::vector<const PreparedShape*>(shapes.begin() + std::ptrdiff_t(b),
-                                                      shapes.begin() + std::ptrdiff_t(e)),
-                    std::vector<std::uint32_t>(keys.begin() + std::ptrdiff_t(b),
-                                               keys.begin() + std::ptrdiff_t(e)),
-                    S);
+                    std::vector<const PreparedShape*>(shapes.begin() + from, shapes.begin() + to),
+                    std::vector<std::uint32_t>(keys.begin() + from, keys.begin() + to), S);
                 r.train_seconds += m.seconds;
-                auto t1 = std::chrono::steady_clock::now();
+                const auto t0 = Clock::now();
                 for (std::vector<float>& img : render_gaussians(rt, m, R, R))
                     images.push_back(std::move(img));
-                render_s +=
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+                r.render_seconds += seconds_since(t0);
             }
-            r.render_seconds += render_s;
-            t0 = std::chrono::steady_clock::now(); // the renders are counted already
         }
-        r.render_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (std::size_t k = 0; k < which.size(); ++k)
             r.candidate[which[k]] = std::move(images[k]);
     }
