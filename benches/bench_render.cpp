@@ -127,6 +127,15 @@ int main(int argc, char** argv) {
                     "pairs | covered px | Mpx shaded/s | MB moved/frame | GB/s | %% of bandwidth | "
                     "GFLOP/s (est.) | %% of peak |\n");
         std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        // The classical row: the glyphs' exact 64×64 SDFs as the textures (the cache reference).
+        TexturePool exact_pool(rt, S, pb);
+        std::vector<PoolSlot> exact_slots = exact_pool.allocate(T);
+        {
+            std::vector<SdfGrid> exact =
+                test::exact_grids(rt, test::dataset_glyphs("Arimo-Regular.ttf"), S);
+            for (std::uint32_t i = 0; i < T; ++i)
+                exact_pool.write(exact_slots[i], exact[i % exact.size()].sdf);
+        }
         std::unique_ptr<NerfSceneRenderer> nerf;
         std::unique_ptr<GaussianSceneRenderer> gauss;
         NerfModels nm;
@@ -184,6 +193,9 @@ int main(int argc, char** argv) {
                 comparison += buf;
             };
             row("NOC", config.total_params(), {fm, bm, sm});
+            raster.set_scene(sc, exact_slots);
+            row("exact SDF 64x64", std::uint64_t(S) * S,
+                time_frames(frames, [&] { return raster.render(exact_pool); }));
             if (nerf) {
                 nerf->set_scene(sc);
                 row("NeRF-MLP", nm.config.total_params(),
@@ -195,11 +207,12 @@ int main(int argc, char** argv) {
                     time_frames(baseline_frames, [&] { return gauss->render(); }));
             }
         }
-        if (!comparison.empty() && (nerf || gauss)) {
-            std::printf("\nthe methods on the same scenes (%d frames per baseline row): the NOC "
-                        "samples its cached textures, the NeRF-MLP runs its network at every "
-                        "covered band pixel, 2D Gaussian splatting blends every instance's "
-                        "Gaussians\n",
+        if (!comparison.empty()) {
+            std::printf("\nthe methods on the same scenes (%d frames per neural baseline row): "
+                        "the NOC samples its cached textures, the exact SDF row the same "
+                        "rasterizer with exact 64x64 SDFs (4,096 floats a glyph), the NeRF-MLP "
+                        "runs its network at every covered band pixel, 2D Gaussian splatting "
+                        "blends every instance's Gaussians\n",
                         baseline_frames);
             std::printf("| method | parameters/glyph | instances | frame ms (median) | FPS | "
                         "binning | shading | covered px | Mpx covered/s (shading) | frame time "
