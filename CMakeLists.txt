@@ -141,7 +141,8 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/baseline/gaussian_reference.cpp
   ${NOC_SRC}/baseline/scene_opacity_reference.cpp)
 # noc::pack: the .nocpack file (zlib for CRC-32); no OpenCL.
-noc_add_library(pack SOURCES ${NOC_SRC}/pack/nocpack.cpp ${NOC_SRC}/pack/half_float.cpp PUBLIC noc_base PRIVATE ZLIB::ZLIB)
+noc_add_library(pack SOURCES ${NOC_SRC}/pack/nocpack.cpp ${NOC_SRC}/pack/half_float.cpp
+  ${NOC_SRC}/pack/pack_shards.cpp PUBLIC noc_base PRIVATE ZLIB::ZLIB)
 # noc::core: the OpenCL runtime and the device side of every stage.
 noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/runtime/cl_error.cpp
@@ -263,6 +264,7 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_edit.cpp
   ${NOC_SRC}/cli/cmd_refine.cpp
   ${NOC_SRC}/cli/cmd_convert.cpp
+  ${NOC_SRC}/cli/cmd_merge.cpp
   ${NOC_SRC}/cli/cmd_atlas.cpp)
 target_link_libraries(noc_cli PUBLIC noc_api noc_atlas CLI11::CLI11)
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})

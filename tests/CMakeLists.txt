@@ -205,7 +205,10 @@ add_test(NAME cli.info_json COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.convert COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON} -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-convert -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_convert.cmake)
-set_tests_properties(cli.text_lines cli.info_json cli.convert PROPERTIES
+add_test(NAME cli.shards COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-shards -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_shards.cmake)
+set_tests_properties(cli.text_lines cli.info_json cli.convert cli.shards PROPERTIES
   ENVIRONMENT "${NOC_TEST_ENV}")
 # The README's command reference is exactly the commands' generated usage lines.
 add_test(NAME cli.readme COMMAND ${CMAKE_COMMAND} -DNOC=$<TARGET_FILE:noc>

@@ -5,6 +5,7 @@
 #include "noc/font/char_set.hpp"
 #include "noc/font/charset_file.hpp"
 #include "noc/font/glyph_set.hpp"
+#include "noc/pack/pack_shards.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/pipeline/refine.hpp"
 #include "noc/runtime/atomic_file.hpp"
@@ -30,7 +31,7 @@ void print_accuracy(const char* label, const ModelAccuracy& r) {
 
 struct BakeArgs {
     std::string font, out, chars = "A-Za-z0-9", charset, closure, glyphs, device, mix, samples;
-    std::string model = "default", precision = "fp32";
+    std::string model = "default", precision = "fp32", shard;
     bool compress = false;
     bool all_glyphs = false, skip_missing = false, no_embed_font = false, no_error_report = false;
     int face = 0, group = 0;
@@ -72,6 +73,10 @@ void define_bake(CLI::App& app, BakeArgs& a) {
             "samples per glyph per step (a multiple of " + std::to_string(kBatchQuantum) + ")");
     add_long(app, "--seed", a.seed, 0, 0x7FFFFFFF, "the training's random seed", "S");
     add_int(app, "--group", a.group, 0, 1000000, "glyphs trained per launch set (0: all at once)");
+    add_text(app, "--shard", a.shard,
+             "bake only the K-th of N slices of the glyph set (1-based; noc merge joins the N "
+             "parts into the one-process pack)",
+             "K/N");
     add_number(app, "--lr", t.lr, 1e-12, 1e30, "Adam's learning rate");
     a.mix_option = add_text(app, "--mix", a.mix,
                             "percentages of each batch: band texel centres, "
@@ -225,6 +230,8 @@ std::string codepoint_ranges(std::vector<char32_t> cps) {
 int run_bake(const BakeArgs& a) {
     const std::string& out = a.out;
     const GlyphSetSpec spec = glyph_set_options(a);
+    PackShard shard;
+    if (!a.shard.empty()) shard = parse_pack_shard(a.shard);
     BakeOptions options;
     options.embed_font = !a.no_embed_font;
     options.training = training_options(a);
@@ -241,7 +248,19 @@ int run_bake(const BakeArgs& a) {
         std::printf("skipped %zu characters %s lacks: %s\n", set.skipped.size(),
                     font.stem().c_str(), codepoint_ranges(set.skipped).c_str());
     std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, set.glyphs);
+    // The model is chosen from the whole set, so every slice of a sharded bake agrees on it.
     options.model = model_options(a, glyphs);
+    if (!a.shard.empty()) {
+        std::vector<PreparedGlyph> slice;
+        for (std::uint32_t i : shard_positions(static_cast<std::uint32_t>(glyphs.size()), shard))
+            slice.push_back(std::move(glyphs[i]));
+        if (slice.empty())
+            fail("--shard " + pack_shard_name(shard) + ": the set has only " +
+                 std::to_string(glyphs.size()) + " glyphs; use at most that many shards");
+        std::printf("slice %s of the set: %zu of %zu glyphs\n", pack_shard_name(shard).c_str(),
+                    slice.size(), glyphs.size());
+        glyphs = std::move(slice);
+    }
 
     Runtime rt(a.device);
     const TrainSettings& ts = options.training;
@@ -258,6 +277,7 @@ int run_bake(const BakeArgs& a) {
     ProgressReporter reporter(font.stem());
     BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));
     reporter.finish();
+    if (!a.shard.empty()) b.pack.notes.push_back({kShardNote, pack_shard_name(shard)});
     b.pack.storage.precision = parse_param_precision(a.precision);
     b.pack.storage.compressed = a.compress;
     write_nocpack(pack_file, b.pack);

@@ -30,6 +30,7 @@ Command scene_command();
 Command edit_command();
 Command refine_command();
 Command convert_command();
+Command merge_command();
 Command atlas_command();
 
 // Every command, in the order `noc --help` lists them.

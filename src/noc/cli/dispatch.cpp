@@ -20,9 +20,9 @@ namespace noc::cli {
 
 const std::vector<Command>& all_commands() {
     static const std::vector<Command> commands = {
-        devices_command(), sdf_command(),    bake_command(),    info_command(),
-        infer_command(),   eval_command(),   render_command(),  scene_command(),
-        edit_command(),    refine_command(), convert_command(), atlas_command()};
+        devices_command(), sdf_command(),    bake_command(),  info_command(), infer_command(),
+        eval_command(),    render_command(), scene_command(), edit_command(), refine_command(),
+        convert_command(), merge_command(),  atlas_command()};
     return commands;
 }
 

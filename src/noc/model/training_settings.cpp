@@ -55,4 +55,21 @@ double image_learning_rate(const ImagePhaseSettings& s, int step) {
     return s.lr * std::pow(s.lr_final, double(step) / std::max(1, s.iterations - 1));
 }
 
+bool same_training(const TrainSettings& a, const TrainSettings& b) {
+    const ImagePhaseSettings &ia = a.image, &ib = b.image;
+    const bool image = ia.iterations == ib.iterations && ia.target == ib.target &&
+                       ia.weight == ib.weight && ia.lr == ib.lr && ia.lr_final == ib.lr_final &&
+                       ia.frac_pixels == ib.frac_pixels && ia.display_size == ib.display_size &&
+                       ia.random_sizes == ib.random_sizes && ia.subrows == ib.subrows &&
+                       ia.max_pixels == ib.max_pixels && ia.edge_texels == ib.edge_texels &&
+                       ia.edge_weight == ib.edge_weight;
+    return image && a.iterations == b.iterations && a.batch == b.batch && a.lr == b.lr &&
+           a.lr_decay == b.lr_decay && a.decay_every == b.decay_every &&
+           a.adam.beta1 == b.adam.beta1 && a.adam.beta2 == b.adam.beta2 &&
+           a.adam.eps == b.adam.eps && a.huber_beta == b.huber_beta && a.seed == b.seed &&
+           a.frac_centres == b.frac_centres && a.frac_near == b.frac_near &&
+           a.samples.near == b.samples.near && a.samples.band == b.samples.band &&
+           a.samples.near_offset == b.samples.near_offset;
+}
+
 } // namespace noc

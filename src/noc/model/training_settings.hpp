@@ -70,6 +70,9 @@ struct NOC_BASE_EXPORT TrainSettings {
     void validate() const;
 };
 
+// Every setting equal (report_every aside: it changes no result).
+NOC_BASE_EXPORT bool same_training(const TrainSettings& a, const TrainSettings& b);
+
 // The learning rate of step t (0-based): lr * lr_decay^floor(t / decay_every).
 NOC_BASE_EXPORT double learning_rate(const TrainSettings& settings, int step);
 // The learning rate of the image phase's step t (0-based).

@@ -5,23 +5,12 @@
 #include "noc/runtime/errors.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 namespace noc {
 
 namespace {
 // Mean visible outline, in texels of the 64 grid, past which --model auto takes the large model.
 constexpr double kLargeModelOutline = 400; // Latin faces: 204-286; CJK: 311-692
-} // namespace
-
-namespace {
-
-std::string number(double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-}
-
 } // namespace
 
 PackGlyph pack_glyph(const PreparedGlyph& g) {
@@ -177,7 +166,9 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
                 b.accuracy.insert(b.accuracy.end(), acc.begin(), acc.end());
             }
         });
-    pack.notes = {{"device", rt.info().name}, {"train_seconds", number(b.train_seconds)}};
+    // Nothing that changes from run to run (the training time is the BakeResult's): a bake
+    // repeats byte for byte on a device, and the parts of a sharded bake merge into it.
+    pack.notes = {{"device", rt.info().name}};
     if (ts.image.iterations > 0) pack.notes.push_back({"image_phase", image_phase_note(ts.image)});
     return b;
 }
