@@ -2,9 +2,9 @@
 // vector (exact coverage) reference.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
-#include "noc/geometry/coverage_reference.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/render/render_path.hpp"
 #include "noc/runtime/atomic_file.hpp"
