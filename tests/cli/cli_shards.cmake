@@ -1,6 +1,7 @@
-# noc bake --shard K/N and noc merge end to end: two bakes of one set are the same file, the four
-# parts of a sharded bake (merged in another order) are that file byte for byte, and parts that do
-# not make a whole are refused in one line without touching the output.
+# noc bake --shard K/N, noc merge and bake --resume end to end: two bakes of one set are the same
+# file, the four parts of a sharded bake (merged in another order) are that file byte for byte,
+# parts that do not make a whole are refused in one line without touching the output, and a
+# resume without a partial bake (or from one that is not this bake's) bakes or refuses cleanly.
 #
 #   cmake -DNOC=build/noc -DFONT=fonts/Arimo-Regular.ttf -DOUT=scratch -P cli_shards.cmake
 foreach(v NOC FONT OUT)
@@ -62,4 +63,21 @@ expect_one_line_error(2 "invalid argument" "the set has only 11 glyphs"
   bake ${bake_args} --shard 12/12 -o "${OUT}/bad.nocpack")
 if(EXISTS "${OUT}/bad.nocpack")
   message(FATAL_ERROR "a refused bake left bad.nocpack")
+endif()
+
+# --resume: without a partial bake it bakes from the start (the same file); a leftover that is
+# not this bake's partial is refused before training, and the output is not written.
+must(bake ${bake_args} --group 4 --resume -o "${OUT}/resumed.nocpack")
+if(NOT out MATCHES "to resume from: baking from the first glyph")
+  message(FATAL_ERROR "bake --resume without a partial printed:\n${out}")
+endif()
+same("${OUT}/resumed.nocpack" "${OUT}/one.nocpack")
+if(EXISTS "${OUT}/resumed.nocpack.partial")
+  message(FATAL_ERROR "a finished bake left its partial file")
+endif()
+file(COPY_FILE "${OUT}/part1.nocpack" "${OUT}/fresh.nocpack.partial")
+expect_one_line_error(2 "invalid argument" "cannot resume: the partial bake has no 'partial' note"
+  bake ${bake_args} --group 4 --resume -o "${OUT}/fresh.nocpack")
+if(EXISTS "${OUT}/fresh.nocpack")
+  message(FATAL_ERROR "a refused resume wrote its output")
 endif()

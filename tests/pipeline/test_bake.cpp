@@ -96,6 +96,62 @@ TEST_CASE("baking in groups gives the same pack", "[pipeline][bake]") {
     }
 }
 
+TEST_CASE("a bake interrupted after a group resumes to the same pack", "[pipeline][bake]") {
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    const std::vector<char32_t> chars = {U'a', U'b', U'c', U'd', U'e'};
+    BakeOptions whole = tiny_options();
+    const BakeResult a = bake(rt, font, chars, whole);
+
+    // Groups of 2: a checkpoint after each of the first two groups, then a "crash".
+    struct Crash {};
+    std::vector<NocPack> saved;
+    BakeOptions crashing = tiny_options();
+    crashing.group = 2;
+    crashing.checkpoint = [&](const NocPack& done) {
+        saved.push_back(done);
+        if (saved.size() == 2) throw Crash{};
+    };
+    CHECK_THROWS_AS(bake(rt, font, chars, crashing), Crash);
+    REQUIRE(saved.size() == 2);
+    CHECK(saved[1].glyphs.size() == 4);
+    CHECK(saved[1].notes.back() == std::pair<std::string, std::string>{kPartialNote, "4/5"});
+
+    BakeOptions resumed = tiny_options();
+    resumed.group = 2;
+    std::vector<std::uint32_t> trained;
+    for (const NocPack& from : saved) {
+        resumed.resume = &from;
+        trained.clear();
+        BakeResult b = bake(rt, font, chars, resumed, [&](const BakeProgress& p) {
+            if (trained.empty() || trained.back() != p.first) trained.push_back(p.first);
+        });
+        // Only the groups after the partial's were trained; the pack is the uninterrupted one.
+        CHECK(trained.front() == from.glyphs.size());
+        CHECK(b.pack.params == a.pack.params);
+        CHECK(b.pack.masks == a.pack.masks);
+        CHECK(b.pack.notes == a.pack.notes);
+    }
+
+    // Refused: another bake's partial, one cut inside a group, one without the note.
+    BakeOptions other = resumed;
+    other.training.seed = 6;
+    other.resume = &saved[1];
+    CHECK_THROWS_WITH(bake(rt, font, chars, other), Catch::Contains("training settings differ"));
+    NocPack cut = partial_pack(a.pack, 3);
+    other = resumed;
+    other.resume = &cut;
+    CHECK_THROWS_WITH(bake(rt, font, chars, other), Catch::Contains("not whole groups of 2"));
+    NocPack plain = partial_pack(a.pack, 2);
+    plain.notes.pop_back();
+    other.resume = &plain;
+    CHECK_THROWS_WITH(bake(rt, font, chars, other), Catch::Contains("no 'partial' note"));
+    NocPack shuffled = partial_pack(a.pack, 2);
+    std::swap(shuffled.glyphs[0], shuffled.glyphs[1]);
+    other.resume = &shuffled;
+    CHECK_THROWS_WITH(bake(rt, font, chars, other), Catch::Contains("another glyph at position 1"));
+}
+
 TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") {
     Runtime& rt = test::runtime();
     FontFace font(test::font_path("Arimo-Regular.ttf"));

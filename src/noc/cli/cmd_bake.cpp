@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <set>
 
@@ -32,7 +33,7 @@ void print_accuracy(const char* label, const ModelAccuracy& r) {
 struct BakeArgs {
     std::string font, out, chars = "A-Za-z0-9", charset, closure, glyphs, device, mix, samples;
     std::string model = "default", precision = "fp32", shard;
-    bool compress = false;
+    bool compress = false, resume = false;
     bool all_glyphs = false, skip_missing = false, no_embed_font = false, no_error_report = false;
     int face = 0, group = 0;
     long seed = 1;
@@ -73,6 +74,9 @@ void define_bake(CLI::App& app, BakeArgs& a) {
             "samples per glyph per step (a multiple of " + std::to_string(kBatchQuantum) + ")");
     add_long(app, "--seed", a.seed, 0, 0x7FFFFFFF, "the training's random seed", "S");
     add_int(app, "--group", a.group, 0, 1000000, "glyphs trained per launch set (0: all at once)");
+    app.add_flag("--resume", a.resume,
+                 "go on from OUT.partial, the glyphs a killed bake of the same options finished "
+                 "(written after every group of --group)");
     add_text(app, "--shard", a.shard,
              "bake only the K-th of N slices of the glyph set (1-based; noc merge joins the N "
              "parts into the one-process pack)",
@@ -274,6 +278,24 @@ int run_bake(const BakeArgs& a) {
         std::printf("then the image phase: %s\n", image_phase_note(ts.image).c_str());
     std::fflush(stdout);
 
+    // With groups, the glyphs done so far after each one: a checksummed pack beside the output,
+    // removed once the output is written (what --resume goes on from).
+    const std::string partial_path = out + ".partial";
+    NocPack partial;
+    if (a.resume) {
+        if (std::filesystem::exists(partial_path)) {
+            partial = read_nocpack(partial_path);
+            options.resume = &partial;
+            std::printf("resuming from %s: %zu of %zu glyphs done, training the rest\n",
+                        partial_path.c_str(), partial.glyphs.size(), glyphs.size());
+        } else {
+            std::printf("no %s to resume from: baking from the first glyph\n",
+                        partial_path.c_str());
+        }
+    }
+    if (a.group > 0 && static_cast<std::size_t>(a.group) < glyphs.size())
+        options.checkpoint = [&](const NocPack& done) { write_nocpack(partial_path, done); };
+    std::fflush(stdout);
     ProgressReporter reporter(font.stem());
     BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));
     reporter.finish();
@@ -281,6 +303,8 @@ int run_bake(const BakeArgs& a) {
     b.pack.storage.precision = parse_param_precision(a.precision);
     b.pack.storage.compressed = a.compress;
     write_nocpack(pack_file, b.pack);
+    std::error_code ec;
+    std::filesystem::remove(partial_path, ec); // done with it; a leftover harms nothing
     CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
     std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s), trained in %s\n", out.c_str(),
                 b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),

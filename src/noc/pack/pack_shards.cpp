@@ -15,12 +15,16 @@ namespace {
     throw Error(ErrorKind::InvalidArgument, what);
 }
 
-// Everything of a pack but its glyphs, masks and parameters, with the shard note left out.
-bool same_except_glyphs(const NocPack& a, const NocPack& b, std::string& what) {
-    auto notes = [](const NocPack& p) {
+} // namespace
+
+std::string pack_header_difference(const NocPack& a, const NocPack& b,
+                                   const std::vector<std::string>& ignored_notes) {
+    auto notes = [&](const NocPack& p) {
         std::vector<std::pair<std::string, std::string>> n;
         for (const auto& kv : p.notes)
-            if (kv.first != kShardNote) n.push_back(kv);
+            if (std::find(ignored_notes.begin(), ignored_notes.end(), kv.first) ==
+                ignored_notes.end())
+                n.push_back(kv);
         return n;
     };
     const bool settings = a.has_training == b.has_training &&
@@ -31,24 +35,16 @@ bool same_except_glyphs(const NocPack& a, const NocPack& b, std::string& what) {
                                                      a.font.face_index == b.font.face_index));
     if (a.font_name != b.font_name || a.font_family != b.font_family ||
         a.units_per_em != b.units_per_em || !same_font || a.font_file != b.font_file)
-        what = "the font";
-    else if (a.config != b.config)
-        what = "the model configuration";
-    else if (a.texture_size != b.texture_size || a.margin != b.margin || a.spread != b.spread)
-        what = "the texture size, margin or spread";
-    else if (!settings)
-        what = "the training settings";
-    else if (a.storage.precision != b.storage.precision ||
-             a.storage.compressed != b.storage.compressed)
-        what = "the parameter storage";
-    else if (notes(a) != notes(b))
-        what = "the notes (device or image phase)";
-    else
-        return true;
-    return false;
+        return "the font differs";
+    if (a.config != b.config) return "the model configuration differs";
+    if (a.texture_size != b.texture_size || a.margin != b.margin || a.spread != b.spread)
+        return "the texture size, margin or spread differs";
+    if (!settings) return "the training settings differ";
+    if (a.storage.precision != b.storage.precision || a.storage.compressed != b.storage.compressed)
+        return "the parameter storage differs";
+    if (notes(a) != notes(b)) return "the notes (device or image phase) differ";
+    return {};
 }
-
-} // namespace
 
 PackShard parse_pack_shard(const std::string& text) {
     const std::string usage =
@@ -109,10 +105,8 @@ NocPack merge_pack_shards(const std::vector<NocPack>& parts,
             bad(labels[i] + ": slice " + pack_shard_name(shards[i]) + " is also " +
                 labels[std::size_t(at)]);
         at = static_cast<long>(i);
-        std::string what;
-        if (!same_except_glyphs(parts[0], parts[i], what))
-            bad(labels[i] + ": " + what + (what.back() == 's' ? " differ" : " differs") +
-                " from " + labels[0] + "'s");
+        const std::string what = pack_header_difference(parts[0], parts[i], {kShardNote});
+        if (!what.empty()) bad(labels[i] + ": " + what + " from " + labels[0] + "'s");
     }
     for (std::uint32_t k = 0; k < N; ++k)
         if (by_index[k] < 0) bad("merge: slice " + pack_shard_name({k + 1, N}) + " is missing");

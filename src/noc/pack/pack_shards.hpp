@@ -33,6 +33,11 @@ NOC_PACK_EXPORT std::vector<std::uint32_t> shard_positions(std::uint32_t total,
 constexpr const char* kShardNote = "shard";
 NOC_PACK_EXPORT bool pack_shard_of(const NocPack& pack, PackShard& shard);
 
+// What differs between two packs apart from their glyphs, masks, parameters and the notes named
+// in `ignored_notes` ("the font", "the model configuration", ...), or "" when nothing does.
+NOC_PACK_EXPORT std::string pack_header_difference(const NocPack& a, const NocPack& b,
+                                                   const std::vector<std::string>& ignored_notes);
+
 // The parts (in any order) joined: every slice of one N exactly once, and everything but the
 // glyphs the same in all of them (font, model, settings, storage, notes). Throws
 // InvalidArgument naming the part (labels[i], e.g. its file) and what differs or is missing.

@@ -1,5 +1,7 @@
 #include "noc/pipeline/bake.hpp"
 
+#include "noc/pack/pack_shards.hpp"
+
 #include "noc/font/sha256.hpp"
 #include "noc/pipeline/refine.hpp"
 #include "noc/runtime/errors.hpp"
@@ -96,30 +98,35 @@ ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs) {
 double train_in_groups(Trainer& trainer, const ModelConfig& config,
                        const std::vector<PreparedGlyph>& glyphs, int group, int size, double spread,
                        const std::vector<float>* initial, std::vector<float>& params,
-                       const BakeProgressFn& progress, const GroupDoneFn& done) {
+                       const BakeProgressFn& progress, const GroupDoneFn& done,
+                       std::uint32_t start) {
     if (group < 0) throw Error(ErrorKind::InvalidArgument, "negative group size");
     const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
     const CacheBufferLayout layout(config, N);
     const std::uint32_t step = group > 0 ? static_cast<std::uint32_t>(group) : N;
+    if (start > N || (start < N && step > 0 && start % step != 0))
+        throw Error(ErrorKind::InvalidArgument, "train_in_groups: glyph " + std::to_string(start) +
+                                                    " does not start a group of " +
+                                                    std::to_string(step));
     double seconds = 0;
-    for (std::uint32_t first = 0; first < N; first += step) {
+    for (std::uint32_t first = start; first < N; first += step) {
         const std::uint32_t last = std::min(N, first + step);
         std::vector<const PreparedShape*> shapes;
         std::vector<std::uint32_t> keys;
         const CacheBufferLayout group_layout(config, last - first);
-        std::vector<float> start;
-        if (initial) start.assign(group_layout.total_floats(), 0.0f);
+        std::vector<float> from;
+        if (initial) from.assign(group_layout.total_floats(), 0.0f);
         for (std::uint32_t g = first; g < last; ++g) {
             shapes.push_back(&glyphs[g].shape);
             keys.push_back(bake_key(glyphs[g]));
             if (initial)
-                group_layout.scatter_model(g - first, layout.gather_model(g, *initial), start);
+                group_layout.scatter_model(g - first, layout.gather_model(g, *initial), from);
         }
         auto report = [&](const TrainProgress& p) {
             if (progress) progress({first, last, N, p});
         };
         TrainResult r =
-            trainer.train(shapes, keys, size, spread, report, initial ? &start : nullptr);
+            trainer.train(shapes, keys, size, spread, report, initial ? &from : nullptr);
         seconds += r.seconds;
         for (std::uint32_t g = first; g < last; ++g)
             layout.scatter_model(g, r.layout.gather_model(g - first, r.params), params);
@@ -127,6 +134,52 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config,
     }
     return seconds;
 }
+
+NocPack partial_pack(const NocPack& pack, std::uint32_t done) {
+    const std::uint32_t N = static_cast<std::uint32_t>(pack.glyphs.size());
+    if (done > N)
+        throw Error(ErrorKind::InvalidArgument, "partial_pack: more glyphs than the pack");
+    NocPack p = pack;
+    const std::size_t S2 = std::size_t(pack.texture_size) * pack.texture_size;
+    p.glyphs.resize(done);
+    p.masks.resize(std::min(p.masks.size(), std::size_t(done) * S2));
+    const CacheBufferLayout whole(pack.config, N), part(pack.config, done);
+    p.params.assign(part.total_floats(), 0.0f);
+    for (std::uint32_t g = 0; g < done; ++g)
+        part.scatter_model(g, whole.gather_model(g, pack.params), p.params);
+    p.notes.push_back({kPartialNote, std::to_string(done) + "/" + std::to_string(N)});
+    return p;
+}
+
+namespace {
+
+// How many glyphs of the bake `pack` is (fields filled, no models yet) a resumable partial holds:
+// refused unless it is this bake's, cut at one of its group boundaries.
+std::uint32_t resume_point(const NocPack& partial, const NocPack& pack, std::uint32_t group) {
+    auto bad = [](const std::string& what) {
+        throw Error(ErrorKind::InvalidArgument, "cannot resume: the partial bake " + what);
+    };
+    bool noted = false;
+    for (const auto& kv : partial.notes)
+        noted = noted || kv.first == kPartialNote;
+    if (!noted) bad("has no 'partial' note");
+    const std::string diff = pack_header_difference(partial, pack, {kPartialNote});
+    if (!diff.empty()) bad("is another bake's: " + diff);
+    const std::uint32_t M = static_cast<std::uint32_t>(partial.glyphs.size()),
+                        N = static_cast<std::uint32_t>(pack.glyphs.size());
+    if (M == 0 || M >= N || (group > 0 && M % group != 0))
+        bad("holds " + std::to_string(M) + " glyphs, not whole groups of " + std::to_string(group) +
+            " of this bake's " + std::to_string(N));
+    for (std::uint32_t g = 0; g < M; ++g) {
+        const PackGlyph &a = partial.glyphs[g], &b = pack.glyphs[g];
+        if (a.codepoint != b.codepoint || a.glyph_index != b.glyph_index ||
+            a.fit_scale != b.fit_scale)
+            bad("has another glyph at position " + std::to_string(g + 1));
+    }
+    return M;
+}
+
+} // namespace
 
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
                 const BakeOptions& options, const BakeProgressFn& progress) {
@@ -153,6 +206,22 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
     pack.params.assign(layout.total_floats(), 0.0f);
     for (const PreparedGlyph& g : glyphs)
         pack.glyphs.push_back(pack_glyph(g));
+    // Nothing that changes from run to run (the training time is the BakeResult's): a bake
+    // repeats byte for byte on a device, and the parts of a sharded bake merge into it.
+    pack.notes = {{"device", rt.info().name}};
+    if (ts.image.iterations > 0) pack.notes.push_back({"image_phase", image_phase_note(ts.image)});
+    std::uint32_t start = 0;
+    if (options.resume) {
+        const NocPack& r = *options.resume;
+        // The partial's storage is the one it was written with; the resumed bake keeps ours.
+        NocPack mine = pack;
+        mine.storage = r.storage;
+        start = resume_point(r, mine, static_cast<std::uint32_t>(options.group));
+        pack.masks = r.masks;
+        const CacheBufferLayout part(config, start);
+        for (std::uint32_t g = 0; g < start; ++g)
+            layout.scatter_model(g, part.gather_model(g, r.params), pack.params);
+    }
 
     b.train_seconds = train_in_groups(
         trainer, config, glyphs, options.group, kDefaultTextureSize, kDefaultSpread, nullptr,
@@ -165,11 +234,11 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
                     measure_model_accuracy(rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
                 b.accuracy.insert(b.accuracy.end(), acc.begin(), acc.end());
             }
-        });
-    // Nothing that changes from run to run (the training time is the BakeResult's): a bake
-    // repeats byte for byte on a device, and the parts of a sharded bake merge into it.
-    pack.notes = {{"device", rt.info().name}};
-    if (ts.image.iterations > 0) pack.notes.push_back({"image_phase", image_phase_note(ts.image)});
+            const std::uint32_t done = static_cast<std::uint32_t>(
+                pack.masks.size() / (std::size_t(kDefaultTextureSize) * kDefaultTextureSize));
+            if (options.checkpoint && done < N) options.checkpoint(partial_pack(pack, done));
+        },
+        start);
     return b;
 }
 

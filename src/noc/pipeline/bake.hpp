@@ -22,7 +22,17 @@ struct NOC_API_EXPORT BakeOptions {
     int group = 0;                // glyphs trained per launch set; 0 = all at once
     bool measure_accuracy = true; // fill BakeResult::accuracy
     bool embed_font = true;       // the font file's bytes go into the pack (its identity always)
+    // A resumable bake: after every group but the last, `checkpoint` gets the pack of the glyphs
+    // done so far (partial_pack: a valid pack with a "partial" note). Given such a pack as
+    // `resume`, the bake takes those glyphs from it and trains on from the next group; the
+    // result is the uninterrupted bake's (each glyph trains alone). `resume` must come from a
+    // bake of the same font, glyphs, group size and options: InvalidArgument otherwise.
+    std::function<void(const NocPack& done)> checkpoint;
+    const NocPack* resume = nullptr;
 };
+
+// The note a partial pack carries: "partial" = "M/N" (M of the N glyphs done).
+constexpr const char* kPartialNote = "partial";
 
 // Where a bake is: the group of glyphs [first, last) of `glyphs`, and its training progress.
 struct NOC_API_EXPORT BakeProgress {
@@ -75,11 +85,16 @@ NOC_API_EXPORT ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs
 // group's result. Returns the training seconds.
 using GroupDoneFn =
     std::function<void(const TrainResult& result, const std::vector<const PreparedShape*>& shapes)>;
+// Glyphs before `start` (a group boundary) are left as they are in `params`.
 NOC_API_EXPORT double train_in_groups(Trainer& trainer, const ModelConfig& config,
                                       const std::vector<PreparedGlyph>& glyphs, int group, int size,
                                       double spread, const std::vector<float>* initial,
                                       std::vector<float>& params, const BakeProgressFn& progress,
-                                      const GroupDoneFn& done = {});
+                                      const GroupDoneFn& done = {}, std::uint32_t start = 0);
+
+// The first `done` glyphs of a bake's pack (its glyphs, masks and models, with every other field
+// as it is) and a "partial" = "done/N" note: what BakeOptions::checkpoint receives.
+NOC_API_EXPORT NocPack partial_pack(const NocPack& pack, std::uint32_t done);
 
 // Bakes the given glyphs (from `font`) or characters.
 NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
