@@ -9,6 +9,15 @@ function(run_noc)
   set(log "noc ${ARGN}\n--- exit: ${r}\n--- stdout:\n${o}\n--- stderr:\n${e}" PARENT_SCOPE)
 endfunction()
 
+# must(ARGS...): noc ARGS succeeds (else the test fails with its output); sets out.
+function(must)
+  run_noc(${ARGN})
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed:\n${log}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
 # expect_one_line_error(CODE KIND DETAIL ARGS...): noc ARGS exits with CODE and prints exactly
 # one line, of the error form, naming KIND; DETAIL ("" for none) must appear in it.
 function(expect_one_line_error code kind detail)

@@ -11,15 +11,8 @@ foreach(v NOC FONT OUT)
 endforeach()
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
-include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc, expect_one_line_error
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc, must, expect_one_line_error
 
-function(must)
-  run_noc(${ARGN})
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed:\n${log}")
-  endif()
-  set(out "${out}" PARENT_SCOPE)
-endfunction()
 function(same a b)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${a}" "${b}" RESULT_VARIABLE r)
   if(NOT r EQUAL 0)

@@ -57,6 +57,7 @@ TEST_CASE("a baseline evaluates without packs, and leaves the NOC's scores as th
     BaselineOptions options;
     options.nerf_training.iterations = 40;
     options.nerf_training.batch = 512;
+    CHECK_THROWS_WITH(evaluate(rt, {f}, settings, {}, options), Catch::Contains("no method"));
     EvalReport only = evaluate(rt, {f}, settings, {EvalMethod::Nerf}, options);
     CHECK_FALSE(only.noc);
     REQUIRE(only.baselines.size() == 1);

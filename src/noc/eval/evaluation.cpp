@@ -278,6 +278,8 @@ EvalSummary summarize(const std::vector<EvalFont>& fonts, const std::vector<Glyp
 
 EvalReport evaluate(Runtime& rt, const std::vector<EvalFont>& fonts, const EvalSettings& settings,
                     const std::vector<EvalMethod>& methods, const BaselineOptions& options) {
+    if (methods.empty())
+        throw Error(ErrorKind::InvalidArgument, "evaluation: no method to evaluate");
     EvalReport r;
     r.noc = std::find(methods.begin(), methods.end(), EvalMethod::Noc) != methods.end();
     if (r.noc) {
