@@ -183,8 +183,7 @@ RasterTimings GaussianSceneRenderer::render() {
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = im.raster.bin();
     RasterBins b = im.raster.bins();
-    const float a = b.background[3];
-    const cl_float4 bg = {{b.background[0] * a, b.background[1] * a, b.background[2] * a, a}};
+    const cl_float4 bg = premultiplied(b.background);
     // Explicit work-group shape (the rasterizer's pixel shape): PoCL's own choice can overflow
     // its stacks.
     const cl::NDRange global(round_up(std::size_t(b.width), im.lp->shade_local_x),

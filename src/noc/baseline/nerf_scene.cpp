@@ -16,8 +16,7 @@ struct NerfSceneRenderer::State {
     Rasterizer raster; // binning only
     Kernel shade;
     cl::Buffer params, masks, frame;
-    int width = 0, height = 0;
-    float background[4] = {0, 0, 0, 1};
+    bool has_scene = false; // the frame's size and background are the rasterizer's bins'
 
     State(Runtime& r, const NerfModels& m)
         : rt(&r), models(m),
@@ -51,31 +50,28 @@ void NerfSceneRenderer::set_scene(const Scene& scene) {
     for (std::uint32_t g = 0; g < s.models.glyphs; ++g)
         slots[g] = PoolSlot{0, g};
     s.raster.set_scene(scene, slots); // validates the instances, names one out of range
-    s.width = scene.width;
-    s.height = scene.height;
-    std::copy(scene.background, scene.background + 4, s.background);
-    s.frame =
-        device_buffer(*s.rt, std::size_t(s.width) * s.height * 4, "the frame", Access::WriteOnly);
+    s.frame = device_buffer(*s.rt, std::size_t(scene.width) * scene.height * 4, "the frame",
+                            Access::WriteOnly);
+    s.has_scene = true;
 }
 
 RasterTimings NerfSceneRenderer::render(float threshold, float spread) {
     State& s = *state_;
-    if (s.width == 0) throw Error(ErrorKind::InvalidArgument, "NeRF-MLP scene: no scene set");
+    if (!s.has_scene) throw Error(ErrorKind::InvalidArgument, "NeRF-MLP scene: no scene set");
     const LaunchParams& lp = launch_params(s.rt->info());
     RasterTimings t;
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = s.raster.bin();
     RasterBins b = s.raster.bins();
-    const float a = s.background[3];
-    const cl_float4 bg = {{s.background[0] * a, s.background[1] * a, s.background[2] * a, a}};
+    const cl_float4 bg = premultiplied(b.background);
     // The BFI's work-group width: each work-item holds a tile of the network's activations.
     const std::size_t lx = lp.bfi_local;
     cl::Event ev = s.shade.launch(
-        cl::NDRange(round_up((std::size_t(s.width) + NOC_TILE - 1) / NOC_TILE, lx),
-                    std::size_t(s.height)),
+        cl::NDRange(round_up((std::size_t(b.width) + NOC_TILE - 1) / NOC_TILE, lx),
+                    std::size_t(b.height)),
         cl::NDRange(lx, 1), b.list, b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot,
         s.params, s.masks, static_cast<cl_uint>(s.models.size), threshold, spread, bg,
-        static_cast<cl_uint>(s.width), static_cast<cl_uint>(s.height), s.frame);
+        static_cast<cl_uint>(b.width), static_cast<cl_uint>(b.height), s.frame);
     t.shade_s = event_seconds(ev);
     t.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return t;
@@ -83,7 +79,9 @@ RasterTimings NerfSceneRenderer::render(float threshold, float spread) {
 
 std::vector<std::uint32_t> NerfSceneRenderer::read_frame() {
     State& s = *state_;
-    std::vector<std::uint32_t> out(std::size_t(s.width) * s.height);
+    if (!s.has_scene) return {};
+    const RasterBins b = s.raster.bins();
+    std::vector<std::uint32_t> out(std::size_t(b.width) * b.height);
     if (!out.empty()) download_bytes(*s.rt, s.frame, 0, out.size() * 4, out.data(), "the frame");
     return out;
 }

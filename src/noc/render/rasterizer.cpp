@@ -180,8 +180,7 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = bin();
     Kernel& shade = effects_ ? shade_fx_ : shade_;
-    const float a = background_[3];
-    const cl_float4 bg = {{background_[0] * a, background_[1] * a, background_[2] * a, a}};
+    const cl_float4 bg = premultiplied(background_);
     cl::NDRange global, local;
     if (shape_ == ShadeShape::Span) {
         global = cl::NDRange(round_up((width_ + NOC_SPAN - 1) / NOC_SPAN, lp.span_local_x),

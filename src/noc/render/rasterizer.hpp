@@ -42,6 +42,12 @@ struct NOC_CORE_EXPORT RasterBins {
     float background[4] = {0, 0, 0, 1}; // straight RGBA
 };
 
+// A straight RGBA colour premultiplied, as the shading kernels take the background.
+inline cl_float4 premultiplied(const float rgba[4]) {
+    const float a = rgba[3];
+    return {{rgba[0] * a, rgba[1] * a, rgba[2] * a, a}};
+}
+
 class NOC_CORE_EXPORT Rasterizer {
   public:
     Rasterizer(Runtime& runtime, PoolBackend pool_backend, FrameBackend frame_backend);

@@ -102,8 +102,7 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
         throw Error(ErrorKind::InvalidArgument, "rasterizer backward: texture size out of range");
     Runtime& rt = *runtime_;
     const RasterBins b = raster_.bins();
-    const float a = b.background[3];
-    const cl_float4 bg = {{b.background[0] * a, b.background[1] * a, b.background[2] * a, a}};
+    const cl_float4 bg = premultiplied(b.background);
     fill_zero(rt, cells_buf_, cells_ * 2 * sizeof(float), "the gradient windows");
     const cl::NDRange local(8, 8);
     cl::Event e1 =
