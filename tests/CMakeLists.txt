@@ -5,7 +5,7 @@ include(Catch)
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(SORT NOC_TEST_SOURCES)
 add_executable(noc_tests support/test_main.cpp support/assertions.cpp ${NOC_TEST_SOURCES})
-target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2
+target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2 ZLIB::ZLIB
   PkgConfig::NOC_HARFBUZZ) # the kerning test's independent reference
 
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
@@ -210,6 +210,12 @@ add_test(NAME cli.shards COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-shards -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_shards.cmake)
 set_tests_properties(cli.text_lines cli.info_json cli.convert cli.shards PROPERTIES
   ENVIRONMENT "${NOC_TEST_ENV}")
+# A sharded bake through a single-node Slurm (tools/slurm/): job array + dependent merge, the
+# merged pack byte-identical to a one-process bake. Needs slurm-wlm and munge (tools/setup.sh).
+add_test(NAME cli.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_slurm.sh
+  $<TARGET_FILE:noc> ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CMAKE_CURRENT_BINARY_DIR}/cli-slurm)
+set_tests_properties(cli.slurm PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 600
+  RESOURCE_LOCK slurm)
 # The README's command reference is exactly the commands' generated usage lines.
 add_test(NAME cli.readme COMMAND ${CMAKE_COMMAND} -DNOC=$<TARGET_FILE:noc>
   -DREADME=${PROJECT_SOURCE_DIR}/README.md -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_readme.cmake)

@@ -17,6 +17,7 @@ NOC_PACKAGES=(build-essential cmake pkg-config
   libcli11-dev        # the command line's parser
   pybind11-dev python3-dev # the Python module
   python3-numpy python3-pil # examples/atlas_render.py, run by the atlas tests
+  slurm-wlm munge     # the single-node Slurm of the sharded-bake test (tools/slurm/)
   clang libclang-rt-14-dev) # the sanitizer and fuzzer builds
 
 missing=()
