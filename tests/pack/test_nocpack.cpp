@@ -1,12 +1,15 @@
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/half_float.hpp"
 #include "noc/pack/nocpack.hpp"
+#include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <sys/resource.h>
+#include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -869,6 +872,92 @@ TEST_CASE("nocpack: fp16 and zlib storage round trip", "[nocpack]") {
     sparse.storage.compressed = true;
     write_nocpack((d / "sparse.nocpack").string(), sparse);
     CHECK(section_length(read_bytes(d / "sparse.nocpack"), kParm) < plain_parm * 3 / 4);
+}
+
+// sample_pack() with `models` glyphs (records and masks repeated), parameters random.
+NocPack many_glyph_pack(std::uint32_t models) {
+    NocPack p = sample_pack();
+    const std::size_t S2 = std::size_t(p.texture_size) * p.texture_size;
+    for (std::uint32_t g = 3; g < models; ++g) {
+        p.glyphs.push_back(p.glyphs[g % 3]);
+        p.glyphs.back().glyph_index = 100 + g;
+        p.masks.insert(p.masks.end(), p.masks.begin() + (g % 3) * S2,
+                       p.masks.begin() + (g % 3 + 1) * S2);
+    }
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+    // Models scattered into the layout, which leaves the padding between them zero.
+    const CacheBufferLayout layout(p.config, models);
+    p.params.assign(layout.total_floats(), 0.0f);
+    std::vector<float> model(layout.gather_model(0, p.params).size());
+    for (std::uint32_t g = 0; g < models; ++g) {
+        for (std::size_t i = 0; i < model.size(); ++i)
+            model[i] = i % 3 == 0 ? value(rng) : 0.0f; // some structure for zlib
+        layout.scatter_model(g, model, p.params);
+    }
+    return p;
+}
+
+TEST_CASE("nocpack: the first glyphs of a pack, streamed, are that pack", "[nocpack]") {
+    fs::path d = temp_dir("prefix");
+    // 40 models: parameter sections of megabytes, past every chunk size of the writer.
+    const NocPack whole = many_glyph_pack(40);
+    const CacheBufferLayout all(whole.config, 40);
+    for (std::uint32_t count : {0u, 1u, 17u, 40u})
+        for (ParamPrecision precision : {ParamPrecision::Fp32, ParamPrecision::Fp16})
+            for (bool compressed : {false, true}) {
+                INFO(count << " glyphs, " << param_precision_name(precision)
+                           << (compressed ? " zlib" : ""));
+                NocPack a = whole;
+                a.storage = {precision, compressed};
+                // The prefix pack built the slow way: glyphs, masks and models copied.
+                NocPack expected = a;
+                const std::size_t S2 = std::size_t(a.texture_size) * a.texture_size;
+                expected.glyphs.resize(count);
+                expected.masks.resize(count * S2);
+                const CacheBufferLayout part(a.config, count);
+                expected.params.assign(part.total_floats(), 0.0f);
+                for (std::uint32_t g = 0; g < count; ++g)
+                    part.scatter_model(g, all.gather_model(g, a.params), expected.params);
+                expected.notes.push_back({"partial", std::to_string(count) + "/40"});
+                write_nocpack((d / "expected.nocpack").string(), expected);
+
+                // The checkpoint's masks end after the glyphs done.
+                NocPack running = a;
+                running.masks.resize(count * S2);
+                PendingOutput out((d / "prefix.nocpack").string());
+                write_nocpack_prefix(out, running, count,
+                                     {{"partial", std::to_string(count) + "/40"}});
+                const Bytes b = read_bytes(d / "prefix.nocpack");
+                const Bytes want = read_bytes(d / "expected.nocpack");
+                const auto diff = std::mismatch(b.begin(), b.end(), want.begin(), want.end());
+                INFO("first difference at byte " << (diff.first - b.begin()) << " of " << b.size()
+                                                 << " and " << want.size());
+                CHECK((diff.first == b.end() && diff.second == want.end()));
+                NocPack back = read_nocpack((d / "prefix.nocpack").string());
+                CHECK(back.glyphs.size() == count);
+                CHECK(back.params == stored_params(expected.params, precision));
+                if (compressed && precision == ParamPrecision::Fp32 && count == 40) {
+                    // The streamed zlib section is what one-shot compression of the values gives.
+                    Bytes raw(a.params.size() * 4);
+                    std::memcpy(raw.data(), a.params.data(), raw.size()); // little-endian host
+                    uLongf n = compressBound(static_cast<uLong>(raw.size()));
+                    Bytes z(n);
+                    REQUIRE(compress2(z.data(), &n, raw.data(), static_cast<uLong>(raw.size()),
+                                      Z_DEFAULT_COMPRESSION) == Z_OK);
+                    z.resize(n);
+                    const std::uint64_t off = get_u64(b, kTable + kEntry * kParm + 8);
+                    CHECK(std::equal(z.begin(), z.end(), b.begin() + off));
+                    CHECK(section_length(b, kParm) == n);
+                }
+            }
+    // Refused: more glyphs than the pack, masks short of the count.
+    PendingOutput out((d / "bad.nocpack").string());
+    CHECK_THROWS_WITH(write_nocpack_prefix(out, whole, 41, {}), Catch::Contains("first 41 glyphs"));
+    NocPack short_masks = whole;
+    short_masks.masks.resize(5 * 64 * 64);
+    CHECK_THROWS_WITH(write_nocpack_prefix(out, short_masks, 6, {}), Catch::Contains("masks hold"));
+    CHECK_FALSE(fs::exists(d / "bad.nocpack"));
 }
 
 TEST_CASE("nocpack: bad fp16 and zlib payloads are rejected", "[nocpack]") {

@@ -108,8 +108,8 @@ TEST_CASE("a bake interrupted after a group resumes to the same pack", "[pipelin
     std::vector<NocPack> saved;
     BakeOptions crashing = tiny_options();
     crashing.group = 2;
-    crashing.checkpoint = [&](const NocPack& done) {
-        saved.push_back(done);
+    crashing.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
+        saved.push_back(partial_pack(pack, done));
         if (saved.size() == 2) throw Crash{};
     };
     CHECK_THROWS_AS(bake(rt, font, chars, crashing), Crash);

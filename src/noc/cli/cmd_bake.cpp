@@ -294,7 +294,11 @@ int run_bake(const BakeArgs& a) {
         }
     }
     if (a.group > 0 && static_cast<std::size_t>(a.group) < glyphs.size())
-        options.checkpoint = [&](const NocPack& done) { write_nocpack(partial_path, done); };
+        options.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
+            PendingOutput file(partial_path);
+            write_nocpack_prefix(file, pack, done,
+                                 {partial_note(done, static_cast<std::uint32_t>(glyphs.size()))});
+        };
     std::fflush(stdout);
     ProgressReporter reporter(font.stem());
     BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));

@@ -49,6 +49,7 @@
 #include "noc/font/font_file.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/half_float.hpp"
+#include "noc/pack/section_sink.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/text_checks.hpp"
@@ -61,6 +62,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <new>
 #include <unistd.h>
@@ -351,35 +353,6 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
 
 namespace {
 
-// PARM's values before compression: fp32 bit patterns or fp16, little-endian.
-std::vector<std::uint8_t> param_bytes(const std::vector<float>& params, ParamPrecision precision) {
-    std::vector<std::uint8_t> out;
-    if (precision == ParamPrecision::Fp16) {
-        out.resize(params.size() * 2);
-        for (std::size_t i = 0; i < params.size(); ++i) {
-            const std::uint16_t h = float_to_half(params[i]);
-            out[2 * i] = static_cast<std::uint8_t>(h & 0xFF);
-            out[2 * i + 1] = static_cast<std::uint8_t>(h >> 8);
-        }
-    } else {
-        out.resize(params.size() * 4);
-        for (std::size_t i = 0; i < params.size(); ++i)
-            store_u32(out.data() + 4 * i, f32_bits(params[i]));
-    }
-    return out;
-}
-
-// zlib at its default level, in one call (payloads fit in memory anyway).
-std::vector<std::uint8_t> deflate_bytes(const Fail& fail, const std::vector<std::uint8_t>& in) {
-    uLongf size = compressBound(static_cast<uLong>(in.size()));
-    std::vector<std::uint8_t> out(size);
-    if (compress2(out.data(), &size, in.data(), static_cast<uLong>(in.size()),
-                  Z_DEFAULT_COMPRESSION) != Z_OK)
-        fail("zlib could not compress the parameters");
-    out.resize(size);
-    return out;
-}
-
 // Inflates a zlib stream that must hold exactly `expected` bytes.
 std::vector<std::uint8_t> inflate_bytes(const Fail& fail, const std::uint8_t* in, std::size_t size,
                                         std::size_t expected) {
@@ -406,52 +379,72 @@ std::vector<std::uint8_t> inflate_bytes(const Fail& fail, const std::uint8_t* in
 } // namespace
 
 void write_nocpack(PendingOutput& out, const NocPack& pack) {
+    write_nocpack_prefix(out, pack, static_cast<std::uint32_t>(pack.glyphs.size()), {});
+}
+
+void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
+                          const std::vector<std::pair<std::string, std::string>>& extra_notes) {
     const std::string& path = out.path();
     Fail fail{ErrorKind::InvalidArgument, path};
     const std::uint32_t parm_flags =
         (pack.storage.precision == ParamPrecision::Fp16 ? kParmFp16 : 0) |
         (pack.storage.compressed ? kParmZlib : 0);
     const std::uint32_t version = parm_flags != 0 ? kVersion : kPlainVersion;
+    const std::size_t all = pack.glyphs.size();
+    if (count > all)
+        fail("the first " + std::to_string(count) + " glyphs of a pack of " + std::to_string(all));
+    std::vector<std::pair<std::string, std::string>> notes = pack.notes;
+    notes.insert(notes.end(), extra_notes.begin(), extra_notes.end());
     // Refuse anything read_nocpack would reject, so every written file can be read back.
     check_config(fail, pack.config);
-    check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em,
-                  pack.glyphs.size());
+    check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em, count);
     check_font_name(fail, pack.font_name);
     check_text(fail, "font family", pack.font_family);
-    if (pack.notes.size() > kMaxSettings)
-        fail(std::to_string(pack.notes.size()) + " notes, at most " + std::to_string(kMaxSettings) +
+    if (notes.size() > kMaxSettings)
+        fail(std::to_string(notes.size()) + " notes, at most " + std::to_string(kMaxSettings) +
              " allowed");
-    for (const auto& kv : pack.notes) {
+    for (const auto& kv : notes) {
         check_text(fail, "note key", kv.first);
         check_text(fail, "note value", kv.second);
     }
     if (pack.has_training) check_training(fail, pack.training);
     check_font_identity(fail, pack);
-    for (std::size_t i = 0; i < pack.glyphs.size(); ++i)
+    for (std::size_t i = 0; i < count; ++i)
         check_glyph(fail, i, pack.glyphs[i], version);
-    const std::uint64_t count = pack.glyphs.size();
     const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
-    if (pack.masks.size() != count * texels)
+    // A pack's own masks are N x S x S; a checkpoint's may end after the glyphs trained so far.
+    if (pack.masks.size() % texels != 0 || pack.masks.size() < count * texels ||
+        pack.masks.size() > all * texels || (count == all && pack.masks.size() != all * texels))
         fail("masks hold " + std::to_string(pack.masks.size()) + " bytes, " +
              std::to_string(count) + " glyphs x " + std::to_string(texels) + " texels expected");
-    check_masks(fail, pack.masks.data(), pack.masks.size());
-    CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(count));
+    check_masks(fail, pack.masks.data(), count * texels);
+    const CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(all));
     if (pack.params.size() != layout.total_floats())
         fail("params hold " + std::to_string(pack.params.size()) +
              " floats, the cache buffer "
              "layout of " +
-             std::to_string(count) + " models needs " + std::to_string(layout.total_floats()));
-    for (std::size_t i = 0; i < pack.params.size(); ++i) {
-        if (!std::isfinite(pack.params[i])) fail("param " + std::to_string(i) + " is not finite");
-        if (pack.storage.precision == ParamPrecision::Fp16 && std::fabs(pack.params[i]) > kHalfMax)
-            fail("param " + std::to_string(i) + " (" + std::to_string(pack.params[i]) +
-                 ") is beyond fp16's range (" + std::to_string(kHalfMax) + "): store it as fp32");
-    }
+             std::to_string(all) + " models needs " + std::to_string(layout.total_floats()));
+    // The first `count` models of each component are that component in the layout of `count`
+    // models: the parameter section is these runs, back to back.
+    auto each_run = [&](const std::function<void(const float*, std::size_t)>& f) {
+        for (const CblComponent& c : layout.components())
+            f(pack.params.data() + c.offset, std::size_t(c.stride) * count);
+    };
+    each_run([&](const float* p, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!std::isfinite(p[i]))
+                fail("param " + std::to_string(p + i - pack.params.data()) + " is not finite");
+            if (pack.storage.precision == ParamPrecision::Fp16 && std::fabs(p[i]) > kHalfMax)
+                fail("param " + std::to_string(p + i - pack.params.data()) + " (" +
+                     std::to_string(p[i]) + ") is beyond fp16's range (" +
+                     std::to_string(kHalfMax) + "): store it as fp32");
+        }
+    });
 
-    // Payloads first, then the header and table that describe them.
-    std::vector<std::uint8_t> payload[kSectionCount];
+    // The small payloads in memory; masks, parameters and the font file streamed from the pack.
+    std::vector<std::uint8_t> conf, glyp, font;
     {
-        Writer w{payload[kConf]};
+        Writer w{conf};
         const ModelConfig& c = pack.config;
         w.i32(c.levels);
         w.i32(c.features);
@@ -464,11 +457,11 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
         w.f64(pack.margin);
         w.f64(pack.spread);
         w.f64(pack.units_per_em);
-        w.u32(static_cast<std::uint32_t>(count));
+        w.u32(count);
         w.str(pack.font_name);
         w.str(pack.font_family);
-        w.u32(static_cast<std::uint32_t>(pack.notes.size()));
-        for (const auto& kv : pack.notes) {
+        w.u32(static_cast<std::uint32_t>(notes.size()));
+        for (const auto& kv : notes) {
             w.str(kv.first);
             w.str(kv.second);
         }
@@ -493,9 +486,10 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
         }
     }
     {
-        Writer w{payload[kGlyp]};
-        payload[kGlyp].reserve(count * kGlyphRecord);
-        for (const PackGlyph& g : pack.glyphs) {
+        Writer w{glyp};
+        glyp.reserve(std::size_t(count) * kGlyphRecord);
+        for (std::size_t i = 0; i < count; ++i) {
+            const PackGlyph& g = pack.glyphs[i];
             w.u32(g.codepoint);
             w.u32(g.glyph_index);
             for (double v : {g.fit_scale, g.fit_offset_x, g.fit_offset_y, g.advance, g.bearing_x,
@@ -503,9 +497,8 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
                 w.f64(v);
         }
     }
-    payload[kMask] = pack.masks;
     {
-        Writer w{payload[kFont]};
+        Writer w{font};
         w.u32(pack.has_font_identity ? 1 : 0);
         if (pack.has_font_identity) {
             const PackFontIdentity& f = pack.font;
@@ -516,40 +509,71 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
                              f.underline_position, f.underline_thickness})
                 w.f64(v);
             w.u64(f.file_size);
-            payload[kFont].insert(payload[kFont].end(), f.sha256.begin(), f.sha256.end());
+            font.insert(font.end(), f.sha256.begin(), f.sha256.end());
             w.u32(pack.font_file.empty() ? 0 : 1);
-            payload[kFont].insert(payload[kFont].end(), pack.font_file.begin(),
-                                  pack.font_file.end());
         }
     }
-    payload[kParm] = param_bytes(pack.params, pack.storage.precision);
-    if (pack.storage.compressed) payload[kParm] = deflate_bytes(fail, payload[kParm]);
 
-    std::uint64_t offsets[kSectionCount];
-    std::uint64_t end = kHeaderSize + kSectionCount * kEntrySize;
-    for (std::uint32_t s = 0; s < kSectionCount; ++s) {
-        offsets[s] = align_up(end);
-        end = offsets[s] + payload[s].size();
-    }
-    std::vector<std::uint8_t> file(end, 0);
-    std::uint8_t* h = file.data();
-    std::memcpy(h, kMagic, 8);
-    store_u32(h + 8, version);
-    store_u32(h + 12, kHeaderSize);
-    store_u64(h + 16, end);
-    store_u32(h + 24, kSectionCount);
-    store_u32(h + 28, crc(h, kHeaderSize));
-    for (std::uint32_t s = 0; s < kSectionCount; ++s) {
-        std::uint8_t* e = h + kHeaderSize + s * kEntrySize;
-        std::memcpy(e, kTags[s], 4);
-        if (s == kParm) store_u32(e + 4, parm_flags);
-        store_u64(e + 8, offsets[s]);
-        store_u64(e + 16, payload[s].size());
-        store_u32(e + 24, crc(payload[s].data(), payload[s].size()));
-        if (!payload[s].empty()) std::memcpy(h + offsets[s], payload[s].data(), payload[s].size());
-    }
+    out.commit_with([&](const std::string& tmp) {
+        SectionSink sink(tmp, path);
+        SectionSink::Section sections[kSectionCount];
+        auto next = [&] { return align_up(sink.position()); };
+        sink.begin(kHeaderSize + kSectionCount * kEntrySize, false); // the table's place, zeros
+        sink.end();
+        sink.begin(next(), false);
+        sink.put(conf.data(), conf.size());
+        sections[kConf] = sink.end();
+        sink.begin(next(), false);
+        sink.put(glyp.data(), glyp.size());
+        sections[kGlyp] = sink.end();
+        sink.begin(next(), false);
+        sink.put(pack.masks.data(), count * texels);
+        sections[kMask] = sink.end();
+        sink.begin(next(), pack.storage.compressed);
+        std::vector<std::uint8_t> chunk;
+        each_run([&](const float* p, std::size_t n) {
+            constexpr std::size_t kChunk = 1 << 14; // floats converted at a time
+            for (std::size_t i = 0; i < n; i += kChunk) {
+                const std::size_t m = std::min(kChunk, n - i);
+                if (pack.storage.precision == ParamPrecision::Fp16) {
+                    chunk.resize(2 * m);
+                    for (std::size_t j = 0; j < m; ++j) {
+                        const std::uint16_t h = float_to_half(p[i + j]);
+                        chunk[2 * j] = static_cast<std::uint8_t>(h & 0xFF);
+                        chunk[2 * j + 1] = static_cast<std::uint8_t>(h >> 8);
+                    }
+                } else {
+                    chunk.resize(4 * m);
+                    for (std::size_t j = 0; j < m; ++j)
+                        store_u32(chunk.data() + 4 * j, f32_bits(p[i + j]));
+                }
+                sink.put(chunk.data(), chunk.size());
+            }
+        });
+        sections[kParm] = sink.end();
+        sink.begin(next(), false);
+        sink.put(font.data(), font.size());
+        if (pack.has_font_identity && !pack.font_file.empty())
+            sink.put(pack.font_file.data(), pack.font_file.size());
+        sections[kFont] = sink.end();
 
-    out.commit(file.data(), file.size());
+        std::uint8_t head[kHeaderSize + kSectionCount * kEntrySize] = {};
+        std::memcpy(head, kMagic, 8);
+        store_u32(head + 8, version);
+        store_u32(head + 12, kHeaderSize);
+        store_u64(head + 16, sink.position());
+        store_u32(head + 24, kSectionCount);
+        store_u32(head + 28, crc(head, kHeaderSize));
+        for (std::uint32_t s = 0; s < kSectionCount; ++s) {
+            std::uint8_t* e = head + kHeaderSize + s * kEntrySize;
+            std::memcpy(e, kTags[s], 4);
+            if (s == kParm) store_u32(e + 4, parm_flags);
+            store_u64(e + 8, sections[s].offset);
+            store_u64(e + 16, sections[s].length);
+            store_u32(e + 24, sections[s].crc);
+        }
+        sink.finish_at(0, head, sizeof head);
+    });
 }
 
 NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std::string& path) {

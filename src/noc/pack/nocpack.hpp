@@ -93,6 +93,13 @@ NOC_PACK_EXPORT std::vector<float> stored_params(const std::vector<float>& param
 NOC_PACK_EXPORT void write_nocpack(const std::string& path, const NocPack& pack);
 // The same into an output reserved before the work that made the pack.
 NOC_PACK_EXPORT void write_nocpack(PendingOutput& out, const NocPack& pack);
+// The pack of the first `count` glyphs of `pack` (their records, masks and models; every other
+// field as it is) with `extra_notes` after its notes, written like write_nocpack but streamed from
+// `pack` without a copy of its models: a long bake's checkpoint costs a few kilobytes of memory.
+// `pack.masks` may hold fewer than N glyphs' masks (at least `count`'s).
+NOC_PACK_EXPORT void
+write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
+                     const std::vector<std::pair<std::string, std::string>>& extra_notes);
 // Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
 // and what is wrong.
 NOC_PACK_EXPORT NocPack read_nocpack(const std::string& path);

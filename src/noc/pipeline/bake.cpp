@@ -135,6 +135,10 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config,
     return seconds;
 }
 
+std::pair<std::string, std::string> partial_note(std::uint32_t done, std::uint32_t glyphs) {
+    return {kPartialNote, std::to_string(done) + "/" + std::to_string(glyphs)};
+}
+
 NocPack partial_pack(const NocPack& pack, std::uint32_t done) {
     const std::uint32_t N = static_cast<std::uint32_t>(pack.glyphs.size());
     if (done > N)
@@ -147,7 +151,7 @@ NocPack partial_pack(const NocPack& pack, std::uint32_t done) {
     p.params.assign(part.total_floats(), 0.0f);
     for (std::uint32_t g = 0; g < done; ++g)
         part.scatter_model(g, whole.gather_model(g, pack.params), p.params);
-    p.notes.push_back({kPartialNote, std::to_string(done) + "/" + std::to_string(N)});
+    p.notes.push_back(partial_note(done, N));
     return p;
 }
 
@@ -236,7 +240,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
             }
             const std::uint32_t done = static_cast<std::uint32_t>(
                 pack.masks.size() / (std::size_t(kDefaultTextureSize) * kDefaultTextureSize));
-            if (options.checkpoint && done < N) options.checkpoint(partial_pack(pack, done));
+            if (options.checkpoint && done < N) options.checkpoint(pack, done);
         },
         start);
     return b;

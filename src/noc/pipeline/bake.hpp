@@ -12,6 +12,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace noc {
@@ -22,17 +24,21 @@ struct NOC_API_EXPORT BakeOptions {
     int group = 0;                // glyphs trained per launch set; 0 = all at once
     bool measure_accuracy = true; // fill BakeResult::accuracy
     bool embed_font = true;       // the font file's bytes go into the pack (its identity always)
-    // A resumable bake: after every group but the last, `checkpoint` gets the pack of the glyphs
-    // done so far (partial_pack: a valid pack with a "partial" note). Given such a pack as
-    // `resume`, the bake takes those glyphs from it and trains on from the next group; the
-    // result is the uninterrupted bake's (each glyph trains alone). `resume` must come from a
-    // bake of the same font, glyphs, group size and options: InvalidArgument otherwise.
-    std::function<void(const NocPack& done)> checkpoint;
+    // A resumable bake: after every group but the last, `checkpoint` gets the pack being baked
+    // and how many of its glyphs are done (their masks and models in place): partial_pack(pack,
+    // done) is the valid pack with a "partial" note they make, and write_nocpack_prefix with
+    // partial_note(done, N) writes it without a copy. Given such a pack as `resume`, the bake takes
+    // those glyphs from it and trains on from the next group; the result is the uninterrupted
+    // bake's (each glyph trains alone). `resume` must come from a bake of the same font, glyphs,
+    // group size and options: InvalidArgument otherwise.
+    std::function<void(const NocPack& pack, std::uint32_t done)> checkpoint;
     const NocPack* resume = nullptr;
 };
 
 // The note a partial pack carries: "partial" = "M/N" (M of the N glyphs done).
 constexpr const char* kPartialNote = "partial";
+NOC_API_EXPORT std::pair<std::string, std::string> partial_note(std::uint32_t done,
+                                                                std::uint32_t glyphs);
 
 // Where a bake is: the group of glyphs [first, last) of `glyphs`, and its training progress.
 struct NOC_API_EXPORT BakeProgress {
