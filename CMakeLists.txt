@@ -156,6 +156,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/model/model_program.cpp
   ${NOC_SRC}/model/training_samples.cpp
   ${NOC_SRC}/model/trainer.cpp
+  ${NOC_SRC}/model/training_memory.cpp
   ${NOC_SRC}/model/train_report.cpp
   ${NOC_SRC}/model/fine_tuner.cpp
   ${NOC_SRC}/inference/cache_buffer.cpp

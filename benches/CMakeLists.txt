@@ -6,7 +6,8 @@ noc_embed_kernels(NOC_BENCH_EMBEDDED FUNCTION noc::bench::bench_kernel_sources
   ROOT ${CMAKE_CURRENT_SOURCE_DIR}/kernels SOURCES ${NOC_BENCH_KERNELS})
 add_library(noc_bench_util STATIC bench_util.cpp ${NOC_BENCH_EMBEDDED})
 target_link_libraries(noc_bench_util PUBLIC noc_test_support)
-foreach(bench bench_sdf bench_train bench_bfi bench_render bench_preprocess bench_feedback)
+foreach(bench bench_sdf bench_train bench_bfi bench_render bench_preprocess bench_feedback
+  bench_bake)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE noc_bench_util)
   target_compile_options(${bench} PRIVATE ${NOC_WARNINGS})

@@ -79,6 +79,7 @@ TEST_CASE("baking in groups gives the same pack", "[pipeline][bake]") {
     FontFace font(test::font_path("DancingScript-Regular.ttf"));
     const std::vector<char32_t> chars = {U'k', U'Z', U'3'};
     BakeOptions all = tiny_options(), one = tiny_options();
+    all.group = 0;
     one.group = 1;
     one.measure_accuracy = true;
     std::vector<std::uint32_t> groups;
@@ -88,6 +89,35 @@ TEST_CASE("baking in groups gives the same pack", "[pipeline][bake]") {
     });
     CHECK(groups == std::vector<std::uint32_t>{0, 1, 2});
     CHECK(a.pack.params == b.pack.params);
+    // The default: groups chosen from the device's memory, the same models.
+    const BakeOptions automatic = tiny_options();
+    REQUIRE(automatic.group == kAutoGroup);
+    const int chosen = bake_group_size(rt.info(), automatic, 3);
+    CHECK(chosen ==
+          static_cast<int>(auto_group_size(rt.info(), automatic.model, automatic.training, 3)));
+    CHECK(chosen >= 1);
+    CHECK(bake(rt, font, chars, automatic).pack.params == a.pack.params);
+    // From a survey, each group's glyphs prepared when it trains: the same pack.
+    std::vector<GlyphRef> refs;
+    for (char32_t c : chars)
+        refs.push_back({font.glyph_index(c), c});
+    const GlyphSurvey survey = survey_glyphs(font, refs);
+    REQUIRE(survey.size() == 3);
+    CHECK(survey.records[1].codepoint == U'Z');
+    CHECK(survey.mean_outline_length() == Approx(mean_outline_length(prepare_glyphs(font, chars))));
+    BakeResult c = bake(rt, font, survey, one);
+    CHECK(c.pack.params == a.pack.params);
+    CHECK(c.pack.masks == a.pack.masks);
+    CHECK(c.pack.glyphs.size() == 3);
+    const GlyphSurvey last = survey.subset({2});
+    REQUIRE(last.size() == 1);
+    CHECK(last.refs[0].codepoint == U'3');
+    GlyphSurvey bad = survey;
+    bad.outline_lengths.pop_back();
+    CHECK_THROWS_WITH(bake(rt, font, bad, one), Catch::Contains("uneven"));
+    BakeOptions negative = tiny_options();
+    negative.group = -2;
+    CHECK_THROWS_WITH(bake(rt, font, chars, negative), Catch::Contains("negative group size"));
     CHECK(a.pack.masks == b.pack.masks);
     REQUIRE(b.accuracy.size() == 3);
     for (const ModelAccuracy& m : b.accuracy) {
@@ -166,7 +196,7 @@ TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") 
     bad.training.batch = 100;
     CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
     bad = tiny_options();
-    bad.group = -1;
+    bad.group = -5; // kAutoGroup is -1
     CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
 }
 

@@ -132,10 +132,11 @@ typedef struct noc_bake_settings {
     uint64_t seed;        /* default 1 */
     int near_samples;     /* points near the outline per glyph (default 32768) */
     int band_samples;     /* points in the band per glyph (default 16384) */
-    int group;            /* glyphs trained per launch set; 0: all at once */
-    int model;            /* a noc_model_choice */
-    int face_index;       /* of the font file */
-    int embed_font;       /* the font file goes into the pack (default 1) */
+    int group;      /* glyphs trained per launch set; 0: all at once; -1 (the default): as many as a
+                       quarter of the device's memory holds */
+    int model;      /* a noc_model_choice */
+    int face_index; /* of the font file */
+    int embed_font; /* the font file goes into the pack (default 1) */
 } noc_bake_settings;
 
 NOC_C_API noc_bake_settings noc_bake_settings_default(void);

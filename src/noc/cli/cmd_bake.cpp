@@ -12,6 +12,7 @@
 #include "noc/runtime/errors.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,10 +33,10 @@ void print_accuracy(const char* label, const ModelAccuracy& r) {
 
 struct BakeArgs {
     std::string font, out, chars = "A-Za-z0-9", charset, closure, glyphs, device, mix, samples;
-    std::string model = "default", precision = "fp32", shard;
+    std::string model = "default", precision = "fp32", shard, group = "auto";
     bool compress = false, resume = false;
     bool all_glyphs = false, skip_missing = false, no_embed_font = false, no_error_report = false;
-    int face = 0, group = 0;
+    int face = 0;
     long seed = 1;
     TrainSettings training;
     ModelConfig config;
@@ -73,10 +74,13 @@ void define_bake(CLI::App& app, BakeArgs& a) {
     add_int(app, "--batch", t.batch, 32, 1 << 24,
             "samples per glyph per step (a multiple of " + std::to_string(kBatchQuantum) + ")");
     add_long(app, "--seed", a.seed, 0, 0x7FFFFFFF, "the training's random seed", "S");
-    add_int(app, "--group", a.group, 0, 1000000, "glyphs trained per launch set (0: all at once)");
+    add_text(app, "--group", a.group,
+             "glyphs trained per launch set, streamed through one set of buffers (0: all at once; "
+             "auto: as many as a quarter of the device's memory holds, at most 256 MiB on a CPU)",
+             "N|auto");
     app.add_flag("--resume", a.resume,
                  "go on from OUT.partial, the glyphs a killed bake of the same options finished "
-                 "(written after every group of --group)");
+                 "(written after every group)");
     add_text(app, "--shard", a.shard,
              "bake only the K-th of N slices of the glyph set (1-based; noc merge joins the N "
              "parts into the one-process pack)",
@@ -171,12 +175,12 @@ TrainSettings training_options(const BakeArgs& a) {
 }
 
 // The model's capacity, per pack (stored in it; packs of one configuration render together).
-ModelConfig model_options(const BakeArgs& a, const std::vector<PreparedGlyph>& glyphs) {
+ModelConfig model_options(const BakeArgs& a, double mean_outline) {
     if (a.model != "default") {
         for (const CLI::Option* f : a.capacity)
             if (given(f))
                 fail("--model " + a.model + " chooses the model; leave out " + f->get_name());
-        return a.model == "large" ? large_model() : choose_model(glyphs);
+        return a.model == "large" ? large_model() : choose_model(mean_outline);
     }
     ModelConfig m = a.config;
     try {
@@ -231,6 +235,17 @@ std::string codepoint_ranges(std::vector<char32_t> cps) {
     return out;
 }
 
+// --group: a count, or "auto" (kAutoGroup).
+int parse_group(const std::string& v) {
+    if (v == "auto") return kAutoGroup;
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || errno == ERANGE || n < 0 || n > 1000000)
+        fail("--group expects auto or a count in 0..1000000, got '" + v + "'");
+    return static_cast<int>(n);
+}
+
 int run_bake(const BakeArgs& a) {
     const std::string& out = a.out;
     const GlyphSetSpec spec = glyph_set_options(a);
@@ -239,7 +254,7 @@ int run_bake(const BakeArgs& a) {
     BakeOptions options;
     options.embed_font = !a.no_embed_font;
     options.training = training_options(a);
-    options.group = a.group;
+    options.group = parse_group(a.group);
     options.measure_accuracy = !a.no_error_report;
     // The output is reserved before the font is read or anything trained.
     std::vector<std::string> inputs = {a.font};
@@ -251,14 +266,14 @@ int run_bake(const BakeArgs& a) {
     if (!set.skipped.empty())
         std::printf("skipped %zu characters %s lacks: %s\n", set.skipped.size(),
                     font.stem().c_str(), codepoint_ranges(set.skipped).c_str());
-    std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, set.glyphs);
+    // Every glyph checked and measured now; each is prepared again when its group trains.
+    GlyphSurvey glyphs = survey_glyphs(font, set.glyphs);
     // The model is chosen from the whole set, so every slice of a sharded bake agrees on it.
-    options.model = model_options(a, glyphs);
+    options.model = model_options(a, glyphs.mean_outline_length());
     if (!a.shard.empty()) {
-        std::vector<PreparedGlyph> slice;
-        for (std::uint32_t i : shard_positions(static_cast<std::uint32_t>(glyphs.size()), shard))
-            slice.push_back(std::move(glyphs[i]));
-        if (slice.empty())
+        GlyphSurvey slice =
+            glyphs.subset(shard_positions(static_cast<std::uint32_t>(glyphs.size()), shard));
+        if (slice.size() == 0)
             fail("--shard " + pack_shard_name(shard) + ": the set has only " +
                  std::to_string(glyphs.size()) + " glyphs; use at most that many shards");
         std::printf("slice %s of the set: %zu of %zu glyphs\n", pack_shard_name(shard).c_str(),
@@ -269,7 +284,7 @@ int run_bake(const BakeArgs& a) {
     Runtime rt(a.device);
     const TrainSettings& ts = options.training;
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
-    std::printf("outline: %.0f texels long on average\n", mean_outline_length(glyphs));
+    std::printf("outline: %.0f texels long on average\n", glyphs.mean_outline_length());
     std::printf("model: %s\n", options.model.describe().c_str());
     std::printf("training %zu glyphs of %s: %d iterations, batch %d, seed %llu\n", glyphs.size(),
                 font.stem().c_str(), ts.iterations, ts.batch,
@@ -293,7 +308,14 @@ int run_bake(const BakeArgs& a) {
                         partial_path.c_str());
         }
     }
-    if (a.group > 0 && static_cast<std::size_t>(a.group) < glyphs.size())
+    options.group = bake_group_size(rt.info(), options, static_cast<std::uint32_t>(glyphs.size()));
+    if (options.group > 0 && static_cast<std::size_t>(options.group) < glyphs.size()) {
+        const TrainingMemory m = training_memory(options.model, ts);
+        std::printf("in groups of %d glyphs: %.1f MiB of training state each (%s)\n", options.group,
+                    double(options.group) * double(m.device_bytes + m.host_bytes) / (1 << 20),
+                    a.group == "auto" ? "chosen from the device's memory" : "--group");
+    }
+    if (options.group > 0 && static_cast<std::size_t>(options.group) < glyphs.size())
         options.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
             PendingOutput file(partial_path);
             write_nocpack_prefix(file, pack, done,

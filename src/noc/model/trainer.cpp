@@ -96,6 +96,9 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     cl::Buffer bpinfo = upload(rt, pixels.info, "the image phase's pixels");
     cl::Buffer bseed = upload(rt, seed32, what);
     cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
+    // The device holds them now: a group's host memory is its grids and parameters.
+    samples = TrainingSamples{};
+    pixels = PixelSamples{};
 
     cl::Program prog = training_program(rt, config_);
     Kernel step_k(rt, prog, "train_step"), adam_k(rt, prog, "adam_step");

@@ -91,8 +91,42 @@ double mean_outline_length(const std::vector<PreparedGlyph>& glyphs) {
     return glyphs.empty() ? 0 : sum / double(glyphs.size());
 }
 
+ModelConfig choose_model(double mean_outline_length) {
+    return mean_outline_length > kLargeModelOutline ? large_model() : ModelConfig{};
+}
+
 ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs) {
-    return mean_outline_length(glyphs) > kLargeModelOutline ? large_model() : ModelConfig{};
+    return choose_model(mean_outline_length(glyphs));
+}
+
+double GlyphSurvey::mean_outline_length() const {
+    double sum = 0;
+    for (double l : outline_lengths)
+        sum += l;
+    return outline_lengths.empty() ? 0 : sum / double(outline_lengths.size());
+}
+
+GlyphSurvey GlyphSurvey::subset(const std::vector<std::uint32_t>& positions) const {
+    GlyphSurvey s;
+    for (std::uint32_t i : positions) {
+        s.refs.push_back(refs.at(i));
+        s.records.push_back(records.at(i));
+        s.outline_lengths.push_back(outline_lengths.at(i));
+    }
+    return s;
+}
+
+GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs) {
+    GlyphSurvey s;
+    s.refs = glyphs;
+    s.records.reserve(glyphs.size());
+    s.outline_lengths.reserve(glyphs.size());
+    for (const GlyphRef& r : glyphs) {
+        const PreparedGlyph g = prepare_glyph_index(font, r.glyph_index, r.codepoint);
+        s.records.push_back(pack_glyph(g));
+        s.outline_lengths.push_back(g.shape.visible_length());
+    }
+    return s;
 }
 
 double train_in_groups(Trainer& trainer, const ModelConfig& config,
@@ -100,8 +134,20 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config,
                        const std::vector<float>* initial, std::vector<float>& params,
                        const BakeProgressFn& progress, const GroupDoneFn& done,
                        std::uint32_t start) {
+    return train_in_groups(
+        trainer, config, static_cast<std::uint32_t>(glyphs.size()),
+        [&](std::uint32_t first, std::uint32_t last) {
+            return std::vector<PreparedGlyph>(glyphs.begin() + first, glyphs.begin() + last);
+        },
+        group, size, spread, initial, params, progress, done, start);
+}
+
+double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_t N,
+                       const PrepareGroupFn& prepare, int group, int size, double spread,
+                       const std::vector<float>* initial, std::vector<float>& params,
+                       const BakeProgressFn& progress, const GroupDoneFn& done,
+                       std::uint32_t start) {
     if (group < 0) throw Error(ErrorKind::InvalidArgument, "negative group size");
-    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
     const CacheBufferLayout layout(config, N);
     const std::uint32_t step = group > 0 ? static_cast<std::uint32_t>(group) : N;
     if (start > N || (start < N && step > 0 && start % step != 0))
@@ -111,14 +157,19 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config,
     double seconds = 0;
     for (std::uint32_t first = start; first < N; first += step) {
         const std::uint32_t last = std::min(N, first + step);
+        const std::vector<PreparedGlyph> glyphs = prepare(first, last);
+        if (glyphs.size() != last - first)
+            throw Error(ErrorKind::InvalidArgument, "train_in_groups: the group of glyphs " +
+                                                        std::to_string(first) + ".." +
+                                                        std::to_string(last) + " came back short");
         std::vector<const PreparedShape*> shapes;
         std::vector<std::uint32_t> keys;
         const CacheBufferLayout group_layout(config, last - first);
         std::vector<float> from;
         if (initial) from.assign(group_layout.total_floats(), 0.0f);
         for (std::uint32_t g = first; g < last; ++g) {
-            shapes.push_back(&glyphs[g].shape);
-            keys.push_back(bake_key(glyphs[g]));
+            shapes.push_back(&glyphs[g - first].shape);
+            keys.push_back(bake_key(glyphs[g - first]));
             if (initial)
                 group_layout.scatter_model(g - first, layout.gather_model(g, *initial), from);
         }
@@ -185,15 +236,28 @@ std::uint32_t resume_point(const NocPack& partial, const NocPack& pack, std::uin
 
 } // namespace
 
-BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
-                const BakeOptions& options, const BakeProgressFn& progress) {
+int bake_group_size(const DeviceInfo& device, const BakeOptions& options, std::uint32_t glyphs) {
+    if (options.group == kAutoGroup)
+        return static_cast<int>(
+            auto_group_size(device, options.model, options.training, glyphs, kDefaultTextureSize));
     if (options.group < 0) throw Error(ErrorKind::InvalidArgument, "bake: negative group size");
+    return options.group;
+}
+
+namespace {
+
+// A bake of the glyphs with these pack entries, prepared a group at a time by `prepare`.
+BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<PackGlyph>& records,
+                       const PrepareGroupFn& prepare, const BakeOptions& options,
+                       const BakeProgressFn& progress) {
+    const int group =
+        bake_group_size(rt.info(), options, static_cast<std::uint32_t>(records.size()));
     const ModelConfig& config = options.model;
     const TrainSettings& ts = options.training;
     Trainer trainer(rt, config, ts); // validates both before any work
     BakeResult b;
     NocPack& pack = b.pack;
-    const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
+    const std::uint32_t N = static_cast<std::uint32_t>(records.size());
     CacheBufferLayout layout(config, N);
     pack.config = config;
     pack.font_name = font.stem();
@@ -208,8 +272,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
     pack.has_training = true;
     pack.training = ts;
     pack.params.assign(layout.total_floats(), 0.0f);
-    for (const PreparedGlyph& g : glyphs)
-        pack.glyphs.push_back(pack_glyph(g));
+    pack.glyphs = records;
     // Nothing that changes from run to run (the training time is the BakeResult's): a bake
     // repeats byte for byte on a device, and the parts of a sharded bake merge into it.
     pack.notes = {{"device", rt.info().name}};
@@ -220,7 +283,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
         // The partial's storage is the one it was written with; the resumed bake keeps ours.
         NocPack mine = pack;
         mine.storage = r.storage;
-        start = resume_point(r, mine, static_cast<std::uint32_t>(options.group));
+        start = resume_point(r, mine, static_cast<std::uint32_t>(group));
         pack.masks = r.masks;
         const CacheBufferLayout part(config, start);
         for (std::uint32_t g = 0; g < start; ++g)
@@ -228,7 +291,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
     }
 
     b.train_seconds = train_in_groups(
-        trainer, config, glyphs, options.group, kDefaultTextureSize, kDefaultSpread, nullptr,
+        trainer, config, N, prepare, group, kDefaultTextureSize, kDefaultSpread, nullptr,
         pack.params, progress,
         [&](const TrainResult& r, const std::vector<const PreparedShape*>& shapes) {
             for (const SdfGrid& grid : r.exact)
@@ -244,6 +307,48 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
         },
         start);
     return b;
+}
+
+} // namespace
+
+BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGlyph>& glyphs,
+                const BakeOptions& options, const BakeProgressFn& progress) {
+    std::vector<PackGlyph> records;
+    records.reserve(glyphs.size());
+    for (const PreparedGlyph& g : glyphs)
+        records.push_back(pack_glyph(g));
+    return bake_glyphs(
+        rt, font, records,
+        [&](std::uint32_t first, std::uint32_t last) {
+            return std::vector<PreparedGlyph>(glyphs.begin() + first, glyphs.begin() + last);
+        },
+        options, progress);
+}
+
+BakeResult bake(Runtime& rt, const FontFace& font, const GlyphSurvey& glyphs,
+                const BakeOptions& options, const BakeProgressFn& progress) {
+    if (glyphs.records.size() != glyphs.size() || glyphs.outline_lengths.size() != glyphs.size())
+        throw Error(ErrorKind::InvalidArgument, "bake: a glyph survey with uneven lists");
+    return bake_glyphs(
+        rt, font, glyphs.records,
+        [&](std::uint32_t first, std::uint32_t last) {
+            std::vector<PreparedGlyph> group;
+            group.reserve(last - first);
+            for (std::uint32_t i = first; i < last; ++i) {
+                const GlyphRef& r = glyphs.refs[i];
+                group.push_back(prepare_glyph_index(font, r.glyph_index, r.codepoint));
+                // The outline must be the one surveyed (its fit is in the pack already).
+                const PackGlyph& want = glyphs.records[i];
+                const PackGlyph got = pack_glyph(group.back());
+                if (got.fit_scale != want.fit_scale || got.fit_offset_x != want.fit_offset_x ||
+                    got.fit_offset_y != want.fit_offset_y || got.glyph_index != want.glyph_index)
+                    throw Error(ErrorKind::InvalidArgument, font.path() + ": glyph " +
+                                                                std::to_string(r.glyph_index) +
+                                                                " is not the one surveyed");
+            }
+            return group;
+        },
+        options, progress);
 }
 
 } // namespace noc

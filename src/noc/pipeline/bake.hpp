@@ -8,6 +8,7 @@
 #include "noc/font/glyph_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/model/trainer.hpp"
+#include "noc/model/training_memory.hpp"
 #include "noc/pack/nocpack.hpp"
 
 #include <cstdint>
@@ -18,10 +19,16 @@
 
 namespace noc {
 
+// BakeOptions::group: the group size chosen from the device's memory (auto_group_size).
+constexpr int kAutoGroup = -1;
+
 struct NOC_API_EXPORT BakeOptions {
     ModelConfig model;
     TrainSettings training;
-    int group = 0;                // glyphs trained per launch set; 0 = all at once
+    // Glyphs trained per launch set, streamed through one set of training buffers: 0 = all at
+    // once, kAutoGroup = as many as a quarter of the device's memory holds (model/
+    // training_memory.hpp). The models do not depend on it.
+    int group = kAutoGroup;
     bool measure_accuracy = true; // fill BakeResult::accuracy
     bool embed_font = true;       // the font file's bytes go into the pack (its identity always)
     // A resumable bake: after every group but the last, `checkpoint` gets the pack being baked
@@ -84,6 +91,23 @@ NOC_API_EXPORT double
 mean_outline_length(const std::vector<PreparedGlyph>& glyphs); // texels of the 64 grid
 NOC_API_EXPORT ModelConfig choose_model(const std::vector<PreparedGlyph>& glyphs);
 
+// A bake's glyphs without their prepared outlines: what a bake of many glyphs knows up front
+// (each glyph prepared once to check it, record its pack entry and measure its outline, then
+// dropped) and prepares again, a group at a time, when the group trains.
+struct NOC_API_EXPORT GlyphSurvey {
+    std::vector<GlyphRef> refs;          // glyph index and code point (0 for none)
+    std::vector<PackGlyph> records;      // pack_glyph of each
+    std::vector<double> outline_lengths; // visible outline, texels of the 64 grid
+    std::size_t size() const { return refs.size(); }
+    double mean_outline_length() const;
+    // The glyphs at `positions`, in that order (a shard's slice).
+    GlyphSurvey subset(const std::vector<std::uint32_t>& positions) const;
+};
+// Throws like prepare_glyphs (naming the glyph) before any training.
+NOC_API_EXPORT GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs);
+// The model --model auto takes for a mean visible outline length (choose_model's rule).
+NOC_API_EXPORT ModelConfig choose_model(double mean_outline_length);
+
 // The one training loop of bake and refine: `glyphs` in groups of `group` (0: all at once), each
 // group trained by `trainer` — from its glyphs' models in `initial` (all glyphs' parameters in the
 // cache buffer layout of `config`) when given, else from the seeded initialisation — and its
@@ -97,10 +121,23 @@ NOC_API_EXPORT double train_in_groups(Trainer& trainer, const ModelConfig& confi
                                       double spread, const std::vector<float>* initial,
                                       std::vector<float>& params, const BakeProgressFn& progress,
                                       const GroupDoneFn& done = {}, std::uint32_t start = 0);
+// The same over `count` glyphs that `prepare(first, last)` hands over a group at a time (glyphs
+// [first, last), prepared then and dropped after the group).
+using PrepareGroupFn =
+    std::function<std::vector<PreparedGlyph>(std::uint32_t first, std::uint32_t last)>;
+NOC_API_EXPORT double train_in_groups(Trainer& trainer, const ModelConfig& config,
+                                      std::uint32_t count, const PrepareGroupFn& prepare, int group,
+                                      int size, double spread, const std::vector<float>* initial,
+                                      std::vector<float>& params, const BakeProgressFn& progress,
+                                      const GroupDoneFn& done = {}, std::uint32_t start = 0);
 
 // The first `done` glyphs of a bake's pack (its glyphs, masks and models, with every other field
 // as it is) and a "partial" = "done/N" note: what BakeOptions::checkpoint receives.
 NOC_API_EXPORT NocPack partial_pack(const NocPack& pack, std::uint32_t done);
+
+// The group size a bake of `glyphs` glyphs with `options` trains with on `device`.
+NOC_API_EXPORT int bake_group_size(const DeviceInfo& device, const BakeOptions& options,
+                                   std::uint32_t glyphs);
 
 // Bakes the given glyphs (from `font`) or characters.
 NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
@@ -109,5 +146,9 @@ NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
 NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font,
                                const std::vector<char32_t>& chars, const BakeOptions& options,
                                const BakeProgressFn& progress = {});
+// The glyphs of a survey, each prepared again when its group trains: memory for one group's
+// outlines instead of every glyph's (what `noc bake` runs).
+NOC_API_EXPORT BakeResult bake(Runtime& runtime, const FontFace& font, const GlyphSurvey& glyphs,
+                               const BakeOptions& options, const BakeProgressFn& progress = {});
 
 } // namespace noc
