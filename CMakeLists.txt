@@ -104,6 +104,7 @@ endfunction()
 noc_add_library(base SOURCES
   ${NOC_SRC}/runtime/errors.cpp
   ${NOC_SRC}/runtime/atomic_file.cpp
+  ${NOC_SRC}/runtime/host_memory.cpp
   ${NOC_SRC}/runtime/random.cpp
   ${NOC_SRC}/runtime/text_checks.cpp
   ${NOC_SRC}/geometry/shape.cpp

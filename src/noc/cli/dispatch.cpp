@@ -6,6 +6,7 @@
 #include "noc/cli/options.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/host_memory.hpp"
 #include "noc/version.hpp"
 
 #include <cctype>
@@ -125,6 +126,7 @@ int run(int argc, char** argv) {
         return 2;
     }
     install_temporary_cleanup(); // an interrupted command leaves no temporary behind
+    map_large_host_blocks();     // a bake's freed groups leave no resident heap behind
     try {
         return run_command(*command, argc, argv);
     } catch (const noc::Error& e) {
