@@ -272,6 +272,8 @@ BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<Pack
     pack.has_training = true;
     pack.training = ts;
     pack.params.assign(layout.total_floats(), 0.0f);
+    // Filled group by group: reserved, so growing it never holds two copies.
+    pack.masks.reserve(std::size_t(N) * kDefaultTextureSize * kDefaultTextureSize);
     pack.glyphs = records;
     // Nothing that changes from run to run (the training time is the BakeResult's): a bake
     // repeats byte for byte on a device, and the parts of a sharded bake merge into it.
