@@ -314,13 +314,12 @@ int run_bake(const BakeArgs& a) {
         std::printf("in groups of %d glyphs: %.1f MiB of training state each (%s)\n", options.group,
                     double(options.group) * double(m.device_bytes + m.host_bytes) / (1 << 20),
                     a.group == "auto" ? "chosen from the device's memory" : "--group");
-    }
-    if (options.group > 0 && static_cast<std::size_t>(options.group) < glyphs.size())
         options.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
             PendingOutput file(partial_path);
             write_nocpack_prefix(file, pack, done,
                                  {partial_note(done, static_cast<std::uint32_t>(glyphs.size()))});
         };
+    }
     std::fflush(stdout);
     ProgressReporter reporter(font.stem());
     BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));

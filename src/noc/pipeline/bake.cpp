@@ -129,17 +129,23 @@ GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& gly
     return s;
 }
 
+namespace {
+// Groups handed out from glyphs prepared already (copies of one group at a time).
+PrepareGroupFn groups_of(const std::vector<PreparedGlyph>& glyphs) {
+    return [&glyphs](std::uint32_t first, std::uint32_t last) {
+        return std::vector<PreparedGlyph>(glyphs.begin() + first, glyphs.begin() + last);
+    };
+}
+} // namespace
+
 double train_in_groups(Trainer& trainer, const ModelConfig& config,
                        const std::vector<PreparedGlyph>& glyphs, int group, int size, double spread,
                        const std::vector<float>* initial, std::vector<float>& params,
                        const BakeProgressFn& progress, const GroupDoneFn& done,
                        std::uint32_t start) {
-    return train_in_groups(
-        trainer, config, static_cast<std::uint32_t>(glyphs.size()),
-        [&](std::uint32_t first, std::uint32_t last) {
-            return std::vector<PreparedGlyph>(glyphs.begin() + first, glyphs.begin() + last);
-        },
-        group, size, spread, initial, params, progress, done, start);
+    return train_in_groups(trainer, config, static_cast<std::uint32_t>(glyphs.size()),
+                           groups_of(glyphs), group, size, spread, initial, params, progress, done,
+                           start);
 }
 
 double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_t N,
@@ -319,12 +325,7 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
     records.reserve(glyphs.size());
     for (const PreparedGlyph& g : glyphs)
         records.push_back(pack_glyph(g));
-    return bake_glyphs(
-        rt, font, records,
-        [&](std::uint32_t first, std::uint32_t last) {
-            return std::vector<PreparedGlyph>(glyphs.begin() + first, glyphs.begin() + last);
-        },
-        options, progress);
+    return bake_glyphs(rt, font, records, groups_of(glyphs), options, progress);
 }
 
 BakeResult bake(Runtime& rt, const FontFace& font, const GlyphSurvey& glyphs,
