@@ -129,6 +129,10 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/model/pixel_samples.cpp
   ${NOC_SRC}/inference/mask_refinement.cpp
   ${NOC_SRC}/inference/reference_texture.cpp
+  ${NOC_SRC}/style/style_graph.cpp
+  ${NOC_SRC}/style/style_math.cpp
+  ${NOC_SRC}/style/style_reference.cpp
+  ${NOC_SRC}/style/style_codegen.cpp
   ${NOC_SRC}/render/render_reference.cpp
   ${NOC_SRC}/render/effect_style.cpp
   ${NOC_SRC}/render/scene.cpp
@@ -210,10 +214,15 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/infer.cpp
   ${NOC_SRC}/pipeline/refine.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
+  ${NOC_SRC}/style/style_file.cpp
   ${NOC_SRC}/pipeline/exact_sdf.cpp
   ${NOC_SRC}/eval/evaluation.cpp
   ${NOC_SRC}/eval/baseline_eval.cpp)
 set_target_properties(noc_api PROPERTIES EXPORT_NAME noc OUTPUT_NAME noc)
+# Style files are JSON, read with nlohmann/json (Debian: nlohmann-json3-dev; header-only and
+# private, so nothing of it reaches noc's installed headers or its consumers).
+find_path(NOC_JSON_INCLUDE nlohmann/json.hpp REQUIRED DOC "Debian: nlohmann-json3-dev")
+target_include_directories(noc_api SYSTEM PRIVATE ${NOC_JSON_INCLUDE})
 # The installed `noc` finds its libraries relative to itself (a prefix can move).
 file(RELATIVE_PATH NOC_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 add_library(noc::noc ALIAS noc_api)

@@ -6,7 +6,7 @@
 # any stage but no top layer.
 #   cmake -DROOT=<dir holding the stage folders> -P cmake/check_layers.cmake
 cmake_minimum_required(VERSION 3.20) # IN_LIST
-set(NOC_LAYERS runtime image geometry font sdf model pack inference render baseline text eval
+set(NOC_LAYERS runtime image geometry font sdf model pack inference style render baseline text eval
     feedback pipeline atlas)
 set(NOC_TOP_LAYERS cli capi python)
 if(NOT ROOT)

@@ -15,6 +15,7 @@ NOC_PACKAGES=(build-essential cmake pkg-config
   python3-fonttools   # crafted fonts for the hardening tests
   libstb-dev          # stb_rect_pack.h: noc atlas packs its glyph boxes with it
   libcli11-dev        # the command line's parser
+  nlohmann-json3-dev  # style files (JSON)
   pybind11-dev python3-dev # the Python module
   python3-numpy python3-pil # examples/atlas_render.py, run by the atlas tests
   slurm-wlm munge     # the single-node Slurm of the sharded-bake test (tools/slurm/)

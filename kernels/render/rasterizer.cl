@@ -155,8 +155,29 @@ __attribute__((always_inline)) float noc_pool_sample(NOC_POOL_ARG, uint word, ui
 
 // Procedural effects (EffectStyle), drawn when built with NOC_EFFECTS=1 (a separate program,
 // so frames without effects run the plain loop); `fx` holds the scene's NocEffectParams.
+// Style graphs, drawn when built with NOC_STYLED=1: the program then ends with the graphs'
+// generated code (src/noc/style/style_codegen.cpp), which defines the two functions declared
+// here, and `fx` is the data buffer that code reads (the graphs' images). geo1.z holds an
+// instance's style, geo1.w its texels per em.
 #ifndef NOC_EFFECTS
 #define NOC_EFFECTS 0
+#endif
+#ifndef NOC_STYLED
+#define NOC_STYLED 0
+#endif
+#if NOC_STYLED
+#define NOC_FX_ARG __global const float* fx
+float4 noc_style_pixel(uint style, float sdf, float fo, float u, float v, float px, float py,
+                       float4 col, float kpx, float emt, NOC_POOL_ARG, uint word, uint size,
+                       float threshold, float spread, __global const float* sdata);
+#if !NOC_POOL_IMAGE && !NOC_FRAME_IMAGE
+void noc_style_span(uint style, float16 sdf, float16 fo, float16 u, float16 v, float16 px, float py,
+                    int16 inside, float4 col, float kpx, float emt, __global const float* tex,
+                    uint size, float threshold, float spread, __global const float* sdata,
+                    float16* ar, float16* ag, float16* ab, float16* aa);
+#endif
+#else
+#define NOC_FX_ARG __constant NocEffectParams* fx
 #endif
 
 // The effect sizes of an instance drawn at kpx pixels per texel, in its texels, clamped to what
@@ -181,8 +202,8 @@ __attribute__((always_inline)) float4 noc_over(float4 col, float o, float4 acc) 
 __kernel void shade(__global const uint* list, __global const uint* offsets, uint tiles_x,
                     __global const float4* geo0, __global const float4* geo1,
                     __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
-                    uint size, float threshold, float spread, float4 background,
-                    __constant NocEffectParams* fx, uint width, uint height, NOC_FRAME_ARG) {
+                    uint size, float threshold, float spread, float4 background, NOC_FX_ARG,
+                    uint width, uint height, NOC_FRAME_ARG) {
     uint x = get_global_id(0), y = get_global_id(1);
     if (x >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x / NOC_RASTER_TILE;
@@ -200,7 +221,11 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
         float kpx = 2.0f * g0.z / (float)size; // on-screen pixels per texel
         float o = noc_opacity(sdf, threshold, spread, kpx);
         float4 col = color[i];
-#if !NOC_EFFECTS
+#if NOC_STYLED
+        float4 acc = noc_style_pixel((uint)g1.z, sdf, o, u, v, p.x, p.y, col, kpx, g1.w,
+                                     NOC_POOL_PASS, slot[i], size, threshold, spread, fx);
+        c = acc + (1.0f - acc.w) * c;
+#elif !NOC_EFFECTS
         float a = col.w * o;
         float4 src = (float4)(col.xyz * a, a);
         c = src + (1.0f - a) * c;
@@ -283,8 +308,8 @@ __attribute__((always_inline)) float16 noc_span_sample(__global const float* tex
 __kernel void shade_span(__global const uint* list, __global const uint* offsets, uint tiles_x,
                          __global const float4* geo0, __global const float4* geo1,
                          __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
-                         uint size, float threshold, float spread, float4 background,
-                         __constant NocEffectParams* fx, uint width, uint height, NOC_FRAME_ARG) {
+                         uint size, float threshold, float spread, float4 background, NOC_FX_ARG,
+                         uint width, uint height, NOC_FRAME_ARG) {
     uint x0 = get_global_id(0) * NOC_SPAN, y = get_global_id(1);
     if (x0 >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x0 / NOC_RASTER_TILE;
@@ -316,11 +341,21 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
             clamp((sdf - threshold) * 2.0f * spread * noc_fill_k(kpx, spread) + 0.5f, 0.0f, 1.0f);
         o = select((float16)(0.0f), o, inside);
         float4 col = color[i];
-#if !NOC_EFFECTS
+#if NOC_STYLED
+        float16 ar, ag, ab, aa;
+        noc_style_span((uint)g1.z, sdf, o, u, v, px, py, inside, col, kpx, g1.w, tex, size,
+                       threshold, spread, fx, &ar, &ag, &ab, &aa);
+        cr = ar + (1.0f - aa) * cr;
+        cg = ag + (1.0f - aa) * cg;
+        cb = ab + (1.0f - aa) * cb;
+        ca = aa + (1.0f - aa) * ca;
+#elif !NOC_EFFECTS
+        // The products first, as the styled path does (the same rounding).
         float16 a = col.w * o;
-        cr = col.x * a + (1.0f - a) * cr;
-        cg = col.y * a + (1.0f - a) * cg;
-        cb = col.z * a + (1.0f - a) * cb;
+        float16 sr = col.x * a, sg = col.y * a, sb = col.z * a;
+        cr = sr + (1.0f - a) * cr;
+        cg = sg + (1.0f - a) * cg;
+        cb = sb + (1.0f - a) * cb;
         ca = a + (1.0f - a) * ca;
 #else
         // As in `shade`: shadow, glow, outline and fill over each other, then over the frame.

@@ -2,6 +2,7 @@
 
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/style/style_codegen.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -55,6 +56,20 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     std::copy(scene.background, scene.background + 4, background_);
     scene.effects.validate();
     effects_ = scene.effects.any();
+    styled_ = !scene.styles.empty();
+    if (styled_ && effects_)
+        throw Error(ErrorKind::InvalidArgument,
+                    "rasterizer: a scene has style graphs or the fixed effects, not both");
+    std::vector<float> style_data;
+    if (styled_) {
+        // The graphs' code, built here, outside the frames (the runtime caches it by its text).
+        const std::string src = style_program_source(scene.styles, scene.margin);
+        style_data = style_program_data(scene.styles);
+        cl::Program prog = build_program(
+            *runtime_, {"render/render_path.cl", "render/rasterizer.cl"},
+            options_ + " -DNOC_STYLED=1", {{"style graphs (generated)", src.c_str()}});
+        shade_style_ = Kernel(*runtime_, prog, shape_ == ShadeShape::Span ? "shade_span" : "shade");
+    }
     if (effects_ && !shade_fx_) {
         // Scenes with effects shade with the NOC_EFFECTS build, made here, outside the frames.
         cl::Program fx = build_program(*runtime_, {"render/render_path.cl", "render/rasterizer.cl"},
@@ -74,6 +89,13 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     std::vector<int> page_arg;
     for (std::uint32_t i = 0; i < instances_; ++i) {
         const GlyphInstance& g = scene.instances[i];
+        if (styled_ && g.style >= scene.styles.size())
+            throw Error(ErrorKind::InvalidArgument,
+                        "rasterizer: instance " + std::to_string(i) + " names style " +
+                            std::to_string(g.style) + " of " + std::to_string(scene.styles.size()));
+        if (styled_ && !(g.em_texels > 0 && g.em_texels < 1e6f))
+            throw Error(ErrorKind::InvalidArgument, "rasterizer: instance " + std::to_string(i) +
+                                                        " has no positive texels per em");
         if (g.texture >= slots.size())
             throw Error(ErrorKind::InvalidArgument,
                         "rasterizer: instance " + std::to_string(i) + " names texture " +
@@ -103,7 +125,7 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
                             " has a non-finite, non-positive or far out-of-frame transform");
         float c = std::cos(g.rotation), s = std::sin(g.rotation);
         g0[i] = {{g.x, g.y, 0.5f * g.size, g.depth}};
-        g1[i] = {{c, s, 0, 0}};
+        g1[i] = {{c, s, static_cast<float>(g.style), g.em_texels}};
         col[i] = {{g.color[0], g.color[1], g.color[2], g.color[3]}};
         // Upper bound of the tiles it can cover (the kernels clip to the screen).
         double e = 0.5 * g.size * (std::fabs(c) + std::fabs(s));
@@ -124,8 +146,12 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
     geo1_ = upload(rt, g1, what);
     color_ = upload(rt, col, what);
     slot_ = upload(rt, slot, what);
-    NocEffectParams fx = scene.effects.to_params();
-    fx_ = upload_bytes(rt, &fx, sizeof fx, "the scene's effects");
+    if (styled_) {
+        fx_ = upload(rt, style_data, "the style graphs' images");
+    } else {
+        NocEffectParams fx = scene.effects.to_params();
+        fx_ = upload_bytes(rt, &fx, sizeof fx, "the scene's effects");
+    }
     tile_counts_ = device_buffer(rt, tiles * 4, what);
     tile_fill_ = device_buffer(rt, tiles * 4, what);
     tile_offsets_ = device_buffer(rt, (tiles + 1) * 4, what);
@@ -166,6 +192,7 @@ RasterBins Rasterizer::bins() const {
     b.height = height_;
     b.instances = instances_;
     b.effects = effects_;
+    b.styled = styled_;
     std::copy(background_, background_ + 4, b.background);
     return b;
 }
@@ -179,7 +206,7 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
     const std::uint32_t tiles = tiles_x_ * tiles_y_;
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = bin();
-    Kernel& shade = effects_ ? shade_fx_ : shade_;
+    Kernel& shade = styled_ ? shade_style_ : effects_ ? shade_fx_ : shade_;
     const cl_float4 bg = premultiplied(background_);
     cl::NDRange global, local;
     if (shape_ == ShadeShape::Span) {

@@ -39,6 +39,7 @@ struct NOC_CORE_EXPORT RasterBins {
     std::uint32_t tiles_x = 0, instances = 0;
     int width = 0, height = 0;
     bool effects = false;
+    bool styled = false; // drawn with style graphs (fx is their data)
     float background[4] = {0, 0, 0, 1}; // straight RGBA
 };
 
@@ -74,13 +75,13 @@ class NOC_CORE_EXPORT Rasterizer {
     FrameBackend frame_backend_;
     ShadeShape shape_;
     const LaunchParams* params_;
-    Kernel count_, scan_, scatter_, sort_, shade_, shade_fx_;
+    Kernel count_, scan_, scatter_, sort_, shade_, shade_fx_, shade_style_;
     std::string options_; // the program's build options
     int width_ = 0, height_ = 0;
     std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0;
     std::vector<std::uint32_t> pages_; // pool pages of the scene, in kernel argument order
     float background_[4] = {0, 0, 0, 1};
-    bool effects_ = false;
+    bool effects_ = false, styled_ = false;
     cl::Buffer geo0_, geo1_, color_, slot_, tile_counts_, tile_offsets_, tile_fill_, list_, fx_;
     cl::Buffer frame_buffer_;
     cl::Image2D frame_image_;

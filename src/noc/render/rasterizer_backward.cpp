@@ -25,6 +25,10 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
     if (textures == 0 || textures > (1u << 20))
         throw Error(ErrorKind::InvalidArgument,
                     "rasterizer backward: 1 to 2^20 textures, not " + std::to_string(textures));
+    if (!scene.styles.empty())
+        throw Error(ErrorKind::InvalidArgument,
+                    "rasterizer backward: edit feedback has no gradient through style graphs; "
+                    "use the fixed effects");
     std::vector<PoolSlot> slots(textures);
     for (std::uint32_t t = 0; t < textures; ++t)
         slots[t] = {0, t};

@@ -4,6 +4,7 @@
 // seeded generator of benchmark scenes.
 #include "noc/export/noc_base_export.h"
 #include "noc/render/effect_style.hpp"
+#include "noc/style/style_graph.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -17,13 +18,21 @@ struct NOC_BASE_EXPORT GlyphInstance {
     float rotation = 0;            // radians, clockwise on screen
     float depth = 0;               // larger is farther; nearer instances cover farther ones
     float color[4] = {1, 1, 1, 1}; // straight RGBA in [0, 1]
+    std::uint32_t style = 0;       // index into the scene's styles (when it has any)
+    float em_texels = 56;          // texels per em of its glyph (style lengths in em)
 };
 
 struct NOC_BASE_EXPORT Scene {
     int width = 1920, height = 1080;
     float background[4] = {0, 0, 0, 1}; // straight RGBA
     std::vector<GlyphInstance> instances;
+    // One of the two: the fixed effects, or style graphs (instance i draws styles[style]). With
+    // styles, the effects must be none.
     EffectStyle effects;
+    std::vector<StyleGraph> styles;
+    // The empty border of the glyphs' textures in texels (their packs' margin): how far a style's
+    // shadow may move the glyph.
+    float margin = 4;
 };
 
 struct NOC_BASE_EXPORT SceneSettings {

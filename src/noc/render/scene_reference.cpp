@@ -1,6 +1,7 @@
 #include "noc/render/scene_reference.hpp"
 
 #include "noc/render/render_reference.hpp"
+#include "noc/style/style_reference.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -71,6 +72,30 @@ bool instance_layers_reference(const GlyphInstance& g, const EffectStyle& fx,
     return true;
 }
 
+bool styled_instance_reference(const GlyphInstance& g, const StyleGraph& style,
+                               const std::vector<float>& tex, int size, float threshold,
+                               float spread, double margin, double px, double py, double acc[4]) {
+    double dx = px - g.x, dy = py - g.y;
+    double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
+    double u = (cs * dx + sn * dy) / g.size + 0.5, v = (-sn * dx + cs * dy) / g.size + 0.5;
+    if (u < 0 || u >= 1 || v < 0 || v >= 1) return false;
+    StylePixel p;
+    p.u = u, p.v = v, p.px = px, p.py = py;
+    p.kpx = double(g.size) / size;
+    p.em_texels = g.em_texels;
+    p.color = g.color;
+    p.size = size;
+    p.threshold = threshold, p.spread = spread;
+    p.margin = margin;
+    p.sdf = [&](double su, double sv) {
+        return bilinear_reference(tex.data(), size, su * size - 0.5, sv * size - 0.5);
+    };
+    const double kf = fill_pixels_per_texel(p.kpx, spread);
+    p.fill_opacity = std::clamp((p.sdf(u, v) - threshold) * 2 * spread * kf + 0.5, 0.0, 1.0);
+    style_reference(style, p, acc);
+    return true;
+}
+
 void composite_layers(const InstanceLayers& l, double acc[4]) {
     std::fill(acc, acc + 4, 0.0);
     for (int i = 0; i < l.count; ++i) {
@@ -96,13 +121,24 @@ render_scene_composite_reference(const Scene& sc, const std::vector<std::vector<
             c[3] = a0;
             for (std::uint32_t i : order) {
                 const GlyphInstance& g = sc.instances[i];
+                double acc[4];
+                if (!sc.styles.empty()) {
+                    const StyleGraph& style =
+                        sc.styles[std::min<std::size_t>(g.style, sc.styles.size() - 1)];
+                    if (!styled_instance_reference(g, style, textures.at(g.texture), size,
+                                                   threshold, spread, sc.margin, x + 0.5, y + 0.5,
+                                                   acc))
+                        continue;
+                    for (int ch = 0; ch < 4; ++ch)
+                        c[ch] = acc[ch] + (1 - acc[3]) * c[ch];
+                    continue;
+                }
                 InstanceLayers l;
                 if (!instance_layers_reference(g, sc.effects, textures.at(g.texture), size,
                                                threshold, spread, x + 0.5, y + 0.5, l))
                     continue;
                 // The instance's layers over each other, then the result over the frame (with no
                 // effects the fill alone: the same arithmetic as one "over").
-                double acc[4];
                 composite_layers(l, acc);
                 for (int ch = 0; ch < 4; ++ch)
                     c[ch] = acc[ch] + (1 - acc[3]) * c[ch];

@@ -39,6 +39,12 @@ NOC_BASE_EXPORT bool instance_layers_reference(const GlyphInstance& g, const Eff
                                                const std::vector<float>& texture, int size,
                                                float threshold, float spread, double px, double py,
                                                InstanceLayers& out);
+// One instance at one pixel drawn with a style graph (style/style_reference.hpp): false outside
+// its texture square, else its premultiplied RGBA in acc.
+NOC_BASE_EXPORT bool styled_instance_reference(const GlyphInstance& g, const StyleGraph& style,
+                                               const std::vector<float>& texture, int size,
+                                               float threshold, float spread, double margin,
+                                               double px, double py, double acc[4]);
 // The layers composited "over" each other: premultiplied RGBA.
 NOC_BASE_EXPORT void composite_layers(const InstanceLayers& layers, double acc[4]);
 

@@ -1,0 +1,33 @@
+#pragma once
+// What the generated OpenCL C (style_codegen.hpp) and the C++ twin (style_reference.hpp) compute
+// from the same numbers: a fill source's point transform, the lattice hash of the noises, the
+// lengths a node turns into texels and how far the SDF lets them go. Both sides take these from
+// here, so a graph means one thing on the device and in the reference.
+#include "noc/export/noc_base_export.h"
+#include "noc/style/style_graph.hpp"
+
+#include <cstdint>
+
+namespace noc {
+
+// q = (m[0] x + m[1] y + m[2], m[3] x + m[4] y + m[5]) for the node's point (x, y): its scale,
+// then its clockwise rotation, then its offset.
+struct NOC_BASE_EXPORT FillTransform {
+    float m[6] = {1, 0, 0, 0, 1, 0};
+};
+NOC_BASE_EXPORT FillTransform fill_transform(const StyleNode& node);
+
+// The noises' lattice hash (two multiply-xorshift rounds with the contract's constants).
+NOC_BASE_EXPORT std::uint32_t style_hash(std::uint32_t x);
+// The hash of lattice point (ix, iy) under `seed`.
+NOC_BASE_EXPORT std::uint32_t style_lattice_hash(std::int32_t ix, std::int32_t iy,
+                                                 std::uint32_t seed);
+
+// How far each kind of length may reach in texels for an SDF of spread r (and for offsets, the
+// glyph fit's margin): a band saturates where the SDF does.
+NOC_BASE_EXPORT double max_outline_texels(double spread);  // r - 1
+NOC_BASE_EXPORT double max_glow_texels(double spread);     // r - 1/2
+NOC_BASE_EXPORT double max_softness_texels(double spread); // r - 1
+NOC_BASE_EXPORT double max_offset_texels(double margin);   // the margin
+
+} // namespace noc
