@@ -40,6 +40,7 @@ struct BakeArgs {
     long seed = 1;
     TrainSettings training;
     ModelConfig config;
+    double spread = kDefaultSpread, margin = kDefaultMargin;
     CLI::Option *chars_option = nullptr, *charset_option = nullptr, *closure_option = nullptr,
                 *glyphs_option = nullptr, *mix_option = nullptr, *samples_option = nullptr;
     bool image_loss = false;
@@ -91,6 +92,11 @@ void define_bake(CLI::App& app, BakeArgs& a) {
                             "near the outline, the band (summing to 100)",
                             "C,N,B");
     a.mix_option->default_str("85,10,5");
+    add_number(app, "--spread", a.spread, 1, 16,
+               "texels of signed distance the SDF holds each side of the outline (r): room for "
+               "wide glows, outlines and shadows of style graphs");
+    add_number(app, "--margin", a.margin, 0, 16,
+               "texels of empty border the glyph fit leaves inside the 64x64 square");
     add_number(app, "--near-offset", t.samples.near_offset, 1e-6, 64,
                "texels: half of the near points lie this close to the outline");
     a.samples_option =
@@ -255,6 +261,8 @@ int run_bake(const BakeArgs& a) {
     options.embed_font = !a.no_embed_font;
     options.training = training_options(a);
     options.group = parse_group(a.group);
+    options.spread = a.spread;
+    options.margin = a.margin;
     options.measure_accuracy = !a.no_error_report;
     // The output is reserved before the font is read or anything trained.
     std::vector<std::string> inputs = {a.font};
@@ -267,7 +275,8 @@ int run_bake(const BakeArgs& a) {
         std::printf("skipped %zu characters %s lacks: %s\n", set.skipped.size(),
                     font.stem().c_str(), codepoint_ranges(set.skipped).c_str());
     // Every glyph checked and measured now; each is prepared again when its group trains.
-    GlyphSurvey glyphs = survey_glyphs(font, set.glyphs);
+    check_sdf_range(a.spread, a.margin);
+    GlyphSurvey glyphs = survey_glyphs(font, set.glyphs, a.margin);
     // The model is chosen from the whole set, so every slice of a sharded bake agrees on it.
     options.model = model_options(a, glyphs.mean_outline_length());
     if (!a.shard.empty()) {

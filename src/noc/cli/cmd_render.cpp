@@ -49,6 +49,8 @@ int run_render(const RenderArgs& a) {
     parse_color(a.background, frame.background, "--background");
     frame.padding = static_cast<float>(a.padding);
     parse_effect_options(a.effects, frame.effects);
+    std::vector<StyleGraph> styles = read_style_options(a.effects);
+    if (!styles.empty()) frame.style = std::move(styles[0]);
     TextRendererOptions options;
     const std::string text = unescape_text(a.text);
 
@@ -58,6 +60,7 @@ int run_render(const RenderArgs& a) {
     const std::string font = find_pack_font(packs[0], pack_path, a.font);
     std::vector<std::string> inputs = a.packs;
     if (!font.empty()) inputs.push_back(font);
+    inputs.insert(inputs.end(), a.effects.styles.begin(), a.effects.styles.end());
     PendingOutput image_file(out, inputs);
     ShapingFont shaping = open_pack_font(packs[0], pack_path, font, a.face);
     Runtime rt(a.device);

@@ -30,13 +30,22 @@ int run_scene(const SceneArgs& a) {
     require_frame_extension(out); // a PNG frame (or another format with OpenImageIO)
     const SceneSettings s = scene_settings(a.scene);
     const int frames = a.frames;
-    PendingOutput image_file(out, paths);
+    std::vector<std::string> inputs = paths;
+    inputs.insert(inputs.end(), a.scene.effects.styles.begin(), a.scene.effects.styles.end());
+    PendingOutput image_file(out, inputs);
     std::vector<NocPack> packs = read_packs(paths);
     std::vector<const NocPack*> ptrs;
     for (const NocPack& p : packs)
         ptrs.push_back(&p);
     std::vector<PackGlyphRef> glyphs = all_pack_glyphs(ptrs);
     Scene sc = scene_from_options(a.scene, static_cast<std::uint32_t>(glyphs.size()));
+    sc.margin = static_cast<float>(packs[0].margin);
+    // Style lengths in em: each instance's glyph knows its texels per em.
+    for (GlyphInstance& g : sc.instances) {
+        const NocPack& p = packs[glyphs[g.texture].pack];
+        const double em = p.glyphs[glyphs[g.texture].glyph].fit_scale * p.units_per_em;
+        if (em > 0) g.em_texels = static_cast<float>(em);
+    }
 
     Runtime rt(a.device);
     PoolBackend pb = parse_pool_backend(a.backend, rt.info());
@@ -76,7 +85,7 @@ Command scene_command() {
                 app.add_option("--packs", a->packs, "the packs whose glyphs the scene draws")
                     ->type_name("PACK");
                 add_out(app, a->out, "OUT.png", "the last frame (RGBA PNG)");
-                add_scene_options(app, a->scene);
+                add_scene_options(app, a->scene, true);
                 add_int(app, "--frames", a->frames, 1, 100000, "frames drawn (the last is timed)");
                 add_backend(app, a->backend);
                 add_device(app, a->device);

@@ -4,7 +4,7 @@
 
 namespace noc::cli {
 
-void add_scene_options(CLI::App& app, SceneOptions& o) {
+void add_scene_options(CLI::App& app, SceneOptions& o, bool styles) {
     o.options = {
         add_int(app, "--instances", o.instances, 0, 1 << 24, "glyph instances in the scene"),
         add_long(app, "--seed", o.seed, 0, 0x7FFFFFFF, "the scene's random seed", "S"),
@@ -13,10 +13,14 @@ void add_scene_options(CLI::App& app, SceneOptions& o) {
         add_int(app, "--width", o.width, 1, 16384, "the frame's width", "PX"),
         add_int(app, "--height", o.height, 1, 16384, "the frame's height", "PX"),
         app.add_flag("--no-rotation", o.no_rotation, "every instance upright")};
-    add_effect_options(app, o.effects);
-    for (CLI::Option* e :
-         {o.effects.outline_option, o.effects.glow_option, o.effects.shadow_option})
-        o.options.push_back(e);
+    add_effect_options(app, o.effects, true);
+    if (!styles) {
+        app.remove_option(o.effects.style_option);
+        o.effects.style_option = nullptr;
+    }
+    for (CLI::Option* e : {o.effects.outline_option, o.effects.glow_option, o.effects.shadow_option,
+                           o.effects.style_option})
+        if (e) o.options.push_back(e);
 }
 
 const CLI::Option* first_scene_option(const SceneOptions& o) {
@@ -40,6 +44,9 @@ SceneSettings scene_settings(const SceneOptions& o) {
 Scene scene_from_options(const SceneOptions& o, std::uint32_t glyphs) {
     Scene sc = generate_scene(scene_settings(o), glyphs);
     parse_effect_options(o.effects, sc.effects);
+    sc.styles = read_style_options(o.effects);
+    for (std::size_t i = 0; !sc.styles.empty() && i < sc.instances.size(); ++i)
+        sc.instances[i].style = static_cast<std::uint32_t>(i % sc.styles.size());
     return sc;
 }
 

@@ -19,13 +19,15 @@ struct SceneOptions {
     EffectOptions effects;
     std::vector<CLI::Option*> options; // all of the above, to tell whether any was given
 };
-void add_scene_options(CLI::App& app, SceneOptions& options);
+// `styles`: with --style FILE... (noc scene; edit feedback has no gradient through them).
+void add_scene_options(CLI::App& app, SceneOptions& options, bool styles = false);
 
 // The first scene option on the command line, or null.
 const CLI::Option* first_scene_option(const SceneOptions& options);
 // The settings from those options.
 SceneSettings scene_settings(const SceneOptions& options);
-// The scene of `glyphs` glyphs those settings generate, with the options' effects.
+// The scene of `glyphs` glyphs those settings generate, with the options' effects or styles
+// (instance i draws style i mod their count).
 Scene scene_from_options(const SceneOptions& options, std::uint32_t glyphs);
 
 } // namespace noc::cli

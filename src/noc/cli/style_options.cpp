@@ -1,6 +1,7 @@
 #include "noc/cli/style_options.hpp"
 
 #include "noc/cli/options.hpp"
+#include "noc/style/style_file.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -70,7 +71,15 @@ void parse_effect(const std::string& s, int numbers, int optional, float* values
     if (!tail.empty()) parse_color(tail, color, what);
 }
 
-void add_effect_options(CLI::App& app, EffectOptions& o) {
+void add_effect_options(CLI::App& app, EffectOptions& o, bool many_styles) {
+    o.style_option =
+        app.add_option("--style", o.styles,
+                       many_styles ? "style graphs in JSON (repeat: the instances take them in "
+                                     "turn); not with --outline, --glow or --shadow"
+                                   : "a style graph in JSON (docs/style-graphs.md); not with "
+                                     "--outline, --glow or --shadow")
+            ->type_name("FILE");
+    if (!many_styles) o.style_option->expected(1);
     o.outline_option = app.add_option("--outline", o.outline,
                                       "an outline of WIDTH pixels "
                                       "(default colour black)")
@@ -98,6 +107,19 @@ void parse_effect_options(const EffectOptions& o, EffectStyle& fx) {
         fx.shadow_offset[0] = v[0], fx.shadow_offset[1] = v[1], fx.shadow_softness = v[2];
     }
     fx.validate();
+}
+
+std::vector<StyleGraph> read_style_options(const EffectOptions& o) {
+    std::vector<StyleGraph> out;
+    if (!given(o.style_option)) return out;
+    for (const CLI::Option* e : {o.outline_option, o.glow_option, o.shadow_option})
+        if (given(e))
+            fail("--style and " + e->get_name() +
+                 " exclude each other: put the effect "
+                 "in the style graph");
+    for (const std::string& f : o.styles)
+        out.push_back(read_style_file(f));
+    return out;
 }
 
 } // namespace noc::cli

@@ -1,6 +1,7 @@
 #pragma once
 // Colours and effects as the command line spells them.
 #include "noc/render/effect_style.hpp"
+#include "noc/style/style_graph.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -8,12 +9,16 @@
 
 namespace noc::cli {
 
-// --outline, --glow and --shadow as typed, and whether each was given.
+// --outline, --glow and --shadow as typed, and whether each was given; or --style FILE (style
+// graphs in JSON, docs/style-graphs.md), which excludes them.
 struct EffectOptions {
     std::string outline, glow, shadow;
-    CLI::Option *outline_option = nullptr, *glow_option = nullptr, *shadow_option = nullptr;
+    std::vector<std::string> styles;
+    CLI::Option *outline_option = nullptr, *glow_option = nullptr, *shadow_option = nullptr,
+                *style_option = nullptr;
 };
-void add_effect_options(CLI::App& app, EffectOptions& options);
+// `many_styles`: --style may repeat (the instances of a scene take the styles in turn).
+void add_effect_options(CLI::App& app, EffectOptions& options, bool many_styles = false);
 
 // "#RRGGBB", "#RRGGBBAA" or "r,g,b[,a]" with components in [0, 1]; throws InvalidArgument
 // naming `what` (the option).
@@ -24,5 +29,7 @@ void parse_effect(const std::string& s, int numbers, int optional, float* values
                   const char* what);
 // --outline WIDTH[,#color], --glow RADIUS[,#color], --shadow DX,DY[,SOFT][,#color].
 void parse_effect_options(const EffectOptions& options, EffectStyle& effects);
+// The --style files read (none when not given); fails when the effects are given too.
+std::vector<StyleGraph> read_style_options(const EffectOptions& options);
 
 } // namespace noc::cli

@@ -74,7 +74,9 @@ std::uint32_t bake_key(const PreparedGlyph& glyph) {
 
 BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<char32_t>& chars,
                 const BakeOptions& options, const BakeProgressFn& progress) {
-    return bake(rt, font, prepare_glyphs(font, chars), options, progress);
+    check_sdf_range(options.spread, options.margin);
+    return bake(rt, font, prepare_glyphs(font, chars, kDefaultTextureSize, options.margin), options,
+                progress);
 }
 
 ModelConfig large_model() {
@@ -116,13 +118,22 @@ GlyphSurvey GlyphSurvey::subset(const std::vector<std::uint32_t>& positions) con
     return s;
 }
 
-GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs) {
+void check_sdf_range(double spread, double margin) {
+    if (!(spread >= 1 && spread <= 16))
+        throw Error(ErrorKind::InvalidArgument, "bake: the spread must be in [1, 16] texels");
+    if (!(margin >= 0 && margin <= 16))
+        throw Error(ErrorKind::InvalidArgument, "bake: the margin must be in [0, 16] texels");
+}
+
+GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs,
+                          double margin) {
     GlyphSurvey s;
     s.refs = glyphs;
     s.records.reserve(glyphs.size());
     s.outline_lengths.reserve(glyphs.size());
     for (const GlyphRef& r : glyphs) {
-        const PreparedGlyph g = prepare_glyph_index(font, r.glyph_index, r.codepoint);
+        const PreparedGlyph g =
+            prepare_glyph_index(font, r.glyph_index, r.codepoint, kDefaultTextureSize, margin);
         s.records.push_back(pack_glyph(g));
         s.outline_lengths.push_back(g.shape.visible_length());
     }
@@ -256,6 +267,7 @@ namespace {
 BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<PackGlyph>& records,
                        const PrepareGroupFn& prepare, const BakeOptions& options,
                        const BakeProgressFn& progress) {
+    check_sdf_range(options.spread, options.margin);
     const int group =
         bake_group_size(rt.info(), options, static_cast<std::uint32_t>(records.size()));
     const ModelConfig& config = options.model;
@@ -273,8 +285,8 @@ BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<Pack
     pack.font = pack_font_identity(font);
     if (options.embed_font) pack.font_file = font.bytes();
     pack.texture_size = kDefaultTextureSize;
-    pack.margin = kDefaultMargin;
-    pack.spread = kDefaultSpread;
+    pack.margin = options.margin;
+    pack.spread = options.spread;
     pack.has_training = true;
     pack.training = ts;
     pack.params.assign(layout.total_floats(), 0.0f);
@@ -299,14 +311,14 @@ BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<Pack
     }
 
     b.train_seconds = train_in_groups(
-        trainer, config, N, prepare, group, kDefaultTextureSize, kDefaultSpread, nullptr,
+        trainer, config, N, prepare, group, kDefaultTextureSize, options.spread, nullptr,
         pack.params, progress,
         [&](const TrainResult& r, const std::vector<const PreparedShape*>& shapes) {
             for (const SdfGrid& grid : r.exact)
                 pack.masks.insert(pack.masks.end(), grid.mask.begin(), grid.mask.end());
             if (options.measure_accuracy) {
                 std::vector<ModelAccuracy> acc =
-                    measure_model_accuracy(rt, r.layout, r.params, shapes, r.exact, kDefaultSpread);
+                    measure_model_accuracy(rt, r.layout, r.params, shapes, r.exact, options.spread);
                 b.accuracy.insert(b.accuracy.end(), acc.begin(), acc.end());
             }
             const std::uint32_t done = static_cast<std::uint32_t>(
@@ -323,8 +335,14 @@ BakeResult bake(Runtime& rt, const FontFace& font, const std::vector<PreparedGly
                 const BakeOptions& options, const BakeProgressFn& progress) {
     std::vector<PackGlyph> records;
     records.reserve(glyphs.size());
-    for (const PreparedGlyph& g : glyphs)
+    for (const PreparedGlyph& g : glyphs) {
+        if (g.fit.margin != options.margin)
+            throw Error(ErrorKind::InvalidArgument,
+                        "bake: glyph " + std::to_string(g.outline.glyph_index) +
+                            " was prepared with a margin of " + std::to_string(g.fit.margin) +
+                            " texels, the bake's is " + std::to_string(options.margin));
         records.push_back(pack_glyph(g));
+    }
     return bake_glyphs(rt, font, records, groups_of(glyphs), options, progress);
 }
 
@@ -339,7 +357,8 @@ BakeResult bake(Runtime& rt, const FontFace& font, const GlyphSurvey& glyphs,
             group.reserve(last - first);
             for (std::uint32_t i = first; i < last; ++i) {
                 const GlyphRef& r = glyphs.refs[i];
-                group.push_back(prepare_glyph_index(font, r.glyph_index, r.codepoint));
+                group.push_back(prepare_glyph_index(font, r.glyph_index, r.codepoint,
+                                                    kDefaultTextureSize, options.margin));
                 // The outline must be the one surveyed (its fit is in the pack already).
                 const PackGlyph& want = glyphs.records[i];
                 const PackGlyph got = pack_glyph(group.back());

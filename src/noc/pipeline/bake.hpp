@@ -29,6 +29,11 @@ struct NOC_API_EXPORT BakeOptions {
     // once, kAutoGroup = as many as a quarter of the device's memory holds (model/
     // training_memory.hpp). The models do not depend on it.
     int group = kAutoGroup;
+    // The SDF's spread r and the glyph fit's margin, in texels of the 64×64 grid: a wider range
+    // gives effects (style graphs' glows, outlines, shadows) room, at the cost of the texels'
+    // resolution near the edge. Glyphs handed in prepared must have this margin.
+    double spread = kDefaultSpread;
+    double margin = kDefaultMargin;
     bool measure_accuracy = true; // fill BakeResult::accuracy
     bool embed_font = true;       // the font file's bytes go into the pack (its identity always)
     // A resumable bake: after every group but the last, `checkpoint` gets the pack being baked
@@ -104,7 +109,10 @@ struct NOC_API_EXPORT GlyphSurvey {
     GlyphSurvey subset(const std::vector<std::uint32_t>& positions) const;
 };
 // Throws like prepare_glyphs (naming the glyph) before any training.
-NOC_API_EXPORT GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs);
+NOC_API_EXPORT GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs,
+                                         double margin = kDefaultMargin);
+// Throws InvalidArgument unless spread is in [1, 16] texels and margin in [0, 16] (bake() checks).
+NOC_API_EXPORT void check_sdf_range(double spread, double margin);
 // The model --model auto takes for a mean visible outline length (choose_model's rule).
 NOC_API_EXPORT ModelConfig choose_model(double mean_outline_length);
 

@@ -69,6 +69,8 @@ Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
     sc.height = static_cast<int>(h);
     std::copy(frame.background, frame.background + 4, sc.background);
     sc.effects = frame.effects;
+    if (!frame.style.empty()) sc.styles = {frame.style};
+    sc.margin = static_cast<float>(all_.margin);
     sc.instances = lay.instances;
     for (GlyphInstance& g : sc.instances) {
         g.x += frame.padding - lay.x0;

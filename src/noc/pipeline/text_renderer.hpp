@@ -9,6 +9,7 @@
 #include "noc/render/effect_style.hpp"
 #include "noc/render/raster_timings.hpp"
 #include "noc/runtime/runtime.hpp"
+#include "noc/style/style_graph.hpp"
 #include "noc/text/shaping_font.hpp"
 #include "noc/text/text_layout.hpp"
 
@@ -26,6 +27,7 @@ struct NOC_API_EXPORT FrameStyle {
     float background[4] = {0, 0, 0, 1}; // straight RGBA
     float padding = 16;                 // pixels around the text
     EffectStyle effects;
+    StyleGraph style; // drawn instead of the effects when it has layers (style/style_file.hpp)
 };
 
 struct NOC_API_EXPORT TextRendererOptions {
