@@ -12,3 +12,5 @@ foreach(bench bench_sdf bench_train bench_bfi bench_render bench_preprocess benc
   target_link_libraries(${bench} PRIVATE noc_bench_util)
   target_compile_options(${bench} PRIVATE ${NOC_WARNINGS})
 endforeach()
+# The example styles bench_render draws.
+target_compile_definitions(bench_render PRIVATE NOC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

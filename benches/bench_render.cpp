@@ -6,10 +6,13 @@
 // Then the same scenes drawn by the baselines (src/noc/baseline/): the NeRF-MLP runs its network
 // at every covered pixel of every instance each frame, 2D Gaussian splatting splats every
 // instance's Gaussians each frame; one row per method and count, the NOC's frame as the ratio's
-// baseline.
+// baseline. Last, style graphs (src/noc/style/) on the scene of --style-instances: the plain
+// frame, one graph per node kind (that node on the glyph's fill) and the example styles
+// (examples/styles/*.json), each with its FPS and its cost over the plain frame.
 //
 //   bench_render [--device D] [--frames 50] [--counts 500,5000,50000] [--min-size 8]
 //                [--max-size 64] [--methods noc,nerf,gauss] [--baseline-frames 3]
+//                [--style-instances 5000] [--style-frames 10] [--styles metal,neon,canvas]
 #include "bench_util.hpp"
 #include "noc/baseline/gaussian_reference.hpp"
 #include "noc/baseline/gaussian_scene.hpp"
@@ -19,6 +22,7 @@
 #include "noc/inference/batch_fused_inference.hpp"
 #include "noc/model/model_init.hpp"
 #include "noc/render/rasterizer.hpp"
+#include "noc/style/style_file.hpp"
 #include "support/test_helpers.hpp"
 #include "support/workloads.hpp"
 
@@ -81,6 +85,81 @@ GaussianModels gauss_models(std::uint32_t T, int size) {
     return g;
 }
 
+StyleGraph single_node_graph(NodeKind kind) {
+    StyleNode n;
+    n.kind = kind;
+    n.width = {3, StyleUnit::Pixels};
+    n.shift[0] = n.shift[1] = {2, StyleUnit::Pixels};
+    n.stops = {{0, {1, 0, 0, 1}}, {0.5f, {0, 1, 0, 1}}, {1, {0, 0, 1, 1}}};
+    n.scale[0] = n.scale[1] = 4;
+    StyleGraph g;
+    g.name = node_kind_name(kind);
+    if (kind == NodeKind::Image) {
+        StyleImage im;
+        im.name = "8x8 pattern";
+        im.width = im.height = 8;
+        for (int i = 0; i < 64; ++i)
+            im.rgba.insert(im.rgba.end(), {float(i % 8) / 7, float(i / 8) / 7, 0.5f, 1});
+        g.images.push_back(im);
+        n.image = 0;
+    }
+    StyleLayer L;
+    StyleNode fill;
+    fill.kind = NodeKind::Fill;
+    // Sources and modifiers act on the glyph's fill; a band replaces it.
+    if (is_band(kind))
+        L.nodes = {n};
+    else if (is_fill_source(kind))
+        L.nodes = {n, fill};
+    else
+        L.nodes = {fill, n};
+    g.layers.push_back(L);
+    return g;
+}
+
+// Frames of the plain renderer, of one node at a time and of the example styles, on one scene.
+void style_rows(Rasterizer& raster, const TexturePool& pool,
+                const std::vector<PoolSlot>& slots, const Scene& base, int frames,
+                const std::string& styles) {
+    std::printf("\nstyle graphs on %zu instances (%d frames a row; the generated program is built "
+                "before the timed frames):\n",
+                base.instances.size(), frames);
+    std::printf("| graph | nodes | frame ms (median) | FPS | shading ms | cost over plain |\n"
+                "|---|---|---|---|---|---|\n");
+    Scene sc = base;
+    raster.set_scene(sc, slots);
+    const FrameStats plain = time_frames(frames, [&] { return raster.render(pool); });
+    std::printf("| plain (no graph) | 0 | %.2f | %.1f | %.2f | - |\n", plain.median * 1e3,
+                1 / plain.median, plain.shade * 1e3);
+    auto row = [&](const StyleGraph& g) {
+        std::size_t nodes = 0;
+        for (const StyleLayer& L : g.layers)
+            nodes += L.nodes.size();
+        sc.styles = {g};
+        raster.set_scene(sc, slots);
+        const FrameStats f = time_frames(frames, [&] { return raster.render(pool); });
+        std::printf("| %s | %zu | %.2f | %.1f | %.2f | %+.2f ms (%.2fx) |\n", g.name.c_str(), nodes,
+                    f.median * 1e3, 1 / f.median, f.shade * 1e3, (f.median - plain.median) * 1e3,
+                    f.median / plain.median);
+        std::fflush(stdout);
+    };
+    for (int k = int(NodeKind::Solid); k <= int(NodeKind::Bevel); ++k)
+        row(single_node_graph(NodeKind(k)));
+    std::stringstream ss(styles);
+    std::string name;
+    while (std::getline(ss, name, ',')) {
+        StyleGraph g = read_style_file(std::string(NOC_EXAMPLES_DIR) + "/styles/" + name + ".json");
+        g.name = "examples/styles/" + name + ".json";
+        row(g);
+    }
+    // The plain frame again: how much the machine drifted over the rows.
+    sc.styles.clear();
+    raster.set_scene(sc, slots);
+    const FrameStats again = time_frames(frames, [&] { return raster.render(pool); });
+    std::printf("| plain again (drift) | 0 | %.2f | %.1f | %.2f | %+.2f ms |\n", again.median * 1e3,
+                1 / again.median, again.shade * 1e3, (again.median - plain.median) * 1e3);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -89,6 +168,9 @@ int main(int argc, char** argv) {
     std::string methods = opt.get("--methods", "noc,nerf,gauss");
     int frames = opt.get_int("--frames", 50, 1);
     int baseline_frames = opt.get_int("--baseline-frames", 3, 1);
+    int style_instances = opt.get_int("--style-instances", 5000, 0);
+    int style_frames = opt.get_int("--style-frames", 10, 1);
+    std::string styles = opt.get("--styles", "metal,neon,canvas");
     float min_size = opt.get_float("--min-size", 8), max_size = opt.get_float("--max-size", 64);
     const bool with_nerf = methods.find("nerf") != std::string::npos,
                with_gauss = methods.find("gauss") != std::string::npos;
@@ -206,6 +288,14 @@ int main(int argc, char** argv) {
                 row("2D GS", gm.config.total_params(),
                     time_frames(baseline_frames, [&] { return gauss->render(); }));
             }
+        }
+        if (style_instances > 0) {
+            SceneSettings s;
+            s.instances = static_cast<std::uint32_t>(style_instances);
+            s.min_size = min_size;
+            s.max_size = max_size;
+            Rasterizer styled(rt, pb, fb);
+            style_rows(styled, pool, slots, generate_scene(s, T), style_frames, styles);
         }
         if (!comparison.empty()) {
             std::printf("\nthe methods on the same scenes (%d frames per neural baseline row): "

@@ -92,10 +92,10 @@ void define_bake(CLI::App& app, BakeArgs& a) {
                             "near the outline, the band (summing to 100)",
                             "C,N,B");
     a.mix_option->default_str("85,10,5");
-    add_number(app, "--spread", a.spread, 1, 16,
+    add_number(app, "--spread", a.spread, 1, 24,
                "texels of signed distance the SDF holds each side of the outline (r): room for "
                "wide glows, outlines and shadows of style graphs");
-    add_number(app, "--margin", a.margin, 0, 16,
+    add_number(app, "--margin", a.margin, 0, 24,
                "texels of empty border the glyph fit leaves inside the 64x64 square");
     add_number(app, "--near-offset", t.samples.near_offset, 1e-6, 64,
                "texels: half of the near points lie this close to the outline");

@@ -119,10 +119,10 @@ GlyphSurvey GlyphSurvey::subset(const std::vector<std::uint32_t>& positions) con
 }
 
 void check_sdf_range(double spread, double margin) {
-    if (!(spread >= 1 && spread <= 16))
-        throw Error(ErrorKind::InvalidArgument, "bake: the spread must be in [1, 16] texels");
-    if (!(margin >= 0 && margin <= 16))
-        throw Error(ErrorKind::InvalidArgument, "bake: the margin must be in [0, 16] texels");
+    if (!(spread >= 1 && spread <= 24))
+        throw Error(ErrorKind::InvalidArgument, "bake: the spread must be in [1, 24] texels");
+    if (!(margin >= 0 && margin <= 24))
+        throw Error(ErrorKind::InvalidArgument, "bake: the margin must be in [0, 24] texels");
 }
 
 GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs,

@@ -111,7 +111,7 @@ struct NOC_API_EXPORT GlyphSurvey {
 // Throws like prepare_glyphs (naming the glyph) before any training.
 NOC_API_EXPORT GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& glyphs,
                                          double margin = kDefaultMargin);
-// Throws InvalidArgument unless spread is in [1, 16] texels and margin in [0, 16] (bake() checks).
+// Throws InvalidArgument unless spread is in [1, 24] texels and margin in [0, 24] (bake() checks).
 NOC_API_EXPORT void check_sdf_range(double spread, double margin);
 // The model --model auto takes for a mean visible outline length (choose_model's rule).
 NOC_API_EXPORT ModelConfig choose_model(double mean_outline_length);
