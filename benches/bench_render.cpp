@@ -118,9 +118,8 @@ StyleGraph single_node_graph(NodeKind kind) {
 }
 
 // Frames of the plain renderer, of one node at a time and of the example styles, on one scene.
-void style_rows(Rasterizer& raster, const TexturePool& pool,
-                const std::vector<PoolSlot>& slots, const Scene& base, int frames,
-                const std::string& styles) {
+void style_rows(Rasterizer& raster, const TexturePool& pool, const std::vector<PoolSlot>& slots,
+                const Scene& base, int frames, const std::string& styles) {
     std::printf("\nstyle graphs on %zu instances (%d frames a row; the generated program is built "
                 "before the timed frames):\n",
                 base.instances.size(), frames);

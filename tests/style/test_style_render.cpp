@@ -12,22 +12,27 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace noc;
 
 namespace {
 
+// Exact SDFs of three glyphs with spread r and margin m.
+std::vector<std::vector<float>> exact_textures(double spread, double margin) {
+    FontFace font(test::font_path("CarterOne-Regular.ttf"));
+    std::vector<PreparedGlyph> g;
+    for (char32_t c : {U'R', U'g', U'8'})
+        g.push_back(prepare_glyph(font, c, 64, margin));
+    SdfSampler sampler(test::runtime());
+    std::vector<std::vector<float>> t;
+    for (const SdfGrid& grid : sampler.sample_grids(sampler.upload(test::shapes_of(g)), 64, spread))
+        t.push_back(grid.sdf);
+    return t;
+}
+
 const std::vector<std::vector<float>>& textures() {
-    static const std::vector<std::vector<float>> out = [] {
-        FontFace font(test::font_path("CarterOne-Regular.ttf"));
-        std::vector<PreparedGlyph> g;
-        for (char32_t c : {U'R', U'g', U'8'})
-            g.push_back(prepare_glyph(font, c));
-        SdfSampler sampler(test::runtime());
-        std::vector<std::vector<float>> t;
-        for (const SdfGrid& grid : sampler.sample_grids(sampler.upload(test::shapes_of(g)), 64))
-            t.push_back(grid.sdf);
-        return t;
-    }();
+    static const std::vector<std::vector<float>> out = exact_textures(4, 4);
     return out;
 }
 
@@ -60,14 +65,16 @@ Scene styled_scene(const std::vector<StyleGraph>& styles) {
 }
 
 std::vector<std::uint32_t> render(const Scene& sc, PoolBackend pb, FrameBackend fb,
-                                  ShadeShape shape) {
+                                  ShadeShape shape,
+                                  const std::vector<std::vector<float>>& tex = textures(),
+                                  float spread = 4) {
     TexturePool pool(test::runtime(), 64, pb);
     std::vector<PoolSlot> slots = pool.allocate(3);
     for (int i = 0; i < 3; ++i)
-        pool.write(slots[i], textures()[i]);
+        pool.write(slots[i], tex[i]);
     Rasterizer r(test::runtime(), pb, fb, shape);
     r.set_scene(sc, slots);
-    r.render(pool);
+    r.render(pool, 0.5f, spread);
     return r.read_frame();
 }
 
@@ -267,6 +274,46 @@ TEST_CASE("style: the generated code holds only the graph's nodes and builds onc
     const std::size_t built = test::runtime().programs_built();
     render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel);
     CHECK(test::runtime().programs_built() == built);
+}
+
+TEST_CASE("style: a wider SDF range and margin let bands and shadows reach further", "[style]") {
+    // The same scene from textures of spread 8 in an 8-texel margin (noc bake --spread 8
+    // --margin 8): a 7-texel glow and a 7-texel shadow offset draw past what spread 4 holds.
+    const auto wide = exact_textures(8, 8), narrow = exact_textures(4, 8);
+    StyleNode glow = node(NodeKind::OuterGlow);
+    glow.width = em(0.15f);
+    StyleNode shadow = node(NodeKind::DropShadow);
+    shadow.shift[0] = em(0.12f), shadow.shift[1] = em(0.1f), shadow.width = px(2);
+    StyleNode white = node(NodeKind::Solid);
+    for (const StyleNode& n : {glow, shadow}) {
+        INFO(node_kind_name(n.kind));
+        Scene sc = styled_scene({one_layer({white, n})});
+        sc.margin = 8;
+        for (GlyphInstance& g : sc.instances)
+            g.em_texels = 48; // a glyph's box is 48 texels in the 8-texel margin
+        const auto ref = render_scene_reference(sc, wide, 64, 0.5f, 8);
+        CHECK(test::max_channel_diff(
+                  render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel, wide, 8),
+                  ref) <= 1);
+        CHECK(test::max_channel_diff(
+                  render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Span, wide, 8),
+                  ref) <= 1);
+        const std::uint32_t bg = ref.front();
+        auto touched = [&](const std::vector<std::uint32_t>& f) {
+            return std::count_if(f.begin(), f.end(), [&](std::uint32_t p) { return p != bg; });
+        };
+        if (n.kind == NodeKind::OuterGlow) {
+            // From spread-4 SDFs of the same fit the glow stops at 3.5 texels: fewer pixels.
+            const auto ref4 = render_scene_reference(sc, narrow, 64, 0.5f, 4);
+            CHECK(touched(ref) > touched(ref4) + 500);
+        } else {
+            // Within a 4-texel margin the shadow's 5.8-texel offset is cut to 4.
+            Scene cut = sc;
+            cut.margin = 4;
+            CHECK(test::max_channel_diff(render_scene_reference(cut, wide, 64, 0.5f, 8), ref) >
+                  100);
+        }
+    }
 }
 
 TEST_CASE("style: scenes with bad styles are refused before any frame", "[style]") {
