@@ -147,7 +147,8 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/baseline/scene_opacity_reference.cpp)
 # noc::pack: the .nocpack file (zlib for CRC-32); no OpenCL.
 noc_add_library(pack SOURCES ${NOC_SRC}/pack/nocpack.cpp ${NOC_SRC}/pack/half_float.cpp
-  ${NOC_SRC}/pack/pack_shards.cpp ${NOC_SRC}/pack/section_sink.cpp PUBLIC noc_base PRIVATE ZLIB::ZLIB)
+  ${NOC_SRC}/pack/pack_shards.cpp ${NOC_SRC}/pack/section_sink.cpp ${NOC_SRC}/pack/model_spill.cpp
+  PUBLIC noc_base PRIVATE ZLIB::ZLIB)
 # noc::core: the OpenCL runtime and the device side of every stage.
 noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/runtime/cl_error.cpp

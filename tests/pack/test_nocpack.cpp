@@ -1,5 +1,6 @@
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/half_float.hpp"
+#include "noc/pack/model_spill.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
@@ -958,6 +959,75 @@ TEST_CASE("nocpack: the first glyphs of a pack, streamed, are that pack", "[nocp
     short_masks.masks.resize(5 * 64 * 64);
     CHECK_THROWS_WITH(write_nocpack_prefix(out, short_masks, 6, {}), Catch::Contains("masks hold"));
     CHECK_FALSE(fs::exists(d / "bad.nocpack"));
+}
+
+TEST_CASE("nocpack: models read back from a bake's spill write the same pack", "[nocpack]") {
+    fs::path d = temp_dir("spill");
+    const NocPack whole = many_glyph_pack(40);
+    const CacheBufferLayout all(whole.config, 40);
+    const std::string spill_path = (d / "models.tmp").string();
+    {
+        // Groups of uneven sizes, as a bake (and a resumed one) appends them.
+        ModelSpill spill(spill_path, whole.config);
+        std::uint32_t at = 0;
+        for (std::uint32_t n : {7u, 7u, 1u, 13u, 12u}) {
+            const CacheBufferLayout part(whole.config, n);
+            std::vector<float> params(part.total_floats(), 0.0f);
+            for (std::uint32_t g = 0; g < n; ++g)
+                part.scatter_model(g, all.gather_model(at + g, whole.params), params);
+            spill.append(part, params);
+            at += n;
+        }
+        REQUIRE(spill.models() == 40);
+        // Every component's runs across group boundaries are the layout's.
+        for (std::size_t c = 0; c < all.components().size(); ++c) {
+            const CblComponent& comp = all.components()[c];
+            std::vector<float> run(std::size_t(comp.stride) * 30);
+            spill.read(c, 5, 30, run.data());
+            CHECK(std::equal(run.begin(), run.end(),
+                             whole.params.begin() + comp.offset + std::size_t(comp.stride) * 5));
+        }
+        CHECK_THROWS_WITH(spill.read(0, 39, 2, nullptr), Catch::Contains("of 40 asked for"));
+        const ParamReader reader = [&](std::size_t c, std::uint32_t first, std::uint32_t n,
+                                       float* dst) { spill.read(c, first, n, dst); };
+        for (std::uint32_t count : {14u, 40u})
+            for (ParamPrecision precision : {ParamPrecision::Fp32, ParamPrecision::Fp16})
+                for (bool compressed : {false, true}) {
+                    INFO(count << " glyphs, " << param_precision_name(precision)
+                               << (compressed ? " zlib" : ""));
+                    NocPack a = whole;
+                    a.storage = {precision, compressed};
+                    PendingOutput want_file((d / "memory.nocpack").string());
+                    write_nocpack_prefix(want_file, a, count, {{"partial", "x"}});
+                    a.params.clear();
+                    PendingOutput got_file((d / "spill.nocpack").string());
+                    write_nocpack_prefix(got_file, a, count, {{"partial", "x"}}, reader);
+                    const Bytes got = read_bytes(d / "spill.nocpack");
+                    const Bytes want = read_bytes(d / "memory.nocpack");
+                    CHECK((got.size() == want.size() &&
+                           std::equal(got.begin(), got.end(), want.begin())));
+                }
+        // A bad parameter met while streaming leaves no file; models in memory and a reader both
+        // are refused.
+        NocPack a = whole;
+        a.params.clear();
+        const ParamReader poisoned = [&](std::size_t c, std::uint32_t first, std::uint32_t n,
+                                         float* dst) {
+            spill.read(c, first, n, dst);
+            if (c == 1) dst[3] = std::nanf("");
+        };
+        {
+            PendingOutput out((d / "poisoned.nocpack").string());
+            CHECK_THROWS_WITH(write_nocpack_prefix(out, a, 40, {}, poisoned),
+                              Catch::Contains("is not finite"));
+        }
+        CHECK_FALSE(fs::exists(d / "poisoned.nocpack"));
+        PendingOutput out((d / "both.nocpack").string());
+        CHECK_THROWS_WITH(write_nocpack_prefix(out, whole, 40, {}, reader),
+                          Catch::Contains("both in the pack and from a reader"));
+        CHECK(fs::exists(spill_path));
+    }
+    CHECK_FALSE(fs::exists(spill_path)); // scratch: removed with the spill
 }
 
 TEST_CASE("nocpack: bad fp16 and zlib payloads are rejected", "[nocpack]") {

@@ -8,9 +8,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
+#include <fstream>
+
 #include <cmath>
 
 using namespace noc;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -180,6 +185,53 @@ TEST_CASE("a bake interrupted after a group resumes to the same pack", "[pipelin
     std::swap(shuffled.glyphs[0], shuffled.glyphs[1]);
     other.resume = &shuffled;
     CHECK_THROWS_WITH(bake(rt, font, chars, other), Catch::Contains("another glyph at position 1"));
+}
+
+TEST_CASE("a bake whose finished models wait on disk writes the same pack", "[pipeline][bake]") {
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    const std::vector<char32_t> chars = {U'a', U'b', U'c', U'd', U'e'};
+    const fs::path d = fs::temp_directory_path() / "noc-test-bake-spill";
+    fs::create_directories(d);
+    BakeOptions memory = tiny_options();
+    memory.group = 2;
+    const BakeResult a = bake(rt, font, chars, memory);
+    write_nocpack((d / "memory.nocpack").string(), a.pack);
+    auto bytes = [](const fs::path& p) {
+        std::ifstream f(p, std::ios::binary);
+        return std::vector<char>(std::istreambuf_iterator<char>(f), {});
+    };
+    const std::vector<char> want = bytes(d / "memory.nocpack");
+
+    auto spilled_bake = [&](const NocPack* resume, std::vector<NocPack>* partials) {
+        ModelSpill spill((d / "models.tmp").string(), memory.model);
+        const ParamReader reader = [&](std::size_t c, std::uint32_t first, std::uint32_t n,
+                                       float* dst) { spill.read(c, first, n, dst); };
+        BakeOptions o = memory;
+        o.spill = &spill;
+        o.resume = resume;
+        o.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
+            CHECK(pack.params.empty()); // the models are in the spill
+            CHECK(spill.models() == done);
+            PendingOutput f((d / "partial.nocpack").string());
+            write_nocpack_prefix(f, pack, done, {partial_note(done, 5)}, reader);
+            if (partials) partials->push_back(read_nocpack((d / "partial.nocpack").string()));
+        };
+        BakeResult b = bake(rt, font, chars, o);
+        CHECK(b.pack.params.empty());
+        CHECK(spill.models() == 5);
+        PendingOutput f((d / "spill.nocpack").string());
+        write_nocpack_prefix(f, b.pack, 5, {}, reader);
+        return bytes(d / "spill.nocpack");
+    };
+    std::vector<NocPack> partials;
+    CHECK(spilled_bake(nullptr, &partials) == want);
+    REQUIRE(partials.size() == 2);
+    // Checkpoints written from the spill are the partial packs, and resume to the same file.
+    CHECK(partials[1].params == partial_pack(a.pack, 4).params);
+    CHECK(spilled_bake(&partials[1], nullptr) == want);
+    CHECK_FALSE(fs::exists(d / "models.tmp"));
+    fs::remove_all(d);
 }
 
 TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") {

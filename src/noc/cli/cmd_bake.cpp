@@ -318,7 +318,16 @@ int run_bake(const BakeArgs& a) {
         }
     }
     options.group = bake_group_size(rt.info(), options, static_cast<std::uint32_t>(glyphs.size()));
+    // With several groups, the finished models wait on disk beside the output (removed when
+    // done), so memory does not grow with the glyphs.
+    std::unique_ptr<ModelSpill> spill;
+    ParamReader from_spill;
     if (options.group > 0 && static_cast<std::size_t>(options.group) < glyphs.size()) {
+        spill = std::make_unique<ModelSpill>(out + ".models.tmp", options.model);
+        options.spill = spill.get();
+        from_spill = [&spill](std::size_t c, std::uint32_t first, std::uint32_t n, float* dst) {
+            spill->read(c, first, n, dst);
+        };
         const TrainingMemory m = training_memory(options.model, ts);
         std::printf("in groups of %d glyphs: %.1f MiB of training state each (%s)\n", options.group,
                     double(options.group) * double(m.device_bytes + m.host_bytes) / (1 << 20),
@@ -326,7 +335,8 @@ int run_bake(const BakeArgs& a) {
         options.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
             PendingOutput file(partial_path);
             write_nocpack_prefix(file, pack, done,
-                                 {partial_note(done, static_cast<std::uint32_t>(glyphs.size()))});
+                                 {partial_note(done, static_cast<std::uint32_t>(glyphs.size()))},
+                                 from_spill);
         };
     }
     std::fflush(stdout);
@@ -336,7 +346,9 @@ int run_bake(const BakeArgs& a) {
     if (!a.shard.empty()) b.pack.notes.push_back({kShardNote, pack_shard_name(shard)});
     b.pack.storage.precision = parse_param_precision(a.precision);
     b.pack.storage.compressed = a.compress;
-    write_nocpack(pack_file, b.pack);
+    write_nocpack_prefix(pack_file, b.pack, static_cast<std::uint32_t>(b.pack.glyphs.size()), {},
+                         from_spill);
+    spill.reset();
     std::error_code ec;
     std::filesystem::remove(partial_path, ec); // done with it; a leftover harms nothing
     CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));

@@ -384,6 +384,12 @@ void write_nocpack(PendingOutput& out, const NocPack& pack) {
 
 void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
                           const std::vector<std::pair<std::string, std::string>>& extra_notes) {
+    write_nocpack_prefix(out, pack, count, extra_notes, ParamReader{});
+}
+
+void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
+                          const std::vector<std::pair<std::string, std::string>>& extra_notes,
+                          const ParamReader& reader) {
     const std::string& path = out.path();
     Fail fail{ErrorKind::InvalidArgument, path};
     const std::uint32_t parm_flags =
@@ -419,27 +425,51 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
              std::to_string(count) + " glyphs x " + std::to_string(texels) + " texels expected");
     check_masks(fail, pack.masks.data(), count * texels);
     const CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(all));
-    if (pack.params.size() != layout.total_floats())
+    if (reader && !pack.params.empty()) fail("params both in the pack and from a reader");
+    if (!reader && pack.params.size() != layout.total_floats())
         fail("params hold " + std::to_string(pack.params.size()) +
              " floats, the cache buffer "
              "layout of " +
              std::to_string(all) + " models needs " + std::to_string(layout.total_floats()));
-    // The first `count` models of each component are that component in the layout of `count`
-    // models: the parameter section is these runs, back to back.
-    auto each_run = [&](const std::function<void(const float*, std::size_t)>& f) {
-        for (const CblComponent& c : layout.components())
-            f(pack.params.data() + c.offset, std::size_t(c.stride) * count);
-    };
-    each_run([&](const float* p, std::size_t n) {
+    // Parameter i of the section (counted as stored): finite, and within fp16's range when so
+    // stored.
+    auto check_params = [&](const float* p, std::size_t n, std::uint64_t index) {
         for (std::size_t i = 0; i < n; ++i) {
-            if (!std::isfinite(p[i]))
-                fail("param " + std::to_string(p + i - pack.params.data()) + " is not finite");
+            if (!std::isfinite(p[i])) fail("param " + std::to_string(index + i) + " is not finite");
             if (pack.storage.precision == ParamPrecision::Fp16 && std::fabs(p[i]) > kHalfMax)
-                fail("param " + std::to_string(p + i - pack.params.data()) + " (" +
-                     std::to_string(p[i]) + ") is beyond fp16's range (" +
-                     std::to_string(kHalfMax) + "): store it as fp32");
+                fail("param " + std::to_string(index + i) + " (" + std::to_string(p[i]) +
+                     ") is beyond fp16's range (" + std::to_string(kHalfMax) +
+                     "): store it as fp32");
         }
-    });
+    };
+    // The first `count` models of each component are that component in the layout of `count`
+    // models: the parameter section is these runs, back to back, handed to f a piece at a time
+    // (from memory, or read a few models at a time from the reader).
+    std::vector<float> piece;
+    auto each_run = [&](const std::function<void(const float*, std::size_t)>& f) {
+        std::uint64_t index = 0;
+        for (std::size_t c = 0; c < layout.components().size(); ++c) {
+            const CblComponent& comp = layout.components()[c];
+            if (!reader) {
+                const std::size_t n = std::size_t(comp.stride) * count;
+                check_params(pack.params.data() + comp.offset, n, index);
+                f(pack.params.data() + comp.offset, n);
+                index += n;
+                continue;
+            }
+            const std::uint32_t per = std::max<std::uint32_t>(1, (1u << 18) / comp.stride);
+            for (std::uint32_t m = 0; m < count; m += per) {
+                const std::uint32_t k = std::min(per, count - m);
+                piece.resize(std::size_t(comp.stride) * k);
+                reader(c, m, k, piece.data());
+                check_params(piece.data(), piece.size(), index);
+                f(piece.data(), piece.size());
+                index += piece.size();
+            }
+        }
+    };
+    // Refused before anything is written when the parameters are in memory.
+    if (!reader) each_run([](const float*, std::size_t) {});
 
     // The small payloads in memory; masks, parameters and the font file streamed from the pack.
     std::vector<std::uint8_t> conf, glyp, font;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,17 @@ NOC_PACK_EXPORT void write_nocpack(PendingOutput& out, const NocPack& pack);
 NOC_PACK_EXPORT void
 write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
                      const std::vector<std::pair<std::string, std::string>>& extra_notes);
+// Where the writer takes the models from when they are not in `pack.params` (a bake's
+// ModelSpill, model_spill.hpp): component `component` of the cache buffer layout, its blocks of
+// models [first, first + n) (the component's stride floats each, back to back) into dst.
+using ParamReader =
+    std::function<void(std::size_t component, std::uint32_t first, std::uint32_t n, float* dst)>;
+// The same with the models from `params` (pack.params must be empty): the parameters are checked
+// while they stream, and a bad one leaves no file.
+NOC_PACK_EXPORT void
+write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
+                     const std::vector<std::pair<std::string, std::string>>& extra_notes,
+                     const ParamReader& params);
 // Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
 // and what is wrong.
 NOC_PACK_EXPORT NocPack read_nocpack(const std::string& path);

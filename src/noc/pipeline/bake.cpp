@@ -166,6 +166,10 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
                        std::uint32_t start) {
     if (group < 0) throw Error(ErrorKind::InvalidArgument, "negative group size");
     const CacheBufferLayout layout(config, N);
+    if (!params.empty() && params.size() != layout.total_floats())
+        throw Error(ErrorKind::InvalidArgument,
+                    "train_in_groups: params of " + std::to_string(params.size()) +
+                        " floats for a layout of " + std::to_string(layout.total_floats()));
     const std::uint32_t step = group > 0 ? static_cast<std::uint32_t>(group) : N;
     if (start > N || (start < N && step > 0 && start % step != 0))
         throw Error(ErrorKind::InvalidArgument, "train_in_groups: glyph " + std::to_string(start) +
@@ -196,7 +200,7 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
         TrainResult r =
             trainer.train(shapes, keys, size, spread, report, initial ? &from : nullptr);
         seconds += r.seconds;
-        for (std::uint32_t g = first; g < last; ++g)
+        for (std::uint32_t g = first; !params.empty() && g < last; ++g)
             layout.scatter_model(g, r.layout.gather_model(g - first, r.params), params);
         if (done) done(r, shapes);
     }
@@ -289,7 +293,10 @@ BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<Pack
     pack.spread = options.spread;
     pack.has_training = true;
     pack.training = ts;
-    pack.params.assign(layout.total_floats(), 0.0f);
+    if (options.spill && options.spill->models() != 0)
+        throw Error(ErrorKind::InvalidArgument, "bake: the model spill holds models already");
+    // Without a spill, the models are scattered into the pack's buffer as groups finish.
+    if (!options.spill) pack.params.assign(layout.total_floats(), 0.0f);
     // Filled group by group: reserved, so growing it never holds two copies.
     pack.masks.reserve(std::size_t(N) * kDefaultTextureSize * kDefaultTextureSize);
     pack.glyphs = records;
@@ -306,14 +313,18 @@ BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<Pack
         start = resume_point(r, mine, static_cast<std::uint32_t>(group));
         pack.masks = r.masks;
         const CacheBufferLayout part(config, start);
-        for (std::uint32_t g = 0; g < start; ++g)
-            layout.scatter_model(g, part.gather_model(g, r.params), pack.params);
+        if (options.spill)
+            options.spill->append(part, r.params);
+        else
+            for (std::uint32_t g = 0; g < start; ++g)
+                layout.scatter_model(g, part.gather_model(g, r.params), pack.params);
     }
 
     b.train_seconds = train_in_groups(
         trainer, config, N, prepare, group, kDefaultTextureSize, options.spread, nullptr,
         pack.params, progress,
         [&](const TrainResult& r, const std::vector<const PreparedShape*>& shapes) {
+            if (options.spill) options.spill->append(r.layout, r.params);
             for (const SdfGrid& grid : r.exact)
                 pack.masks.insert(pack.masks.end(), grid.mask.begin(), grid.mask.end());
             if (options.measure_accuracy) {

@@ -9,6 +9,7 @@
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/model/trainer.hpp"
 #include "noc/model/training_memory.hpp"
+#include "noc/pack/model_spill.hpp"
 #include "noc/pack/nocpack.hpp"
 
 #include <cstdint>
@@ -45,6 +46,11 @@ struct NOC_API_EXPORT BakeOptions {
     // group size and options: InvalidArgument otherwise.
     std::function<void(const NocPack& pack, std::uint32_t done)> checkpoint;
     const NocPack* resume = nullptr;
+    // Where the finished groups' models go as each group completes, instead of staying in memory
+    // (pack/model_spill.hpp; empty when the bake starts): the bake's memory then does not grow
+    // with its glyphs, and BakeResult::pack.params (and the checkpoint's pack's) stay empty —
+    // write them with write_nocpack_prefix and the spill's read().
+    ModelSpill* spill = nullptr;
 };
 
 // The note a partial pack carries: "partial" = "M/N" (M of the N glyphs done).
