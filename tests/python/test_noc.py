@@ -131,6 +131,22 @@ class NocModule(unittest.TestCase):
         red = r.render("ab", 32, color=(1, 0, 0, 1))
         self.assertEqual(int(red[..., 1].max()), 0)
         self.assertGreater(int(red[..., 0].max()), 250)
+        # A style graph: a green glow under the red fill reaches past the plain ink.
+        style = os.path.join(OUT, "glow.json")
+        with open(style, "w") as f:
+            f.write('{"layers": [{"nodes": [{"type": "solid", "color": "#00FF00"},'
+                    ' {"type": "outer_glow", "radius": "3px"}]}, {"nodes": [{"type": "fill"}]}]}')
+        glowing = r.render("ab", 32, color=(1, 0, 0, 1), style=style)
+        self.assertEqual(glowing.shape, red.shape)
+        self.assertGreater(int((glowing[..., 1] > 60).sum()), 20)  # green where red had none
+        self.assertGreater(int((glowing[..., 0] > 250).sum()), 10)
+        np.testing.assert_array_equal(noc.render(self.pack, "ab", 32, color=(1, 0, 0, 1),
+                                                 style=style), glowing)
+        with open(style, "w") as f:
+            f.write('{"layers": [{"nodes": [{"type": "sparkle"}]}]}')
+        with self.assertRaises(noc.Error) as e:
+            r.render("ab", 32, style=style)
+        self.assertIn("glow.json: layer 1, node 1: unknown node type 'sparkle'", str(e.exception))
 
     def test_errors(self):
         with self.assertRaises(noc.Error) as e:

@@ -10,6 +10,7 @@
 #include "noc/pipeline/text_renderer.hpp"
 #include "noc/python/bindings.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/style/style_file.hpp"
 
 #include <pybind11/stl.h>
 
@@ -65,7 +66,8 @@ class Renderer {
 
     // RGBA8 (height, width, 4), top row first.
     py::array_t<std::uint8_t> render(const std::string& text, float px, const Color& color,
-                                     const Color& background, float padding) {
+                                     const Color& background, float padding,
+                                     const std::optional<std::string>& style_file) {
         if (!(px >= 1 && px <= 4096))
             throw Error(ErrorKind::InvalidArgument, "pixel size outside 1..4096");
         for (int c = 0; c < 4; ++c)
@@ -77,6 +79,7 @@ class Renderer {
         FrameStyle frame;
         std::copy(background.begin(), background.end(), frame.background);
         frame.padding = padding;
+        if (style_file) frame.style = read_style_file(*style_file); // before any device work
         Rgba8Image image;
         {
             py::gil_scoped_release release;
@@ -180,24 +183,28 @@ void bind_work(py::module_& m) {
              py::arg("pack"), py::arg("font") = py::none(), py::arg("device") = py::none())
         .def("render", &Renderer::render, py::arg("text"), py::arg("px") = 64.0f,
              py::arg("color") = Color{1, 1, 1, 1}, py::arg("background") = Color{0, 0, 0, 1},
-             py::arg("padding") = 16.0f, "uint8 (height, width, 4): straight RGBA, top row first");
+             py::arg("padding") = 16.0f, py::arg("style") = py::none(),
+             "uint8 (height, width, 4): straight RGBA, top row first; style: a style graph's "
+             "JSON file (docs/style-graphs.md)");
 
     m.def(
         "render",
         [](const Pack& pack, const std::string& text, float px,
            const std::optional<std::string>& font, const Color& color, const Color& background,
-           float padding, const std::optional<std::string>& device) {
+           float padding, const std::optional<std::string>& style,
+           const std::optional<std::string>& device) {
             std::unique_ptr<Renderer> r;
             {
                 py::gil_scoped_release release;
                 r = std::make_unique<Renderer>(pack, font ? *font : std::string(), spec_of(device));
             }
-            return r->render(text, px, color, background, padding);
+            return r->render(text, px, color, background, padding, style);
         },
         py::arg("pack"), py::arg("text"), py::arg("px") = 64.0f, py::arg("font") = py::none(),
         py::arg("color") = Color{1, 1, 1, 1}, py::arg("background") = Color{0, 0, 0, 1},
-        py::arg("padding") = 16.0f, py::arg("device") = py::none(),
-        "renders UTF-8 text with the pack (font: the pack's embedded one unless given)");
+        py::arg("padding") = 16.0f, py::arg("style") = py::none(), py::arg("device") = py::none(),
+        "renders UTF-8 text with the pack (font: the pack's embedded one unless given; style: a "
+        "style graph's JSON file)");
 }
 
 } // namespace noc::python
