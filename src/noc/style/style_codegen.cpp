@@ -331,17 +331,10 @@ class Writer {
         line(T() + " " + nx + " = -" + m + " * " + gx + ", " + ny + " = -" + m + " * " + gy + ";");
         line(T() + " " + nl + " = rsqrt(" + nx + " * " + nx + " + " + ny + " * " + ny +
              " + 1.0f);");
-        double L[3] = {n.light[0], n.light[1], n.light[2]};
-        const double ll = std::sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
-        for (double& c : L)
-            c /= ll;
-        double H[3] = {L[0], L[1], L[2] + 1};
-        const double hl = std::sqrt(H[0] * H[0] + H[1] * H[1] + H[2] * H[2]);
-        for (double& c : H)
-            c = hl > 0 ? c / hl : 0;
-        const std::string dif = fresh("dif"), sp = fresh("sp"), sh = fresh("shd");
         // Diffuse relative to a flat face's, so flat parts keep their colour.
-        const double flat = std::max(L[2], 1e-3);
+        const BevelLight bl = bevel_light(n);
+        const double *L = bl.L, *H = bl.H, flat = bl.flat;
+        const std::string dif = fresh("dif"), sp = fresh("sp"), sh = fresh("shd");
         line(T() + " " + dif + " = fmax((" + lit(L[0]) + " * " + nx + " + " + lit(L[1]) + " * " +
              ny + " + " + lit(L[2]) + ") * " + nl + ", 0.0f) * " + lit(1.0 / flat) + ";");
         line(T() + " " + sp + " = pow(fmax((" + lit(H[0]) + " * " + nx + " + " + lit(H[1]) + " * " +

@@ -1,7 +1,8 @@
 #include "noc/style/style_math.hpp"
 
-#include "noc/runtime/kernel_contract.h"
+#include "noc/model/train_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace noc {
@@ -20,18 +21,9 @@ FillTransform fill_transform(const StyleNode& n) {
     return t;
 }
 
-std::uint32_t style_hash(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= NOC_HASH_MUL1;
-    x ^= x >> 15;
-    x *= NOC_HASH_MUL2;
-    x ^= x >> 16;
-    return x;
-}
-
 std::uint32_t style_lattice_hash(std::int32_t ix, std::int32_t iy, std::uint32_t seed) {
-    return style_hash(static_cast<std::uint32_t>(ix) ^
-                      style_hash(static_cast<std::uint32_t>(iy) ^ seed));
+    return train_hash(static_cast<std::uint32_t>(ix) ^
+                      train_hash(static_cast<std::uint32_t>(iy) ^ seed));
 }
 
 double max_outline_texels(double spread) {
@@ -45,6 +37,20 @@ double max_softness_texels(double spread) {
 }
 double max_offset_texels(double margin) {
     return margin;
+}
+
+BevelLight bevel_light(const StyleNode& n) {
+    BevelLight b;
+    const double l = std::sqrt(double(n.light[0]) * n.light[0] + double(n.light[1]) * n.light[1] +
+                               double(n.light[2]) * n.light[2]);
+    for (int k = 0; k < 3; ++k)
+        b.L[k] = n.light[k] / l;
+    const double H[3] = {b.L[0], b.L[1], b.L[2] + 1};
+    const double h = std::sqrt(H[0] * H[0] + H[1] * H[1] + H[2] * H[2]);
+    for (int k = 0; k < 3; ++k)
+        b.H[k] = h > 0 ? H[k] / h : 0;
+    b.flat = std::max(b.L[2], 1e-3);
+    return b;
 }
 
 } // namespace noc

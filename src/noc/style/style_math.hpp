@@ -17,9 +17,8 @@ struct NOC_BASE_EXPORT FillTransform {
 };
 NOC_BASE_EXPORT FillTransform fill_transform(const StyleNode& node);
 
-// The noises' lattice hash (two multiply-xorshift rounds with the contract's constants).
-NOC_BASE_EXPORT std::uint32_t style_hash(std::uint32_t x);
-// The hash of lattice point (ix, iy) under `seed`.
+// The noises' hash of lattice point (ix, iy) under `seed`: the training's integer hash
+// (model/train_reference.hpp: two multiply-xorshift rounds with the contract's constants), twice.
 NOC_BASE_EXPORT std::uint32_t style_lattice_hash(std::int32_t ix, std::int32_t iy,
                                                  std::uint32_t seed);
 
@@ -29,5 +28,13 @@ NOC_BASE_EXPORT double max_outline_texels(double spread);  // r - 1
 NOC_BASE_EXPORT double max_glow_texels(double spread);     // r - 1/2
 NOC_BASE_EXPORT double max_softness_texels(double spread); // r - 1
 NOC_BASE_EXPORT double max_offset_texels(double margin);   // the margin
+
+// A bevel's light: its direction L and the half vector H (both unit), and L's z, by which a flat
+// face's diffuse term is divided so that it keeps its colour (at least 1e-3).
+struct NOC_BASE_EXPORT BevelLight {
+    double L[3] = {0, 0, 1}, H[3] = {0, 0, 1};
+    double flat = 1;
+};
+NOC_BASE_EXPORT BevelLight bevel_light(const StyleNode& node);
 
 } // namespace noc

@@ -195,15 +195,8 @@ void bevel(const StyleNode& n, const StylePixel& p, double d, Rgba& c) {
     const double x = clamp01(d / depth);
     const double m = 6 * x * (1 - x) / depth;
     const double nx = -m * gx, ny = -m * gy, nl = 1 / std::sqrt(nx * nx + ny * ny + 1);
-    double L[3] = {n.light[0], n.light[1], n.light[2]};
-    const double ll = std::sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
-    for (double& v : L)
-        v /= ll;
-    double H[3] = {L[0], L[1], L[2] + 1};
-    const double hl = std::sqrt(H[0] * H[0] + H[1] * H[1] + H[2] * H[2]);
-    for (double& v : H)
-        v = hl > 0 ? v / hl : 0;
-    const double flat = std::max(L[2], 1e-3);
+    const BevelLight bl = bevel_light(n);
+    const double *L = bl.L, *H = bl.H, flat = bl.flat;
     const double dif = std::max((L[0] * nx + L[1] * ny + L[2]) * nl, 0.0) / flat;
     const double sp =
         std::pow(std::max((H[0] * nx + H[1] * ny + H[2]) * nl, 0.0), n.shininess) * n.specular;
