@@ -211,7 +211,51 @@ static void check_exact_sdf(noc_context* ctx, const char* font) {
                 NOC_ERROR_MISSING_GLYPH, "U+3041");
 }
 
-static void check_render(noc_context* ctx, const noc_pack* pack) {
+/* A style graph from a file: a green glow under the white fill, then back to the plain fill; a bad
+ * file keeps the style as it was. */
+static void write_file(const char* path, const char* text) {
+    FILE* f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+static size_t green_pixels(noc_renderer* r) {
+    int w = 0, h = 0;
+    size_t i, n = 0;
+    unsigned char* rgba;
+    if (noc_render_text(r, "ab", 32, NULL, NOC_PIXELS_RGBA8, NULL, 0, &w, &h) != NOC_OK) return 0;
+    rgba = (unsigned char*)malloc((size_t)w * h * 4);
+    if (!rgba) return 0;
+    if (noc_render_text(r, "ab", 32, NULL, NOC_PIXELS_RGBA8, rgba, (size_t)w * h * 4, &w, &h) ==
+        NOC_OK)
+        for (i = 0; i < (size_t)w * h; ++i)
+            if (rgba[4 * i + 1] > 60 && rgba[4 * i] < 40) ++n; /* green, not white */
+    free(rgba);
+    return n;
+}
+
+static void check_render_style(noc_renderer* r, const char* out_dir) {
+    char glow[4096], bad[4096];
+    snprintf(glow, sizeof glow, "%s/glow.json", out_dir);
+    snprintf(bad, sizeof bad, "%s/bad.json", out_dir);
+    write_file(glow, "{\"layers\": [{\"nodes\": [{\"type\": \"solid\", \"color\": \"#00FF00\"},"
+                     " {\"type\": \"outer_glow\", \"radius\": \"3px\"}]},"
+                     " {\"nodes\": [{\"type\": \"fill\"}]}]}");
+    write_file(bad, "{\"layers\": [{\"nodes\": [{\"type\": \"sparkle\"}]}]}");
+    CHECK(green_pixels(r) == 0);
+    CHECK(noc_renderer_set_style(r, glow) == NOC_OK);
+    CHECK(green_pixels(r) > 20);
+    CHECK_FAILS(noc_renderer_set_style(r, bad), NOC_ERROR_INVALID_ARGUMENT,
+                "unknown node type 'sparkle'");
+    CHECK(green_pixels(r) > 20); /* still the glow */
+    CHECK_FAILS(noc_renderer_set_style(NULL, glow), NOC_ERROR_INVALID_ARGUMENT, "renderer");
+    CHECK(noc_renderer_set_style(r, NULL) == NOC_OK);
+    CHECK(green_pixels(r) == 0);
+}
+
+static void check_render(noc_context* ctx, const noc_pack* pack, const char* out_dir) {
     noc_renderer* r = NULL;
     noc_render_settings s = noc_render_settings_default();
     int w = 0, h = 0, w2 = 0, h2 = 0;
@@ -264,6 +308,7 @@ static void check_render(noc_context* ctx, const noc_pack* pack) {
     s.color[1] = 2;
     CHECK_FAILS(noc_render_text(r, "a", 32, &s, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
                 NOC_ERROR_INVALID_ARGUMENT, "colour");
+    check_render_style(r, out_dir);
     noc_renderer_destroy(r);
 }
 
@@ -310,7 +355,7 @@ int main(int argc, char** argv) {
     pack = check_bake_and_pack(ctx, argv[1], path);
     if (pack) {
         check_infer(ctx, pack);
-        check_render(ctx, pack);
+        check_render(ctx, pack, argv[2]);
     }
     check_render_without_embedded_font(ctx, argv[1]);
     check_exact_sdf(ctx, argv[1]);

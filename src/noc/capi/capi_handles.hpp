@@ -24,4 +24,5 @@ struct noc_renderer {
     // The last frame and what it was drawn from (asking for the size, then the pixels).
     std::string frame_key;
     noc::Rgba8Image frame;
+    noc::StyleGraph style; // noc_renderer_set_style's (no layers: the plain fill)
 };

@@ -4,6 +4,7 @@
 #include "noc/capi/capi_handles.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/style/style_file.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -76,7 +77,7 @@ noc_status noc_renderer_create(noc_context* context, const noc_pack* pack, const
         const std::string font = noc::find_pack_font(pack->pack, pack->path, option);
         noc::ShapingFont shaping = noc::open_pack_font(pack->pack, pack->path, font);
         // A copy of the context's Runtime shares its device (a default one would open another).
-        std::unique_ptr<noc_renderer> r(new noc_renderer{context->runtime, {}, {}, {}});
+        std::unique_ptr<noc_renderer> r(new noc_renderer{context->runtime, {}, {}, {}, {}});
         r->renderer = std::make_unique<noc::TextRenderer>(
             r->runtime, std::vector<noc::NocPack>{pack->pack}, std::move(shaping));
         *out = r.release();
@@ -113,6 +114,7 @@ noc_status noc_render_text(noc_renderer* renderer, const char* text, float pixel
             noc::FrameStyle frame;
             std::memcpy(frame.background, s.background, sizeof frame.background);
             frame.padding = s.padding;
+            frame.style = renderer->style;
             renderer->frame = renderer->renderer->render(utf8, style, frame);
             renderer->frame_key = std::move(key);
         }
@@ -123,6 +125,18 @@ noc_status noc_render_text(noc_renderer* renderer, const char* text, float pixel
         noc::capi::require_capacity(capacity, f.pixels.size() * std::size_t(format),
                                     "pixels (bytes)");
         write_pixels(f, format, pixels);
+        return NOC_OK;
+    });
+}
+
+noc_status noc_renderer_set_style(noc_renderer* renderer, const char* style_path) {
+    return noc::capi::guarded("noc_renderer_set_style", [&] {
+        noc::capi::require(renderer, "renderer");
+        noc::StyleGraph style;
+        if (style_path)
+            style = noc::read_style_file(noc::capi::string_arg(style_path, "style_path"));
+        renderer->style = std::move(style);
+        renderer->frame_key.clear(); // the next frame is drawn anew
         return NOC_OK;
     });
 }

@@ -192,6 +192,11 @@ NOC_C_API void noc_renderer_destroy(noc_renderer* renderer);
 NOC_C_API noc_status noc_render_text(noc_renderer* renderer, const char* text, float pixel_height,
                                      const noc_render_settings* settings, noc_pixel_format format,
                                      uint8_t* pixels, size_t capacity, int* width, int* height);
+/* Later frames draw with the style graph of a JSON file (docs/style-graphs.md: layers of fill
+ * sources, distance bands, edge ramps and bevels) instead of the plain fill; NULL goes back to the
+ * plain fill. A file that cannot be read or is not a valid style keeps the renderer's style as it
+ * was; the error names the file and the node. */
+NOC_C_API noc_status noc_renderer_set_style(noc_renderer* renderer, const char* style_path);
 
 #ifdef __cplusplus
 }
