@@ -181,14 +181,15 @@ void noc_style_span(uint style, float16 sdf, float16 fo, float16 u, float16 v, f
 #endif
 
 // The effect sizes of an instance drawn at kpx pixels per texel, in its texels, clamped to what
-// its SDF holds: (outline width, glow radius, shadow dx, dy); *ramp = shadow edge ramp.
+// its SDF of spread r holds (outline r - 1, glow r - 1/2, ramp r - 1; offsets the default
+// 4-texel margin): (outline width, glow radius, shadow dx, dy); *ramp = shadow edge ramp.
 __attribute__((always_inline)) float4 noc_fx_texels(__constant NocEffectParams* fx, float kpx,
-                                                    float* ramp) {
+                                                    float spread, float* ramp) {
     float4 t =
         (float4)(fx->outline_width, fx->glow_radius, fx->shadow_offset[0], fx->shadow_offset[1]) /
         kpx;
-    *ramp = fmax(fmin(fx->shadow_softness / kpx, NOC_FX_MAX_SHADOW_RAMP), 1.0f / kpx);
-    return (float4)(fmin(t.x, NOC_FX_MAX_OUTLINE), fmin(t.y, NOC_FX_MAX_GLOW),
+    *ramp = fmax(fmin(fx->shadow_softness / kpx, spread - 1.0f), 1.0f / kpx);
+    return (float4)(fmin(t.x, spread - 1.0f), fmin(t.y, spread - 0.5f),
                     clamp(t.z, -NOC_FX_MAX_SHADOW_OFFSET, NOC_FX_MAX_SHADOW_OFFSET),
                     clamp(t.w, -NOC_FX_MAX_SHADOW_OFFSET, NOC_FX_MAX_SHADOW_OFFSET));
 }
@@ -234,7 +235,7 @@ __kernel void shade(__global const uint* list, __global const uint* offsets, uin
         float4 acc = (float4)(0.0f);
         float dist = (sdf - threshold) * 2.0f * spread; // texels, positive inside
         float ramp;
-        float4 ft = noc_fx_texels(fx, kpx, &ramp);
+        float4 ft = noc_fx_texels(fx, kpx, spread, &ramp);
         float4 shadow = vload4(0, fx->shadow_color);
         if (shadow.w > 0.0f) {
             float ss = noc_pool_sample(NOC_POOL_PASS, slot[i], size, u - ft.z / (float)size,
@@ -362,7 +363,7 @@ __kernel void shade_span(__global const uint* list, __global const uint* offsets
         float16 ar = (float16)(0.0f), ag = ar, ab = ar, aa = ar;
         float16 dist = (sdf - threshold) * 2.0f * spread;
         float ramp;
-        float4 ft = noc_fx_texels(fx, kpx, &ramp);
+        float4 ft = noc_fx_texels(fx, kpx, spread, &ramp);
         float4 shadow = vload4(0, fx->shadow_color);
         if (shadow.w > 0.0f) {
             float16 ss = noc_span_sample(tex, size, u - ft.z / (float)size, v - ft.w / (float)size);

@@ -47,7 +47,7 @@ __attribute__((always_inline)) int noc_layers(NOC_POOL_ARG, uint word, uint size
 #if NOC_EFFECTS
     float dist = (sdf - threshold) * 2.0f * spread;
     float ramp;
-    float4 ft = noc_fx_texels(fx, kpx, &ramp);
+    float4 ft = noc_fx_texels(fx, kpx, spread, &ramp);
     float4 shadow = vload4(0, fx->shadow_color);
     if (shadow.w > 0.0f) {
         L->su = u - ft.z / (float)size;
@@ -220,8 +220,8 @@ __kernel void raster_backward_scatter(uint n, uint size, __global const float4* 
     __global const float2* win = cells + win_offset[i];
     float2 shift = (float2)(0.0f);
 #if NOC_EFFECTS
-    float ramp;
-    float4 ft = noc_fx_texels(fx, 2.0f * g0.z / (float)size, &ramp);
+    float ramp; // only the offsets are used here, and they do not depend on the spread
+    float4 ft = noc_fx_texels(fx, 2.0f * g0.z / (float)size, 4.0f, &ramp);
     shift = (float2)(ft.z, ft.w) / (float)size;
 #endif
     for (int y = r.y; y <= r.w; ++y)

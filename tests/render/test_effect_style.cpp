@@ -114,10 +114,7 @@ TEST_CASE("to_params copies every field into the kernel struct", "[render][effec
 }
 
 TEST_CASE("effect sizes in texels divide by k and clamp to the SDF", "[render][effects]") {
-    CHECK(NOC_FX_MAX_OUTLINE == 3.0f);
-    CHECK(NOC_FX_MAX_GLOW == 3.5f);
     CHECK(NOC_FX_MAX_SHADOW_OFFSET == 4.0f);
-    CHECK(NOC_FX_MAX_SHADOW_RAMP == 3.0f);
 
     EffectStyle e;
     e.outline_width = 2;
@@ -154,6 +151,12 @@ TEST_CASE("effect sizes in texels divide by k and clamp to the SDF", "[render][e
         CHECK(t.shadow_dx == Approx(-4.0));
         CHECK(t.shadow_dy == Approx(4.0));
         CHECK(t.shadow_ramp == Approx(1.0 / k));
+        // An SDF of spread 8 (noc bake --spread 8) holds r - 1 and r - 1/2; the offsets stay
+        // within the 4-texel margin.
+        EffectTexels wide = effect_texels(big, k, 8);
+        CHECK(wide.outline == Approx(7.0));
+        CHECK(wide.glow == Approx(7.5));
+        CHECK(wide.shadow_dx == Approx(-4.0));
     }
     // Softness below one pixel is raised to it.
     EffectStyle soft;

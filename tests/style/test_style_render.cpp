@@ -316,6 +316,25 @@ TEST_CASE("style: a wider SDF range and margin let bands and shadows reach furth
     }
 }
 
+TEST_CASE("the fixed effects reach what an SDF of spread 8 holds too", "[style][effects]") {
+    const auto wide = exact_textures(8, 8);
+    Scene sc = styled_scene({StyleGraph{}});
+    sc.styles.clear();
+    sc.effects.glow_radius = 30; // clamped to 7.5 texels, not 3.5
+    sc.effects.outline_width = 12;
+    sc.effects.shadow_color[3] = 0.6f;
+    sc.effects.shadow_offset[0] = 3, sc.effects.shadow_offset[1] = 2;
+    sc.effects.shadow_softness = 6;
+    const auto ref = render_scene_reference(sc, wide, 64, 0.5f, 8);
+    CHECK(test::max_channel_diff(
+              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel, wide, 8),
+              ref) <= 1);
+    CHECK(test::max_channel_diff(
+              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Span, wide, 8),
+              ref) <= 1);
+    CHECK(test::max_channel_diff(render_scene_reference(sc, wide, 64, 0.5f, 4), ref) > 50);
+}
+
 TEST_CASE("style: scenes with bad styles are refused before any frame", "[style]") {
     StyleGraph g = one_layer({node(NodeKind::Fill)});
     Scene sc = styled_scene({g});

@@ -36,15 +36,15 @@ NocEffectParams EffectStyle::to_params() const {
     return p;
 }
 
-EffectTexels effect_texels(const EffectStyle& fx, double k) {
+EffectTexels effect_texels(const EffectStyle& fx, double k, double spread) {
     EffectTexels t;
-    t.outline = std::min(fx.outline_width / k, double(NOC_FX_MAX_OUTLINE));
-    t.glow = std::min(fx.glow_radius / k, double(NOC_FX_MAX_GLOW));
+    // In float, as the kernel's clamps: r - 1 and r - 1/2 for r = 4 are the contract's limits.
+    t.outline = std::min(fx.outline_width / k, double(float(spread) - 1.0f));
+    t.glow = std::min(fx.glow_radius / k, double(float(spread) - 0.5f));
     const double s = NOC_FX_MAX_SHADOW_OFFSET;
     t.shadow_dx = std::clamp(fx.shadow_offset[0] / k, -s, s);
     t.shadow_dy = std::clamp(fx.shadow_offset[1] / k, -s, s);
-    t.shadow_ramp =
-        std::max(std::min(fx.shadow_softness / k, double(NOC_FX_MAX_SHADOW_RAMP)), 1 / k);
+    t.shadow_ramp = std::max(std::min(fx.shadow_softness / k, double(float(spread) - 1.0f)), 1 / k);
     return t;
 }
 

@@ -4,10 +4,11 @@
 // shadow, glow, outline, then the fill in the instance's colour, composited "over" each other
 // and then over what lies behind. Sizes are output pixels, so effects look alike on glyphs
 // whose textures have different scales (the glyph fit); each instance turns them into its own
-// texels and clamps them to what its SDF holds (the NOC_FX_MAX_* values of the contract: the
-// SDF is clamped at r = 4 texels and the glyph fit leaves a 4-texel margin).
+// texels and clamps them to what its SDF holds (the SDF's spread r, and for shadows the
+// contract's NOC_FX_MAX_SHADOW_OFFSET, the default 4-texel margin).
 #include "noc/export/noc_base_export.h"
 #include "noc/runtime/kernel_contract.h"
+#include "noc/sdf/texel_grid.hpp"
 
 namespace noc {
 
@@ -27,11 +28,14 @@ struct NOC_BASE_EXPORT EffectStyle {
     NocEffectParams to_params() const;
 };
 
-// An instance's effect sizes in its texels, clamped to what its SDF holds, for an instance drawn
-// at k output pixels per texel (the same arithmetic as noc_fx_texels in the rasterizer).
+// An instance's effect sizes in its texels, clamped to what its SDF of spread r holds (outline
+// r - 1, glow r - 1/2, shadow ramp r - 1; the offsets to the contract's 4-texel margin), for an
+// instance drawn at k output pixels per texel (the same arithmetic as noc_fx_texels in the
+// rasterizer).
 struct NOC_BASE_EXPORT EffectTexels {
     double outline = 0, glow = 0, shadow_dx = 0, shadow_dy = 0, shadow_ramp = 0;
 };
-NOC_BASE_EXPORT EffectTexels effect_texels(const EffectStyle& style, double k);
+NOC_BASE_EXPORT EffectTexels effect_texels(const EffectStyle& style, double k,
+                                           double spread = kDefaultSpread);
 
 } // namespace noc

@@ -43,7 +43,7 @@ bool instance_layers_reference(const GlyphInstance& g, const EffectStyle& fx,
     const double k = double(g.size) / size;          // on-screen pixels per texel
     const double d = (sdf - threshold) * 2 * spread; // texels, positive inside
     // Effect sizes are output pixels: this instance's texels, clamped to the SDF.
-    const EffectTexels ft = effect_texels(fx, k);
+    const EffectTexels ft = effect_texels(fx, k, spread);
     auto add = [&](const float* color, double opacity, double d_main, double d_shadow) {
         int i = out.count++;
         out.color[i] = color;

@@ -44,11 +44,10 @@
 #define NOC_FRAME_PAGE_SHIFT 24
 
 // --- Procedural effects ------------------------------------------------------------------------
-// What a 64×64 SDF with r = 4 texels and a 4-texel margin holds, in texels of the glyph grid.
-#define NOC_FX_MAX_OUTLINE 3.0f
-#define NOC_FX_MAX_GLOW 3.5f
+// How far the fixed effects move a glyph's shadow, in texels: the default 4-texel margin of the
+// glyph fit. (Outlines, glows and ramps are clamped to what the SDF's spread r holds: r - 1,
+// r - 1/2, r - 1.)
 #define NOC_FX_MAX_SHADOW_OFFSET 4.0f
-#define NOC_FX_MAX_SHADOW_RAMP 3.0f
 
 // One scene's effects as the shading kernel reads them (a __constant buffer holding one
 // struct). Sizes are output pixels; colours straight RGBA. Plain floats only, so the layout is
