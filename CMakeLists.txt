@@ -104,6 +104,7 @@ endfunction()
 noc_add_library(base SOURCES
   ${NOC_SRC}/runtime/errors.cpp
   ${NOC_SRC}/runtime/atomic_file.cpp
+  ${NOC_SRC}/runtime/bounded_file.cpp
   ${NOC_SRC}/runtime/host_memory.cpp
   ${NOC_SRC}/runtime/random.cpp
   ${NOC_SRC}/runtime/text_checks.cpp
@@ -216,6 +217,7 @@ noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/refine.cpp
   ${NOC_SRC}/pipeline/text_renderer.cpp
   ${NOC_SRC}/style/style_file.cpp
+  ${NOC_SRC}/style/style_json.cpp
   ${NOC_SRC}/pipeline/exact_sdf.cpp
   ${NOC_SRC}/eval/evaluation.cpp
   ${NOC_SRC}/eval/baseline_eval.cpp)
@@ -343,7 +345,7 @@ set(NOC_INTERNAL_HEADERS
   inference/texture_pool.hpp inference/batch_fused_inference.hpp inference/pack_textures.hpp
   render/render_path.hpp render/render_backward.hpp render/rasterizer.hpp
   render/rasterizer_backward.hpp feedback/feedback_losses.hpp capi/capi_call.hpp
-  capi/capi_handles.hpp)
+  capi/capi_handles.hpp style/style_json.hpp)
 set(NOC_INTERNAL_HEADER_PATTERNS "")
 foreach(h IN LISTS NOC_INTERNAL_HEADERS)
   if(NOT EXISTS ${NOC_SRC}/${h})

@@ -1,6 +1,7 @@
 #include "noc/font/charset_file.hpp"
 
 #include "noc/font/char_set.hpp"
+#include "noc/runtime/bounded_file.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <cctype>
@@ -213,24 +214,7 @@ std::vector<char32_t> parse_charset(const std::string& text, const std::string& 
 }
 
 std::vector<char32_t> read_charset_file(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw Error(ErrorKind::FileNotFound, path + ": charset file not found");
-    if (!fs::is_regular_file(path, ec))
-        throw Error(ErrorKind::InvalidArgument, path + ": the charset is not a regular file");
-    std::uint64_t size = fs::file_size(path, ec);
-    if (ec || size > kMaxCharsetFileBytes)
-        throw Error(ErrorKind::InvalidArgument, path + ": charset file larger than " +
-                                                    std::to_string(kMaxCharsetFileBytes) +
-                                                    " bytes (or unreadable)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open charset file");
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (static_cast<std::uint64_t>(in.gcount()) != size)
-        throw Error(ErrorKind::Io, path + ": short read");
-    return parse_charset(text, path);
+    return parse_charset(read_bounded_file(path, kMaxCharsetFileBytes, "charset file"), path);
 }
 
 } // namespace noc

@@ -1,8 +1,10 @@
 #include "noc/style/style_file.hpp"
 
 #include "noc/image/image_io.hpp"
+#include "noc/runtime/bounded_file.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/text_checks.hpp"
+#include "noc/style/style_json.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,10 +28,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-
-// The schema nests eight containers deep (a stop's colour); deeper input is refused while it is
-// parsed, so hostile nesting costs neither memory nor time.
-constexpr int kMaxJsonDepth = 16;
 
 std::string quoted(const std::string& s) {
     return "'" + printable(s) + "'";
@@ -112,93 +110,6 @@ std::string joined(const std::vector<std::string>& words) {
 
 bool is_comment_key(const std::string& key) {
     return key == "$comment" || key == "comment";
-}
-
-// Parses JSON, refusing nesting past kMaxJsonDepth and duplicate keys (the last would silently
-// win otherwise) as the parser meets them.
-class JsonParser {
-  public:
-    explicit JsonParser(std::string name) : name_(std::move(name)) {}
-
-    json parse(const std::string& text) {
-        json::parser_callback_t check = [this](int depth, json::parse_event_t event, json& parsed) {
-            return on_event(depth, event, parsed);
-        };
-        try {
-            return json::parse(text, check, /*allow_exceptions=*/true);
-        } catch (const json::parse_error& e) {
-            throw Error(ErrorKind::InvalidArgument, name_ + ": invalid JSON (byte " +
-                                                        std::to_string(e.byte) +
-                                                        "): " + without_id(e.what()));
-        } catch (const json::exception& e) { // a number too large for a double
-            throw Error(ErrorKind::InvalidArgument,
-                        name_ + ": invalid JSON: " + without_id(e.what()));
-        }
-    }
-
-  private:
-    // nlohmann's messages start with "[json.exception.parse_error.101] ".
-    static std::string without_id(const std::string& what) {
-        const std::size_t end = what.find("] ");
-        return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos
-                   ? what.substr(end + 2)
-                   : what;
-    }
-
-    bool on_event(int depth, json::parse_event_t event, const json& parsed) {
-        using E = json::parse_event_t;
-        switch (event) {
-        case E::object_start:
-        case E::array_start:
-            if (depth >= kMaxJsonDepth)
-                throw Error(ErrorKind::InvalidArgument, name_ + ": JSON nested deeper than " +
-                                                            std::to_string(kMaxJsonDepth) +
-                                                            " levels");
-            keys_.emplace_back();
-            objects_.push_back(event == E::object_start);
-            break;
-        case E::object_end:
-        case E::array_end:
-            keys_.pop_back();
-            objects_.pop_back();
-            break;
-        case E::key:
-            if (!objects_.empty() && objects_.back() &&
-                !keys_.back().insert(parsed.get_ref<const std::string&>()).second)
-                throw Error(ErrorKind::InvalidArgument,
-                            name_ + ": duplicate key " +
-                                quoted(parsed.get_ref<const std::string&>()));
-            break;
-        case E::value:
-            break;
-        }
-        return true;
-    }
-
-    std::string name_;
-    std::vector<std::set<std::string>> keys_; // of each open container (empty for arrays)
-    std::vector<bool> objects_;
-};
-
-// The text of a file of at most `limit` bytes.
-std::string read_bounded_file(const std::string& path, std::size_t limit, const char* what) {
-    std::error_code ec;
-    if (!fs::exists(path, ec))
-        throw Error(ErrorKind::FileNotFound, path + ": " + what + " not found");
-    if (!fs::is_regular_file(path, ec))
-        throw Error(ErrorKind::InvalidArgument, path + ": the " + what + " is not a regular file");
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (ec) throw Error(ErrorKind::Io, path + ": cannot read the " + what + ": " + ec.message());
-    if (size > limit)
-        throw Error(ErrorKind::InvalidArgument,
-                    path + ": " + what + " larger than " + std::to_string(limit) + " bytes");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(ErrorKind::FileNotFound, path + ": cannot open the " + what);
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (static_cast<std::uintmax_t>(in.gcount()) != size)
-        throw Error(ErrorKind::Io, path + ": short read");
-    return text;
 }
 
 // A PNG's size from its header, so that an image too large is refused before it is decoded;
@@ -596,7 +507,7 @@ StyleGraph parse_style(const std::string& json_text, const std::string& name,
     if (json_text.size() > kMaxStyleFileBytes)
         throw Error(ErrorKind::InvalidArgument, label + ": style file larger than " +
                                                     std::to_string(kMaxStyleFileBytes) + " bytes");
-    const json doc = JsonParser(label).parse(json_text);
+    const json doc = parse_bounded_json(json_text, label);
     StyleGraph graph = StyleReader(label, base_dir).read(doc);
     graph.validate();
     return graph;
