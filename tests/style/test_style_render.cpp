@@ -96,6 +96,17 @@ void check_styles(const std::vector<StyleGraph>& styles) {
               render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Span), ref) <= 1);
 }
 
+// The buffer backends' pixel and span shapes against `ref`, from textures of spread r.
+void check_both_shapes(const Scene& sc, const std::vector<std::vector<float>>& tex, float spread,
+                       const std::vector<std::uint32_t>& ref) {
+    for (ShadeShape shape : {ShadeShape::Pixel, ShadeShape::Span}) {
+        INFO((shape == ShadeShape::Span ? "span shape" : "pixel shape"));
+        CHECK(test::max_channel_diff(
+                  render(sc, PoolBackend::Buffer, FrameBackend::Buffer, shape, tex, spread), ref) <=
+              1);
+    }
+}
+
 StyleNode node(NodeKind k) {
     StyleNode n;
     n.kind = k;
@@ -292,12 +303,7 @@ TEST_CASE("style: a wider SDF range and margin let bands and shadows reach furth
         for (GlyphInstance& g : sc.instances)
             g.em_texels = 48; // a glyph's box is 48 texels in the 8-texel margin
         const auto ref = render_scene_reference(sc, wide, 64, 0.5f, 8);
-        CHECK(test::max_channel_diff(
-                  render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel, wide, 8),
-                  ref) <= 1);
-        CHECK(test::max_channel_diff(
-                  render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Span, wide, 8),
-                  ref) <= 1);
+        check_both_shapes(sc, wide, 8, ref);
         const std::uint32_t bg = ref.front();
         auto touched = [&](const std::vector<std::uint32_t>& f) {
             return std::count_if(f.begin(), f.end(), [&](std::uint32_t p) { return p != bg; });
@@ -326,12 +332,7 @@ TEST_CASE("the fixed effects reach what an SDF of spread 8 holds too", "[style][
     sc.effects.shadow_offset[0] = 3, sc.effects.shadow_offset[1] = 2;
     sc.effects.shadow_softness = 6;
     const auto ref = render_scene_reference(sc, wide, 64, 0.5f, 8);
-    CHECK(test::max_channel_diff(
-              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel, wide, 8),
-              ref) <= 1);
-    CHECK(test::max_channel_diff(
-              render(sc, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Span, wide, 8),
-              ref) <= 1);
+    check_both_shapes(sc, wide, 8, ref);
     CHECK(test::max_channel_diff(render_scene_reference(sc, wide, 64, 0.5f, 4), ref) > 50);
 }
 
