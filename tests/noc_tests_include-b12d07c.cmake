@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/tests/noc_tests_tests-b12d07c.cmake")
-  include("/work/main/tests/noc_tests_tests-b12d07c.cmake")
-else()
-  add_test(noc_tests_NOT_BUILT-b12d07c noc_tests_NOT_BUILT-b12d07c)
-endif()
