@@ -1,4 +1,10 @@
 cmake_minimum_required(VERSION 3.20)
+# A build of its own folder (tools/setup.sh: build/): one configured in the source tree would
+# scatter its files among the sources.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "noc: configure into a build folder (cmake -S . -B build), not the source "
+                      "tree; remove the CMakeCache.txt and CMakeFiles/ this run left there")
+endif()
 project(noc VERSION 0.1.0 LANGUAGES C CXX) # C: the C API's tests and consumers
 
 set(CMAKE_CXX_STANDARD 17)
