@@ -16,6 +16,23 @@ std::string errno_text() {
     return std::strerror(errno);
 }
 
+// All `size` bytes at offset `at` through `io` (pread or pwrite), across short transfers and
+// EINTR; a failure names the file, `what` failed and, for a transfer of nothing, `none`.
+template <typename Io, typename Byte>
+void transfer_all(Io io, int fd, Byte* p, std::size_t size, std::uint64_t at,
+                  const std::string& path, const char* what, const char* none) {
+    while (size > 0) {
+        const ssize_t n = io(fd, p, size, static_cast<off_t>(at));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0)
+            throw Error(ErrorKind::InvalidArgument, path + ": " + what + " failed: " +
+                                                        (n < 0 ? errno_text() : std::string(none)));
+        p += n;
+        at += static_cast<std::uint64_t>(n);
+        size -= static_cast<std::size_t>(n);
+    }
+}
+
 } // namespace
 
 ModelSpill::ModelSpill(const std::string& path, const ModelConfig& config) : path_(path) {
@@ -49,21 +66,10 @@ void ModelSpill::append(const CacheBufferLayout& layout, const std::vector<float
     for (std::size_t c = 0; c < comps.size(); ++c) {
         if (comps[c].stride != strides_[c])
             throw Error(ErrorKind::InvalidArgument, path_ + ": models of another configuration");
-        const char* p = reinterpret_cast<const char*>(params.data() + comps[c].offset);
-        std::size_t left = std::size_t(comps[c].stride) * n * sizeof(float);
-        std::uint64_t at = end_;
-        while (left > 0) {
-            const ssize_t w = ::pwrite(fd_, p, left, static_cast<off_t>(at));
-            if (w < 0 && errno == EINTR) continue;
-            if (w <= 0)
-                throw Error(ErrorKind::InvalidArgument,
-                            path_ + ": writing finished models failed: " +
-                                (w < 0 ? errno_text() : std::string("nothing written")));
-            p += w;
-            at += static_cast<std::uint64_t>(w);
-            left -= static_cast<std::size_t>(w);
-        }
-        end_ = at;
+        const std::size_t bytes = std::size_t(comps[c].stride) * n * sizeof(float);
+        transfer_all(::pwrite, fd_, reinterpret_cast<const char*>(params.data() + comps[c].offset),
+                     bytes, end_, path_, "writing finished models", "nothing written");
+        end_ += bytes;
     }
     groups_.push_back(g);
     models_ += n;
@@ -86,20 +92,9 @@ void ModelSpill::read(std::size_t component, std::uint32_t first, std::uint32_t 
         const std::uint32_t take = std::min(end, g.first + g.count) - m;
         const std::uint64_t offset =
             g.offset + (before_[component] * g.count + stride * (m - g.first)) * sizeof(float);
-        char* p = reinterpret_cast<char*>(dst);
-        std::size_t left = std::size_t(stride) * take * sizeof(float);
-        std::uint64_t at = offset;
-        while (left > 0) {
-            const ssize_t r = ::pread(fd_, p, left, static_cast<off_t>(at));
-            if (r < 0 && errno == EINTR) continue;
-            if (r <= 0)
-                throw Error(ErrorKind::InvalidArgument,
-                            path_ + ": reading finished models failed: " +
-                                (r < 0 ? errno_text() : std::string("the file is short")));
-            p += r;
-            at += static_cast<std::uint64_t>(r);
-            left -= static_cast<std::size_t>(r);
-        }
+        transfer_all(::pread, fd_, reinterpret_cast<char*>(dst),
+                     std::size_t(stride) * take * sizeof(float), offset, path_,
+                     "reading finished models", "the file is short");
         dst += stride * take;
         m += take;
     }

@@ -446,13 +446,14 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
     // models: the parameter section is these runs, back to back, handed to f a piece at a time
     // (from memory, or read a few models at a time from the reader).
     std::vector<float> piece;
+    bool memory_checked = false; // parameters in memory are checked once, before writing
     auto each_run = [&](const std::function<void(const float*, std::size_t)>& f) {
         std::uint64_t index = 0;
         for (std::size_t c = 0; c < layout.components().size(); ++c) {
             const CblComponent& comp = layout.components()[c];
             if (!reader) {
                 const std::size_t n = std::size_t(comp.stride) * count;
-                check_params(pack.params.data() + comp.offset, n, index);
+                if (!memory_checked) check_params(pack.params.data() + comp.offset, n, index);
                 f(pack.params.data() + comp.offset, n);
                 index += n;
                 continue;
@@ -469,7 +470,10 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
         }
     };
     // Refused before anything is written when the parameters are in memory.
-    if (!reader) each_run([](const float*, std::size_t) {});
+    if (!reader) {
+        each_run([](const float*, std::size_t) {});
+        memory_checked = true;
+    }
 
     // The small payloads in memory; masks, parameters and the font file streamed from the pack.
     std::vector<std::uint8_t> conf, glyp, font;

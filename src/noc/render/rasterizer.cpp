@@ -62,13 +62,18 @@ void Rasterizer::set_scene(const Scene& scene, const std::vector<PoolSlot>& slot
                     "rasterizer: a scene has style graphs or the fixed effects, not both");
     std::vector<float> style_data;
     if (styled_) {
-        // The graphs' code, built here, outside the frames (the runtime caches it by its text).
-        const std::string src = style_program_source(scene.styles, scene.margin);
+        // The graphs' code, built here, outside the frames (the runtime caches it by its text);
+        // the kernel is kept for the next scene of the same graphs (a text renderer's frames).
+        std::string src = style_program_source(scene.styles, scene.margin);
         style_data = style_program_data(scene.styles);
-        cl::Program prog = build_program(
-            *runtime_, {"render/render_path.cl", "render/rasterizer.cl"},
-            options_ + " -DNOC_STYLED=1", {{"style graphs (generated)", src.c_str()}});
-        shade_style_ = Kernel(*runtime_, prog, shape_ == ShadeShape::Span ? "shade_span" : "shade");
+        if (src != style_source_ || !shade_style_) {
+            cl::Program prog = build_program(
+                *runtime_, {"render/render_path.cl", "render/rasterizer.cl"},
+                options_ + " -DNOC_STYLED=1", {{"style graphs (generated)", src.c_str()}});
+            shade_style_ =
+                Kernel(*runtime_, prog, shape_ == ShadeShape::Span ? "shade_span" : "shade");
+            style_source_ = std::move(src);
+        }
     }
     if (effects_ && !shade_fx_) {
         // Scenes with effects shade with the NOC_EFFECTS build, made here, outside the frames.
@@ -192,7 +197,6 @@ RasterBins Rasterizer::bins() const {
     b.height = height_;
     b.instances = instances_;
     b.effects = effects_;
-    b.styled = styled_;
     std::copy(background_, background_ + 4, b.background);
     return b;
 }

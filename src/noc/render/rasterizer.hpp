@@ -39,7 +39,6 @@ struct NOC_CORE_EXPORT RasterBins {
     std::uint32_t tiles_x = 0, instances = 0;
     int width = 0, height = 0;
     bool effects = false;
-    bool styled = false; // drawn with style graphs (fx is their data)
     float background[4] = {0, 0, 0, 1}; // straight RGBA
 };
 
@@ -76,7 +75,8 @@ class NOC_CORE_EXPORT Rasterizer {
     ShadeShape shape_;
     const LaunchParams* params_;
     Kernel count_, scan_, scatter_, sort_, shade_, shade_fx_, shade_style_;
-    std::string options_; // the program's build options
+    std::string options_;      // the program's build options
+    std::string style_source_; // the generated code shade_style_ was built from
     int width_ = 0, height_ = 0;
     std::uint32_t instances_ = 0, tiles_x_ = 0, tiles_y_ = 0;
     std::vector<std::uint32_t> pages_; // pool pages of the scene, in kernel argument order

@@ -27,13 +27,21 @@ std::vector<std::uint32_t> scene_draw_order(const Scene& sc) {
     return order;
 }
 
+namespace {
+// Pixel centre (px, py) in the instance's texture square: false outside it.
+bool instance_point(const GlyphInstance& g, double px, double py, double& u, double& v) {
+    const double dx = px - g.x, dy = py - g.y;
+    const double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
+    u = (cs * dx + sn * dy) / g.size + 0.5, v = (-sn * dx + cs * dy) / g.size + 0.5;
+    return u >= 0 && u < 1 && v >= 0 && v < 1;
+}
+} // namespace
+
 bool instance_layers_reference(const GlyphInstance& g, const EffectStyle& fx,
                                const std::vector<float>& tex, int size, float threshold,
                                float spread, double px, double py, InstanceLayers& out) {
-    double dx = px - g.x, dy = py - g.y;
-    double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
-    double u = (cs * dx + sn * dy) / g.size + 0.5, v = (-sn * dx + cs * dy) / g.size + 0.5;
-    if (u < 0 || u >= 1 || v < 0 || v >= 1) return false;
+    double u, v;
+    if (!instance_point(g, px, py, u, v)) return false;
     auto sample = [&](double su, double sv) {
         return bilinear_reference(tex.data(), size, su * size - 0.5, sv * size - 0.5);
     };
@@ -75,10 +83,8 @@ bool instance_layers_reference(const GlyphInstance& g, const EffectStyle& fx,
 bool styled_instance_reference(const GlyphInstance& g, const StyleGraph& style,
                                const std::vector<float>& tex, int size, float threshold,
                                float spread, double margin, double px, double py, double acc[4]) {
-    double dx = px - g.x, dy = py - g.y;
-    double cs = std::cos(g.rotation), sn = std::sin(g.rotation);
-    double u = (cs * dx + sn * dy) / g.size + 0.5, v = (-sn * dx + cs * dy) / g.size + 0.5;
-    if (u < 0 || u >= 1 || v < 0 || v >= 1) return false;
+    double u, v;
+    if (!instance_point(g, px, py, u, v)) return false;
     StylePixel p;
     p.u = u, p.v = v, p.px = px, p.py = py;
     p.kpx = double(g.size) / size;
