@@ -9,6 +9,13 @@ target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2 
   PkgConfig::NOC_HARFBUZZ) # the kerning test's independent reference
 
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
+# Catch2 v2 is one large header: parse it once for the test files (not for the file that
+# compiles its main, which must see CATCH_CONFIG_MAIN before the header).
+target_precompile_headers(noc_tests PRIVATE <catch2/catch.hpp>)
+set_source_files_properties(support/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# The tests' own code (assertions, references over small inputs) at -O1: it compiles in far
+# less time, and the library under test keeps the build type's optimisation.
+target_compile_options(noc_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 
 # PoCL's kernel cache inside the build tree, so CI builds each kernel once per run.
 set(NOC_TEST_ENV "POCL_CACHE_DIR=${NOC_POCL_CACHE}")

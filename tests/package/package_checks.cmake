@@ -28,6 +28,9 @@ if(SHARED)
   endif()
   run("configuring a shared build" ${CMAKE_COMMAND} -S "${SOURCE}" -B "${WORK}/shared"
       -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DNOC_BUILD_TESTS=OFF
+      # -O1: this build checks linking, exports and the prefix, not speed, and compiles in
+      # about half the time (it still inlines as the shipped build does, so the exports match).
+      "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG"
       -DNOC_BUILD_BENCHES=OFF -DNOC_WITH_OPENIMAGEIO=${oiio})
   include(ProcessorCount)
   ProcessorCount(jobs)
@@ -86,7 +89,7 @@ if(SHARED)
       if(sym MATCHES "noc::|^noc_")
         continue()
       endif()
-      if(NOT sym MATCHES "^((typeinfo|typeinfo name|vtable|VTT|guard variable) for )?([a-z ]+ )?(std::|__gnu_cxx::)")
+      if(NOT sym MATCHES "^((typeinfo|typeinfo name|vtable|VTT|guard variable) for )?([a-z0-9_ ]+[&*]? )?(std::|__gnu_cxx::)")
         message(FATAL_ERROR "${lib} exports ${sym}")
       endif()
     endforeach()
