@@ -197,11 +197,11 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
 # bindings for the library's own sources, and no installed header includes it.
 # noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
 noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
-  ${NOC_SRC}/font/sha256.cpp ${NOC_SRC}/font/glyph_set.cpp
+  ${NOC_SRC}/font/sha256.cpp ${NOC_SRC}/font/glyph_set.cpp ${NOC_SRC}/font/harfbuzz_font.cpp
   PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::NOC_HARFBUZZ OpenSSL::Crypto)
 # noc::text: HarfBuzz shaping into glyph instances.
 noc_add_library(text SOURCES ${NOC_SRC}/text/shaping_font.cpp ${NOC_SRC}/text/text_layout.cpp
-  PUBLIC noc_base noc_pack PRIVATE PkgConfig::NOC_HARFBUZZ)
+  PUBLIC noc_base noc_pack PRIVATE noc_font PkgConfig::NOC_HARFBUZZ)
 # noc::image: PNG through libpng, EXR through OpenEXR (what noc reads and writes, and no more).
 noc_add_library(image SOURCES ${NOC_SRC}/image/image_io.cpp PUBLIC noc_base
   PRIVATE PNG::PNG OpenEXR::OpenEXR)
@@ -302,6 +302,8 @@ target_compile_options(noc PRIVATE ${NOC_WARNINGS})
 set(NOC_FONT_DIR ${PROJECT_SOURCE_DIR}/fonts)
 set(NOC_CFF_TEST_FONT /usr/share/fonts/opentype/freefont/FreeSans.otf CACHE FILEPATH
     "A CFF-flavoured OpenType font for the cubic-outline tests (Debian: fonts-freefont-otf)")
+set(NOC_TYPE1_TEST_FONT /usr/share/fonts/type1/urw-base35/C059-Roman.t1 CACHE FILEPATH
+    "A PostScript Type 1 font, which HarfBuzz reads through FreeType (Debian: fonts-urw-base35)")
 set(NOC_POCL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/pocl-cache)
 
 # The module before the tests: they read the Python and the install folder it sets (on a first

@@ -53,6 +53,11 @@ add_test(NAME cli.style COMMAND ${CMAKE_COMMAND}
   -DSTYLES=${PROJECT_SOURCE_DIR}/examples/styles -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/support/styles
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-style -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_style.cmake)
 set_tests_properties(cli.style PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+# A Type 1 font (FreeType's outlines, HarfBuzz shaping through FreeType).
+add_test(NAME cli.type1 COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_TYPE1_TEST_FONT} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-type1
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_type1.cmake)
+set_tests_properties(cli.type1 PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 add_test(NAME cli.sdf_writes_files COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-sdf -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_sdf_files.cmake)

@@ -12,6 +12,7 @@ NOC_PACKAGES=(build-essential cmake pkg-config
   opencl-headers opencl-clhpp-headers ocl-icd-opencl-dev pocl-opencl-icd
   libfreetype-dev zlib1g-dev libpng-dev libopenexr-dev libharfbuzz-dev libssl-dev catch2
   fonts-freefont-otf  # FreeSans.otf: the CFF (cubic) font the tests load
+  fonts-urw-base35    # C059-Roman.t1: the Type 1 font the tests load
   python3-fonttools   # crafted fonts for the hardening tests
   libstb-dev          # stb_rect_pack.h: noc atlas packs its glyph boxes with it
   libcli11-dev        # the command line's parser

@@ -11,6 +11,6 @@ add_library(noc_test_support STATIC
 target_include_directories(noc_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(noc_test_support PUBLIC noc_api)
 target_compile_definitions(noc_test_support PUBLIC NOC_FONT_DIR="${NOC_FONT_DIR}"
-  NOC_CFF_TEST_FONT="${NOC_CFF_TEST_FONT}")
+  NOC_CFF_TEST_FONT="${NOC_CFF_TEST_FONT}" NOC_TYPE1_TEST_FONT="${NOC_TYPE1_TEST_FONT}")
 target_compile_options(noc_test_support PRIVATE ${NOC_WARNINGS})
 

@@ -13,8 +13,8 @@ using namespace noc;
 namespace {
 
 // A pack with the glyph table of `chars` (parameters are irrelevant to layout).
-NocPack table_pack(const std::string& file, const std::u32string& chars) {
-    FontFace font(test::font_path(file));
+NocPack table_pack_at(const std::string& path, const std::u32string& chars) {
+    FontFace font(path);
     NocPack p;
     p.font_name = font.stem();
     p.units_per_em = font.units_per_em();
@@ -30,6 +30,9 @@ NocPack table_pack(const std::string& file, const std::u32string& chars) {
         p.glyphs.push_back(pg);
     }
     return p;
+}
+NocPack table_pack(const std::string& file, const std::u32string& chars) {
+    return table_pack_at(test::font_path(file), chars);
 }
 
 } // namespace
@@ -131,4 +134,24 @@ TEST_CASE("a ligature is found in the pack by its glyph index", "[text]") {
     REQUIRE(apart.instances.size() == 2);
     CHECK(apart.instances[0].texture == 0);
     CHECK(apart.instances[1].texture == 1);
+}
+
+TEST_CASE("a Type 1 font is shaped through FreeType", "[text]") {
+    // HarfBuzz cannot read Type 1 files: the layout takes FreeType's glyphs and advances, the
+    // ones the bake took, so the pack's glyph table accepts them.
+    NocPack p = table_pack_at(NOC_TYPE1_TEST_FONT, U"AVo");
+    FontFace font(NOC_TYPE1_TEST_FONT);
+    TextStyle st;
+    st.size_px = 100;
+    TextLayout l = layout_text(NOC_TYPE1_TEST_FONT, 0, p, "AVo", st);
+    REQUIRE(l.instances.size() == 3);
+    CHECK(l.instances[0].texture == 0);
+    CHECK(l.instances[1].texture == 1);
+    CHECK(l.instances[2].texture == 2);
+    const double k = 100.0 / font.units_per_em();
+    GlyphOutline a = font.load_char(U'A'), v = font.load_char(U'V');
+    // No kerning table is read: the pen moves by A's advance exactly.
+    const double centre_a = 0.5 * (a.bounds.x0 + a.bounds.x1) * k;
+    const double centre_v = a.metrics.advance * k + 0.5 * (v.bounds.x0 + v.bounds.x1) * k;
+    CHECK(l.instances[1].x - l.instances[0].x == Approx(centre_v - centre_a).margin(1e-3));
 }

@@ -1,6 +1,7 @@
 #include "noc/font/glyph_set.hpp"
 
 #include "noc/font/char_set.hpp"
+#include "noc/font/harfbuzz_font.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <hb.h>
@@ -34,13 +35,7 @@ std::vector<Shaped> shape(const FontFace& font, const std::string& utf8) {
     } catch (const Error& e) {
         throw Error(ErrorKind::InvalidArgument, std::string("--closure: ") + e.what());
     }
-    const std::vector<std::uint8_t>& bytes = font.bytes();
-    std::unique_ptr<hb_blob_t, Deleter<hb_blob_t, hb_blob_destroy>> blob(hb_blob_create(
-        reinterpret_cast<const char*>(bytes.data()), static_cast<unsigned>(bytes.size()),
-        HB_MEMORY_MODE_READONLY, nullptr, nullptr));
-    std::unique_ptr<hb_face_t, Deleter<hb_face_t, hb_face_destroy>> face(
-        hb_face_create(blob.get(), static_cast<unsigned>(font.face_index())));
-    std::unique_ptr<hb_font_t, Deleter<hb_font_t, hb_font_destroy>> hb(hb_font_create(face.get()));
+    HarfBuzzFont hb(font.bytes(), font.path(), font.face_index());
     std::unique_ptr<hb_buffer_t, Deleter<hb_buffer_t, hb_buffer_destroy>> buf(hb_buffer_create());
     hb_buffer_add_utf8(buf.get(), utf8.data(), static_cast<int>(utf8.size()), 0, -1);
     hb_buffer_guess_segment_properties(buf.get());

@@ -1,0 +1,45 @@
+# A PostScript Type 1 font end to end through the real `noc`: baked (FreeType's outlines), its
+# closure taken and its text rendered (HarfBuzz through FreeType), with the pack's embedded copy
+# and with --font; its AFM metrics file beside it is refused as not a font, in one line.
+#
+#   cmake -DNOC=build/noc -DFONT=/usr/share/fonts/type1/urw-base35/C059-Roman.t1 -DOUT=scratch
+#         -P cli_type1.cmake
+foreach(v NOC FONT OUT)
+  if(NOT DEFINED ${v} OR "${${v}}" STREQUAL "")
+    message(FATAL_ERROR "cli_type1.cmake needs -D${v}=...")
+  endif()
+endforeach()
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # must, expect_one_line_error
+
+set(pack "${OUT}/type1.nocpack")
+must(bake "${FONT}" -o "${pack}" --closure "Type 1" --iterations 20 --batch 256 --no-error-report)
+must(info "${pack}" --glyphs)
+foreach(c 0054 0079 0070 0065 0031) # T y p e 1
+  if(NOT out MATCHES "U\\+${c} glyph [1-9]")
+    message(FATAL_ERROR "the closure of 'Type 1' lacks U+${c}:\n${out}")
+  endif()
+endforeach()
+must(render "${pack}" --text "Type 1" -o "${OUT}/embedded.png")
+must(render "${pack}" --text "Type 1" --font "${FONT}" -o "${OUT}/font.png")
+foreach(png embedded font)
+  file(READ "${OUT}/${png}.png" magic LIMIT 8 HEX)
+  if(NOT magic STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${png}.png is not a PNG")
+  endif()
+endforeach()
+file(SHA256 "${OUT}/embedded.png" a)
+file(SHA256 "${OUT}/font.png" b)
+if(NOT a STREQUAL b)
+  message(FATAL_ERROR "the embedded font and --font render differently")
+endif()
+
+string(REGEX REPLACE "\\.(t1|pfb)$" ".afm" afm "${FONT}")
+if(EXISTS "${afm}")
+  expect_one_line_error(1 "not a font" "${afm}" bake "${afm}" -o "${OUT}/afm.nocpack" --chars A)
+  if(EXISTS "${OUT}/afm.nocpack")
+    message(FATAL_ERROR "a refused bake left an output")
+  endif()
+endif()
+message(STATUS "Type 1: baked, shaped and rendered")
