@@ -74,6 +74,20 @@ TEST_CASE("a glyph the pack lacks is a clear error", "[text][errors]") {
     TextStyle st;
     CHECK_THROWS_WITH(layout_text(test::font_path("Arimo-Regular.ttf"), 0, p, "AX", st),
                       Catch::Contains("has no glyph") && Catch::Contains("Arimo-Regular"));
+    CHECK_THROWS_WITH(layout_text(test::font_path("Arimo-Regular.ttf"), 0, p, "AX", st),
+                      Catch::Contains("bake that character"));
+    // A character whose own glyph is baked, shaped to another form (small capitals here, a
+    // localised or contextual form by default in some fonts): the message says so.
+    NocPack garamond = table_pack("EBGaramond-Regular.ttf", U"ab");
+    TextStyle smcp;
+    smcp.features = "smcp";
+    const std::uint32_t own = FontFace(test::font_path("EBGaramond-Regular.ttf")).glyph_index(U'a');
+    CHECK_THROWS_WITH(
+        layout_text(test::font_path("EBGaramond-Regular.ttf"), 0, garamond, "ab", smcp),
+        Catch::Contains("the pack has its own glyph " + std::to_string(own)) &&
+            Catch::Contains("substitutes this form") && Catch::Contains("--closure"));
+    CHECK(layout_text(test::font_path("EBGaramond-Regular.ttf"), 0, garamond, "ab", st)
+              .instances.size() == 2);
     CHECK_THROWS_AS(layout_text(test::font_path("nope.ttf"), 0, p, "A", st), Error);
     NocPack wrong = p;
     wrong.units_per_em = 1000; // not the font it was baked from

@@ -145,13 +145,23 @@ TextLayout layout_text(const ShapingFont& shaping, const NocPack& pack, const st
                     if (info[j].cluster > first && info[j].cluster < last) last = info[j].cluster;
                 char where[96];
                 std::snprintf(where, sizeof where, ", byte %zu of the text)", line_start + first);
+                const std::string cluster = utf8.substr(line_start + first, last - first);
+                std::string hint = "; bake that character (a ligature with noc bake --closure, "
+                                   "or shape with -liga)";
+                // One character whose own glyph is baked: the font's shaping (a contextual
+                // alternate, a localised form) chose another glyph for it here.
+                const std::vector<char32_t> chars = decode_utf8(cluster);
+                hb_codepoint_t own = 0;
+                if (chars.size() == 1 && hb_font_get_nominal_glyph(font, chars[0], &own) &&
+                    by_gid.count(own))
+                    hint = "; the pack has its own glyph " + std::to_string(own) +
+                           ", but the font's shaping substitutes this form here (noc bake "
+                           "--closure TEXT bakes the forms a text shapes to; or turn the "
+                           "feature off: --features -locl or -calt)";
                 throw Error(ErrorKind::MissingGlyph,
                             "text: the pack of " + printable(pack.font_name) + " has no glyph " +
                                 std::to_string(info[g].codepoint) + " for " +
-                                describe_chars(utf8.substr(line_start + first, last - first)) +
-                                where +
-                                "; bake that character (a ligature with noc bake --closure, or "
-                                "shape with -liga)");
+                                describe_chars(cluster) + where + hint);
             }
             const PackGlyph& pg = pack.glyphs[it->second];
             // The texture square [0, S]^2 in texels is, in font units about the glyph origin,
