@@ -101,15 +101,7 @@ std::uint64_t align_up(std::uint64_t n) {
 }
 
 std::uint32_t crc(const std::uint8_t* data, std::size_t size) {
-    // zlib takes uInt lengths: feed large payloads in chunks.
-    uLong c = crc32(0L, Z_NULL, 0);
-    while (size > 0) {
-        uInt n = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
-        c = crc32(c, data, n);
-        data += n;
-        size -= n;
-    }
-    return static_cast<std::uint32_t>(c);
+    return crc32_continue(0, data, size);
 }
 
 // Throws one kind of error, every message prefixed with the file path.

@@ -17,6 +17,18 @@ std::string errno_text() {
 }
 } // namespace
 
+std::uint32_t crc32_continue(std::uint32_t crc, const void* data, std::size_t size) {
+    const unsigned char* b = static_cast<const unsigned char*>(data);
+    uLong c = crc;
+    while (size > 0) { // zlib takes uInt lengths
+        const uInt n = static_cast<uInt>(std::min<std::size_t>(size, 1u << 30));
+        c = crc32(c, b, n);
+        b += n;
+        size -= n;
+    }
+    return static_cast<std::uint32_t>(c);
+}
+
 SectionSink::SectionSink(const std::string& file, std::string label) : label_(std::move(label)) {
     fd_ = ::open(file.c_str(), O_WRONLY | O_TRUNC | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) fail("cannot write: " + errno_text());
@@ -48,12 +60,7 @@ void SectionSink::raw(const void* data, std::size_t size) {
         position_ += static_cast<std::uint64_t>(n);
     }
     if (open_section_) {
-        const unsigned char* b = static_cast<const unsigned char*>(data);
-        for (std::size_t done = 0; done < size;) { // zlib takes uInt lengths
-            const uInt n = static_cast<uInt>(std::min<std::size_t>(size - done, 1u << 30));
-            crc_ = crc32(crc_, b + done, n);
-            done += n;
-        }
+        crc_ = crc32_continue(crc_, data, size);
         section_.length += size;
     }
 }
@@ -66,7 +73,7 @@ void SectionSink::begin(std::uint64_t offset, bool deflate) {
     open_section_ = true;
     section_ = Section{};
     section_.offset = offset;
-    crc_ = crc32(0L, Z_NULL, 0);
+    crc_ = 0;
     deflating_ = deflate;
     if (deflate) {
         if (!zstream_) zstream_ = new z_stream();
@@ -116,7 +123,7 @@ SectionSink::Section SectionSink::end() {
         deflating_ = false;
     }
     open_section_ = false;
-    section_.crc = static_cast<std::uint32_t>(crc_);
+    section_.crc = crc_;
     return section_;
 }
 

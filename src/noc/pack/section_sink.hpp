@@ -12,6 +12,9 @@
 
 namespace noc {
 
+// zlib's CRC-32 of `data` continued from `crc` (0 to start), fed in chunks zlib's lengths hold.
+std::uint32_t crc32_continue(std::uint32_t crc, const void* data, std::size_t size);
+
 class SectionSink {
   public:
     // Opens `file` (truncated) for writing; errors name `label`.
@@ -42,7 +45,7 @@ class SectionSink {
     std::string label_;
     std::uint64_t position_ = 0;
     Section section_;
-    unsigned long crc_ = 0;
+    std::uint32_t crc_ = 0;
     bool open_section_ = false, deflating_ = false;
     void* zstream_ = nullptr; // z_stream while deflating
 };
