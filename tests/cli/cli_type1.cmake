@@ -1,6 +1,7 @@
 # A PostScript Type 1 font end to end through the real `noc`: baked (FreeType's outlines), its
-# closure taken and its text rendered (HarfBuzz through FreeType), with the pack's embedded copy
-# and with --font; its AFM metrics file beside it is refused as not a font, in one line.
+# closure taken and its text rendered (HarfBuzz through FreeType) with the pack's embedded copy,
+# with --font, and found beside a pack without one; its AFM metrics file is refused as not a
+# font, in one line.
 #
 #   cmake -DNOC=build/noc -DFONT=/usr/share/fonts/type1/urw-base35/C059-Roman.t1 -DOUT=scratch
 #         -P cli_type1.cmake
@@ -34,6 +35,14 @@ file(SHA256 "${OUT}/font.png" b)
 if(NOT a STREQUAL b)
   message(FATAL_ERROR "the embedded font and --font render differently")
 endif()
+
+# Without the embedded copy, the file named after the pack's font beside it is found.
+get_filename_component(name "${FONT}" NAME)
+file(MAKE_DIRECTORY "${OUT}/beside")
+file(COPY "${FONT}" DESTINATION "${OUT}/beside")
+must(bake "${OUT}/beside/${name}" -o "${OUT}/beside/bare.nocpack" --chars "Tye" --no-embed-font
+     --iterations 20 --batch 256 --no-error-report)
+must(render "${OUT}/beside/bare.nocpack" --text "Tye" -o "${OUT}/beside.png")
 
 string(REGEX REPLACE "\\.(t1|pfb)$" ".afm" afm "${FONT}")
 if(EXISTS "${afm}")
