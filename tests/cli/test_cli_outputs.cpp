@@ -4,8 +4,8 @@
 // its own renders, and every error kind giving its exit code and leaving no file behind.
 // Bakes are tiny (20 iterations, batch 256, two glyphs).
 #include "noc/cli/commands.hpp"
-#include "noc/geometry/coverage_reference.hpp"
 #include "noc/eval/metrics.hpp"
+#include "noc/geometry/coverage_reference.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/pipeline/infer.hpp"
@@ -40,16 +40,6 @@ namespace {
 
 const char* kFont = "Arimo-Regular.ttf";
 const char* kStem = "Arimo-Regular";
-
-// A fresh, empty folder for one test case: temp/noc-cli-tests/<name>-<pid> (the pid keeps
-// concurrent runs of other build trees apart).
-fs::path scratch(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / "noc-cli-tests" /
-                   (name + "-" + std::to_string(static_cast<long>(getpid())));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
 
 // Everything a file descriptor receives while this lives, into a temporary file.
 class Capture {
@@ -140,7 +130,7 @@ std::vector<std::string> files_under(const fs::path& dir) {
 // when the process ends.
 struct TinyPack {
     fs::path dir, pack;
-    TinyPack() : dir(scratch("pack")), pack(dir / "tiny.nocpack") {
+    TinyPack() : dir(test::scratch_dir("cli-pack")), pack(dir / "tiny.nocpack") {
         Ran r = noc_run({"bake", test::font_path(kFont), "--chars", "ab", "-o", pack.string(),
                          "--iterations", "20", "--batch", "256", "--no-error-report"});
         INFO(log_of(r));
@@ -272,7 +262,7 @@ std::string read_text(const fs::path& path) {
 } // namespace
 
 TEST_CASE("noc sdf writes the exact grids with the top row first", "[cli][outputs]") {
-    fs::path dir = scratch("sdf");
+    fs::path dir = test::scratch_dir("cli-sdf");
     Ran r = noc_run({"sdf", test::font_path(kFont), "--chars", "ab", "--out", dir.string()});
     INFO(log_of(r));
     REQUIRE(r.rc == 0);
@@ -303,7 +293,7 @@ TEST_CASE("noc infer writes the textures of noc::infer at any size", "[cli][outp
     const fs::path& pack_path = tiny_pack();
     NocPack pack = read_nocpack(pack_path.string());
     REQUIRE(pack.glyphs.size() == 2);
-    fs::path dir = scratch("infer");
+    fs::path dir = test::scratch_dir("cli-infer");
     for (int size : {0, 128}) {
         INFO("size " << size);
         fs::path out = dir / std::to_string(size);
@@ -331,7 +321,7 @@ TEST_CASE("noc infer writes the textures of noc::infer at any size", "[cli][outp
 
 TEST_CASE("noc render draws what TextRenderer draws in the requested colours", "[cli][outputs]") {
     const fs::path& pack_path = tiny_pack();
-    fs::path dir = scratch("render");
+    fs::path dir = test::scratch_dir("cli-render");
     const std::vector<std::string> common = {
         "render",  pack_path.string(), "--text",  "ab",     "--color",
         "#FF8000", "--background",     "#102030", "--size", "48"};
@@ -413,7 +403,7 @@ TEST_CASE("noc render draws what TextRenderer draws in the requested colours", "
 }
 
 TEST_CASE("noc bake records the training options it was given", "[cli][outputs]") {
-    fs::path dir = scratch("bake-options");
+    fs::path dir = test::scratch_dir("cli-bake-options");
     fs::path custom = dir / "custom.nocpack";
     Ran r = noc_run({"bake", test::font_path(kFont), "--chars", "a", "-o", custom.string(),
                      "--iterations", "20", "--batch", "256", "--no-error-report", "--mix",
@@ -493,7 +483,7 @@ TEST_CASE("noc info --glyphs prints one line per glyph", "[cli][outputs]") {
 TEST_CASE("noc eval metrics.json scores the renders it writes", "[cli][outputs]") {
     const fs::path& pack_path = tiny_pack();
     NocPack pack = read_nocpack(pack_path.string());
-    fs::path dir = scratch("eval");
+    fs::path dir = test::scratch_dir("cli-eval");
     Ran r = noc_run({"eval", "--fonts", test::font_path(kFont), "--packs", pack_path.string(),
                      "--chars", "ab", "--out", dir.string()});
     INFO(log_of(r));
@@ -538,7 +528,7 @@ TEST_CASE("noc eval metrics.json scores the renders it writes", "[cli][outputs]"
 }
 
 TEST_CASE("every error kind exits non-zero and leaves no file", "[cli][outputs][errors]") {
-    fs::path dir = scratch("errors");
+    fs::path dir = test::scratch_dir("cli-errors");
     const std::string font = test::font_path(kFont);
     const fs::path corrupt = dir / "corrupt.nocpack";
     { std::ofstream(corrupt, std::ios::binary) << "NOCPACK but not really a pack"; }
@@ -699,7 +689,7 @@ TEST_CASE("NOC_DEVICE selects the device", "[cli][outputs][device]") {
         // An explicit --device wins over the variable.
         CHECK(select_device("0").index == 0);
         // And the command line reports it as a device error, exit 1, with nothing written.
-        fs::path dir = scratch("device");
+        fs::path dir = test::scratch_dir("cli-device");
         Ran r = noc_run({"sdf", test::font_path(kFont), "--chars", "a", "--out", dir.string()});
         INFO(log_of(r));
         CHECK(r.rc == 1);

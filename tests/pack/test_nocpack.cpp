@@ -1,3 +1,5 @@
+#include "support/test_helpers.hpp"
+
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pack/half_float.hpp"
 #include "noc/pack/model_spill.hpp"
@@ -31,13 +33,6 @@ enum { kConf, kGlyp, kMask, kParm, kFont };
 const char* const kTags[] = {"CONF", "GLYP", "MASK", "PARM", "FONT"};
 constexpr std::size_t kConfLevels = 0, kConfBase = 8, kConfScale = 12, kConfTexture = 32,
                       kConfGlyphs = 60, kConfName = 64;
-
-fs::path temp_dir(const std::string& sub) {
-    fs::path d = fs::temp_directory_path() / "noc-pack-tests" / sub;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
 
 NocPack sample_pack() {
     NocPack p;
@@ -292,7 +287,7 @@ Bytes good_bytes(const fs::path& dir) {
 } // namespace
 
 TEST_CASE("nocpack round trip is bit-exact", "[nocpack]") {
-    fs::path d = temp_dir("roundtrip");
+    fs::path d = test::scratch_dir("nocpack-roundtrip");
     NocPack a = sample_pack();
     fs::path file = d / "a.nocpack";
     write_nocpack(file.string(), a);
@@ -391,7 +386,7 @@ NocPack old_sample_pack(bool training) {
 }
 
 TEST_CASE("nocpack: version 1 and 2 files still read", "[nocpack]") {
-    fs::path d = temp_dir("version1");
+    fs::path d = test::scratch_dir("nocpack-version1");
     for (std::uint32_t version : {1u, 2u}) {
         INFO("version " << version);
         NocPack a = old_sample_pack(version == 2);
@@ -429,7 +424,7 @@ TEST_CASE("nocpack: version 1 and 2 files still read", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: truncated or extended files are rejected", "[nocpack]") {
-    fs::path d = temp_dir("truncated");
+    fs::path d = test::scratch_dir("nocpack-truncated");
     Bytes good = good_bytes(d);
     std::size_t parm = section_offset(good, kParm) + section_length(good, kParm) / 2;
     for (std::size_t n : {std::size_t{0}, std::size_t{10}, std::size_t{63}, std::size_t{64 + 16},
@@ -446,7 +441,7 @@ TEST_CASE("nocpack: truncated or extended files are rejected", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: a flipped byte is caught by a checksum", "[nocpack]") {
-    fs::path d = temp_dir("flipped");
+    fs::path d = test::scratch_dir("nocpack-flipped");
     Bytes good = good_bytes(d);
     for (int s = 0; s < 5; ++s) {
         for (std::size_t at :
@@ -477,7 +472,7 @@ TEST_CASE("nocpack: a flipped byte is caught by a checksum", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: wrong magic and other versions are rejected", "[nocpack]") {
-    fs::path d = temp_dir("version");
+    fs::path d = test::scratch_dir("nocpack-version");
     Bytes good = good_bytes(d);
     check_patched(d, good, "magic", [](Bytes& b) { b[0] = 'X'; });
     check_patched(d, good, "magic", [](Bytes& b) { b[7] = '!'; });
@@ -489,7 +484,7 @@ TEST_CASE("nocpack: wrong magic and other versions are rejected", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
-    fs::path d = temp_dir("hostile");
+    fs::path d = test::scratch_dir("nocpack-hostile");
     Bytes good = good_bytes(d);
     const std::size_t conf = section_offset(good, kConf);
     const std::size_t glyp = section_offset(good, kGlyp);
@@ -681,7 +676,7 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: write_nocpack rejects inconsistent packs", "[nocpack]") {
-    fs::path d = temp_dir("invalid");
+    fs::path d = test::scratch_dir("nocpack-invalid");
     std::string file = (d / "x.nocpack").string();
     auto check_invalid = [&](NocPack p, const std::string& mentions) {
         INFO("expecting '" << mentions << "'");
@@ -737,7 +732,7 @@ TEST_CASE("nocpack: write_nocpack rejects inconsistent packs", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: a failed write keeps the previous file and leaves no temporary", "[nocpack]") {
-    fs::path d = temp_dir("atomic");
+    fs::path d = test::scratch_dir("nocpack-atomic");
     NocPack a = sample_pack();
     std::string target = (d / "keep.nocpack").string();
     write_nocpack(target, a);
@@ -781,7 +776,7 @@ TEST_CASE("nocpack: a failed write keeps the previous file and leaves no tempora
 }
 
 TEST_CASE("nocpack: a missing file is FileNotFound", "[nocpack]") {
-    fs::path d = temp_dir("missing");
+    fs::path d = test::scratch_dir("nocpack-missing");
     std::string file = (d / "absent.nocpack").string();
     try {
         read_nocpack(file);
@@ -795,7 +790,7 @@ TEST_CASE("nocpack: a missing file is FileNotFound", "[nocpack]") {
 }
 
 TEST_CASE("nocpack: names that are not plain file names are not written", "[nocpack]") {
-    fs::path d = temp_dir("names");
+    fs::path d = test::scratch_dir("nocpack-names");
     for (const char* bad : {"../../victim", "/abs/path", "a/b", "..", "esc\x1b[2J"}) {
         NocPack p = sample_pack();
         p.font_name = bad;
@@ -810,7 +805,7 @@ TEST_CASE("nocpack: names that are not plain file names are not written", "[nocp
 }
 
 TEST_CASE("nocpack: a huge file that is no pack is refused from its header", "[nocpack]") {
-    fs::path d = temp_dir("huge");
+    fs::path d = test::scratch_dir("nocpack-huge");
     fs::path f = d / "huge.nocpack";
     {
         std::ofstream out(f, std::ios::binary);
@@ -827,7 +822,7 @@ TEST_CASE("nocpack: a huge file that is no pack is refused from its header", "[n
 }
 
 TEST_CASE("nocpack: fp16 and zlib storage round trip", "[nocpack]") {
-    fs::path d = temp_dir("storage");
+    fs::path d = test::scratch_dir("nocpack-storage");
     const NocPack plain = sample_pack();
     fs::path plain_file = d / "plain.nocpack";
     write_nocpack(plain_file.string(), plain);
@@ -900,7 +895,7 @@ NocPack many_glyph_pack(std::uint32_t models) {
 }
 
 TEST_CASE("nocpack: the first glyphs of a pack, streamed, are that pack", "[nocpack]") {
-    fs::path d = temp_dir("prefix");
+    fs::path d = test::scratch_dir("nocpack-prefix");
     // 40 models: parameter sections of megabytes, past every chunk size of the writer.
     const NocPack whole = many_glyph_pack(40);
     const CacheBufferLayout all(whole.config, 40);
@@ -962,7 +957,7 @@ TEST_CASE("nocpack: the first glyphs of a pack, streamed, are that pack", "[nocp
 }
 
 TEST_CASE("nocpack: models read back from a bake's spill write the same pack", "[nocpack]") {
-    fs::path d = temp_dir("spill");
+    fs::path d = test::scratch_dir("nocpack-spill");
     const NocPack whole = many_glyph_pack(40);
     const CacheBufferLayout all(whole.config, 40);
     const std::string spill_path = (d / "models.tmp").string();
@@ -1031,7 +1026,7 @@ TEST_CASE("nocpack: models read back from a bake's spill write the same pack", "
 }
 
 TEST_CASE("nocpack: bad fp16 and zlib payloads are rejected", "[nocpack]") {
-    fs::path d = temp_dir("storage-bad");
+    fs::path d = test::scratch_dir("nocpack-storage-bad");
     NocPack a = sample_pack();
     a.storage = {ParamPrecision::Fp16, true};
     fs::path file = d / "z.nocpack";

@@ -19,13 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& sub) {
-    fs::path d = fs::temp_directory_path() / "noc-pack-font-tests" / sub;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
-
 // A pack of `chars` of a bundled font, as bake() records its font (no models: layout only).
 NocPack font_pack(const std::string& file, const std::vector<char32_t>& chars, bool embed) {
     FontFace font(test::font_path(file));
@@ -69,7 +62,7 @@ TEST_CASE("a pack records its font's identity", "[pipeline][pack_font]") {
 }
 
 TEST_CASE("the embedded font shapes as the font file does", "[pipeline][pack_font]") {
-    fs::path d = temp_dir("embedded");
+    fs::path d = test::scratch_dir("pack-font-embedded");
     NocPack p = font_pack("Arimo-Regular.ttf", {U'A', U'V', U'a'}, true);
     const std::string pack_path = (d / "p.nocpack").string(); // nothing beside it
     CHECK(find_pack_font(p, pack_path).empty());              // "": the embedded font
@@ -86,7 +79,7 @@ TEST_CASE("the embedded font shapes as the font file does", "[pipeline][pack_fon
 }
 
 TEST_CASE("a font with another hash is refused, naming both files", "[pipeline][pack_font]") {
-    fs::path d = temp_dir("other");
+    fs::path d = test::scratch_dir("pack-font-other");
     NocPack p = font_pack("Arimo-Regular.ttf", {U'A'}, false);
     const std::string pack_path = (d / "arimo.nocpack").string();
     // Another font under the pack's font name, beside the pack: found, then refused.
@@ -129,7 +122,7 @@ TEST_CASE("a font with another hash is refused, naming both files", "[pipeline][
 }
 
 TEST_CASE("no embedded font and none beside the pack asks for --font", "[pipeline][pack_font]") {
-    fs::path d = temp_dir("none");
+    fs::path d = test::scratch_dir("pack-font-none");
     NocPack p = font_pack("Arimo-Regular.ttf", {U'A'}, false);
     const std::string pack_path = (d / "arimo.nocpack").string();
     try {

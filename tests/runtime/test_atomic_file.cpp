@@ -1,5 +1,7 @@
 // Atomic output: the bytes land exactly, a failure names the path, leaves no temporary behind
 // and leaves an existing target as it was.
+#include "support/test_helpers.hpp"
+
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 
@@ -16,13 +18,6 @@ using namespace noc;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path temp_dir(const std::string& sub) {
-    fs::path d = fs::temp_directory_path() / "noc-atomic-tests" / sub;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
 
 std::string read_all(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -61,7 +56,7 @@ template <typename F> void require_error(F&& f, ErrorKind kind, const std::strin
 } // namespace
 
 TEST_CASE("write_file_atomically writes exactly the bytes", "[runtime][atomic_file]") {
-    fs::path dir = temp_dir("exact");
+    fs::path dir = test::scratch_dir("atomic-exact");
     fs::path target = dir / "out.bin";
     // NUL, CR/LF and high bytes: nothing may be translated or cut at a zero.
     const std::string bytes("ab\0c\r\n\xff\x80z", 9);
@@ -76,7 +71,7 @@ TEST_CASE("write_file_atomically writes exactly the bytes", "[runtime][atomic_fi
 }
 
 TEST_CASE("write_file_atomically replaces an existing file", "[runtime][atomic_file]") {
-    fs::path dir = temp_dir("replace");
+    fs::path dir = test::scratch_dir("atomic-replace");
     fs::path target = dir / "data.txt";
     write_plain(target, "an old and rather longer content");
     write_string(target, "new");
@@ -88,7 +83,7 @@ TEST_CASE("write_file_atomically replaces an existing file", "[runtime][atomic_f
 
 TEST_CASE("a failed atomic write names the path and leaves things as they were",
           "[runtime][atomic_file]") {
-    fs::path dir = temp_dir("fail");
+    fs::path dir = test::scratch_dir("atomic-fail");
 
     SECTION("a missing directory") {
         fs::path target = dir / "missing" / "sub" / "out.bin";
@@ -141,7 +136,7 @@ TEST_CASE("temporary_path_beside is hidden, beside the target, with its extensio
 
 TEST_CASE("move_into_place moves, or removes the temporary and throws the given kind",
           "[runtime][atomic_file]") {
-    fs::path dir = temp_dir("move");
+    fs::path dir = test::scratch_dir("atomic-move");
     fs::path target = dir / "final.png";
     std::string tmp = temporary_path_beside(target.string());
     write_plain(tmp, "payload");

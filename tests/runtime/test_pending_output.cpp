@@ -1,6 +1,7 @@
 // Outputs reserved before the work: checked at once, never the same file as an input, no
 // temporary left behind whatever happens, temporaries of dead processes cleared.
 #include "support/assertions.hpp"
+#include "support/test_helpers.hpp"
 
 #include "noc/runtime/atomic_file.hpp"
 
@@ -13,13 +14,6 @@ namespace fs = std::filesystem;
 using namespace noc;
 
 namespace {
-
-fs::path scratch(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / "noc-pending-tests" / name;
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
 
 std::size_t hidden_files(const fs::path& dir) {
     std::size_t n = 0;
@@ -36,7 +30,7 @@ std::string contents(const fs::path& f) {
 } // namespace
 
 TEST_CASE("an output is checked when it is reserved", "[runtime][output]") {
-    fs::path d = scratch("checks");
+    fs::path d = test::scratch_dir("pending-checks");
     // A missing folder, a folder as target, a file as the folder: refused at once.
     CHECK_THROWS_WITH(PendingOutput((d / "none" / "x.bin").string()),
                       Catch::Contains("does not exist"));
@@ -60,7 +54,7 @@ TEST_CASE("an output is checked when it is reserved", "[runtime][output]") {
 
 TEST_CASE("a reserved output holds a temporary until it commits or is dropped",
           "[runtime][output]") {
-    fs::path d = scratch("lifecycle");
+    fs::path d = test::scratch_dir("pending-lifecycle");
     std::ofstream(d / "old.bin") << "previous";
     {
         PendingOutput out((d / "old.bin").string());
@@ -86,7 +80,7 @@ TEST_CASE("a reserved output holds a temporary until it commits or is dropped",
 }
 
 TEST_CASE("temporaries of dead processes are removed", "[runtime][output]") {
-    fs::path d = scratch("stale");
+    fs::path d = test::scratch_dir("pending-stale");
     std::ofstream(d / ".pack.tmp999999-3.nocpack") << "left by a killed bake";
     std::ofstream(d / ".keep.me") << "not ours";
     std::ofstream(d / ".other.tmp1-0.png") << "pid 1 is alive";
@@ -97,7 +91,7 @@ TEST_CASE("temporaries of dead processes are removed", "[runtime][output]") {
 }
 
 TEST_CASE("check_output_folder makes and probes a folder", "[runtime][output]") {
-    fs::path d = scratch("folder");
+    fs::path d = test::scratch_dir("pending-folder");
     check_output_folder((d / "a" / "b").string());
     CHECK(fs::is_directory(d / "a" / "b"));
     CHECK(hidden_files(d / "a" / "b") == 0); // the probe is gone

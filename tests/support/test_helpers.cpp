@@ -7,6 +7,7 @@
 #include "noc/sdf/sdf_sampler.hpp"
 
 #include <filesystem>
+#include <unistd.h>
 
 namespace noc::test {
 
@@ -108,6 +109,15 @@ NocPack quick_bake(const std::string& font_file, const std::vector<char32_t>& ch
     o.measure_accuracy = false;
     FontFace font(font_path(font_file));
     return bake(runtime(), font, chars, o).pack;
+}
+
+std::filesystem::path scratch_dir(const std::string& name) {
+    namespace fs = std::filesystem;
+    const fs::path d = fs::temp_directory_path() /
+                       ("noc-tests-" + std::to_string(static_cast<long>(getpid()))) / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
 }
 
 } // namespace noc::test

@@ -6,6 +6,7 @@
 #include "noc/runtime/launch.hpp"
 #include "noc/sdf/sdf_reference.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ NocPack random_glyph_pack(const std::string& font_file, const std::vector<Prepar
                           std::uint64_t seed);
 NocPack quick_bake(const std::string& font_file, const std::vector<char32_t>& chars,
                    std::uint64_t seed);
+
+// A fresh, empty folder for a test's files: <temp>/noc-tests-<pid>/<name>, emptied if there.
+std::filesystem::path scratch_dir(const std::string& name);
 
 // The kernels of tests/ (tests/**/*.cl), embedded at build time, never in the library.
 KernelSourceSet test_kernel_sources();
