@@ -9,6 +9,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <iostream>
+#include <map>
 
 using namespace noc;
 
@@ -94,4 +96,35 @@ TEST_CASE("gaussian training repeats and does not depend on the batch", "[baseli
         most = std::max(most, v);
     CHECK(most < 0.5f);
     CHECK(tr.train({}, {}).glyphs == 0);
+}
+
+// Hidden: where a training step's time goes, per kernel, at the evaluation's defaults (2,569
+// splats, 512² and 256² coverage) on two glyphs. Run with "[.gaussian-train-timing]".
+TEST_CASE("gaussian training timing per kernel", "[.gaussian-train-timing]") {
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'A', U'g'});
+    Runtime& rt = test::runtime();
+    for (int size : {256, 512}) {
+        GaussianSettings s;
+        s.iterations = 40;
+        s.train_size = size;
+        s.report_every = 1000;
+        const bool was = rt.recording_launch_times();
+        rt.record_launch_times(true);
+        const std::map<std::string, LaunchTime> before = rt.launch_times();
+        GaussianModels m =
+            GaussianTrainer(rt, GaussianConfig{}, s).train(test::shapes_of(glyphs), {U'A', U'g'});
+        std::map<std::string, LaunchTime> after = rt.launch_times();
+        rt.record_launch_times(was);
+        double device = 0;
+        for (auto& [name, t] : after) {
+            auto it = before.find(name);
+            if (it != before.end()) t.seconds -= it->second.seconds;
+            device += t.seconds;
+        }
+        std::cout << size << "² coverage, 2 glyphs, " << s.iterations << " steps: " << m.seconds
+                  << " s wall, " << device << " s in kernels; per step and glyph:\n";
+        for (const auto& [name, t] : after)
+            if (t.seconds > 0)
+                std::cout << "  " << name << " " << t.seconds / s.iterations / 2 * 1e3 << " ms\n";
+    }
 }
