@@ -1,5 +1,7 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
+# Debian's python3 with fontTools (crafted fonts for the hardening and font-format tests).
+find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
 # The unit tests mirror src/noc/<stage>/: tests/<stage>/test_*.cpp.
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
@@ -53,11 +55,12 @@ add_test(NAME cli.style COMMAND ${CMAKE_COMMAND}
   -DSTYLES=${PROJECT_SOURCE_DIR}/examples/styles -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/support/styles
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-style -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_style.cmake)
 set_tests_properties(cli.style PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
-# A Type 1 font (FreeType's outlines, HarfBuzz shaping through FreeType).
-add_test(NAME cli.type1 COMMAND ${CMAKE_COMMAND}
-  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_TYPE1_TEST_FONT} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-type1
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_type1.cmake)
-set_tests_properties(cli.type1 PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+# Type 1 and WOFF fonts (HarfBuzz shaping through FreeType).
+add_test(NAME cli.freetype_fonts COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_TYPE1_TEST_FONT} -DPYTHON=${NOC_SYSTEM_PYTHON}
+  -DTTF=${NOC_FONT_DIR}/Arimo-Regular.ttf -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-freetype-fonts
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_freetype_fonts.cmake)
+set_tests_properties(cli.freetype_fonts PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
 add_test(NAME cli.sdf_writes_files COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-sdf -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_sdf_files.cmake)
@@ -167,7 +170,6 @@ set_tests_properties(package.components package.shared PROPERTIES FIXTURES_REQUI
 
 # Hostile input and lost work (the hardening findings), end to end through `noc`: crafted fonts
 # (fontTools, tests/support/make_hostile_fonts.py) and packs (make_test_pack).
-find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_executable(make_test_pack support/make_test_pack.cpp)
 target_link_libraries(make_test_pack PRIVATE noc_test_support)
 add_executable(make_edit_target support/make_edit_target.cpp)

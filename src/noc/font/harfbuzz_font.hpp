@@ -1,8 +1,9 @@
 #pragma once
 // HarfBuzz's font for a font file's bytes, one unit per font unit. HarfBuzz reads SFNT files
-// (TrueType, OpenType, collections) itself; any other face FreeType can open (Type 1 .pfb/.t1,
-// ...) is read through FreeType instead (hb-ft: FreeType's cmap, advances and extents, no
-// OpenType layout), so every font noc bakes can also be shaped.
+// (TrueType, OpenType, collections) itself; any other face FreeType can open is read through
+// FreeType instead (hb-ft: FreeType's cmap, advances and extents, and whatever OpenType tables
+// FreeType holds: a WOFF file keeps its layout, a Type 1 .pfb/.t1 font has none), so every font
+// noc bakes can also be shaped.
 #include "noc/export/noc_font_export.h"
 
 #include <cstdint>

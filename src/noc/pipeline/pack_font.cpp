@@ -17,15 +17,16 @@ std::string find_pack_font(const NocPack& pack, const std::string& pack_path,
     namespace fs = std::filesystem;
     // font_name is one plain path component (checked when the pack is read).
     const fs::path dir = fs::path(pack_path).parent_path();
-    for (const char* ext : {".ttf", ".otf", ".ttc", ".pfb", ".t1"}) {
+    for (const char* ext : {".ttf", ".otf", ".ttc", ".woff", ".woff2", ".pfb", ".t1"}) {
         fs::path p = dir / (pack.font_name + ext);
         std::error_code ec;
         if (fs::exists(p, ec)) return p.string();
     }
-    throw Error(ErrorKind::FileNotFound, pack_path + ": the pack embeds no font and there is no " +
-                                             printable(pack.font_name) +
-                                             ".ttf/.otf/.ttc/.pfb/.t1 beside it for shaping; pass "
-                                             "--font FILE");
+    throw Error(ErrorKind::FileNotFound,
+                pack_path + ": the pack embeds no font and there is no " +
+                    printable(pack.font_name) +
+                    ".ttf/.otf/.ttc/.woff/.woff2/.pfb/.t1 beside it for shaping; pass "
+                    "--font FILE");
 }
 
 namespace {

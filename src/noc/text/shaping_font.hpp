@@ -1,7 +1,7 @@
 #pragma once
 // A font opened for shaping with HarfBuzz, from its bytes in memory (a file read whole, or the
-// font embedded in a pack). Opened once, shapes any number of texts. Type 1 and other faces that
-// are not SFNT files are read through FreeType (noc/font/harfbuzz_font.hpp).
+// font embedded in a pack). Opened once, shapes any number of texts. WOFF, Type 1 and other faces
+// that are not SFNT files are read through FreeType (noc/font/harfbuzz_font.hpp).
 #include "noc/export/noc_text_export.h"
 
 #include <cstdint>
