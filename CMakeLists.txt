@@ -290,8 +290,8 @@ target_link_libraries(noc_cli PUBLIC noc_api noc_atlas CLI11::CLI11)
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 # CLI11 is header-only and costs ~5 s a file to parse: parse it once for the command files.
 target_precompile_headers(noc_cli PRIVATE <CLI/CLI.hpp>)
-# The command line parses arguments and calls the library: -O1 compiles its inline CLI11
-# templates in about half the time and costs nothing measurable at run time.
+# The command line parses arguments and calls the library (which keeps -O3): -O1 compiles its
+# inline CLI11 templates in about 60% of the time.
 target_compile_options(noc_cli PRIVATE $<$<CONFIG:Release>:-O1>)
 add_executable(noc ${NOC_SRC}/cli/main.cpp)
 target_link_libraries(noc PRIVATE noc_cli)
