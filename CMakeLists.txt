@@ -198,6 +198,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
 # noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
 noc_add_library(font SOURCES ${NOC_SRC}/font/font_face.cpp ${NOC_SRC}/font/prepared_glyph.cpp
   ${NOC_SRC}/font/sha256.cpp ${NOC_SRC}/font/glyph_set.cpp ${NOC_SRC}/font/harfbuzz_font.cpp
+  ${NOC_SRC}/font/freetype_face.cpp
   PUBLIC noc_base PRIVATE Freetype::Freetype PkgConfig::NOC_HARFBUZZ OpenSSL::Crypto)
 # noc::text: HarfBuzz shaping into glyph instances.
 noc_add_library(text SOURCES ${NOC_SRC}/text/shaping_font.cpp ${NOC_SRC}/text/text_layout.cpp
@@ -358,7 +359,7 @@ set(NOC_INTERNAL_HEADERS
   inference/texture_pool.hpp inference/batch_fused_inference.hpp inference/pack_textures.hpp
   render/render_path.hpp render/render_backward.hpp render/rasterizer.hpp
   render/rasterizer_backward.hpp feedback/feedback_losses.hpp capi/capi_call.hpp
-  capi/capi_handles.hpp style/style_json.hpp)
+  capi/capi_handles.hpp style/style_json.hpp font/freetype_face.hpp)
 set(NOC_INTERNAL_HEADER_PATTERNS "")
 foreach(h IN LISTS NOC_INTERNAL_HEADERS)
   if(NOT EXISTS ${NOC_SRC}/${h})

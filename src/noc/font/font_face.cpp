@@ -1,6 +1,7 @@
 #include "noc/font/font_face.hpp"
 
 #include "noc/font/font_file.hpp"
+#include "noc/font/freetype_face.hpp"
 #include "noc/geometry/glyph_fit.hpp"
 #include "noc/runtime/errors.hpp"
 
@@ -25,29 +26,6 @@
 namespace noc {
 
 namespace {
-
-// FreeType's own error messages (its error list expanded into a table: FT_Error_String is
-// empty unless FreeType was built with error strings, which Debian's is not).
-#undef FTERRORS_H_
-#define FT_ERRORDEF(e, v, s) {v, s},
-#define FT_ERROR_START_LIST {
-#define FT_ERROR_END_LIST                                                                          \
-    { 0, nullptr }                                                                                 \
-    }                                                                                              \
-    ;
-const struct {
-    int code;
-    const char* message;
-} kFreeTypeErrors[] =
-#include FT_ERRORS_H
-
-    std::string ft_error(FT_Error e) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "FreeType error 0x%02X", static_cast<unsigned>(e));
-    for (const auto& entry : kFreeTypeErrors)
-        if (entry.message && entry.code == e) return std::string(entry.message) + " (" + buf + ")";
-    return buf;
-}
 
 Vec2 vec(const FT_Vector& v) {
     return {static_cast<double>(v.x), static_cast<double>(v.y)};
@@ -315,7 +293,9 @@ struct FontFace::Impl {
             throw Error(ErrorKind::MissingGlyph, where(gid, cp) + ": glyph index out of range (" +
                                                      std::to_string(face->num_glyphs) + " glyphs)");
         FT_Error e = FT_Load_Glyph(face, gid, FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING);
-        if (e) throw Error(ErrorKind::FontData, where(gid, cp) + ": cannot load: " + ft_error(e));
+        if (e)
+            throw Error(ErrorKind::FontData,
+                        where(gid, cp) + ": cannot load: " + freetype_error(e));
         if (face->glyph->format != FT_GLYPH_FORMAT_OUTLINE)
             throw Error(ErrorKind::FontData,
                         where(gid, cp) + ": has no vector outline (bitmap-only font?)");
@@ -377,37 +357,9 @@ FontFace::FontFace(std::vector<std::uint8_t> bytes, const std::string& label, in
 void FontFace::open(const std::string& label, int face_index) {
     impl_->path = label;
     impl_->index = face_index;
-    const std::string& path = label;
     FT_Error e = FT_Init_FreeType(&impl_->lib);
-    if (e) throw Error(ErrorKind::FontData, "cannot initialise FreeType: " + ft_error(e));
-    if (face_index < 0)
-        throw Error(ErrorKind::FaceIndex,
-                    path + ": face index " + std::to_string(face_index) + " is negative");
-    auto new_face = [&](FT_Long index, FT_Face* face) {
-        return FT_New_Memory_Face(impl_->lib, impl_->bytes.data(),
-                                  static_cast<FT_Long>(impl_->bytes.size()), index, face);
-    };
-    // Index -1 only asks how many faces the file holds.
-    FT_Face probe_face = nullptr;
-    e = new_face(-1, &probe_face);
-    if (e) {
-        if (e == FT_Err_Unknown_File_Format || e == FT_Err_Invalid_File_Format)
-            throw Error(ErrorKind::NotAFont,
-                        path + ": not a font file FreeType can read (" + ft_error(e) + ")");
-        throw Error(ErrorKind::NotAFont, path + ": cannot open as a font (" + ft_error(e) + ")");
-    }
-    long faces = probe_face->num_faces;
-    FT_Done_Face(probe_face);
-    if (face_index >= faces)
-        throw Error(ErrorKind::FaceIndex, path + ": face index " + std::to_string(face_index) +
-                                              " is out of range (the file has " +
-                                              std::to_string(faces) + " face" +
-                                              (faces == 1 ? "" : "s") + ")");
-    e = new_face(face_index, &impl_->face);
-    if (e) throw Error(ErrorKind::NotAFont, path + ": cannot open face: " + ft_error(e));
-    if (!FT_IS_SCALABLE(impl_->face))
-        throw Error(ErrorKind::NotAFont, path + ": has no scalable outlines");
-    FT_Select_Charmap(impl_->face, FT_ENCODING_UNICODE); // keep the default if there is none
+    if (e) throw Error(ErrorKind::FontData, "cannot initialise FreeType: " + freetype_error(e));
+    impl_->face = open_freetype_face(impl_->lib, impl_->bytes, label, face_index);
     impl_->attach_harfbuzz();
 }
 
@@ -543,7 +495,7 @@ std::vector<std::uint8_t> FontFace::rasterize_with_freetype(std::uint32_t gid, c
     const FT_Outline& src = impl_->face->glyph->outline;
     FT_Error e =
         FT_Outline_New(impl_->lib, static_cast<FT_UInt>(src.n_points), src.n_contours, &copy);
-    if (e) throw Error(ErrorKind::FontData, "FT_Outline_New: " + ft_error(e));
+    if (e) throw Error(ErrorKind::FontData, "FT_Outline_New: " + freetype_error(e));
     FT_Outline_Copy(&src, &copy);
     double px = double(pixels) / fit.size;
     for (int i = 0; i < copy.n_points; ++i) {
@@ -561,7 +513,7 @@ std::vector<std::uint8_t> FontFace::rasterize_with_freetype(std::uint32_t gid, c
     bmp.pixel_mode = FT_PIXEL_MODE_GRAY;
     e = FT_Outline_Get_Bitmap(impl_->lib, &copy, &bmp);
     FT_Outline_Done(impl_->lib, &copy);
-    if (e) throw Error(ErrorKind::FontData, "FT_Outline_Get_Bitmap: " + ft_error(e));
+    if (e) throw Error(ErrorKind::FontData, "FT_Outline_Get_Bitmap: " + freetype_error(e));
     return out;
 }
 

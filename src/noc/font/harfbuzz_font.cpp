@@ -1,10 +1,9 @@
 #include "noc/font/harfbuzz_font.hpp"
 
 #include "noc/font/font_file.hpp"
+#include "noc/font/freetype_face.hpp"
 #include "noc/runtime/errors.hpp"
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
 #include <hb-ft.h>
 #include <hb.h>
 
@@ -43,29 +42,16 @@ struct HarfBuzzFont::Impl {
     void open_freetype(const std::vector<std::uint8_t>& bytes, const std::string& label,
                        int face_index) {
         if (FT_Init_FreeType(&library)) throw Error(ErrorKind::FontData, "cannot start FreeType");
-        FT_Face ft = nullptr;
-        auto fail = [&](ErrorKind kind, const std::string& why) {
-            if (ft) FT_Done_Face(ft);
-            throw Error(kind, label + ": " + why);
-        };
-        if (FT_New_Memory_Face(library, bytes.data(), static_cast<FT_Long>(bytes.size()), -1, &ft))
-            fail(ErrorKind::NotAFont, "not a font HarfBuzz or FreeType can read");
-        const long faces = ft->num_faces;
-        FT_Done_Face(ft);
-        ft = nullptr;
-        if (face_index >= faces)
-            fail(ErrorKind::FaceIndex, "face index " + std::to_string(face_index) +
-                                           " is out of range (the file has " +
-                                           std::to_string(faces) + ")");
-        if (FT_New_Memory_Face(library, bytes.data(), static_cast<FT_Long>(bytes.size()),
-                               face_index, &ft))
-            fail(ErrorKind::NotAFont, "FreeType cannot open face " + std::to_string(face_index));
-        if (!FT_IS_SCALABLE(ft) || ft->units_per_EM == 0)
-            fail(ErrorKind::NotAFont, "has no scalable outlines");
-        FT_Select_Charmap(ft, FT_ENCODING_UNICODE); // as FontFace does: the same glyphs
+        FT_Face ft = open_freetype_face(library, bytes, label, face_index);
         upem = ft->units_per_EM;
-        if (FT_Set_Char_Size(ft, 0, static_cast<FT_F26Dot6>(upem), 72, 72))
-            fail(ErrorKind::NotAFont, "FreeType cannot scale it");
+        const char* why = upem == 0 ? "units per em is 0"
+                          : FT_Set_Char_Size(ft, 0, static_cast<FT_F26Dot6>(upem), 72, 72)
+                              ? "FreeType cannot scale it"
+                              : nullptr;
+        if (why) {
+            FT_Done_Face(ft);
+            throw Error(ErrorKind::NotAFont, label + ": " + why);
+        }
         font = hb_ft_font_create_referenced(ft); // takes its own reference
         FT_Done_Face(ft);
         hb_ft_font_set_load_flags(font, FT_LOAD_NO_HINTING);
