@@ -436,17 +436,17 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
     };
     // The first `count` models of each component are that component in the layout of `count`
     // models: the parameter section is these runs, back to back, handed to f a piece at a time
-    // (from memory, or read a few models at a time from the reader).
+    // (from memory, or read a few models at a time from the reader, and checked as read), with
+    // the index of its first parameter.
     std::vector<float> piece;
-    bool memory_checked = false; // parameters in memory are checked once, before writing
-    auto each_run = [&](const std::function<void(const float*, std::size_t)>& f) {
+    using RunSink = std::function<void(const float*, std::size_t, std::uint64_t)>;
+    auto each_run = [&](const RunSink& f) {
         std::uint64_t index = 0;
         for (std::size_t c = 0; c < layout.components().size(); ++c) {
             const CblComponent& comp = layout.components()[c];
             if (!reader) {
                 const std::size_t n = std::size_t(comp.stride) * count;
-                if (!memory_checked) check_params(pack.params.data() + comp.offset, n, index);
-                f(pack.params.data() + comp.offset, n);
+                f(pack.params.data() + comp.offset, n, index);
                 index += n;
                 continue;
             }
@@ -456,16 +456,13 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
                 piece.resize(std::size_t(comp.stride) * k);
                 reader(c, m, k, piece.data());
                 check_params(piece.data(), piece.size(), index);
-                f(piece.data(), piece.size());
+                f(piece.data(), piece.size(), index);
                 index += piece.size();
             }
         }
     };
-    // Refused before anything is written when the parameters are in memory.
-    if (!reader) {
-        each_run([](const float*, std::size_t) {});
-        memory_checked = true;
-    }
+    // Parameters in memory are refused before anything is written.
+    if (!reader) each_run(check_params);
 
     // The small payloads in memory; masks, parameters and the font file streamed from the pack.
     std::vector<std::uint8_t> conf, glyp, font;
@@ -557,7 +554,7 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
         sections[kMask] = sink.end();
         sink.begin(next(), pack.storage.compressed);
         std::vector<std::uint8_t> chunk;
-        each_run([&](const float* p, std::size_t n) {
+        each_run([&](const float* p, std::size_t n, std::uint64_t) {
             constexpr std::size_t kChunk = 1 << 14; // floats converted at a time
             for (std::size_t i = 0; i < n; i += kChunk) {
                 const std::size_t m = std::min(kChunk, n - i);
