@@ -4,10 +4,13 @@
 #include "support/test_helpers.hpp"
 
 #include "noc/eval/evaluation.hpp"
+#include "noc/pipeline/bake.hpp"
 #include "noc/render/render_reference.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <cmath>
 
 using namespace noc;
 
@@ -104,4 +107,40 @@ TEST_CASE("a pack fitted to another grid than the glyphs is refused", "[eval][er
     fonts[0].pack.texture_size = 64;
     fonts[0].pack.margin = 2;
     CHECK_THROWS_WITH(match_glyphs(fonts), Catch::Contains("margin"));
+}
+
+TEST_CASE("a pack of another spread is rendered and referenced with its own", "[eval]") {
+    // The same glyph baked at the default spread and at 8: a model of r = 8 outputs d / 16 + 0.5,
+    // so rendered as if r were 4 its edge ramp would be half as steep (and its reference SDF
+    // normalised for another r). Both must reach the same fidelity against the outline.
+    EvalSettings settings;
+    settings.render_size = 256;
+    double vector_psnr[2] = {0, 0}, cache_psnr[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        EvalFont f = table_font("Arimo-Regular.ttf", {U'N'});
+        BakeOptions o;
+        o.training.iterations = 400;
+        o.training.batch = 4096;
+        o.measure_accuracy = false;
+        o.spread = k == 0 ? kDefaultSpread : 8.0;
+        FontFace font(test::font_path("Arimo-Regular.ttf"));
+        f.pack = bake(test::runtime(), font, std::vector<char32_t>{U'N'}, o).pack;
+        REQUIRE(f.pack.spread == o.spread);
+        std::vector<EvalGlyph> m = match_glyphs({f});
+        EvalRenders renders = render_glyphs(test::runtime(), {f}, m, settings);
+        std::vector<GlyphScore> s = score_glyphs({f}, m, renders, settings);
+        REQUIRE(s.size() == 1);
+        vector_psnr[k] = s[0].vector.psnr;
+        cache_psnr[k] = s[0].cache.psnr;
+    }
+    INFO("vector PSNR r=4 " << vector_psnr[0] << " dB, r=8 " << vector_psnr[1] << " dB; cache "
+                            << cache_psnr[0] << " and " << cache_psnr[1] << " dB");
+    CHECK(vector_psnr[0] > 25);
+    CHECK(std::fabs(vector_psnr[1] - vector_psnr[0]) < 3);
+    CHECK(cache_psnr[1] > 30);
+    // Packs of different spreads cannot share one evaluation.
+    std::vector<EvalFont> two = {table_font("Arimo-Regular.ttf", {U'N'}),
+                                 table_font("Arimo-Regular.ttf", {U'N'})};
+    two[1].pack.spread = 8;
+    CHECK_THROWS_WITH(match_glyphs(two), Catch::Contains("different spreads (4 and 8"));
 }

@@ -102,6 +102,20 @@ void put_method_scores(JsonWriter& j, const std::vector<GlyphScore>& scores,
     j.end_object();
 }
 
+// The spread r of the evaluated packs' SDFs (match_glyphs checks that they agree): candidates and
+// references are rendered with it, so a pack of another r than the default keeps its ramp.
+double eval_spread(const std::vector<EvalFont>& fonts, const std::vector<EvalGlyph>& glyphs) {
+    return glyphs.empty() ? kDefaultSpread : fonts[glyphs[0].font].pack.spread;
+}
+
+// The render settings of a glyph rendered at R pixels from an S-texel grid.
+RenderSettings eval_render_settings(double spread, int R, int S) {
+    RenderSettings rs;
+    rs.pixels_per_texel = float(R) / float(S); // k in texels of the model's grid
+    rs.spread = static_cast<float>(spread);
+    return rs;
+}
+
 // The glyphs' exact SDFs at the centres of the inference grid. The spread in texels of that
 // grid keeps the sdf in the units of the trained model.
 std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<EvalFont>& fonts,
@@ -122,7 +136,8 @@ std::vector<SdfGrid> exact_grids(Runtime& rt, const std::vector<EvalFont>& fonts
             shapes[i] = &scaled[i];
     }
     SdfSampler sampler(rt);
-    return sampler.sample_grids(sampler.upload(shapes), infer, kDefaultSpread * infer / S);
+    return sampler.sample_grids(sampler.upload(shapes), infer,
+                                eval_spread(fonts, glyphs) * infer / S);
 }
 
 } // namespace
@@ -135,6 +150,14 @@ std::vector<EvalGlyph> match_glyphs(const std::vector<EvalFont>& fonts) {
             (pk.config != fonts[0].pack.config || pk.texture_size != fonts[0].pack.texture_size))
             throw Error(ErrorKind::InvalidArgument,
                         "evaluation: the packs use different model configurations");
+        if (f > 0 && pk.spread != fonts[0].pack.spread) {
+            char why[160];
+            std::snprintf(why, sizeof why,
+                          "evaluation: the packs hold SDFs of different spreads (%g and %g "
+                          "texels): evaluate them separately",
+                          fonts[0].pack.spread, pk.spread);
+            throw Error(ErrorKind::InvalidArgument, why);
+        }
         for (std::size_t g = 0; g < fonts[f].glyphs.size(); ++g) {
             const PreparedGlyph& glyph = fonts[f].glyphs[g];
             char32_t c = glyph.outline.codepoint;
@@ -187,8 +210,7 @@ EvalRenders render_glyphs(Runtime& rt, const std::vector<EvalFont>& fonts,
     TexturePool& pool = textures.pool();
     const std::uint32_t N = static_cast<std::uint32_t>(glyphs.size());
     RenderPath path(rt);
-    RenderSettings rs;
-    rs.pixels_per_texel = float(R) / float(S); // k in texels of the model's grid
+    const RenderSettings rs = eval_render_settings(eval_spread(fonts, glyphs), R, S);
     EvalRenders out;
     out.candidate.resize(N);
     for (std::uint32_t i = 0; i < N; ++i)
@@ -218,8 +240,7 @@ std::vector<std::vector<float>> render_cache_references(Runtime& rt,
     for (std::uint32_t i = 0; i < N; ++i)
         pool.write(slots[i], exact[i].sdf);
     RenderPath path(rt);
-    RenderSettings rs;
-    rs.pixels_per_texel = float(R) / float(S);
+    const RenderSettings rs = eval_render_settings(eval_spread(fonts, glyphs), R, S);
     std::vector<std::vector<float>> out(N);
     for (std::uint32_t i = 0; i < N; ++i)
         out[i] = path.render_slot(pool, slots[i], R, R, rs);
