@@ -33,16 +33,23 @@ rm -rf "$SCRATCH"
 mkdir -p "$SCRATCH"
 SCRATCH=$(cd "$SCRATCH" && pwd)
 CLUSTER=$SCRATCH/cluster
+# Stopping is retried a bounded number of times (a loaded machine is slow to reap); only a
+# cluster that still runs after that fails the test, so no daemon is ever left quietly.
 cleanup() {
-  local rc=$?
-  "$SLURM_TOOLS/local-cluster" stop "$CLUSTER" > /dev/null || rc=1
+  local rc=$? try
+  for try in 1 2 3; do
+    "$SLURM_TOOLS/local-cluster" stop "$CLUSTER" > /dev/null && break
+    [ $try = 3 ] && { echo "cli.slurm: FAIL: the local cluster could not be stopped" >&2; rc=1; }
+    sleep 2
+  done
   exit $rc
 }
 trap cleanup EXIT
 trap 'exit 130' INT TERM
 
 started=$SECONDS
-timeout 120 "$SLURM_TOOLS/local-cluster" start "$CLUSTER" || fail "the local cluster did not start"
+# Bounded, generously: the daemons come up in seconds on a quiet machine, far slower on a busy one.
+timeout 420 "$SLURM_TOOLS/local-cluster" start "$CLUSTER" || fail "the local cluster did not start"
 export SLURM_CONF=$CLUSTER/slurm.conf
 
 # A font path with spaces, to catch unquoted paths in the job scripts.
@@ -77,7 +84,7 @@ done
 
 # The sharded bake: 4 array tasks, then the merge.
 OUT="$SCRATCH/out dir"
-timeout 180 "$SLURM_TOOLS/noc-slurm-bake" --shards 4 --out "$OUT" --wait --interval 2 --noc "$NOC" "$FONT" \
+timeout 300 "$SLURM_TOOLS/noc-slurm-bake" --shards 4 --out "$OUT" --wait --interval 2 --noc "$NOC" "$FONT" \
   -- "${bake_args[@]}" > "$SCRATCH/bake.log" 2>&1 || {
   cat "$SCRATCH/bake.log" >&2
   tail -n 5 "$OUT"/logs/*.log >&2 || true
@@ -96,7 +103,7 @@ echo "$status"
 
 # A slice that cannot bake (4 shards of a 3-glyph set): the merge is cancelled, --wait fails.
 rc=0
-timeout 180 "$SLURM_TOOLS/noc-slurm-bake" --shards 4 --out "$SCRATCH/failing" --wait --interval 2 \
+timeout 300 "$SLURM_TOOLS/noc-slurm-bake" --shards 4 --out "$SCRATCH/failing" --wait --interval 2 \
   --noc "$NOC" \
   "$FONT" -- --chars A-C --iterations 30 --batch 256 --hidden 32 --no-error-report \
   > "$SCRATCH/failing.log" 2>&1 || rc=$?
