@@ -110,6 +110,8 @@ endfunction()
 noc_add_library(base SOURCES
   ${NOC_SRC}/runtime/errors.cpp
   ${NOC_SRC}/runtime/atomic_file.cpp
+  ${NOC_SRC}/runtime/output_lock.cpp
+  ${NOC_SRC}/runtime/temporary_file.cpp
   ${NOC_SRC}/runtime/bounded_file.cpp
   ${NOC_SRC}/runtime/host_memory.cpp
   ${NOC_SRC}/runtime/random.cpp

@@ -230,11 +230,16 @@ add_test(NAME cli.shards COMMAND ${CMAKE_COMMAND}
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-shards -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_shards.cmake)
 set_tests_properties(cli.text_lines cli.info_json cli.convert cli.shards PROPERTIES
   ENVIRONMENT "${NOC_TEST_ENV}")
+# Outputs shared between processes, planted symlinks and others' files (tests/cli/cli_concurrent.sh).
+add_test(NAME cli.concurrent COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_concurrent.sh
+  $<TARGET_FILE:noc> ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CMAKE_CURRENT_BINARY_DIR}/cli-concurrent)
+set_tests_properties(cli.concurrent PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 900)
 # A sharded bake through a single-node Slurm (tools/slurm/): job array + dependent merge, the
 # merged pack byte-identical to a one-process bake. Needs slurm-wlm and munge (tools/setup.sh).
+# The limit exceeds the script's own bounded steps, so its trap always stops the cluster.
 add_test(NAME cli.slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_slurm.sh
   $<TARGET_FILE:noc> ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CMAKE_CURRENT_BINARY_DIR}/cli-slurm)
-set_tests_properties(cli.slurm PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 600
+set_tests_properties(cli.slurm PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 1500
   RESOURCE_LOCK slurm)
 # The README's command reference is exactly the commands' generated usage lines.
 add_test(NAME cli.readme COMMAND ${CMAKE_COMMAND} -DNOC=$<TARGET_FILE:noc>

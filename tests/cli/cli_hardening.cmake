@@ -94,10 +94,11 @@ function(expect_refused what)
   endforeach()
 endfunction()
 
-# expect_no_temporaries(WHAT DIR...): no hidden temporary (.name.tmp<pid>-<n>.ext) in the folders.
+# expect_no_temporaries(WHAT DIR...): no hidden temporary (.name.<boot>-<pid>-<n>.noctmp.ext) or
+# output lock (.name.noclock) in the folders.
 function(expect_no_temporaries what)
   foreach(dir ${ARGN})
-    file(GLOB left LIST_DIRECTORIES false "${dir}/.*tmp*")
+    file(GLOB left LIST_DIRECTORIES false "${dir}/.*noctmp*" "${dir}/.*noclock")
     if(left)
       message(FATAL_ERROR "${what}: temporary files left behind: ${left}")
     endif()
@@ -230,14 +231,18 @@ expect_no_temporaries("the refused outputs" "${D}" "${D}/a-folder" "${D}/copy" "
                       "${D}/sdf-clash")
 
 # --- d. A kill between write and rename leaves a temporary forever (finding 5): a stale one of a
-# dead process is removed by the next output into its folder.
-execute_process(COMMAND sh -c "kill -0 999999" RESULT_VARIABLE alive OUTPUT_QUIET ERROR_QUIET)
-if(alive EQUAL 0)
-  message(STATUS "d. skipped: a process 999999 runs here")
+# dead process (this boot's, its lock free, a minute old) is removed by the next output into its
+# folder.
+file(READ /proc/sys/kernel/random/boot_id boot)
+string(REPLACE "-" "" boot "${boot}")
+string(SUBSTRING "${boot}" 0 8 boot)
+if(NOT boot MATCHES "^[0-9a-f]+$")
+  message(STATUS "d. skipped: no boot id here")
 else()
   file(MAKE_DIRECTORY "${D}/stale")
-  set(stale "${D}/stale/.x.tmp999999-0.nocpack")
+  set(stale "${D}/stale/.x.${boot}-999999-0.noctmp.nocpack")
   file(WRITE "${stale}" "a half-written pack of a process that died")
+  execute_process(COMMAND touch -d "1 minute ago" "${stale}")
   tiny_bake("${FONT}" a "${D}/stale/fresh.nocpack" --no-error-report)
   if(EXISTS "${stale}")
     message(FATAL_ERROR "a bake into ${D}/stale left the dead process's temporary ${stale}\n${log}")

@@ -960,10 +960,18 @@ TEST_CASE("nocpack: models read back from a bake's spill write the same pack", "
     fs::path d = test::scratch_dir("nocpack-spill");
     const NocPack whole = many_glyph_pack(40);
     const CacheBufferLayout all(whole.config, 40);
-    const std::string spill_path = (d / "models.tmp").string();
+    const std::string spill_for = (d / "out.nocpack").string();
+    // The spill's file has no name: nothing in the folder is the output's or its scratch file's.
+    auto named_for_out = [&] {
+        int n = 0;
+        for (const fs::directory_entry& e : fs::directory_iterator(d))
+            n += e.path().filename().string().find("out.") != std::string::npos;
+        return n;
+    };
     {
         // Groups of uneven sizes, as a bake (and a resumed one) appends them.
-        ModelSpill spill(spill_path, whole.config);
+        ModelSpill spill(spill_for, whole.config);
+        CHECK(named_for_out() == 0);
         std::uint32_t at = 0;
         for (std::uint32_t n : {7u, 7u, 1u, 13u, 12u}) {
             const CacheBufferLayout part(whole.config, n);
@@ -1020,9 +1028,10 @@ TEST_CASE("nocpack: models read back from a bake's spill write the same pack", "
         PendingOutput out((d / "both.nocpack").string());
         CHECK_THROWS_WITH(write_nocpack_prefix(out, whole, 40, {}, reader),
                           Catch::Contains("both in the pack and from a reader"));
-        CHECK(fs::exists(spill_path));
+        CHECK(named_for_out() == 0);
+        CHECK(spill.label().find(spill_for) != std::string::npos);
     }
-    CHECK_FALSE(fs::exists(spill_path)); // scratch: removed with the spill
+    CHECK(named_for_out() == 0);
 }
 
 TEST_CASE("nocpack: bad fp16 and zlib payloads are rejected", "[nocpack]") {

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include <filesystem>
 
 #include <fstream>
@@ -204,7 +206,7 @@ TEST_CASE("a bake whose finished models wait on disk writes the same pack", "[pi
     const std::vector<char> want = bytes(d / "memory.nocpack");
 
     auto spilled_bake = [&](const NocPack* resume, std::vector<NocPack>* partials) {
-        ModelSpill spill((d / "models.tmp").string(), memory.model);
+        ModelSpill spill((d / "spill.nocpack").string(), memory.model);
         const ParamReader reader = [&](std::size_t c, std::uint32_t first, std::uint32_t n,
                                        float* dst) { spill.read(c, first, n, dst); };
         BakeOptions o = memory;
@@ -230,7 +232,11 @@ TEST_CASE("a bake whose finished models wait on disk writes the same pack", "[pi
     // Checkpoints written from the spill are the partial packs, and resume to the same file.
     CHECK(partials[1].params == partial_pack(a.pack, 4).params);
     CHECK(spilled_bake(&partials[1], nullptr) == want);
-    CHECK_FALSE(fs::exists(d / "models.tmp"));
+    // Nothing but the three packs: no scratch file or temporary is left.
+    std::set<std::string> left;
+    for (const fs::directory_entry& e : fs::directory_iterator(d))
+        left.insert(e.path().filename().string());
+    CHECK(left == std::set<std::string>{"memory.nocpack", "partial.nocpack", "spill.nocpack"});
     fs::remove_all(d);
 }
 

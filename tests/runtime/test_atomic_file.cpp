@@ -133,27 +133,3 @@ TEST_CASE("temporary_path_beside is hidden, beside the target, with its extensio
     CHECK(bare.extension() == ".png");
     CHECK(bare.filename().string()[0] == '.');
 }
-
-TEST_CASE("move_into_place moves, or removes the temporary and throws the given kind",
-          "[runtime][atomic_file]") {
-    fs::path dir = test::scratch_dir("atomic-move");
-    fs::path target = dir / "final.png";
-    std::string tmp = temporary_path_beside(target.string());
-    write_plain(tmp, "payload");
-    move_into_place(tmp, target.string(), ErrorKind::Image);
-    CHECK(read_all(target) == "payload");
-    CHECK_FALSE(fs::exists(tmp));
-
-    // Onto a path in a missing directory: impossible.
-    fs::path impossible = dir / "missing" / "final.png";
-    for (ErrorKind kind : {ErrorKind::Image, ErrorKind::PackFormat}) {
-        std::string t = temporary_path_beside(impossible.string());
-        std::string local = (dir / fs::path(t).filename()).string();
-        write_plain(local, "doomed");
-        require_error([&] { move_into_place(local, impossible.string(), kind); }, kind,
-                      impossible.string());
-        CHECK_FALSE(fs::exists(local));
-    }
-    CHECK(names_in(dir) == std::vector<std::string>{"final.png"});
-    CHECK(read_all(target) == "payload");
-}

@@ -60,7 +60,7 @@ TEST_CASE("a reserved output holds a temporary until it commits or is dropped",
         PendingOutput out((d / "old.bin").string());
         CHECK(fs::exists(out.temporary()));
         CHECK(fs::path(out.temporary()).parent_path() == d);
-        CHECK(hidden_files(d) == 1);
+        CHECK(hidden_files(d) == 2); // the temporary and the output's lock file
         // Dropped without a commit (the work failed): the old file stays, the temporary goes.
     }
     CHECK(hidden_files(d) == 0);
@@ -79,15 +79,22 @@ TEST_CASE("a reserved output holds a temporary until it commits or is dropped",
     CHECK_THROWS(out.commit("again", 5)); // once only
 }
 
-TEST_CASE("temporaries of dead processes are removed", "[runtime][output]") {
-    fs::path d = test::scratch_dir("pending-stale");
-    std::ofstream(d / ".pack.tmp999999-3.nocpack") << "left by a killed bake";
-    std::ofstream(d / ".keep.me") << "not ours";
-    std::ofstream(d / ".other.tmp1-0.png") << "pid 1 is alive";
-    PendingOutput out((d / "pack.nocpack").string());
-    CHECK_FALSE(fs::exists(d / ".pack.tmp999999-3.nocpack"));
-    CHECK(fs::exists(d / ".keep.me"));
-    CHECK(fs::exists(d / ".other.tmp1-0.png"));
+TEST_CASE("an output is reserved by one writer at a time", "[runtime][output]") {
+    fs::path d = test::scratch_dir("pending-one-writer");
+    const std::string target = (d / "same.nocpack").string();
+    {
+        PendingOutput first(target);
+        // In this process: the command names one path for two outputs.
+        CHECK_THROWS_WITH(PendingOutput(target), Catch::Contains("two outputs of this command"));
+        // Another path to the same folder entry is the same output.
+        CHECK_THROWS_WITH(PendingOutput((d / "." / "same.nocpack").string()),
+                          Catch::Contains("two outputs"));
+        PendingOutput other((d / "other.nocpack").string()); // a different output is free
+    }
+    // Released with its owner: the next writer gets it, and no lock file is left.
+    PendingOutput again(target);
+    again.commit("x", 1);
+    CHECK(hidden_files(d) == 0);
 }
 
 TEST_CASE("check_output_folder makes and probes a folder", "[runtime][output]") {

@@ -318,12 +318,12 @@ int run_bake(const BakeArgs& a) {
         }
     }
     options.group = bake_group_size(rt.info(), options, static_cast<std::uint32_t>(glyphs.size()));
-    // With several groups, the finished models wait on disk beside the output (removed when
-    // done), so memory does not grow with the glyphs.
+    // With several groups, the finished models wait on disk beside the output (a scratch file
+    // with no name, gone with the process), so memory does not grow with the glyphs.
     std::unique_ptr<ModelSpill> spill;
     ParamReader from_spill;
     if (options.group > 0 && static_cast<std::size_t>(options.group) < glyphs.size()) {
-        spill = std::make_unique<ModelSpill>(out + ".models.tmp", options.model);
+        spill = std::make_unique<ModelSpill>(out, options.model);
         options.spill = spill.get();
         from_spill = [&spill](std::size_t c, std::uint32_t first, std::uint32_t n, float* dst) {
             spill->read(c, first, n, dst);
@@ -348,9 +348,13 @@ int run_bake(const BakeArgs& a) {
     b.pack.storage.compressed = a.compress;
     write_nocpack_prefix(pack_file, b.pack, static_cast<std::uint32_t>(b.pack.glyphs.size()), {},
                          from_spill);
+    // The partial this bake wrote or went on from is done with; one it never touched (another
+    // bake's, of other options) stays for that bake's --resume.
+    if (spill || options.resume) {
+        std::error_code ec;
+        std::filesystem::remove(partial_path, ec);
+    }
     spill.reset();
-    std::error_code ec;
-    std::filesystem::remove(partial_path, ec); // done with it; a leftover harms nothing
     CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
     std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s), trained in %s\n", out.c_str(),
                 b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),

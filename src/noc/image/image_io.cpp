@@ -8,7 +8,9 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <fcntl.h>
 #include <png.h>
+#include <unistd.h>
 #ifdef NOC_HAVE_OPENIMAGEIO
 #include <OpenImageIO/imageio.h>
 #endif
@@ -42,7 +44,17 @@ struct FileCloser {
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
 File open_file(const std::string& path, const char* mode, const std::string& label) {
-    File f(std::fopen(path.c_str(), mode));
+    // Writing: O_NOFOLLOW, so a temporary whose name was swapped for a symlink is never written
+    // through (runtime/temporary_file).
+    File f(mode[0] == 'r' ? std::fopen(path.c_str(), mode) : nullptr);
+    if (mode[0] != 'r') {
+        const int fd =
+            ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+        if (fd >= 0) {
+            f.reset(::fdopen(fd, mode));
+            if (!f) ::close(fd);
+        }
+    }
     if (!f)
         throw Error(ErrorKind::Image,
                     label + (mode[0] == 'r' ? ": cannot read image" : ": cannot create"));

@@ -1,6 +1,7 @@
 #include "noc/pack/model_spill.hpp"
 
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/temporary_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -35,7 +36,8 @@ void transfer_all(Io io, int fd, Byte* p, std::size_t size, std::uint64_t at,
 
 } // namespace
 
-ModelSpill::ModelSpill(const std::string& path, const ModelConfig& config) : path_(path) {
+ModelSpill::ModelSpill(const std::string& output, const ModelConfig& config)
+    : label_(output + "'s finished models") {
     const CacheBufferLayout one(config, 1);
     std::uint64_t before = 0;
     for (const CblComponent& c : one.components()) {
@@ -43,32 +45,26 @@ ModelSpill::ModelSpill(const std::string& path, const ModelConfig& config) : pat
         before_.push_back(before);
         before += c.stride;
     }
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
-    if (fd_ < 0)
-        throw Error(ErrorKind::InvalidArgument,
-                    path + ": cannot create the bake's model file: " + errno_text());
+    fd_ = open_scratch_file_beside(output, "a scratch file for the finished models");
 }
 
 ModelSpill::~ModelSpill() {
-    if (fd_ >= 0) {
-        ::close(fd_);
-        ::unlink(path_.c_str());
-    }
+    if (fd_ >= 0) ::close(fd_);
 }
 
 void ModelSpill::append(const CacheBufferLayout& layout, const std::vector<float>& params) {
     const std::vector<CblComponent>& comps = layout.components();
     if (comps.size() != strides_.size() || params.size() != layout.total_floats())
         throw Error(ErrorKind::InvalidArgument,
-                    path_ + ": models of another configuration or size");
+                    label_ + ": models of another configuration or size");
     const std::uint32_t n = layout.models();
     Group g{models_, n, end_};
     for (std::size_t c = 0; c < comps.size(); ++c) {
         if (comps[c].stride != strides_[c])
-            throw Error(ErrorKind::InvalidArgument, path_ + ": models of another configuration");
+            throw Error(ErrorKind::InvalidArgument, label_ + ": models of another configuration");
         const std::size_t bytes = std::size_t(comps[c].stride) * n * sizeof(float);
         transfer_all(::pwrite, fd_, reinterpret_cast<const char*>(params.data() + comps[c].offset),
-                     bytes, end_, path_, "writing finished models", "nothing written");
+                     bytes, end_, label_, "writing finished models", "nothing written");
         end_ += bytes;
     }
     groups_.push_back(g);
@@ -78,10 +74,10 @@ void ModelSpill::append(const CacheBufferLayout& layout, const std::vector<float
 void ModelSpill::read(std::size_t component, std::uint32_t first, std::uint32_t count,
                       float* dst) const {
     if (component >= strides_.size() || first > models_ || count > models_ - first)
-        throw Error(ErrorKind::InvalidArgument, path_ + ": models " + std::to_string(first) + ".." +
-                                                    std::to_string(std::uint64_t(first) + count) +
-                                                    " of " + std::to_string(models_) +
-                                                    " asked for");
+        throw Error(ErrorKind::InvalidArgument,
+                    label_ + ": models " + std::to_string(first) + ".." +
+                        std::to_string(std::uint64_t(first) + count) + " of " +
+                        std::to_string(models_) + " asked for");
     const std::uint64_t stride = strides_[component];
     // The groups holding [first, first + count), each read as one run.
     auto it = std::upper_bound(groups_.begin(), groups_.end(), first,
@@ -93,7 +89,7 @@ void ModelSpill::read(std::size_t component, std::uint32_t first, std::uint32_t 
         const std::uint64_t offset =
             g.offset + (before_[component] * g.count + stride * (m - g.first)) * sizeof(float);
         transfer_all(::pread, fd_, reinterpret_cast<char*>(dst),
-                     std::size_t(stride) * take * sizeof(float), offset, path_,
+                     std::size_t(stride) * take * sizeof(float), offset, label_,
                      "reading finished models", "the file is short");
         dst += stride * take;
         m += take;

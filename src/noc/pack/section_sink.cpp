@@ -30,7 +30,8 @@ std::uint32_t crc32_continue(std::uint32_t crc, const void* data, std::size_t si
 }
 
 SectionSink::SectionSink(const std::string& file, std::string label) : label_(std::move(label)) {
-    fd_ = ::open(file.c_str(), O_WRONLY | O_TRUNC | O_CREAT | O_CLOEXEC, 0644);
+    // O_NOFOLLOW: a temporary whose name was swapped for a symlink is never written through.
+    fd_ = ::open(file.c_str(), O_WRONLY | O_TRUNC | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (fd_ < 0) fail("cannot write: " + errno_text());
 }
 

@@ -4,9 +4,13 @@
 // it), written to the temporary, flushed to disk and renamed into place, and the folder
 // flushed. A failure at any point leaves an existing target as it was; temporaries are
 // removed when the output is dropped, on SIGINT, SIGTERM, SIGQUIT and SIGHUP once the
-// handlers are installed, and left by dead processes they are removed the next time.
+// handlers are installed, and left by dead processes they are removed the next time
+// (runtime/temporary_file). While reserved, the output is locked (runtime/output_lock): a second
+// process reserving the same path is refused.
 #include "noc/export/noc_base_export.h"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/output_lock.hpp"
+#include "noc/runtime/temporary_file.hpp"
 
 #include <cstddef>
 #include <functional>
@@ -19,7 +23,8 @@ class NOC_BASE_EXPORT PendingOutput {
   public:
     // Checks now that `path` can be written: its folder exists (or is made, with
     // create_folders), the target is not a folder and not the same file as any of `inputs`,
-    // and a temporary can be created beside it. Throws ErrorKind::Io naming the path and why.
+    // no other process holds it, and a temporary can be created beside it. Throws
+    // ErrorKind::Io naming the path and why.
     explicit PendingOutput(std::string path, const std::vector<std::string>& inputs = {},
                            bool create_folders = false);
     ~PendingOutput();
@@ -31,7 +36,7 @@ class NOC_BASE_EXPORT PendingOutput {
     const std::string& path() const { return path_; }
     // Where writers put the bytes; it keeps the target's extension (image writers pick the
     // format by it).
-    const std::string& temporary() const { return temporary_; }
+    const std::string& temporary() const { return temporary_.path(); }
     bool committed() const { return committed_; }
 
     // Writes `size` bytes into the temporary, then moves it into place. Throws `kind`.
@@ -41,9 +46,9 @@ class NOC_BASE_EXPORT PendingOutput {
                      ErrorKind kind = ErrorKind::Io);
 
   private:
-    void finish(ErrorKind kind);
-    std::string path_, temporary_;
-    int slot_ = -1; // in the registry of live temporaries
+    std::string path_;
+    OutputLock lock_;
+    TemporaryFile temporary_;
     bool committed_ = false;
 };
 
@@ -54,20 +59,5 @@ NOC_BASE_EXPORT void write_file_atomically(const std::string& path, const void* 
 // Throws ErrorKind::Io unless `folder` exists (or can be made, with create) and a file can be
 // created in it: for commands that write many files into a folder.
 NOC_BASE_EXPORT void check_output_folder(const std::string& folder, bool create = true);
-
-// A hidden temporary name in the target's folder that keeps its extension:
-// "dir/.stem.tmp<pid>-<n>.ext".
-NOC_BASE_EXPORT std::string temporary_path_beside(const std::string& path);
-
-// Renames tmp onto path (flushing the folder); on failure removes tmp and throws `kind`.
-NOC_BASE_EXPORT void move_into_place(const std::string& tmp, const std::string& path,
-                                     ErrorKind kind);
-
-// Removes, in `folder`, the temporaries of noc processes that no longer run.
-NOC_BASE_EXPORT void remove_stale_temporaries(const std::string& folder);
-
-// Makes SIGINT, SIGTERM, SIGQUIT and SIGHUP remove every live temporary and then end the
-// process as they would have. Call it first thing in main, before any thread is started.
-NOC_BASE_EXPORT void install_temporary_cleanup();
 
 } // namespace noc
