@@ -19,7 +19,7 @@ std::vector<char32_t> parse(const std::string& text) {
 
 // The error parse_charset gives for `text`: InvalidArgument, naming set.txt and `mentions`.
 void check_refused(const std::string& text, const std::string& mentions) {
-    INFO("charset: " << text);
+    INFO("charset: " << text.substr(0, 80) << (text.size() > 80 ? "..." : ""));
     try {
         parse(text);
         FAIL_CHECK("no error");
@@ -51,7 +51,37 @@ TEST_CASE("charset files in msdf-atlas-gen's syntax", "[font][charset]") {
     CHECK(parse("00065") == V{U'A'});
     // A range across the surrogates holds scalar values only.
     CHECK(parse("[0xD7FF, 0xE000]") == V{0xD7FF, 0xE000});
-    CHECK(parse("[0, 0x10FFFF]").size() == 0x110000 - 0x800 - 1); // U+0000 is no character
+    // The largest range; U+0000 is no character.
+    CHECK(parse("[0, 0xFFFF]").size() == 0x10000 - 0x800 - 1);
+    CHECK(parse("[0x10000, 0x1FFFF]").size() == 0x10000);
+}
+
+TEST_CASE("charset ranges and the characters listed are bounded", "[font][charset][limits]") {
+    // A range spans at most 65536 code points, as a --chars range does.
+    check_refused("'A', [0, 0x10000]",
+                  "set.txt:1:6: charset: range of 65537 code points, at most 65536");
+    check_refused("[0, 1114111]", "range of 1114112 code points");
+    // Ranges (and duplicates) count towards the bound on the characters one file lists: 17 of
+    // the largest ranges fit, the 18th is refused where it stands, before it is expanded.
+    std::string ranges;
+    for (int i = 0; i < 17; ++i)
+        ranges += "[0x10000, 0x1FFFF]\n";
+    CHECK(parse(ranges).size() == 0x10000);
+    check_refused(ranges + "[0x10000, 0x1FFFF]",
+                  "set.txt:18:1: charset: more than 1114112 characters listed");
+    check_refused(ranges + "\"AB\"", "set.txt:18:1: charset: more than 1114112 characters");
+    // A file of the largest size made of whole-Unicode ranges (87,381 of them) is refused at
+    // its first one, not expanded for hours.
+    std::string hostile;
+    for (int i = 0; i < 87381; ++i)
+        hostile += "[0,1114111]\n";
+    REQUIRE(hostile.size() <= kMaxCharsetFileBytes);
+    check_refused(hostile, "set.txt:1:1: charset: range of 1114112 code points, at most 65536");
+    // And so is one of the largest ranges repeated (all duplicates after the first).
+    std::string repeated;
+    while (repeated.size() + 20 <= kMaxCharsetFileBytes)
+        repeated += "[0x10000, 0x1FFFF]\n";
+    check_refused(repeated, "set.txt:18:1: charset: more than 1114112 characters listed");
 }
 
 TEST_CASE("malformed charset files give one error with line and column", "[font][charset]") {

@@ -58,6 +58,18 @@ class CharsetParser {
             ++i_;
         return i_ != from;
     }
+    // Characters the items named so far, duplicates included: each item's count is checked
+    // against kMaxCharsetChars before they are added, so a file of many large (or repeated)
+    // ranges is refused at the item that passes the bound instead of expanded for hours.
+    std::size_t listed_ = 0;
+    void count(std::size_t n, std::size_t at) {
+        if (n > kMaxCharsetChars - listed_) {
+            i_ = at;
+            fail("more than " + std::to_string(kMaxCharsetChars) +
+                 " characters listed (ranges and duplicates counted)");
+        }
+        listed_ += n;
+    }
     void add(char32_t c) {
         if (c == 0) return; // U+0000 is no character to bake (and 0 means "none" to glyph sets)
         if (seen_.insert(c).second) out_.push_back(c);
@@ -160,6 +172,7 @@ class CharsetParser {
 
     void item() {
         const char c = s_[i_];
+        const std::size_t start = i_;
         if (c == '\'') {
             std::size_t at = i_;
             std::vector<char32_t> cs = quoted('\'');
@@ -167,12 +180,17 @@ class CharsetParser {
                 i_ = at;
                 fail("a '...' literal holds exactly one character (use \"...\" for several)");
             }
+            count(1, start);
             add(cs[0]);
         } else if (c == '"') {
-            for (char32_t ch : quoted('"'))
+            std::vector<char32_t> cs = quoted('"');
+            count(cs.size(), start);
+            for (char32_t ch : cs)
                 add(ch);
         } else if (std::isdigit(static_cast<unsigned char>(c))) {
-            add(number());
+            char32_t cp = number();
+            count(1, start);
+            add(cp);
         } else if (c == '[') {
             const std::size_t at = i_++;
             skip_space();
@@ -189,6 +207,13 @@ class CharsetParser {
                 i_ = at;
                 fail("range ends before it starts");
             }
+            // As --chars bounds its ranges (parse_char_set).
+            if (b - a >= kMaxCharsetRange) {
+                i_ = at;
+                fail("range of " + std::to_string(std::uint64_t{b} - a + 1) +
+                     " code points, at most " + std::to_string(kMaxCharsetRange) + " allowed");
+            }
+            count(b - a + 1, at);
             for (char32_t ch = a; ch <= b; ++ch)
                 if (ch < 0xD800 || ch > 0xDFFF) add(ch); // a range may span the surrogates
         } else if (c == '@') {
