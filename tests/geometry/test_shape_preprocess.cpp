@@ -1,15 +1,16 @@
 // Shape preprocessing at scale: the sweep and the banded winding numbers give what the plain
 // algorithm gives, and the complexity limits refuse hostile outlines quickly and clearly.
 #include "support/assertions.hpp"
+#include "support/test_helpers.hpp"
 #include "support/workloads.hpp"
 
+#include "noc/font/font_face.hpp"
+#include "noc/geometry/glyph_fit.hpp"
 #include "noc/geometry/shape_preprocess.hpp"
 #include "noc/geometry/winding.hpp"
 #include "noc/runtime/random.hpp"
 
 #include <catch2/catch.hpp>
-
-#include <chrono>
 
 #include <cmath>
 
@@ -67,7 +68,7 @@ TEST_CASE("hostile outlines are refused as too complex", "[geometry][preprocess]
                       Catch::Contains("the limit is 10"));
     // Many tall thin bars side by side: no crossings, few pieces, but every vertical edge spans
     // every horizontal band, so finding the visible outline would test each piece against all
-    // of them. 4,000 bars (16,000 segments) are refused at the default limits, quickly.
+    // of them. 4,000 bars (16,000 segments) are refused at the default limits.
     auto bars = [](int n) {
         Shape sh;
         for (int i = 0; i < n; ++i) {
@@ -80,10 +81,95 @@ TEST_CASE("hostile outlines are refused as too complex", "[geometry][preprocess]
         }
         return sh;
     };
-    auto t0 = std::chrono::steady_clock::now();
-    CHECK_THROWS_WITH(prepare_shape(bars(4000)),
+    // Their sweep visits some 128 million pairs (every vertical edge spans every other's y
+    // range), past the bound on the crossing search: refused there at the default limits.
+    const PrepareOptions defaults;
+    PrepareStats stats;
+    CHECK_THROWS_WITH(prepare_shape(bars(4000), defaults, &stats),
+                      Catch::Contains("glyph too complex") &&
+                          Catch::Contains("search for crossing contours"));
+    CHECK(stats.crossing_search <= defaults.max_crossing_search + 4097);
+    // With the sweep let through, refused from the count of the visibility tests, before any is
+    // made: the work, not the time, is what is asserted.
+    PrepareOptions sweep_all = defaults;
+    sweep_all.max_crossing_search = 1000000000;
+    CHECK_THROWS_WITH(prepare_shape(bars(4000), sweep_all, &stats),
                       Catch::Contains("glyph too complex") && Catch::Contains("visible outline"));
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < 5);
+    CHECK(stats.crossing_search > defaults.max_crossing_search);
+    CHECK(stats.winding_tests == 0);
     // A few hundred bars are an ordinary outline.
-    CHECK(prepare_shape(bars(300)).segments.size() >= 1200);
+    CHECK(prepare_shape(bars(300), defaults, &stats).segments.size() >= 1200);
+    CHECK(stats.winding_tests > 0);
+    CHECK(stats.winding_tests <= defaults.max_winding_tests);
+}
+
+namespace {
+
+// n diamonds of 4 quadratics around one centre, 1 unit apart: no two cross, but every piece's
+// box holds the boxes of the same quarter of every diamond inside it.
+Shape nested_diamonds(int n) {
+    Shape sh;
+    for (int k = 1; k <= n; ++k) {
+        const double r = k;
+        const Vec2 e{r, 0}, north{0, r}, w{-r, 0}, s{0, -r};
+        auto q = [&](Vec2 a, Vec2 b) { return make_quadratic(a, 0.45 * (a + b), b); };
+        Contour c;
+        c.segments = {q(e, north), q(north, w), q(w, s), q(s, e)};
+        sh.contours.push_back(c);
+    }
+    return sh;
+}
+
+} // namespace
+
+TEST_CASE("closely nested contours are refused while the crossing search counts its steps",
+          "[geometry][preprocess][limits]") {
+    const PrepareOptions defaults;
+    // 3,000 nested diamonds (12,000 pieces, nothing crosses): minutes of pair searches at no
+    // bound; refused in the sweep once its steps pass the limit, the limit named.
+    PrepareStats stats;
+    try {
+        prepare_shape(nested_diamonds(3000), defaults, &stats);
+        FAIL_CHECK("3,000 nested diamonds were prepared");
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::FontData);
+        CHECK_THAT(std::string(e.what()),
+                   Catch::StartsWith("glyph too complex: ") &&
+                       Catch::Contains("steps of the search for crossing contours") &&
+                       Catch::EndsWith("(the limit is " +
+                                       std::to_string(defaults.max_crossing_search) + ")"));
+    }
+    // Refused right after the step that passed the limit (one pair adds at most 4097), with
+    // nothing of the visibility pass done.
+    CHECK(stats.crossing_search > defaults.max_crossing_search);
+    CHECK(stats.crossing_search <= defaults.max_crossing_search + 4097);
+    CHECK(stats.winding_tests == 0);
+    // A tighter limit refuses a smaller nest the same way; a few nested diamonds are fine.
+    PrepareOptions tight;
+    tight.max_crossing_search = 1000;
+    CHECK_THROWS_WITH(prepare_shape(nested_diamonds(40), tight, &stats),
+                      Catch::Contains("the limit is 1000"));
+    CHECK(stats.crossing_search <= 1000 + 4097);
+    CHECK(prepare_shape(nested_diamonds(20), defaults, &stats).segments.size() == 80);
+    CHECK(stats.crossing_search <= defaults.max_crossing_search);
+}
+
+TEST_CASE("the test fonts' glyphs stay well within the crossing search bound",
+          "[geometry][preprocess][limits]") {
+    const PrepareOptions defaults;
+    for (const std::string& file : test::dataset_fonts()) {
+        FontFace font(test::font_path(file));
+        std::size_t most = 0, most_glyph = 0;
+        // Every glyph, prepared as prepare_glyph does (fitted to the 64x64 grid).
+        for (long g = 0; g < font.glyph_count(); ++g) {
+            GlyphOutline o = font.load_glyph(static_cast<std::uint32_t>(g));
+            if (o.shape.contours.empty()) continue;
+            PrepareStats stats;
+            prepare_shape(transform_shape(o.shape, fit_glyph(o.bounds)), defaults, &stats);
+            if (stats.crossing_search > most) most = stats.crossing_search, most_glyph = g;
+        }
+        INFO(file << ": glyph " << most_glyph << " took " << most << " search steps");
+        CHECK(most > 0);
+        CHECK(most * 20 < defaults.max_crossing_search);
+    }
 }

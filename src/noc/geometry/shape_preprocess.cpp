@@ -126,6 +126,12 @@ struct Search {
     int calls = 0;
     std::vector<Hit> hits;
 
+    // Searches the whole pair afresh (its calls counted from zero).
+    void start() {
+        calls = 0;
+        hits.clear();
+        run(0, 1, 0, 1, 0);
+    }
     void run(double a0, double a1, double b0, double b1, int depth) {
         if (++calls > kMaxCallsPerPair) return;
         Segment sa = segment_subrange(*A, a0, a1);
@@ -240,7 +246,11 @@ class BandedWinding {
 
 } // namespace
 
-PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
+PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options,
+                            PrepareStats* stats_out) {
+    PrepareStats local_stats;
+    PrepareStats& stats = stats_out ? *stats_out : local_stats;
+    stats = PrepareStats{};
     PreparedShape out;
     out.fill_rule = shape.fill_rule;
     const std::size_t segments = shape.segment_count();
@@ -273,7 +283,9 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
 
     // 2. Where pieces cross (or touch, or overlap), collect the parameters to split at. A sweep
     // in y visits only the pairs whose boxes overlap in y; each pair is searched with the lower
-    // index first, as a full double loop would, so the cuts do not depend on the sweep.
+    // index first, as a full double loop would, so the cuts do not depend on the sweep. Every
+    // pair visited and every step of a pair's search counts against max_crossing_search, checked
+    // after each pair: one pair adds at most kMaxCallsPerPair + 1 to the count.
     std::vector<std::vector<double>> cuts(pieces.size());
     std::vector<Bounds> hulls(pieces.size());
     for (std::size_t i = 0; i < pieces.size(); ++i)
@@ -285,19 +297,29 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
         return hulls[a].y0 < hulls[b].y0 || (hulls[a].y0 == hulls[b].y0 && a < b);
     });
     std::size_t crossings = 0;
+    std::size_t& work = stats.crossing_search;
+    Search search{nullptr, nullptr, tol, 0, {}};
     for (std::size_t k = 0; k < by_y.size(); ++k)
         for (std::size_t l = k + 1; l < by_y.size() && hulls[by_y[l]].y0 <= hulls[by_y[k]].y1 + tol;
              ++l) {
+            if (++work > options.max_crossing_search)
+                too_complex("steps of the search for crossing contours", work,
+                            options.max_crossing_search);
             std::size_t i = std::min(by_y[k], by_y[l]), j = std::max(by_y[k], by_y[l]);
             if (!overlaps(hulls[i], hulls[j], tol)) continue;
-            Search search{&pieces[i].seg, &pieces[j].seg, tol, 0, {}};
-            search.run(0, 1, 0, 1, 0);
+            search.A = &pieces[i].seg;
+            search.B = &pieces[j].seg;
+            search.start();
+            work += static_cast<std::size_t>(std::min(search.calls, kMaxCallsPerPair));
             for (const Hit& h : search.hits) {
                 if (h.ta > kParamEps && h.ta < 1 - kParamEps) cuts[i].push_back(h.ta), ++crossings;
                 if (h.tb > kParamEps && h.tb < 1 - kParamEps) cuts[j].push_back(h.tb), ++crossings;
             }
             if (crossings > options.max_crossings)
                 too_complex("split points where contours cross", crossings, options.max_crossings);
+            if (work > options.max_crossing_search)
+                too_complex("steps of the search for crossing contours", work,
+                            options.max_crossing_search);
         }
 
     // 3. Split.
@@ -330,6 +352,7 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options) {
         Vec2 n = normal_at(split[i], 0.5);
         int wl = winding.winding(m + eps * n);
         int wr = winding.winding(m - eps * n);
+        stats.winding_tests += winding.cost(m + eps * n) + winding.cost(m - eps * n);
         out.segments[i].visible = is_filled(wl, out.fill_rule) != is_filled(wr, out.fill_rule);
     }
     return out;

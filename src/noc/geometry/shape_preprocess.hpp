@@ -17,17 +17,30 @@ struct NOC_BASE_EXPORT PrepareOptions {
     // default fit); pass a tolerance in the units of the shape you prepare.
     double cubic_tolerance = 1e-4;
     // Bounds on the work one glyph may ask for (docs/design.md, "Glyph space"): outline
-    // segments, curve pieces after cubic conversion and y-monotone splits, and split points
-    // where contours cross, and piece tests of the visibility pass (each piece's winding on
-    // both sides tests the pieces of its horizontal band: many long pieces spanning every band
-    // make that quadratic; the band lists may hold a quarter of it). Past one, prepare_shape throws
-    // FontData "glyph too complex".
+    // segments, curve pieces after cubic conversion and y-monotone splits, split points where
+    // contours cross, steps of the crossing search (every pair of pieces the y-sweep visits,
+    // plus every step of the recursive search of a pair whose boxes overlap, at most 4096 a
+    // pair: contours that nest closely without crossing make that quadratic in the pieces
+    // while never reaching max_crossings; counted and checked during the sweep; the most any
+    // glyph of the five test fonts takes is about 580 thousand), and piece
+    // tests of the visibility pass (each piece's winding on both sides tests the pieces of its
+    // horizontal band: many long pieces spanning every band make that quadratic; the band lists
+    // may hold a quarter of it). Past one, prepare_shape throws FontData "glyph too complex".
     std::size_t max_segments = 20000;
     std::size_t max_pieces = 100000;
     std::size_t max_crossings = 50000;
+    std::size_t max_crossing_search = 20000000;
     std::size_t max_winding_tests = 100000000;
 };
 
-NOC_BASE_EXPORT PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {});
+// The work prepare_shape did, as counted against PrepareOptions' limits: when it throws "glyph
+// too complex", what it had done by then.
+struct NOC_BASE_EXPORT PrepareStats {
+    std::size_t crossing_search = 0; // pair visits and search steps of the crossing sweep
+    std::size_t winding_tests = 0;   // piece tests made by the visibility pass
+};
+
+NOC_BASE_EXPORT PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options = {},
+                                            PrepareStats* stats = nullptr);
 
 } // namespace noc
