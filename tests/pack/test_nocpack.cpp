@@ -4,6 +4,7 @@
 #include "noc/pack/half_float.hpp"
 #include "noc/pack/model_spill.hpp"
 #include "noc/pack/nocpack.hpp"
+#include "noc/pipeline/bake.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 
@@ -1065,4 +1066,193 @@ TEST_CASE("nocpack: bad fp16 and zlib payloads are rejected", "[nocpack]") {
                       Catch::Contains("param 3") && Catch::Contains("fp16"));
     CHECK_FALSE(fs::exists(none));
     CHECK_THROWS_WITH(parse_param_precision("fp8"), Catch::Contains("fp8"));
+}
+
+namespace {
+
+// A version-4 pack assembled from its five payloads (each at the next 256-byte boundary, the
+// table and checksums right), so a test can declare what no writer would.
+Bytes assemble_pack(const Bytes (&payload)[5], std::uint32_t parm_flags) {
+    Bytes b(kTable + 5 * kEntry, 0);
+    const char magic[8] = {'N', 'O', 'C', 'P', 'A', 'C', 'K', '\0'};
+    std::memcpy(b.data(), magic, 8);
+    put_u32(b, 8, 4);
+    put_u32(b, 12, 64);
+    put_u32(b, 24, 5);
+    for (int s = 0; s < 5; ++s) {
+        b.resize((b.size() + 255) / 256 * 256, 0);
+        std::memcpy(b.data() + kTable + kEntry * s, kTags[s], 4);
+        if (s == kParm) put_u32(b, kTable + kEntry * s + 4, parm_flags);
+        put_u64(b, kTable + kEntry * s + 8, b.size());
+        put_u64(b, kTable + kEntry * s + 16, payload[s].size());
+        b.insert(b.end(), payload[s].begin(), payload[s].end());
+    }
+    put_u64(b, 16, b.size());
+    fix_crcs(b);
+    return b;
+}
+
+// The payloads of `pack` as write_nocpack stores them.
+void payloads_of(const NocPack& pack, const fs::path& dir, Bytes (&payload)[5]) {
+    const fs::path f = dir / "payloads.nocpack";
+    write_nocpack(f.string(), pack);
+    const Bytes b = read_bytes(f);
+    for (int s = 0; s < 5; ++s)
+        payload[s].assign(b.begin() + section_offset(b, s),
+                          b.begin() + section_offset(b, s) + section_length(b, s));
+}
+
+// A zlib stream of `n` zero bytes, deflated a piece at a time (no buffer of n bytes).
+Bytes deflated_zeros(std::size_t n) {
+    z_stream z{};
+    REQUIRE(deflateInit(&z, Z_BEST_COMPRESSION) == Z_OK);
+    std::vector<std::uint8_t> zeros(1 << 16, 0), out(1 << 16);
+    Bytes stream;
+    std::size_t left = n;
+    int rc = Z_OK;
+    while (rc != Z_STREAM_END) {
+        const std::size_t k = std::min(left, zeros.size());
+        z.next_in = zeros.data();
+        z.avail_in = static_cast<uInt>(k);
+        left -= k;
+        do {
+            z.next_out = out.data();
+            z.avail_out = static_cast<uInt>(out.size());
+            rc = deflate(&z, left == 0 ? Z_FINISH : Z_NO_FLUSH);
+            stream.insert(stream.end(), out.data(), out.data() + (out.size() - z.avail_out));
+        } while (z.avail_out == 0);
+    }
+    deflateEnd(&z);
+    return stream;
+}
+
+// parse_nocpack of `b` must throw PackFormat naming bomb.nocpack and all of `mentions`, and
+// its peak memory must not grow by more than 64 MiB while it does.
+void check_bomb_refused(const Bytes& b, const std::vector<std::string>& mentions) {
+    rusage before{}, after{};
+    getrusage(RUSAGE_SELF, &before);
+    try {
+        parse_nocpack(b.data(), b.size(), "bomb.nocpack");
+        FAIL_CHECK("the pack was read");
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        INFO("message: " << msg);
+        CHECK(e.kind() == ErrorKind::PackFormat);
+        CHECK_THAT(msg, Catch::StartsWith("bomb.nocpack: section "));
+        CHECK(msg.find('\n') == std::string::npos);
+        for (const std::string& m : mentions)
+            CHECK_THAT(msg, Catch::Contains(m));
+    } catch (const std::exception& e) {
+        FAIL_CHECK("unexpected exception: " << e.what());
+    }
+    getrusage(RUSAGE_SELF, &after);
+    CHECK(after.ru_maxrss - before.ru_maxrss < 64 * 1024); // KiB
+}
+
+} // namespace
+
+TEST_CASE("nocpack: a model configuration is bounded by its parameter count", "[nocpack][limits]") {
+    // Each field in range, the product not: 16 levels x 4 features of 2^24 entries (a
+    // resolution of 4096 at every level hashes them all), the most `noc bake`'s options reach.
+    ModelConfig c;
+    c.levels = 16;
+    c.features = 4;
+    c.base_resolution = 4096;
+    c.per_level_scale = 1.0;
+    c.log2_table_size = 24;
+    c.hidden = 256;
+    c.hidden_layers = 8;
+    REQUIRE(c.total_params() > (1u << 30));
+    CHECK_THROWS_WITH(c.validate(),
+                      Catch::Equals("model configuration: " + std::to_string(c.total_params()) +
+                                    " parameters a model, more than the " +
+                                    std::to_string(kMaxModelParams) +
+                                    " allowed (fewer levels, features or table entries)"));
+    // The default resolutions (16 x 1.5^l): 3 of the 16 levels hashed, still too many.
+    ModelConfig hashed3 = c;
+    hashed3.base_resolution = 16;
+    hashed3.per_level_scale = 1.5;
+    CHECK_THROWS_WITH(hashed3.validate(), Catch::Contains("parameters a model, more than"));
+    // Up to the bound is fine: 3 levels of 2^24 entries (50 million parameters), and the large
+    // model is far inside it.
+    ModelConfig three = c;
+    three.levels = 3;
+    three.features = 1;
+    three.hidden = 64;
+    three.hidden_layers = 2;
+    CHECK_NOTHROW(three.validate());
+    CHECK_NOTHROW(large_model().validate());
+    CHECK(std::uint64_t{large_model().total_params()} * 64 < kMaxModelParams);
+}
+
+TEST_CASE("nocpack: hostile parameter sizes are refused before anything is allocated",
+          "[nocpack][limits]") {
+    fs::path d = test::scratch_dir("nocpack-bombs");
+    NocPack one = sample_pack();
+    one.glyphs.resize(1);
+    one.masks.resize(64 * 64);
+    one.params.resize(CacheBufferLayout(one.config, 1).total_floats());
+    one.storage = {ParamPrecision::Fp16, true};
+    Bytes payload[5];
+    payloads_of(one, d, payload);
+
+    // A crafted record: one glyph of 16 levels x 4 features of 2^24 entries, 2^30 floats (the
+    // reader would have inflated 2 GiB, then converted them into 4 GiB), with a 2 MiB stream,
+    // long enough for zlib's own 1032:1 (not a valid stream: the bound comes first).
+    {
+        Bytes p[5] = {payload[0], payload[1], payload[2], Bytes(2 << 20, 0x55), payload[4]};
+        put_u32(p[kConf], 0, 16);  // levels
+        put_u32(p[kConf], 4, 4);   // features
+        put_u32(p[kConf], 20, 24); // log2 table size
+        check_bomb_refused(assemble_pack(p, 3), {"section CONF: model configuration",
+                                                 "parameters a model, more than the 67108864"});
+    }
+
+    // A valid zlib stream of zeros that inflates past the bound on its length: 2,000 default
+    // models (123 MB of fp32 values) from a stream of about 120 KB.
+    {
+        const std::uint32_t n = 2000;
+        Bytes p[5] = {payload[0], {}, Bytes(n, 0), {}, payload[4]};
+        put_u32(p[kConf], 32, 1); // texture size 1: a one-byte mask a glyph
+        put_u32(p[kConf], kConfGlyphs, n);
+        for (std::uint32_t g = 0; g < n; ++g)
+            p[kGlyp].insert(p[kGlyp].end(), payload[kGlyp].begin(), payload[kGlyp].end());
+        const std::uint64_t bytes = CacheBufferLayout(one.config, n).total_floats() * 4;
+        p[kParm] = deflated_zeros(static_cast<std::size_t>(bytes));
+        REQUIRE(bytes > 64 * p[kParm].size() + 65536);
+        check_bomb_refused(assemble_pack(p, 2),
+                           {"section PARM: a zlib stream of " + std::to_string(p[kParm].size()) +
+                                " bytes claims the " + std::to_string(bytes) + " bytes",
+                            "more than 64 times its length"});
+        // The writer refuses what the reader would: those zeros are not written compressed.
+        NocPack zeros = one;
+        zeros.glyphs.assign(n, one.glyphs[0]);
+        zeros.texture_size = 1;
+        zeros.masks.assign(n, 0);
+        zeros.params.assign(CacheBufferLayout(one.config, n).total_floats(), 0.0f);
+        zeros.storage = {ParamPrecision::Fp32, true};
+        CHECK_THROWS_WITH(write_nocpack((d / "zeros.nocpack").string(), zeros),
+                          Catch::Contains("zeros.nocpack: the parameters' " +
+                                          std::to_string(bytes) + " bytes compress to") &&
+                              Catch::Contains("store them uncompressed"));
+        CHECK_FALSE(fs::exists(d / "zeros.nocpack"));
+        zeros.storage.compressed = false;
+        write_nocpack((d / "zeros.nocpack").string(), zeros);
+        CHECK(read_nocpack((d / "zeros.nocpack").string()).params.size() == zeros.params.size());
+    }
+
+    // A stream within the bound that holds one byte more than the parameters.
+    {
+        Bytes p[5] = {payload[0], payload[1], payload[2], {}, payload[4]};
+        const std::size_t bytes = CacheBufferLayout(one.config, 1).total_floats() * 2;
+        p[kParm] = deflated_zeros(bytes + 1);
+        check_bomb_refused(assemble_pack(p, 3),
+                           {"section PARM: the zlib stream holds more than the " +
+                            std::to_string(bytes) + " bytes"});
+        // Exactly the parameters' bytes read back, a chunk at a time.
+        p[kParm] = deflated_zeros(bytes);
+        const Bytes ok = assemble_pack(p, 3);
+        CHECK(parse_nocpack(ok.data(), ok.size(), "ok.nocpack").params ==
+              std::vector<float>(bytes / 2, 0.0f));
+    }
 }

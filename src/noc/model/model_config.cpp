@@ -56,6 +56,11 @@ void ModelConfig::validate() const {
     if (hidden < 16 || hidden > 256 || hidden % 16 != 0)
         bad("hidden width must be a multiple of 16 in 16..256");
     if (hidden_layers < 1 || hidden_layers > 8) bad("hidden layers must be in 1..8");
+    // Each field is in range, so the count is at most 2^30 + a few hundred thousand.
+    const std::uint64_t params = total_params();
+    if (params > kMaxModelParams)
+        bad(std::to_string(params) + " parameters a model, more than the " +
+            std::to_string(kMaxModelParams) + " allowed (fewer levels, features or table entries)");
 }
 
 std::string ModelConfig::to_defines() const {

@@ -10,6 +10,13 @@
 
 namespace noc {
 
+// The most parameters (floats) one model may have: 2^26, 256 MiB in fp32. The large model
+// (large_model(): 8 levels x 2 features, tables of 2^15) has about 530 thousand, the default 15
+// thousand; `noc bake`'s capacity options reach 2^30 (16 levels x 4 features of 2^24 entries),
+// and every configuration past this bound is refused by validate(), naming its count. A pack
+// declares a model's size by its configuration alone, so this is what bounds it.
+constexpr std::uint64_t kMaxModelParams = std::uint64_t{1} << 26;
+
 struct NOC_BASE_EXPORT ModelConfig {
     // Encoding
     int levels = 4;
@@ -34,7 +41,8 @@ struct NOC_BASE_EXPORT ModelConfig {
     int layer_count() const { return hidden_layers + 1; }
     std::uint32_t total_params() const;
 
-    // Throws InvalidArgument when a value is out of what the kernels support.
+    // Throws InvalidArgument when a value is out of what the kernels support, or the model
+    // would have more than kMaxModelParams parameters.
     void validate() const;
     std::string to_defines() const; // "-DNOC_LEVELS=4 ..."
     std::string describe() const;   // one line for logs and `noc info`

@@ -34,7 +34,8 @@
 //           cache buffer layout. The 256-byte alignment lets a loader read the payload straight
 //           into a device-upload buffer. With flag 1 each value is an IEEE binary16 (u16)
 //           instead; with flag 2 the payload is the zlib stream (RFC 1950) of those values,
-//           which must inflate to exactly their byte count.
+//           which must inflate to exactly their byte count, at most 64 times its length plus
+//           64 KiB (kMaxInflateRatio).
 //     FONT  (version 3 on) the font's identity and, optionally, the font file: u32 identity
 //           present (0 or 1); when 1: string style, postscript_name; u32 face_index (<= 65535);
 //           f64 ascender, descender, line_gap, line_height, underline_position,
@@ -75,10 +76,15 @@ constexpr char kMagic[8] = {'N', 'O', 'C', 'P', 'A', 'C', 'K', '\0'};
 constexpr std::uint32_t kVersion = 4;                 // written (3 when PARM has no flags)
 constexpr std::uint32_t kPlainVersion = 3;            // written for fp32 uncompressed parameters
 constexpr std::uint32_t kParmFp16 = 1, kParmZlib = 2; // PARM flags, version 4 on
-// zlib's deflate expands at most about 1032:1; a stream claiming more is refused before the
-// inflated bytes are allocated.
-constexpr std::uint64_t kMaxInflateRatio = 1100;
-constexpr std::uint32_t kOldestVersion = 1; // still read
+// A zlib stream of parameters may inflate to at most this many times its length, plus
+// kInflateSlack bytes, or it is refused before anything is inflated or allocated (zlib itself
+// reaches about 1032:1 on zeros). Trained and freshly initialised parameters are noise in
+// their low bits: a 50-iteration bake of 4 Arimo glyphs (noc bake --compress) stores its
+// 249,856 bytes of fp32 parameters in a 230,802-byte stream (1.08:1; fp16 1.09:1). The writer
+// refuses what the reader would.
+constexpr std::uint64_t kMaxInflateRatio = 64;
+constexpr std::uint64_t kInflateSlack = 65536; // a few models of zeros, however small the stream
+constexpr std::uint32_t kOldestVersion = 1;    // still read
 constexpr std::uint32_t kHeaderSize = 64;
 constexpr std::uint32_t kSectionCount = 5; // written; versions 1 and 2 have the first 4
 constexpr std::uint32_t kEntrySize = 32;
@@ -345,27 +351,79 @@ void write_nocpack(const std::string& path, const NocPack& pack) {
 
 namespace {
 
-// Inflates a zlib stream that must hold exactly `expected` bytes.
-std::vector<std::uint8_t> inflate_bytes(const Fail& fail, const std::uint8_t* in, std::size_t size,
-                                        std::size_t expected) {
-    std::vector<std::uint8_t> out(expected);
-    uLongf got = static_cast<uLongf>(expected);
-    uLong used = static_cast<uLong>(size);
-    const int rc = uncompress2(out.data(), &got, in, &used);
-    if (rc == Z_BUF_ERROR && got == expected)
-        fail("the zlib stream holds more than the " + std::to_string(expected) +
-             " bytes of the parameters");
-    if (rc != Z_OK)
+// Inflates a zlib stream that must hold exactly `expected` bytes, handing them to `put` a chunk
+// at a time (each chunk a multiple of 4 bytes but the last): the inflated bytes are never
+// held whole.
+void inflate_chunks(const Fail& fail, const std::uint8_t* in, std::size_t size,
+                    std::uint64_t expected,
+                    const std::function<void(const std::uint8_t*, std::size_t)>& put) {
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) fail("zlib cannot start inflating");
+    struct End {
+        z_stream* z;
+        ~End() { inflateEnd(z); }
+    } end_stream{&z};
+    std::size_t left = size; // input not yet given to zlib (its lengths are 32-bit)
+    auto refill = [&] {
+        if (z.avail_in != 0 || left == 0) return;
+        const std::size_t n = std::min<std::size_t>(left, std::size_t{1} << 30);
+        z.next_in = const_cast<Bytef*>(in + (size - left));
+        z.avail_in = static_cast<uInt>(n);
+        left -= n;
+    };
+    auto corrupt = [&](int rc) {
         fail(std::string("the zlib stream is corrupt (") +
              (rc == Z_DATA_ERROR  ? "bad data"
               : rc == Z_BUF_ERROR ? "truncated"
                                   : "zlib error") +
              ")");
-    if (got != expected || used != size)
-        fail("the zlib stream inflates to " + std::to_string(got) + " bytes from " +
+    };
+    // Inflates into out[0, n) until it is full or the stream ends; true at the stream's end.
+    auto inflate_into = [&](std::uint8_t* out, std::size_t n) {
+        z.next_out = out;
+        z.avail_out = static_cast<uInt>(n);
+        while (z.avail_out > 0) {
+            refill();
+            const int rc = inflate(&z, Z_NO_FLUSH);
+            if (rc == Z_STREAM_END) return true;
+            if (rc != Z_OK) corrupt(rc); // Z_BUF_ERROR: no input left before the stream's end
+        }
+        return false;
+    };
+    constexpr std::size_t kChunk = std::size_t{1} << 16;
+    std::vector<std::uint8_t> chunk(
+        static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, expected)));
+    std::uint64_t done = 0;
+    bool ended = false;
+    while (done < expected && !ended) {
+        const std::size_t want =
+            static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, expected - done));
+        ended = inflate_into(chunk.data(), want);
+        const std::size_t got = want - z.avail_out;
+        done += got;
+        if (ended && done < expected) break;
+        put(chunk.data(), got);
+    }
+    if (!ended) {
+        // All `expected` bytes are out: the stream must end here, with no byte more.
+        std::uint8_t extra;
+        ended = inflate_into(&extra, 1);
+        if (z.avail_out == 0)
+            fail("the zlib stream holds more than the " + std::to_string(expected) +
+                 " bytes of the parameters");
+    }
+    const std::uint64_t used = size - left - z.avail_in;
+    if (done != expected || used != size)
+        fail("the zlib stream inflates to " + std::to_string(done) + " bytes from " +
              std::to_string(used) + " of its " + std::to_string(size) + ", " +
              std::to_string(expected) + " expected");
-    return out;
+}
+
+// What this machine can hold: its physical memory (no bound when unknown).
+std::uint64_t memory_budget() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || page <= 0) return std::numeric_limits<std::uint64_t>::max();
+    return std::uint64_t(pages) * std::uint64_t(page);
 }
 
 } // namespace
@@ -574,6 +632,17 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
             }
         });
         sections[kParm] = sink.end();
+        if (pack.storage.compressed) {
+            // The reader's bound on a stream's inflation (kMaxInflateRatio): parameters of
+            // that much structure (zeros) are refused rather than written unreadable.
+            const std::uint64_t bytes = CacheBufferLayout(pack.config, count).total_floats() *
+                                        (pack.storage.precision == ParamPrecision::Fp16 ? 2 : 4);
+            if (bytes > kMaxInflateRatio * sections[kParm].length + kInflateSlack)
+                fail("the parameters' " + std::to_string(bytes) + " bytes compress to " +
+                     std::to_string(sections[kParm].length) + ", more than the " +
+                     std::to_string(kMaxInflateRatio) +
+                     "-fold a reader accepts: store them uncompressed");
+        }
         sink.begin(next(), false);
         sink.put(font.data(), font.size());
         if (pack.has_font_identity && !pack.font_file.empty())
@@ -763,39 +832,58 @@ NocPack parse_nocpack(const std::uint8_t* bytes_in, std::size_t bytes, const std
             (parm_flags & kParmFp16) != 0 ? ParamPrecision::Fp16 : ParamPrecision::Fp32;
         pack.storage.compressed = (parm_flags & kParmZlib) != 0;
         const std::uint64_t value_bytes = pack.storage.precision == ParamPrecision::Fp16 ? 2 : 4;
-        const std::uint8_t* values = data[kParm];
-        std::uint64_t stored = length[kParm];
-        std::vector<std::uint8_t> inflated;
-        // floats is at most 1e6 models of a bounded configuration: no overflow below.
+        const std::uint64_t stored = length[kParm];
+        // floats is at most 1e6 models of at most kMaxModelParams each: no overflow below.
+        const std::uint64_t value_total = floats * value_bytes;
         if (pack.storage.compressed) {
-            if (floats * value_bytes > kMaxInflateRatio * stored + 1024)
-                pf("a zlib stream of " + std::to_string(stored) + " bytes cannot hold the " +
-                   std::to_string(floats * value_bytes) + " bytes of " + std::to_string(floats) +
-                   " parameters");
-            inflated = inflate_bytes(pf, values, static_cast<std::size_t>(stored),
-                                     static_cast<std::size_t>(floats * value_bytes));
-            values = inflated.data();
-            stored = inflated.size();
-        }
-        if (stored % value_bytes != 0 || stored / value_bytes != floats)
-            pf(std::string(pack.storage.compressed ? "inflated length " : "length ") +
-               std::to_string(stored) + ", the cache buffer layout of " + std::to_string(count) +
-               " models needs " + std::to_string(floats) + " " +
+            // Bounded by the stream's length before anything is inflated (a zip bomb is
+            // refused here), as an uncompressed payload is by the file's.
+            if (value_total > kMaxInflateRatio * stored + kInflateSlack)
+                pf("a zlib stream of " + std::to_string(stored) + " bytes claims the " +
+                   std::to_string(value_total) + " bytes of " + std::to_string(floats) +
+                   " parameters, more than " + std::to_string(kMaxInflateRatio) +
+                   " times its length");
+        } else if (stored != value_total) {
+            pf("length " + std::to_string(stored) + ", the cache buffer layout of " +
+               std::to_string(count) + " models needs " + std::to_string(floats) + " " +
                param_precision_name(pack.storage.precision) + " values (" +
-               std::to_string(floats * value_bytes) + " bytes)");
-        pack.params.resize(static_cast<std::size_t>(floats));
-        for (std::size_t i = 0; i < pack.params.size(); ++i) {
-            float v;
-            if (value_bytes == 2) {
-                v = half_to_float(
-                    static_cast<std::uint16_t>(values[2 * i] | values[2 * i + 1] << 8));
-            } else {
-                std::uint32_t u = load_u32(values + 4 * i);
-                std::memcpy(&v, &u, 4);
-            }
-            if (!std::isfinite(v)) pf("param " + std::to_string(i) + " is not finite");
-            pack.params[i] = v;
+               std::to_string(value_total) + " bytes)");
         }
+        // The floats the parameters take in memory, against what the machine has, before
+        // they are allocated.
+        const std::uint64_t budget = memory_budget();
+        if (floats > budget / sizeof(float))
+            pf("the parameters of " + std::to_string(count) + " models take " +
+               std::to_string(floats * sizeof(float)) +
+               " bytes, more than this machine's memory (" + std::to_string(budget) + " bytes)");
+        try {
+            pack.params.resize(static_cast<std::size_t>(floats));
+        } catch (const std::bad_alloc&) {
+            throw Error(ErrorKind::Io, path + ": section PARM: out of memory allocating " +
+                                           std::to_string(floats * sizeof(float)) + " bytes");
+        }
+        // Values converted as they come, straight into the parameters (inflated a chunk at a
+        // time when compressed).
+        std::size_t next = 0;
+        auto convert = [&](const std::uint8_t* values, std::size_t length_in) {
+            const std::size_t n = static_cast<std::size_t>(length_in / value_bytes);
+            for (std::size_t k = 0; k < n; ++k, ++next) {
+                float v;
+                if (value_bytes == 2) {
+                    v = half_to_float(
+                        static_cast<std::uint16_t>(values[2 * k] | values[2 * k + 1] << 8));
+                } else {
+                    std::uint32_t u = load_u32(values + 4 * k);
+                    std::memcpy(&v, &u, 4);
+                }
+                if (!std::isfinite(v)) pf("param " + std::to_string(next) + " is not finite");
+                pack.params[next] = v;
+            }
+        };
+        if (pack.storage.compressed)
+            inflate_chunks(pf, data[kParm], static_cast<std::size_t>(stored), value_total, convert);
+        else
+            convert(data[kParm], static_cast<std::size_t>(stored));
     }
     // FONT.
     if (version >= 3) {
@@ -876,8 +964,7 @@ NocPack read_nocpack(const std::string& path) {
     std::uint8_t header[kHeaderSize];
     read_into(header, kHeaderSize);
     check_header(fail, header, size);
-    long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page > 0 && size > std::uint64_t(pages) * std::uint64_t(page))
+    if (size > memory_budget())
         fail("a pack of " + std::to_string(size) + " bytes is larger than this machine's memory");
     std::vector<std::uint8_t> file;
     try {
