@@ -1,14 +1,24 @@
 // libFuzzer target: any bytes given to the .nocpack parser either load or raise noc::Error,
 // never crash or allocate without bound. Half of the inputs get their total size and CRC-32s
-// repaired first, so mutations reach the checks behind the checksums.
+// repaired first, so mutations reach the checks behind the checksums. A pack that loads must
+// survive the writer: parse -> write -> parse gives the same pack, and writing that again gives
+// the same bytes (a scratch file in /dev/shm or /tmp, one per process).
 // Build: cmake -DCMAKE_CXX_COMPILER=clang++-14 -DNOC_BUILD_FUZZERS=ON; run with a corpus of packs.
 #include "noc/pack/nocpack.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <zlib.h>
 
+#include <unistd.h>
+
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 namespace {
@@ -47,15 +57,99 @@ void repair(std::vector<std::uint8_t>& f) {
     put32(f.data() + 28, crc(f.data(), 64));
 }
 
+template <class T> bool same_bits(const T& a, const T& b) {
+    return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+template <class T> bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// Every field a pack stores, compared bit for bit (the reader admits no NaN).
+bool same_pack(const noc::NocPack& a, const noc::NocPack& b) {
+    bool same = a.config == b.config && a.font_name == b.font_name &&
+                a.font_family == b.font_family && same_bits(a.units_per_em, b.units_per_em) &&
+                a.texture_size == b.texture_size && same_bits(a.margin, b.margin) &&
+                same_bits(a.spread, b.spread) && a.notes == b.notes &&
+                a.has_training == b.has_training && a.has_font_identity == b.has_font_identity &&
+                a.font_file == b.font_file && a.masks == b.masks && a.storage == b.storage &&
+                same_bits(a.params, b.params) && a.glyphs.size() == b.glyphs.size();
+    for (std::size_t i = 0; same && i < a.glyphs.size(); ++i)
+        same = same_bits(a.glyphs[i], b.glyphs[i]);
+    if (same && a.has_training) {
+        const noc::TrainSettings &x = a.training, &y = b.training;
+        same = x.iterations == y.iterations && x.batch == y.batch && same_bits(x.lr, y.lr) &&
+               same_bits(x.lr_decay, y.lr_decay) && x.decay_every == y.decay_every &&
+               same_bits(x.adam.beta1, y.adam.beta1) && same_bits(x.adam.beta2, y.adam.beta2) &&
+               same_bits(x.adam.eps, y.adam.eps) && same_bits(x.huber_beta, y.huber_beta) &&
+               x.seed == y.seed && same_bits(x.frac_centres, y.frac_centres) &&
+               same_bits(x.frac_near, y.frac_near) && x.samples.near == y.samples.near &&
+               x.samples.band == y.samples.band &&
+               same_bits(x.samples.near_offset, y.samples.near_offset);
+    }
+    if (same && a.has_font_identity) {
+        const noc::PackFontIdentity &x = a.font, &y = b.font;
+        same = x.style == y.style && x.postscript_name == y.postscript_name &&
+               x.face_index == y.face_index && same_bits(x.ascender, y.ascender) &&
+               same_bits(x.descender, y.descender) && same_bits(x.line_gap, y.line_gap) &&
+               same_bits(x.line_height, y.line_height) &&
+               same_bits(x.underline_position, y.underline_position) &&
+               same_bits(x.underline_thickness, y.underline_thickness) &&
+               x.file_size == y.file_size && x.sha256 == y.sha256;
+    }
+    return same;
+}
+
+const std::string& scratch() {
+    static const std::string path =
+        (std::filesystem::is_directory("/dev/shm") ? std::string("/dev/shm")
+                                                   : std::string("/tmp")) +
+        "/fuzz_nocpack-" + std::to_string(::getpid()) + ".nocpack";
+    return path;
+}
+
+std::vector<std::uint8_t> written(const noc::NocPack& p) {
+    noc::write_nocpack(scratch(), p);
+    std::ifstream in(scratch(), std::ios::binary);
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in),
+                                     std::istreambuf_iterator<char>());
+}
+
+[[noreturn]] void oracle_failed(const char* what) {
+    std::fprintf(stderr, "fuzz_nocpack: round trip: %s\n", what);
+    std::abort();
+}
+
+// parse -> write -> parse is the identity, and writing is deterministic.
+void round_trip(noc::NocPack p) {
+    std::vector<std::uint8_t> once;
+    try {
+        once = written(p);
+    } catch (const noc::Error& e) {
+        // The one pack the reader takes and the writer refuses: zlib storage of values that
+        // deflate past the reader's bound (a weakly compressed stream of zeros, recompressed).
+        if (!p.storage.compressed || std::strstr(e.what(), "store them uncompressed") == nullptr)
+            oracle_failed(e.what());
+        p.storage.compressed = false;
+        once = written(p);
+    }
+    noc::NocPack back = noc::parse_nocpack(once.data(), once.size(), "written.nocpack");
+    if (!same_pack(p, back)) oracle_failed("the pack read back differs");
+    if (written(back) != once) oracle_failed("writing the pack read back gives other bytes");
+    std::remove(scratch().c_str());
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     std::vector<std::uint8_t> f(data, data + size);
     if (size > 0 && (data[size - 1] & 1)) repair(f);
+    noc::NocPack p;
     try {
-        noc::NocPack p = noc::parse_nocpack(f.data(), f.size(), "fuzz.nocpack");
-        (void)p;
+        p = noc::parse_nocpack(f.data(), f.size(), "fuzz.nocpack");
     } catch (const noc::Error&) {
+        return 0;
     }
+    round_trip(std::move(p)); // an Error from here on is a finding: not caught
     return 0;
 }
