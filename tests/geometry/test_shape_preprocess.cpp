@@ -81,7 +81,7 @@ TEST_CASE("hostile outlines are refused as too complex", "[geometry][preprocess]
         }
         return sh;
     };
-    // Their sweep visits some 128 million pairs (every vertical edge spans every other's y
+    // Their sweep visits some 112 million pairs (every vertical edge spans every other's y
     // range), past the bound on the crossing search: refused there at the default limits.
     const PrepareOptions defaults;
     PrepareStats stats;
