@@ -161,6 +161,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/runtime/cl_error.cpp
   ${NOC_SRC}/runtime/device.cpp
   ${NOC_SRC}/runtime/runtime.cpp
+  ${NOC_SRC}/runtime/loop_limit.cpp
   ${NOC_SRC}/runtime/launch.cpp
   ${NOC_SRC}/runtime/launch_params.cpp
   ${NOC_SRC}/runtime/device_memory.cpp
@@ -354,6 +355,7 @@ install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(NOC_INTERNAL_HEADERS
   baseline/gaussian_device.hpp
   runtime/opencl.hpp runtime/runtime_cl.hpp runtime/device_memory.hpp runtime/launch.hpp
+  runtime/loop_limit.hpp
   runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp
   model/training_samples.hpp model/fine_tuner.hpp inference/cache_buffer.hpp
   inference/texture_pool.hpp inference/batch_fused_inference.hpp inference/pack_textures.hpp

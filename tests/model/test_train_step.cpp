@@ -10,6 +10,7 @@
 #include "noc/model/model_program.hpp"
 #include "noc/model/train_reference.hpp"
 #include "noc/runtime/device_memory.hpp"
+#include "noc/runtime/loop_limit.hpp"
 #include "noc/runtime/random.hpp"
 
 #include <catch2/catch.hpp>
@@ -20,6 +21,9 @@ using namespace noc;
 
 TEST_CASE("train_step's gradient equals the C++ twin's", "[model][kernel][train]") {
     Runtime& rt = test::runtime();
+    // A work-item runs a whole gradient chunk (batch / NOC_CHUNKS samples): more loop
+    // iterations than a device with a loop limit completes (loop_limit.hpp).
+    require_unlimited_loops(rt, "train_step");
     for (ModelConfig c : {ModelConfig{}, [] {
                               ModelConfig d;
                               d.hidden = 32;

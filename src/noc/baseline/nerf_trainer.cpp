@@ -8,6 +8,7 @@
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
 #include "noc/runtime/launch_params.hpp"
+#include "noc/runtime/loop_limit.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -38,6 +39,8 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
     result.size = size;
     if (G == 0) return result;
     Runtime& rt = *runtime_;
+    // A nerf_train_step work-item runs a whole gradient chunk of the batch.
+    require_unlimited_loops(rt, "nerf_train_step");
 
     // The NOC trainer's samples: exact grids for the masks, then the three sections.
     SdfSampler sampler(rt);

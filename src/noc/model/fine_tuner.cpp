@@ -4,6 +4,7 @@
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch_params.hpp"
+#include "noc/runtime/loop_limit.hpp"
 
 #include <cmath>
 
@@ -20,6 +21,8 @@ FineTuner::FineTuner(Runtime& rt, const ModelConfig& config,
     if (size < 1 || size > 4096)
         throw Error(ErrorKind::InvalidArgument,
                     "fine-tuning: grid size " + std::to_string(size) + " is outside 1..4096");
+    // A texel_backward work-item runs a whole chunk of the grid's texels.
+    require_unlimited_loops(rt, "texel_backward");
     const std::uint32_t G = static_cast<std::uint32_t>(models.size());
     layout_ = CacheBufferLayout(config_, G);
     glayout_ = CacheBufferLayout(config_, G * static_cast<std::uint32_t>(NOC_CHUNKS));

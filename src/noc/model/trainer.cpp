@@ -9,6 +9,7 @@
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
 #include "noc/runtime/launch_params.hpp"
+#include "noc/runtime/loop_limit.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     result.layout = CacheBufferLayout(config_, G);
     if (G == 0) return result;
     Runtime& rt = *runtime_;
+    // A train_step work-item runs a whole gradient chunk of the batch.
+    require_unlimited_loops(rt, "train_step");
 
     SdfSampler sampler(rt);
     DeviceShapes dev_shapes = sampler.upload(shapes);

@@ -2,10 +2,12 @@
 
 #include "noc/runtime/cl_error.hpp"
 #include "noc/runtime/launch.hpp"
+#include "noc/runtime/loop_limit.hpp"
 
 #include <cctype>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 namespace noc {
@@ -28,6 +30,7 @@ struct detail::RuntimeState {
     std::size_t built = 0;
     bool record = false;
     std::vector<std::pair<std::string, cl::Event>> launches;
+    std::optional<std::uint64_t> loop_limit; // loop_iteration_limit, once probed
 };
 
 Runtime::Runtime(const std::string& device_spec)
@@ -53,6 +56,18 @@ const cl::Context& cl_context(const Runtime& runtime) {
 }
 cl::CommandQueue& cl_queue(const Runtime& runtime) {
     return runtime.state().queue;
+}
+
+std::uint64_t loop_iteration_limit(Runtime& runtime) {
+    detail::RuntimeState& state = runtime.state();
+    {
+        std::lock_guard<std::mutex> lock(state.mutex);
+        if (state.loop_limit) return *state.loop_limit;
+    }
+    std::uint64_t limit = detail::probe_loop_limit(runtime); // builds and launches: not locked
+    std::lock_guard<std::mutex> lock(state.mutex);
+    state.loop_limit = limit;
+    return limit;
 }
 
 std::size_t Runtime::programs_built() const {
