@@ -17,11 +17,15 @@ __kernel void test_nerf_forward(__global const float* P, uint model, __global co
         out[tile * NOC_TILE + t] = o[t];
 }
 
-// One work-item, sequential over tiles: d(sum dout * out)/d(params) into Gr (one model).
+// One work-item, sequential over tiles [first, first + tiles): d(sum dout * out)/d(params)
+// added into Gr (one model). Tests launch it once per tile, in order: the same sums, and each
+// work-item's loops stay short enough for a device with a loop limit
+// (src/noc/runtime/loop_limit.hpp).
 __kernel void test_nerf_backward(__global const float* P, uint model, __global const float2* pos,
-                                 __global const float* dout, uint tiles, __global float* Gr) {
+                                 __global const float* dout, uint first, uint tiles,
+                                 __global float* Gr) {
     if (get_global_id(0) != 0) return;
-    for (uint tile = 0; tile < tiles; ++tile) {
+    for (uint tile = first; tile < first + tiles; ++tile) {
         float enc[NOC_TILE * NERF_INPUTS];
         float act[NERF_HIDDEN_LAYERS * NOC_TILE * NERF_HIDDEN];
         float o[NOC_TILE], d[NOC_TILE];

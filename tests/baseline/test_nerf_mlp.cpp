@@ -15,6 +15,7 @@
 #include "noc/model/model_reference.hpp"
 #include "noc/render/scene.hpp"
 #include "noc/runtime/device_memory.hpp"
+#include "noc/runtime/loop_limit.hpp"
 #include "noc/runtime/random.hpp"
 
 #include <catch2/catch.hpp>
@@ -187,8 +188,12 @@ TEST_CASE("NeRF-MLP kernels: encoding, forward and backward match the twin",
         CHECK(test::max_relative_error(out, want_out) <= 1e-4);
         std::vector<float> zero(c.total_params(), 0.0f);
         cl::Buffer bg = upload(rt, zero, "test", Access::ReadWrite);
-        Kernel(rt, f.program, "test_nerf_backward")
-            .launch(cl::NDRange(1), cl::NullRange, bp, cl_uint(1), bpos, bd, cl_uint(tiles), bg);
+        // One launch per tile: a work-item running all 12 loops past the 65535 iterations
+        // llvmpipe completes (src/noc/runtime/loop_limit.hpp).
+        Kernel back(rt, f.program, "test_nerf_backward");
+        for (int t = 0; t < tiles; ++t)
+            back.launch(cl::NDRange(1), cl::NullRange, bp, cl_uint(1), bpos, bd, cl_uint(t),
+                        cl_uint(1), bg);
         std::vector<float> grad = download<float>(rt, bg, c.total_params(), "test");
         // Per layer, relative to the layer's largest gradient.
         for (int l = 0; l < c.layer_count(); ++l) {
@@ -204,6 +209,9 @@ TEST_CASE("NeRF-MLP kernels: encoding, forward and backward match the twin",
 TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin",
           "[baseline][nerf][kernel][train]") {
     Runtime& rt = test::runtime();
+    // A work-item runs a whole gradient chunk (batch / NOC_CHUNKS samples): more loop
+    // iterations than a device with a loop limit completes (loop_limit.hpp).
+    require_unlimited_loops(rt, "nerf_train_step");
     NerfConfig c;
     // Two glyphs of synthetic samples (sections of different sizes); glyph 1 is checked.
     const std::uint32_t nc = 150, nn = 70, nb = 40;

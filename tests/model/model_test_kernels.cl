@@ -37,15 +37,18 @@ __kernel void test_mlp_forward(__global const float* P, __global const uint* dir
         y[tile * NOC_TILE + t] = o[t];
 }
 
-// Sequential over tiles (one work-item): accumulates weight gradients into gradient model 0
-// and writes d(loss)/d(x) for upstream gradients dy.
+// Sequential over tiles [first, first + tiles) (one work-item): accumulates weight gradients
+// into gradient model 0 and writes d(loss)/d(x) for upstream gradients dy. Tests launch it once
+// per tile, in order: the same sums, and each work-item's loops stay short enough for a device
+// with a loop limit (src/noc/runtime/loop_limit.hpp).
 // PT: P with transposed layer weights (CacheBufferLayout::transposed_weights).
 __kernel void test_mlp_backward(__global const float* P, __global const float* PT,
                                 __global const uint* dir, uint model, __global float* Gr,
                                 __global const uint* gdir, __global const float* x,
-                                __global const float* dy, uint tiles, __global float* dx) {
+                                __global const float* dy, uint first, uint tiles,
+                                __global float* dx) {
     if (get_global_id(0) != 0) return;
-    for (uint tile = 0; tile < tiles; ++tile) {
+    for (uint tile = first; tile < first + tiles; ++tile) {
         float xs[NOC_TILE * NOC_INPUTS];
         float act[NOC_HIDDEN_LAYERS * NOC_TILE * NOC_HIDDEN];
         float o[NOC_TILE], d[NOC_TILE], dxs[NOC_TILE * NOC_INPUTS];

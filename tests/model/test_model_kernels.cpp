@@ -155,9 +155,12 @@ TEST_CASE("MLP forward and backward kernels match the reference", "[model][kerne
         std::vector<float> zero(g1.total_floats(), 0.0f);
         cl::Buffer bg = f.buffer(zero, Access::ReadWrite), bgd = f.buffer(g1.directory());
         cl::Buffer bpt = f.buffer(f.layout.transposed_weights(f.params));
-        f.kernel("test_mlp_backward")
-            .launch(cl::NDRange(1), cl::NullRange, bp, bpt, bd, cl_uint(1), bg, bgd, bx, bdy,
-                    cl_uint(tiles), bdx);
+        // One launch per tile: a work-item running all 16 loops past the 65535 iterations
+        // llvmpipe completes (src/noc/runtime/loop_limit.hpp).
+        Kernel back = f.kernel("test_mlp_backward");
+        for (int t = 0; t < tiles; ++t)
+            back.launch(cl::NDRange(1), cl::NullRange, bp, bpt, bd, cl_uint(1), bg, bgd, bx, bdy,
+                        cl_uint(t), cl_uint(1), bdx);
         std::vector<float> dx = f.read<float>(bdx, x.size());
         std::vector<float> grad = g1.gather_model(0, f.read<float>(bg, g1.total_floats()));
 
