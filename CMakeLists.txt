@@ -134,6 +134,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/model/model_init.cpp
   ${NOC_SRC}/model/model_reference.cpp
   ${NOC_SRC}/model/training_settings.cpp
+  ${NOC_SRC}/model/lr_schedule.cpp
   ${NOC_SRC}/model/train_reference.cpp
   ${NOC_SRC}/model/pixel_samples.cpp
   ${NOC_SRC}/inference/mask_refinement.cpp
@@ -171,6 +172,9 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/sdf/sdf_sampler.cpp
   ${NOC_SRC}/model/model_program.cpp
   ${NOC_SRC}/model/training_samples.cpp
+  ${NOC_SRC}/model/adam_state.cpp
+  ${NOC_SRC}/model/model_optimizer.cpp
+  ${NOC_SRC}/model/training_loop.cpp
   ${NOC_SRC}/model/trainer.cpp
   ${NOC_SRC}/model/training_memory.cpp
   ${NOC_SRC}/model/train_report.cpp

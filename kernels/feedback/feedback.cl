@@ -21,18 +21,12 @@ __kernel void smooth_l1_rows(__global const float* a, __global const float* b, u
 }
 
 // Adam on texels themselves (the `texture` mode of an edit: immediate, not persistent), kept in
-// [0, 1] like every texture of the pool. bc1 = 1 - beta1^t, bc2 = 1 - beta2^t.
+// [0, 1] like every texture of the pool. Needs model/adam.cl before it.
 __kernel void texel_adam(__global float* tex, __global float* m, __global float* v,
-                         __global const float* grad, uint n, float lr, float beta1, float beta2,
-                         float eps, float bc1, float bc2) {
+                         __global const float* grad, uint n, const NocAdamStep s) {
     uint i = get_global_id(0);
     if (i >= n) return;
-    float g = grad[i];
-    float mm = beta1 * m[i] + (1.0f - beta1) * g;
-    float vv = beta2 * v[i] + (1.0f - beta2) * g * g;
-    m[i] = mm;
-    v[i] = vv;
-    tex[i] = clamp(tex[i] - lr * (mm / bc1) / (sqrt(vv / bc2) + eps), 0.0f, 1.0f);
+    tex[i] = clamp(noc_adam_update(tex[i], grad[i], m + i, v + i, s), 0.0f, 1.0f);
 }
 
 // A texture held to its valid-region mask as batch-fused inference writes it: band texels keep

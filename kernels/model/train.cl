@@ -90,13 +90,12 @@ __kernel void train_step(__global const float* P, __global const float* PT,
 }
 
 // Adam over every parameter of every model; gid = flat index into the parameter
-// buffer (G models). lr is this step's learning rate; bc1 = 1 - beta1^t, bc2 = 1 - beta2^t.
+// buffer (G models). s: this step's learning rate, Adam's constants and bias corrections.
 // PT, the transposed copy the backward pass reads, is kept in step: layer weights [in][out]
 // land at [out][in], everything else at the same index.
 __kernel void adam_step(__global float* P, __global float* PT, __global float* M, __global float* V,
                         __global float* Gr, __global const uint* dir, __global const uint* gdir,
-                        uint components, uint models, float lr, float beta1, float beta2, float eps,
-                        float bc1, float bc2) {
+                        uint components, uint models, const NocAdamStep s) {
     uint i = get_global_id(0);
     for (uint c = 0; c < components; ++c) {
         uint off = dir[3 * c], stride = dir[3 * c + 1], size = dir[3 * c + 2];
@@ -110,7 +109,7 @@ __kernel void adam_step(__global float* P, __global float* PT, __global float* M
             grad += Gr[j];
             Gr[j] = 0.0f;
         }
-        float p = noc_adam_update(P[i], grad, M + i, V + i, lr, beta1, beta2, eps, bc1, bc2);
+        float p = noc_adam_update(P[i], grad, M + i, V + i, s);
         P[i] = p;
         uint t = i;
         if (c >= NOC_LEVELS) {

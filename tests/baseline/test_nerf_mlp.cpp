@@ -10,6 +10,7 @@
 #include "noc/baseline/scene_opacity_reference.hpp"
 #include "noc/eval/metrics.hpp"
 #include "noc/geometry/coverage_reference.hpp"
+#include "noc/model/adam_state.hpp"
 #include "noc/model/model_config.hpp"
 #include "noc/model/model_init.hpp"
 #include "noc/model/model_reference.hpp"
@@ -262,8 +263,7 @@ TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin
     const double lr = 1e-2;
     Kernel(rt, prog, "adam_flat_step")
         .launch(cl::NDRange(2 * P), cl::NullRange, bp, bm, bv, bg, cl_uint(P), cl_uint(2),
-                cl_uint(NOC_CHUNKS), float(lr), float(adam.beta1), float(adam.beta2),
-                float(adam.eps), float(1 - adam.beta1), float(1 - adam.beta2));
+                cl_uint(NOC_CHUNKS), adam_step_scalars(adam, 1, lr));
     std::vector<float> stepped = download<float>(rt, bp, 2 * P, "test");
     std::vector<float> pp = f.model, mm(P, 0.0f), vv(P, 0.0f);
     std::vector<double> g1(got.begin(), got.end());

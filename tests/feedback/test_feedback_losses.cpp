@@ -45,15 +45,15 @@ TEST_CASE("smooth_l1_rows and texel_adam match their C++ twins", "[feedback]") {
     }
     // Three Adam steps on texels, clamped to [0, 1].
     std::vector<float> tex = uniform(n, 4), m(n, 0.0f), v(n, 0.0f);
-    cl::Buffer bt = upload(rt, tex, "tex", Access::ReadWrite),
-               bm = upload(rt, m, "m", Access::ReadWrite),
-               bv = upload(rt, v, "v", Access::ReadWrite);
+    cl::Buffer bt = upload(rt, tex, "tex", Access::ReadWrite);
     AdamSettings adam;
+    AdamMoments moments(rt, n, adam, "texel moments");
     for (int t = 1; t <= 3; ++t) {
         std::vector<float> grad = uniform(n, 10 + t);
         for (float& x : grad)
             x = (x - 0.5f) * 4;
-        k.texel_adam(bt, bm, bv, upload(rt, grad, "grad"), n, 0.2, t, adam);
+        k.texel_adam(bt, moments, upload(rt, grad, "grad"), n, 0.2);
+        CHECK(moments.steps() == t);
         texel_adam_reference(tex, m, v, std::vector<double>(grad.begin(), grad.end()), 0.2, t,
                              adam);
     }

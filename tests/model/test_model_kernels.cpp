@@ -3,6 +3,7 @@
 #include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
+#include "noc/model/adam_state.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/model/model_init.hpp"
 #include "noc/model/model_program.hpp"
@@ -305,8 +306,7 @@ TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
         AdamSettings s;
         Kernel(rt, training_program(rt, c), "adam_step")
             .launch(cl::NDRange(P.size()), cl::NullRange, bp, bpt, bm, bv, bg, bd, bgd,
-                    cl_uint(dir.size() / 3), cl_uint(G), float(lr), float(s.beta1), float(s.beta2),
-                    float(s.eps), float(1 - std::pow(s.beta1, t)), float(1 - std::pow(s.beta2, t)));
+                    cl_uint(dir.size() / 3), cl_uint(G), adam_step_scalars(s, t, lr));
         P = download<float>(rt, bp, P.size(), "P");
         M = download<float>(rt, bm, M.size(), "M");
         V = download<float>(rt, bv, V.size(), "V");

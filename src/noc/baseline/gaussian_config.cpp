@@ -1,5 +1,7 @@
 #include "noc/baseline/gaussian_config.hpp"
 
+#include "noc/model/lr_schedule.hpp"
+
 #include "noc/runtime/errors.hpp"
 
 #include <algorithm>
@@ -74,7 +76,7 @@ void GaussianSettings::validate() const {
 }
 
 double gaussian_learning_rate(const GaussianSettings& s, int step) {
-    return s.lr * std::pow(s.lr_final, double(step) / std::max(1, s.iterations - 1));
+    return LrSchedule::smooth(s.lr, s.lr_final, s.iterations).at(step);
 }
 
 } // namespace noc

@@ -3,12 +3,13 @@
 #include "noc/baseline/gaussian_device.hpp"
 #include "noc/baseline/gaussian_reference.hpp"
 #include "noc/geometry/coverage_reference.hpp"
+#include "noc/model/adam_state.hpp"
 #include "noc/model/model_init.hpp"
+#include "noc/model/training_loop.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch_params.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -58,64 +59,52 @@ GaussianTrainer::train(const std::vector<const PreparedShape*>& shapes,
     }
 
     const std::string what = "the Gaussian training state of " + std::to_string(G) + " glyphs";
-    const std::size_t bytes = m.params.size() * sizeof(float);
     cl::Buffer bp = upload(rt, m.params, what, Access::ReadWrite);
-    cl::Buffer bm = device_buffer(rt, bytes, what), bv = device_buffer(rt, bytes, what);
-    cl::Buffer bg = device_buffer(rt, bytes, what);
-    fill_zero(rt, bm, bytes, what);
-    fill_zero(rt, bv, bytes, what);
+    // One gradient block per glyph: the splatter's backward pass writes it whole.
+    FlatAdam adam(rt, sp.program(), bp, pp, G, 1, settings_.adam, what);
     cl::Buffer bt = upload(rt, targets, "the Gaussian training targets");
     cl::Buffer bl = device_buffer(rt, G * sizeof(float), what);
-    Kernel adam(rt, sp.program(), "adam_flat_step");
-    const std::size_t local = launch_params(rt.info()).adam_local;
-    const cl::NDRange adam_global(round_up(m.params.size(), local));
-    const AdamSettings& a = settings_.adam;
     const float beta = static_cast<float>(settings_.huber_beta);
 
     const int iters = settings_.iterations;
     std::vector<float> losses(G);
-    finish(rt, "uploading " + what); // time the training loop only
-    auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    for (int t = 0; t < iters; ++t) {
-        sp.bin(bp);
-        sp.loss_and_gradients(bp, bt, beta, bg);
-        const bool report = t + 1 == iters || (t + 1) % settings_.report_every == 0;
-        if (report) sp.loss_sums(bl); // the loss of the parameters before this step
-        adam.launch(adam_global, cl::NDRange(local), bp, bm, bv, bg, cl_uint(pp), cl_uint(G),
-                    cl_uint(1), static_cast<float>(gaussian_learning_rate(settings_, t)),
-                    static_cast<float>(a.beta1), static_cast<float>(a.beta2),
-                    static_cast<float>(a.eps), static_cast<float>(1 - std::pow(a.beta1, t + 1)),
-                    static_cast<float>(1 - std::pow(a.beta2, t + 1)));
-        sp.project(bp);
-        if (!report) continue;
-        download_bytes(rt, bl, 0, G * sizeof(float), losses.data(), "the Gaussian losses");
-        double mean = 0;
-        for (std::uint32_t g = 0; g < G; ++g) {
-            m.last_loss[g] = losses[g];
-            mean += losses[g] / double(G);
-            if (!std::isfinite(losses[g])) {
-                char key[16];
-                std::snprintf(key, sizeof key, "U+%04X", static_cast<unsigned>(keys[g]));
-                throw Error(ErrorKind::InvalidArgument,
-                            "gaussian training diverged at iteration " + std::to_string(t + 1) +
-                                ": the loss of glyph " + key + " is not finite (lower lr)");
+    TrainingClock clock;
+    run_training_loop(
+        rt, what, iters, settings_.report_every, clock,
+        [&](int t, bool reporting) {
+            sp.bin(bp);
+            sp.loss_and_gradients(bp, bt, beta, adam.gradients());
+            if (reporting) sp.loss_sums(bl); // the loss of the parameters before this step
+            adam.apply(gaussian_learning_rate(settings_, t));
+            sp.project(bp);
+        },
+        [&](int done, double seconds) {
+            download_bytes(rt, bl, 0, G * sizeof(float), losses.data(), "the Gaussian losses");
+            double mean = 0;
+            for (std::uint32_t g = 0; g < G; ++g) {
+                m.last_loss[g] = losses[g];
+                mean += losses[g] / double(G);
+                if (!std::isfinite(losses[g])) {
+                    char key[16];
+                    std::snprintf(key, sizeof key, "U+%04X", static_cast<unsigned>(keys[g]));
+                    throw Error(ErrorKind::InvalidArgument,
+                                "gaussian training diverged at iteration " + std::to_string(done) +
+                                    ": the loss of glyph " + key + " is not finite (lower lr)");
+                }
             }
-        }
-        if (progress) {
-            GaussianProgress p;
-            p.iteration = t + 1;
-            p.iterations = iters;
-            p.loss = mean;
-            p.elapsed_s = elapsed();
-            p.eta_s = p.elapsed_s / (t + 1) * (iters - t - 1);
-            progress(p);
-        }
-    }
-    download_bytes(rt, bp, 0, bytes, m.params.data(), "the trained Gaussians");
-    m.seconds = elapsed();
+            if (progress) {
+                GaussianProgress p;
+                p.iteration = done;
+                p.iterations = iters;
+                p.loss = mean;
+                p.elapsed_s = seconds;
+                p.eta_s = p.elapsed_s / done * (iters - done);
+                progress(p);
+            }
+        });
+    download_bytes(rt, bp, 0, m.params.size() * sizeof(float), m.params.data(),
+                   "the trained Gaussians");
+    m.seconds = clock.elapsed();
     return m;
 }
 

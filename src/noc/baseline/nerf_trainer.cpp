@@ -1,16 +1,16 @@
 #include "noc/baseline/nerf_trainer.hpp"
 
 #include "noc/baseline/nerf_reference.hpp"
+#include "noc/model/adam_state.hpp"
 #include "noc/model/model_init.hpp"
 #include "noc/model/train_report.hpp"
+#include "noc/model/training_loop.hpp"
 #include "noc/model/training_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
-#include "noc/runtime/launch_params.hpp"
 #include "noc/runtime/loop_limit.hpp"
 
-#include <chrono>
 #include <cmath>
 
 namespace noc {
@@ -63,14 +63,7 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
     }
 
     const std::string what = "the training state of " + std::to_string(G) + " NeRF-MLP models";
-    const std::size_t bytes = params.size() * sizeof(float);
-    const std::size_t gbytes = bytes * NOC_CHUNKS;
     cl::Buffer bp = upload(rt, params, what, Access::ReadWrite);
-    cl::Buffer bm = device_buffer(rt, bytes, what), bv = device_buffer(rt, bytes, what);
-    cl::Buffer bg = device_buffer(rt, gbytes, what);
-    fill_zero(rt, bm, bytes, what);
-    fill_zero(rt, bv, bytes, what);
-    fill_zero(rt, bg, gbytes, what);
     cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
     cl::Buffer binfo = upload(rt, samples.info, "training samples");
     cl::Buffer bseed = upload(rt, seed32, what);
@@ -82,40 +75,33 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
                       {"model/smooth_l1.cl", "model/adam.cl", "model/batch_samples.cl",
                        "model/vector_sum.cl", "baseline/nerf.cl", "baseline/nerf_train.cl"},
                       config_.to_defines());
-    Kernel step_k(rt, prog, "nerf_train_step"), adam_k(rt, prog, "adam_flat_step");
-    const std::size_t adam_local = launch_params(rt.info()).adam_local;
-    const cl::NDRange adam_global(round_up(params.size(), adam_local));
-    const AdamSettings& adam = settings_.adam;
+    // Gradients in NOC_CHUNKS blocks per model, one per nerf_train_step work-item.
+    FlatAdam adam(rt, prog, bp, P, G, NOC_CHUNKS, settings_.adam, what);
+    Kernel step_k(rt, prog, "nerf_train_step");
     const int batch = settings_.batch, iters = settings_.iterations;
     const cl_uint take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
     const cl_uint take_near = static_cast<cl_uint>(std::lround(batch * settings_.frac_near));
     result.last_loss.assign(G, 0.0);
 
-    finish(rt, "uploading " + what);
-    auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    for (int t = 0; t < iters; ++t) {
-        step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, bg, bsamples, binfo, bseed,
-                      static_cast<cl_uint>(t), static_cast<cl_uint>(batch),
-                      static_cast<float>(settings_.huber_beta), take_centres, take_near, bloss);
-        adam_k.launch(adam_global, cl::NDRange(adam_local), bp, bm, bv, bg, static_cast<cl_uint>(P),
-                      static_cast<cl_uint>(G), static_cast<cl_uint>(NOC_CHUNKS),
-                      static_cast<float>(learning_rate(settings_, t)),
-                      static_cast<float>(adam.beta1), static_cast<float>(adam.beta2),
-                      static_cast<float>(adam.eps),
-                      static_cast<float>(1 - std::pow(adam.beta1, t + 1)),
-                      static_cast<float>(1 - std::pow(adam.beta2, t + 1)));
-        if (t + 1 == iters || (t + 1) % settings_.report_every == 0) {
+    TrainingClock clock;
+    run_training_loop(
+        rt, what, iters, settings_.report_every, clock,
+        [&](int t, bool) {
+            step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, adam.gradients(),
+                          bsamples, binfo, bseed, static_cast<cl_uint>(t),
+                          static_cast<cl_uint>(batch), static_cast<float>(settings_.huber_beta),
+                          take_centres, take_near, bloss);
+            adam.apply(learning_rate(settings_, t));
+        },
+        [&](int done, double seconds) {
             download_bytes(rt, bloss, 0, losses.size() * sizeof(float), losses.data(),
                            "the training losses");
-            const double mean = gather_chunk_losses(losses, keys, t + 1, result.last_loss);
-            if (progress) progress(train_progress(t + 1, iters, mean, elapsed(), batch, G));
-        }
-    }
-    download_bytes(rt, bp, 0, bytes, params.data(), "the trained NeRF-MLP parameters");
-    result.seconds = elapsed();
+            const double mean = gather_chunk_losses(losses, keys, done, result.last_loss);
+            if (progress) progress(train_progress(done, iters, mean, seconds, batch, G));
+        });
+    download_bytes(rt, bp, 0, params.size() * sizeof(float), params.data(),
+                   "the trained NeRF-MLP parameters");
+    result.seconds = clock.elapsed();
     result.params = std::move(params);
     return result;
 }

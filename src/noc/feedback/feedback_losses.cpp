@@ -11,7 +11,8 @@
 namespace noc {
 
 FeedbackKernels::FeedbackKernels(Runtime& runtime) : runtime_(&runtime) {
-    cl::Program p = build_program(runtime, {"model/smooth_l1.cl", "feedback/feedback.cl"});
+    cl::Program p =
+        build_program(runtime, {"model/smooth_l1.cl", "model/adam.cl", "feedback/feedback.cl"});
     smooth_l1_ = Kernel(runtime, p, "smooth_l1_rows");
     adam_ = Kernel(runtime, p, "texel_adam");
     mask_ = Kernel(runtime, p, "mask_texels");
@@ -38,14 +39,14 @@ double FeedbackKernels::sum_rows(const LossRows& loss) {
     return sum;
 }
 
-void FeedbackKernels::texel_adam(const cl::Buffer& tex, const cl::Buffer& m, const cl::Buffer& v,
-                                 const cl::Buffer& grad, std::uint32_t n, double lr, int t,
-                                 const AdamSettings& a) {
-    adam_.launch(cl::NDRange(round_up(n, 64)), cl::NDRange(64), tex, m, v, grad,
-                 static_cast<cl_uint>(n), static_cast<float>(lr), static_cast<float>(a.beta1),
-                 static_cast<float>(a.beta2), static_cast<float>(a.eps),
-                 static_cast<float>(1 - std::pow(a.beta1, t)),
-                 static_cast<float>(1 - std::pow(a.beta2, t)));
+void FeedbackKernels::texel_adam(const cl::Buffer& tex, AdamMoments& moments,
+                                 const cl::Buffer& grad, std::uint32_t n, double lr) {
+    if (n > moments.floats())
+        throw Error(ErrorKind::InvalidArgument, "texel_adam: " + std::to_string(n) +
+                                                    " texels for moments of " +
+                                                    std::to_string(moments.floats()));
+    adam_.launch(cl::NDRange(round_up(n, 64)), cl::NDRange(64), tex, moments.m(), moments.v(), grad,
+                 static_cast<cl_uint>(n), moments.next(lr));
 }
 
 void FeedbackKernels::mask_texels(const cl::Buffer& tex, const cl::Buffer& masks, std::uint32_t n,

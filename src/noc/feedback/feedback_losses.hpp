@@ -3,6 +3,7 @@
 // term against a target image, the reconstruction term against a target field) and Adam on
 // texels, with their C++ twins.
 #include "noc/export/noc_core_export.h"
+#include "noc/model/adam_state.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/launch.hpp"
 
@@ -27,10 +28,10 @@ class NOC_CORE_EXPORT FeedbackKernels {
                    const cl::Buffer& grad, LossRows& loss);
     double sum_rows(const LossRows& loss);
 
-    // One Adam step (step number t, 1-based) on n texels, clamped to [0, 1].
-    void texel_adam(const cl::Buffer& tex, const cl::Buffer& m, const cl::Buffer& v,
-                    const cl::Buffer& grad, std::uint32_t n, double lr, int t,
-                    const AdamSettings& adam);
+    // One Adam step at learning rate lr on n texels (moments of at least n floats; their step
+    // count advances), clamped to [0, 1].
+    void texel_adam(const cl::Buffer& tex, AdamMoments& moments, const cl::Buffer& grad,
+                    std::uint32_t n, double lr);
 
     // Holds n texels to their masks (MaskState bytes): band texels keep their value, interior
     // ones become 1 and exterior ones 0 — or, for a gradient, 0 outside the band.

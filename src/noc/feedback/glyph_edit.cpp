@@ -5,6 +5,7 @@
 #include "noc/inference/mask_refinement.hpp"
 #include "noc/inference/pack_textures.hpp"
 #include "noc/model/fine_tuner.hpp"
+#include "noc/model/lr_schedule.hpp"
 #include "noc/render/render_backward.hpp"
 #include "noc/render/render_path.hpp"
 #include "noc/runtime/device_memory.hpp"
@@ -75,9 +76,8 @@ EditBatchResult edit_glyphs(Runtime& rt, NocPack& pack, const std::vector<EditTa
     }
     const RenderSettings rs = pack_render_settings(pack, R);
     const double lr0 = s.lr > 0 ? s.lr : 1e-2;
-    auto lr = [&](int it) {
-        return lr0 * std::pow(s.lr_final, double(it - 1) / std::max(1, s.iterations - 1));
-    };
+    const LrSchedule schedule = LrSchedule::smooth(lr0, s.lr_final, s.iterations);
+    auto lr = [&](int it) { return schedule.at(it - 1); }; // steps count from 1 here
     EditBatchResult result;
     RenderPath path(rt);
 
@@ -205,16 +205,13 @@ EditBatchResult edit_glyphs(Runtime& rt, NocPack& pack, const std::vector<EditTa
             copy_bytes(rt, before.pool().buffer_page(sl.page), sl.slot * bytes, tex, g * bytes,
                        bytes, what);
         }
-        cl::Buffer m = device_buffer(rt, G * bytes, what), v = device_buffer(rt, G * bytes, what);
-        fill_zero(rt, m, G * bytes, what);
-        fill_zero(rt, v, G * bytes, what);
+        AdamMoments moments(rt, G * texels, s.adam, what);
         finish(rt, "preparing " + what);
         t0 = std::chrono::steady_clock::now();
         for (int it = 1; it <= s.iterations; ++it) {
             texel_gradient(tex);
             report(it);
-            losses.texel_adam(tex, m, v, dtex, static_cast<std::uint32_t>(G * texels), lr(it), it,
-                              s.adam);
+            losses.texel_adam(tex, moments, dtex, static_cast<std::uint32_t>(G * texels), lr(it));
         }
         finish(rt, what);
         result.seconds = elapsed();

@@ -5,6 +5,7 @@
 #include "noc/inference/mask_refinement.hpp"
 #include "noc/inference/pack_textures.hpp"
 #include "noc/model/fine_tuner.hpp"
+#include "noc/model/lr_schedule.hpp"
 #include "noc/render/rasterizer_backward.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
@@ -97,9 +98,8 @@ SceneEditResult edit_scene(Runtime& rt, NocPack& pack, const Scene& scene_in,
     cl::Buffer dtex = device_buffer(rt, G * texels * sizeof(float), what);
     const double scale = s.image_weight / double(std::size_t(scene.width) * scene.height);
     const double lr0 = s.lr > 0 ? s.lr : 1e-2;
-    auto lr = [&](int it) {
-        return lr0 * std::pow(s.lr_final, double(it - 1) / std::max(1, s.iterations - 1));
-    };
+    const LrSchedule schedule = LrSchedule::smooth(lr0, s.lr_final, s.iterations);
+    auto lr = [&](int it) { return schedule.at(it - 1); }; // steps count from 1 here
     auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -171,15 +171,12 @@ SceneEditResult edit_scene(Runtime& rt, NocPack& pack, const Scene& scene_in,
     } else {
         cl::Buffer tex = upload(rt, own, what);
         const std::size_t bytes = G * texels * sizeof(float);
-        cl::Buffer m = device_buffer(rt, bytes, what), v = device_buffer(rt, bytes, what);
-        fill_zero(rt, m, bytes, what);
-        fill_zero(rt, v, bytes, what);
+        AdamMoments moments(rt, G * texels, s.adam, what);
         finish(rt, "preparing " + what);
         t0 = std::chrono::steady_clock::now();
         for (int it = 1; it <= s.iterations; ++it) {
             texel_gradient(tex, it);
-            losses.texel_adam(tex, m, v, dtex, static_cast<std::uint32_t>(G * texels), lr(it), it,
-                              s.adam);
+            losses.texel_adam(tex, moments, dtex, static_cast<std::uint32_t>(G * texels), lr(it));
         }
         result.seconds = elapsed();
         // The edited texels in a pool, drawn as the renderer draws.

@@ -7,6 +7,7 @@
 // the others.
 #include "noc/export/noc_core_export.h"
 #include "noc/model/cache_buffer_layout.hpp"
+#include "noc/model/model_optimizer.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/launch.hpp"
 
@@ -23,8 +24,8 @@ class NOC_CORE_EXPORT FineTuner {
               const AdamSettings& adam = {});
 
     int size() const { return size_; }
-    std::uint32_t models() const { return layout_.models(); }
-    int steps() const { return steps_; }
+    std::uint32_t models() const { return opt_.models(); }
+    int steps() const { return opt_.steps(); }
 
     // Infers every model's texture (clamped to [0, 1]) into textures(): models × size² floats,
     // top row first.
@@ -50,12 +51,9 @@ class NOC_CORE_EXPORT FineTuner {
     Runtime* runtime_;
     ModelConfig config_;
     int size_;
-    AdamSettings adam_;
-    CacheBufferLayout layout_, glayout_;
-    std::uint32_t components_ = 0;
-    int steps_ = 0;
-    cl::Buffer params_, transposed_, m_, v_, grad_, dir_, gdir_, textures_;
-    Kernel forward_, backward_, adam_step_;
+    ModelOptimizer opt_; // the parameters, gradient blocks and Adam
+    cl::Buffer textures_;
+    Kernel forward_, backward_;
 };
 
 } // namespace noc

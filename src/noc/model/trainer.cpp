@@ -1,9 +1,11 @@
 #include "noc/model/trainer.hpp"
 
 #include "noc/model/model_init.hpp"
+#include "noc/model/model_optimizer.hpp"
 #include "noc/model/model_program.hpp"
 #include "noc/model/pixel_samples.hpp"
 #include "noc/model/train_report.hpp"
+#include "noc/model/training_loop.hpp"
 #include "noc/model/training_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
@@ -11,7 +13,6 @@
 #include "noc/runtime/launch_params.hpp"
 #include "noc/runtime/loop_limit.hpp"
 
-#include <chrono>
 #include <cmath>
 
 namespace noc {
@@ -48,8 +49,6 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                                                      spread, seeds, settings_.samples);
 
     const CacheBufferLayout& layout = result.layout;
-    // One gradient block per (glyph, chunk), laid out like G * NOC_CHUNKS models.
-    CacheBufferLayout glayout(config_, G * static_cast<std::uint32_t>(NOC_CHUNKS));
     std::vector<float> params(layout.total_floats(), 0.0f);
     if (initial) {
         if (initial->size() != params.size())
@@ -66,7 +65,6 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     if (image.iterations > 0) pixels = build_pixel_samples(shapes, size, spread, seeds, image);
     if (pixels.pixels.empty()) pixels.pixels.assign(4, 0.0f); // a buffer the kernel never reads
     if (pixels.info.empty()) pixels.info.assign(2 * std::size_t(G), 0u);
-    std::vector<std::uint32_t> dir = layout.directory(), gdir = glayout.directory();
     std::vector<std::uint32_t> seed32(G);
     for (std::uint32_t g = 0; g < G; ++g)
         seed32[g] = static_cast<std::uint32_t>(seeds[g] >> 32);
@@ -84,15 +82,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     result.last_loss.assign(G, 0.0);
 
     const std::string what = "the training state of " + std::to_string(G) + " glyph models";
-    const std::size_t bytes = params.size() * sizeof(float);
-    cl::Buffer bp = upload(rt, params, what, Access::ReadWrite);
-    cl::Buffer bpt = upload(rt, layout.transposed_weights(params), what, Access::ReadWrite);
-    cl::Buffer bm = device_buffer(rt, bytes, what), bv = device_buffer(rt, bytes, what);
-    cl::Buffer bg = device_buffer(rt, glayout.total_bytes(), what);
-    fill_zero(rt, bm, bytes, what);
-    fill_zero(rt, bv, bytes, what);
-    fill_zero(rt, bg, glayout.total_bytes(), what);
-    cl::Buffer bdir = upload(rt, dir, what), bgdir = upload(rt, gdir, what);
+    cl::Program prog = training_program(rt, config_);
+    ModelOptimizer opt(rt, prog, layout, params, settings_.adam, what);
     cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
     cl::Buffer binfo = upload(rt, samples.info, "training samples");
     cl::Buffer bpixels = upload(rt, pixels.pixels, "the image phase's pixels");
@@ -103,45 +94,32 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     samples = TrainingSamples{};
     pixels = PixelSamples{};
 
-    cl::Program prog = training_program(rt, config_);
-    Kernel step_k(rt, prog, "train_step"), adam_k(rt, prog, "adam_step");
-    const std::size_t adam_local = launch_params(rt.info()).adam_local;
-    const cl::NDRange adam_global(round_up(params.size(), adam_local));
-    const AdamSettings& adam = settings_.adam;
-
+    Kernel step_k(rt, prog, "train_step");
     const int sdf_iters = settings_.iterations, iters = sdf_iters + image.iterations;
-    finish(rt, "uploading " + what); // time the training loop only
-    auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    for (int t = 0; t < iters; ++t) {
-        // A work-item per (chunk, glyph): the chunks' gradient blocks keep the sum ordered.
-        const bool img = t >= sdf_iters;
-        step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, bpt, bdir, bg, bgdir,
-                      bsamples, binfo, bpixels, bpinfo, bseed, static_cast<cl_uint>(t),
-                      static_cast<cl_uint>(batch), static_cast<float>(settings_.huber_beta),
-                      img ? image_centres : take_centres, img ? image_near : take_near,
-                      img ? take_pixels : 0u, static_cast<float>(image.weight), bloss);
-        const double lr =
-            img ? image_learning_rate(image, t - sdf_iters) : learning_rate(settings_, t);
-        adam_k.launch(adam_global, cl::NDRange(adam_local), bp, bpt, bm, bv, bg, bdir, bgdir,
-                      static_cast<cl_uint>(dir.size() / 3), static_cast<cl_uint>(G),
-                      static_cast<float>(lr), static_cast<float>(adam.beta1),
-                      static_cast<float>(adam.beta2), static_cast<float>(adam.eps),
-                      static_cast<float>(1 - std::pow(adam.beta1, t + 1)),
-                      static_cast<float>(1 - std::pow(adam.beta2, t + 1)));
-        bool last = t + 1 == iters;
-        if (last || (t + 1) % settings_.report_every == 0) {
+    TrainingClock clock;
+    run_training_loop(
+        rt, what, iters, settings_.report_every, clock,
+        [&](int t, bool) {
+            // A work-item per (chunk, glyph): the chunks' gradient blocks keep the sum ordered.
+            const bool img = t >= sdf_iters;
+            step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), opt.params(),
+                          opt.transposed(), opt.directory(), opt.gradients(),
+                          opt.gradient_directory(), bsamples, binfo, bpixels, bpinfo, bseed,
+                          static_cast<cl_uint>(t), static_cast<cl_uint>(batch),
+                          static_cast<float>(settings_.huber_beta),
+                          img ? image_centres : take_centres, img ? image_near : take_near,
+                          img ? take_pixels : 0u, static_cast<float>(image.weight), bloss);
+            opt.apply(img ? image_learning_rate(image, t - sdf_iters)
+                          : learning_rate(settings_, t));
+        },
+        [&](int done, double seconds) {
             download_bytes(rt, bloss, 0, losses.size() * sizeof(float), losses.data(),
                            "the training losses");
-            const double mean = gather_chunk_losses(losses, keys, t + 1, result.last_loss);
-            if (progress) progress(train_progress(t + 1, iters, mean, elapsed(), batch, G));
-        }
-    }
-    download_bytes(rt, bp, 0, bytes, params.data(), "the trained parameters");
-    result.seconds = elapsed();
-    result.params = std::move(params);
+            const double mean = gather_chunk_losses(losses, keys, done, result.last_loss);
+            if (progress) progress(train_progress(done, iters, mean, seconds, batch, G));
+        });
+    result.params = opt.read_params("the trained parameters");
+    result.seconds = clock.elapsed();
     return result;
 }
 

@@ -1,5 +1,7 @@
 #include "noc/model/training_settings.hpp"
 
+#include "noc/model/lr_schedule.hpp"
+
 #include "noc/runtime/errors.hpp"
 
 #include <algorithm>
@@ -48,11 +50,11 @@ void TrainSettings::validate() const {
 }
 
 double learning_rate(const TrainSettings& s, int step) {
-    return s.lr * std::pow(s.lr_decay, step / s.decay_every);
+    return LrSchedule::stepped(s.lr, s.lr_decay, s.decay_every).at(step);
 }
 
 double image_learning_rate(const ImagePhaseSettings& s, int step) {
-    return s.lr * std::pow(s.lr_final, double(step) / std::max(1, s.iterations - 1));
+    return LrSchedule::smooth(s.lr, s.lr_final, s.iterations).at(step);
 }
 
 bool same_training(const TrainSettings& a, const TrainSettings& b) {

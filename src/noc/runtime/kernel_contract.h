@@ -35,6 +35,15 @@
 #define NOC_STEP_MUL 0x9E3779B9u
 #define NOC_STEP_ADD 0x632BE5ABu
 
+// One Adam step's scalars, as every Adam kernel takes them (by value): this step's learning
+// rate, Adam's constants, and the bias corrections 1 - beta1^t and 1 - beta2^t of step t
+// (1-based). Made by one host function (model/adam_state.hpp, adam_step_scalars). Plain floats
+// only, so the layout is the same in C++ and OpenCL C.
+typedef struct {
+    float lr, beta1, beta2, eps;
+    float bias1, bias2;
+} NocAdamStep;
+
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 #define NOC_RASTER_TILE 32 // screen tile side, pixels
 #define NOC_SPAN 16        // pixels per work-item in the span shading shape (CPU devices)
