@@ -74,7 +74,7 @@ double worst_difference(const AtlasImages& a, const AtlasImages& b, std::size_t*
 
 } // namespace
 
-TEST_CASE("the exact atlas field agrees with its C++ twin", "[atlas][fields]") {
+TEST_CASE("the exact atlas field agrees with its C++ twin", "[atlas][fields][portable]") {
     Fixture f = fixture(U"AgQ&", 24);
     AtlasImages dev = exact_atlas_fields(test::runtime(), f.layout, f.shapes);
     AtlasImages ref = exact_atlas_fields_reference(f.layout, f.shapes);

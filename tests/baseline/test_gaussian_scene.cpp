@@ -81,7 +81,7 @@ std::vector<std::uint32_t> twin(const GaussianModels& m, const Scene& s) {
 
 } // namespace
 
-TEST_CASE("gaussian scene frame matches its C++ twin", "[baseline][gaussian][scene]") {
+TEST_CASE("gaussian scene frame matches its C++ twin", "[baseline][gaussian][scene][portable]") {
     GaussianModels m = random_models(3, 300, 32, 7);
     Scene s = small_scene(3, 30, 8);
     std::vector<std::uint32_t> want = twin(m, s);

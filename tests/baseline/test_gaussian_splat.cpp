@@ -79,7 +79,7 @@ GaussianModels test_models(int count, int size) {
 
 } // namespace
 
-TEST_CASE("gaussian splat forward kernel matches its C++ twin", "[baseline][gaussian]") {
+TEST_CASE("gaussian splat forward kernel matches its C++ twin", "[baseline][gaussian][portable]") {
     struct Case {
         int count, size, w, h;
     };
@@ -108,7 +108,7 @@ TEST_CASE("gaussian splat forward kernel matches its C++ twin", "[baseline][gaus
     }
 }
 
-TEST_CASE("gaussian splat backward kernel matches its C++ twin", "[baseline][gaussian]") {
+TEST_CASE("gaussian splat backward kernel matches its C++ twin", "[baseline][gaussian][portable]") {
     const int w = 48, h = 40;
     GaussianModels m = test_models(96, 16);
     std::vector<std::vector<float>> targets;
@@ -136,7 +136,7 @@ TEST_CASE("gaussian splat backward kernel matches its C++ twin", "[baseline][gau
     }
 }
 
-TEST_CASE("gaussian twin backward matches finite differences", "[baseline][gaussian]") {
+TEST_CASE("gaussian twin backward matches finite differences", "[baseline][gaussian][portable]") {
     GaussianConfig c;
     c.count = 24;
     c.min_scale = 0.2;

@@ -122,7 +122,8 @@ TEST_CASE("NeRF-MLP configuration: sizes and bad values", "[baseline][nerf]") {
     }
 }
 
-TEST_CASE("NeRF-MLP twin: backward matches central finite differences", "[baseline][nerf]") {
+TEST_CASE("NeRF-MLP twin: backward matches central finite differences",
+          "[baseline][nerf][portable]") {
     for (NerfConfig c : {NerfConfig{}, plain_config(), late_skip_config()}) {
         NerfFixture f(c);
         std::vector<float> pos = random_positions(6, 7);
@@ -156,7 +157,7 @@ TEST_CASE("NeRF-MLP twin: backward matches central finite differences", "[baseli
 }
 
 TEST_CASE("NeRF-MLP kernels: encoding, forward and backward match the twin",
-          "[baseline][nerf][kernel]") {
+          "[baseline][nerf][kernel][portable]") {
     Runtime& rt = test::runtime();
     for (NerfConfig c : {NerfConfig{}, plain_config(), late_skip_config()}) {
         NerfFixture f(c);
@@ -276,7 +277,7 @@ TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin
         REQUIRE(x == 0.0f);
 }
 
-TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel]") {
+TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel][portable]") {
     Runtime& rt = test::runtime();
     NerfConfig c = plain_config();
     NerfModels m;
@@ -310,7 +311,8 @@ TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel]")
 }
 
 TEST_CASE("NeRF-MLP training learns a glyph, whatever glyphs share its batch",
-          "[baseline][nerf][train]") {
+          "[baseline][nerf][train][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'A', U'o'});
     TrainSettings ts;
@@ -347,7 +349,7 @@ TEST_CASE("NeRF-MLP trainer refuses an image phase", "[baseline][nerf]") {
           ErrorKind::InvalidArgument);
 }
 
-TEST_CASE("NeRF-MLP scene kernel matches the twin", "[baseline][nerf][kernel][scene]") {
+TEST_CASE("NeRF-MLP scene kernel matches the twin", "[baseline][nerf][kernel][scene][portable]") {
     Runtime& rt = test::runtime();
     NerfConfig c = plain_config();
     NerfFixture f(c);

@@ -46,7 +46,8 @@ TEST_CASE("Table 1 with a column group per method", "[eval][baseline]") {
 }
 
 TEST_CASE("a baseline evaluates without packs, and leaves the NOC's scores as they were",
-          "[eval][baseline][nerf]") {
+          "[eval][baseline][nerf][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     EvalFont f;
     f.stem = "Arimo-Regular";

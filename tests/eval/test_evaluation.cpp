@@ -109,7 +109,9 @@ TEST_CASE("a pack fitted to another grid than the glyphs is refused", "[eval][er
     CHECK_THROWS_WITH(match_glyphs(fonts), Catch::Contains("margin"));
 }
 
-TEST_CASE("a pack of another spread is rendered and referenced with its own", "[eval]") {
+TEST_CASE("a pack of another spread is rendered and referenced with its own",
+          "[eval][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     // The same glyph baked at the default spread and at 8: a model of r = 8 outputs d / 16 + 0.5,
     // so rendered as if r were 4 its edge ramp would be half as steep (and its reference SDF
     // normalised for another r). Both must reach the same fidelity against the outline.

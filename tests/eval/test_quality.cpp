@@ -11,7 +11,8 @@
 
 using namespace noc;
 
-TEST_CASE("reduced bakes keep their Table 1 quality", "[eval][quality]") {
+TEST_CASE("reduced bakes keep their Table 1 quality", "[eval][quality][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     BakeOptions opt;
     opt.training.iterations = 400;

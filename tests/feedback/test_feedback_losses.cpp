@@ -23,7 +23,7 @@ std::vector<float> uniform(std::size_t n, std::uint64_t seed) {
 }
 } // namespace
 
-TEST_CASE("smooth_l1_rows and texel_adam match their C++ twins", "[feedback]") {
+TEST_CASE("smooth_l1_rows and texel_adam match their C++ twins", "[feedback][portable]") {
     Runtime& rt = test::runtime();
     FeedbackKernels k(rt);
     const std::uint32_t w = 37, h = 11, n = w * h;
@@ -65,7 +65,7 @@ TEST_CASE("smooth_l1_rows and texel_adam match their C++ twins", "[feedback]") {
     CHECK(clamped > 0); // steps of 0.2 push some texels out of range: the clamp acted
 }
 
-TEST_CASE("mask_texels matches its C++ twin", "[feedback]") {
+TEST_CASE("mask_texels matches its C++ twin", "[feedback][portable]") {
     Runtime& rt = test::runtime();
     FeedbackKernels k(rt);
     const std::uint32_t n = 301;

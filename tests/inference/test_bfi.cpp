@@ -53,10 +53,12 @@ Models mixed_models(int count) {
 
 } // namespace
 
-TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
+TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi][portable]") {
     Models m = mixed_models(6);
     Runtime& rt = test::runtime();
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {
+        if (backend == PoolBackend::Image && test::lacks(test::Need::Images, "the image pool"))
+            continue;
         for (bool stage_local : {false, true}) {
             INFO(pool_backend_name(backend)
                  << (stage_local ? ", local staging" : ", global weights"));
@@ -99,7 +101,7 @@ TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
     }
 }
 
-TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][pool]") {
+TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][pool][portable]") {
     // 2,100 small models, each with an output that names it: all weights 0, output bias
     // (i + 1) / 4096, so every band texel of model i holds exactly that value.
     ModelConfig c;
@@ -118,6 +120,8 @@ TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][p
     }
     Runtime& rt = test::runtime();
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {
+        if (backend == PoolBackend::Image && test::lacks(test::Need::Images, "the image pool"))
+            continue;
         INFO(pool_backend_name(backend));
         CacheBuffer cache(rt, c, N,
                           [&](std::uint32_t i) -> const std::vector<float>& { return params[i]; });
@@ -140,7 +144,7 @@ TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][p
     }
 }
 
-TEST_CASE("both pool backends give the same renders", "[bfi][pool][render]") {
+TEST_CASE("both pool backends give the same renders", "[bfi][pool][render][portable]") {
     Models m = mixed_models(2);
     Runtime& rt = test::runtime();
     CacheBuffer cache(rt, m.config, 2,
@@ -166,7 +170,7 @@ TEST_CASE("both pool backends give the same renders", "[bfi][pool][render]") {
     CHECK(worst <= (rt.info().is_gpu ? 0.05 : 2e-4));
 }
 
-TEST_CASE("masks resample by nearest texel", "[bfi]") {
+TEST_CASE("masks resample by nearest texel", "[bfi][portable]") {
     std::vector<std::uint8_t> m = {0, 1, 2, 1};
     std::vector<std::uint8_t> up = resample_masks(m, 2, 4);
     REQUIRE(up.size() == 16);
@@ -176,7 +180,7 @@ TEST_CASE("masks resample by nearest texel", "[bfi]") {
     CHECK(up[12] == 2);
 }
 
-TEST_CASE("re-inference masks come from the coarse texture", "[bfi]") {
+TEST_CASE("re-inference masks come from the coarse texture", "[bfi][portable]") {
     // A coarse 2x2 texture: left column 0, right column 1; all band.
     std::vector<float> tex = {0.0f, 1.0f, 0.0f, 1.0f};
     std::vector<std::uint8_t> m(4, 1);
@@ -195,7 +199,8 @@ TEST_CASE("re-inference masks come from the coarse texture", "[bfi]") {
     CHECK_THROWS_AS(refine_masks(tex, m, 2, 8, 0.0), Error);
 }
 
-TEST_CASE("BFI of the benchmark's workload equals the serial baseline", "[bfi][workload]") {
+TEST_CASE("BFI of the benchmark's workload equals the serial baseline",
+          "[bfi][workload][portable]") {
     // bench_bfi's models (62 Arimo masks, shared parameter sets), at a size a test can afford.
     Runtime& rt = test::runtime();
     workload::BfiModels w = workload::bfi_models(rt, 130, 3);
@@ -217,7 +222,7 @@ TEST_CASE("BFI of the benchmark's workload equals the serial baseline", "[bfi][w
     CHECK(workload::bfi_flop_per_band_texel(w.config) == 9408);
 }
 
-TEST_CASE("re-inference masks follow a texture that varies in both directions", "[bfi]") {
+TEST_CASE("re-inference masks follow a texture that varies in both directions", "[bfi][portable]") {
     // A coarse 16x16 texture of a disc's normalised SDF (varying along rows and columns), all
     // band but for a few exterior and interior texels; the fine masks at 48x48 against an
     // independent evaluation: bilinear by hand at each fine centre in coarse texel units.

@@ -10,6 +10,8 @@ using namespace noc;
 TEST_CASE("pool pages are as large as the slots asked for", "[pool]") {
     Runtime& rt = test::runtime();
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {
+        if (backend == PoolBackend::Image && test::lacks(test::Need::Images, "the image pool"))
+            continue;
         INFO(pool_backend_name(backend));
         // One 1024² texture takes 4 MiB, not a page of 2048 slots (8 GiB).
         TexturePool big(rt, 1024, backend);

@@ -49,7 +49,7 @@ std::vector<float> model(const ModelConfig& c, std::uint64_t seed) {
 
 } // namespace
 
-TEST_CASE("texel_forward and texel_backward match their C++ twins", "[model][feedback]") {
+TEST_CASE("texel_forward and texel_backward match their C++ twins", "[model][feedback][portable]") {
     Runtime& rt = test::runtime();
     const ModelConfig c = small_config();
     const int size = 24;
@@ -80,7 +80,7 @@ TEST_CASE("texel_forward and texel_backward match their C++ twins", "[model][fee
     }
 }
 
-TEST_CASE("texel_backward's twin matches finite differences", "[model][feedback]") {
+TEST_CASE("texel_backward's twin matches finite differences", "[model][feedback][portable]") {
     const ModelConfig c = small_config();
     const int size = 8;
     std::vector<float> m = model(c, 3);
@@ -126,7 +126,8 @@ TEST_CASE("texel_backward's twin matches finite differences", "[model][feedback]
 }
 
 TEST_CASE("FineTuner lowers a texel loss, repeats bit for bit, models stay apart",
-          "[model][feedback]") {
+          "[model][feedback][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     const ModelConfig c = small_config();
     const int size = 16;

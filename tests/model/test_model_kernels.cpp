@@ -83,7 +83,7 @@ ModelConfig wide_config() {
 
 } // namespace
 
-TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][kernel]") {
+TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][kernel][portable]") {
     for (ModelConfig c : {ModelConfig{}, hashed_config(), wide_config()}) {
         Fixture f(c);
         const int n = 512;
@@ -105,7 +105,7 @@ TEST_CASE("encoding kernel matches the reference (dense and hashed)", "[model][k
     }
 }
 
-TEST_CASE("encoding backward kernel scatters like the reference", "[model][kernel]") {
+TEST_CASE("encoding backward kernel scatters like the reference", "[model][kernel][portable]") {
     for (ModelConfig c : {ModelConfig{}, hashed_config(), wide_config()}) {
         Fixture f(c);
         CacheBufferLayout g1(c, 1);
@@ -134,7 +134,7 @@ TEST_CASE("encoding backward kernel scatters like the reference", "[model][kerne
     }
 }
 
-TEST_CASE("MLP forward and backward kernels match the reference", "[model][kernel]") {
+TEST_CASE("MLP forward and backward kernels match the reference", "[model][kernel][portable]") {
     for (ModelConfig c : {ModelConfig{}, deep_config()}) {
         Fixture f(c);
         const int tiles = 16, n = tiles * NOC_TILE;
@@ -184,7 +184,8 @@ TEST_CASE("MLP forward and backward kernels match the reference", "[model][kerne
     }
 }
 
-TEST_CASE("reference backward pass matches central finite differences", "[model][gradient]") {
+TEST_CASE("reference backward pass matches central finite differences",
+          "[model][gradient][portable]") {
     for (ModelConfig c : {ModelConfig{}, hashed_config()}) {
         std::vector<float> p = test::random_model(c, 11);
         SplitMix64 r(12);
@@ -240,7 +241,7 @@ TEST_CASE("reference backward pass matches central finite differences", "[model]
     }
 }
 
-TEST_CASE("smooth L1 kernel matches the reference", "[model][kernel]") {
+TEST_CASE("smooth L1 kernel matches the reference", "[model][kernel][portable]") {
     Fixture f{ModelConfig{}};
     std::vector<float> e = {-2.0f, -0.3f, -0.05f, 0.0f, 0.01f, 0.099f, 0.1f, 0.5f, 3.0f};
     const float beta = 0.1f;
@@ -261,7 +262,7 @@ TEST_CASE("smooth L1 kernel matches the reference", "[model][kernel]") {
     CHECK(gr == -1.0);
 }
 
-TEST_CASE("one Adam step matches the reference", "[model][kernel][adam]") {
+TEST_CASE("one Adam step matches the reference", "[model][kernel][adam][portable]") {
     for (ModelConfig c : {ModelConfig{}, deep_config()}) {
         const std::uint32_t G = 3;
         CacheBufferLayout layout(c, G), glayout(c, G * NOC_CHUNKS);

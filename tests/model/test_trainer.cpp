@@ -39,7 +39,8 @@ TrainSettings small_settings(int iterations, int batch) {
 
 } // namespace
 
-TEST_CASE("a small training run learns the glyph", "[train]") {
+TEST_CASE("a small training run learns the glyph", "[train][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Glyphs g("Arimo-Regular.ttf", U"o");
     TrainSettings s = small_settings(300, 2048);
     std::vector<double> losses;
@@ -72,7 +73,8 @@ TEST_CASE("a small training run learns the glyph", "[train]") {
     CHECK(rep[0].centres.count > 500);
 }
 
-TEST_CASE("training is repeatable and independent of the batch of glyphs", "[train]") {
+TEST_CASE("training is repeatable and independent of the batch of glyphs", "[train][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Glyphs g("CarterOne-Regular.ttf", U"aQ7");
     TrainSettings s = small_settings(20, 256);
     Trainer trainer(test::runtime(), ModelConfig{}, s);

@@ -35,7 +35,8 @@ BakeOptions tiny_options() {
 } // namespace
 
 TEST_CASE("bake fills a pack with the trainer's models and the font's metrics",
-          "[pipeline][bake]") {
+          "[pipeline][bake][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     FontFace font(test::font_path("CarterOne-Regular.ttf"));
     const std::vector<char32_t> chars = {U'a', U'Q'};
@@ -81,7 +82,8 @@ TEST_CASE("bake fills a pack with the trainer's models and the font's metrics",
     CHECK(b.accuracy.empty()); // not asked for
 }
 
-TEST_CASE("baking in groups gives the same pack", "[pipeline][bake]") {
+TEST_CASE("baking in groups gives the same pack", "[pipeline][bake][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     FontFace font(test::font_path("DancingScript-Regular.ttf"));
     const std::vector<char32_t> chars = {U'k', U'Z', U'3'};
@@ -133,7 +135,9 @@ TEST_CASE("baking in groups gives the same pack", "[pipeline][bake]") {
     }
 }
 
-TEST_CASE("a bake interrupted after a group resumes to the same pack", "[pipeline][bake]") {
+TEST_CASE("a bake interrupted after a group resumes to the same pack",
+          "[pipeline][bake][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     FontFace font(test::font_path("Arimo-Regular.ttf"));
     const std::vector<char32_t> chars = {U'a', U'b', U'c', U'd', U'e'};
@@ -189,7 +193,9 @@ TEST_CASE("a bake interrupted after a group resumes to the same pack", "[pipelin
     CHECK_THROWS_WITH(bake(rt, font, chars, other), Catch::Contains("another glyph at position 1"));
 }
 
-TEST_CASE("a bake whose finished models wait on disk writes the same pack", "[pipeline][bake]") {
+TEST_CASE("a bake whose finished models wait on disk writes the same pack",
+          "[pipeline][bake][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     FontFace font(test::font_path("Arimo-Regular.ttf"));
     const std::vector<char32_t> chars = {U'a', U'b', U'c', U'd', U'e'};
@@ -258,7 +264,8 @@ TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") 
     CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
 }
 
-TEST_CASE("a glyph without band texels bakes beside the others", "[pipeline][bake]") {
+TEST_CASE("a glyph without band texels bakes beside the others", "[pipeline][bake][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     // A space has no outline: no samples, an all-exterior mask. It must neither stop the bake
     // nor read another glyph's samples.
     Runtime& rt = test::runtime();
@@ -278,7 +285,9 @@ TEST_CASE("a glyph without band texels bakes beside the others", "[pipeline][bak
     CHECK(bake(rt, font, std::vector<char32_t>{U' ', U'o'}, opt).pack.params == p.params);
 }
 
-TEST_CASE("a diverging training stops with a clear error", "[pipeline][bake][errors]") {
+TEST_CASE("a diverging training stops with a clear error",
+          "[pipeline][bake][errors][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     FontFace font(test::font_path("Arimo-Regular.ttf"));
     BakeOptions opt = tiny_options();

@@ -14,7 +14,8 @@
 using namespace noc;
 
 TEST_CASE("refine_pack sharpens a glyph at the display size and keeps the rest",
-          "[pipeline][image]") {
+          "[pipeline][image][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     const NocPack pack = test::quick_bake("EBGaramond-Regular.ttf", {U'g'}, 3);
     FontFace font(test::font_path("EBGaramond-Regular.ttf"));

@@ -63,6 +63,9 @@ void check_against(const Scene& sc, const std::vector<std::vector<float>>& tex,
                    const std::vector<std::uint32_t>& ref, const Backends& backends,
                    bool gpu_image_tolerance) {
     for (const auto& [pb, fb] : backends) {
+        if ((pb == PoolBackend::Image || fb == FrameBackend::Image) &&
+            test::lacks(test::Need::Images, "the image pool or frame"))
+            continue;
         INFO(pool_backend_name(pb)
              << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer") << " frame");
         bool wide =
@@ -89,7 +92,7 @@ Scene small_scene(std::uint32_t instances, float min_size, std::uint64_t seed) {
 
 } // namespace
 
-TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
+TEST_CASE("a small scene matches the C++ reference renderer", "[raster][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc = small_scene(40, 12, 5);
     sc.background[0] = 0.1f, sc.background[1] = 0.2f, sc.background[2] = 0.3f;
@@ -104,12 +107,13 @@ TEST_CASE("a small scene matches the C++ reference renderer", "[raster]") {
                   true);
 }
 
-TEST_CASE("a scene over several pool pages matches the reference", "[raster][pages]") {
+TEST_CASE("a scene over several pool pages matches the reference", "[raster][pages][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc = small_scene(40, 12, 11);
     sc.effects.outline_width = 1.5f; // the effects' second sample reads the same pages
     std::vector<std::uint32_t> ref = render_scene_reference(sc, tex, 64);
     for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image}) {
+        if (pb == PoolBackend::Image && test::lacks(test::Need::Images, "the image pool")) continue;
         INFO(pool_backend_name(pb));
         // One slot a page: the four textures sit on four pages, allocated out of order.
         Setup s(pb, {}, 1);
@@ -149,7 +153,7 @@ TEST_CASE("a scene on more pool pages than a frame samples is refused", "[raster
     r.render(pool);
 }
 
-TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effects]") {
+TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effects][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc = small_scene(30, 20, 8);
     EffectStyle& fx = sc.effects;
@@ -171,7 +175,7 @@ TEST_CASE("procedural effects match the C++ reference renderer", "[raster][effec
         true);
 }
 
-TEST_CASE("each effect lands where its definition puts it", "[raster][effects]") {
+TEST_CASE("each effect lands where its definition puts it", "[raster][effects][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc;
     sc.width = sc.height = 128;
@@ -230,7 +234,7 @@ TEST_CASE("each effect lands where its definition puts it", "[raster][effects]")
     CHECK_THROWS_AS(render_scene_reference(sc, tex, 64), noc::Error);
 }
 
-TEST_CASE("depth decides the order, not submission", "[raster]") {
+TEST_CASE("depth decides the order, not submission", "[raster][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc;
     sc.width = 128;
@@ -264,7 +268,7 @@ TEST_CASE("depth decides the order, not submission", "[raster]") {
     CHECK(red > 500);
 }
 
-TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster]") {
+TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc;
     sc.width = 100;
@@ -286,7 +290,7 @@ TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster]") {
         false);
 }
 
-TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster]") {
+TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene empty;
     empty.width = 64;

@@ -98,7 +98,7 @@ void check_kernel_against_twin(const Scene& sc, const std::vector<std::vector<fl
 
 } // namespace
 
-TEST_CASE("rasterizer backward kernels match their C++ twin", "[raster][feedback]") {
+TEST_CASE("rasterizer backward kernels match their C++ twin", "[raster][feedback][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     SECTION("fill only") {
         check_kernel_against_twin(test_scene(25, 3, false), tex);
@@ -119,7 +119,7 @@ TEST_CASE("rasterizer backward kernels match their C++ twin", "[raster][feedback
     }
 }
 
-TEST_CASE("rasterizer backward twin matches finite differences", "[raster][feedback]") {
+TEST_CASE("rasterizer backward twin matches finite differences", "[raster][feedback][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     for (bool effects : {false, true}) {
         INFO((effects ? "effects" : "fill only"));
@@ -154,7 +154,7 @@ TEST_CASE("rasterizer backward twin matches finite differences", "[raster][feedb
     }
 }
 
-TEST_CASE("rasterizer backward repeats bit for bit", "[raster][feedback]") {
+TEST_CASE("rasterizer backward repeats bit for bit", "[raster][feedback][portable]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene sc = test_scene(30, 6, true);
     RasterizerBackward rb(test::runtime());

@@ -63,7 +63,7 @@ double weighted_render(const std::vector<double>& tex, int size, int w, int h,
 
 } // namespace
 
-TEST_CASE("render backward kernel matches its C++ twin", "[render][feedback]") {
+TEST_CASE("render backward kernel matches its C++ twin", "[render][feedback][portable]") {
     RenderBackward back(test::runtime());
     struct Case {
         int size, w, h;
@@ -86,7 +86,7 @@ TEST_CASE("render backward kernel matches its C++ twin", "[render][feedback]") {
     }
 }
 
-TEST_CASE("render backward twin matches finite differences", "[render][feedback]") {
+TEST_CASE("render backward twin matches finite differences", "[render][feedback][portable]") {
     const int size = 12, w = 40, h = 36;
     std::vector<float> tex = field(size, 9), dout = random_gradient(w * h, 10);
     RenderSettings s;

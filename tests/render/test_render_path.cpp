@@ -37,7 +37,7 @@ double max_diff(const std::vector<float>& a, const std::vector<float>& b) {
 
 } // namespace
 
-TEST_CASE("render kernel (image2d) matches the C++ twin", "[render]") {
+TEST_CASE("render kernel (image2d) matches the C++ twin", "[render][portable]") {
     std::vector<float> tex = glyph_texture(U'R', "EBGaramond-Regular.ttf");
     RenderPath path(test::runtime());
     for (auto [w, h] : {std::pair<int, int>{512, 512}, {64, 64}, {200, 120}, {7, 13}}) {

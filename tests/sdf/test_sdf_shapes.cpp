@@ -63,7 +63,7 @@ template <typename F> void check_against(const PreparedShape& s, F expected, dou
 
 } // namespace
 
-TEST_CASE("a square has the exact box distance", "[sdf][shapes]") {
+TEST_CASE("a square has the exact box distance", "[sdf][shapes][portable]") {
     Shape s;
     add_polygon(s, rect(16, 16, 48, 48));
     PreparedShape p = prepare_shape(s);
@@ -75,7 +75,7 @@ TEST_CASE("a square has the exact box distance", "[sdf][shapes]") {
         p, [](Vec2 q) { return box_sdf(q, 16, 16, 48, 48); }, 1e-9);
 }
 
-TEST_CASE("two overlapping squares are one seamless region", "[sdf][shapes][overlap]") {
+TEST_CASE("two overlapping squares are one seamless region", "[sdf][shapes][overlap][portable]") {
     Shape s;
     add_polygon(s, rect(10, 10, 40, 40));
     add_polygon(s, rect(25, 25, 55, 55));
@@ -99,7 +99,7 @@ TEST_CASE("two overlapping squares are one seamless region", "[sdf][shapes][over
     }
 }
 
-TEST_CASE("squares sharing an edge leave no seam", "[sdf][shapes][overlap]") {
+TEST_CASE("squares sharing an edge leave no seam", "[sdf][shapes][overlap][portable]") {
     Shape s;
     add_polygon(s, rect(10, 20, 32, 44));
     add_polygon(s, rect(32, 20, 54, 44));
@@ -108,7 +108,7 @@ TEST_CASE("squares sharing an edge leave no seam", "[sdf][shapes][overlap]") {
         p, [](Vec2 q) { return box_sdf(q, 10, 20, 54, 44); }, 1e-9);
 }
 
-TEST_CASE("a square with a square hole", "[sdf][shapes]") {
+TEST_CASE("a square with a square hole", "[sdf][shapes][portable]") {
     Shape s;
     add_polygon(s, rect(8, 8, 56, 56));
     add_polygon(s, rect(24, 24, 40, 40, /*ccw=*/false));
@@ -121,7 +121,7 @@ TEST_CASE("a square with a square hole", "[sdf][shapes]") {
     CHECK(signed_distance(p, {16, 32}) == Approx(8));
 }
 
-TEST_CASE("even-odd fill makes an overlap a hole; nonzero fills it", "[sdf][shapes]") {
+TEST_CASE("even-odd fill makes an overlap a hole; nonzero fills it", "[sdf][shapes][portable]") {
     Shape s;
     add_polygon(s, rect(10, 10, 40, 40));
     add_polygon(s, rect(25, 25, 55, 55));
@@ -134,7 +134,7 @@ TEST_CASE("even-odd fill makes an overlap a hole; nonzero fills it", "[sdf][shap
     CHECK(k.d[1] == Approx(5).margin(1e-4));
 }
 
-TEST_CASE("quadratic distances match dense sampling", "[sdf][shapes]") {
+TEST_CASE("quadratic distances match dense sampling", "[sdf][shapes][portable]") {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(0, 64);
     for (int trial = 0; trial < 30; ++trial) {
@@ -163,7 +163,7 @@ TEST_CASE("quadratic distances match dense sampling", "[sdf][shapes]") {
     }
 }
 
-TEST_CASE("the mask follows the three-state band rule", "[sdf][mask]") {
+TEST_CASE("the mask follows the three-state band rule", "[sdf][mask][portable]") {
     Shape s;
     add_polygon(s, rect(12, 12, 52, 52));
     PreparedShape p = prepare_shape(s);
@@ -188,7 +188,7 @@ TEST_CASE("the mask follows the three-state band rule", "[sdf][mask]") {
     CHECK(mask_state(5.0, 4.0) == MaskState::Interior);
 }
 
-TEST_CASE("an empty shape is exterior everywhere", "[sdf][shapes]") {
+TEST_CASE("an empty shape is exterior everywhere", "[sdf][shapes][portable]") {
     PreparedShape empty;
     SdfSampler sampler(test::runtime());
     SdfGrid g = sampler.sample_grids(sampler.upload({&empty}), 16)[0];

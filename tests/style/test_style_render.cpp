@@ -86,6 +86,9 @@ void check_styles(const std::vector<StyleGraph>& styles) {
     const bool gpu = test::runtime().info().is_gpu;
     for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image})
         for (FrameBackend fb : {FrameBackend::Buffer, FrameBackend::Image}) {
+            if ((pb == PoolBackend::Image || fb == FrameBackend::Image) &&
+                test::lacks(test::Need::Images, "the image pool or frame"))
+                continue;
             INFO(pool_backend_name(pb)
                  << " pool, " << (fb == FrameBackend::Image ? "image" : "buffer"));
             CHECK(test::max_channel_diff(render(sc, pb, fb, ShadeShape::Pixel), ref) <=
@@ -148,6 +151,9 @@ TEST_CASE("style: a fill-only graph renders bit-identically to the plain path", 
     Scene styled = styled_scene({one_layer({node(NodeKind::Fill)})});
     for (PoolBackend pb : {PoolBackend::Buffer, PoolBackend::Image})
         for (FrameBackend fb : {FrameBackend::Buffer, FrameBackend::Image}) {
+            if ((pb == PoolBackend::Image || fb == FrameBackend::Image) &&
+                test::lacks(test::Need::Images, "the image pool or frame"))
+                continue;
             INFO(pool_backend_name(pb) << (fb == FrameBackend::Image ? " image" : " buffer"));
             CHECK(render(styled, pb, fb, ShadeShape::Pixel) ==
                   render(plain, pb, fb, ShadeShape::Pixel));
@@ -161,7 +167,7 @@ TEST_CASE("style: a fill-only graph renders bit-identically to the plain path", 
           render(plain, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel));
 }
 
-TEST_CASE("style: every band matches the C++ twin", "[style]") {
+TEST_CASE("style: every band matches the C++ twin", "[style][portable]") {
     StyleNode outline = node(NodeKind::Outline);
     outline.width = px(2.5f);
     StyleNode outer = node(NodeKind::OuterGlow);
@@ -180,7 +186,7 @@ TEST_CASE("style: every band matches the C++ twin", "[style]") {
     }
 }
 
-TEST_CASE("style: every fill source matches the C++ twin", "[style]") {
+TEST_CASE("style: every fill source matches the C++ twin", "[style][portable]") {
     std::vector<StyleNode> sources;
     StyleNode lin = node(NodeKind::LinearGradient);
     lin.stops = stops3();
@@ -212,7 +218,7 @@ TEST_CASE("style: every fill source matches the C++ twin", "[style]") {
     }
 }
 
-TEST_CASE("style: an image fill, edge ramp and bevel match the C++ twin", "[style]") {
+TEST_CASE("style: an image fill, edge ramp and bevel match the C++ twin", "[style][portable]") {
     StyleGraph g = one_layer({});
     StyleImage im;
     im.name = "pattern";
@@ -247,7 +253,8 @@ TEST_CASE("style: an image fill, edge ramp and bevel match the C++ twin", "[styl
     }
 }
 
-TEST_CASE("style: blend modes, layer opacity and per-instance styles match the twin", "[style]") {
+TEST_CASE("style: blend modes, layer opacity and per-instance styles match the twin",
+          "[style][portable]") {
     StyleNode shadow = node(NodeKind::DropShadow);
     shadow.shift[0] = px(2), shadow.shift[1] = px(3), shadow.width = px(3);
     StyleNode dark = node(NodeKind::Solid);

@@ -4,7 +4,10 @@
 
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/runtime/loop_limit.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
+
+#include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <unistd.h>
@@ -14,6 +17,30 @@ namespace noc::test {
 Runtime& runtime() {
     static Runtime rt; // default device selection, as users get
     return rt;
+}
+
+std::string missing(Need need) {
+    const DeviceInfo& d = runtime().info();
+    switch (need) {
+    case Need::Images:
+        if (!d.image_support) return "the device has no image support";
+        if (d.image_max_array_size == 0) return "the device has no image arrays";
+        return {};
+    case Need::UnlimitedLoops:
+        if (std::uint64_t limit = loop_iteration_limit(runtime()))
+            return "the device ends a work-item's loops after " + std::to_string(limit) +
+                   " iterations (training kernels are refused there)";
+        return {};
+    }
+    return {};
+}
+
+bool lacks(Need need, const std::string& what) {
+    std::string reason = missing(need);
+    if (reason.empty()) return false;
+    WARN("skipped on " << runtime().info().platform << " " << runtime().info().name << ": " << what
+                       << " needs what it lacks: " << reason);
+    return true;
 }
 
 std::string font_path(const std::string& file) {

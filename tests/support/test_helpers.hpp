@@ -12,7 +12,27 @@
 
 namespace noc::test {
 
+// The tests' one device: chosen once, as users get it ($NOC_DEVICE, else the first GPU, else the
+// first CPU device; src/noc/runtime/device.cpp). Every test that launches kernels uses it.
 Runtime& runtime();
+
+// What some tests need of that device. A test that needs what the device lacks says so and
+// returns early (Catch2 2.13 has no SKIP): NOC_TEST_NEEDS(need) at its top, or
+// `if (test::lacks(need, what)) continue;` around one variant (an image backend in a loop
+// over backends). The warning reads "skipped on <device>: <reason>". Tests that need a
+// capability as a whole carry a tag so device runs can leave them out: [needs-loops].
+enum class Need {
+    Images,         // CL_DEVICE_IMAGE_SUPPORT with image arrays (the image pool and frame)
+    UnlimitedLoops, // no loop-iteration limit (runtime/loop_limit.hpp): training kernels
+};
+// Why the device cannot run what needs `need`, or "" when it can.
+std::string missing(Need need);
+// True (after the warning, naming `what`) when the device lacks `need`.
+bool lacks(Need need, const std::string& what);
+#define NOC_TEST_NEEDS(need)                                                                       \
+    do {                                                                                           \
+        if (::noc::test::lacks(need, "this test")) return;                                         \
+    } while (false)
 std::string font_path(const std::string& file);
 // A file of tests/support (test data made by the scripts there, e.g. fractional-cff.otf).
 std::string support_path(const std::string& file);
