@@ -157,7 +157,7 @@ TEST_CASE("NeRF-MLP twin: backward matches central finite differences",
 }
 
 TEST_CASE("NeRF-MLP kernels: encoding, forward and backward match the twin",
-          "[baseline][nerf][kernel][portable]") {
+          "[baseline][nerf][kernel]") {
     Runtime& rt = test::runtime();
     for (NerfConfig c : {NerfConfig{}, plain_config(), late_skip_config()}) {
         NerfFixture f(c);
@@ -277,7 +277,7 @@ TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin
         REQUIRE(x == 0.0f);
 }
 
-TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel][portable]") {
+TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel]") {
     Runtime& rt = test::runtime();
     NerfConfig c = plain_config();
     NerfModels m;
@@ -349,7 +349,7 @@ TEST_CASE("NeRF-MLP trainer refuses an image phase", "[baseline][nerf]") {
           ErrorKind::InvalidArgument);
 }
 
-TEST_CASE("NeRF-MLP scene kernel matches the twin", "[baseline][nerf][kernel][scene][portable]") {
+TEST_CASE("NeRF-MLP scene kernel matches the twin", "[baseline][nerf][kernel][scene]") {
     Runtime& rt = test::runtime();
     NerfConfig c = plain_config();
     NerfFixture f(c);

@@ -53,7 +53,7 @@ Models mixed_models(int count) {
 
 } // namespace
 
-TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi][portable]") {
+TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi]") {
     Models m = mixed_models(6);
     Runtime& rt = test::runtime();
     for (PoolBackend backend : {PoolBackend::Buffer, PoolBackend::Image}) {
@@ -101,7 +101,7 @@ TEST_CASE("BFI equals the serial baseline and the C++ reference", "[bfi][portabl
     }
 }
 
-TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][pool][portable]") {
+TEST_CASE("a group larger than one pool page lands in the right slots", "[bfi][pool]") {
     // 2,100 small models, each with an output that names it: all weights 0, output bias
     // (i + 1) / 4096, so every band texel of model i holds exactly that value.
     ModelConfig c;
@@ -199,8 +199,7 @@ TEST_CASE("re-inference masks come from the coarse texture", "[bfi][portable]") 
     CHECK_THROWS_AS(refine_masks(tex, m, 2, 8, 0.0), Error);
 }
 
-TEST_CASE("BFI of the benchmark's workload equals the serial baseline",
-          "[bfi][workload][portable]") {
+TEST_CASE("BFI of the benchmark's workload equals the serial baseline", "[bfi][workload]") {
     // bench_bfi's models (62 Arimo masks, shared parameter sets), at a size a test can afford.
     Runtime& rt = test::runtime();
     workload::BfiModels w = workload::bfi_models(rt, 130, 3);

@@ -49,7 +49,9 @@ std::vector<float> model(const ModelConfig& c, std::uint64_t seed) {
 
 } // namespace
 
-TEST_CASE("texel_forward and texel_backward match their C++ twins", "[model][feedback][portable]") {
+TEST_CASE("texel_forward and texel_backward match their C++ twins",
+          "[model][feedback][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     const ModelConfig c = small_config();
     const int size = 24;

@@ -290,7 +290,7 @@ TEST_CASE("off-screen, edge-hanging and rotated instances", "[raster][portable]"
         false);
 }
 
-TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster][portable]") {
+TEST_CASE("an empty scene is the background; 100,000 instances render", "[raster]") {
     std::vector<std::vector<float>> tex = glyph_textures();
     Scene empty;
     empty.width = 64;

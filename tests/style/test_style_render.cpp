@@ -167,7 +167,7 @@ TEST_CASE("style: a fill-only graph renders bit-identically to the plain path", 
           render(plain, PoolBackend::Buffer, FrameBackend::Buffer, ShadeShape::Pixel));
 }
 
-TEST_CASE("style: every band matches the C++ twin", "[style][portable]") {
+TEST_CASE("style: every band matches the C++ twin", "[style]") {
     StyleNode outline = node(NodeKind::Outline);
     outline.width = px(2.5f);
     StyleNode outer = node(NodeKind::OuterGlow);
@@ -186,7 +186,7 @@ TEST_CASE("style: every band matches the C++ twin", "[style][portable]") {
     }
 }
 
-TEST_CASE("style: every fill source matches the C++ twin", "[style][portable]") {
+TEST_CASE("style: every fill source matches the C++ twin", "[style]") {
     std::vector<StyleNode> sources;
     StyleNode lin = node(NodeKind::LinearGradient);
     lin.stops = stops3();
@@ -218,7 +218,7 @@ TEST_CASE("style: every fill source matches the C++ twin", "[style][portable]") 
     }
 }
 
-TEST_CASE("style: an image fill, edge ramp and bevel match the C++ twin", "[style][portable]") {
+TEST_CASE("style: an image fill, edge ramp and bevel match the C++ twin", "[style]") {
     StyleGraph g = one_layer({});
     StyleImage im;
     im.name = "pattern";
