@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cfloat>
 #include <cmath>
 #include <random>
 
@@ -25,8 +26,8 @@ SdfSamples kernel_at(const PreparedShape& s, const std::vector<Vec2>& points) {
 }
 
 // Distance from p to a quadratic by dense sampling and bisection refinement around the best
-// sample: independent of the closed-form roots.
-double sampled_distance(const PreparedSegment& q, Vec2 p) {
+// sample: independent of the closed-form roots. `at`, when given, gets the nearest parameter.
+double sampled_distance(const PreparedSegment& q, Vec2 p, double* at = nullptr) {
     double best = 1e300, bt = 0;
     const int n = 20000;
     for (int i = 0; i <= n; ++i) {
@@ -41,7 +42,65 @@ double sampled_distance(const PreparedSegment& q, Vec2 p) {
             double d = std::sqrt(dot(e, e));
             if (d < best) best = d, bt = t;
         }
+    if (at) *at = bt;
     return best;
+}
+
+// What the OpenCL C specification allows kernels/sdf/sdf.cl's distance from p to the quadratic s
+// to be off by in single precision (full profile), at the nearest parameter t (from the dense
+// sampling). The spec's relative errors (OpenCL C 1.2 section 7.4, table 7.1; 3.0 "Relative Error
+// as ULPs"): + - * and fma correctly rounded (0 ulp), x / y 2.5 ulp, sqrt 3 ulp, cbrt 2 ulp,
+// acos 4 ulp, cos 4 ulp; one ulp is at most 2u of the value, u = FLT_EPSILON / 2 (round to
+// nearest). The kernel uses only those built-ins (and fabs, fmin, fmax, clamp, copysign: exact).
+// Three terms:
+//  1. Input: the point reaches the kernel rounded to float, |dp| <= u |p| per coordinate.
+//  2. Evaluation at the kernel's parameter: e = q + 2tA + t^2 C (q = p0 - p, A = p1 - p0,
+//     C = p0 - 2 p1 + p2) takes 6 roundings of terms at most |p0| + |p| + 2|A| + |C|; then
+//     sqrt(dot(e, e)): dot's 2 roundings (u on the distance) and sqrt's 3 ulp. Twice: the
+//     smallest computed candidate may be another one, wrong the other way.
+//  3. The parameter: the closest point is a root of g(t) = (q + 2tA + t^2 C).(A + tC)
+//     = k3 t^3 + k2 t^2 + k1 t + k0. The closed form (a = k2/k3, b, c: 3 divisions; Q and R:
+//     about 12 roundings; then sqrt(Q^3), R / sqrt, acos, / 3, cos, -2 sqrt(Q); or sqrt, cbrt,
+//     Q / Aa) and the Newton steps (Horner: 6 roundings; k0..k3 from dot products: 4) find a
+//     root of g perturbed by at most eps_g = gamma u S, S = sum |k_i| t^i, gamma those
+//     roundings plus 2x each built-in's ulps (first order: each error is a relative error of
+//     one intermediate that feeds the root). A parameter off by dt leaves |g| at least
+//     g1 dt + g2 dt^2 / 2 + g3 dt^3 / 6 (g1, g2, g3: |g|'s derivatives at t), so dt is at most
+//     where that reaches eps_g: eps_g / g1 at a simple root, cbrt(eps_g / k3) at a fold or a
+//     needle's tip (g1 = g2 = 0, a triple root: the u^(2/3) behaviour of a float parameter
+//     there, which is why the folded curve and the needle are worst on every device). The
+//     squared distance is then off by at most 4 (g1 dt^2 / 2 + g2 dt^3 / 6 + g3 dt^4 / 24),
+//     the distance by the smaller of its square root and it / (2 d).
+double spec_distance_bound(const PreparedSegment& s, Vec2 p, double t) {
+    constexpr double u = FLT_EPSILON / 2;
+    constexpr double div_ulp = 2.5, sqrt_ulp = 3, cbrt_ulp = 2, acos_ulp = 4, cos_ulp = 4;
+    auto norm = [](Vec2 v) { return std::sqrt(dot(v, v)); };
+    const Vec2 A = s.p1 - s.p0, C = s.p0 - 2.0 * s.p1 + s.p2, q = s.p0 - p;
+    const Vec2 pf{double(float(p.x)), double(float(p.y))};
+    const double input = norm(p - pf);
+    const Vec2 e = q + (2 * t) * A + (t * t) * C;
+    const double d = norm(e);
+    const double eval =
+        2 * (6 * u * (norm(s.p0) + norm(p) + 2 * norm(A) + norm(C)) + (u + 2 * sqrt_ulp * u) * d);
+    const double k3 = dot(C, C), k2 = 3 * dot(A, C), k1 = 2 * dot(A, A) + dot(q, C), k0 = dot(q, A);
+    const double closed_form_ulps =
+        3 * div_ulp + 2 * sqrt_ulp + std::max(acos_ulp + div_ulp + cos_ulp, cbrt_ulp + div_ulp);
+    const double gamma = 12 + 6 + 4 + 2 * closed_form_ulps;
+    const double S =
+        std::fabs(k3) * t * t * t + std::fabs(k2) * t * t + std::fabs(k1) * t + std::fabs(k0);
+    const double eps_g = gamma * u * S;
+    const double g1 = std::fabs((3 * k3 * t + 2 * k2) * t + k1),
+                 g2 = std::fabs(6 * k3 * t + 2 * k2), g3 = 6 * k3;
+    auto lower = [&](double dt) { return g1 * dt + g2 * dt * dt / 2 + g3 * dt * dt * dt / 6; };
+    double lo = 0, hi = 1e-12;
+    while (lower(hi) < eps_g && hi < 1)
+        hi *= 2;
+    for (int i = 0; i < 100; ++i)
+        (lower(0.5 * (lo + hi)) < eps_g ? lo : hi) = 0.5 * (lo + hi);
+    const double dt = hi;
+    const double dd2 = 4 * (g1 * dt * dt / 2 + g2 * dt * dt * dt / 6 + g3 * dt * dt * dt * dt / 24);
+    const double gap = std::min(std::sqrt(dd2), d > 0 ? dd2 / (2 * d) : INFINITY);
+    return input + eval + gap;
 }
 
 PreparedSegment quad(Vec2 a, Vec2 c, Vec2 b) {
@@ -119,7 +178,8 @@ double union_distance(const std::vector<Disc>& discs, Vec2 p) {
 
 } // namespace
 
-TEST_CASE("kernel distances to degenerate quadratics match dense sampling", "[sdf][oracle]") {
+TEST_CASE("kernel distances to degenerate quadratics match dense sampling",
+          "[sdf][oracle][portable]") {
     // Each shape is one curve (its sign is meaningless, its distance is not).
     std::vector<PreparedSegment> curves = {
         quad({10, 10}, {20, 20}, {30, 30}),  // control point on the chord, at its middle
@@ -147,22 +207,27 @@ TEST_CASE("kernel distances to degenerate quadratics match dense sampling", "[sd
         pts.push_back({1000, -800});
         pts.push_back({-3000, 2500});
         SdfSamples k = kernel_at(s, pts);
-        double worst = 0;
+        // Each point's error against what the specification allows there
+        // (spec_distance_bound: rounding, built-in ulps and the parameter's conditioning).
+        double worst = 0, worst_error = 0, worst_bound = 0;
         for (std::size_t i = 0; i < pts.size(); ++i) {
-            double truth = sampled_distance(curves[c], pts[i]);
-            // Float rounding grows with the distance: a relative term for the far points.
-            worst = test::worst_of(worst,
-                                   std::fabs(std::fabs(double(k.d[i])) - truth) / (1 + truth / 64));
+            double t = 0;
+            const double truth = sampled_distance(curves[c], pts[i], &t);
+            const double error = std::fabs(std::fabs(double(k.d[i])) - truth);
+            const double bound = spec_distance_bound(curves[c], pts[i], t);
+            if (!(error / bound <= worst)) worst_error = error, worst_bound = bound;
+            worst = test::worst_of(worst, error / bound);
         }
         // Measured on PoCL: 3-5e-6 texel for ordinary and flat curves, 1.9e-5 for the folded
-        // curve and 2.1e-5 for the needle (float cancellation near a double root); the bound is
-        // 3x the worst.
-        INFO("curve " << c << ": worst " << worst);
-        CHECK(worst <= 6.4e-5);
+        // curve and 2.1e-5 for the needle; rusticl (llvmpipe): 7.0e-5 on the folded curve.
+        INFO("curve " << c << ": worst error " << worst_error << " against the spec's "
+                      << worst_bound << " (" << worst << " of it)");
+        CHECK(worst <= 1.0);
     }
 }
 
-TEST_CASE("overlapping curved discs have the analytic union distance", "[sdf][oracle][overlap]") {
+TEST_CASE("overlapping curved discs have the analytic union distance",
+          "[sdf][oracle][overlap][portable]") {
     const std::vector<Disc> discs = {{{26, 30}, 14}, {{40, 32}, 12}, {{33, 44}, 9}};
     const int arcs = 64;
     Shape shape;
