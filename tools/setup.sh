@@ -20,7 +20,10 @@ NOC_PACKAGES=(build-essential cmake pkg-config
   pybind11-dev python3-dev # the Python module
   python3-numpy python3-pil # examples/atlas_render.py, run by the atlas tests
   slurm-wlm munge     # the single-node Slurm of the sharded-bake test (tools/slurm/)
-  clang libclang-rt-14-dev) # the sanitizer and fuzzer builds
+  clang libclang-rt-14-dev # the sanitizer and fuzzer builds
+  mesa-opencl-icd clinfo   # rusticl (llvmpipe): the portable tests' second OpenCL implementation
+  clang-15 libclc-15      # tools/noc-gpu-isa: offline GPU compiles with the OpenCL built-ins
+)
 
 missing=()
 for p in "${NOC_PACKAGES[@]}"; do
