@@ -244,3 +244,15 @@ set_tests_properties(cli.slurm PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}" TIMEOUT 
 # The README's command reference is exactly the commands' generated usage lines.
 add_test(NAME cli.readme COMMAND ${CMAKE_COMMAND} -DNOC=$<TARGET_FILE:noc>
   -DREADME=${PROJECT_SOURCE_DIR}/README.md -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_readme.cmake)
+
+# GPU instruction sets without a GPU (tools/noc-gpu-isa): every program noc builds, compiled
+# offline for one AMD and one NVIDIA target (four programs: all of them take minutes on 2 cores;
+# the tool compiles all); fails on a compile error.
+add_executable(gpu_programs support/gpu_programs.cpp)
+target_link_libraries(gpu_programs PRIVATE noc_test_support)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME gpu.isa COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/noc-gpu-isa
+    --build ${CMAKE_BINARY_DIR} --targets gfx1030,nvptx64
+    --programs sdf,training-default,bfi-default-pool0,rasterizer-pool0-frame0)
+endif()
