@@ -123,7 +123,8 @@ TEST_CASE("NeRF-MLP configuration: sizes and bad values", "[baseline][nerf]") {
     }
 }
 
-TEST_CASE("NeRF-MLP twin: backward matches central finite differences", "[baseline][nerf]") {
+TEST_CASE("NeRF-MLP twin: backward matches central finite differences",
+          "[baseline][nerf][portable]") {
     for (NerfConfig c : {NerfConfig{}, plain_config(), late_skip_config()}) {
         NerfFixture f(c);
         std::vector<float> pos = random_positions(6, 7);
@@ -310,7 +311,8 @@ TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel]")
 }
 
 TEST_CASE("NeRF-MLP training learns a glyph, whatever glyphs share its batch",
-          "[baseline][nerf][train]") {
+          "[baseline][nerf][train][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();
     std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'A', U'o'});
     TrainSettings ts;
