@@ -363,7 +363,8 @@ set(NOC_INTERNAL_HEADERS
   runtime/opencl.hpp runtime/runtime_cl.hpp runtime/device_memory.hpp runtime/launch.hpp
   runtime/loop_limit.hpp
   runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp
-  model/training_samples.hpp model/fine_tuner.hpp inference/cache_buffer.hpp
+  model/training_samples.hpp model/fine_tuner.hpp model/adam_state.hpp model/model_optimizer.hpp
+  inference/cache_buffer.hpp
   inference/texture_pool.hpp inference/batch_fused_inference.hpp inference/pack_textures.hpp
   render/render_path.hpp render/render_backward.hpp render/rasterizer.hpp
   render/rasterizer_backward.hpp feedback/feedback_losses.hpp capi/capi_call.hpp

@@ -1,5 +1,6 @@
 // The Gaussian-splatting baseline's trainer: the loss falls and the fit approaches the
 // coverage, repeats agree bit for bit, and a glyph's result does not depend on its batch.
+#include "support/assertions.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/baseline/gaussian_trainer.hpp"
@@ -91,10 +92,10 @@ TEST_CASE("gaussian training repeats and does not depend on the batch", "[baseli
     CHECK_FALSE(same_bits(other.params, alone.params));
     // The empty glyph (a space) fades its splats out.
     std::vector<float> blank = render_gaussians(rt, all, 64, 64)[2];
-    float most = 0;
+    double most = 0;
     for (float v : blank)
-        most = std::max(most, v);
-    CHECK(most < 0.5f);
+        most = test::worst_of(most, v); // a NaN fails the check below
+    CHECK(most < 0.5);
     CHECK(tr.train({}, {}).glyphs == 0);
 }
 

@@ -73,7 +73,10 @@ TEST_CASE("cache buffer layout: components of all models, 256-byte strides", "[m
 
 TEST_CASE("model initialisation is seeded and portable", "[model]") {
     ModelConfig c;
-    CHECK(init_model(c, 7) == init_model(c, 7));
+    // Portable: the first grid parameter of seed 0 is splitmix64's published first output
+    // for seed 0, 0xE220A8397B1DCDAF, as a uniform in [-1e-4, 1e-4) (53 high bits).
+    const double u0 = double(0xE220A8397B1DCDAFull >> 11) * 0x1.0p-53;
+    CHECK(init_model(c, 0)[packed_grid_offset(c, 0)] == static_cast<float>((2 * u0 - 1) * 1e-4));
     CHECK(init_model(c, 7) != init_model(c, 8));
     CHECK(glyph_seed(1, 'A') != glyph_seed(1, 'B'));
     std::vector<float> p = init_model(c, 3);

@@ -138,9 +138,8 @@ TEST_CASE("the sample choice covers the sections in the batch's shares", "[model
     CHECK(counts[2] == 52);
     for (std::uint32_t s = 0; s < 64; ++s) // no near section: those positions take band samples
         CHECK(train_sample_index(5, 3, 900 + s, 870, 102, 100, 0, 25) >= 100);
-    // Steps draw different samples; the same step draws the same.
-    CHECK(train_sample_index(5, 3, 10, 870, 102, 100, 50, 25) ==
-          train_sample_index(5, 3, 10, 870, 102, 100, 50, 25));
+    // Steps draw different samples (that the kernel draws these same ones is train_step's
+    // twin test).
     int same = 0;
     for (std::uint32_t s = 0; s < 100; ++s)
         same += train_sample_index(5, 3, s, 870, 102, 100, 50, 25) ==

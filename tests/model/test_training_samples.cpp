@@ -142,7 +142,9 @@ TEST_CASE("training sample targets are the exact normalised distances", "[model]
             }
             double d = signed_distance(shape, p);
             double e = std::fabs(double(s.sdf) - normalized_sdf(d, kSpread));
-            if (e > worst_error) worst_error = e, worst = i;
+            // A NaN becomes the worst and stays: the check below then fails.
+            if (!std::isnan(worst_error) && (std::isnan(e) || e > worst_error))
+                worst_error = e, worst = i;
             if (near) {
                 // Near points are kept only inside the band: |d| < r + 1.
                 CHECK(std::fabs(d) < kSpread + 1 + 1e-3);

@@ -55,7 +55,7 @@ TEST_CASE("half floats: the conversion is the nearest half (against the compiler
           "[nocpack][half]") {
     std::mt19937 rng(7);
     std::uniform_int_distribution<std::uint32_t> any;
-    int checked = 0;
+    int finite = 0, overflowed = 0; // both regimes must have been drawn
     for (int i = 0; i < 200000; ++i) {
         // Random bit patterns over the half range (and beyond it, into infinity).
         std::uint32_t u = any(rng);
@@ -71,7 +71,9 @@ TEST_CASE("half floats: the conversion is the nearest half (against the compiler
 #endif
         // Nearest: no half is closer (ties to even).
         const float back = half_to_float(h);
+        if (!std::isfinite(back)) ++overflowed;
         if (std::isfinite(back)) {
+            ++finite;
             const float err = std::fabs(back - f);
             for (int step : {-1, 1}) {
                 const std::uint16_t n = static_cast<std::uint16_t>(h + step);
@@ -81,7 +83,7 @@ TEST_CASE("half floats: the conversion is the nearest half (against the compiler
                     FAIL_CHECK("float bits " << bits_of(f) << ": half " << n << " is closer");
             }
         }
-        ++checked;
     }
-    CHECK(checked == 200000);
+    CHECK(finite > 100000);
+    CHECK(overflowed > 1000);
 }

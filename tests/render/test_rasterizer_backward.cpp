@@ -89,8 +89,8 @@ void check_kernel_against_twin(const Scene& sc, const std::vector<std::vector<fl
     double peak = 0, worst = 0;
     for (std::size_t t = 0; t < tex.size(); ++t)
         for (std::size_t i = 0; i < tex[t].size(); ++i) {
-            peak = std::max(peak, std::fabs(want.texels[t][i]));
-            worst = std::max(worst, std::fabs(got.texels[t][i] - want.texels[t][i]));
+            peak = test::worst_of(peak, std::fabs(want.texels[t][i]));
+            worst = test::worst_of(worst, std::fabs(got.texels[t][i] - want.texels[t][i]));
         }
     REQUIRE(peak > 0);
     CHECK(worst <= 2e-3 * peak);

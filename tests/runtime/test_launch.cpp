@@ -182,9 +182,7 @@ TEST_CASE("recorded launch times count each kernel's launches", "[runtime][launc
     const LaunchTime& a = after["noc_test_launch_args"];
     CHECK(t.launches == before["noc_test_launch_timed"].launches + 3);
     CHECK(a.launches == before["noc_test_launch_args"].launches + 1);
-    CHECK(t.seconds >= before["noc_test_launch_timed"].seconds);
-    CHECK(t.seconds >= 0);
-    CHECK(a.seconds >= 0);
+    CHECK(t.seconds >= before["noc_test_launch_timed"].seconds); // times only add up
     // All five launches ran (recording or not): every element was incremented five times.
     CHECK(download<float>(rt, x, 64, "timed x") == std::vector<float>(64, 5.0f));
 }

@@ -1,4 +1,5 @@
 #include "support/assertions.hpp"
+#include "support/test_helpers.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -62,6 +63,16 @@ int max_channel_diff(const std::vector<std::uint32_t>& a, const std::vector<std:
             worst = std::max(worst,
                              std::abs(int((a[i] >> (8 * c)) & 255) - int((b[i] >> (8 * c)) & 255)));
     return worst;
+}
+
+// Here, not in test_helpers.cpp: the warning is Catch2's, and the support library also serves
+// programs without Catch2 (make_test_pack, ...).
+bool lacks(Need need, const std::string& what) {
+    std::string reason = missing(need);
+    if (reason.empty()) return false;
+    WARN("skipped on " << runtime().info().platform << " " << runtime().info().name << ": " << what
+                       << " needs what it lacks: " << reason);
+    return true;
 }
 
 } // namespace noc::test

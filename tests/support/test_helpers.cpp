@@ -35,14 +35,6 @@ std::string missing(Need need) {
     return {};
 }
 
-bool lacks(Need need, const std::string& what) {
-    std::string reason = missing(need);
-    if (reason.empty()) return false;
-    WARN("skipped on " << runtime().info().platform << " " << runtime().info().name << ": " << what
-                       << " needs what it lacks: " << reason);
-    return true;
-}
-
 std::string font_path(const std::string& file) {
     return std::string(NOC_FONT_DIR) + "/" + file;
 }
