@@ -277,6 +277,7 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/style_options.cpp
   ${NOC_SRC}/cli/scene_options.cpp
   ${NOC_SRC}/cli/pack_files.cpp
+  ${NOC_SRC}/cli/output_set.cpp
   ${NOC_SRC}/cli/cmd_devices.cpp
   ${NOC_SRC}/cli/cmd_sdf.cpp
   ${NOC_SRC}/cli/cmd_bake.cpp

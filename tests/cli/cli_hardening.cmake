@@ -1,6 +1,6 @@
-# The hardening findings (issue 16) end to end through `noc`: crafted fonts (fontTools,
-# tests/support/make_hostile_fonts.py), packs of any texture size (make_test_pack), outputs that
-# must be refused, signals, huge files, untrusted strings and memory limits. Each block names its
+# The hardening findings (issue 16; l. on: its second round) end to end through `noc`: crafted
+# fonts (fontTools, tests/support/make_hostile_fonts.py), packs of any texture size
+# (make_test_pack), outputs that must be refused, signals, huge files, untrusted strings and memory limits. Each block names its
 # finding and fails the script with the command's output when the behaviour regresses.
 #
 #   cmake -DNOC=noc -DMAKE_PACK=make_test_pack -DPYTHON=/usr/bin/python3
@@ -463,6 +463,36 @@ if(per_pixel_x100 GREATER per_pixel_limit)
 endif()
 message(STATUS "k. a frame costs ${per_pixel_x100}/100 bytes per pixel (peak RSS ${rss_4096} KiB at "
                "4096², ${rss_8192} KiB at 8192²)")
+
+# --- l. Inputs that are not on the input list (second round, finding 7): every command checks
+# its outputs against every file it reads (the images a style graph names included) and against
+# each other, before any work, and names both options.
+set(L "${D}/outset")
+file(MAKE_DIRECTORY "${L}")
+set(lpack "${L}/base.nocpack")
+tiny_bake("${FONT}" Ab "${lpack}" --no-error-report)
+must(render "${lpack}" --text A -o "${L}/texture.png")
+file(WRITE "${L}/canvas.json"
+     [=[{"layers": [{"nodes": [{"type": "image", "file": "texture.png"}]}]}]=])
+file(SHA256 "${L}/texture.png" texture_sha)
+run_noc(render "${lpack}" --text Ab --style "${L}/canvas.json" -o "${L}/texture.png")
+expect_refused("noc render --style S -o S's image" "-o " "canvas.json's image" "also an input")
+run_noc(scene --packs "${lpack}" --instances 10 --style "${L}/canvas.json" -o "${L}/texture.png")
+expect_refused("noc scene --style S -o S's image" "-o " "canvas.json's image" "also an input")
+file(SHA256 "${L}/texture.png" sha)
+if(NOT sha STREQUAL texture_sha)
+  message(FATAL_ERROR "a style's image was overwritten by an output\n${log}")
+endif()
+must(render "${lpack}" --text Ab --style "${L}/canvas.json" -o "${L}/styled.png")
+run_noc(atlas "${lpack}" -o "${L}/a.png" --json "${L}/a.png")
+expect_refused("noc atlas -o A --json A" "-o and --json name the same file")
+run_noc(atlas "${lpack}" -o "${L}/b.png" --json "${L}/b.json" --fnt "${L}/b.json")
+expect_refused("noc atlas --json J --fnt J" "--json and --fnt name the same file")
+run_noc(atlas "${lpack}" -o "${L}/c.png" --json "${L}/c.json" --bmfont-json "${L}/c-2.png")
+expect_refused("noc atlas --bmfont-json <page 2>" "--bmfont-json and -o's page 2 name the same file")
+if(EXISTS "${L}/a.png" OR EXISTS "${L}/b.png" OR EXISTS "${L}/c.png")
+  message(FATAL_ERROR "noc atlas wrote a page before refusing its outputs\n${log}")
+endif()
 
 string(TIMESTAMP script_end "%s")
 math(EXPR total "${script_end} - ${script_start}")

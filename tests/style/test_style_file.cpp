@@ -320,6 +320,9 @@ TEST_CASE("style_file: images are read relative to the file, once each, as RGBA"
 
     const StyleImage& g1 = g.images[0];
     CHECK(g1.name == "gray.png");
+    // The file read, for the command's check that no output overwrites it.
+    CHECK(g1.path == (dir / "gray.png").lexically_normal().string());
+    CHECK(g.images[1].path == (dir / "sub" / "ga.png").lexically_normal().string());
     CHECK(g1.width == 2);
     CHECK(g1.height == 2);
     REQUIRE(g1.rgba.size() == 16);

@@ -4,6 +4,7 @@
 #include "noc/atlas/atlas_metadata.hpp"
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/cli/pack_files.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/image/image_io.hpp"
@@ -74,6 +75,22 @@ std::string page_path(const std::string& out, std::size_t page) {
         .string();
 }
 
+// i when `path` is named as page i > 0 of `out` would be, else 0.
+std::size_t page_number(const std::string& out, const std::string& path) {
+    const std::filesystem::path o(out), p(path);
+    const std::string stem = o.stem().string() + "-", name = p.filename().string(),
+                      ext = o.extension().string();
+    if (name.size() <= stem.size() + ext.size() || name.compare(0, stem.size(), stem) != 0 ||
+        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+        return 0;
+    const std::string digits = name.substr(stem.size(), name.size() - stem.size() - ext.size());
+    if (digits.size() > 6 || digits[0] == '0' ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+        return 0;
+    const std::size_t page = std::stoul(digits);
+    return same_file(page_path(out, page), path) ? page : 0;
+}
+
 void write_page(PendingOutput& out, const std::vector<float>& pixels, const AtlasPage& page,
                 AtlasFormat format) {
     if (format == AtlasFormat::Exr)
@@ -129,6 +146,14 @@ int run_atlas(const AtlasArgs& a) {
                             font_path + ": no glyph for " + codepoint_label(c));
     std::vector<std::string> inputs{input};
     if (!font_path.empty() && font_path != input) inputs.push_back(font_path);
+    // Every output distinct from the inputs and from each other, the later pages included
+    // (a metadata file named like "<stem>-<i><ext>" beside -o would be page i).
+    std::vector<NamedFile> outputs{
+        {"-o", out}, {"--json", a.json}, {"--fnt", a.fnt}, {"--bmfont-json", a.bmfont_json}};
+    for (std::size_t m = 1; m < 4; ++m)
+        if (const std::size_t page = page_number(out, outputs[m].path))
+            outputs.push_back({"-o's page " + std::to_string(page), page_path(out, page)});
+    check_output_set(outputs, {{"INPUT", input}, {"--font", font_path}});
     std::vector<std::unique_ptr<PendingOutput>> meta;
     std::vector<std::string> meta_kinds;
     for (const auto& [flag, path] : {std::pair<std::string, std::string>{"--json", a.json},

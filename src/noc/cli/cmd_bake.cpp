@@ -1,6 +1,7 @@
 // noc bake: train one NOC per glyph of a font into a .nocpack.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/cli/progress.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/charset_file.hpp"
@@ -267,6 +268,8 @@ int run_bake(const BakeArgs& a) {
     // The output is reserved before the font is read or anything trained.
     std::vector<std::string> inputs = {a.font};
     if (given(a.charset_option)) inputs.push_back(a.charset);
+    check_output_set({{"-o", out}},
+                     {{"FONT", a.font}, {"--charset", given(a.charset_option) ? a.charset : ""}});
     PendingOutput pack_file(out, inputs);
 
     FontFace font(a.font, a.face);

@@ -1,6 +1,7 @@
 // noc convert: a pack rewritten with another parameter storage (fp16, zlib), nothing retrained.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
@@ -18,6 +19,7 @@ struct ConvertArgs {
 };
 
 int run_convert(const ConvertArgs& a) {
+    check_output_set({{"-o", a.out}}, {{"PACK", a.pack}});
     PendingOutput pack_file(a.out, {a.pack});
     NocPack pack = read_nocpack(a.pack);
     const ParamStorage before = pack.storage;

@@ -2,6 +2,7 @@
 // feedback, docs/design.md "Edit feedback").
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/cli/scene_options.hpp"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/feedback/scene_edit.hpp"
@@ -143,6 +144,7 @@ int run_edit(const EditArgs& args) {
     if (s.mode == EditMode::Cache && ends_with(".png"))
         fail("cache mode writes a pack: -o OUT.nocpack (texture mode writes PNGs)");
     // Cache mode writes a pack; texture mode (not persistent) the edited render.
+    check_output_set({{"-o", out}}, {{"PACK", pack_path}, {"--target", target_path}});
     PendingOutput output(out, {pack_path, target_path});
     if (scene) return edit_scene_command(args, pack_path, out, target_path, s, output);
 

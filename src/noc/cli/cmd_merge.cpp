@@ -2,6 +2,7 @@
 // process would have baked, byte for byte (pack/pack_shards.hpp).
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/pack/pack_shards.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
@@ -19,6 +20,10 @@ struct MergeArgs {
 
 int run_merge(const MergeArgs& a) {
     if (a.parts.size() > kMaxShards) fail("more parts than a bake has shards");
+    std::vector<NamedFile> part_files;
+    for (const std::string& p : a.parts)
+        part_files.push_back({"PARTS", p});
+    check_output_set({{"-o", a.out}}, part_files);
     PendingOutput pack_file(a.out, a.parts);
     std::vector<NocPack> parts;
     for (const std::string& p : a.parts)

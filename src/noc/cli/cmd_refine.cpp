@@ -1,6 +1,7 @@
 // noc refine: the image phase on a baked pack (docs/design.md, "Image-space training").
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/cli/progress.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/refine.hpp"
@@ -26,6 +27,7 @@ int run_refine(RefineArgs a) {
     // The output is reserved, the pack read and its font verified before any work.
     std::vector<std::string> inputs = {a.pack};
     if (!a.font.empty()) inputs.push_back(a.font);
+    check_output_set({{"-o", a.out}}, {{"PACK", a.pack}, {"--font", a.font}});
     PendingOutput pack_file(a.out, inputs);
     const NocPack pack = read_nocpack(a.pack);
     const FontFace font = open_pack_font_face(pack, a.pack, find_pack_font(pack, a.pack, a.font));

@@ -2,6 +2,7 @@
 // into an RGBA8 PNG.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/cli/pack_files.hpp"
 #include "noc/cli/style_options.hpp"
 #include "noc/image/image_io.hpp"
@@ -50,6 +51,7 @@ int run_render(const RenderArgs& a) {
     frame.padding = static_cast<float>(a.padding);
     parse_effect_options(a.effects, frame.effects);
     std::vector<StyleGraph> styles = read_style_options(a.effects);
+    std::vector<NamedFile> input_files = style_inputs(a.effects, styles);
     if (!styles.empty()) frame.style = std::move(styles[0]);
     TextRendererOptions options;
     const std::string text = unescape_text(a.text);
@@ -58,9 +60,13 @@ int run_render(const RenderArgs& a) {
     const std::string& pack_path = a.packs[0];
     // The font: --font, else the one embedded in the pack, else one beside it; verified by hash.
     const std::string font = find_pack_font(packs[0], pack_path, a.font);
-    std::vector<std::string> inputs = a.packs;
-    if (!font.empty()) inputs.push_back(font);
-    inputs.insert(inputs.end(), a.effects.styles.begin(), a.effects.styles.end());
+    for (const std::string& p : a.packs)
+        input_files.push_back({"PACK", p});
+    if (!font.empty()) input_files.push_back({"the font", font});
+    check_output_set({{"-o", out}}, input_files);
+    std::vector<std::string> inputs;
+    for (const NamedFile& f : input_files)
+        inputs.push_back(f.path);
     PendingOutput image_file(out, inputs);
     ShapingFont shaping = open_pack_font(packs[0], pack_path, font, a.face);
     Runtime rt(a.device);

@@ -2,6 +2,7 @@
 // real-time renderer into an RGBA8 PNG.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
 #include "noc/cli/pack_files.hpp"
 #include "noc/cli/scene_options.hpp"
 #include "noc/image/image_io.hpp"
@@ -30,15 +31,22 @@ int run_scene(const SceneArgs& a) {
     require_frame_extension(out); // a PNG frame (or another format with OpenImageIO)
     const SceneSettings s = scene_settings(a.scene);
     const int frames = a.frames;
-    std::vector<std::string> inputs = paths;
-    inputs.insert(inputs.end(), a.scene.effects.styles.begin(), a.scene.effects.styles.end());
+    std::vector<StyleGraph> styles = read_style_options(a.scene.effects);
+    std::vector<NamedFile> input_files = style_inputs(a.scene.effects, styles);
+    for (const std::string& p : paths)
+        input_files.push_back({"--packs", p});
+    check_output_set({{"-o", out}}, input_files);
+    std::vector<std::string> inputs;
+    for (const NamedFile& f : input_files)
+        inputs.push_back(f.path);
     PendingOutput image_file(out, inputs);
     std::vector<NocPack> packs = read_packs(paths);
     std::vector<const NocPack*> ptrs;
     for (const NocPack& p : packs)
         ptrs.push_back(&p);
     std::vector<PackGlyphRef> glyphs = all_pack_glyphs(ptrs);
-    Scene sc = scene_from_options(a.scene, static_cast<std::uint32_t>(glyphs.size()));
+    Scene sc =
+        scene_from_options(a.scene, static_cast<std::uint32_t>(glyphs.size()), std::move(styles));
     sc.margin = static_cast<float>(packs[0].margin);
     // Style lengths in em: each instance's glyph knows its texels per em.
     for (GlyphInstance& g : sc.instances) {

@@ -42,9 +42,14 @@ SceneSettings scene_settings(const SceneOptions& o) {
 }
 
 Scene scene_from_options(const SceneOptions& o, std::uint32_t glyphs) {
+    return scene_from_options(o, glyphs, read_style_options(o.effects));
+}
+
+Scene scene_from_options(const SceneOptions& o, std::uint32_t glyphs,
+                         std::vector<StyleGraph> styles) {
     Scene sc = generate_scene(scene_settings(o), glyphs);
     parse_effect_options(o.effects, sc.effects);
-    sc.styles = read_style_options(o.effects);
+    sc.styles = std::move(styles);
     for (std::size_t i = 0; !sc.styles.empty() && i < sc.instances.size(); ++i)
         sc.instances[i].style = static_cast<std::uint32_t>(i % sc.styles.size());
     return sc;

@@ -29,5 +29,9 @@ SceneSettings scene_settings(const SceneOptions& options);
 // The scene of `glyphs` glyphs those settings generate, with the options' effects or styles
 // (instance i draws style i mod their count).
 Scene scene_from_options(const SceneOptions& options, std::uint32_t glyphs);
+// The same with the styles already read (read_style_options), so that their files are known
+// before the outputs are reserved.
+Scene scene_from_options(const SceneOptions& options, std::uint32_t glyphs,
+                         std::vector<StyleGraph> styles);
 
 } // namespace noc::cli

@@ -122,4 +122,16 @@ std::vector<StyleGraph> read_style_options(const EffectOptions& o) {
     return out;
 }
 
+std::vector<NamedFile> style_inputs(const EffectOptions& o, const std::vector<StyleGraph>& styles) {
+    std::vector<NamedFile> files;
+    for (const std::string& f : o.styles)
+        files.push_back({"--style", f});
+    for (std::size_t i = 0; i < styles.size(); ++i)
+        for (const StyleImage& im : styles[i].images)
+            files.push_back(
+                {"--style " + (i < o.styles.size() ? o.styles[i] : styles[i].name) + "'s image",
+                 im.path});
+    return files;
+}
+
 } // namespace noc::cli

@@ -1,5 +1,6 @@
 #pragma once
 // Colours and effects as the command line spells them.
+#include "noc/cli/output_set.hpp"
 #include "noc/render/effect_style.hpp"
 #include "noc/style/style_graph.hpp"
 
@@ -31,5 +32,9 @@ void parse_effect(const std::string& s, int numbers, int optional, float* values
 void parse_effect_options(const EffectOptions& options, EffectStyle& effects);
 // The --style files read (none when not given); fails when the effects are given too.
 std::vector<StyleGraph> read_style_options(const EffectOptions& options);
+// The files those styles were read from: each --style file and the images it names (inputs an
+// output must not overwrite).
+std::vector<NamedFile> style_inputs(const EffectOptions& options,
+                                    const std::vector<StyleGraph>& styles);
 
 } // namespace noc::cli

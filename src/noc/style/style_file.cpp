@@ -485,6 +485,7 @@ class StyleReader {
             fail(where, cannot + "unexpected image layout");
         StyleImage im;
         im.name = file;
+        im.path = path;
         im.width = data.width;
         im.height = data.height;
         im.rgba = to_rgba(data);

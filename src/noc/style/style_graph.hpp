@@ -32,6 +32,7 @@ struct NOC_BASE_EXPORT ColorStop {
 // An RGBA image a fill samples (straight RGBA floats in [0, 1], top row first).
 struct NOC_BASE_EXPORT StyleImage {
     std::string name; // the file it came from, for messages
+    std::string path; // that file as read (relative to the style file's folder): an input
     int width = 0, height = 0;
     std::vector<float> rgba;
 };
