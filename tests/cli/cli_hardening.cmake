@@ -494,6 +494,26 @@ if(EXISTS "${L}/a.png" OR EXISTS "${L}/b.png" OR EXISTS "${L}/c.png")
   message(FATAL_ERROR "noc atlas wrote a page before refusing its outputs\n${log}")
 endif()
 
+# --- m. Memory before time (second round, finding 8): a group whose training state cannot fit
+# is refused before any sample is drawn, saying what it needs and what there is.
+file(MAKE_DIRECTORY "${D}/mem8")
+math(EXPR limit "60 * ${slow}")
+run_measured(${limit} bake "${FONT}" --all-glyphs --samples 4194304,4194304 --group 0
+             --iterations 2 -o "${D}/mem8/huge.nocpack")
+expect_refused("noc bake --all-glyphs --group 0 --samples 4194304,4194304" "needs" "GiB"
+               "4194304 near")
+if(seconds GREATER 30 OR EXISTS "${D}/mem8/huge.nocpack")
+  message(FATAL_ERROR "the refusal took ${seconds} s (at most 30)\n${log}")
+endif()
+
+# Past the check, running out of memory says what was being done (not a bare "out of memory").
+if(NOT sanitized)
+  execute_process(COMMAND sh -c "ulimit -v 2000000; exec \"${NOC}\" bake \"${FONT}\" --chars A-Z --samples 4194304,4194304 --group 0 --iterations 2 -o \"${D}/mem8/az.nocpack\""
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+  set(log "noc bake --chars A-Z --samples 4194304,4194304 under ulimit -v 2000000\n--- exit: ${rc}\n${out}${err}")
+  expect_refused("noc bake out of memory" "out of memory while training glyphs 0..26 of 26")
+endif()
+
 string(TIMESTAMP script_end "%s")
 math(EXPR total "${script_end} - ${script_start}")
 message(STATUS "cli.hardening: all checks passed in ${total} s")

@@ -5,6 +5,7 @@
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/host_memory.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -256,6 +257,57 @@ TEST_CASE("bake refuses bad input before training", "[pipeline][bake][errors]") 
     bad = tiny_options();
     bad.group = -5; // kAutoGroup is -1
     CHECK_THROWS_AS(bake(rt, font, std::vector<char32_t>{U'a'}, bad), Error);
+}
+
+TEST_CASE("a group whose training cannot fit is refused before any work, saying how much",
+          "[pipeline][bake][errors]") {
+    Runtime& rt = test::runtime();
+    const ModelConfig config;
+    TrainSettings ts = tiny_options().training;
+    ts.samples.near = ts.samples.band = 1 << 22;
+    const TrainingMemory m = training_memory(config, ts);
+    DeviceInfo device = rt.info();
+    device.is_cpu = false;
+    device.global_mem = 10 * m.device_bytes;
+    device.max_alloc = 0;
+    CHECK_NOTHROW(check_group_memory(device, config, ts, 10, 0));
+    CHECK_THROWS_WITH(check_group_memory(device, config, ts, 11, 0),
+                      Catch::Contains("training 11 glyphs at once with 4194304 near and 4194304 "
+                                      "band samples each needs") &&
+                          Catch::Contains("of device memory") && Catch::Contains("GiB"));
+    // The host's copies against the host's memory.
+    device.global_mem = 0;
+    CHECK_THROWS_WITH(check_group_memory(device, config, ts, 3, 2 * m.host_bytes),
+                      Catch::Contains("of host memory; this host has"));
+    // bake() checks before preparing anything: every glyph of Arimo at once is far too much.
+    BakeOptions huge = tiny_options();
+    huge.training.samples = ts.samples;
+    huge.group = 0;
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    std::vector<char32_t> chars;
+    for (char32_t c = U'!'; c <= U'~'; ++c)
+        chars.push_back(c);
+    const std::uint64_t need = std::uint64_t(chars.size()) * (m.device_bytes + m.host_bytes);
+    if (need > rt.info().global_mem || need > physical_memory_bytes())
+        CHECK_THROWS_WITH(bake(rt, font, chars, huge), Catch::Contains("needs"));
+}
+
+TEST_CASE("an exception in a group leaves what it was doing for the error message",
+          "[pipeline][bake][errors]") {
+    Runtime& rt = test::runtime();
+    const BakeOptions o = tiny_options();
+    Trainer trainer(rt, o.model, o.training);
+    std::vector<float> params;
+    const PrepareGroupFn prepare = [](std::uint32_t, std::uint32_t) -> std::vector<PreparedGlyph> {
+        throw std::bad_alloc();
+    };
+    { Activity reset("earlier"); } // whatever an earlier test's exception left
+    CHECK(current_activity().empty());
+    CHECK_THROWS_AS(train_in_groups(trainer, o.model, 4, prepare, 2, 64, 4.0, nullptr, params, {}),
+                    std::bad_alloc);
+    CHECK(current_activity() == "preparing the training samples of glyphs 0..2 of 4");
+    { Activity next("something else"); } // a new activity forgets the failed one
+    CHECK(current_activity().empty());
 }
 
 TEST_CASE("a glyph without band texels bakes beside the others", "[pipeline][bake]") {

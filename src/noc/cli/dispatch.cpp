@@ -134,7 +134,10 @@ int run(int argc, char** argv) {
                      noc::error_kind_name(e.kind()), e.what());
         return e.kind() == noc::ErrorKind::InvalidArgument ? 2 : 1;
     } catch (const std::bad_alloc&) {
-        std::fprintf(stderr, "noc %s: error: out of memory\n", cmd.c_str());
+        // What was being done, when a step said so (runtime/host_memory.hpp, Activity).
+        const std::string doing = current_activity();
+        std::fprintf(stderr, "noc %s: error: out of memory%s%s\n", cmd.c_str(),
+                     doing.empty() ? "" : " while ", doing.c_str());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "noc %s: error: %s\n", cmd.c_str(), e.what());

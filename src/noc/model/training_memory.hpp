@@ -29,6 +29,14 @@ NOC_CORE_EXPORT std::uint64_t group_memory_budget(const DeviceInfo& device);
 
 // Glyphs per group for a bake of `glyphs` glyphs on `device`: as many as the budget holds (at
 // least 1, at most `glyphs`).
+// Throws InvalidArgument, saying how much is needed and how much there is, when training
+// `group` glyphs at once needs more than the device's global memory (on a CPU device, whose
+// buffers are host memory, its host copies too), one buffer more than the device's largest
+// allocation, or the host copies more than `host_memory` bytes (0: not checked). Before any work.
+NOC_CORE_EXPORT void check_group_memory(const DeviceInfo& device, const ModelConfig& config,
+                                        const TrainSettings& settings, std::uint32_t group,
+                                        std::uint64_t host_memory, int size = 64);
+
 NOC_CORE_EXPORT std::uint32_t auto_group_size(const DeviceInfo& device, const ModelConfig& config,
                                               const TrainSettings& settings, std::uint32_t glyphs,
                                               int size = 64);

@@ -5,6 +5,7 @@
 #include "noc/font/sha256.hpp"
 #include "noc/pipeline/refine.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/host_memory.hpp"
 
 #include <algorithm>
 
@@ -178,6 +179,9 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
     double seconds = 0;
     for (std::uint32_t first = start; first < N; first += step) {
         const std::uint32_t last = std::min(N, first + step);
+        const std::string span = "glyphs " + std::to_string(first) + ".." + std::to_string(last) +
+                                 " of " + std::to_string(N);
+        Activity preparing("preparing the training samples of " + span);
         const std::vector<PreparedGlyph> glyphs = prepare(first, last);
         if (glyphs.size() != last - first)
             throw Error(ErrorKind::InvalidArgument, "train_in_groups: the group of glyphs " +
@@ -197,6 +201,7 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
         auto report = [&](const TrainProgress& p) {
             if (progress) progress({first, last, N, p});
         };
+        Activity training("training " + span);
         TrainResult r =
             trainer.train(shapes, keys, size, spread, report, initial ? &from : nullptr);
         seconds += r.seconds;
@@ -277,6 +282,15 @@ BakeResult bake_glyphs(Runtime& rt, const FontFace& font, const std::vector<Pack
     const ModelConfig& config = options.model;
     const TrainSettings& ts = options.training;
     Trainer trainer(rt, config, ts); // validates both before any work
+    // A group that cannot fit is refused now, saying how much it needs, not as an allocation
+    // failure after minutes of preparing samples.
+    check_group_memory(rt.info(), config, ts,
+                       group > 0
+                           ? std::min<std::uint32_t>(static_cast<std::uint32_t>(group),
+                                                     static_cast<std::uint32_t>(records.size()))
+                           : static_cast<std::uint32_t>(records.size()),
+                       physical_memory_bytes(), kDefaultTextureSize);
+    Activity activity("allocating the pack of " + std::to_string(records.size()) + " glyphs");
     BakeResult b;
     NocPack& pack = b.pack;
     const std::uint32_t N = static_cast<std::uint32_t>(records.size());
