@@ -514,6 +514,23 @@ if(NOT sanitized)
   expect_refused("noc bake out of memory" "out of memory while training glyphs 0..26 of 26")
 endif()
 
+# --- n. Limits in memory, not time (second round, finding 9): the largest frame the options allow
+# is one the image writer writes (refused at once otherwise), and the work is said up front.
+run_measured(${limit} scene --packs "${lpack}" --instances 10 --width 16384 --height 16384
+             -o "${L}/huge.png")
+expect_refused("noc scene 16384x16384" "--width 16384 --height 16384" "8192x8192")
+if(seconds GREATER 10)
+  message(FATAL_ERROR "the 16384x16384 frame was refused after ${seconds} s\n${log}")
+endif()
+must(scene --packs "${lpack}" --instances 10 --width 64 --height 32 -o "${L}/small.png")
+if(NOT out MATCHES "^scene: 10 instances, 1 frame of 64x32 -> ")
+  message(FATAL_ERROR "noc scene does not say its work first:\n${out}")
+endif()
+must(sdf "${FONT}" --chars ab --render 32 -o "${L}/sdf")
+if(NOT out MATCHES "^sdf: 1 font x 2 glyphs, 64x64 textures, renders of 32x32\n")
+  message(FATAL_ERROR "noc sdf does not say its work first:\n${out}")
+endif()
+
 string(TIMESTAMP script_end "%s")
 math(EXPR total "${script_end} - ${script_start}")
 message(STATUS "cli.hardening: all checks passed in ${total} s")

@@ -40,6 +40,10 @@ int run_scene(const SceneArgs& a) {
     for (const NamedFile& f : input_files)
         inputs.push_back(f.path);
     PendingOutput image_file(out, inputs);
+    // The work, said before it starts: a large scene takes minutes before its first output.
+    std::printf("scene: %u instances, %d frame%s of %dx%d -> %s\n", s.instances, frames,
+                frames == 1 ? "" : "s", s.width, s.height, out.c_str());
+    std::fflush(stdout);
     std::vector<NocPack> packs = read_packs(paths);
     std::vector<const NocPack*> ptrs;
     for (const NocPack& p : packs)

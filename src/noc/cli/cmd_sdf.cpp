@@ -52,6 +52,14 @@ int run_sdf(const SdfArgs& a) {
     for (const FontJob& job : jobs)
         check_output_folder((std::filesystem::path(out_dir) / job.stem).string());
 
+    // The work, said before it starts.
+    std::printf(
+        "sdf: %zu font%s x %zu glyphs, %dx%d textures%s\n", jobs.size(),
+        jobs.size() == 1 ? "" : "s", chars.size(), size, size,
+        render > 0
+            ? (", renders of " + std::to_string(render) + "x" + std::to_string(render)).c_str()
+            : "");
+    std::fflush(stdout);
     Runtime rt(a.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     SdfSampler sampler(rt);

@@ -1,6 +1,7 @@
 #include "noc/cli/scene_options.hpp"
 
 #include "noc/cli/options.hpp"
+#include "noc/image/image_io.hpp"
 
 namespace noc::cli {
 
@@ -30,6 +31,13 @@ const CLI::Option* first_scene_option(const SceneOptions& o) {
 }
 
 SceneSettings scene_settings(const SceneOptions& o) {
+    // The frame must be one the image writer writes (image/image_io.hpp): refused before work.
+    const std::size_t values = std::size_t(o.width) * std::size_t(o.height) * 4;
+    if (values > kMaxImageValues)
+        fail("--width " + std::to_string(o.width) + " --height " + std::to_string(o.height) +
+             ": a frame of " + std::to_string(std::size_t(o.width) * std::size_t(o.height)) +
+             " pixels is more than an image holds (" + std::to_string(kMaxImageValues / 4) +
+             " RGBA pixels, 8192x8192)");
     SceneSettings s;
     s.instances = static_cast<std::uint32_t>(o.instances);
     s.seed = static_cast<std::uint64_t>(o.seed);

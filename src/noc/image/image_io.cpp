@@ -27,12 +27,10 @@ namespace noc {
 
 namespace {
 
-// Images are untrusted input: every side and the total are bounded before any allocation.
-constexpr std::size_t kMaxImageValues = std::size_t{1} << 28; // 1 GiB of floats
-
 void check(const std::string& path, long width, long height, long channels) {
-    if (width < 1 || height < 1 || channels < 1 || channels > 4 || width > 1 << 16 ||
-        height > 1 << 16 || std::size_t(width) * std::size_t(height) * channels > kMaxImageValues)
+    if (width < 1 || height < 1 || channels < 1 || channels > 4 || width > kMaxImageSide ||
+        height > kMaxImageSide ||
+        std::size_t(width) * std::size_t(height) * channels > kMaxImageValues)
         throw Error(ErrorKind::Image, path + ": bad image dimensions " + std::to_string(width) +
                                           "x" + std::to_string(height) + "x" +
                                           std::to_string(channels));

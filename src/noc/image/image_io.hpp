@@ -13,6 +13,12 @@
 
 namespace noc {
 
+// Images are untrusted input, and what is written is read again: every side and the total
+// number of values (pixels × channels) are bounded, read and written, before any allocation.
+// An RGBA frame holds at most 2^26 pixels (8192 × 8192).
+constexpr long kMaxImageSide = 1 << 16;
+constexpr std::size_t kMaxImageValues = std::size_t{1} << 28; // 1 GiB of floats
+
 struct NOC_IMAGE_EXPORT ImageData {
     int width = 0, height = 0, channels = 0;
     std::vector<float> pixels;
