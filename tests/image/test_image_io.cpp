@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -116,6 +118,14 @@ TEST_CASE("broken and foreign image files are one clear error", "[image][errors]
     } catch (const Error& e) {
         CHECK(e.kind() == ErrorKind::Image);
     }
+    // A FIFO (or /dev/stdin on a pipe) is refused before it is opened: the open would block.
+    const fs::path fifo = d / "pipe.png";
+    fs::remove(fifo);
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK_THROWS_WITH(read_image(fifo.string()), Catch::Contains("pipe.png: the image is not a "
+                                                                 "regular file (a FIFO or pipe)"));
+    fs::remove(fifo);
+    CHECK_THROWS_WITH(read_image(d.string()), Catch::Contains("not a regular file (a folder)"));
 }
 
 TEST_CASE("frames in other formats: through OpenImageIO where the build has it", "[image]") {

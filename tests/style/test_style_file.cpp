@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -578,6 +580,19 @@ TEST_CASE("style_file: invalid JSON and files", "[style]") {
     write_text(bad, one_layer(R"({"type": "sparkle"})"));
     REQUIRE_THROWS_WITH(read_style_file(bad.string()),
                         Catch::StartsWith(bad.string() + ": layer 1, node 1: unknown node type"));
+}
+
+TEST_CASE("style_file: an image that is a FIFO is refused, not waited on", "[style][errors]") {
+    const fs::path dir = temp_dir() / "fifo";
+    fs::create_directories(dir);
+    const fs::path fifo = dir / "pipe.png";
+    fs::remove(fifo);
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    write_text(dir / "style.json", one_layer(R"({"type": "image", "file": "pipe.png"})"));
+    // Before: the header probe's open blocked forever on the FIFO with no writer.
+    CHECK_THROWS_WITH(read_style_file((dir / "style.json").string()),
+                      Catch::Contains("pipe.png") && Catch::Contains("is not a regular file"));
+    fs::remove(fifo);
 }
 
 TEST_CASE("style_file: mangled files give a noc::Error, never a crash", "[style]") {

@@ -1,6 +1,7 @@
 #include "noc/image/image_io.hpp"
 
 #include "noc/runtime/atomic_file.hpp"
+#include "noc/runtime/bounded_file.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <ImfChannelList.h>
@@ -420,6 +421,8 @@ ImageData read_with_openimageio(const std::string& path) {
 #endif
 
 ImageData read_image(const std::string& path) {
+    // A FIFO (or /dev/stdin on a pipe) would block the open or the read forever.
+    require_regular_file(path, "image", ErrorKind::Image);
     File f = open_file(path, "rb", path);
     unsigned char magic[8] = {};
     std::size_t got = std::fread(magic, 1, sizeof magic, f.get());

@@ -466,6 +466,9 @@ class StyleReader {
         if (!fs::exists(path, ec))
             throw Error(ErrorKind::FileNotFound,
                         name_ + ": " + where + ": " + cannot + printable(path) + " not found");
+        // Not a FIFO or a device, whose open or read would block forever.
+        if (!fs::is_regular_file(path, ec))
+            fail(where, cannot + printable(path) + " is not a regular file");
         const std::string side =
             "the image is larger than " + std::to_string(kMaxStyleImageSide) + " pixels a side";
         std::uint32_t w = 0, h = 0;
