@@ -60,3 +60,32 @@ TEST_CASE("refine_pack refuses another font and empty settings before any work",
     options.image.frac_pixels = 1.5;
     CHECK_THROWS_WITH(refine_pack(rt, pack, font, options), Catch::Contains("pixel fraction"));
 }
+
+TEST_CASE("refine_pack keeps one note of each kind and refuses a full pack before training",
+          "[pipeline][image]") {
+    Runtime& rt = test::runtime();
+    const NocPack pack = test::quick_bake("Arimo-Regular.ttf", {U'o'}, 5);
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    RefineOptions options;
+    options.image.iterations = 2;
+    options.image.random_sizes = 0;
+    // Refined twice: the second replaces the first's notes instead of adding to them.
+    const NocPack once = refine_pack(rt, pack, font, options);
+    const NocPack twice = refine_pack(rt, once, font, options);
+    CHECK(twice.notes.size() == once.notes.size());
+    auto count = [](const NocPack& p, const std::string& key) {
+        int n = 0;
+        for (const auto& kv : p.notes)
+            n += kv.first == key;
+        return n;
+    };
+    CHECK(count(twice, "refine_seconds") == 1);
+    CHECK(count(twice, "image_phase") == 1);
+
+    // A pack with no room for the refine's notes is refused before any training.
+    NocPack full = pack;
+    while (full.notes.size() < kMaxPackNotes)
+        full.notes.push_back({"n" + std::to_string(full.notes.size()), "x"});
+    CHECK_THROWS_WITH(refine_pack(rt, full, font, options),
+                      Catch::Contains("more than a pack holds"));
+}

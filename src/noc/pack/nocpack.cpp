@@ -93,7 +93,7 @@ constexpr std::uint64_t kGlyphRecord = 72;
 constexpr std::uint32_t kMaxGlyphs = 1000000;
 constexpr std::uint32_t kMaxTexture = 4096;
 constexpr std::uint32_t kMaxString = 4096;
-constexpr std::uint32_t kMaxSettings = 256;
+constexpr std::uint32_t kMaxSettings = kMaxPackNotes;
 constexpr std::uint32_t kMaxFaceIndex = 65535;
 const char* const kTags[kSectionCount] = {"CONF", "GLYP", "MASK", "PARM", "FONT"};
 enum Section { kConf, kGlyp, kMask, kParm, kFont };

@@ -16,6 +16,9 @@ namespace noc {
 // A pack glyph baked by glyph index alone (a ligature, a contextual form) has no code point.
 constexpr std::uint32_t kNoCodepoint = 0xFFFFFFFF;
 
+// The most notes a pack holds (NocPack::notes), written or read.
+constexpr std::uint32_t kMaxPackNotes = 256;
+
 struct NOC_PACK_EXPORT PackGlyph {
     std::uint32_t codepoint = 0; // kNoCodepoint for none
     std::uint32_t glyph_index = 0;
@@ -66,7 +69,7 @@ struct NOC_PACK_EXPORT NocPack {
     // How the models were trained, as numbers (format version 2 on; false for version 1).
     bool has_training = false;
     TrainSettings training;
-    // Free-form notes (device, training time, ...), kept for `noc info`.
+    // Free-form notes (device, training time, ...), kept for `noc info`; at most kMaxPackNotes.
     std::vector<std::pair<std::string, std::string>> notes;
     // The font's identity (format version 3 on; false for older files and packs made without
     // a font file), and the font file itself when embedded (empty otherwise): exactly

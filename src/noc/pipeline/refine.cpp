@@ -29,6 +29,20 @@ NocPack refine_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
     ts.iterations = 0;
     ts.image = options.image;
     Trainer trainer(rt, pack.config, ts); // validates before any work
+    // One note of each kind a refine writes, replacing the last refine's: a pack refined again
+    // and again keeps its note count, and one with no room left is refused before training.
+    const auto is_refine_note = [](const std::pair<std::string, std::string>& n) {
+        return n.first == "image_phase" || n.first == "refine_seconds";
+    };
+    const std::size_t kept =
+        pack.notes.size() -
+        std::size_t(std::count_if(pack.notes.begin(), pack.notes.end(), is_refine_note));
+    if (kept + 2 > kMaxPackNotes)
+        throw Error(ErrorKind::InvalidArgument,
+                    "refine: the pack has " + std::to_string(pack.notes.size()) +
+                        " notes; with the refine's image_phase and refine_seconds that is " +
+                        std::to_string(kept + 2) + ", more than a pack holds (" +
+                        std::to_string(kMaxPackNotes) + ")");
     const int S = static_cast<int>(pack.texture_size);
     const double spread = pack.spread;
 
@@ -54,8 +68,7 @@ NocPack refine_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
     NocPack out = pack;
     const double seconds = train_in_groups(trainer, pack.config, glyphs, options.group, S, spread,
                                            &pack.params, out.params, progress);
-    out.notes.erase(std::remove_if(out.notes.begin(), out.notes.end(),
-                                   [](const auto& n) { return n.first == "image_phase"; }),
+    out.notes.erase(std::remove_if(out.notes.begin(), out.notes.end(), is_refine_note),
                     out.notes.end());
     out.notes.push_back({"image_phase", image_phase_note(options.image)});
     std::ostringstream o;
