@@ -185,6 +185,18 @@ class NocModule(unittest.TestCase):
         self.assertIn("baked without its font", str(e.exception))
         self.assertEqual(noc.render(bare, "aa", 16, font=FONT).ndim, 3)
 
+    def test_paths_with_nul_are_refused(self):
+        # The C++ side would cut the path at the NUL: Pack.save("evil.png\0.nocpack") wrote
+        # evil.png.
+        evil = os.path.join(OUT, "evil.png")
+        with self.assertRaises(ValueError):
+            self.pack.save(evil + "\0.nocpack")
+        self.assertFalse(os.path.exists(evil))
+        with self.assertRaises(ValueError):
+            noc.read_pack(self.path + "\0.x")
+        with self.assertRaises(ValueError):
+            noc.bake(FONT + "\0.x", "a", **QUICK)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=2)

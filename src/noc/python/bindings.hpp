@@ -42,6 +42,14 @@ py::array_t<T> to_array(std::vector<T>&& values, const std::vector<py::ssize_t>&
     return py::array_t<T>(shape, held->data(), owner);
 }
 
+// `path` unless it holds a NUL, which the C++ side would cut it at (Pack.save('a.png\0.nocpack')
+// would write a.png): ValueError naming the argument.
+inline const std::string& checked_path(const std::string& path, const char* what) {
+    if (path.find('\0') != std::string::npos)
+        throw py::value_error(std::string(what) + ": a path must not contain a NUL character");
+    return path;
+}
+
 void bind_pack(py::module_& m);
 void bind_work(py::module_& m);
 

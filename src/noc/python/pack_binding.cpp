@@ -111,6 +111,7 @@ void bind_pack(py::module_& m) {
         .def(
             "save",
             [](const Pack& p, const std::string& path) {
+                checked_path(path, "path");
                 py::gil_scoped_release release;
                 write_nocpack(path, *p.pack);
             },
@@ -124,6 +125,7 @@ void bind_pack(py::module_& m) {
     m.def(
         "read_pack",
         [](const std::string& path) {
+            checked_path(path, "path");
             py::gil_scoped_release release;
             return Pack{std::make_shared<const NocPack>(read_nocpack(path)), path};
         },

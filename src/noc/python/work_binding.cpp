@@ -53,6 +53,7 @@ class Renderer {
   public:
     Renderer(const Pack& pack, const std::string& font_path, const std::string& spec)
         : device_(&device(spec)) {
+        checked_path(font_path, "font");
         // A baked pack has no file to look beside (not the working directory).
         if (font_path.empty() && pack.pack->font_file.empty() && pack.path.empty())
             throw Error(ErrorKind::FileNotFound,
@@ -112,6 +113,7 @@ void bind_work(py::module_& m) {
            std::uint64_t seed, int near_samples, int band_samples, int group,
            const std::string& model, int face, bool embed_font,
            const std::optional<std::string>& device) {
+            checked_path(font, "font");
             BakeOptions o;
             o.training.iterations = iterations;
             o.training.batch = batch;
@@ -156,6 +158,7 @@ void bind_work(py::module_& m) {
         "exact_sdf",
         [](const std::string& font, const std::string& chars, int size, int face,
            const std::optional<std::string>& device) {
+            checked_path(font, "font");
             std::vector<float> t;
             std::size_t n = 0;
             {
