@@ -531,6 +531,26 @@ if(NOT out MATCHES "^sdf: 1 font x 2 glyphs, 64x64 textures, renders of 32x32\n"
   message(FATAL_ERROR "noc sdf does not say its work first:\n${out}")
 endif()
 
+# --- o. LOW items (second round, finding 10).
+# A FIFO as a style image is refused, not waited on forever.
+execute_process(COMMAND mkfifo "${L}/fifo.png" RESULT_VARIABLE r)
+if(NOT r EQUAL 0)
+  message(FATAL_ERROR "mkfifo failed (${r})")
+endif()
+file(WRITE "${L}/fifo.json" [=[{"layers": [{"nodes": [{"type": "image", "file": "fifo.png"}]}]}]=])
+run_measured(20 render "${lpack}" --text A --style "${L}/fifo.json" -o "${L}/fifo-out.png")
+expect_refused("noc render --style with a FIFO image" "fifo.png" "not a regular file")
+# ... and as an edit target.
+run_measured(20 edit "${lpack}" --char A --target "${L}/fifo.png" --iterations 1 -o "${L}/e.png"
+             --mode texture)
+expect_refused("noc edit --target FIFO" "fifo.png" "not a regular file")
+file(REMOVE "${L}/fifo.png")
+# Bidirectional controls from a file are escaped, not passed to the terminal.
+file(WRITE "${L}/bidi.json"
+     [=[{"layers": [{"nodes": [{"type": "image", "file": "evil\u202Egnp.exe"}]}]}]=])
+run_noc(render "${lpack}" --text A --style "${L}/bidi.json" -o "${L}/bidi.png")
+expect_refused("noc render --style with a bidi control in an image name" "evil\\u202Egnp.exe")
+
 string(TIMESTAMP script_end "%s")
 math(EXPR total "${script_end} - ${script_start}")
 message(STATUS "cli.hardening: all checks passed in ${total} s")

@@ -26,6 +26,22 @@ std::size_t plain_char(const std::string& s, std::size_t i) {
     return len;
 }
 
+// The code point of the valid UTF-8 sequence of `len` bytes at s[i].
+std::uint32_t code_point(const std::string& s, std::size_t i, std::size_t len) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::uint32_t cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
+    for (std::size_t k = 1; k < len; ++k)
+        cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+    return cp;
+}
+
+// Bidirectional formatting characters: printed as they are, they reorder what the terminal
+// shows after them ("evil\u202Egnp.exe" reads as "evilexe.png").
+bool is_bidi_control(std::uint32_t cp) {
+    return cp == 0x061C || cp == 0x200E || cp == 0x200F || (cp >= 0x202A && cp <= 0x202E) ||
+           (cp >= 0x2066 && cp <= 0x2069);
+}
+
 } // namespace
 
 bool is_plain_text(const std::string& s) {
@@ -46,6 +62,13 @@ std::string printable(const std::string& s) {
     std::string out;
     for (std::size_t i = 0; i < s.size();) {
         std::size_t n = plain_char(s, i);
+        if (n > 0 && is_bidi_control(code_point(s, i, n))) {
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(code_point(s, i, n)));
+            out += buf;
+            i += n;
+            continue;
+        }
         if (n > 0 && s[i] != '\\') {
             out.append(s, i, n);
             i += n;

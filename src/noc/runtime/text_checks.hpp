@@ -11,7 +11,8 @@ namespace noc {
 NOC_BASE_EXPORT bool is_plain_text(const std::string& s);
 // Plain text that names one file: not empty, not "." or "..", no '/' or '\', at most 255 bytes.
 NOC_BASE_EXPORT bool is_single_path_component(const std::string& s);
-// `s` with every control character and every byte of invalid UTF-8 written as \xNN (and a
+// `s` with every control character and every byte of invalid UTF-8 written as \xNN, every
+// bidirectional formatting character (U+061C, U+200E/F, U+202A-E, U+2066-9) as \uNNNN (and a
 // backslash as \\), for messages and listings.
 NOC_BASE_EXPORT std::string printable(const std::string& s);
 
