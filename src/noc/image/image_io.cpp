@@ -18,9 +18,11 @@
 
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <memory>
 
@@ -65,9 +67,11 @@ File open_file(const std::string& path, const char* mode, const std::string& lab
 struct PngErrors {
     std::jmp_buf jump;
     char message[256] = {};
+    int system_error = 0; // errno when libpng failed (a write's ENOSPC), 0 if none
 };
 void png_fail(png_structp png, png_const_charp msg) {
     auto* e = static_cast<PngErrors*>(png_get_error_ptr(png));
+    e->system_error = errno;
     std::snprintf(e->message, sizeof e->message, "%s", msg);
     std::longjmp(e->jump, 1);
 }
@@ -90,9 +94,14 @@ void encode_png(const std::string& tmp, const std::string& label, const std::uin
         png_destroy_write_struct(&png, nullptr);
         throw Error(ErrorKind::Image, label + ": out of memory encoding the PNG");
     }
+    errno = 0;
     if (setjmp(err.jump)) {
         png_destroy_write_struct(&png, &info);
-        throw Error(ErrorKind::Image, label + ": write failed: " + err.message);
+        throw Error(ErrorKind::Image,
+                    label + ": write failed: " + err.message +
+                        (err.system_error != 0
+                             ? std::string(" (") + std::strerror(err.system_error) + ")"
+                             : std::string()));
     }
     png_init_io(png, f.get());
     png_set_IHDR(png, info, width, height, bits, kColour[channels], PNG_INTERLACE_NONE,
@@ -103,8 +112,10 @@ void encode_png(const std::string& tmp, const std::string& label, const std::uin
     png_write_image(png, rows.data());
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    if (std::fflush(f.get()) != 0 || std::ferror(f.get()))
-        throw Error(ErrorKind::Image, label + ": write failed");
+    if (std::fflush(f.get()) != 0 || std::ferror(f.get()) || std::fclose(f.release()) != 0)
+        throw Error(ErrorKind::Image,
+                    label + ": write failed" +
+                        (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
 }
 
 void write_png_samples(PendingOutput& target, const std::uint8_t* data, int width, int height,
