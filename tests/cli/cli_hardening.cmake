@@ -1,6 +1,6 @@
-# The hardening findings (issue 16) end to end through `noc`: crafted fonts (fontTools,
-# tests/support/make_hostile_fonts.py), packs of any texture size (make_test_pack), outputs that
-# must be refused, signals, huge files, untrusted strings and memory limits. Each block names its
+# The hardening findings (issue 16; l. on: its second round) end to end through `noc`: crafted
+# fonts (fontTools, tests/support/make_hostile_fonts.py), packs of any texture size
+# (make_test_pack), outputs that must be refused, signals, huge files, untrusted strings and memory limits. Each block names its
 # finding and fails the script with the command's output when the behaviour regresses.
 #
 #   cmake -DNOC=noc -DMAKE_PACK=make_test_pack -DPYTHON=/usr/bin/python3
@@ -463,6 +463,93 @@ if(per_pixel_x100 GREATER per_pixel_limit)
 endif()
 message(STATUS "k. a frame costs ${per_pixel_x100}/100 bytes per pixel (peak RSS ${rss_4096} KiB at "
                "4096², ${rss_8192} KiB at 8192²)")
+
+# --- l. Inputs that are not on the input list (second round, finding 7): every command checks
+# its outputs against every file it reads (the images a style graph names included) and against
+# each other, before any work, and names both options.
+set(L "${D}/outset")
+file(MAKE_DIRECTORY "${L}")
+set(lpack "${L}/base.nocpack")
+tiny_bake("${FONT}" Ab "${lpack}" --no-error-report)
+must(render "${lpack}" --text A -o "${L}/texture.png")
+file(WRITE "${L}/canvas.json"
+     [=[{"layers": [{"nodes": [{"type": "image", "file": "texture.png"}]}]}]=])
+file(SHA256 "${L}/texture.png" texture_sha)
+run_noc(render "${lpack}" --text Ab --style "${L}/canvas.json" -o "${L}/texture.png")
+expect_refused("noc render --style S -o S's image" "-o " "canvas.json's image" "also an input")
+run_noc(scene --packs "${lpack}" --instances 10 --style "${L}/canvas.json" -o "${L}/texture.png")
+expect_refused("noc scene --style S -o S's image" "-o " "canvas.json's image" "also an input")
+file(SHA256 "${L}/texture.png" sha)
+if(NOT sha STREQUAL texture_sha)
+  message(FATAL_ERROR "a style's image was overwritten by an output\n${log}")
+endif()
+must(render "${lpack}" --text Ab --style "${L}/canvas.json" -o "${L}/styled.png")
+run_noc(atlas "${lpack}" -o "${L}/a.png" --json "${L}/a.png")
+expect_refused("noc atlas -o A --json A" "-o and --json name the same file")
+run_noc(atlas "${lpack}" -o "${L}/b.png" --json "${L}/b.json" --fnt "${L}/b.json")
+expect_refused("noc atlas --json J --fnt J" "--json and --fnt name the same file")
+run_noc(atlas "${lpack}" -o "${L}/c.png" --json "${L}/c.json" --bmfont-json "${L}/c-2.png")
+expect_refused("noc atlas --bmfont-json <page 2>" "--bmfont-json and -o's page 2 name the same file")
+if(EXISTS "${L}/a.png" OR EXISTS "${L}/b.png" OR EXISTS "${L}/c.png")
+  message(FATAL_ERROR "noc atlas wrote a page before refusing its outputs\n${log}")
+endif()
+
+# --- m. Memory before time (second round, finding 8): a group whose training state cannot fit
+# is refused before any sample is drawn, saying what it needs and what there is.
+file(MAKE_DIRECTORY "${D}/mem8")
+math(EXPR limit "60 * ${slow}")
+run_measured(${limit} bake "${FONT}" --all-glyphs --samples 4194304,4194304 --group 0
+             --iterations 2 -o "${D}/mem8/huge.nocpack")
+expect_refused("noc bake --all-glyphs --group 0 --samples 4194304,4194304" "needs" "GiB"
+               "4194304 near")
+if(seconds GREATER 30 OR EXISTS "${D}/mem8/huge.nocpack")
+  message(FATAL_ERROR "the refusal took ${seconds} s (at most 30)\n${log}")
+endif()
+
+# Past the check, running out of memory says what was being done (not a bare "out of memory").
+if(NOT sanitized)
+  execute_process(COMMAND sh -c "ulimit -v 2000000; exec \"${NOC}\" bake \"${FONT}\" --chars A-Z --samples 4194304,4194304 --group 0 --iterations 2 -o \"${D}/mem8/az.nocpack\""
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+  set(log "noc bake --chars A-Z --samples 4194304,4194304 under ulimit -v 2000000\n--- exit: ${rc}\n${out}${err}")
+  expect_refused("noc bake out of memory" "out of memory while training glyphs 0..26 of 26")
+endif()
+
+# --- n. Limits in memory, not time (second round, finding 9): the largest frame the options allow
+# is one the image writer writes (refused at once otherwise), and the work is said up front.
+run_measured(${limit} scene --packs "${lpack}" --instances 10 --width 16384 --height 16384
+             -o "${L}/huge.png")
+expect_refused("noc scene 16384x16384" "--width 16384 --height 16384" "8192x8192")
+if(seconds GREATER 10)
+  message(FATAL_ERROR "the 16384x16384 frame was refused after ${seconds} s\n${log}")
+endif()
+must(scene --packs "${lpack}" --instances 10 --width 64 --height 32 -o "${L}/small.png")
+if(NOT out MATCHES "^scene: 10 instances, 1 frame of 64x32 -> ")
+  message(FATAL_ERROR "noc scene does not say its work first:\n${out}")
+endif()
+must(sdf "${FONT}" --chars ab --render 32 -o "${L}/sdf")
+if(NOT out MATCHES "^sdf: 1 font x 2 glyphs, 64x64 textures, renders of 32x32\n")
+  message(FATAL_ERROR "noc sdf does not say its work first:\n${out}")
+endif()
+
+# --- o. LOW items (second round, finding 10).
+# A FIFO as a style image is refused, not waited on forever.
+execute_process(COMMAND mkfifo "${L}/fifo.png" RESULT_VARIABLE r)
+if(NOT r EQUAL 0)
+  message(FATAL_ERROR "mkfifo failed (${r})")
+endif()
+file(WRITE "${L}/fifo.json" [=[{"layers": [{"nodes": [{"type": "image", "file": "fifo.png"}]}]}]=])
+run_measured(20 render "${lpack}" --text A --style "${L}/fifo.json" -o "${L}/fifo-out.png")
+expect_refused("noc render --style with a FIFO image" "fifo.png" "not a regular file")
+# ... and as an edit target.
+run_measured(20 edit "${lpack}" --char A --target "${L}/fifo.png" --iterations 1 -o "${L}/e.png"
+             --mode texture)
+expect_refused("noc edit --target FIFO" "fifo.png" "not a regular file")
+file(REMOVE "${L}/fifo.png")
+# Bidirectional controls from a file are escaped, not passed to the terminal.
+file(WRITE "${L}/bidi.json"
+     [=[{"layers": [{"nodes": [{"type": "image", "file": "evil\u202Egnp.exe"}]}]}]=])
+run_noc(render "${lpack}" --text A --style "${L}/bidi.json" -o "${L}/bidi.png")
+expect_refused("noc render --style with a bidi control in an image name" "evil\\u202Egnp.exe")
 
 string(TIMESTAMP script_end "%s")
 math(EXPR total "${script_end} - ${script_start}")
