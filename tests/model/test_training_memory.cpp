@@ -78,7 +78,11 @@ TEST_CASE("the automatic group size follows the device's memory", "[model][memor
     ModelConfig large = config;
     large.levels = 8;
     large.log2_table_size = 15;
-    CHECK(auto_group_size(cpu, large, settings, 1000000) < c / 4);
+    const TrainingMemory ml = training_memory(large, settings);
+    CHECK(ml.device_bytes + ml.host_bytes > 2 * (m.device_bytes + m.host_bytes));
+    CHECK(auto_group_size(cpu, large, settings, 1000000) ==
+          (256ull << 20) / (ml.device_bytes + ml.host_bytes));
+    CHECK(auto_group_size(cpu, large, settings, 1000000) < c / 2);
     CHECK(auto_group_size(device(true, 1 << 20, 1 << 20), config, settings, 100) == 1);
     CHECK(auto_group_size(cpu, config, settings, 0) == 1);
 }
