@@ -175,6 +175,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/model/adam_state.cpp
   ${NOC_SRC}/model/model_optimizer.cpp
   ${NOC_SRC}/model/training_loop.cpp
+  ${NOC_SRC}/model/train_launch.cpp
   ${NOC_SRC}/model/trainer.cpp
   ${NOC_SRC}/model/training_memory.cpp
   ${NOC_SRC}/model/train_report.cpp
@@ -365,6 +366,7 @@ set(NOC_INTERNAL_HEADERS
   runtime/loop_limit.hpp
   runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp
   model/training_samples.hpp model/fine_tuner.hpp model/adam_state.hpp model/model_optimizer.hpp
+  model/train_launch.hpp
   inference/cache_buffer.hpp
   inference/texture_pool.hpp inference/batch_fused_inference.hpp inference/pack_textures.hpp
   render/render_path.hpp render/render_backward.hpp render/rasterizer.hpp

@@ -1,11 +1,14 @@
 // Training throughput on the device: samples/s, ms per iteration and achieved GFLOP/s of the
-// batched train step (+ Adam), for batch 4096 and 16384 and G = 1, 8 and 62 glyphs at once,
-// and the projected wall time of a 62-glyph bake with the paper's settings (3000 iterations,
-// batch 16384); --full-bake measures that bake instead of projecting it.
+// batched train step (+ Adam), for batch 4096 and 16384 and G = 1, 8 and 62 glyphs at once, in
+// both launch shapes (model/train_shape.hpp: the tile shape, a work-item per gradient chunk; the
+// work-group shape, a work-group per chunk) with the work-group shape's time against the tile
+// shape's in the same run, and the projected wall time of a 62-glyph bake with the paper's settings
+// (3000 iterations, batch 16384); --full-bake measures that bake instead of projecting it.
 //
 //   bench_train [--device D] [--iterations N] [--repeats N] [--full-bake]
 #include "bench_util.hpp"
 #include "noc/model/trainer.hpp"
+#include "noc/runtime/launch_params.hpp"
 #include "support/test_helpers.hpp"
 #include "support/workloads.hpp"
 
@@ -28,11 +31,17 @@ int main(int argc, char** argv) {
         std::printf("training throughput, model: %s\n", config.describe().c_str());
         std::printf("device: %s (%s); %d timed iterations per run, median of %d runs\n\n",
                     rt.info().name.c_str(), rt.info().platform.c_str(), iterations, repeats);
-        std::printf("| batch | G  | ms/iteration | Msamples/s | GFLOP/s | vs G=1 |\n");
-        std::printf("|-------|----|--------------|------------|---------|--------|\n");
+        std::printf("launch table's shape on this device: %s\n\n",
+                    train_shape_name(launch_params(rt.info()).train_work_groups
+                                         ? TrainShape::WorkGroup
+                                         : TrainShape::Tile));
+        std::printf("| batch | G  | shape      | ms/iteration | Msamples/s | GFLOP/s | vs G=1 | "
+                    "vs tile |\n");
+        std::printf("|-------|----|------------|--------------|------------|---------|--------|"
+                    "---------|\n");
         double ms_62_16k = 0;
         for (int batch : {4096, 16384}) {
-            double base = 0;
+            double base[2] = {0, 0}; // per shape: G = 1
             for (int G : {1, 8, 62}) {
                 std::vector<const PreparedShape*> shapes;
                 std::vector<std::uint32_t> keys;
@@ -43,28 +52,38 @@ int main(int argc, char** argv) {
                 TrainSettings s;
                 s.batch = batch;
                 s.report_every = 1000000;
-                s.iterations = 2; // warm-up: program build, first launches
-                Trainer(rt, config, s).train(shapes, keys);
-                s.iterations = iterations;
-                std::vector<double> per_it;
-                for (int r = 0; r < repeats; ++r) {
-                    TrainResult res = Trainer(rt, config, s).train(shapes, keys);
-                    per_it.push_back(res.seconds / iterations);
+                double tile_t = 0;
+                for (TrainShape shape : {TrainShape::Tile, TrainShape::WorkGroup}) {
+                    auto run = [&](int its) {
+                        s.iterations = its;
+                        Trainer tr(rt, config, s);
+                        tr.set_shape(shape);
+                        return tr.train(shapes, keys);
+                    };
+                    run(2); // warm-up: program build, first launches
+                    std::vector<double> per_it;
+                    for (int r = 0; r < repeats; ++r)
+                        per_it.push_back(run(iterations).seconds / iterations);
+                    double t = bench::median(per_it);
+                    double sps = double(batch) * G / t;
+                    const int si = shape == TrainShape::Tile ? 0 : 1;
+                    if (G == 1) base[si] = sps;
+                    if (shape == TrainShape::Tile) {
+                        tile_t = t;
+                        if (G == 62 && batch == 16384) ms_62_16k = t * 1e3;
+                    }
+                    std::printf(
+                        "| %5d | %2d | %-10s | %12.2f | %10.3f | %7.1f | %5.2fx | %6.2fx |\n",
+                        batch, G, train_shape_name(shape), t * 1e3, sps / 1e6, sps * fps / 1e9,
+                        sps / base[si], tile_t / t);
+                    std::fflush(stdout);
                 }
-                double t = bench::median(per_it);
-                double sps = double(batch) * G / t;
-                if (G == 1) base = sps;
-                if (G == 62 && batch == 16384) ms_62_16k = t * 1e3;
-                std::printf("| %5d | %2d | %12.2f | %10.3f | %7.1f | %5.2fx |\n", batch, G, t * 1e3,
-                            sps / 1e6, sps * fps / 1e9, sps / base);
-                std::fflush(stdout);
             }
         }
         std::printf("\nFLOPs per sample (forward + backward): %.0f\n", fps);
-        std::printf(
-            "projected 62-glyph bake, 3000 iterations at batch 16384, all 62 at once: %.1f min "
-            "(training loop only)\n",
-            ms_62_16k * 3000 / 60000);
+        std::printf("projected 62-glyph bake, 3000 iterations at batch 16384, all 62 at once, tile "
+                    "shape: %.1f min (training loop only)\n",
+                    ms_62_16k * 3000 / 60000);
         if (full) {
             std::vector<const PreparedShape*> shapes;
             std::vector<std::uint32_t> keys;

@@ -8,30 +8,63 @@
 // NOC_CHUNKS blocks of a glyph in a fixed order and zeroes them for the next step. A glyph's
 // result therefore does not depend on which other glyphs train beside it.
 
+// One sample's loss and d(loss)/d(output), shared by both launch shapes so that they compute
+// the same numbers. A pixel (slope > 0): its opacity clamp(slope (out - 0.5) + 0.5, 0, 1) against
+// the target coverage, weighted by image_weight; the clamp passes no gradient where it saturates.
+// Otherwise an SDF sample; the image phase's texel centres at the outline carry a weight as a
+// negative slope.
+__attribute__((always_inline)) float noc_train_loss(float out, float target, float slope,
+                                                    float huber_beta, float image_weight,
+                                                    float inv_batch, float* dout) {
+    float gr;
+    if (slope > 0.0f) {
+        float o = slope * (out - 0.5f) + 0.5f;
+        float inside = o > 0.0f && o < 1.0f ? 1.0f : 0.0f;
+        float l = image_weight * noc_smooth_l1(clamp(o, 0.0f, 1.0f) - target, huber_beta, &gr);
+        *dout = image_weight * gr * slope * inside * inv_batch;
+        return l;
+    }
+    float w = slope < 0.0f ? -slope : 1.0f;
+    float l = w * noc_smooth_l1(out - target, huber_beta, &gr);
+    *dout = w * gr * inv_batch;
+    return l;
+}
+
+// The loss a chunk reports: loss_out holds the running sum between the launches of one step and
+// the sum over the batch at its end.
+__attribute__((always_inline)) float noc_chunk_loss_begin(__global const float* loss_out,
+                                                          uint gmodel, NocTrainStep st) {
+    return st.chunk_begin == 0 ? 0.0f : loss_out[gmodel];
+}
+__attribute__((always_inline)) float noc_chunk_loss_end(float loss, NocTrainStep st) {
+    return st.chunk_end == st.batch / NOC_CHUNKS ? loss * (1.0f / (float)st.batch) : loss;
+}
+
 // pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
 // pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
 // pixels: the image phase's samples (docs/design.md, "Image-space training"), float4 (x, y,
 // target coverage, slope) per pixel centre, where slope = 2 r k turns the network's normalised
-// output into the pixel's opacity clamp(slope (out - 0.5) + 0.5, 0, 1) at k pixels per texel,
-// or (x, y, target sdf, -weight) for a texel centre near the outline, an SDF sample of that weight;
-// pixel_info per glyph: begin, count. Batch positions [take_centres + take_near, ... +
-// take_pixels) take pixels, with the image loss weighted by image_weight; take_pixels = 0 is
-// the SDF training alone.
+// output into the pixel's opacity at k pixels per texel, or (x, y, target sdf, -weight) for a
+// texel centre near the outline, an SDF sample of that weight; pixel_info per glyph: begin,
+// count. Batch positions [take_centres + take_near, ... + take_pixels) take pixels;
+// take_pixels = 0 is the SDF training alone.
+//
+// The tile shape (CPUs): a work-item per (chunk, glyph), NDRange(NOC_CHUNKS, G) in work-groups
+// of one, walking its positions in tiles of NOC_TILE samples.
 __kernel void train_step(__global const float* P, __global const float* PT,
                          __global const uint* dir, __global float* Gr, __global const uint* gdir,
                          __global const float4* pool, __global const uint* pool_info,
                          __global const float4* pixels, __global const uint* pixel_info,
-                         __global const uint* glyph_seed, uint step, uint batch, float huber_beta,
-                         uint take_centres, uint take_near, uint take_pixels, float image_weight,
+                         __global const uint* glyph_seed, const NocTrainStep st,
                          __global float* loss_out) {
     uint c = get_global_id(0);
     uint g = get_global_id(1);
     if (c >= NOC_CHUNKS) return;
-    uint per = batch / NOC_CHUNKS;
+    uint per = st.batch / NOC_CHUNKS;
     uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
          nb = pool_info[4 * g + 3];
     uint pbegin = 0, np = 0;
-    if (take_pixels > 0) {
+    if (st.take_pixels > 0) {
         pbegin = pixel_info[2 * g];
         np = pixel_info[2 * g + 1];
     }
@@ -42,13 +75,13 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         loss_out[gmodel] = 0.0f;
         return;
     }
-    uint seed = noc_step_seed(glyph_seed[g], step);
-    float loss = 0.0f;
-    float inv_batch = 1.0f / (float)batch;
+    uint seed = noc_step_seed(glyph_seed[g], st.step);
+    float loss = noc_chunk_loss_begin(loss_out, gmodel, st);
+    float inv_batch = 1.0f / (float)st.batch;
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];
     noc_level_offsets(dir, g, level_off);
     noc_level_offsets(gdir, gmodel, glevel_off);
-    for (uint s0 = c * per; s0 < (c + 1) * per; s0 += NOC_TILE) {
+    for (uint s0 = c * per + st.chunk_begin; s0 < c * per + st.chunk_end; s0 += NOC_TILE) {
         uint cidx[NOC_TILE][NOC_CELLS];
         float cw[NOC_TILE][NOC_CELLS];
         float target[NOC_TILE], slope[NOC_TILE];
@@ -56,37 +89,205 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         float act[NOC_HIDDEN_LAYERS * NOC_TILE * NOC_HIDDEN];
         float out[NOC_TILE], dout[NOC_TILE], dx[NOC_TILE * NOC_INPUTS];
         for (int t = 0; t < NOC_TILE; ++t) {
-            float4 p = noc_batch_sample(pool, begin, nc, nn, nb, pixels, pbegin, np, seed,
-                                        s0 + (uint)t, take_centres, take_near, take_pixels);
+            float4 p =
+                noc_batch_sample(pool, begin, nc, nn, nb, pixels, pbegin, np, seed, s0 + (uint)t,
+                                 st.take_centres, st.take_near, st.take_pixels);
             target[t] = p.z;
             slope[t] = p.w;
             noc_cells(p.xy, cidx[t], cw[t]);
             noc_encode_cells(P, level_off, cidx[t], cw[t], x + t * NOC_INPUTS);
         }
         noc_mlp_forward(P, dir, g, x, act, out);
-        for (int t = 0; t < NOC_TILE; ++t) {
-            float gr;
-            if (slope[t] > 0.0f) {
-                // A pixel: its opacity against the target coverage; the clamp passes no gradient
-                // where it saturates.
-                float o = slope[t] * (out[t] - 0.5f) + 0.5f;
-                float inside = o > 0.0f && o < 1.0f ? 1.0f : 0.0f;
-                loss +=
-                    image_weight * noc_smooth_l1(clamp(o, 0.0f, 1.0f) - target[t], huber_beta, &gr);
-                dout[t] = image_weight * gr * slope[t] * inside * inv_batch;
-            } else {
-                // An SDF sample; the image phase's texel centres at the outline carry a weight
-                // as a negative slope.
-                float w = slope[t] < 0.0f ? -slope[t] : 1.0f;
-                loss += w * noc_smooth_l1(out[t] - target[t], huber_beta, &gr);
-                dout[t] = w * gr * inv_batch;
-            }
-        }
+        for (int t = 0; t < NOC_TILE; ++t)
+            loss += noc_train_loss(out[t], target[t], slope[t], st.huber_beta, st.image_weight,
+                                   inv_batch, dout + t);
         noc_mlp_backward(P, PT, dir, g, Gr, gdir, gmodel, x, act, dout, dx);
         for (int t = 0; t < NOC_TILE; ++t)
             noc_encode_backward_cells(Gr, glevel_off, cidx[t], cw[t], dx + t * NOC_INPUTS);
     }
-    loss_out[gmodel] = loss * inv_batch;
+    loss_out[gmodel] = noc_chunk_loss_end(loss, st);
+}
+
+// The work-group shape (GPUs): a work-group per (chunk, glyph), NDRange(L * NOC_CHUNKS, G) in
+// work-groups of L (any size the device allows), walking its positions in rounds of st.round
+// samples that its work-items share: each output unit, weight and grid feature belongs to one
+// work-item, which adds its samples' terms in position order. Every gradient entry therefore
+// receives the same operations in the same order as in the tile shape, whatever L, the round
+// size or the launches a step is split into: the two shapes give bit-identical gradients.
+//
+// Scratch (__local, per round of R = st.round samples): smp [R] the samples; x [R][NOC_INPUTS]
+// the encodings, then d(loss)/d(encoding); act [NOC_HIDDEN_LAYERS][R][NOC_HIDDEN] the post-ReLU
+// activations, each layer then its deltas; dout [R]; lsum [R] the samples' losses.
+__kernel void train_step_group(__global const float* P, __global const float* PT,
+                               __global const uint* dir, __global float* Gr,
+                               __global const uint* gdir, __global const float4* pool,
+                               __global const uint* pool_info, __global const float4* pixels,
+                               __global const uint* pixel_info, __global const uint* glyph_seed,
+                               const NocTrainStep st, __global float* loss_out, __local float4* smp,
+                               __local float* scratch) {
+    const uint c = get_group_id(0), g = get_group_id(1);
+    const uint lid = get_local_id(0), L = get_local_size(0);
+    const uint R = st.round;
+    __local float* X = scratch;
+    __local float* A = X + R * NOC_INPUTS;
+    __local float* dout = A + NOC_HIDDEN_LAYERS * R * NOC_HIDDEN;
+    __local float* lsum = dout + R;
+    uint per = st.batch / NOC_CHUNKS;
+    uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
+         nb = pool_info[4 * g + 3];
+    uint pbegin = 0, np = 0;
+    if (st.take_pixels > 0) {
+        pbegin = pixel_info[2 * g];
+        np = pixel_info[2 * g + 1];
+    }
+    uint gmodel = g * NOC_CHUNKS + c;
+    if (nc + nn + nb == 0) { // the whole work-group leaves: no barrier is left waiting
+        if (lid == 0) loss_out[gmodel] = 0.0f;
+        return;
+    }
+    uint seed = noc_step_seed(glyph_seed[g], st.step);
+    float inv_batch = 1.0f / (float)st.batch;
+    float loss = noc_chunk_loss_begin(loss_out, gmodel, st);
+    uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS], off[NOC_LAYERS], goff[NOC_LAYERS];
+    noc_level_offsets(dir, g, level_off);
+    noc_level_offsets(gdir, gmodel, glevel_off);
+    noc_layer_offsets(dir, g, off);
+    noc_layer_offsets(gdir, gmodel, goff);
+    __local float* last = A + (NOC_HIDDEN_LAYERS - 1) * R * NOC_HIDDEN;
+    __global const float* Wo = P + off[NOC_HIDDEN_LAYERS];
+    __global float* GWo = Gr + goff[NOC_HIDDEN_LAYERS];
+    for (uint r0 = st.chunk_begin; r0 < st.chunk_end; r0 += R) {
+        const uint n = min(R, st.chunk_end - r0);
+        // Samples and their encodings.
+        for (uint s = lid; s < n; s += L) {
+            float4 p =
+                noc_batch_sample(pool, begin, nc, nn, nb, pixels, pbegin, np, seed,
+                                 c * per + r0 + s, st.take_centres, st.take_near, st.take_pixels);
+            smp[s] = p;
+            uint cidx[NOC_CELLS];
+            float cw[NOC_CELLS], x[NOC_INPUTS];
+            noc_cells(p.xy, cidx, cw);
+            noc_encode_cells(P, level_off, cidx, cw, x);
+            for (int k = 0; k < NOC_INPUTS; ++k)
+                X[s * NOC_INPUTS + k] = x[k];
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+        // Hidden layers forward: a (sample, unit) per work-item step.
+        for (int l = 0; l < NOC_HIDDEN_LAYERS; ++l) {
+            const uint in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
+            __local const float* a = l == 0 ? X : A + (l - 1) * R * NOC_HIDDEN;
+            __local float* o = A + l * R * NOC_HIDDEN;
+            __global const float* W = P + off[l];
+            __global const float* B = W + in * NOC_HIDDEN;
+            for (uint e = lid; e < n * NOC_HIDDEN; e += L) {
+                uint s = e / NOC_HIDDEN, j = e % NOC_HIDDEN;
+                float acc = B[j];
+                for (uint k = 0; k < in; ++k)
+                    acc = fma(a[s * in + k], W[k * NOC_HIDDEN + j], acc);
+                o[s * NOC_HIDDEN + j] = fmax(acc, 0.0f);
+            }
+            barrier(CLK_LOCAL_MEM_FENCE);
+        }
+        // Output and loss per sample (the output's sum in the tile shape's vector order).
+        for (uint s = lid; s < n; s += L) {
+            float16 sum = (float16)(0.0f);
+            for (int v = 0; v < NOC_NV; ++v)
+                sum = fma(vload16(v, last + s * NOC_HIDDEN), vload16(v, Wo), sum);
+            float out = noc_hsum16(sum) + Wo[NOC_HIDDEN];
+            float4 p = smp[s];
+            float d;
+            lsum[s] = noc_train_loss(out, p.z, p.w, st.huber_beta, st.image_weight, inv_batch, &d);
+            dout[s] = d;
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+        if (lid == 0) {
+            for (uint s = 0; s < n; ++s)
+                loss += lsum[s];
+            // The output bias: the tile shape adds each tile's sum.
+            float gb = GWo[NOC_HIDDEN];
+            for (uint t0 = 0; t0 < n; t0 += NOC_TILE) {
+                float db = 0.0f;
+                for (uint t = t0; t < t0 + NOC_TILE && t < n; ++t)
+                    db += dout[t];
+                gb += db;
+            }
+            GWo[NOC_HIDDEN] = gb;
+        }
+        // Output weights, and the last hidden layer's deltas in place of its activations.
+        for (uint j = lid; j < NOC_HIDDEN; j += L) {
+            float gw = GWo[j], w = Wo[j];
+            for (uint s = 0; s < n; ++s) {
+                float at = last[s * NOC_HIDDEN + j];
+                gw = fma(dout[s], at, gw);
+                last[s * NOC_HIDDEN + j] = at > 0.0f ? w * dout[s] : 0.0f;
+            }
+            GWo[j] = gw;
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+        // Hidden layers backward: layer l's deltas are in act[l].
+        for (int l = NOC_HIDDEN_LAYERS - 1; l >= 0; --l) {
+            const uint in = l == 0 ? NOC_INPUTS : NOC_HIDDEN;
+            __local float* a = l == 0 ? X : A + (l - 1) * R * NOC_HIDDEN;
+            __local const float* d = A + l * R * NOC_HIDDEN;
+            __global float* GW = Gr + goff[l];
+            __global float* GB = GW + in * NOC_HIDDEN;
+            for (uint j = lid; j < NOC_HIDDEN; j += L) {
+                float gb = GB[j];
+                for (uint s = 0; s < n; ++s)
+                    gb += d[s * NOC_HIDDEN + j];
+                GB[j] = gb;
+            }
+            for (uint e = lid; e < in * NOC_HIDDEN; e += L) {
+                uint k = e / NOC_HIDDEN, j = e % NOC_HIDDEN;
+                float gw = GW[e];
+                for (uint s = 0; s < n; ++s)
+                    gw = fma(a[s * in + k], d[s * NOC_HIDDEN + j], gw);
+                GW[e] = gw;
+            }
+            barrier(CLK_LOCAL_MEM_FENCE); // every read of a is done before it is overwritten
+            if (l > 0) {
+                // The layer below's deltas, from the transposed weights [out][in].
+                __global const float* WT = PT + off[l];
+                for (uint e = lid; e < n * NOC_HIDDEN; e += L) {
+                    uint s = e / NOC_HIDDEN, k = e % NOC_HIDDEN;
+                    float acc = 0.0f;
+                    for (uint j = 0; j < NOC_HIDDEN; ++j)
+                        acc = fma(d[s * NOC_HIDDEN + j], WT[j * NOC_HIDDEN + k], acc);
+                    a[s * NOC_HIDDEN + k] = a[s * NOC_HIDDEN + k] > 0.0f ? acc : 0.0f;
+                }
+            } else {
+                // d(loss)/d(encoding), in the tile shape's vector order.
+                __global const float* W = P + off[0];
+                for (uint e = lid; e < n * NOC_INPUTS; e += L) {
+                    uint s = e / NOC_INPUTS, k = e % NOC_INPUTS;
+                    float16 acc = (float16)(0.0f);
+                    for (int v = 0; v < NOC_NV; ++v)
+                        acc = fma(vload16(v, W + k * NOC_HIDDEN), vload16(v, d + s * NOC_HIDDEN),
+                                  acc);
+                    X[s * NOC_INPUTS + k] = noc_hsum16(acc);
+                }
+            }
+            barrier(CLK_LOCAL_MEM_FENCE);
+        }
+        // Grid gradients: a (level, feature) per work-item, its samples' corners in order.
+        for (uint e = lid; e < NOC_INPUTS; e += L) {
+            int l = (int)(e / NOC_FEATURES);
+            uint f = e % NOC_FEATURES;
+            __global float* G = Gr + glevel_off[l];
+            for (uint s = 0; s < n; ++s) {
+                uint idx[4];
+                float w[4];
+                noc_cell(l, smp[s].xy, idx, w);
+                float dl = X[s * NOC_INPUTS + e];
+                for (int q = 0; q < 4; ++q) {
+                    uint i = idx[q] * NOC_FEATURES + f;
+                    G[i] = fma(w[q], dl, G[i]);
+                }
+            }
+        }
+        barrier(CLK_LOCAL_MEM_FENCE); // the next round overwrites smp and x
+    }
+    if (lid == 0) loss_out[gmodel] = noc_chunk_loss_end(loss, st);
 }
 
 // Adam over every parameter of every model; gid = flat index into the parameter

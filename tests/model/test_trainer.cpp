@@ -39,8 +39,8 @@ TrainSettings small_settings(int iterations, int batch) {
 
 } // namespace
 
-TEST_CASE("a small training run learns the glyph", "[train][needs-loops]") {
-    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
+// Not in the portable subset: 300 steps take 2.5 minutes on rusticl (it passes there).
+TEST_CASE("a small training run learns the glyph", "[train]") {
     Glyphs g("Arimo-Regular.ttf", U"o");
     TrainSettings s = small_settings(300, 2048);
     std::vector<double> losses;
@@ -73,8 +73,7 @@ TEST_CASE("a small training run learns the glyph", "[train][needs-loops]") {
     CHECK(rep[0].centres.count > 500);
 }
 
-TEST_CASE("training is repeatable and independent of the batch of glyphs", "[train][needs-loops]") {
-    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
+TEST_CASE("training is repeatable and independent of the batch of glyphs", "[train][portable]") {
     Glyphs g("CarterOne-Regular.ttf", U"aQ7");
     TrainSettings s = small_settings(20, 256);
     Trainer trainer(test::runtime(), ModelConfig{}, s);

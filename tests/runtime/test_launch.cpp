@@ -192,6 +192,10 @@ TEST_CASE("devices are classified by type and vendor", "[runtime][launch]") {
     cpu.is_cpu = true;
     cpu.vendor = "Intel(R) Corporation"; // an Intel CPU is a CPU, not an Intel GPU
     CHECK(device_class(cpu) == DeviceClass::Cpu);
+    DeviceInfo lanes = cpu;
+    lanes.vendor = "Mesa";
+    lanes.name = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    CHECK(device_class(lanes) == DeviceClass::LlvmpipeCpu);
     CHECK(device_class(gpu("NVIDIA Corporation")) == DeviceClass::NvidiaGpu);
     CHECK(device_class(gpu("Advanced Micro Devices, Inc.")) == DeviceClass::AmdGpu);
     CHECK(device_class(gpu("Intel(R) Corporation")) == DeviceClass::IntelGpu);
@@ -209,6 +213,7 @@ TEST_CASE("devices are classified by type and vendor", "[runtime][launch]") {
     CHECK(device_class(neither) == DeviceClass::Other);
 
     CHECK(std::string(device_class_name(DeviceClass::Cpu)) == "CPU");
+    CHECK(std::string(device_class_name(DeviceClass::LlvmpipeCpu)) == "CPU (Mesa llvmpipe)");
     CHECK(std::string(device_class_name(DeviceClass::NvidiaGpu)) == "NVIDIA GPU");
     CHECK(std::string(device_class_name(DeviceClass::AmdGpu)) == "AMD GPU");
     CHECK(std::string(device_class_name(DeviceClass::IntelGpu)) == "Intel GPU");
@@ -224,6 +229,11 @@ TEST_CASE("launch parameters have a CPU row and a GPU row", "[runtime][launch]")
     CHECK_FALSE(c.frame_images);
     CHECK(c.shade_spans);
     CHECK_FALSE(c.bfi_stage_local);
+    CHECK_FALSE(c.train_work_groups); // PoCL: the tile shape
+    DeviceInfo lanes = cpu;
+    lanes.name = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    CHECK(launch_params(lanes).train_work_groups);
+    CHECK(launch_params(lanes).shade_spans); // a CPU everywhere else
 
     for (const char* vendor :
          {"NVIDIA Corporation", "Advanced Micro Devices, Inc.", "Intel(R) Corporation", "Apple"}) {
@@ -234,6 +244,7 @@ TEST_CASE("launch parameters have a CPU row and a GPU row", "[runtime][launch]")
         CHECK_FALSE(g.shade_spans);
         CHECK(g.bfi_stage_local);
         CHECK(g.bfi_local >= c.bfi_local);
+        CHECK(g.train_work_groups);
     }
     // Neither CPU nor GPU falls back to the CPU's shapes (buffers, no staging).
     const LaunchParams& other = launch_params(DeviceInfo{});
@@ -242,7 +253,7 @@ TEST_CASE("launch parameters have a CPU row and a GPU row", "[runtime][launch]")
 
     // The runtime's own device gets its class's row (PoCL: the CPU row).
     const DeviceInfo& own = test::runtime().info();
-    if (own.is_cpu && !own.is_gpu) {
+    if (own.is_cpu && !own.is_gpu && own.name.find("llvmpipe") == std::string::npos) {
         CHECK(device_class(own) == DeviceClass::Cpu);
         CHECK_FALSE(launch_params(own).pool_images);
         CHECK(launch_params(own).shade_spans);

@@ -4,14 +4,13 @@
 #include "noc/model/model_optimizer.hpp"
 #include "noc/model/model_program.hpp"
 #include "noc/model/pixel_samples.hpp"
+#include "noc/model/train_launch.hpp"
 #include "noc/model/train_report.hpp"
 #include "noc/model/training_loop.hpp"
 #include "noc/model/training_samples.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
-#include "noc/runtime/launch_params.hpp"
-#include "noc/runtime/loop_limit.hpp"
 
 #include <cmath>
 
@@ -36,9 +35,6 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     result.layout = CacheBufferLayout(config_, G);
     if (G == 0) return result;
     Runtime& rt = *runtime_;
-    // A train_step work-item runs a whole gradient chunk of the batch.
-    require_unlimited_loops(rt, "train_step");
-
     SdfSampler sampler(rt);
     DeviceShapes dev_shapes = sampler.upload(shapes);
     result.exact = sampler.sample_grids(dev_shapes, size, spread);
@@ -94,21 +90,35 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     samples = TrainingSamples{};
     pixels = PixelSamples{};
 
-    Kernel step_k(rt, prog, "train_step");
+    TrainLaunchChoice choice;
+    choice.shape = shape_;
+    TrainStepLauncher step(rt, prog, config_, batch, choice);
+    result.shape = step.plan().shape;
+    const TrainStepBuffers buffers{opt.params(),
+                                   opt.transposed(),
+                                   opt.directory(),
+                                   opt.gradients(),
+                                   opt.gradient_directory(),
+                                   bsamples,
+                                   binfo,
+                                   bpixels,
+                                   bpinfo,
+                                   bseed,
+                                   bloss};
     const int sdf_iters = settings_.iterations, iters = sdf_iters + image.iterations;
     TrainingClock clock;
     run_training_loop(
         rt, what, iters, settings_.report_every, clock,
         [&](int t, bool) {
-            // A work-item per (chunk, glyph): the chunks' gradient blocks keep the sum ordered.
             const bool img = t >= sdf_iters;
-            step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), opt.params(),
-                          opt.transposed(), opt.directory(), opt.gradients(),
-                          opt.gradient_directory(), bsamples, binfo, bpixels, bpinfo, bseed,
-                          static_cast<cl_uint>(t), static_cast<cl_uint>(batch),
-                          static_cast<float>(settings_.huber_beta),
-                          img ? image_centres : take_centres, img ? image_near : take_near,
-                          img ? take_pixels : 0u, static_cast<float>(image.weight), bloss);
+            NocTrainStep st{};
+            st.step = static_cast<cl_uint>(t);
+            st.take_centres = img ? image_centres : take_centres;
+            st.take_near = img ? image_near : take_near;
+            st.take_pixels = img ? take_pixels : 0u;
+            st.huber_beta = static_cast<float>(settings_.huber_beta);
+            st.image_weight = static_cast<float>(image.weight);
+            step.run(buffers, G, st);
             opt.apply(img ? image_learning_rate(image, t - sdf_iters)
                           : learning_rate(settings_, t));
         },

@@ -6,11 +6,13 @@
 #include "noc/export/noc_core_export.h"
 #include "noc/geometry/prepared_shape.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
+#include "noc/model/train_shape.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/runtime.hpp"
 #include "noc/sdf/sdf_reference.hpp"
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace noc {
@@ -26,11 +28,12 @@ struct NOC_CORE_EXPORT TrainProgress {
 };
 
 struct NOC_CORE_EXPORT TrainResult {
-    CacheBufferLayout layout;      // N = glyphs
-    std::vector<float> params;     // in `layout`
-    std::vector<SdfGrid> exact;    // exact S×S grids (masks, references)
-    std::vector<double> last_loss; // per glyph, last step
-    double seconds = 0;            // training loop only
+    CacheBufferLayout layout;            // N = glyphs
+    std::vector<float> params;           // in `layout`
+    std::vector<SdfGrid> exact;          // exact S×S grids (masks, references)
+    std::vector<double> last_loss;       // per glyph, last step
+    double seconds = 0;                  // training loop only
+    TrainShape shape = TrainShape::Tile; // how the steps were launched
 };
 
 class NOC_CORE_EXPORT Trainer {
@@ -47,10 +50,15 @@ class NOC_CORE_EXPORT Trainer {
                       const std::function<void(const TrainProgress&)>& progress = {},
                       const std::vector<float>* initial = nullptr);
 
+    // Launches the steps in `shape` rather than the per-device launch table's choice (benches
+    // and tests compare the two; the parameters are the same either way).
+    void set_shape(TrainShape shape) { shape_ = shape; }
+
   private:
     Runtime* runtime_;
     ModelConfig config_;
     TrainSettings settings_;
+    std::optional<TrainShape> shape_;
 };
 
 } // namespace noc

@@ -44,6 +44,19 @@ typedef struct {
     float bias1, bias2;
 } NocAdamStep;
 
+// One training step's scalars, as both training launch shapes take them (by value; made by
+// model/train_launch.cpp). Each of a glyph's NOC_CHUNKS gradient chunks owns batch / NOC_CHUNKS
+// batch positions; a launch runs positions [chunk_begin, chunk_end) of every chunk (a multiple of
+// NOC_TILE each), so a device that cuts long loops short runs a step as several launches with the
+// same result. round: the work-group shape's samples per round (a multiple of NOC_TILE; the
+// size of its __local scratch); the tile shape does not read it.
+typedef struct {
+    unsigned int step, batch;
+    unsigned int take_centres, take_near, take_pixels;
+    unsigned int chunk_begin, chunk_end, round;
+    float huber_beta, image_weight;
+} NocTrainStep;
+
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 #define NOC_RASTER_TILE 32 // screen tile side, pixels
 #define NOC_SPAN 16        // pixels per work-item in the span shading shape (CPU devices)

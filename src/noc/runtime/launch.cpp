@@ -29,6 +29,22 @@ Kernel::Kernel(Runtime& runtime, const cl::Program& program, const std::string& 
     }
 }
 
+std::size_t Kernel::max_work_group() const {
+    try {
+        return kernel_.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(cl_device(*runtime_));
+    } catch (const cl::Error& e) {
+        rethrow_cl(e, "asking the device for kernel " + name_ + "'s largest work-group");
+    }
+}
+
+std::uint64_t Kernel::own_local_bytes() const {
+    try {
+        return kernel_.getWorkGroupInfo<CL_KERNEL_LOCAL_MEM_SIZE>(cl_device(*runtime_));
+    } catch (const cl::Error& e) {
+        rethrow_cl(e, "asking the device for kernel " + name_ + "'s local memory");
+    }
+}
+
 void Kernel::fail_argument(cl_uint index, const cl::Error& e) const {
     rethrow_cl(e, "setting argument " + std::to_string(index) + " of kernel " + name_);
 }

@@ -30,6 +30,11 @@ class NOC_CORE_EXPORT Kernel {
 
     const std::string& name() const { return name_; }
     explicit operator bool() const { return runtime_ != nullptr; }
+    // What the device says of this kernel: the largest work-group it can launch it in
+    // (CL_KERNEL_WORK_GROUP_SIZE) and the __local bytes it uses itself
+    // (CL_KERNEL_LOCAL_MEM_SIZE), beside those its arguments ask for.
+    std::size_t max_work_group() const;
+    std::uint64_t own_local_bytes() const;
 
     // Sets arguments 0, 1, ... to `args` (buffers, images, scalars, cl::Local) and enqueues
     // the kernel over `global` with work-groups of `local` (cl::NullRange: the device's choice).

@@ -20,19 +20,29 @@ LaunchParams cpu_row() {
     return p;
 }
 
+// llvmpipe: a CPU in every shape but training, whose work-group shape runs 6x faster there than
+// the tile shape (docs/measurements.md) and splits into launches its loop limit lets through.
+LaunchParams llvmpipe_row() {
+    LaunchParams p = cpu_row();
+    p.train_work_groups = true;
+    return p;
+}
+
 LaunchParams gpu_row() {
     LaunchParams p;
     p.pool_images = true;
     p.frame_images = true;
     p.bfi_stage_local = true;
     p.bfi_local = 64;
+    p.train_work_groups = true;
     return p;
 }
 
 } // namespace
 
 DeviceClass device_class(const DeviceInfo& d) {
-    if (d.is_cpu && !d.is_gpu) return DeviceClass::Cpu;
+    if (d.is_cpu && !d.is_gpu)
+        return contains(d.name, "llvmpipe") ? DeviceClass::LlvmpipeCpu : DeviceClass::Cpu;
     if (!d.is_gpu) return DeviceClass::Other;
     std::string who = d.vendor + " " + d.platform + " " + d.name;
     if (contains(who, "nvidia")) return DeviceClass::NvidiaGpu;
@@ -45,6 +55,8 @@ const char* device_class_name(DeviceClass c) {
     switch (c) {
     case DeviceClass::Cpu:
         return "CPU";
+    case DeviceClass::LlvmpipeCpu:
+        return "CPU (Mesa llvmpipe)";
     case DeviceClass::NvidiaGpu:
         return "NVIDIA GPU";
     case DeviceClass::AmdGpu:
@@ -61,11 +73,14 @@ const char* device_class_name(DeviceClass c) {
 
 const LaunchParams& launch_params(const DeviceInfo& d) {
     // The table. GPU vendors share one row until a device run gives them their own numbers.
-    static const LaunchParams cpu = cpu_row(), nvidia = gpu_row(), amd = gpu_row(),
-                              intel = gpu_row(), other_gpu = gpu_row(), other = cpu_row();
+    static const LaunchParams cpu = cpu_row(), llvmpipe = llvmpipe_row(), nvidia = gpu_row(),
+                              amd = gpu_row(), intel = gpu_row(), other_gpu = gpu_row(),
+                              other = cpu_row();
     switch (device_class(d)) {
     case DeviceClass::Cpu:
         return cpu;
+    case DeviceClass::LlvmpipeCpu:
+        return llvmpipe;
     case DeviceClass::NvidiaGpu:
         return nvidia;
     case DeviceClass::AmdGpu:

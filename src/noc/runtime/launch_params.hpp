@@ -11,7 +11,9 @@
 
 namespace noc {
 
-enum class DeviceClass { Cpu, NvidiaGpu, AmdGpu, IntelGpu, OtherGpu, Other };
+// LlvmpipeCpu: Mesa's llvmpipe (rusticl), a CPU driver that runs a work-group's work-items as
+// SIMD lanes, GPU-like, where PoCL runs work-items one after another.
+enum class DeviceClass { Cpu, LlvmpipeCpu, NvidiaGpu, AmdGpu, IntelGpu, OtherGpu, Other };
 NOC_CORE_EXPORT DeviceClass device_class(const DeviceInfo& device);
 NOC_CORE_EXPORT const char* device_class_name(DeviceClass c);
 
@@ -24,6 +26,11 @@ struct NOC_CORE_EXPORT LaunchParams {
     bool shade_spans = false;
     // Stage each BFI work-group's MLP in __local (fast memory on GPUs, ordinary memory on PoCL).
     bool bfi_stage_local = false;
+    // Train with a work-group per (gradient chunk, glyph) whose work-items share rounds of
+    // samples in __local (model/train_launch.hpp), rather than a work-item per (chunk, glyph).
+    bool train_work_groups = false;
+    std::size_t train_local = 64;   // work-items per training work-group (at most the device's)
+    std::size_t train_round = 32;   // samples per round (fewer where __local is short)
     std::size_t bfi_local = 16;     // BFI work-items (tiles of texels) per work-group
     std::size_t mask_local = 64;    // bfi_mask_texels texels per work-group
     std::size_t sdf_local = 64;     // SDF kernels; PoCL's own choice overflows its stacks

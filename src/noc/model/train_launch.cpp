@@ -1,0 +1,160 @@
+#include "noc/model/train_launch.hpp"
+
+#include "noc/model/training_settings.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch_params.hpp"
+#include "noc/runtime/loop_limit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace noc {
+
+const char* train_shape_name(TrainShape shape) {
+    return shape == TrainShape::Tile ? "tile" : "work-group";
+}
+
+namespace {
+
+double ceil_div(double n, double d) {
+    return std::ceil(n / d);
+}
+
+// __local bytes of the work-group shape's scratch for a round of `round` samples: the samples
+// (float4), then floats for the encodings, every hidden layer's activations, dout and the losses.
+std::size_t scratch_bytes(const ModelConfig& c, std::uint32_t round) {
+    const std::size_t floats =
+        std::size_t(c.inputs()) + std::size_t(c.hidden_layers) * c.hidden + 2;
+    return round * (4 * sizeof(float) + floats * sizeof(float));
+}
+
+} // namespace
+
+double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, std::size_t local,
+                                        std::uint32_t round) {
+    // Mirrors train.cl's and model.cl's loops, each counted with its trip count plus one.
+    const double T = NOC_TILE, Lv = c.levels, F = c.features, IN = c.inputs(), H = c.hidden,
+                 NV = c.hidden / 16.0, HL = c.hidden_layers;
+    const double encode = 1 + Lv * 5 + Lv * (F * 4 + F + 1) + IN; // cells, encoding, copy
+    if (shape == TrainShape::Tile) {
+        double tile = 1 + T * encode + T; // samples, losses
+        for (int l = 0; l < c.hidden_layers; ++l) {
+            const double in = l == 0 ? IN : H;
+            tile += NV * (1 + T) + in * (1 + NV * (1 + T)) + T * (1 + NV); // forward
+            tile += NV * (1 + T) + in * (1 + NV * (1 + T));                // bias, weights
+            tile += l == 0 ? in * (2 * T + 1 + NV * (1 + T))               // dx
+                           : 3 * T * (1 + NV) + H * (1 + NV * (1 + T));
+        }
+        tile += 2 * T * (1 + NV) + T + NV * (1 + T); // output layer forward and backward
+        tile += T * Lv * (1 + 4 * (F + 1));          // grid scatter
+        return tile / T;
+    }
+    const double L = double(local), R = round;
+    double r = 1 + ceil_div(R, L) * encode;
+    for (int l = 0; l < c.hidden_layers; ++l) {
+        const double in = l == 0 ? IN : H;
+        r += ceil_div(R * H, L) * (in + 1);                            // forward
+        r += ceil_div(H, L) * (R + 1) + ceil_div(in * H, L) * (R + 1); // bias, weights
+        r += l == 0 ? ceil_div(R * IN, L) * (NV + 1) : ceil_div(R * H, L) * (H + 1); // deltas
+    }
+    r += ceil_div(R, L) * (NV + 1) + 3 * R + 1 + ceil_div(H, L) * (R + 1); // output layer
+    r += ceil_div(IN, L) * R * 10;                                         // grid scatter
+    (void)HL;
+    return r / R;
+}
+
+TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& program,
+                                     const ModelConfig& config, int batch,
+                                     const TrainLaunchChoice& choice)
+    : runtime_(&runtime), batch_(static_cast<std::uint32_t>(batch)) {
+    const DeviceInfo& d = runtime.info();
+    const LaunchParams& lp = launch_params(d);
+    const std::uint32_t per = batch_ / NOC_CHUNKS;
+    const std::optional<TrainShape>& shape = choice.shape;
+    plan_.shape = shape ? *shape : lp.train_work_groups ? TrainShape::WorkGroup : TrainShape::Tile;
+    if (plan_.shape == TrainShape::WorkGroup) {
+        kernel_ = Kernel(runtime, program, "train_step_group");
+        plan_.local =
+            std::min({choice.local ? choice.local : lp.train_local, kernel_.max_work_group(),
+                      d.max_work_group ? d.max_work_group : std::size_t(1)});
+        if (plan_.local == 0) plan_.local = 1;
+        // The round: the table's, fewer samples where __local is short, a multiple of the tile.
+        const std::uint64_t own = kernel_.own_local_bytes();
+        const std::uint64_t room = d.local_mem > own ? d.local_mem - own : 0;
+        std::uint32_t round =
+            choice.round ? choice.round : static_cast<std::uint32_t>(lp.train_round);
+        round = std::max<std::uint32_t>(NOC_TILE, round / NOC_TILE * NOC_TILE);
+        while (round > NOC_TILE && scratch_bytes(config, round) > room)
+            round -= NOC_TILE;
+        if (scratch_bytes(config, round) > room) {
+            if (shape)
+                throw Error(ErrorKind::NoDevice,
+                            "train_step_group cannot run on OpenCL device '" + d.name +
+                                "': a round of " + std::to_string(NOC_TILE) + " samples of " +
+                                config.describe() + " needs " +
+                                std::to_string(scratch_bytes(config, NOC_TILE)) +
+                                " bytes of local memory and the device has " +
+                                std::to_string(room) + " left");
+            plan_.shape = TrainShape::Tile; // the tile shape needs no __local
+        } else {
+            plan_.round = std::min(round, std::max<std::uint32_t>(NOC_TILE, per));
+            plan_.local_bytes = scratch_bytes(config, plan_.round);
+        }
+    }
+    if (plan_.shape == TrainShape::Tile) {
+        kernel_ = Kernel(runtime, program, "train_step");
+        plan_.local = 1;
+        plan_.round = 0;
+        plan_.local_bytes = 0;
+    }
+    // The split: launches whose loops stay within half of the device's limit.
+    plan_.positions = per;
+    if (const std::uint64_t limit = loop_iteration_limit(runtime)) {
+        const double budget = 0.5 * double(limit);
+        auto per_unit = [&] {
+            const std::uint32_t unit = plan_.shape == TrainShape::Tile ? NOC_TILE : plan_.round;
+            return unit *
+                   train_loop_iterations_per_sample(config, plan_.shape, plan_.local, plan_.round);
+        };
+        // A round's loops must fit in one launch: fewer samples per round where they do not.
+        while (plan_.shape == TrainShape::WorkGroup && plan_.round > NOC_TILE &&
+               per_unit() > budget) {
+            plan_.round -= NOC_TILE;
+            plan_.local_bytes = scratch_bytes(config, plan_.round);
+        }
+        const double units = std::floor(budget / per_unit());
+        if (units < 1) require_unlimited_loops(runtime, kernel_.name());
+        const std::uint32_t unit = plan_.shape == TrainShape::Tile ? NOC_TILE : plan_.round;
+        plan_.positions = std::min<std::uint32_t>(per, static_cast<std::uint32_t>(units) * unit);
+    }
+    if (choice.positions) {
+        const std::uint32_t unit = plan_.shape == TrainShape::Tile ? NOC_TILE : plan_.round;
+        plan_.positions = std::min(plan_.positions, std::max(unit, choice.positions / unit * unit));
+    }
+    plan_.launches = (per + plan_.positions - 1) / plan_.positions;
+}
+
+void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st) {
+    if (glyphs == 0) return;
+    st.batch = batch_;
+    st.round = plan_.round;
+    const std::uint32_t per = batch_ / NOC_CHUNKS;
+    for (std::uint32_t begin = 0; begin < per; begin += plan_.positions) {
+        st.chunk_begin = begin;
+        st.chunk_end = std::min(per, begin + plan_.positions);
+        if (plan_.shape == TrainShape::Tile) {
+            kernel_.launch(cl::NDRange(NOC_CHUNKS, glyphs), cl::NDRange(1, 1), b.params,
+                           b.transposed, b.directory, b.gradients, b.gradient_directory, b.pool,
+                           b.pool_info, b.pixels, b.pixel_info, b.seeds, st, b.losses);
+        } else {
+            kernel_.launch(cl::NDRange(plan_.local * NOC_CHUNKS, glyphs),
+                           cl::NDRange(plan_.local, 1), b.params, b.transposed, b.directory,
+                           b.gradients, b.gradient_directory, b.pool, b.pool_info, b.pixels,
+                           b.pixel_info, b.seeds, st, b.losses,
+                           cl::Local(plan_.round * 4 * sizeof(float)),
+                           cl::Local(plan_.local_bytes - plan_.round * 4 * sizeof(float)));
+        }
+    }
+}
+
+} // namespace noc

@@ -1,0 +1,69 @@
+#pragma once
+// How one training step is launched (kernels/model/train.cl), for every trainer of NOC models:
+// the tile shape (a work-item per (gradient chunk, glyph): CPUs) or the work-group shape (a
+// work-group per (chunk, glyph) whose work-items share rounds of samples in __local: GPUs),
+// chosen by the per-device launch table; and on a device that cuts long loops short (Mesa's
+// llvmpipe, runtime/loop_limit.hpp), one step as several launches over consecutive positions of
+// each chunk. Shape, work-group size, round size and split leave the gradients bit-identical.
+// Internal: names OpenCL types.
+#include "noc/export/noc_core_export.h"
+#include "noc/model/model_config.hpp"
+#include "noc/model/train_shape.hpp"
+#include "noc/runtime/kernel_contract.h"
+#include "noc/runtime/launch.hpp"
+#include "noc/runtime/runtime_cl.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace noc {
+
+struct NOC_CORE_EXPORT TrainLaunchPlan {
+    TrainShape shape = TrainShape::Tile;
+    std::size_t local = 1;       // work-items per work-group
+    std::uint32_t round = 0;     // the work-group shape's samples per round
+    std::size_t local_bytes = 0; // the work-group shape's __local scratch
+    std::uint32_t positions = 0; // of each chunk per launch (batch / NOC_CHUNKS: one launch)
+    std::uint32_t launches = 1;  // per step
+};
+
+// The buffers of one step: parameters, their transposed copy and directory, the gradient blocks
+// and theirs (model_optimizer.hpp), the sample pool and pixels with their per-glyph info, the
+// glyphs' seeds and the per-(glyph, chunk) losses.
+struct TrainStepBuffers {
+    cl::Buffer params, transposed, directory, gradients, gradient_directory;
+    cl::Buffer pool, pool_info, pixels, pixel_info, seeds, losses;
+};
+
+// What a caller may choose instead of the launch table (benches and tests; 0: the table's).
+// local and round are capped by what the device has; positions (a multiple of the round or
+// tile) splits every step into launches of that many positions of each chunk.
+struct TrainLaunchChoice {
+    std::optional<TrainShape> shape;
+    std::size_t local = 0;
+    std::uint32_t round = 0;
+    std::uint32_t positions = 0;
+};
+
+class NOC_CORE_EXPORT TrainStepLauncher {
+  public:
+    TrainStepLauncher() = default;
+    // `program`: a training program of `config` (model_program.hpp). Throws NoDevice, before
+    // any work, where no launch of a chosen shape fits the device.
+    TrainStepLauncher(Runtime& runtime, const cl::Program& program, const ModelConfig& config,
+                      int batch, const TrainLaunchChoice& choice = {});
+
+    const TrainLaunchPlan& plan() const { return plan_; }
+    // One training step of G glyphs (every launch of it): st's chunk range and round are set
+    // here.
+    void run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st);
+
+  private:
+    Runtime* runtime_ = nullptr;
+    TrainLaunchPlan plan_;
+    std::uint32_t batch_ = 0;
+    Kernel kernel_;
+};
+
+} // namespace noc
