@@ -197,3 +197,11 @@ TEST_CASE("a folder whose file system is unknown is treated as shared", "[runtim
     CHECK(detail::on_network_file_system("/no/such/folder/anywhere"));
     CHECK_FALSE(detail::on_network_file_system("/proc")); // procfs is this machine's own
 }
+
+TEST_CASE("temporaries and atomic outputs share one folder_of", "[runtime][temporary]") {
+    // The folder a temporary is made in, swept and synced: one function for both files.
+    CHECK(detail::folder_of("glyphs.nocpack") == ".");
+    CHECK(detail::folder_of("out/glyphs.nocpack") == "out");
+    CHECK(detail::folder_of("/abs/out/x.png") == "/abs/out");
+    CHECK(detail::folder_of("/x.png") == "/");
+}

@@ -9,12 +9,9 @@ namespace fs = std::filesystem;
 
 namespace noc {
 
-namespace {
+using detail::folder_of;
 
-std::string folder_of(const std::string& path) {
-    fs::path p = fs::path(path).parent_path();
-    return p.empty() ? std::string(".") : p.string();
-}
+namespace {
 
 // The checks a reservation makes before it takes the output's lock; returns `path`.
 std::string checked_output(std::string path, const std::vector<std::string>& inputs,

@@ -22,6 +22,8 @@ namespace fs = std::filesystem;
 
 namespace noc {
 
+using detail::folder_of;
+
 namespace {
 
 // The live temporaries and locks, in fixed storage a signal handler can walk without allocating.
@@ -95,11 +97,6 @@ bool same_file(const struct stat& a, const struct stat& b) {
     return a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
-std::string folder_of(const std::string& path) {
-    fs::path p = fs::path(path).parent_path();
-    return p.empty() ? std::string(".") : p.string();
-}
-
 void sync_folder(const std::string& folder) {
     int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) return;
@@ -122,6 +119,11 @@ std::pair<std::string, int> create_exclusive(const std::string& target, const st
 } // namespace
 
 namespace detail {
+
+std::string folder_of(const std::string& path) {
+    fs::path p = fs::path(path).parent_path();
+    return p.empty() ? std::string(".") : p.string();
+}
 
 int register_for_cleanup(const std::string& path) {
     if (path.size() >= kPathMax) return -1;

@@ -60,6 +60,9 @@ NOC_BASE_EXPORT void remove_stale_temporaries(const std::string& folder);
 NOC_BASE_EXPORT void install_temporary_cleanup();
 
 namespace detail {
+// The folder a file path lies in ("." for a bare name): where its temporaries are made, swept
+// and synced. One definition for temporary_file and atomic_file, so both agree on the folder.
+NOC_BASE_EXPORT std::string folder_of(const std::string& path);
 // The registry the signal cleanup walks: a path to unlink, or -1 when full.
 int register_for_cleanup(const std::string& path);
 void unregister_for_cleanup(int slot);
