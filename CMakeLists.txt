@@ -116,6 +116,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/runtime/host_memory.cpp
   ${NOC_SRC}/runtime/random.cpp
   ${NOC_SRC}/runtime/text_checks.cpp
+  ${NOC_SRC}/runtime/pocl_cache.cpp
   ${NOC_SRC}/geometry/shape.cpp
   ${NOC_SRC}/geometry/segment_math.cpp
   ${NOC_SRC}/geometry/prepared_shape.cpp

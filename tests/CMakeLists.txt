@@ -64,6 +64,10 @@ set_tests_properties(cli.freetype_fonts PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
 add_test(NAME cli.sdf_writes_files COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-sdf -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_sdf_files.cmake)
+# A damaged PoCL kernel cache is bypassed with one warning naming it (tests/cli/cli_pocl_cache.cmake).
+add_test(NAME cli.pocl_cache_damaged COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-pocl-cache -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_pocl_cache.cmake)
 add_test(NAME cli.bake_info_infer COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/DancingScript-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-bake -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_bake.cmake)

@@ -2,6 +2,7 @@
 
 #include "noc/runtime/cl_error.hpp"
 #include "noc/runtime/launch.hpp"
+#include "noc/runtime/pocl_cache.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -34,6 +35,7 @@ struct Enumerated {
 std::vector<Enumerated> enumerate() {
     std::vector<Enumerated> out;
     std::vector<cl::Platform> platforms;
+    guard_pocl_cache(); // before PoCL loads: a damaged cache is bypassed, not crashed on
     try {
         cl::Platform::get(&platforms);
     } catch (const cl::Error& e) {

@@ -3,9 +3,13 @@
 #include "noc/runtime/cl_error.hpp"
 #include "noc/runtime/launch.hpp"
 #include "noc/runtime/loop_limit.hpp"
+#include "noc/runtime/pocl_cache.hpp"
+#include "noc/runtime/text_checks.hpp"
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <optional>
 #include <utility>
@@ -17,6 +21,26 @@ std::string trim_log(std::string s) {
     while (!s.empty() && (s.back() == '\0' || std::isspace(static_cast<unsigned char>(s.back()))))
         s.pop_back();
     return s;
+}
+
+// Whether builds on this device go through PoCL's kernel cache (a cached program can be damaged
+// in ways the start-up check, runtime/pocl_cache, does not see).
+bool through_pocl_cache(const DeviceInfo& info) {
+    const char* off = std::getenv("POCL_KERNEL_CACHE");
+    return info.platform.find("Portable Computing Language") != std::string::npos &&
+           !(off && std::strcmp(off, "0") == 0);
+}
+
+// The same program under another cache key: PoCL keys its cache by the preprocessed source
+// (comments do not count) and the build options, so an unused define compiles it afresh
+// instead of loading the damaged entry.
+std::string past_the_cache(const std::string& options) {
+    return options + (options.empty() ? "" : " ") + "-DNOC_BUILT_PAST_A_DAMAGED_CACHE";
+}
+
+std::string cache_note(const std::string& label) {
+    return "OpenCL program " + label + " from PoCL's kernel cache " +
+           printable(pocl_cache_folder()) + " was damaged";
 }
 } // namespace
 
@@ -105,25 +129,69 @@ cl::Program build_program_from_source(Runtime& runtime, const std::string& label
     std::lock_guard<std::mutex> lock(state.mutex);
     auto it = state.programs.find(key);
     if (it != state.programs.end()) return it->second;
-    cl::Program prog;
-    try {
-        prog = cl::Program(state.context, text);
-    } catch (const cl::Error& e) {
-        rethrow_cl(e, "creating program " + label);
-    }
-    try {
-        prog.build({state.device}, options.c_str());
-    } catch (const cl::Error& e) {
-        std::string log;
+    auto compile = [&](const std::string& build_options) {
+        cl::Program prog;
         try {
-            log = prog.getBuildInfo<CL_PROGRAM_BUILD_LOG>(state.device);
-        } catch (const cl::Error&) {
-            log = "(no build log available)";
+            prog = cl::Program(state.context, text);
+        } catch (const cl::Error& e) {
+            rethrow_cl(e, "creating program " + label);
         }
-        throw Error(ErrorKind::KernelBuild, "building OpenCL program " + label + " for " +
-                                                state.info.name + " failed with " +
-                                                cl_error_name(e.err()) + " (options: '" + options +
-                                                "'); build log:\n" + trim_log(log));
+        try {
+            prog.build({state.device}, build_options.c_str());
+        } catch (const cl::Error& e) {
+            std::string log;
+            try {
+                log = prog.getBuildInfo<CL_PROGRAM_BUILD_LOG>(state.device);
+            } catch (const cl::Error&) {
+                log = "(no build log available)";
+            }
+            throw Error(ErrorKind::KernelBuild,
+                        "building OpenCL program " + label + " for " + state.info.name +
+                            " failed with " + cl_error_name(e.err()) + " (options: '" +
+                            build_options + "'); build log:\n" + trim_log(log));
+        }
+        return prog;
+    };
+    // A program with kernels in its source that builds to none came from a damaged binary.
+    auto lacks_kernels = [&](const cl::Program& prog) {
+        std::size_t n = 0; // a size_t, not a cl_uint, for this query
+        if (clGetProgramInfo(prog(), CL_PROGRAM_NUM_KERNELS, sizeof n, &n, nullptr) != CL_SUCCESS)
+            return false; // not answered: nothing known against the program
+        return n == 0 && (text.find("__kernel") != std::string::npos ||
+                          text.find("kernel void") != std::string::npos);
+    };
+    cl::Program prog;
+    if (!through_pocl_cache(state.info)) {
+        prog = compile(options);
+    } else {
+        // Through PoCL's cache: one retry under another key when the build fails or holds no
+        // kernels. A genuine compile error fails again and is reported as it was.
+        bool retried = false;
+        try {
+            prog = compile(options);
+        } catch (const Error& first) {
+            try {
+                prog = compile(past_the_cache(options));
+            } catch (const Error&) {
+                throw first; // the source itself does not build: its own log
+            }
+            retried = true;
+        }
+        if (!retried && lacks_kernels(prog)) {
+            prog = compile(past_the_cache(options));
+            retried = true;
+            if (lacks_kernels(prog))
+                throw Error(ErrorKind::KernelBuild,
+                            cache_note(label) + ": it holds none of its kernels, also when built "
+                                                "again past the cache; remove the folder");
+        }
+        if (retried) {
+            std::fprintf(stderr,
+                         "noc: warning: %s; built it again without the cache (remove the "
+                         "folder to rebuild it)\n",
+                         cache_note(label).c_str());
+            std::fflush(stderr);
+        }
     }
     ++state.built;
     state.programs.emplace(key, prog);
