@@ -702,3 +702,51 @@ TEST_CASE("NOC_DEVICE selects the device", "[cli][outputs][device]") {
     const char* after = std::getenv("NOC_DEVICE");
     CHECK((after ? std::optional<std::string>(after) : std::nullopt) == saved);
 }
+
+TEST_CASE("eval's glyph images and bake's OUT.partial are in the output set",
+          "[cli][outputs][errors][output-set]") {
+    const fs::path dir = test::scratch_dir("cli-output-set");
+    const std::string font_bytes = read_text(test::font_path(kFont));
+    // A copy of the font at `path`; the refusal must leave it as it was.
+    auto font_at = [&](const fs::path& path) {
+        fs::create_directories(path.parent_path());
+        std::ofstream(path, std::ios::binary) << font_bytes;
+        return path.string();
+    };
+    auto refused = [&](const std::vector<std::string>& words, const std::string& detail,
+                       const fs::path& kept) {
+        Ran r = noc_run(words);
+        INFO(log_of(r));
+        CHECK(r.rc == 1);
+        CHECK(r.err.rfind("noc " + words[0] + ": error (I/O error): ", 0) == 0);
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK(r.err.find(detail) != std::string::npos);
+        CHECK(r.out.find("baking") == std::string::npos); // refused before any work
+        CHECK(read_text(kept) == font_bytes);
+    };
+    const std::vector<std::string> quick = {"--chars", "A", "--iterations", "2", "--batch", "256"};
+    auto with = [&](std::vector<std::string> w) {
+        w.insert(w.end(), quick.begin(), quick.end());
+        return w;
+    };
+    // A font whose stem is U+0041 inside DIR/U+0041/: eval would write its glyph A over it.
+    const fs::path out = dir / "eval";
+    const std::string glyph = font_at(out / "U+0041" / "U+0041.png");
+    refused(with({"eval", "--fonts", glyph, "-o", out.string()}), "the glyph image " + glyph,
+            glyph);
+    const std::string residual = font_at(dir / "eval2" / "U+0041" / "U+0041.residual.png");
+    // (its stem is U+0041.residual: another folder, so the same name comes from a second font)
+    refused(with({"eval", "--fonts", font_at(dir / "eval2" / "U+0041.ttf"), residual, "-o",
+                  (dir / "eval2").string()}),
+            "the glyph residual " + residual, residual);
+    // Two fonts of one stem would write one folder of glyph images.
+    const std::string a = font_at(dir / "a" / "Same.ttf"), b = font_at(dir / "b" / "Same.ttf");
+    refused(with({"eval", "--fonts", a, b, "-o", (dir / "eval3").string()}), "name the same file",
+            a);
+    // A font named OUT.partial: a grouped bake's checkpoint would overwrite it, then remove it.
+    const std::string partial = font_at(dir / "bake" / "p.nocpack.partial");
+    refused(with({"bake", partial, "--chars", "AB", "--group", "1", "-o",
+                  (dir / "bake" / "p.nocpack").string()}),
+            "-o's checkpoint " + partial, partial);
+    fs::remove_all(dir);
+}

@@ -268,7 +268,8 @@ int run_bake(const BakeArgs& a) {
     // The output is reserved before the font is read or anything trained.
     std::vector<std::string> inputs = {a.font};
     if (given(a.charset_option)) inputs.push_back(a.charset);
-    check_output_set({{"-o", out}},
+    // OUT.partial too: a grouped bake writes its checkpoints there (and --resume reads it).
+    check_output_set({{"-o", out}, {"-o's checkpoint", out + ".partial"}},
                      {{"FONT", a.font}, {"--charset", given(a.charset_option) ? a.charset : ""}});
     PendingOutput pack_file(out, inputs);
 

@@ -3,8 +3,11 @@
 // and prints the table.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/output_set.hpp"
+#include "noc/eval/eval_methods.hpp"
 #include "noc/eval/evaluation.hpp"
 #include "noc/font/char_set.hpp"
+#include "noc/font/font_face.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/atomic_file.hpp"
@@ -27,6 +30,38 @@ struct EvalArgs {
     TrainSettings training;
     BaselineOptions baselines;
 };
+
+// Every file eval writes, checked against its inputs and each other before any bake:
+// metrics.json, figure3.png and a folder per font stem (two fonts of one stem would write one
+// folder; a stem named like a top-level file would make a folder of it), then each glyph image
+// against the inputs (a font or pack inside DIR/<stem>/ named U+XXXX.png would be overwritten).
+void check_eval_outputs(const std::string& out_dir, const std::vector<std::string>& fonts,
+                        const std::vector<std::string>& packs, const std::vector<char32_t>& chars,
+                        const std::vector<EvalMethod>& methods) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::u8path(out_dir);
+    std::vector<NamedFile> inputs;
+    for (const std::string& f : fonts)
+        inputs.push_back({"FONT", f});
+    for (const std::string& p : packs)
+        inputs.push_back({"--packs", p});
+    std::vector<NamedFile> top = {{"DIR's metrics.json", (dir / "metrics.json").string()}};
+    if (std::find(methods.begin(), methods.end(), EvalMethod::Noc) != methods.end())
+        top.push_back({"DIR's figure3.png", (dir / "figure3.png").string()});
+    for (const std::string& f : fonts)
+        top.push_back({"the glyph image folder of " + f, (dir / fs::u8path(f).stem()).string()});
+    check_output_set(top, inputs);
+    for (const std::string& f : fonts)
+        for (char32_t c : chars)
+            for (EvalMethod m : methods) {
+                const std::string suffix =
+                    m == EvalMethod::Noc ? "" : std::string(".") + eval_method_name(m);
+                const fs::path base = dir / fs::u8path(f).stem() / (codepoint_label(c) + suffix);
+                // One output at a time: the glyph images are distinct by construction.
+                check_output_set({{"the glyph image", base.string() + ".png"}}, inputs);
+                check_output_set({{"the glyph residual", base.string() + ".residual.png"}}, inputs);
+            }
+}
 
 int run_eval(const EvalArgs& a) {
     std::vector<std::string> fonts = a.fonts;
@@ -53,7 +88,9 @@ int run_eval(const EvalArgs& a) {
     for (char32_t c : decode_utf8(a.word))
         word += c;
     const std::string& out_dir = a.out;
-    // Outputs checked before any bake: the folder, and metrics.json reserved in it.
+    // Outputs checked before any bake: every file against the inputs, the folder, and
+    // metrics.json reserved in it.
+    check_eval_outputs(out_dir, fonts, a.packs, chars, methods);
     check_output_folder(out_dir);
     std::vector<std::string> inputs = fonts;
     for (const std::string& p : a.packs)
