@@ -3,11 +3,17 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 using namespace noc;
 namespace fs = std::filesystem;
@@ -69,6 +75,67 @@ TEST_CASE("a failed write keeps the previous file and leaves no temporary", "[im
         files += e.is_regular_file();
     CHECK(files == 1); // no temporaries left behind
     CHECK_THROWS_WITH(read_image((d / "missing.png").string()), Catch::Contains("missing.png"));
+}
+
+TEST_CASE("a PNG write past the disk's room names the file and the reason, keeping the old file",
+          "[image][errors]") {
+    // A full disk without root: a child process whose files may not grow past 4 KiB
+    // (RLIMIT_FSIZE) and that ignores SIGXFSZ, so its writes fail with EFBIG as they would
+    // with ENOSPC. The child sends the error message back through a pipe.
+    fs::path d = temp_dir() / "full";
+    fs::remove_all(d);
+    fs::create_directories(d);
+    const std::string target = (d / "keep.png").string();
+    const std::vector<float> small = ramp(8, 8);
+    write_png(target, small.data(), 8, 8, 1);
+    std::ifstream in(target, std::ios::binary);
+    const std::string before((std::istreambuf_iterator<char>(in)), {});
+    // Noise does not compress: 128x128 RGBA at 16 bits is far more than 4 KiB.
+    std::vector<float> noise(128 * 128 * 4);
+    std::uint32_t x = 12345;
+    for (float& v : noise) {
+        x = x * 1664525u + 1013904223u;
+        v = float(x >> 8) / float(1u << 24);
+    }
+    int fds[2];
+    REQUIRE(::pipe(fds) == 0);
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        ::close(fds[0]);
+        std::signal(SIGXFSZ, SIG_IGN);
+        struct rlimit limit = {4096, 4096};
+        std::string message = "no error";
+        if (::setrlimit(RLIMIT_FSIZE, &limit) != 0)
+            message = "setrlimit failed";
+        else
+            try {
+                write_png(target, noise.data(), 128, 128, 4, PngDepth::Bits16);
+            } catch (const Error& e) {
+                message = e.what();
+            }
+        const ssize_t n = ::write(fds[1], message.data(), message.size());
+        ::_exit(n == static_cast<ssize_t>(message.size()) ? 0 : 1);
+    }
+    ::close(fds[1]);
+    std::string message;
+    char buf[512];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;)
+        message.append(buf, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    CHECK(WIFEXITED(status));
+    INFO(message);
+    CHECK(message.find(target) != std::string::npos); // which file
+    CHECK(message.find("write failed") != std::string::npos);
+    CHECK(message.find("File too large") != std::string::npos); // and why: strerror(EFBIG)
+    std::ifstream after_in(target, std::ios::binary);
+    CHECK(std::string((std::istreambuf_iterator<char>(after_in)), {}) == before);
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(d))
+        files += e.is_regular_file();
+    CHECK(files == 1); // the child's temporary went with its failure
 }
 
 TEST_CASE("every channel count and the packed frame round trip", "[image]") {
