@@ -1,6 +1,7 @@
 #include "noc/cli/style_options.hpp"
 
 #include "noc/cli/options.hpp"
+#include "noc/style/style_codegen.hpp"
 #include "noc/style/style_file.hpp"
 
 #include <algorithm>
@@ -119,6 +120,9 @@ std::vector<StyleGraph> read_style_options(const EffectOptions& o) {
                  "in the style graph");
     for (const std::string& f : o.styles)
         out.push_back(read_style_file(f));
+    // Each file is bounded when read; the scene builds them as one program.
+    if (out.size() > 1)
+        check_style_code_size(out, "the " + std::to_string(out.size()) + " --style graphs");
     return out;
 }
 

@@ -411,9 +411,25 @@ std::vector<std::vector<std::size_t>> image_offsets(const std::vector<StyleGraph
     return off;
 }
 
+// The SDF samples in generated code: each shape's sampler, as Shape::sample writes it.
+std::size_t count_samples(const std::string& code) {
+    std::size_t n = 0;
+    for (const char* name : {"noc_span_sample(", "noc_pool_sample("})
+        for (std::size_t at = code.find(name); at != std::string::npos;
+             at = code.find(name, at + 1))
+            ++n;
+    return n;
+}
+
+const Shape kPixel{"float", "int", "uint", "1", false};
+const Shape kSpan{"float16", "int16", "uint16", "16", true};
+
 void check(const std::vector<StyleGraph>& styles) {
     if (styles.empty() || styles.size() > 256)
         throw Error(ErrorKind::InvalidArgument, "styles: a scene takes 1 to 256 style graphs");
+    check_style_code_size(styles, styles.size() == 1 && !styles[0].name.empty()
+                                      ? styles[0].name
+                                      : "the " + std::to_string(styles.size()) + " style graphs");
     std::size_t bytes = 0;
     for (const StyleGraph& g : styles) {
         g.validate();
@@ -460,12 +476,81 @@ std::string shape_function(const std::vector<StyleGraph>& styles, const Shape& s
 
 } // namespace
 
+std::size_t StyleCodeSize::cost() const {
+    return bytes + samples * kStyleSampleBytes;
+}
+
+namespace {
+
+// Graph by graph, stopping once past the bound (a set too large is never generated whole).
+StyleCodeSize code_size(const std::vector<const StyleGraph*>& styles, double margin) {
+    std::vector<std::size_t> offsets; // the image offsets are literals: their digits count
+    std::size_t at = 0;
+    StyleCodeSize size;
+    for (std::size_t s = 0; s < styles.size() && size.cost() <= kMaxStyleCodeCost; ++s) {
+        styles[s]->validate(); // the writer relies on a valid graph
+        offsets.clear();
+        for (const StyleImage& im : styles[s]->images) {
+            offsets.push_back(at);
+            at += im.rgba.size();
+        }
+        for (const Shape* sh : {&kPixel, &kSpan}) {
+            Writer w(*sh, offsets, margin);
+            w.graph(*styles[s]);
+            size.bytes += w.out.size();
+            size.samples += count_samples(w.out);
+        }
+    }
+    return size;
+}
+
+void check_code_size(const std::vector<const StyleGraph*>& styles, const std::string& what) {
+    const StyleCodeSize size = code_size(styles, 0);
+    if (size.cost() <= kMaxStyleCodeCost) return;
+    auto mib = [](std::size_t b) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f MiB", double(b) / double(1 << 20));
+        return std::string(text);
+    };
+    throw Error(ErrorKind::InvalidArgument,
+                what +
+                    ": the shading code generated for it is too large to build in reasonable "
+                    "time (" +
+                    (size.samples ? std::to_string(size.samples) + " SDF samples and " : "") +
+                    mib(size.bytes) + " of code" + (styles.size() > 1 ? " so far" : "") +
+                    "; at most " + mib(kMaxStyleCodeCost) + ", a sample counting " +
+                    std::to_string(kStyleSampleBytes >> 10) +
+                    " KiB: a bevel takes 8 samples, a drop or inner shadow 2): use fewer layers "
+                    "or nodes");
+}
+
+std::vector<const StyleGraph*> pointers(const std::vector<StyleGraph>& styles) {
+    std::vector<const StyleGraph*> p;
+    for (const StyleGraph& g : styles)
+        p.push_back(&g);
+    return p;
+}
+
+} // namespace
+
+StyleCodeSize style_code_size(const std::vector<StyleGraph>& styles, double margin) {
+    return code_size(pointers(styles), margin);
+}
+
+void check_style_code_size(const std::vector<StyleGraph>& styles, const std::string& what) {
+    check_code_size(pointers(styles), what);
+}
+
+void check_style_code_size(const StyleGraph& style, const std::string& what) {
+    check_code_size({&style}, what);
+}
+
 std::string style_program_source(const std::vector<StyleGraph>& styles, double margin) {
     check(styles);
     if (!(margin >= 0 && margin <= 64))
         throw Error(ErrorKind::InvalidArgument, "styles: the textures' margin is out of range");
-    const Shape pixel{"float", "int", "uint", "1", false};
-    const Shape span{"float16", "int16", "uint16", "16", true};
+    const Shape& pixel = kPixel;
+    const Shape& span = kSpan;
     std::string src = "// Generated from " + std::to_string(styles.size()) +
                       " style graph(s) by noc/style/style_codegen.cpp.\n";
     src += instantiate(kHelpers, pixel);

@@ -27,4 +27,32 @@ NOC_BASE_EXPORT std::vector<float> style_program_data(const std::vector<StyleGra
 // Bytes of image data a set of graphs holds, bounded before anything is uploaded.
 constexpr std::size_t kMaxStyleDataBytes = std::size_t(256) << 20;
 
+// What a set of graphs costs the OpenCL compiler: the bytes of their generated code (both
+// shading shapes) and the SDF samples it holds. Each sample inlines the pool's gather, and
+// those drive the build's time and memory, faster than linearly in one function: on PoCL
+// (2 shared cores) 16 bevels (128 samples) built in 5 s, 64 (512) in 14 s, 512 (4096) not in
+// 600 s; 512 drop shadows (1,024 samples, 0.5 MB) in 36 s; 512 noise fills (6 MB, none) in 17 s.
+struct NOC_BASE_EXPORT StyleCodeSize {
+    std::size_t bytes = 0;
+    std::size_t samples = 0;
+    // The budget's measure: the bytes with each sample counted as kStyleSampleBytes more.
+    std::size_t cost() const;
+};
+constexpr std::size_t kStyleSampleBytes = std::size_t(8) << 10;
+// At most this cost per program (one graph, or a scene's set): under about 14 s of build there
+// (a little under 512 samples, or 4 MiB of sample-free code).
+constexpr std::size_t kMaxStyleCodeCost = std::size_t(4) << 20;
+
+// The generated code's size for `styles`, counted graph by graph; stops, with the cost past the
+// bound, as soon as the bound is passed, so a set too large is never generated whole.
+NOC_BASE_EXPORT StyleCodeSize style_code_size(const std::vector<StyleGraph>& styles,
+                                              double margin = 0);
+
+// Throws InvalidArgument naming `what` ("x.json", "the 8 style graphs") when `styles` would
+// generate code past kMaxStyleCodeCost: refused in milliseconds instead of a build of minutes.
+NOC_BASE_EXPORT void check_style_code_size(const std::vector<StyleGraph>& styles,
+                                           const std::string& what);
+// One graph (a style file as it is read), without copying its images.
+NOC_BASE_EXPORT void check_style_code_size(const StyleGraph& style, const std::string& what);
+
 } // namespace noc

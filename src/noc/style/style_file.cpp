@@ -4,6 +4,7 @@
 #include "noc/runtime/bounded_file.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/text_checks.hpp"
+#include "noc/style/style_codegen.hpp"
 #include "noc/style/style_json.hpp"
 
 #include <nlohmann/json.hpp>
@@ -514,6 +515,7 @@ StyleGraph parse_style(const std::string& json_text, const std::string& name,
     const json doc = parse_bounded_json(json_text, label);
     StyleGraph graph = StyleReader(label, base_dir).read(doc);
     graph.validate();
+    check_style_code_size(graph, label); // counts and lengths bound nothing of its build time
     return graph;
 }
 
