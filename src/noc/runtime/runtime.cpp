@@ -187,7 +187,7 @@ cl::Program build_program_from_source(Runtime& runtime, const std::string& label
         }
         if (retried) {
             std::fprintf(stderr,
-                         "noc: warning: %s; built it again without the cache (remove the "
+                         "noc: warning: %s; built it again past the damaged entry (remove the "
                          "folder to rebuild it)\n",
                          cache_note(label).c_str());
             std::fflush(stderr);
