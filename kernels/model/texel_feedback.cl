@@ -30,27 +30,43 @@ __attribute__((always_inline)) float noc_clamp_upstream(float out, float g) {
     return (out <= 0.0f && g > 0.0f) || (out >= 1.0f && g < 0.0f) ? 0.0f : g;
 }
 
-// dtex: models × size² d(loss)/d(texel). Work-item (chunk c, model g) owns gradient block
-// g * NOC_CHUNKS + c (as in train_step) and the texels [c * per, (c + 1) * per) of its model, in
-// order: deterministic without atomics. Tiles whose texels all have zero gradient are skipped.
+// dtex: models × size² d(loss)/d(texel). Chunk c of a model's texels is [c * per, (c + 1) * per)
+// with per = ceil(size² / NOC_CHUNKS); it owns gradient block model * NOC_CHUNKS + c (as in
+// train_step) and adds its texels' terms in order: deterministic without atomics. A launch runs
+// positions [st.chunk_begin, st.chunk_end) of every chunk (the other fields of st are unused but
+// round). Tiles of NOC_TILE texels whose gradients are all zero are skipped.
+__attribute__((always_inline)) uint2 noc_texel_range(uint c, uint n, NocTrainStep st) {
+    uint per = (n + NOC_CHUNKS - 1) / NOC_CHUNKS;
+    uint cbegin = min(c * per, n), cend = min(cbegin + per, n);
+    return (uint2)(min(cbegin + st.chunk_begin, cend), min(cbegin + st.chunk_end, cend));
+}
+
+__attribute__((always_inline)) bool noc_texel_tile_has_gradient(__global const float* dt, uint s0,
+                                                                uint end) {
+    bool any = false;
+    for (uint t = 0; t < NOC_TILE && s0 + t < end; ++t)
+        any = any || dt[s0 + t] != 0.0f;
+    return any;
+}
+
+// The tile shape: a work-item per (chunk, model), NDRange(NOC_CHUNKS, models) in work-groups of
+// one.
 __kernel void texel_backward(__global const float* P, __global const float* PT,
                              __global const uint* dir, __global float* Gr,
-                             __global const uint* gdir, uint size, __global const float* dtex) {
+                             __global const uint* gdir, __global const float* dtex, uint size,
+                             const NocTrainStep st) {
     uint c = get_global_id(0), g = get_global_id(1);
     if (c >= NOC_CHUNKS) return;
     uint n = size * size;
-    uint per = (n + NOC_CHUNKS - 1) / NOC_CHUNKS;
-    uint begin = min(c * per, n), end = min(begin + per, n);
+    uint2 range = noc_texel_range(c, n, st);
+    uint begin = range.x, end = range.y;
     uint gmodel = g * NOC_CHUNKS + c;
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];
     noc_level_offsets(dir, g, level_off);
     noc_level_offsets(gdir, gmodel, glevel_off);
     __global const float* dt = dtex + (size_t)g * n;
     for (uint s0 = begin; s0 < end; s0 += NOC_TILE) {
-        bool any = false;
-        for (uint t = 0; t < NOC_TILE && s0 + t < end; ++t)
-            any = any || dt[s0 + t] != 0.0f;
-        if (!any) continue;
+        if (!noc_texel_tile_has_gradient(dt, s0, end)) continue;
         uint cidx[NOC_TILE][NOC_CELLS];
         float cw[NOC_TILE][NOC_CELLS];
         float x[NOC_TILE * NOC_INPUTS];
@@ -67,5 +83,57 @@ __kernel void texel_backward(__global const float* P, __global const float* PT,
         noc_mlp_backward(P, PT, dir, g, Gr, gdir, gmodel, x, act, dout, dx);
         for (int t = 0; t < NOC_TILE; ++t)
             noc_encode_backward_cells(Gr, glevel_off, cidx[t], cw[t], dx + t * NOC_INPUTS);
+    }
+}
+
+// The work-group shape (model/train.cl): a work-group per (chunk, model), NDRange(L *
+// NOC_CHUNKS, models) in work-groups of L, rounds of st.round samples gathered from the tiles
+// that have gradient (the tile shape's tiles, padding included, in its order), so both shapes
+// give bit-identical gradients. tiles: st.round / NOC_TILE + 2 uints of __local (the round's
+// tile starts, then its tile count and the scan's position).
+__kernel void texel_backward_group(__global const float* P, __global const float* PT,
+                                   __global const uint* dir, __global float* Gr,
+                                   __global const uint* gdir, __global const float* dtex, uint size,
+                                   const NocTrainStep st, __local float4* smp,
+                                   __local float* scratch, __local uint* tiles) {
+    const uint c = get_group_id(0), g = get_group_id(1);
+    NocGroupScratch w = noc_group_scratch(smp, scratch, st.round);
+    const uint per_round = st.round / NOC_TILE;
+    __local uint* state = tiles + per_round;
+    uint n = size * size;
+    uint2 range = noc_texel_range(c, n, st);
+    uint begin = range.x, end = range.y;
+    uint gmodel = g * NOC_CHUNKS + c;
+    uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS], off[NOC_LAYERS], goff[NOC_LAYERS];
+    noc_level_offsets(dir, g, level_off);
+    noc_level_offsets(gdir, gmodel, glevel_off);
+    noc_layer_offsets(dir, g, off);
+    noc_layer_offsets(gdir, gmodel, goff);
+    __global const float* dt = dtex + (size_t)g * n;
+    if (w.lid == 0) state[1] = begin;
+    for (;;) {
+        if (w.lid == 0) { // the next tiles with gradient, in order
+            uint found = 0, s0 = state[1];
+            for (; s0 < end && found < per_round; s0 += NOC_TILE)
+                if (noc_texel_tile_has_gradient(dt, s0, end)) tiles[found++] = s0;
+            state[0] = found;
+            state[1] = s0;
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+        const uint found = state[0]; // the same for every work-item: the loop ends uniformly
+        if (found == 0) break;
+        const uint ns = found * NOC_TILE;
+        for (uint s = w.lid; s < ns; s += w.L) {
+            uint i = min(tiles[s / NOC_TILE] + s % NOC_TILE, end - 1);
+            w.smp[s] = (float4)(noc_texel_pos(i, size), 0.0f, 0.0f);
+            noc_group_encode(P, level_off, w, s);
+        }
+        noc_group_forward(P, off, w, ns, w.lsum); // the outputs, in lsum
+        for (uint s = w.lid; s < ns; s += w.L) {
+            uint i = tiles[s / NOC_TILE] + s % NOC_TILE;
+            w.dout[s] = i < end ? noc_clamp_upstream(w.lsum[s], dt[i]) : 0.0f;
+        }
+        barrier(CLK_LOCAL_MEM_FENCE);
+        noc_group_backward(P, PT, off, Gr, goff, glevel_off, w, ns);
     }
 }

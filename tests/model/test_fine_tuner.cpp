@@ -14,6 +14,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 
@@ -49,9 +51,9 @@ std::vector<float> model(const ModelConfig& c, std::uint64_t seed) {
 
 } // namespace
 
-TEST_CASE("texel_forward and texel_backward match their C++ twins",
-          "[model][feedback][needs-loops]") {
-    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
+// texel_backward in both launch shapes (model/train_launch.hpp), split into launches where the
+// device cuts loops short: each against the twin, and bit-identical to each other.
+TEST_CASE("texel_forward and texel_backward match their C++ twins", "[model][feedback][portable]") {
     Runtime& rt = test::runtime();
     const ModelConfig c = small_config();
     const int size = 24;
@@ -63,7 +65,18 @@ TEST_CASE("texel_forward and texel_backward match their C++ twins",
     std::vector<float> dtex(2 * size * size);
     for (float& d : dtex)
         d = r.uniform() < 0.3 ? 0.0f : static_cast<float>(r.uniform() * 2 - 1);
+    // A run of tiles without gradient, which both shapes skip.
+    std::fill(dtex.begin() + 100, dtex.begin() + 180, 0.0f);
     cl::Buffer bd = upload(rt, dtex, "texel gradients");
+    std::vector<TrainLaunchChoice> choices(4);
+    choices[0].shape = TrainShape::Tile;
+    choices[1].shape = TrainShape::WorkGroup;
+    choices[2].shape = TrainShape::WorkGroup; // small groups and rounds, several launches
+    choices[2].local = 7;
+    choices[2].round = 8;
+    choices[2].positions = 16;
+    choices[3].shape = TrainShape::Tile;
+    choices[3].positions = 20;
     for (std::uint32_t m = 0; m < 2; ++m) {
         INFO("model " << m);
         std::vector<double> want = reference_texel_forward(c, models[m], size);
@@ -78,7 +91,21 @@ TEST_CASE("texel_forward and texel_backward match their C++ twins",
         CHECK(saturated < size * size);
         std::vector<float> d(dtex.begin() + m * size * size, dtex.begin() + (m + 1) * size * size);
         std::vector<double> g = reference_texel_backward(c, models[m], size, d);
-        CHECK(test::max_relative_error(tuner.gradient(bd, m), g) <= 1e-4);
+        std::vector<float> first;
+        for (const TrainLaunchChoice& ch : choices) {
+            tuner.choose_backward_launch(ch);
+            const TrainLaunchPlan& p = tuner.backward_plan(size);
+            INFO(train_shape_name(p.shape) << " shape, " << p.local << " work-items, rounds of "
+                                           << p.round << ", " << p.launches << " launches");
+            CHECK(p.shape == *ch.shape);
+            std::vector<float> got = tuner.gradient(bd, m);
+            CHECK(test::max_relative_error(got, g) <= 1e-4);
+            if (first.empty()) first = got;
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < got.size(); ++i)
+                differ += std::memcmp(&got[i], &first[i], sizeof(float)) != 0;
+            CHECK(differ == 0);
+        }
     }
 }
 

@@ -1,12 +1,19 @@
 #include "noc/model/fine_tuner.hpp"
 
 #include "noc/model/model_program.hpp"
+#include "noc/model/train_launch.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch_params.hpp"
-#include "noc/runtime/loop_limit.hpp"
 
 namespace noc {
+
+namespace {
+// Texels per gradient chunk of a size×size grid (texel_feedback.cl's split).
+std::uint32_t texels_per_chunk(int size) {
+    return static_cast<std::uint32_t>((std::size_t(size) * size + NOC_CHUNKS - 1) / NOC_CHUNKS);
+}
+} // namespace
 
 FineTuner::FineTuner(Runtime& rt, const ModelConfig& config,
                      const std::vector<std::vector<float>>& models, int size,
@@ -19,8 +26,6 @@ FineTuner::FineTuner(Runtime& rt, const ModelConfig& config,
     if (size < 1 || size > 4096)
         throw Error(ErrorKind::InvalidArgument,
                     "fine-tuning: grid size " + std::to_string(size) + " is outside 1..4096");
-    // A texel_backward work-item runs a whole chunk of the grid's texels.
-    require_unlimited_loops(rt, "texel_backward");
     const std::uint32_t G = static_cast<std::uint32_t>(models.size());
     const CacheBufferLayout layout(config_, G);
     std::vector<float> params(layout.total_floats(), 0.0f);
@@ -38,7 +43,8 @@ FineTuner::FineTuner(Runtime& rt, const ModelConfig& config,
     textures_ = device_buffer(rt, std::size_t(G) * size * size * sizeof(float),
                               "the textures of " + std::to_string(G) + " models being fine-tuned");
     forward_ = Kernel(rt, prog, "texel_forward");
-    backward_ = Kernel(rt, prog, "texel_backward");
+    program_ = prog;
+    backward(size_); // refused here, before any work, where the device cannot run it
 }
 
 void FineTuner::launch_forward(int size, const cl::Buffer& out) {
@@ -66,10 +72,50 @@ void FineTuner::infer_into(int size, const cl::Buffer& out) {
     launch_forward(size, out);
 }
 
+FineTuner::Backward& FineTuner::backward(int size) {
+    auto it = backward_.find(size);
+    if (it != backward_.end()) return it->second;
+    // Its shape as training's: the scan for tiles with gradient adds about two loop iterations
+    // per texel.
+    Backward b;
+    b.kernel = plan_chunk_launch(*runtime_, program_, config_, texels_per_chunk(size),
+                                 {"texel_backward", "texel_backward_group", 2.0}, backward_choice_,
+                                 b.plan);
+    return backward_.emplace(size, b).first->second;
+}
+
 void FineTuner::accumulate(const cl::Buffer& dtex, int size) {
-    backward_.launch(cl::NDRange(NOC_CHUNKS, models()), cl::NDRange(1, 1), opt_.params(),
+    if (size < 1 || size > 4096)
+        throw Error(ErrorKind::InvalidArgument,
+                    "fine-tuning: grid size " + std::to_string(size) + " is outside 1..4096");
+    Backward& b = backward(size);
+    const TrainLaunchPlan& p = b.plan;
+    Kernel& k = b.kernel;
+    const std::uint32_t per = texels_per_chunk(size);
+    NocTrainStep st{};
+    st.round = p.round;
+    for (std::uint32_t begin = 0; begin < per; begin += p.positions) {
+        st.chunk_begin = begin;
+        st.chunk_end = std::min(per, begin + p.positions);
+        if (p.shape == TrainShape::Tile) {
+            k.launch(cl::NDRange(NOC_CHUNKS, models()), cl::NDRange(1, 1), opt_.params(),
                      opt_.transposed(), opt_.directory(), opt_.gradients(),
-                     opt_.gradient_directory(), static_cast<cl_uint>(size), dtex);
+                     opt_.gradient_directory(), dtex, static_cast<cl_uint>(size), st);
+        } else {
+            k.launch(cl::NDRange(p.local * NOC_CHUNKS, models()), cl::NDRange(p.local, 1),
+                     opt_.params(), opt_.transposed(), opt_.directory(), opt_.gradients(),
+                     opt_.gradient_directory(), dtex, static_cast<cl_uint>(size), st,
+                     cl::Local(p.round * 4 * sizeof(float)),
+                     cl::Local(group_scratch_floats(config_, p.round) * sizeof(float)),
+                     cl::Local((p.round / NOC_TILE + 2) * sizeof(cl_uint)));
+        }
+    }
+}
+
+void FineTuner::choose_backward_launch(const TrainLaunchChoice& choice) {
+    backward_choice_ = choice;
+    backward_.clear();
+    backward(size_);
 }
 
 void FineTuner::apply(double lr) {

@@ -8,10 +8,12 @@
 #include "noc/export/noc_core_export.h"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/model/model_optimizer.hpp"
+#include "noc/model/train_launch.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/launch.hpp"
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace noc {
@@ -43,6 +45,11 @@ class NOC_CORE_EXPORT FineTuner {
     // d(loss)/d(params) of model m for dtex, packed, without a step (tests, benchmarks).
     std::vector<float> gradient(const cl::Buffer& dtex, std::uint32_t m);
 
+    // texel_backward's launch as `choice` says rather than the launch table (tests compare the
+    // shapes: the gradients are bit-identical).
+    void choose_backward_launch(const TrainLaunchChoice& choice);
+    const TrainLaunchPlan& backward_plan(int size) { return backward(size).plan; }
+
     // The packed parameters of model m.
     std::vector<float> read_model(std::uint32_t m) const;
 
@@ -53,7 +60,16 @@ class NOC_CORE_EXPORT FineTuner {
     int size_;
     ModelOptimizer opt_; // the parameters, gradient blocks and Adam
     cl::Buffer textures_;
-    Kernel forward_, backward_;
+    Kernel forward_;
+    cl::Program program_;
+    // texel_backward's launch per grid size (model/train_launch.hpp): an edit feeds back at two.
+    struct Backward {
+        Kernel kernel;
+        TrainLaunchPlan plan;
+    };
+    std::map<int, Backward> backward_;
+    Backward& backward(int size);
+    TrainLaunchChoice backward_choice_;
 };
 
 } // namespace noc

@@ -20,15 +20,26 @@ double ceil_div(double n, double d) {
     return std::ceil(n / d);
 }
 
-// __local bytes of the work-group shape's scratch for a round of `round` samples: the samples
-// (float4), then floats for the encodings, every hidden layer's activations, dout and the losses.
+// Floats of the work-group shape's scratch beside the samples: the encodings, every hidden
+// layer's activations, dout and the losses.
+std::size_t scratch_floats(const ModelConfig& c, std::uint32_t round) {
+    return round * (std::size_t(c.inputs()) + std::size_t(c.hidden_layers) * c.hidden + 2);
+}
+
+// __local bytes of the work-group shape for a round of `round` samples: the samples (float4),
+// the scratch floats, and the texel feedback's tile list (round / NOC_TILE + 2 uints).
 std::size_t scratch_bytes(const ModelConfig& c, std::uint32_t round) {
-    const std::size_t floats =
-        std::size_t(c.inputs()) + std::size_t(c.hidden_layers) * c.hidden + 2;
-    return round * (4 * sizeof(float) + floats * sizeof(float));
+    return round * 4 * sizeof(float) + scratch_floats(c, round) * sizeof(float) +
+           (round / NOC_TILE + 2) * sizeof(std::uint32_t);
 }
 
 } // namespace
+
+std::size_t group_scratch_floats(const ModelConfig& c, std::uint32_t round) {
+    return scratch_floats(c, round);
+}
+
+namespace {} // namespace
 
 double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, std::size_t local,
                                         std::uint32_t round) {
@@ -63,23 +74,23 @@ double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, 
     return r / R;
 }
 
-TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& program,
-                                     const ModelConfig& config, int batch,
-                                     const TrainLaunchChoice& choice)
-    : runtime_(&runtime), batch_(static_cast<std::uint32_t>(batch)) {
+Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, const ModelConfig& config,
+                         std::uint32_t per, const ChunkKernels& kernels,
+                         const TrainLaunchChoice& choice, TrainLaunchPlan& plan) {
     const DeviceInfo& d = runtime.info();
     const LaunchParams& lp = launch_params(d);
-    const std::uint32_t per = batch_ / NOC_CHUNKS;
     const std::optional<TrainShape>& shape = choice.shape;
-    plan_.shape = shape ? *shape : lp.train_work_groups ? TrainShape::WorkGroup : TrainShape::Tile;
-    if (plan_.shape == TrainShape::WorkGroup) {
-        kernel_ = Kernel(runtime, program, "train_step_group");
-        plan_.local =
-            std::min({choice.local ? choice.local : lp.train_local, kernel_.max_work_group(),
+    Kernel kernel;
+    plan = TrainLaunchPlan{};
+    plan.shape = shape ? *shape : lp.train_work_groups ? TrainShape::WorkGroup : TrainShape::Tile;
+    if (plan.shape == TrainShape::WorkGroup) {
+        kernel = Kernel(runtime, program, kernels.group);
+        plan.local =
+            std::min({choice.local ? choice.local : lp.train_local, kernel.max_work_group(),
                       d.max_work_group ? d.max_work_group : std::size_t(1)});
-        if (plan_.local == 0) plan_.local = 1;
+        if (plan.local == 0) plan.local = 1;
         // The round: the table's, fewer samples where __local is short, a multiple of the tile.
-        const std::uint64_t own = kernel_.own_local_bytes();
+        const std::uint64_t own = kernel.own_local_bytes();
         const std::uint64_t room = d.local_mem > own ? d.local_mem - own : 0;
         std::uint32_t round =
             choice.round ? choice.round : static_cast<std::uint32_t>(lp.train_round);
@@ -89,49 +100,59 @@ TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& progra
         if (scratch_bytes(config, round) > room) {
             if (shape)
                 throw Error(ErrorKind::NoDevice,
-                            "train_step_group cannot run on OpenCL device '" + d.name +
+                            std::string(kernels.group) + " cannot run on OpenCL device '" + d.name +
                                 "': a round of " + std::to_string(NOC_TILE) + " samples of " +
                                 config.describe() + " needs " +
                                 std::to_string(scratch_bytes(config, NOC_TILE)) +
                                 " bytes of local memory and the device has " +
                                 std::to_string(room) + " left");
-            plan_.shape = TrainShape::Tile; // the tile shape needs no __local
+            plan.shape = TrainShape::Tile; // the tile shape needs no __local
         } else {
-            plan_.round = std::min(round, std::max<std::uint32_t>(NOC_TILE, per));
-            plan_.local_bytes = scratch_bytes(config, plan_.round);
+            const std::uint32_t whole = (per + NOC_TILE - 1) / NOC_TILE * NOC_TILE;
+            plan.round = std::min(round, std::max<std::uint32_t>(NOC_TILE, whole));
+            plan.local_bytes = scratch_bytes(config, plan.round);
         }
     }
-    if (plan_.shape == TrainShape::Tile) {
-        kernel_ = Kernel(runtime, program, "train_step");
-        plan_.local = 1;
-        plan_.round = 0;
-        plan_.local_bytes = 0;
+    if (plan.shape == TrainShape::Tile) {
+        kernel = Kernel(runtime, program, kernels.tile);
+        plan.local = 1;
+        plan.round = 0;
+        plan.local_bytes = 0;
     }
     // The split: launches whose loops stay within half of the device's limit.
-    plan_.positions = per;
+    plan.positions = per;
+    auto unit = [&] { return plan.shape == TrainShape::Tile ? NOC_TILE : plan.round; };
     if (const std::uint64_t limit = loop_iteration_limit(runtime)) {
         const double budget = 0.5 * double(limit);
         auto per_unit = [&] {
-            const std::uint32_t unit = plan_.shape == TrainShape::Tile ? NOC_TILE : plan_.round;
-            return unit *
-                   train_loop_iterations_per_sample(config, plan_.shape, plan_.local, plan_.round);
+            return unit() *
+                   (train_loop_iterations_per_sample(config, plan.shape, plan.local, plan.round) +
+                    kernels.extra_iterations);
         };
         // A round's loops must fit in one launch: fewer samples per round where they do not.
-        while (plan_.shape == TrainShape::WorkGroup && plan_.round > NOC_TILE &&
+        while (plan.shape == TrainShape::WorkGroup && plan.round > NOC_TILE &&
                per_unit() > budget) {
-            plan_.round -= NOC_TILE;
-            plan_.local_bytes = scratch_bytes(config, plan_.round);
+            plan.round -= NOC_TILE;
+            plan.local_bytes = scratch_bytes(config, plan.round);
         }
         const double units = std::floor(budget / per_unit());
-        if (units < 1) require_unlimited_loops(runtime, kernel_.name());
-        const std::uint32_t unit = plan_.shape == TrainShape::Tile ? NOC_TILE : plan_.round;
-        plan_.positions = std::min<std::uint32_t>(per, static_cast<std::uint32_t>(units) * unit);
+        if (units < 1) require_unlimited_loops(runtime, kernel.name());
+        plan.positions = std::min<std::uint32_t>(per, static_cast<std::uint32_t>(units) * unit());
     }
-    if (choice.positions) {
-        const std::uint32_t unit = plan_.shape == TrainShape::Tile ? NOC_TILE : plan_.round;
-        plan_.positions = std::min(plan_.positions, std::max(unit, choice.positions / unit * unit));
-    }
-    plan_.launches = (per + plan_.positions - 1) / plan_.positions;
+    if (choice.positions)
+        plan.positions =
+            std::min(plan.positions, std::max(unit(), choice.positions / unit() * unit()));
+    plan.positions = std::max<std::uint32_t>(plan.positions, 1);
+    plan.launches = (per + plan.positions - 1) / plan.positions;
+    return kernel;
+}
+
+TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& program,
+                                     const ModelConfig& config, int batch,
+                                     const TrainLaunchChoice& choice)
+    : runtime_(&runtime), config_(config), batch_(static_cast<std::uint32_t>(batch)) {
+    kernel_ = plan_chunk_launch(runtime, program, config, batch_ / NOC_CHUNKS,
+                                {"train_step", "train_step_group", 0.0}, choice, plan_);
 }
 
 void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st) {
@@ -152,7 +173,7 @@ void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, Noc
                            b.gradients, b.gradient_directory, b.pool, b.pool_info, b.pixels,
                            b.pixel_info, b.seeds, st, b.losses,
                            cl::Local(plan_.round * 4 * sizeof(float)),
-                           cl::Local(plan_.local_bytes - plan_.round * 4 * sizeof(float)));
+                           cl::Local(group_scratch_floats(config_, plan_.round) * sizeof(float)));
         }
     }
 }

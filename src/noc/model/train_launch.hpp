@@ -46,6 +46,27 @@ struct TrainLaunchChoice {
     std::uint32_t positions = 0;
 };
 
+// The two kernels of one job in both shapes (a training step, the texel feedback's backward) and
+// the loop iterations per position its group kernel adds to train.cl's count.
+struct ChunkKernels {
+    const char* tile;
+    const char* group;
+    double extra_iterations;
+};
+
+// Chooses the shape, work-group size, round and split for `per` positions of each chunk (the
+// launch table's choice unless `choice` says otherwise) and returns the chosen kernel. Throws
+// NoDevice, before any work, where no launch of a chosen shape fits the device.
+NOC_CORE_EXPORT Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program,
+                                         const ModelConfig& config, std::uint32_t per,
+                                         const ChunkKernels& kernels,
+                                         const TrainLaunchChoice& choice, TrainLaunchPlan& plan);
+
+// Floats of the work-group shape's __local scratch beside the samples (float4 each) and the
+// texel feedback's tile list for a round of `round` samples: what a group kernel's scratch
+// argument holds.
+NOC_CORE_EXPORT std::size_t group_scratch_floats(const ModelConfig& config, std::uint32_t round);
+
 class NOC_CORE_EXPORT TrainStepLauncher {
   public:
     TrainStepLauncher() = default;
@@ -61,6 +82,7 @@ class NOC_CORE_EXPORT TrainStepLauncher {
 
   private:
     Runtime* runtime_ = nullptr;
+    ModelConfig config_;
     TrainLaunchPlan plan_;
     std::uint32_t batch_ = 0;
     Kernel kernel_;
