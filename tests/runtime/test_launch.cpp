@@ -28,6 +28,12 @@ __kernel void noc_test_launch_args(__global int* out, int a, float b, int c) {
 __kernel void noc_test_launch_timed(__global float* x) {
     x[get_global_id(0)] += 1.0f;
 }
+// A work-item per (x, y) of a w x h extent, the global size rounded up: counts its visits.
+__kernel void noc_test_launch_shape(__global uint* out, uint w, uint h) {
+    uint x = get_global_id(0), y = get_global_id(1);
+    if (x >= w || y >= h) return;
+    out[y * w + x] += 1u;
+}
 )CL";
 
 cl::Program args_program() {
@@ -257,5 +263,105 @@ TEST_CASE("launch parameters have a CPU row and a GPU row", "[runtime][launch]")
         CHECK(device_class(own) == DeviceClass::Cpu);
         CHECK_FALSE(launch_params(own).pool_images);
         CHECK(launch_params(own).shade_spans);
+    }
+}
+
+TEST_CASE("the launch table sizes every work-group: the CPU row keeps PoCL's shapes",
+          "[runtime][launch]") {
+    DeviceInfo cpu;
+    cpu.is_cpu = true;
+    const LaunchParams& c = launch_params(cpu);
+    // Today's sizes on PoCL, so its results and speed stay what they were; 0 is "the device
+    // chooses" (cl::NullRange), what these kernels were given before the table held them.
+    CHECK(c.row_local == 0);
+    CHECK(c.alpha_local_x == 0);
+    CHECK(c.alpha_local_y == 0);
+    CHECK(c.grad_pixel_local_x == 8);
+    CHECK(c.grad_pixel_local_y == 8);
+    CHECK(c.grad_scatter_local == 16);
+    CHECK(c.grad_reduce_local == 64);
+    CHECK(c.splat_local == 64);
+    CHECK(c.splat_tile_local == 16);
+    CHECK(c.splat_glyph_local == 1);
+    CHECK(c.splat_pixel_local_x == 8);
+    CHECK(c.splat_pixel_local_y == 8);
+    CHECK(c.tile_mlp_local == c.bfi_local); // the fine-tuner's and NeRF's tiles as the BFI's
+    CHECK(c.adam_local == 64);
+    CHECK(c.mask_local == 64);
+    DeviceInfo lanes = cpu;
+    lanes.name = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    CHECK(launch_params(lanes).alpha_local_x == 0); // llvmpipe: a CPU in these shapes too
+    CHECK(launch_params(lanes).splat_pixel_local_x == 8);
+
+    for (const char* vendor :
+         {"NVIDIA Corporation", "Advanced Micro Devices, Inc.", "Intel(R) Corporation", "Apple"}) {
+        INFO(vendor);
+        const LaunchParams& g = launch_params(gpu(vendor));
+        // Every size explicit on a GPU (no driver's choice), 64 to 256 work-items a group
+        // where the CPU row has one, never fewer than the CPU's.
+        for (std::size_t n : {g.row_local, g.grad_scatter_local, g.grad_reduce_local, g.splat_local,
+                              g.splat_tile_local, g.splat_glyph_local, g.tile_mlp_local,
+                              g.adam_local, g.mask_local}) {
+            CHECK(n >= 64);
+            CHECK(n <= 256);
+        }
+        for (std::size_t n :
+             {g.alpha_local_x * g.alpha_local_y, g.grad_pixel_local_x * g.grad_pixel_local_y,
+              g.splat_pixel_local_x * g.splat_pixel_local_y}) {
+            CHECK(n >= 64);
+            CHECK(n <= 256);
+        }
+        CHECK(g.alpha_local_x >= 16);
+        CHECK(g.grad_pixel_local_x * g.grad_pixel_local_y >=
+              c.grad_pixel_local_x * c.grad_pixel_local_y);
+        CHECK(g.splat_pixel_local_x * g.splat_pixel_local_y >=
+              c.splat_pixel_local_x * c.splat_pixel_local_y);
+        CHECK(g.tile_mlp_local == g.bfi_local);
+    }
+}
+
+TEST_CASE("a launch shape rounds the extent up to the table's work-groups, fitted to the kernel",
+          "[runtime][launch]") {
+    Runtime& rt = test::runtime();
+    Kernel k(rt, args_program(), "noc_test_launch_shape");
+    const std::size_t most = k.max_work_group();
+    REQUIRE(most >= 1);
+
+    LaunchShape s = k.shape(cl::NDRange(100), cl::NDRange(1));
+    CHECK(s.global.get()[0] == 100);
+    CHECK(s.local.get()[0] == 1);
+    s = k.shape(cl::NDRange(37, 5), cl::NDRange(8, 4));
+    REQUIRE(s.local.dimensions() == 2);
+    if (most >= 32) {
+        CHECK(s.global.get()[0] == 40);
+        CHECK(s.global.get()[1] == 8);
+        CHECK(s.local.get()[0] == 8);
+        CHECK(s.local.get()[1] == 4);
+    }
+    // A 0 in the table leaves the group to the device and the extent exact.
+    s = k.shape(cl::NDRange(37, 5), cl::NDRange(0, 4));
+    CHECK(s.local.dimensions() == 0);
+    CHECK(s.global.get()[0] == 37);
+    CHECK(s.global.get()[1] == 5);
+    // A group larger than the kernel can launch is halved, its largest side first, to fit.
+    s = k.shape(cl::NDRange(1000, 3, 2), cl::NDRange(most * 4, 2, 1));
+    REQUIRE(s.local.dimensions() == 3);
+    CHECK(s.local.get()[0] * s.local.get()[1] * s.local.get()[2] <= most);
+    CHECK(s.local.get()[0] * s.local.get()[1] * s.local.get()[2] * 2 >
+          most); // no smaller than it must be
+    for (int d = 0; d < 3; ++d) {
+        CHECK(s.global.get()[d] % s.local.get()[d] == 0);
+        CHECK(s.global.get()[d] >= (d == 0 ? 1000u : d == 1 ? 3u : 2u));
+    }
+    CHECK_THROWS_AS(k.shape(cl::NDRange(8, 8), cl::NDRange(8)), Error);
+
+    // Launched: every work-item of the extent runs exactly once, whatever the group.
+    const cl_uint w = 37, h = 5;
+    for (const cl::NDRange& local :
+         {cl::NDRange(8, 4), cl::NDRange(0, 0), cl::NDRange(most * 2, 1), cl::NDRange(3, 3)}) {
+        cl::Buffer out = upload(rt, std::vector<cl_uint>(w * h, 0), "shape out");
+        const LaunchShape sh = k.shape(cl::NDRange(w, h), local);
+        k.launch(sh.global, sh.local, out, w, h).wait();
+        CHECK(download<cl_uint>(rt, out, w * h, "shape out") == std::vector<cl_uint>(w * h, 1));
     }
 }

@@ -4,6 +4,7 @@
 #include "noc/baseline/gaussian_reference.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch_params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,6 @@ namespace noc {
 
 namespace {
 
-constexpr std::size_t kLocal = 64;           // splats per work-group
 constexpr std::size_t kMaxList = 1u << 27;   // tile-list entries of one working set
 constexpr std::size_t kMaxPixels = 1u << 24; // output floats of one working set
 
@@ -101,50 +101,68 @@ GaussianSplatter::GaussianSplatter(Runtime& rt, const GaussianConfig& config, st
 void GaussianSplatter::bin(const cl::Buffer& params) {
     const cl_uint n = static_cast<cl_uint>(config_.count);
     const float s = static_cast<float>(size_);
-    // Local sizes that do not depend on the glyph count, so that no glyph's arithmetic does.
-    prepare_.launch(cl::NDRange(round_up(n, kLocal), glyphs_), cl::NDRange(kLocal, 1), params, n, s,
-                    cl_uint(width_), cl_uint(height_), lmin_, lmax_, geo0_, geo1_, box_);
-    const cl::NDRange tiles(round_up(tiles_, 16), glyphs_), tl(16, 1);
-    count_.launch(tiles, tl, box_, n, tile_, tiles_x_, tiles_, counts_);
-    scan_.launch(cl::NDRange(glyphs_), cl::NDRange(1), counts_, tiles_, cl_uint(glyphs_), capacity_,
-                 offsets_);
-    fill_.launch(tiles, tl, box_, n, tile_, tiles_x_, tiles_, capacity_, offsets_, list_);
+    // Local sizes (the launch table's) that do not depend on the glyph count, so that no
+    // glyph's arithmetic does; every work-item's result is its own whatever the group.
+    const LaunchParams& lp = launch_params(rt_->info());
+    const LaunchShape prep =
+        prepare_.shape(cl::NDRange(n, glyphs_), cl::NDRange(lp.splat_local, 1));
+    prepare_.launch(prep.global, prep.local, params, n, s, cl_uint(width_), cl_uint(height_), lmin_,
+                    lmax_, geo0_, geo1_, box_);
+    const LaunchShape counting =
+        count_.shape(cl::NDRange(tiles_, glyphs_), cl::NDRange(lp.splat_tile_local, 1));
+    count_.launch(counting.global, counting.local, box_, n, tile_, tiles_x_, tiles_, counts_);
+    const LaunchShape scan = scan_.shape(cl::NDRange(glyphs_), cl::NDRange(lp.splat_glyph_local));
+    scan_.launch(scan.global, scan.local, counts_, tiles_, cl_uint(glyphs_), capacity_, offsets_);
+    const LaunchShape filling =
+        fill_.shape(cl::NDRange(tiles_, glyphs_), cl::NDRange(lp.splat_tile_local, 1));
+    fill_.launch(filling.global, filling.local, box_, n, tile_, tiles_x_, tiles_, capacity_,
+                 offsets_, list_);
 }
 
 namespace {
-cl::NDRange pixel_range(int w, int h, std::uint32_t glyphs) {
-    return cl::NDRange(round_up(std::size_t(w), 8), round_up(std::size_t(h), 8), glyphs);
+// gaussian_forward over (pixels, glyphs) in the launch table's work-groups.
+LaunchShape pixel_shape(const Runtime& rt, const Kernel& forward, int w, int h,
+                        std::uint32_t glyphs) {
+    const LaunchParams& lp = launch_params(rt.info());
+    return forward.shape(cl::NDRange(std::size_t(w), std::size_t(h), glyphs),
+                         cl::NDRange(lp.splat_pixel_local_x, lp.splat_pixel_local_y, 1));
 }
 } // namespace
 
 void GaussianSplatter::render() {
-    forward_.launch(pixel_range(width_, height_, glyphs_), cl::NDRange(8, 8, 1), list_, offsets_,
-                    geo0_, geo1_, box_, cl_uint(config_.count), static_cast<float>(size_),
-                    cl_uint(width_), cl_uint(height_), tile_, tiles_x_, tiles_, capacity_,
-                    cl_uint(0), out_, 1.0f, out_, loss_);
+    const LaunchShape px = pixel_shape(*rt_, forward_, width_, height_, glyphs_);
+    forward_.launch(px.global, px.local, list_, offsets_, geo0_, geo1_, box_,
+                    cl_uint(config_.count), static_cast<float>(size_), cl_uint(width_),
+                    cl_uint(height_), tile_, tiles_x_, tiles_, capacity_, cl_uint(0), out_, 1.0f,
+                    out_, loss_);
 }
 
 void GaussianSplatter::loss_and_gradients(const cl::Buffer& params, const cl::Buffer& targets,
                                           float beta, const cl::Buffer& grads) {
     const cl_uint n = static_cast<cl_uint>(config_.count);
     const float s = static_cast<float>(size_);
-    forward_.launch(pixel_range(width_, height_, glyphs_), cl::NDRange(8, 8, 1), list_, offsets_,
-                    geo0_, geo1_, box_, n, s, cl_uint(width_), cl_uint(height_), tile_, tiles_x_,
-                    tiles_, capacity_, cl_uint(1), targets, beta, out_, loss_);
-    backward_.launch(cl::NDRange(round_up(n, kLocal), glyphs_), cl::NDRange(kLocal, 1), params,
-                     geo0_, geo1_, box_, n, s, cl_uint(width_), cl_uint(height_), lmin_, lmax_,
-                     out_, grads);
+    const LaunchShape px = pixel_shape(*rt_, forward_, width_, height_, glyphs_);
+    forward_.launch(px.global, px.local, list_, offsets_, geo0_, geo1_, box_, n, s, cl_uint(width_),
+                    cl_uint(height_), tile_, tiles_x_, tiles_, capacity_, cl_uint(1), targets, beta,
+                    out_, loss_);
+    const LaunchShape back = backward_.shape(
+        cl::NDRange(n, glyphs_), cl::NDRange(launch_params(rt_->info()).splat_local, 1));
+    backward_.launch(back.global, back.local, params, geo0_, geo1_, box_, n, s, cl_uint(width_),
+                     cl_uint(height_), lmin_, lmax_, out_, grads);
 }
 
 void GaussianSplatter::loss_sums(const cl::Buffer& sums) {
-    sum_.launch(cl::NDRange(glyphs_), cl::NDRange(1), loss_, cl_uint(pixels()), cl_uint(glyphs_),
-                sums);
+    const LaunchShape sh =
+        sum_.shape(cl::NDRange(glyphs_), cl::NDRange(launch_params(rt_->info()).splat_glyph_local));
+    sum_.launch(sh.global, sh.local, loss_, cl_uint(pixels()), cl_uint(glyphs_), sums);
 }
 
 void GaussianSplatter::project(const cl::Buffer& params) {
     const std::size_t n = std::size_t(glyphs_) * config_.total_params();
-    project_.launch(cl::NDRange(round_up(n, kLocal)), cl::NDRange(kLocal), params, cl_uint(n),
-                    static_cast<float>(size_), lmin_, lmax_);
+    const LaunchShape sh =
+        project_.shape(cl::NDRange(n), cl::NDRange(launch_params(rt_->info()).splat_local));
+    project_.launch(sh.global, sh.local, params, cl_uint(n), static_cast<float>(size_), lmin_,
+                    lmax_);
 }
 
 void GaussianModels::validate() const {

@@ -16,7 +16,6 @@ namespace noc {
 
 namespace {
 
-constexpr std::size_t kPrepareLocal = 64;       // splats per gaussian_prepare work-group
 constexpr std::size_t kMaxSplats = 1u << 26;    // prepared splats of all glyphs (2 GiB)
 constexpr std::uint64_t kMaxEntries = 1u << 28; // cell-list entries (1 GiB of indices)
 
@@ -131,8 +130,9 @@ GaussianSceneRenderer::GaussianSceneRenderer(Runtime& rt, const GaussianModels& 
     im.sgeo1 = device_buffer(rt, splats * sizeof(cl_float4), what);
     cl::Buffer box = device_buffer(rt, splats * sizeof(cl_int4), what);
     const cl_uint n = static_cast<cl_uint>(models.config.count), s = cl_uint(models.size);
-    prepare.launch(cl::NDRange(round_up(n, kPrepareLocal), models.glyphs),
-                   cl::NDRange(kPrepareLocal, 1), params, n, static_cast<float>(models.size), s, s,
+    const LaunchShape prep =
+        prepare.shape(cl::NDRange(n, models.glyphs), cl::NDRange(im.lp->splat_local, 1));
+    prepare.launch(prep.global, prep.local, params, n, static_cast<float>(models.size), s, s,
                    gaussian_log_min_scale(models.config), gaussian_log_max_scale(models.config),
                    im.sgeo0, im.sgeo1, box);
     std::vector<cl_uint> offsets, list;
@@ -186,13 +186,13 @@ RasterTimings GaussianSceneRenderer::render() {
     const cl_float4 bg = premultiplied(b.background);
     // Explicit work-group shape (the rasterizer's pixel shape): PoCL's own choice can overflow
     // its stacks.
-    const cl::NDRange global(round_up(std::size_t(b.width), im.lp->shade_local_x),
-                             round_up(std::size_t(b.height), im.lp->shade_local_y));
-    const cl::NDRange local(im.lp->shade_local_x, im.lp->shade_local_y);
-    cl::Event ev = im.shade.launch(
-        global, local, b.list, b.tile_offsets, cl_uint(b.tiles_x), b.geo0, b.geo1, b.color, b.slot,
-        im.sgeo0, im.sgeo1, im.cell_offsets, im.cell_list, cl_uint(im.glyphs), cl_uint(im.cells),
-        static_cast<float>(im.size), bg, cl_uint(b.width), cl_uint(b.height), im.frame);
+    const LaunchShape sh = im.shade.shape(cl::NDRange(std::size_t(b.width), std::size_t(b.height)),
+                                          cl::NDRange(im.lp->shade_local_x, im.lp->shade_local_y));
+    cl::Event ev =
+        im.shade.launch(sh.global, sh.local, b.list, b.tile_offsets, cl_uint(b.tiles_x), b.geo0,
+                        b.geo1, b.color, b.slot, im.sgeo0, im.sgeo1, im.cell_offsets, im.cell_list,
+                        cl_uint(im.glyphs), cl_uint(im.cells), static_cast<float>(im.size), bg,
+                        cl_uint(b.width), cl_uint(b.height), im.frame);
     t.shade_s = event_seconds(ev);
     const std::size_t tiles =
         std::size_t(b.tiles_x) * ((std::size_t(b.height) + kRasterTile - 1) / kRasterTile);

@@ -36,14 +36,15 @@ std::vector<std::vector<float>> render_nerf(Runtime& rt, const NerfModels& model
     const std::uint32_t most = std::min(per_launch, models.glyphs);
     cl::Buffer bout = device_buffer(rt, std::size_t(most) * pixels * sizeof(float),
                                     "the NeRF-MLP renders", Access::WriteOnly);
-    // The BFI's work-group size: it runs the same tiles of an MLP (PoCL's own choice of a large
-    // group overflows its stacks with the tiles' private arrays).
-    const std::size_t local = launch_params(rt.info()).bfi_local;
-    const std::size_t tiles = round_up((std::size_t(out_w) + NOC_TILE - 1) / NOC_TILE, local);
+    // Small work-groups of tiles of an MLP, as the BFI's (PoCL's own choice of a large group
+    // overflows its stacks with the tiles' private arrays).
+    const std::size_t local = launch_params(rt.info()).tile_mlp_local;
+    const std::size_t tiles = (std::size_t(out_w) + NOC_TILE - 1) / NOC_TILE;
     for (std::uint32_t first = 0; first < models.glyphs; first += most) {
         const std::uint32_t n = std::min(most, models.glyphs - first);
-        cl::Event ev = kernel.launch(cl::NDRange(tiles, static_cast<std::size_t>(out_h), n),
-                                     cl::NDRange(local, 1, 1), bp, bmask,
+        const LaunchShape sh = kernel.shape(cl::NDRange(tiles, static_cast<std::size_t>(out_h), n),
+                                            cl::NDRange(local, 1, 1));
+        cl::Event ev = kernel.launch(sh.global, sh.local, bp, bmask,
                                      static_cast<cl_uint>(models.size), static_cast<cl_uint>(first),
                                      static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h),
                                      s.threshold, s.spread, k, s.foreground, s.background, bout);

@@ -64,12 +64,12 @@ RasterTimings NerfSceneRenderer::render(float threshold, float spread) {
     t.bin_s = s.raster.bin();
     RasterBins b = s.raster.bins();
     const cl_float4 bg = premultiplied(b.background);
-    // The BFI's work-group width: each work-item holds a tile of the network's activations.
-    const std::size_t lx = lp.bfi_local;
+    // Small work-groups, as the BFI's: each work-item holds a tile of the network's activations.
+    const LaunchShape sh = s.shade.shape(
+        cl::NDRange((std::size_t(b.width) + NOC_TILE - 1) / NOC_TILE, std::size_t(b.height)),
+        cl::NDRange(lp.tile_mlp_local, 1));
     cl::Event ev = s.shade.launch(
-        cl::NDRange(round_up((std::size_t(b.width) + NOC_TILE - 1) / NOC_TILE, lx),
-                    std::size_t(b.height)),
-        cl::NDRange(lx, 1), b.list, b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot,
+        sh.global, sh.local, b.list, b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot,
         s.params, s.masks, static_cast<cl_uint>(s.models.size), threshold, spread, bg,
         static_cast<cl_uint>(b.width), static_cast<cl_uint>(b.height), s.frame);
     t.shade_s = event_seconds(ev);

@@ -3,6 +3,7 @@
 #include "noc/model/model_reference.hpp"
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch_params.hpp"
 #include "noc/sdf/texel_grid.hpp"
 
 #include <algorithm>
@@ -25,7 +26,9 @@ void FeedbackKernels::smooth_l1(const cl::Buffer& a, const cl::Buffer& b, std::u
         loss.row_loss = device_buffer(*runtime_, std::size_t(rows) * sizeof(float), "loss rows");
         loss.rows = rows;
     }
-    smooth_l1_.launch(cl::NDRange(rows), cl::NullRange, a, b, static_cast<cl_uint>(width),
+    const LaunchShape sh =
+        smooth_l1_.shape(cl::NDRange(rows), cl::NDRange(launch_params(runtime_->info()).row_local));
+    smooth_l1_.launch(sh.global, sh.local, a, b, static_cast<cl_uint>(width),
                       static_cast<cl_uint>(rows), static_cast<float>(beta),
                       static_cast<float>(scale), static_cast<cl_uint>(accumulate ? 1 : 0), grad,
                       loss.row_loss);
@@ -45,14 +48,17 @@ void FeedbackKernels::texel_adam(const cl::Buffer& tex, AdamMoments& moments,
         throw Error(ErrorKind::InvalidArgument, "texel_adam: " + std::to_string(n) +
                                                     " texels for moments of " +
                                                     std::to_string(moments.floats()));
-    adam_.launch(cl::NDRange(round_up(n, 64)), cl::NDRange(64), tex, moments.m(), moments.v(), grad,
-                 static_cast<cl_uint>(n), moments.next(lr));
+    const LaunchShape sh =
+        adam_.shape(cl::NDRange(n), cl::NDRange(launch_params(runtime_->info()).adam_local));
+    adam_.launch(sh.global, sh.local, tex, moments.m(), moments.v(), grad, static_cast<cl_uint>(n),
+                 moments.next(lr));
 }
 
 void FeedbackKernels::mask_texels(const cl::Buffer& tex, const cl::Buffer& masks, std::uint32_t n,
                                   bool gradient) {
-    mask_.launch(cl::NDRange(round_up(n, 64)), cl::NDRange(64), tex, masks, n,
-                 static_cast<cl_uint>(gradient));
+    const LaunchShape sh =
+        mask_.shape(cl::NDRange(n), cl::NDRange(launch_params(runtime_->info()).mask_local));
+    mask_.launch(sh.global, sh.local, tex, masks, n, static_cast<cl_uint>(gradient));
 }
 
 void mask_texels_reference(std::vector<float>& tex, const std::vector<std::uint8_t>& masks,

@@ -44,10 +44,11 @@ FineTuner::FineTuner(Runtime& rt, const ModelConfig& config,
 void FineTuner::launch_forward(int size, const cl::Buffer& out) {
     // Small work-groups, as batch-fused inference uses: PoCL keeps a work-group's private
     // arrays (activations of NOC_TILE samples) on one thread's stack.
-    const std::size_t local = launch_params(runtime_->info()).bfi_local;
+    const std::size_t local = launch_params(runtime_->info()).tile_mlp_local;
     const std::size_t tiles = (std::size_t(size) * size + NOC_TILE - 1) / NOC_TILE;
-    forward_.launch(cl::NDRange(round_up(tiles, local), models()), cl::NDRange(local, 1),
-                    opt_.params(), opt_.directory(), static_cast<cl_uint>(size), out);
+    const LaunchShape sh = forward_.shape(cl::NDRange(tiles, models()), cl::NDRange(local, 1));
+    forward_.launch(sh.global, sh.local, opt_.params(), opt_.directory(),
+                    static_cast<cl_uint>(size), out);
 }
 
 void FineTuner::forward() {

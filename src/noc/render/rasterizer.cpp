@@ -175,15 +175,18 @@ double Rasterizer::bin() {
     const std::uint32_t tiles = tiles_x_ * tiles_y_;
     fill_zero(rt, tile_counts_, tiles * 4, "the tile counts");
     fill_zero(rt, tile_fill_, tiles * 4, "the tile counts");
-    const cl::NDRange ni(round_up(std::max<std::uint32_t>(instances_, 1), lp.bin_local));
+    const cl::NDRange ni(std::max<std::uint32_t>(instances_, 1));
+    const LaunchShape counting = count_.shape(ni, cl::NDRange(lp.bin_local));
+    const LaunchShape scattering = scatter_.shape(ni, cl::NDRange(lp.bin_local));
+    const LaunchShape sorting = sort_.shape(cl::NDRange(tiles), cl::NDRange(lp.sort_local));
     cl::Event ev[4];
-    ev[0] = count_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
+    ev[0] = count_.launch(counting.global, counting.local, geo0_, geo1_, instances_, tiles_x_,
                           tiles_y_, tile_counts_);
+    // scan_tiles: one work-item by design, a sequential prefix sum over the tiles in order.
     ev[1] = scan_.launch(cl::NDRange(1), cl::NDRange(1), tile_counts_, tiles, tile_offsets_);
-    ev[2] = scatter_.launch(ni, cl::NDRange(lp.bin_local), geo0_, geo1_, instances_, tiles_x_,
+    ev[2] = scatter_.launch(scattering.global, scattering.local, geo0_, geo1_, instances_, tiles_x_,
                             tiles_y_, tile_offsets_, tile_fill_, list_);
-    ev[3] = sort_.launch(cl::NDRange(round_up(tiles, lp.sort_local)), cl::NDRange(lp.sort_local),
-                         geo0_, tile_offsets_, tiles, list_);
+    ev[3] = sort_.launch(sorting.global, sorting.local, geo0_, tile_offsets_, tiles, list_);
     double s = 0;
     for (const cl::Event& e : ev)
         s += event_seconds(e);
@@ -212,16 +215,13 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
     t.bin_s = bin();
     Kernel& shade = styled_ ? shade_style_ : effects_ ? shade_fx_ : shade_;
     const cl_float4 bg = premultiplied(background_);
-    cl::NDRange global, local;
-    if (shape_ == ShadeShape::Span) {
-        global = cl::NDRange(round_up((width_ + NOC_SPAN - 1) / NOC_SPAN, lp.span_local_x),
-                             round_up(height_, lp.shade_local_y));
-        local = cl::NDRange(lp.span_local_x, lp.shade_local_y);
-    } else {
-        global =
-            cl::NDRange(round_up(width_, lp.shade_local_x), round_up(height_, lp.shade_local_y));
-        local = cl::NDRange(lp.shade_local_x, lp.shade_local_y);
-    }
+    const LaunchShape sh =
+        shape_ == ShadeShape::Span
+            ? shade.shape(cl::NDRange((width_ + NOC_SPAN - 1) / NOC_SPAN, height_),
+                          cl::NDRange(lp.span_local_x, lp.shade_local_y))
+            : shade.shape(cl::NDRange(width_, height_),
+                          cl::NDRange(lp.shade_local_x, lp.shade_local_y));
+    const cl::NDRange &global = sh.global, &local = sh.local;
     for (std::uint32_t p : pages_)
         if (p >= pool.pages())
             throw Error(ErrorKind::InvalidArgument, "rasterizer: the scene names pool page " +

@@ -2,6 +2,7 @@
 
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch_params.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -108,14 +109,15 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
     const RasterBins b = raster_.bins();
     const cl_float4 bg = premultiplied(b.background);
     fill_zero(rt, cells_buf_, cells_ * 2 * sizeof(float), "the gradient windows");
-    const cl::NDRange local(8, 8);
-    cl::Event e1 =
-        pixels().launch(cl::NDRange(round_up(width_, 8), round_up(height_, 8)), local, b.list,
-                        b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot, tex, tex, tex,
-                        tex, tex, tex, tex, tex, static_cast<cl_uint>(size), threshold, spread, bg,
-                        b.effects_params, static_cast<cl_uint>(width_),
-                        static_cast<cl_uint>(height_), target_, static_cast<float>(beta),
-                        static_cast<float>(scale), win_offset_, win_rect_, cells_buf_, pixel_loss_);
+    const LaunchParams& lp = launch_params(rt.info());
+    const LaunchShape px = pixels().shape(
+        cl::NDRange(width_, height_), cl::NDRange(lp.grad_pixel_local_x, lp.grad_pixel_local_y));
+    cl::Event e1 = pixels().launch(
+        px.global, px.local, b.list, b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot,
+        tex, tex, tex, tex, tex, tex, tex, tex, static_cast<cl_uint>(size), threshold, spread, bg,
+        b.effects_params, static_cast<cl_uint>(width_), static_cast<cl_uint>(height_), target_,
+        static_cast<float>(beta), static_cast<float>(scale), win_offset_, win_rect_, cells_buf_,
+        pixel_loss_);
     const std::size_t texels = std::size_t(size) * size;
     const std::size_t per_instance = std::max<std::size_t>(b.instances, 1) * texels;
     if (per_instance > kMaxInstanceTexels)
@@ -128,13 +130,15 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
         dinst_bytes_ = per_instance * sizeof(float);
     }
     Kernel& scatter = effects_ ? scatter_fx_ : scatter_;
+    const LaunchShape sc = scatter.shape(cl::NDRange(std::max<std::uint32_t>(b.instances, 1)),
+                                         cl::NDRange(lp.grad_scatter_local));
+    const LaunchShape re =
+        reduce_.shape(cl::NDRange(texels, textures_), cl::NDRange(lp.grad_reduce_local, 1));
     cl::Event e2 =
-        scatter.launch(cl::NDRange(round_up(std::max<std::uint32_t>(b.instances, 1), 16)),
-                       cl::NDRange(16), b.instances, static_cast<cl_uint>(size), b.geo0, b.geo1,
+        scatter.launch(sc.global, sc.local, b.instances, static_cast<cl_uint>(size), b.geo0, b.geo1,
                        b.effects_params, win_offset_, win_rect_, cells_buf_, dinst_);
-    cl::Event e3 =
-        reduce_.launch(cl::NDRange(round_up(texels, 64), textures_), cl::NDRange(64, 1),
-                       static_cast<cl_uint>(size), tex_offsets_, tex_instances_, dinst_, dtex);
+    cl::Event e3 = reduce_.launch(re.global, re.local, static_cast<cl_uint>(size), tex_offsets_,
+                                  tex_instances_, dinst_, dtex);
     std::vector<float> losses =
         download<float>(rt, pixel_loss_, std::size_t(width_) * height_, "the frame's loss");
     seconds_ = event_seconds(e1) + event_seconds(e2) + event_seconds(e3);

@@ -2,6 +2,7 @@
 
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch_params.hpp"
 
 namespace noc {
 
@@ -16,7 +17,10 @@ void RenderBackward::texel_gradient(const cl::Buffer& page, std::uint32_t slot, 
                                     const cl::Buffer& dpage, std::uint32_t count) {
     check_render_sizes(std::size_t(size) * size, size, out_w, out_h);
     const float k = render_pixels_per_texel(s, size, out_w, out_h);
-    kernel_.launch(cl::NDRange(size, size, count), cl::NullRange, page, static_cast<cl_uint>(slot),
+    const LaunchParams& lp = launch_params(runtime_->info());
+    const LaunchShape sh = kernel_.shape(cl::NDRange(size, size, count),
+                                         cl::NDRange(lp.alpha_local_x, lp.alpha_local_y, 1));
+    kernel_.launch(sh.global, sh.local, page, static_cast<cl_uint>(slot),
                    static_cast<cl_uint>(size), static_cast<cl_uint>(out_w),
                    static_cast<cl_uint>(out_h), s.threshold, s.spread, k, s.foreground,
                    s.background, dout, dpage);

@@ -2,6 +2,7 @@
 
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
+#include "noc/runtime/launch_params.hpp"
 
 #include <string>
 
@@ -10,6 +11,16 @@ namespace noc {
 namespace {
 const cl::ImageFormat kTexelFormat(CL_R, CL_FLOAT);
 }
+
+namespace {
+// The launch of `kernel` over `extent` (a pixel a work-item) in the launch table's work-groups.
+LaunchShape alpha_shape(const Runtime& rt, const Kernel& kernel, const cl::NDRange& extent) {
+    const LaunchParams& lp = launch_params(rt.info());
+    return extent.dimensions() == 3
+               ? kernel.shape(extent, cl::NDRange(lp.alpha_local_x, lp.alpha_local_y, 1))
+               : kernel.shape(extent, cl::NDRange(lp.alpha_local_x, lp.alpha_local_y));
+}
+} // namespace
 
 void RenderPath::require_images() const {
     if (!runtime_->info().image_support)
@@ -36,11 +47,11 @@ std::vector<float> RenderPath::render_slot(const TexturePool& pool, PoolSlot slo
     const std::size_t pixels = static_cast<std::size_t>(out_w) * out_h;
     cl::Buffer out =
         device_buffer(*runtime_, pixels * sizeof(float), "a rendered image", Access::WriteOnly);
-    const cl::NDRange global(out_w, out_h);
     const float k = render_pixels_per_texel(s, pool.size(), out_w, out_h);
     if (pool.backend() == PoolBackend::Image) {
         require_images();
-        array_kernel_.launch(global, cl::NullRange, pool.image_page(slot.page),
+        const LaunchShape sh = alpha_shape(*runtime_, array_kernel_, cl::NDRange(out_w, out_h));
+        array_kernel_.launch(sh.global, sh.local, pool.image_page(slot.page),
                              static_cast<cl_int>(slot.slot), static_cast<cl_uint>(out_w),
                              static_cast<cl_uint>(out_h), s.threshold, s.spread, k, s.foreground,
                              s.background, out);
@@ -60,10 +71,11 @@ std::vector<float> RenderPath::render(const std::vector<float>& texture, int tex
                                      Access::ReadOnly, texture.data());
     cl::Buffer out =
         device_buffer(*runtime_, pixels * sizeof(float), "a rendered image", Access::WriteOnly);
-    image2d_kernel_.launch(cl::NDRange(out_w, out_h), cl::NullRange, img,
-                           static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h), s.threshold,
-                           s.spread, render_pixels_per_texel(s, tex_size, out_w, out_h),
-                           s.foreground, s.background, out);
+    const LaunchShape sh = alpha_shape(*runtime_, image2d_kernel_, cl::NDRange(out_w, out_h));
+    image2d_kernel_.launch(sh.global, sh.local, img, static_cast<cl_uint>(out_w),
+                           static_cast<cl_uint>(out_h), s.threshold, s.spread,
+                           render_pixels_per_texel(s, tex_size, out_w, out_h), s.foreground,
+                           s.background, out);
     return read_output(out, pixels);
 }
 
@@ -86,7 +98,8 @@ std::vector<float> RenderPath::render_array_layer(const std::vector<std::vector<
                              "textures to render", Access::ReadOnly, stacked.data());
     cl::Buffer out =
         device_buffer(*runtime_, pixels * sizeof(float), "a rendered image", Access::WriteOnly);
-    array_kernel_.launch(cl::NDRange(out_w, out_h), cl::NullRange, img, static_cast<cl_int>(layer),
+    const LaunchShape sh = alpha_shape(*runtime_, array_kernel_, cl::NDRange(out_w, out_h));
+    array_kernel_.launch(sh.global, sh.local, img, static_cast<cl_int>(layer),
                          static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h), s.threshold,
                          s.spread, render_pixels_per_texel(s, tex_size, out_w, out_h), s.foreground,
                          s.background, out);
@@ -98,10 +111,11 @@ void RenderPath::render_page(const cl::Buffer& page, std::uint32_t slot, int siz
                              std::uint32_t count) {
     check_render_sizes(std::size_t(size) * size, size, out_w, out_h);
     const float k = render_pixels_per_texel(s, size, out_w, out_h);
-    buffer_kernel_.launch(cl::NDRange(out_w, out_h, count), cl::NullRange, page,
-                          static_cast<cl_uint>(slot), static_cast<cl_uint>(size),
-                          static_cast<cl_uint>(out_w), static_cast<cl_uint>(out_h), s.threshold,
-                          s.spread, k, s.foreground, s.background, out);
+    const LaunchShape sh = alpha_shape(*runtime_, buffer_kernel_, cl::NDRange(out_w, out_h, count));
+    buffer_kernel_.launch(sh.global, sh.local, page, static_cast<cl_uint>(slot),
+                          static_cast<cl_uint>(size), static_cast<cl_uint>(out_w),
+                          static_cast<cl_uint>(out_h), s.threshold, s.spread, k, s.foreground,
+                          s.background, out);
 }
 
 } // namespace noc

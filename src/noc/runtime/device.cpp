@@ -70,6 +70,9 @@ std::vector<Enumerated> enumerate() {
             i.is_cpu = (t & CL_DEVICE_TYPE_CPU) != 0;
             i.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
             i.max_work_group = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+            const std::vector<cl::size_type> items = d.getInfo<CL_DEVICE_MAX_WORK_ITEM_SIZES>();
+            for (std::size_t k = 0; k < items.size() && k < 3; ++k)
+                i.max_work_item[k] = items[k];
             i.local_mem = d.getInfo<CL_DEVICE_LOCAL_MEM_SIZE>();
             i.global_mem = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
             i.max_alloc = d.getInfo<CL_DEVICE_MAX_MEM_ALLOC_SIZE>();

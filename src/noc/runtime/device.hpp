@@ -21,6 +21,7 @@ struct NOC_CORE_EXPORT DeviceInfo {
     bool is_cpu = false;
     std::uint32_t compute_units = 0;
     std::size_t max_work_group = 0;
+    std::size_t max_work_item[3] = {0, 0, 0}; // CL_DEVICE_MAX_WORK_ITEM_SIZES (0: unknown)
     std::uint64_t local_mem = 0;
     std::uint64_t global_mem = 0;
     std::uint64_t max_alloc = 0;

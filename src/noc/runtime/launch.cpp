@@ -1,6 +1,9 @@
 #include "noc/runtime/launch.hpp"
 
 #include "noc/runtime/cl_error.hpp"
+#include "noc/runtime/errors.hpp"
+
+#include <algorithm>
 
 #include <sstream>
 
@@ -35,6 +38,33 @@ std::size_t Kernel::max_work_group() const {
     } catch (const cl::Error& e) {
         rethrow_cl(e, "asking the device for kernel " + name_ + "'s largest work-group");
     }
+}
+
+LaunchShape Kernel::shape(const cl::NDRange& extent, const cl::NDRange& local) const {
+    const cl::size_type dims = extent.dimensions();
+    if (dims < 1 || dims > 3 || local.dimensions() != dims)
+        throw Error(ErrorKind::InvalidArgument,
+                    "kernel " + name_ + ": a launch of " + std::to_string(dims) +
+                        " dimensions in work-groups of " + std::to_string(local.dimensions()));
+    std::size_t l[3] = {1, 1, 1};
+    for (cl::size_type d = 0; d < dims; ++d) {
+        l[d] = local.get()[d];
+        if (l[d] == 0) return {extent, cl::NullRange};
+    }
+    const DeviceInfo& info = runtime_->info();
+    for (cl::size_type d = 0; d < dims; ++d)
+        if (info.max_work_item[d] > 0) l[d] = std::min(l[d], info.max_work_item[d]);
+    if (max_group_ == 0) max_group_ = std::max<std::size_t>(max_work_group(), 1);
+    while (l[0] * l[1] * l[2] > max_group_) {
+        const int d = l[0] >= l[1] && l[0] >= l[2] ? 0 : l[1] >= l[2] ? 1 : 2;
+        l[d] = (l[d] + 1) / 2;
+    }
+    std::size_t g[3];
+    for (cl::size_type d = 0; d < dims; ++d)
+        g[d] = round_up(extent.get()[d], l[d]);
+    if (dims == 1) return {cl::NDRange(g[0]), cl::NDRange(l[0])};
+    if (dims == 2) return {cl::NDRange(g[0], g[1]), cl::NDRange(l[0], l[1])};
+    return {cl::NDRange(g[0], g[1], g[2]), cl::NDRange(l[0], l[1], l[2])};
 }
 
 std::uint64_t Kernel::own_local_bytes() const {

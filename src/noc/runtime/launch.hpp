@@ -22,6 +22,13 @@ constexpr std::size_t round_up(std::size_t n, std::size_t multiple) {
 // Device seconds between an event's start and end (waits for it).
 NOC_CORE_EXPORT double event_seconds(const cl::Event& event);
 
+// A launch's work: `global` work-items in work-groups of `local` (cl::NullRange: the device's
+// choice).
+struct LaunchShape {
+    cl::NDRange global;
+    cl::NDRange local;
+};
+
 class NOC_CORE_EXPORT Kernel {
   public:
     Kernel() = default;
@@ -35,6 +42,15 @@ class NOC_CORE_EXPORT Kernel {
     // (CL_KERNEL_LOCAL_MEM_SIZE), beside those its arguments ask for.
     std::size_t max_work_group() const;
     std::uint64_t own_local_bytes() const;
+
+    // The launch of `extent` work-items (1 to 3 dimensions; the kernel checks its ids against
+    // it) in work-groups of `local`, a launch-table entry (LaunchParams), fitted to this kernel
+    // on this device: each side at most the device's CL_DEVICE_MAX_WORK_ITEM_SIZES, then the
+    // largest side halved while the group holds more than max_work_group(); the global size is
+    // the extent rounded up to whole groups. A local side of 0 (the table's "the device
+    // chooses") gives cl::NullRange and the exact extent. For kernels that assume no group
+    // size; a kernel that stages a work-group's data in __local sizes it from what it is given.
+    LaunchShape shape(const cl::NDRange& extent, const cl::NDRange& local) const;
 
     // Sets arguments 0, 1, ... to `args` (buffers, images, scalars, cl::Local) and enqueues
     // the kernel over `global` with work-groups of `local` (cl::NullRange: the device's choice).
@@ -55,6 +71,7 @@ class NOC_CORE_EXPORT Kernel {
     Runtime* runtime_ = nullptr;
     cl::Kernel kernel_;
     std::string name_;
+    mutable std::size_t max_group_ = 0; // max_work_group(), once asked
 };
 
 } // namespace noc

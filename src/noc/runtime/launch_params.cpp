@@ -34,7 +34,23 @@ LaunchParams gpu_row() {
     p.frame_images = true;
     p.bfi_stage_local = true;
     p.bfi_local = 64;
+    p.tile_mlp_local = 64;
     p.train_work_groups = true;
+    // Start values from what GPUs are built for (warps or wavefronts of 32 or 64, groups of 64
+    // to 256), not yet measured on one; a kernel that cannot launch a group this large gets
+    // it halved to what the device reports (Kernel::shape).
+    p.row_local = 64;
+    p.alpha_local_x = 16;
+    p.alpha_local_y = 16;
+    p.grad_pixel_local_x = 16;
+    p.grad_pixel_local_y = 8; // each work-item holds 16 layers' frames in private memory
+    p.grad_scatter_local = 64;
+    p.grad_reduce_local = 256;
+    p.splat_local = 64;
+    p.splat_tile_local = 64;
+    p.splat_glyph_local = 64;
+    p.splat_pixel_local_x = 16;
+    p.splat_pixel_local_y = 16;
     return p;
 }
 

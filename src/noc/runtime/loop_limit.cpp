@@ -28,8 +28,9 @@ constexpr std::uint32_t probe_iterations = 1u << 20;
 std::uint64_t probe(Runtime& rt) {
     cl::Program prog = build_program_from_source(rt, "loop probe", probe_source);
     cl::Buffer out = device_buffer(rt, 4, "loop probe result", Access::WriteOnly);
+    // One work-item by design: the probe counts one work-item's loop iterations.
     Kernel(rt, prog, "noc_loop_probe")
-        .launch(cl::NDRange(1), cl::NullRange, cl_uint(probe_iterations), out);
+        .launch(cl::NDRange(1), cl::NDRange(1), cl_uint(probe_iterations), out);
     std::uint32_t got = download<std::uint32_t>(rt, out, 1, "loop probe result")[0];
     std::uint32_t x = 1u;
     for (std::uint32_t i = 0; i < probe_iterations; ++i) {
