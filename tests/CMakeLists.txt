@@ -37,6 +37,17 @@ add_test(NAME layers.top_layer_include_fails COMMAND ${CMAKE_COMMAND}
 set_tests_properties(layers.reversed_include_fails layers.top_layer_include_fails PROPERTIES
   WILL_FAIL TRUE)
 
+# Every kernel launch in src/ takes its work-group from the launch table (LaunchParams) or says
+# why not (tools/check-launches); the check fails on a tree with a bare work-group size.
+if(NOC_SYSTEM_PYTHON)
+  add_test(NAME launches.from_table COMMAND ${NOC_SYSTEM_PYTHON}
+           ${PROJECT_SOURCE_DIR}/tools/check-launches ${PROJECT_SOURCE_DIR}/src)
+  add_test(NAME launches.bare_size_fails COMMAND ${NOC_SYSTEM_PYTHON}
+           ${PROJECT_SOURCE_DIR}/tools/check-launches
+           ${CMAKE_CURRENT_SOURCE_DIR}/support/bad_launches)
+  set_tests_properties(launches.bare_size_fails PROPERTIES WILL_FAIL TRUE)
+endif()
+
 # The CLI: bad input gives one clear message and a non-zero exit.
 set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 add_test(NAME cli.missing_font COMMAND noc sdf ${CMAKE_CURRENT_BINARY_DIR}/no-such-font.ttf
