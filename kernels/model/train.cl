@@ -40,6 +40,29 @@ __attribute__((always_inline)) float noc_chunk_loss_end(float loss, NocTrainStep
     return st.chunk_end == st.batch / NOC_CHUNKS ? loss * (1.0f / (float)st.batch) : loss;
 }
 
+// Glyph g's sections of the sample pool (begin, centres, near, band) and of the image phase's
+// pixels (begin, count; none outside the image phase).
+typedef struct {
+    uint begin, nc, nn, nb, pbegin, np;
+} NocGlyphPool;
+
+__attribute__((always_inline)) NocGlyphPool noc_glyph_pool(__global const uint* pool_info,
+                                                           __global const uint* pixel_info, uint g,
+                                                           NocTrainStep st) {
+    NocGlyphPool q;
+    q.begin = pool_info[4 * g];
+    q.nc = pool_info[4 * g + 1];
+    q.nn = pool_info[4 * g + 2];
+    q.nb = pool_info[4 * g + 3];
+    q.pbegin = 0;
+    q.np = 0;
+    if (st.take_pixels > 0) {
+        q.pbegin = pixel_info[2 * g];
+        q.np = pixel_info[2 * g + 1];
+    }
+    return q;
+}
+
 // pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
 // pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
 // pixels: the image phase's samples (docs/design.md, "Image-space training"), float4 (x, y,
@@ -61,15 +84,9 @@ __kernel void train_step(__global const float* P, __global const float* PT,
     uint g = get_global_id(1);
     if (c >= NOC_CHUNKS) return;
     uint per = st.batch / NOC_CHUNKS;
-    uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
-         nb = pool_info[4 * g + 3];
-    uint pbegin = 0, np = 0;
-    if (st.take_pixels > 0) {
-        pbegin = pixel_info[2 * g];
-        np = pixel_info[2 * g + 1];
-    }
+    NocGlyphPool q = noc_glyph_pool(pool_info, pixel_info, g, st);
     uint gmodel = g * NOC_CHUNKS + c;
-    if (nc + nn + nb == 0) {
+    if (q.nc + q.nn + q.nb == 0) {
         // A glyph without band texels (a space, a degenerate outline): nothing to learn, and
         // nothing of the pool is its own. Its gradient blocks stay zero; Adam leaves it as is.
         loss_out[gmodel] = 0.0f;
@@ -90,8 +107,8 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         float out[NOC_TILE], dout[NOC_TILE], dx[NOC_TILE * NOC_INPUTS];
         for (int t = 0; t < NOC_TILE; ++t) {
             float4 p =
-                noc_batch_sample(pool, begin, nc, nn, nb, pixels, pbegin, np, seed, s0 + (uint)t,
-                                 st.take_centres, st.take_near, st.take_pixels);
+                noc_batch_sample(pool, q.begin, q.nc, q.nn, q.nb, pixels, q.pbegin, q.np, seed,
+                                 s0 + (uint)t, st.take_centres, st.take_near, st.take_pixels);
             target[t] = p.z;
             slope[t] = p.w;
             noc_cells(p.xy, cidx[t], cw[t]);
@@ -293,15 +310,9 @@ __kernel void train_step_group(__global const float* P, __global const float* PT
     const uint c = get_group_id(0), g = get_group_id(1);
     NocGroupScratch w = noc_group_scratch(smp, scratch, st.round);
     uint per = st.batch / NOC_CHUNKS;
-    uint begin = pool_info[4 * g], nc = pool_info[4 * g + 1], nn = pool_info[4 * g + 2],
-         nb = pool_info[4 * g + 3];
-    uint pbegin = 0, np = 0;
-    if (st.take_pixels > 0) {
-        pbegin = pixel_info[2 * g];
-        np = pixel_info[2 * g + 1];
-    }
+    NocGlyphPool q = noc_glyph_pool(pool_info, pixel_info, g, st);
     uint gmodel = g * NOC_CHUNKS + c;
-    if (nc + nn + nb == 0) { // the whole work-group leaves: no barrier is left waiting
+    if (q.nc + q.nn + q.nb == 0) { // the whole work-group leaves: no barrier is left waiting
         if (w.lid == 0) loss_out[gmodel] = 0.0f;
         return;
     }
@@ -317,7 +328,7 @@ __kernel void train_step_group(__global const float* P, __global const float* PT
         const uint n = min(w.R, st.chunk_end - r0);
         for (uint s = w.lid; s < n; s += w.L) {
             w.smp[s] =
-                noc_batch_sample(pool, begin, nc, nn, nb, pixels, pbegin, np, seed,
+                noc_batch_sample(pool, q.begin, q.nc, q.nn, q.nb, pixels, q.pbegin, q.np, seed,
                                  c * per + r0 + s, st.take_centres, st.take_near, st.take_pixels);
             noc_group_encode(P, level_off, w, s);
         }

@@ -22,11 +22,6 @@ std::size_t hidden_files(const fs::path& dir) {
     return n;
 }
 
-std::string contents(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 } // namespace
 
 TEST_CASE("an output is checked when it is reserved", "[runtime][output]") {
@@ -46,7 +41,7 @@ TEST_CASE("an output is checked when it is reserved", "[runtime][output]") {
     fs::create_symlink(d / "input.ttf", d / "link.ttf");
     CHECK_THROWS_WITH(PendingOutput((d / "link.ttf").string(), {(d / "input.ttf").string()}),
                       Catch::Contains("also an input"));
-    CHECK(contents(d / "input.ttf") == "font");
+    CHECK(test::file_contents(d / "input.ttf") == "font");
     // create_folders makes the folder.
     PendingOutput made((d / "new" / "x.bin").string(), {}, true);
     CHECK(fs::is_directory(d / "new"));
@@ -64,17 +59,17 @@ TEST_CASE("a reserved output holds a temporary until it commits or is dropped",
         // Dropped without a commit (the work failed): the old file stays, the temporary goes.
     }
     CHECK(hidden_files(d) == 0);
-    CHECK(contents(d / "old.bin") == "previous");
+    CHECK(test::file_contents(d / "old.bin") == "previous");
     {
         PendingOutput out((d / "old.bin").string());
         CHECK_THROWS(out.commit_with([](const std::string&) { throw Error(ErrorKind::Io, "x"); }));
     }
     CHECK(hidden_files(d) == 0);
-    CHECK(contents(d / "old.bin") == "previous");
+    CHECK(test::file_contents(d / "old.bin") == "previous");
     PendingOutput out((d / "old.bin").string());
     out.commit("new", 3);
     CHECK(out.committed());
-    CHECK(contents(d / "old.bin") == "new");
+    CHECK(test::file_contents(d / "old.bin") == "new");
     CHECK(hidden_files(d) == 0);
     CHECK_THROWS(out.commit("again", 5)); // once only
 }

@@ -20,11 +20,6 @@ using namespace noc;
 
 namespace {
 
-std::string contents(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // A kernel no other test builds, so its cache entry is this test's own.
 std::string unique_kernel_name() {
     return "noc_cache_probe_" + std::to_string(::getpid()) + "_" +
@@ -49,7 +44,7 @@ fs::path entry_of(const std::string& name) {
     for (fs::recursive_directory_iterator it(pocl_cache_folder(), ec), end; !ec && it != end;
          it.increment(ec))
         if (it->path().filename() == "program.bc" &&
-            contents(it->path()).find(name) != std::string::npos)
+            test::file_contents(it->path()).find(name) != std::string::npos)
             return it->path().parent_path();
     return {};
 }

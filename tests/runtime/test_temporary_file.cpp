@@ -23,11 +23,6 @@ using namespace noc;
 
 namespace {
 
-std::string contents(const fs::path& f) {
-    std::ifstream in(f, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 int entries(const fs::path& dir) {
     int n = 0;
     for (auto it = fs::directory_iterator(dir); it != fs::directory_iterator(); ++it)
@@ -76,7 +71,7 @@ TEST_CASE("a temporary is created exclusively and moved only while its name is i
         CHECK(fs::is_regular_file(t.path()));
         REQUIRE(::write(t.fd(), "abc", 3) == 3);
         t.move_onto(target, ErrorKind::Io);
-        CHECK(contents(target) == "abc");
+        CHECK(test::file_contents(target) == "abc");
         CHECK(entries(d) == 2);
     }
     SECTION("its name replaced by a symlink while written: refused, nothing written through it") {
@@ -85,7 +80,7 @@ TEST_CASE("a temporary is created exclusively and moved only while its name is i
         fs::create_symlink(d / "victim.txt", t.path());
         CHECK_THROWS_WITH(t.move_onto(target, ErrorKind::Io), Catch::Contains("replaced"));
         CHECK_FALSE(fs::exists(target));
-        CHECK(contents(d / "victim.txt") == "keep me");
+        CHECK(test::file_contents(d / "victim.txt") == "keep me");
     }
     SECTION("dropped: removed") {
         { TemporaryFile t(target); }
@@ -106,7 +101,7 @@ TEST_CASE("a symlink at an output's lock file is never followed", "[runtime][tem
     const std::string target = (d / "out.nocpack").string();
     fs::create_symlink(d / "victim.txt", OutputLock::path_for(target));
     CHECK_THROWS_WITH(PendingOutput(target), Catch::Contains("lock file"));
-    CHECK(contents(d / "victim.txt") == "keep me");
+    CHECK(test::file_contents(d / "victim.txt") == "keep me");
     CHECK_FALSE(fs::exists(target));
 }
 
@@ -142,7 +137,7 @@ TEST_CASE("an output locked by another process is refused until that process end
         ::close(fd);
     PendingOutput now(target);
     now.commit("ok", 2);
-    CHECK(contents(target) == "ok");
+    CHECK(test::file_contents(target) == "ok");
 }
 
 TEST_CASE("the sweep removes only this machine's dead temporaries of noc's own form",
@@ -185,7 +180,7 @@ TEST_CASE("the sweep removes only this machine's dead temporaries of noc's own f
         INFO(stays);
         CHECK(fs::exists(fs::symlink_status(d / stays)));
     }
-    CHECK(contents(d / alive) == "alive");
+    CHECK(test::file_contents(d / alive) == "alive");
     ::close(holder);
     // Its owner gone, the lock is free: now it is provably dead.
     remove_stale_temporaries(d.string());

@@ -52,7 +52,8 @@ std::vector<Program> programs() {
     p.push_back({"sdf", {"sdf/sdf.cl"}, ""});
     p.push_back({"render-path", {"render/render_path.cl"}, ""});
     p.push_back({"render-backward", {"render/render_path.cl", "render/render_backward.cl"}, ""});
-    p.push_back({"feedback-losses", {"model/smooth_l1.cl", "feedback/feedback.cl"}, ""});
+    p.push_back(
+        {"feedback-losses", {"model/smooth_l1.cl", "model/adam.cl", "feedback/feedback.cl"}, ""});
     for (const char* pool : {"0", "1"})
         for (const char* frame : {"0", "1"}) {
             const std::string o =

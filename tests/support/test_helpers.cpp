@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace noc::test {
@@ -128,6 +129,11 @@ NocPack quick_bake(const std::string& font_file, const std::vector<char32_t>& ch
     o.measure_accuracy = false;
     FontFace font(font_path(font_file));
     return bake(runtime(), font, chars, o).pack;
+}
+
+std::string file_contents(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 std::filesystem::path scratch_dir(const std::string& name) {

@@ -60,6 +60,8 @@ NocPack quick_bake(const std::string& font_file, const std::vector<char32_t>& ch
 
 // A fresh, empty folder for a test's files: <temp>/noc-tests-<pid>/<name>, emptied if there.
 std::filesystem::path scratch_dir(const std::string& name);
+// A file's bytes ("" when it cannot be read).
+std::string file_contents(const std::filesystem::path& file);
 
 // The kernels of tests/ (tests/**/*.cl), embedded at build time, never in the library.
 KernelSourceSet test_kernel_sources();

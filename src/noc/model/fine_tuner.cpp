@@ -99,6 +99,7 @@ void FineTuner::accumulate(const cl::Buffer& dtex, int size) {
         st.chunk_begin = begin;
         st.chunk_end = std::min(per, begin + p.positions);
         if (p.shape == TrainShape::Tile) {
+            // launch-table: exempt (the tile shape train_work_groups chose: work-groups of one)
             k.launch(cl::NDRange(NOC_CHUNKS, models()), cl::NDRange(1, 1), opt_.params(),
                      opt_.transposed(), opt_.directory(), opt_.gradients(),
                      opt_.gradient_directory(), dtex, static_cast<cl_uint>(size), st);

@@ -164,6 +164,7 @@ void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, Noc
         st.chunk_begin = begin;
         st.chunk_end = std::min(per, begin + plan_.positions);
         if (plan_.shape == TrainShape::Tile) {
+            // launch-table: exempt (the tile shape train_work_groups chose: work-groups of one)
             kernel_.launch(cl::NDRange(NOC_CHUNKS, glyphs), cl::NDRange(1, 1), b.params,
                            b.transposed, b.directory, b.gradients, b.gradient_directory, b.pool,
                            b.pool_info, b.pixels, b.pixel_info, b.seeds, st, b.losses);
