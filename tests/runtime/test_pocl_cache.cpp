@@ -9,9 +9,9 @@
 
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <unistd.h>
 
@@ -23,7 +23,7 @@ namespace {
 // A kernel no other test builds, so its cache entry is this test's own.
 std::string unique_kernel_name() {
     return "noc_cache_probe_" + std::to_string(::getpid()) + "_" +
-           std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+           std::to_string(std::random_device{}());
 }
 
 // Builds `source` on a fresh runtime and runs its one kernel `name`: the int it stores.

@@ -92,12 +92,7 @@ void FineTuner::accumulate(const cl::Buffer& dtex, int size) {
     Backward& b = backward(size);
     const TrainLaunchPlan& p = b.plan;
     Kernel& k = b.kernel;
-    const std::uint32_t per = texels_per_chunk(size);
-    NocTrainStep st{};
-    st.round = p.round;
-    for (std::uint32_t begin = 0; begin < per; begin += p.positions) {
-        st.chunk_begin = begin;
-        st.chunk_end = std::min(per, begin + p.positions);
+    for_each_launch(p, texels_per_chunk(size), NocTrainStep{}, [&](const NocTrainStep& st) {
         if (p.shape == TrainShape::Tile) {
             // launch-table: exempt (the tile shape train_work_groups chose: work-groups of one)
             k.launch(cl::NDRange(NOC_CHUNKS, models()), cl::NDRange(1, 1), opt_.params(),
@@ -111,7 +106,7 @@ void FineTuner::accumulate(const cl::Buffer& dtex, int size) {
                      cl::Local(group_scratch_floats(config_, p.round) * sizeof(float)),
                      cl::Local((p.round / NOC_TILE + 2) * sizeof(cl_uint)));
         }
-    }
+    });
 }
 
 void FineTuner::choose_backward_launch(const TrainLaunchChoice& choice) {

@@ -45,7 +45,7 @@ double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, 
                                         std::uint32_t round) {
     // Mirrors train.cl's and model.cl's loops, each counted with its trip count plus one.
     const double T = NOC_TILE, Lv = c.levels, F = c.features, IN = c.inputs(), H = c.hidden,
-                 NV = c.hidden / 16.0, HL = c.hidden_layers;
+                 NV = c.hidden / 16.0;
     const double encode = 1 + Lv * 5 + Lv * (F * 4 + F + 1) + IN; // cells, encoding, copy
     if (shape == TrainShape::Tile) {
         double tile = 1 + T * encode + T; // samples, losses
@@ -70,7 +70,6 @@ double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, 
     }
     r += ceil_div(R, L) * (NV + 1) + 3 * R + 1 + ceil_div(H, L) * (R + 1); // output layer
     r += ceil_div(IN, L) * R * 10;                                         // grid scatter
-    (void)HL;
     return r / R;
 }
 
@@ -147,10 +146,20 @@ Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, const Mod
     return kernel;
 }
 
+void for_each_launch(const TrainLaunchPlan& plan, std::uint32_t per, NocTrainStep st,
+                     const std::function<void(const NocTrainStep&)>& launch) {
+    st.round = plan.round;
+    for (std::uint32_t begin = 0; begin < per; begin += plan.positions) {
+        st.chunk_begin = begin;
+        st.chunk_end = std::min(per, begin + plan.positions);
+        launch(st);
+    }
+}
+
 TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& program,
                                      const ModelConfig& config, int batch,
                                      const TrainLaunchChoice& choice)
-    : runtime_(&runtime), config_(config), batch_(static_cast<std::uint32_t>(batch)) {
+    : config_(config), batch_(static_cast<std::uint32_t>(batch)) {
     kernel_ = plan_chunk_launch(runtime, program, config, batch_ / NOC_CHUNKS,
                                 {"train_step", "train_step_group", 0.0}, choice, plan_);
 }
@@ -158,25 +167,21 @@ TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& progra
 void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st) {
     if (glyphs == 0) return;
     st.batch = batch_;
-    st.round = plan_.round;
-    const std::uint32_t per = batch_ / NOC_CHUNKS;
-    for (std::uint32_t begin = 0; begin < per; begin += plan_.positions) {
-        st.chunk_begin = begin;
-        st.chunk_end = std::min(per, begin + plan_.positions);
+    for_each_launch(plan_, batch_ / NOC_CHUNKS, st, [&](const NocTrainStep& one) {
         if (plan_.shape == TrainShape::Tile) {
             // launch-table: exempt (the tile shape train_work_groups chose: work-groups of one)
             kernel_.launch(cl::NDRange(NOC_CHUNKS, glyphs), cl::NDRange(1, 1), b.params,
                            b.transposed, b.directory, b.gradients, b.gradient_directory, b.pool,
-                           b.pool_info, b.pixels, b.pixel_info, b.seeds, st, b.losses);
+                           b.pool_info, b.pixels, b.pixel_info, b.seeds, one, b.losses);
         } else {
             kernel_.launch(cl::NDRange(plan_.local * NOC_CHUNKS, glyphs),
                            cl::NDRange(plan_.local, 1), b.params, b.transposed, b.directory,
                            b.gradients, b.gradient_directory, b.pool, b.pool_info, b.pixels,
-                           b.pixel_info, b.seeds, st, b.losses,
+                           b.pixel_info, b.seeds, one, b.losses,
                            cl::Local(plan_.round * 4 * sizeof(float)),
                            cl::Local(group_scratch_floats(config_, plan_.round) * sizeof(float)));
         }
-    }
+    });
 }
 
 } // namespace noc

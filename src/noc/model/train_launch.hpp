@@ -14,6 +14,7 @@
 #include "noc/runtime/runtime_cl.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -67,6 +68,12 @@ NOC_CORE_EXPORT Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& pr
 // argument holds.
 NOC_CORE_EXPORT std::size_t group_scratch_floats(const ModelConfig& config, std::uint32_t round);
 
+// The launches of one step under `plan`: `launch` gets st with its round and each launch's
+// chunk_begin / chunk_end over `per` positions of each chunk.
+NOC_CORE_EXPORT void for_each_launch(const TrainLaunchPlan& plan, std::uint32_t per,
+                                     NocTrainStep st,
+                                     const std::function<void(const NocTrainStep&)>& launch);
+
 class NOC_CORE_EXPORT TrainStepLauncher {
   public:
     TrainStepLauncher() = default;
@@ -81,7 +88,6 @@ class NOC_CORE_EXPORT TrainStepLauncher {
     void run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st);
 
   private:
-    Runtime* runtime_ = nullptr;
     ModelConfig config_;
     TrainLaunchPlan plan_;
     std::uint32_t batch_ = 0;
