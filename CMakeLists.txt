@@ -196,6 +196,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/feedback/scene_edit.cpp
   ${NOC_SRC}/eval/model_accuracy.cpp
   ${NOC_SRC}/baseline/nerf_trainer.cpp
+  ${NOC_SRC}/baseline/nerf_train_launch.cpp
   ${NOC_SRC}/baseline/nerf_render.cpp
   ${NOC_SRC}/baseline/gaussian_trainer.cpp
   ${NOC_SRC}/baseline/gaussian_render.cpp
@@ -362,7 +363,7 @@ install(TARGETS noc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # through their own headers. tests/package checks that the installed ones compile together with
 # a consumer's own CL_HPP_* settings.
 set(NOC_INTERNAL_HEADERS
-  baseline/gaussian_device.hpp
+  baseline/gaussian_device.hpp baseline/nerf_train_launch.hpp
   runtime/opencl.hpp runtime/runtime_cl.hpp runtime/device_memory.hpp runtime/launch.hpp
   runtime/loop_limit.hpp
   runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp

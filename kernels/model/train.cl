@@ -1,67 +1,12 @@
 // Batched training of G NOC models (docs/design.md, "Training"): one train_step launch serves
 // every glyph, then one adam_step launch. Requires model/smooth_l1.cl, model/adam.cl,
-// model/batch_samples.cl and model/model.cl before it.
+// model/batch_samples.cl, model/train_chunk.cl and model/model.cl before it.
 //
 // Determinism without float atomics: work-item (chunk c, glyph g) owns the gradient block
 // g * NOC_CHUNKS + c of a gradient buffer laid out like the parameters (CBL with
 // G * NOC_CHUNKS models), accumulating its samples in a fixed order; adam_step sums the
 // NOC_CHUNKS blocks of a glyph in a fixed order and zeroes them for the next step. A glyph's
 // result therefore does not depend on which other glyphs train beside it.
-
-// One sample's loss and d(loss)/d(output), shared by both launch shapes so that they compute
-// the same numbers. A pixel (slope > 0): its opacity clamp(slope (out - 0.5) + 0.5, 0, 1) against
-// the target coverage, weighted by image_weight; the clamp passes no gradient where it saturates.
-// Otherwise an SDF sample; the image phase's texel centres at the outline carry a weight as a
-// negative slope.
-__attribute__((always_inline)) float noc_train_loss(float out, float target, float slope,
-                                                    float huber_beta, float image_weight,
-                                                    float inv_batch, float* dout) {
-    float gr;
-    if (slope > 0.0f) {
-        float o = slope * (out - 0.5f) + 0.5f;
-        float inside = o > 0.0f && o < 1.0f ? 1.0f : 0.0f;
-        float l = image_weight * noc_smooth_l1(clamp(o, 0.0f, 1.0f) - target, huber_beta, &gr);
-        *dout = image_weight * gr * slope * inside * inv_batch;
-        return l;
-    }
-    float w = slope < 0.0f ? -slope : 1.0f;
-    float l = w * noc_smooth_l1(out - target, huber_beta, &gr);
-    *dout = w * gr * inv_batch;
-    return l;
-}
-
-// The loss a chunk reports: loss_out holds the running sum between the launches of one step and
-// the sum over the batch at its end.
-__attribute__((always_inline)) float noc_chunk_loss_begin(__global const float* loss_out,
-                                                          uint gmodel, NocTrainStep st) {
-    return st.chunk_begin == 0 ? 0.0f : loss_out[gmodel];
-}
-__attribute__((always_inline)) float noc_chunk_loss_end(float loss, NocTrainStep st) {
-    return st.chunk_end == st.batch / NOC_CHUNKS ? loss * (1.0f / (float)st.batch) : loss;
-}
-
-// Glyph g's sections of the sample pool (begin, centres, near, band) and of the image phase's
-// pixels (begin, count; none outside the image phase).
-typedef struct {
-    uint begin, nc, nn, nb, pbegin, np;
-} NocGlyphPool;
-
-__attribute__((always_inline)) NocGlyphPool noc_glyph_pool(__global const uint* pool_info,
-                                                           __global const uint* pixel_info, uint g,
-                                                           NocTrainStep st) {
-    NocGlyphPool q;
-    q.begin = pool_info[4 * g];
-    q.nc = pool_info[4 * g + 1];
-    q.nn = pool_info[4 * g + 2];
-    q.nb = pool_info[4 * g + 3];
-    q.pbegin = 0;
-    q.np = 0;
-    if (st.take_pixels > 0) {
-        q.pbegin = pixel_info[2 * g];
-        q.np = pixel_info[2 * g + 1];
-    }
-    return q;
-}
 
 // pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
 // pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).

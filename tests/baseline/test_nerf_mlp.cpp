@@ -6,6 +6,7 @@
 #include "noc/baseline/nerf_reference.hpp"
 #include "noc/baseline/nerf_render.hpp"
 #include "noc/baseline/nerf_scene.hpp"
+#include "noc/baseline/nerf_train_launch.hpp"
 #include "noc/baseline/nerf_trainer.hpp"
 #include "noc/baseline/scene_opacity_reference.hpp"
 #include "noc/eval/metrics.hpp"
@@ -208,55 +209,113 @@ TEST_CASE("NeRF-MLP kernels: encoding, forward and backward match the twin",
     }
 }
 
-TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin",
-          "[baseline][nerf][kernel][train]") {
-    Runtime& rt = test::runtime();
-    // A work-item runs a whole gradient chunk (batch / NOC_CHUNKS samples): more loop
-    // iterations than a device with a loop limit completes (loop_limit.hpp).
-    require_unlimited_loops(rt, "nerf_train_step");
-    NerfConfig c;
-    // Two glyphs of synthetic samples (sections of different sizes); glyph 1 is checked.
-    const std::uint32_t nc = 150, nn = 70, nb = 40;
+namespace {
+
+// One training step of two glyphs of synthetic samples (sections of different sizes) and a
+// third without samples, launched as `choice` says.
+struct NerfStepCase {
+    static constexpr std::uint32_t nc = 150, nn = 70, nb = 40, G = 3;
+    static constexpr std::uint32_t batch = 256, step = 5, take_c = 180, take_n = 40;
     std::vector<float> samples;
-    SplitMix64 r(11);
-    for (int g = 0; g < 2; ++g)
-        for (std::uint32_t i = 0; i < nc + nn + nb; ++i)
-            samples.insert(samples.end(),
-                           {float(r.uniform()), float(r.uniform()), float(r.uniform()), 0.0f});
-    std::vector<std::uint32_t> info = {0, nc, nn, nb, nc + nn + nb, nc, nn, nb};
-    std::vector<std::uint32_t> seeds = {0x1234u, 0xBEEF01u};
-    NerfFixture f(c);
-    const std::uint32_t P = c.total_params(), batch = 256, step = 5;
-    const std::uint32_t take_c = 180, take_n = 40;
-    cl::Program prog =
-        build_program(rt,
-                      {"model/smooth_l1.cl", "model/adam.cl", "model/batch_samples.cl",
-                       "model/vector_sum.cl", "baseline/nerf.cl", "baseline/nerf_train.cl"},
-                      c.to_defines());
-    std::vector<float> zero(std::size_t(2) * NOC_CHUNKS * P, 0.0f), loss(2 * NOC_CHUNKS);
-    cl::Buffer bp = upload(rt, f.params, "test"), bg = upload(rt, zero, "test", Access::ReadWrite);
-    cl::Buffer bs = upload(rt, samples, "test"), bi = upload(rt, info, "test"),
-               bseed = upload(rt, seeds, "test");
-    cl::Buffer bl = device_buffer(rt, loss.size() * 4, "test");
-    Kernel(rt, prog, "nerf_train_step")
-        .launch(cl::NDRange(NOC_CHUNKS, 2), cl::NDRange(1, 1), bp, bg, bs, bi, bseed, cl_uint(step),
-                cl_uint(batch), 1.0f, take_c, take_n, bl);
-    std::vector<float> gr = download<float>(rt, bg, zero.size(), "test");
-    loss = download<float>(rt, bl, loss.size(), "test");
-    std::vector<float> own(samples.begin() + 4 * (nc + nn + nb), samples.end());
-    TrainStepReference want = nerf_train_step_reference(c, f.model, own, nc, nn, nb, seeds[1], step,
-                                                        batch, 1.0, take_c, take_n);
-    std::vector<float> got(P, 0.0f);
-    double got_loss = 0;
-    for (int k = 0; k < NOC_CHUNKS; ++k) {
-        got_loss += loss[NOC_CHUNKS + k];
-        for (std::uint32_t j = 0; j < P; ++j)
-            got[j] += gr[(std::size_t(NOC_CHUNKS) + k) * P + j];
+    std::vector<std::uint32_t> info = {0, nc, nn, nb, nc + nn + nb, nc, nn, nb, 0, 0, 0, 0};
+    std::vector<std::uint32_t> seeds = {0x1234u, 0xBEEF01u, 0x77u};
+
+    NerfStepCase() {
+        SplitMix64 r(11);
+        for (int g = 0; g < 2; ++g)
+            for (std::uint32_t i = 0; i < nc + nn + nb; ++i)
+                samples.insert(samples.end(),
+                               {float(r.uniform()), float(r.uniform()), float(r.uniform()), 0.0f});
     }
-    CHECK(got_loss == Approx(want.loss).epsilon(1e-4));
-    CHECK(test::max_relative_error(got, want.grad) <= 1e-4);
+};
+
+struct NerfStepResult {
+    TrainLaunchPlan plan;
+    std::vector<float> grads, losses;
+};
+
+NerfStepResult run_nerf_step(Runtime& rt, const NerfFixture& f, const cl::Program& prog,
+                             const NerfStepCase& k, const TrainLaunchChoice& choice) {
+    const std::uint32_t P = f.config.total_params();
+    std::vector<float> params = f.params;
+    params.insert(params.end(), f.model.begin(), f.model.end());
+    // Gradient blocks start non-zero: the kernels add to what is there.
+    std::vector<float> start(std::size_t(k.G) * NOC_CHUNKS * P);
+    SplitMix64 r(5);
+    for (float& v : start)
+        v = float(0.01 * r.uniform());
+    NerfStepBuffers b;
+    b.params = upload(rt, params, "test");
+    b.gradients = upload(rt, start, "test", Access::ReadWrite);
+    b.pool = upload(rt, k.samples, "test");
+    b.pool_info = upload(rt, k.info, "test");
+    b.seeds = upload(rt, k.seeds, "test");
+    b.losses = device_buffer(rt, std::size_t(k.G) * NOC_CHUNKS * 4, "test");
+    NerfStepLauncher launcher(rt, prog, f.config, int(k.batch), choice);
+    NocTrainStep st{};
+    st.step = k.step;
+    st.take_centres = k.take_c;
+    st.take_near = k.take_n;
+    st.huber_beta = 1.0f;
+    launcher.run(b, k.G, st);
+    NerfStepResult out;
+    out.plan = launcher.plan();
+    out.grads = download<float>(rt, b.gradients, start.size(), "test");
+    for (std::size_t i = 0; i < start.size(); ++i)
+        out.grads[i] -= start[i];
+    out.losses = download<float>(rt, b.losses, std::size_t(k.G) * NOC_CHUNKS, "test");
+    return out;
+}
+
+} // namespace
+
+// Both launch shapes, each as the device's launch table and loop limit shape it.
+TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin",
+          "[baseline][nerf][kernel][train][portable]") {
+    Runtime& rt = test::runtime();
+    NerfConfig c;
+    NerfStepCase k;
+    NerfFixture f(c);
+    const std::uint32_t P = c.total_params();
+    cl::Program prog = nerf_training_program(rt, c);
+    std::vector<float> own(k.samples.begin() + 4 * (k.nc + k.nn + k.nb), k.samples.end());
+    TrainStepReference want = nerf_train_step_reference(
+        c, f.model, own, k.nc, k.nn, k.nb, k.seeds[1], k.step, k.batch, 1.0, k.take_c, k.take_n);
+    for (TrainShape shape : {TrainShape::Tile, TrainShape::WorkGroup}) {
+        TrainLaunchChoice choice;
+        choice.shape = shape;
+        NerfStepResult got = run_nerf_step(rt, f, prog, k, choice);
+        INFO(train_shape_name(shape) << " shape, " << got.plan.launches << " launches");
+        REQUIRE(got.plan.shape == shape);
+        std::vector<float> sum(P, 0.0f);
+        double got_loss = 0;
+        for (std::uint32_t q = 0; q < NOC_CHUNKS; ++q) {
+            got_loss += got.losses[NOC_CHUNKS + q];
+            for (std::uint32_t j = 0; j < P; ++j)
+                sum[j] += got.grads[(std::size_t(NOC_CHUNKS) + q) * P + j];
+        }
+        CHECK(got_loss == Approx(want.loss).epsilon(1e-4));
+        CHECK(test::max_relative_error(sum, want.grad) <= 1e-4);
+        // The glyph without samples: no loss, untouched blocks.
+        for (std::uint32_t q = 0; q < NOC_CHUNKS; ++q) {
+            CHECK(got.losses[2 * NOC_CHUNKS + q] == 0.0f);
+            for (std::uint32_t j = 0; j < P; ++j)
+                REQUIRE(got.grads[(std::size_t(2 * NOC_CHUNKS) + q) * P + j] == 0.0f);
+        }
+    }
 
     // adam_flat_step sums the chunks of every model and clears them.
+    std::vector<float> zero(std::size_t(2) * NOC_CHUNKS * P, 0.0f);
+    std::vector<float> g1(P, 0.0f);
+    SplitMix64 r(17);
+    std::vector<float> blocks(zero.size());
+    for (float& v : blocks)
+        v = float(r.uniform() - 0.5);
+    for (std::uint32_t q = 0; q < NOC_CHUNKS; ++q)
+        for (std::uint32_t j = 0; j < P; ++j)
+            g1[j] += blocks[(std::size_t(NOC_CHUNKS) + q) * P + j];
+    cl::Buffer bp = upload(rt, f.params, "test"),
+               bg = upload(rt, blocks, "test", Access::ReadWrite);
     std::vector<float> mz(2 * P, 0.0f);
     cl::Buffer bm = upload(rt, mz, "test", Access::ReadWrite),
                bv = upload(rt, mz, "test", Access::ReadWrite);
@@ -267,14 +326,64 @@ TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin
                 cl_uint(NOC_CHUNKS), adam_step_scalars(adam, 1, lr));
     std::vector<float> stepped = download<float>(rt, bp, 2 * P, "test");
     std::vector<float> pp = f.model, mm(P, 0.0f), vv(P, 0.0f);
-    std::vector<double> g1(got.begin(), got.end());
-    ref_adam_step(pp, mm, vv, g1, lr, 1, adam);
+    std::vector<double> gd(g1.begin(), g1.end());
+    ref_adam_step(pp, mm, vv, gd, lr, 1, adam);
     double worst = 0;
     for (std::uint32_t j = 0; j < P; ++j)
         worst = test::worst_of(worst, std::fabs(double(stepped[P + j]) - pp[j]) / lr);
     CHECK(worst <= 1e-4);
     for (float x : download<float>(rt, bg, zero.size(), "test"))
         REQUIRE(x == 0.0f);
+}
+
+// Every gradient entry gets the same operations in the same order in both shapes
+// (nerf_train.cl), so work-group size, round size and split change no bit.
+TEST_CASE("NeRF-MLP training: both launch shapes give bit-identical gradients whatever their sizes",
+          "[baseline][nerf][kernel][train][portable]") {
+    Runtime& rt = test::runtime();
+    for (NerfConfig c : {NerfConfig{}, plain_config(), late_skip_config()}) {
+        NerfStepCase k;
+        NerfFixture f(c);
+        cl::Program prog = nerf_training_program(rt, c);
+        TrainLaunchChoice tile;
+        tile.shape = TrainShape::Tile;
+        const NerfStepResult want = run_nerf_step(rt, f, prog, k, tile);
+        double scale = 0;
+        for (float v : want.grads)
+            scale = std::max(scale, double(std::fabs(v)));
+        REQUIRE(scale > 0); // the comparison sees gradients
+        std::vector<TrainLaunchChoice> choices;
+        TrainLaunchChoice split_tile = tile;
+        split_tile.positions = 8;
+        choices.push_back(split_tile);
+        for (std::size_t local : {1, 7, 64})
+            for (std::uint32_t round : {4u, 12u, 32u})
+                for (std::uint32_t positions : {0u, 24u}) {
+                    TrainLaunchChoice w;
+                    w.shape = TrainShape::WorkGroup;
+                    w.local = local;
+                    w.round = round;
+                    w.positions = positions;
+                    choices.push_back(w);
+                }
+        for (const TrainLaunchChoice& ch : choices) {
+            // A work-item alone runs a round's every loop: more than a device with a loop limit
+            // completes in one launch.
+            if (ch.local == 1 && loop_iteration_limit(rt) > 0) continue;
+            NerfStepResult got = run_nerf_step(rt, f, prog, k, ch);
+            INFO(c.describe() << ": " << train_shape_name(got.plan.shape) << " shape, "
+                              << got.plan.local << " work-items, rounds of " << got.plan.round
+                              << ", " << got.plan.launches << " launches");
+            REQUIRE(got.plan.shape == *ch.shape);
+            if (ch.local && ch.local <= 16) CHECK(got.plan.local == ch.local);
+            if (ch.positions && ch.positions >= got.plan.round) CHECK(got.plan.launches > 1);
+            CHECK(got.losses == want.losses);
+            std::size_t differ = 0;
+            for (std::size_t i = 0; i < want.grads.size(); ++i)
+                differ += got.grads[i] != want.grads[i];
+            CHECK(differ == 0);
+        }
+    }
 }
 
 TEST_CASE("NeRF-MLP render kernel matches the twin", "[baseline][nerf][kernel]") {
@@ -340,6 +449,36 @@ TEST_CASE("NeRF-MLP training learns a glyph, whatever glyphs share its batch",
     double untrained = score_images(render_nerf(rt, initial, 128, 128)[0], cover, 128, 128).psnr;
     INFO("PSNR " << untrained << " -> " << trained);
     CHECK(trained > untrained + 3.0);
+}
+
+// A short run end to end (samples, steps, Adam): the launch shape changes no parameter.
+TEST_CASE("NeRF-MLP trainer: both launch shapes train the same models",
+          "[baseline][nerf][train][portable]") {
+    Runtime& rt = test::runtime();
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'o', U' '});
+    TrainSettings ts;
+    ts.iterations = 6;
+    ts.batch = 256;
+    ts.report_every = 3;
+    NerfConfig c = plain_config();
+    NerfTrainer trainer(rt, c, ts);
+    trainer.set_shape(TrainShape::Tile);
+    NerfModels tile = trainer.train(test::shapes_of(glyphs), {U'o', U' '}, 32);
+    REQUIRE(trainer.last_shape() == TrainShape::Tile);
+    trainer.set_shape(TrainShape::WorkGroup);
+    NerfModels group = trainer.train(test::shapes_of(glyphs), {U'o', U' '}, 32);
+    REQUIRE(trainer.last_shape() == TrainShape::WorkGroup);
+    REQUIRE(tile.params.size() == 2 * std::size_t(c.total_params()));
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < tile.params.size(); ++i)
+        differ += tile.params[i] != group.params[i];
+    CHECK(differ == 0);
+    CHECK(tile.last_loss == group.last_loss);
+    // Training moved the glyph's model away from its initialisation.
+    const auto init = nerf_init(c, glyph_seed(ts.seed, U'o'));
+    CHECK(test::max_abs_diff(
+              std::vector<float>(tile.params.begin(), tile.params.begin() + c.total_params()),
+              std::vector<float>(init.begin(), init.end())) > 1e-4);
 }
 
 TEST_CASE("NeRF-MLP trainer refuses an image phase", "[baseline][nerf]") {

@@ -7,6 +7,7 @@
 // step with those build_program calls.
 #include "noc/baseline/gaussian_config.hpp"
 #include "noc/baseline/nerf_config.hpp"
+#include "noc/baseline/nerf_train_launch.hpp"
 #include "noc/model/model_config.hpp"
 #include "noc/model/model_program.hpp"
 #include "noc/pipeline/bake.hpp"
@@ -28,11 +29,8 @@ struct Program {
 std::vector<Program> programs() {
     using noc::ModelConfig;
     std::vector<Program> p;
-    const std::vector<std::string> train = {"model/smooth_l1.cl",     "model/adam.cl",
-                                            "model/batch_samples.cl", "model/vector_sum.cl",
-                                            "model/model.cl",         "model/train.cl"};
-    std::vector<std::string> feedback = train;
-    feedback.push_back("model/texel_feedback.cl");
+    const std::vector<std::string> train = noc::training_sources(),
+                                   feedback = noc::feedback_sources();
     const std::vector<std::pair<std::string, ModelConfig>> models = {{"default", ModelConfig{}},
                                                                      {"large", noc::large_model()}};
     for (const auto& [name, config] : models) {
@@ -75,10 +73,7 @@ std::vector<Program> programs() {
                  {"model/smooth_l1.cl", "baseline/gaussian_splat.cl", "baseline/gaussian_scene.cl"},
                  g});
     const std::string n = noc::NerfConfig{}.to_defines();
-    p.push_back({"nerf-training",
-                 {"model/smooth_l1.cl", "model/adam.cl", "model/batch_samples.cl",
-                  "model/vector_sum.cl", "baseline/nerf.cl", "baseline/nerf_train.cl"},
-                 n});
+    p.push_back({"nerf-training", noc::nerf_training_sources(), n});
     p.push_back({"nerf-render",
                  {"model/vector_sum.cl", "render/render_path.cl", "baseline/nerf.cl",
                   "baseline/nerf_render.cl"},

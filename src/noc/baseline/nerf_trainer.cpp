@@ -1,6 +1,7 @@
 #include "noc/baseline/nerf_trainer.hpp"
 
 #include "noc/baseline/nerf_reference.hpp"
+#include "noc/baseline/nerf_train_launch.hpp"
 #include "noc/model/adam_state.hpp"
 #include "noc/model/model_init.hpp"
 #include "noc/model/train_report.hpp"
@@ -9,7 +10,6 @@
 #include "noc/runtime/device_memory.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/launch.hpp"
-#include "noc/runtime/loop_limit.hpp"
 
 #include <cmath>
 
@@ -39,8 +39,12 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
     result.size = size;
     if (G == 0) return result;
     Runtime& rt = *runtime_;
-    // A nerf_train_step work-item runs a whole gradient chunk of the batch.
-    require_unlimited_loops(rt, "nerf_train_step");
+    // The launch first: a device it cannot fit is refused before any work.
+    cl::Program prog = nerf_training_program(rt, config_);
+    TrainLaunchChoice choice;
+    choice.shape = shape_;
+    NerfStepLauncher step(rt, prog, config_, settings_.batch, choice);
+    last_shape_ = step.plan().shape;
 
     // The NOC trainer's samples: exact grids for the masks, then the three sections.
     SdfSampler sampler(rt);
@@ -70,27 +74,22 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
     std::vector<float> losses(std::size_t(G) * NOC_CHUNKS);
     cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
 
-    cl::Program prog =
-        build_program(rt,
-                      {"model/smooth_l1.cl", "model/adam.cl", "model/batch_samples.cl",
-                       "model/vector_sum.cl", "baseline/nerf.cl", "baseline/nerf_train.cl"},
-                      config_.to_defines());
-    // Gradients in NOC_CHUNKS blocks per model, one per nerf_train_step work-item.
+    // Gradients in NOC_CHUNKS blocks per model, one per (glyph, chunk).
     FlatAdam adam(rt, prog, bp, P, G, NOC_CHUNKS, settings_.adam, what);
-    Kernel step_k(rt, prog, "nerf_train_step");
+    const NerfStepBuffers buffers{bp, adam.gradients(), bsamples, binfo, bseed, bloss};
     const int batch = settings_.batch, iters = settings_.iterations;
-    const cl_uint take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
-    const cl_uint take_near = static_cast<cl_uint>(std::lround(batch * settings_.frac_near));
+    NocTrainStep st{};
+    st.take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));
+    st.take_near = static_cast<cl_uint>(std::lround(batch * settings_.frac_near));
+    st.huber_beta = static_cast<float>(settings_.huber_beta);
     result.last_loss.assign(G, 0.0);
 
     TrainingClock clock;
     run_training_loop(
         rt, what, iters, settings_.report_every, clock,
         [&](int t, bool) {
-            step_k.launch(cl::NDRange(NOC_CHUNKS, G), cl::NDRange(1, 1), bp, adam.gradients(),
-                          bsamples, binfo, bseed, static_cast<cl_uint>(t),
-                          static_cast<cl_uint>(batch), static_cast<float>(settings_.huber_beta),
-                          take_centres, take_near, bloss);
+            st.step = static_cast<cl_uint>(t);
+            step.run(buffers, G, st);
             adam.apply(learning_rate(settings_, t));
         },
         [&](int done, double seconds) {

@@ -7,12 +7,14 @@
 #include "noc/baseline/nerf_config.hpp"
 #include "noc/export/noc_core_export.h"
 #include "noc/geometry/prepared_shape.hpp"
+#include "noc/model/train_shape.hpp"
 #include "noc/model/trainer.hpp"
 #include "noc/model/training_settings.hpp"
 #include "noc/runtime/runtime.hpp"
 #include "noc/sdf/texel_grid.hpp"
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace noc {
@@ -28,10 +30,18 @@ class NOC_CORE_EXPORT NerfTrainer {
                      double spread = kDefaultSpread,
                      const std::function<void(const TrainProgress&)>& progress = {});
 
+    // The launch shape of the training steps instead of the launch table's (benches and tests);
+    // the result is bit-identical either way.
+    void set_shape(TrainShape shape) { shape_ = shape; }
+    // The shape the last train() launched its steps in.
+    TrainShape last_shape() const { return last_shape_; }
+
   private:
     Runtime* runtime_;
     NerfConfig config_;
     TrainSettings settings_;
+    std::optional<TrainShape> shape_;
+    TrainShape last_shape_ = TrainShape::Tile;
 };
 
 } // namespace noc

@@ -79,9 +79,10 @@ FineTuner::Backward& FineTuner::backward(int size) {
     // Its shape as training's: the scan for tiles with gradient adds about two loop iterations
     // per texel.
     Backward b;
-    b.kernel = plan_chunk_launch(*runtime_, program_, config_, texels_per_chunk(size),
-                                 {"texel_backward", "texel_backward_group", 2.0}, backward_choice_,
-                                 b.plan);
+    b.kernel =
+        plan_chunk_launch(*runtime_, program_, texels_per_chunk(size),
+                          model_chunk_job(config_, {"texel_backward", "texel_backward_group", 2.0}),
+                          backward_choice_, b.plan);
     return backward_.emplace(size, b).first->second;
 }
 

@@ -6,11 +6,16 @@
 #include "noc/runtime/runtime_cl.hpp"
 
 #include <string>
+#include <vector>
 
 namespace noc {
 
 // The build options of every program that includes model.cl (the configuration as defines).
 NOC_CORE_EXPORT std::string model_build_options(const ModelConfig& config);
+
+// The kernel files of each program, in build order (offline compiles list them too).
+NOC_CORE_EXPORT std::vector<std::string> training_sources();
+NOC_CORE_EXPORT std::vector<std::string> feedback_sources();
 
 // model.cl + train.cl (train_step, adam_step), built once per runtime and configuration.
 NOC_CORE_EXPORT cl::Program training_program(Runtime& runtime, const ModelConfig& config);

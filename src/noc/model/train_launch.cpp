@@ -39,8 +39,6 @@ std::size_t group_scratch_floats(const ModelConfig& c, std::uint32_t round) {
     return scratch_floats(c, round);
 }
 
-namespace {} // namespace
-
 double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, std::size_t local,
                                         std::uint32_t round) {
     // Mirrors train.cl's and model.cl's loops, each counted with its trip count plus one.
@@ -73,9 +71,18 @@ double train_loop_iterations_per_sample(const ModelConfig& c, TrainShape shape, 
     return r / R;
 }
 
-Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, const ModelConfig& config,
-                         std::uint32_t per, const ChunkKernels& kernels,
-                         const TrainLaunchChoice& choice, TrainLaunchPlan& plan) {
+ChunkJob model_chunk_job(const ModelConfig& config, const ChunkKernels& kernels) {
+    return {kernels.tile, kernels.group, config.describe(),
+            [config](std::uint32_t round) { return scratch_bytes(config, round); },
+            [config, extra = kernels.extra_iterations](TrainShape shape, std::size_t local,
+                                                       std::uint32_t round) {
+                return train_loop_iterations_per_sample(config, shape, local, round) + extra;
+            }};
+}
+
+Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, std::uint32_t per,
+                         const ChunkJob& job, const TrainLaunchChoice& choice,
+                         TrainLaunchPlan& plan) {
     const DeviceInfo& d = runtime.info();
     const LaunchParams& lp = launch_params(d);
     const std::optional<TrainShape>& shape = choice.shape;
@@ -83,7 +90,7 @@ Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, const Mod
     plan = TrainLaunchPlan{};
     plan.shape = shape ? *shape : lp.train_work_groups ? TrainShape::WorkGroup : TrainShape::Tile;
     if (plan.shape == TrainShape::WorkGroup) {
-        kernel = Kernel(runtime, program, kernels.group);
+        kernel = Kernel(runtime, program, job.group);
         plan.local =
             std::min({choice.local ? choice.local : lp.train_local, kernel.max_work_group(),
                       d.max_work_group ? d.max_work_group : std::size_t(1)});
@@ -94,26 +101,25 @@ Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, const Mod
         std::uint32_t round =
             choice.round ? choice.round : static_cast<std::uint32_t>(lp.train_round);
         round = std::max<std::uint32_t>(NOC_TILE, round / NOC_TILE * NOC_TILE);
-        while (round > NOC_TILE && scratch_bytes(config, round) > room)
+        while (round > NOC_TILE && job.local_bytes(round) > room)
             round -= NOC_TILE;
-        if (scratch_bytes(config, round) > room) {
+        if (job.local_bytes(round) > room) {
             if (shape)
                 throw Error(ErrorKind::NoDevice,
-                            std::string(kernels.group) + " cannot run on OpenCL device '" + d.name +
+                            std::string(job.group) + " cannot run on OpenCL device '" + d.name +
                                 "': a round of " + std::to_string(NOC_TILE) + " samples of " +
-                                config.describe() + " needs " +
-                                std::to_string(scratch_bytes(config, NOC_TILE)) +
+                                job.model + " needs " + std::to_string(job.local_bytes(NOC_TILE)) +
                                 " bytes of local memory and the device has " +
                                 std::to_string(room) + " left");
             plan.shape = TrainShape::Tile; // the tile shape needs no __local
         } else {
             const std::uint32_t whole = (per + NOC_TILE - 1) / NOC_TILE * NOC_TILE;
             plan.round = std::min(round, std::max<std::uint32_t>(NOC_TILE, whole));
-            plan.local_bytes = scratch_bytes(config, plan.round);
+            plan.local_bytes = job.local_bytes(plan.round);
         }
     }
     if (plan.shape == TrainShape::Tile) {
-        kernel = Kernel(runtime, program, kernels.tile);
+        kernel = Kernel(runtime, program, job.tile);
         plan.local = 1;
         plan.round = 0;
         plan.local_bytes = 0;
@@ -124,15 +130,13 @@ Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program, const Mod
     if (const std::uint64_t limit = loop_iteration_limit(runtime)) {
         const double budget = 0.5 * double(limit);
         auto per_unit = [&] {
-            return unit() *
-                   (train_loop_iterations_per_sample(config, plan.shape, plan.local, plan.round) +
-                    kernels.extra_iterations);
+            return unit() * job.iterations_per_position(plan.shape, plan.local, plan.round);
         };
         // A round's loops must fit in one launch: fewer samples per round where they do not.
         while (plan.shape == TrainShape::WorkGroup && plan.round > NOC_TILE &&
                per_unit() > budget) {
             plan.round -= NOC_TILE;
-            plan.local_bytes = scratch_bytes(config, plan.round);
+            plan.local_bytes = job.local_bytes(plan.round);
         }
         const double units = std::floor(budget / per_unit());
         if (units < 1) require_unlimited_loops(runtime, kernel.name());
@@ -160,8 +164,9 @@ TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& progra
                                      const ModelConfig& config, int batch,
                                      const TrainLaunchChoice& choice)
     : config_(config), batch_(static_cast<std::uint32_t>(batch)) {
-    kernel_ = plan_chunk_launch(runtime, program, config, batch_ / NOC_CHUNKS,
-                                {"train_step", "train_step_group", 0.0}, choice, plan_);
+    kernel_ = plan_chunk_launch(runtime, program, batch_ / NOC_CHUNKS,
+                                model_chunk_job(config, {"train_step", "train_step_group", 0.0}),
+                                choice, plan_);
 }
 
 void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st) {

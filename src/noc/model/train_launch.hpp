@@ -47,20 +47,33 @@ struct TrainLaunchChoice {
     std::uint32_t positions = 0;
 };
 
-// The two kernels of one job in both shapes (a training step, the texel feedback's backward) and
-// the loop iterations per position its group kernel adds to train.cl's count.
+// What the planner needs of one job's pair of kernels (a training step, the texel feedback's
+// backward, a baseline's step): their names, what they train (for errors), the work-group
+// shape's __local bytes for a round of samples, and the loop iterations a work-item of either
+// shape runs per position (an upper bound, for the split on devices with a loop limit).
+struct ChunkJob {
+    const char* tile;
+    const char* group;
+    std::string model;
+    std::function<std::size_t(std::uint32_t round)> local_bytes;
+    std::function<double(TrainShape shape, std::size_t local, std::uint32_t round)>
+        iterations_per_position;
+};
+
+// The two kernels of a NOC job (train.cl, texel_feedback.cl) and the loop iterations per position
+// its group kernel adds to train.cl's count.
 struct ChunkKernels {
     const char* tile;
     const char* group;
     double extra_iterations;
 };
+NOC_CORE_EXPORT ChunkJob model_chunk_job(const ModelConfig& config, const ChunkKernels& kernels);
 
 // Chooses the shape, work-group size, round and split for `per` positions of each chunk (the
 // launch table's choice unless `choice` says otherwise) and returns the chosen kernel. Throws
 // NoDevice, before any work, where no launch of a chosen shape fits the device.
 NOC_CORE_EXPORT Kernel plan_chunk_launch(Runtime& runtime, const cl::Program& program,
-                                         const ModelConfig& config, std::uint32_t per,
-                                         const ChunkKernels& kernels,
+                                         std::uint32_t per, const ChunkJob& job,
                                          const TrainLaunchChoice& choice, TrainLaunchPlan& plan);
 
 // Floats of the work-group shape's __local scratch beside the samples (float4 each) and the
