@@ -11,6 +11,9 @@ target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2 
   PkgConfig::NOC_HARFBUZZ) # the kerning test's independent reference
 
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
+# The example style files (tests/style/test_style_examples.cpp renders them).
+target_compile_definitions(noc_tests PRIVATE
+  NOC_EXAMPLE_STYLE_DIR="${PROJECT_SOURCE_DIR}/examples/styles")
 # Catch2 v2 is one large header: parse it once for the test files (not for the file that
 # compiles its main, which must see CATCH_CONFIG_MAIN before the header).
 target_precompile_headers(noc_tests PRIVATE <catch2/catch.hpp>)
