@@ -7,8 +7,10 @@ find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(SORT NOC_TEST_SOURCES)
 add_executable(noc_tests support/test_main.cpp support/assertions.cpp ${NOC_TEST_SOURCES})
-target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2 ZLIB::ZLIB
-  PkgConfig::NOC_HARFBUZZ) # the kerning test's independent reference
+# HarfBuzz: the kerning and BMFont tests' independent reference; noc_capi: the C API's frames
+# against the C++ renderer's (tests/capi/test_capi_frames.cpp).
+target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli noc_capi Catch2::Catch2
+  ZLIB::ZLIB PkgConfig::NOC_HARFBUZZ)
 
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
 # The example style files (tests/style/test_style_examples.cpp renders them).
@@ -135,7 +137,14 @@ target_link_libraries(capi_test PRIVATE noc_capi m)
 set(CAPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/capi-out)
 file(MAKE_DIRECTORY ${CAPI_OUT})
 add_test(NAME capi.c_program COMMAND capi_test ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CAPI_OUT})
-set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+  FIXTURES_SETUP capi_frames)
+# Its frames (coloured text, RGBA8 and GRAY8) against noc render of its pack, pixel for pixel.
+add_test(NAME capi.renders_match_cli COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON} -DFRAMES=${CAPI_OUT}
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/capi-renders -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/capi_renders.cmake)
+set_tests_properties(capi.renders_match_cli PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+  FIXTURES_REQUIRED capi_frames)
 
 # The Python module (tests/python/), against the files `noc infer` and `noc sdf` write. Not in
 # instrumented builds, which build no module.

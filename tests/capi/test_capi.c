@@ -255,6 +255,65 @@ static void check_render_style(noc_renderer* r, const char* out_dir) {
     CHECK(green_pixels(r) == 0);
 }
 
+/* The frames of one text in both formats as files for tests/capi/capi_renders.cmake, which
+ * compares them pixel for pixel with `noc render` of the saved pack at the same settings:
+ * OUT_DIR/<name>.rgba and <name>.gray (rows top first) and <name>.size ("W H"). */
+static void write_bytes(const char* path, const unsigned char* bytes, size_t n) {
+    FILE* f = fopen(path, "wb");
+    CHECK(f != NULL);
+    if (!f) return;
+    CHECK(fwrite(bytes, 1, n, f) == n);
+    CHECK(fclose(f) == 0);
+}
+static void write_frames(noc_renderer* r, const char* text, float px, const noc_render_settings* s,
+                         const char* out_dir, const char* name) {
+    char path[4096];
+    int w = 0, h = 0;
+    unsigned char* rgba;
+    unsigned char* gray;
+    FILE* f;
+    CHECK(noc_render_text(r, text, px, s, NOC_PIXELS_RGBA8, NULL, 0, &w, &h) == NOC_OK);
+    if (w <= 0 || h <= 0) return;
+    rgba = (unsigned char*)malloc((size_t)w * h * 4);
+    gray = (unsigned char*)malloc((size_t)w * h);
+    if (rgba && gray &&
+        noc_render_text(r, text, px, s, NOC_PIXELS_RGBA8, rgba, (size_t)w * h * 4, &w, &h) ==
+            NOC_OK &&
+        noc_render_text(r, text, px, s, NOC_PIXELS_GRAY8, gray, (size_t)w * h, &w, &h) == NOC_OK) {
+        snprintf(path, sizeof path, "%s/%s.rgba", out_dir, name);
+        write_bytes(path, rgba, (size_t)w * h * 4);
+        snprintf(path, sizeof path, "%s/%s.gray", out_dir, name);
+        write_bytes(path, gray, (size_t)w * h);
+        snprintf(path, sizeof path, "%s/%s.size", out_dir, name);
+        f = fopen(path, "w");
+        CHECK(f != NULL);
+        if (f) {
+            fprintf(f, "%d %d\n", w, h);
+            CHECK(fclose(f) == 0);
+        }
+    } else {
+        CHECK(!"rendering the frames to write failed");
+    }
+    free(rgba);
+    free(gray);
+}
+
+/* Colours in whole 1/255 steps, so that `noc render --color #RRGGBB` means the same floats. */
+static void check_render_colours(noc_renderer* r, const char* out_dir) {
+    noc_render_settings s = noc_render_settings_default();
+    /* Orange (#FF8020) on slate blue (#204060), 5 px of padding. */
+    s.color[0] = 1.0f, s.color[1] = 128.0f / 255, s.color[2] = 32.0f / 255, s.color[3] = 1.0f;
+    s.background[0] = 32.0f / 255, s.background[1] = 64.0f / 255, s.background[2] = 96.0f / 255;
+    s.padding = 5;
+    write_frames(r, "abba", 32, &s, out_dir, "orange");
+    /* Half-transparent green text (#10E04080) on light grey (#C8C8C8), at 27 px. */
+    s.color[0] = 16.0f / 255, s.color[1] = 224.0f / 255, s.color[2] = 64.0f / 255;
+    s.color[3] = 128.0f / 255;
+    s.background[0] = s.background[1] = s.background[2] = 200.0f / 255;
+    s.padding = 16;
+    write_frames(r, "baab", 27, &s, out_dir, "green");
+}
+
 static void check_render(noc_context* ctx, const noc_pack* pack, const char* out_dir) {
     noc_renderer* r = NULL;
     noc_render_settings s = noc_render_settings_default();
@@ -308,6 +367,7 @@ static void check_render(noc_context* ctx, const noc_pack* pack, const char* out
     s.color[1] = 2;
     CHECK_FAILS(noc_render_text(r, "a", 32, &s, NOC_PIXELS_RGBA8, NULL, 0, &w, &h),
                 NOC_ERROR_INVALID_ARGUMENT, "colour");
+    check_render_colours(r, out_dir);
     check_render_style(r, out_dir);
     noc_renderer_destroy(r);
 }
