@@ -1,13 +1,20 @@
 // The metadata writers against the documented units: msdf-atlas-gen JSON (em, y up or down)
-// and BMFont text and JSON (integer pixels, y down from the line's top).
+// and BMFont text and JSON (integer pixels, y down from the line's top); BMFont JSON's values
+// against the BMFont text of the same atlas and against the font's own tables.
 #include "support/test_helpers.hpp"
 
+#include "noc/atlas/atlas_builder.hpp"
 #include "noc/atlas/atlas_metadata.hpp"
+#include "noc/font/char_set.hpp"
 
 #include <catch2/catch.hpp>
+#include <hb.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <sstream>
 
 using namespace noc;
 
@@ -109,5 +116,161 @@ TEST_CASE("msdf-atlas-gen JSON: em units, y up from the bottom or down from the 
                      ",\"right\":" + num(g.x + g.width - 0.5) + ",\"bottom\":" + num(bottom_row);
         CHECK(has(js, "\"atlasBounds\":{" + atlas + "}"));
         CHECK(has(js, "{\"unicode1\":65,\"unicode2\":86,\"advance\":" + num(-152 / 2048.0) + "}"));
+    }
+}
+
+namespace {
+
+// One BMFont text file as its lines: the tag ("char", "kerning", ...) and its key=value fields.
+std::vector<std::pair<std::string, std::map<std::string, std::string>>>
+parse_fnt(const std::string& text) {
+    std::vector<std::pair<std::string, std::map<std::string, std::string>>> lines;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string tag, word;
+        words >> tag;
+        std::map<std::string, std::string> fields;
+        while (words >> word) {
+            const std::size_t eq = word.find('=');
+            if (eq != std::string::npos) fields[word.substr(0, eq)] = word.substr(eq + 1);
+        }
+        lines.emplace_back(tag, fields);
+    }
+    return lines;
+}
+
+long long field(const std::map<std::string, std::string>& f, const std::string& key) {
+    auto it = f.find(key);
+    REQUIRE(it != f.end());
+    return std::stoll(it->second);
+}
+
+// A big-endian 16-bit signed value of a font table, read from its bytes (no HarfBuzz metrics).
+int table_int16(hb_face_t* face, hb_tag_t tag, unsigned offset) {
+    hb_blob_t* blob = hb_face_reference_table(face, tag);
+    unsigned n = 0;
+    const char* d = hb_blob_get_data(blob, &n);
+    REQUIRE(offset + 2 <= n);
+    const int v =
+        std::int16_t(std::uint16_t((std::uint8_t(d[offset]) << 8) | std::uint8_t(d[offset + 1])));
+    hb_blob_destroy(blob);
+    return v;
+}
+
+// What the font's own tables say, in font units: the advances from hmtx and the pairs' kerning
+// from shaping, through HarfBuzz's plain calls; the line metrics from the bytes of hhea and OS/2.
+struct FontTruth {
+    hb_blob_t* blob;
+    hb_face_t* face;
+    hb_font_t* font;
+    double upem;
+    explicit FontTruth(const std::string& path) {
+        blob = hb_blob_create_from_file(path.c_str());
+        face = hb_face_create(blob, 0);
+        font = hb_font_create(face);
+        upem = hb_face_get_upem(face);
+        hb_font_set_scale(font, int(upem), int(upem));
+    }
+    ~FontTruth() {
+        hb_font_destroy(font);
+        hb_face_destroy(face);
+        hb_blob_destroy(blob);
+    }
+    double advance(std::uint32_t cp) const {
+        hb_codepoint_t g = 0;
+        REQUIRE(hb_font_get_nominal_glyph(font, cp, &g));
+        return hb_font_get_glyph_h_advance(font, g);
+    }
+    double shaped(const std::string& text) const {
+        hb_buffer_t* buf = hb_buffer_create();
+        hb_buffer_add_utf8(buf, text.c_str(), -1, 0, -1);
+        hb_buffer_guess_segment_properties(buf);
+        hb_shape(font, buf, nullptr, 0);
+        unsigned n = 0;
+        hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
+        double total = 0;
+        for (unsigned i = 0; i < n; ++i)
+            total += pos[i].x_advance;
+        hb_buffer_destroy(buf);
+        return total;
+    }
+    // OpenType: the typographic metrics of OS/2 when its fsSelection has USE_TYPO_METRICS (bit
+    // 7), else hhea's ascender, descender and line gap (how HarfBuzz and browsers choose).
+    void line(double& ascender, double& descender, double& gap) const {
+        const hb_tag_t os2 = HB_TAG('O', 'S', '/', '2'), hhea = HB_TAG('h', 'h', 'e', 'a');
+        const bool typo = (table_int16(face, os2, 62) & 0x80) != 0;
+        ascender = typo ? table_int16(face, os2, 68) : table_int16(face, hhea, 4);
+        descender = typo ? table_int16(face, os2, 70) : table_int16(face, hhea, 6);
+        gap = typo ? table_int16(face, os2, 72) : table_int16(face, hhea, 8);
+    }
+};
+
+// std::lround: BMFont's integers are the pixel values rounded half away from zero.
+long long pixels(double font_units, double size, double upem) {
+    return std::lround(font_units * size / upem);
+}
+
+} // namespace
+
+TEST_CASE("BMFont JSON: xadvance, kerning, lineHeight and base are the font's, in pixels, and "
+          "the BMFont text's",
+          "[atlas][metadata][bmfont]") {
+    for (const char* file : {"Arimo-Regular.ttf", "EBGaramond-Regular.ttf"}) {
+        const std::string path = test::font_path(file);
+        FontFace font(path);
+        const FontTruth truth(path);
+        for (double size : {32.0, 45.0}) {
+            INFO(file << " at " << size << " px/em");
+            AtlasOptions opt;
+            opt.settings.size = size;
+            const std::u32string chars = U"AVTWYaoy.";
+            const Atlas a = atlas_from_font(test::runtime(), font,
+                                            std::vector<char32_t>(chars.begin(), chars.end()), opt);
+            const nlohmann::json bm = nlohmann::json::parse(bmfont_json(a, {"atlas.png"}));
+            const auto fnt = parse_fnt(bmfont_text(a, {"atlas.png"}));
+            std::map<long long, long long> fnt_advance;
+            std::map<std::pair<long long, long long>, long long> fnt_kerning;
+            long long fnt_line = -1, fnt_base = -1;
+            for (const auto& [tag, f] : fnt) {
+                if (tag == "char") fnt_advance[field(f, "id")] = field(f, "xadvance");
+                if (tag == "kerning")
+                    fnt_kerning[{field(f, "first"), field(f, "second")}] = field(f, "amount");
+                if (tag == "common") fnt_line = field(f, "lineHeight"), fnt_base = field(f, "base");
+            }
+            double asc = 0, desc = 0, gap = 0;
+            truth.line(asc, desc, gap);
+            const long long line = bm["common"]["lineHeight"], base = bm["common"]["base"];
+            CHECK(line == fnt_line);
+            CHECK(base == fnt_base);
+            CHECK(line == pixels(asc - desc + gap, size, truth.upem));
+            CHECK(base == pixels(asc, size, truth.upem));
+
+            REQUIRE(bm["chars"].size() == chars.size());
+            for (const auto& ch : bm["chars"]) {
+                const long long id = ch["id"], xadvance = ch["xadvance"];
+                INFO("U+" << std::hex << id);
+                CHECK(xadvance == fnt_advance.at(id));
+                CHECK(xadvance == pixels(truth.advance(std::uint32_t(id)), size, truth.upem));
+            }
+
+            // Every pair the JSON lists is the text's, and the shaped pair's adjustment.
+            CHECK(bm["kernings"].size() == fnt_kerning.size());
+            bool av = false;
+            for (const auto& k : bm["kernings"]) {
+                const long long first = k["first"], second = k["second"], amount = k["amount"];
+                INFO("pair " << first << ", " << second);
+                CHECK(amount == fnt_kerning.at({first, second}));
+                const std::string pair =
+                    encode_utf8(char32_t(first)) + encode_utf8(char32_t(second));
+                const double units = truth.shaped(pair) - truth.advance(std::uint32_t(first)) -
+                                     truth.advance(std::uint32_t(second));
+                CHECK(amount == pixels(units, size, truth.upem));
+                av = av || (first == 'A' && second == 'V');
+            }
+            // "AV" kerns tighter in both fonts, by more than half a pixel at these sizes.
+            CHECK(av);
+        }
     }
 }
