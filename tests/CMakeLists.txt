@@ -67,7 +67,7 @@ add_test(NAME cli.missing_glyph COMMAND noc sdf ${NOC_FONT_DIR}/Arimo-Regular.tt
 set_tests_properties(cli.missing_glyph PROPERTIES PASS_REGULAR_EXPRESSION "no glyph for U\\+3041")
 # Style graphs: --spread/--margin bakes, the example styles, bad style files (tests/cli/cli_style.cmake).
 add_test(NAME cli.style COMMAND ${CMAKE_COMMAND}
-  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf -DPYTHON=${NOC_SYSTEM_PYTHON}
   -DSTYLES=${PROJECT_SOURCE_DIR}/examples/styles -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/support/styles
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-style -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_style.cmake)
 set_tests_properties(cli.style PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
