@@ -7,10 +7,15 @@ find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(SORT NOC_TEST_SOURCES)
 add_executable(noc_tests support/test_main.cpp support/assertions.cpp ${NOC_TEST_SOURCES})
-target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli Catch2::Catch2 ZLIB::ZLIB
-  PkgConfig::NOC_HARFBUZZ) # the kerning test's independent reference
+# HarfBuzz: the kerning and BMFont tests' independent reference; noc_capi: the C API's frames
+# against the C++ renderer's (tests/capi/test_capi_frames.cpp).
+target_link_libraries(noc_tests PRIVATE noc_test_support noc_cli noc_capi Catch2::Catch2
+  ZLIB::ZLIB PkgConfig::NOC_HARFBUZZ)
 
 target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
+# The example style files (tests/style/test_style_examples.cpp renders them).
+target_compile_definitions(noc_tests PRIVATE
+  NOC_EXAMPLE_STYLE_DIR="${PROJECT_SOURCE_DIR}/examples/styles")
 # Catch2 v2 is one large header: parse it once for the test files (not for the file that
 # compiles its main, which must see CATCH_CONFIG_MAIN before the header).
 target_precompile_headers(noc_tests PRIVATE <catch2/catch.hpp>)
@@ -62,7 +67,7 @@ add_test(NAME cli.missing_glyph COMMAND noc sdf ${NOC_FONT_DIR}/Arimo-Regular.tt
 set_tests_properties(cli.missing_glyph PROPERTIES PASS_REGULAR_EXPRESSION "no glyph for U\\+3041")
 # Style graphs: --spread/--margin bakes, the example styles, bad style files (tests/cli/cli_style.cmake).
 add_test(NAME cli.style COMMAND ${CMAKE_COMMAND}
-  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/CarterOne-Regular.ttf -DPYTHON=${NOC_SYSTEM_PYTHON}
   -DSTYLES=${PROJECT_SOURCE_DIR}/examples/styles -DBAD=${CMAKE_CURRENT_SOURCE_DIR}/support/styles
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-style -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_style.cmake)
 set_tests_properties(cli.style PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
@@ -132,7 +137,14 @@ target_link_libraries(capi_test PRIVATE noc_capi m)
 set(CAPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/capi-out)
 file(MAKE_DIRECTORY ${CAPI_OUT})
 add_test(NAME capi.c_program COMMAND capi_test ${NOC_FONT_DIR}/Arimo-Regular.ttf ${CAPI_OUT})
-set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}")
+set_tests_properties(capi.c_program PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+  FIXTURES_SETUP capi_frames)
+# Its frames (coloured text, RGBA8 and GRAY8) against noc render of its pack, pixel for pixel.
+add_test(NAME capi.renders_match_cli COMMAND ${CMAKE_COMMAND}
+  -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON} -DFRAMES=${CAPI_OUT}
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/capi-renders -P ${CMAKE_CURRENT_SOURCE_DIR}/capi/capi_renders.cmake)
+set_tests_properties(capi.renders_match_cli PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+  FIXTURES_REQUIRED capi_frames)
 
 # The Python module (tests/python/), against the files `noc infer` and `noc sdf` write. Not in
 # instrumented builds, which build no module.
