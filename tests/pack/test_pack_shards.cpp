@@ -118,6 +118,32 @@ TEST_CASE("parts that do not fit together are refused by name", "[pack][shards][
     p = parts;
     p[2].font_name = "Other-Regular";
     refused(p, "c.nocpack: the font differs");
+    // Each field that makes another bake named by itself (two faces of one collection, two
+    // builds of one font under one name, the SDF's margin and spread).
+    for (NocPack& part : parts)
+        part.has_font_identity = true;
+    p = parts;
+    p[1].font.face_index = 1;
+    p[1].font_name = "Other-Regular"; // another face's name too: the face index is named
+    refused(p, "b.nocpack: the font's face index differs");
+    p = parts;
+    p[2].font.sha256[31] ^= 1;
+    refused(p, "c.nocpack: the font file's SHA-256 differs");
+    p = parts;
+    p[2].font.file_size += 1;
+    refused(p, "c.nocpack: the font file's SHA-256 differs");
+    p = parts;
+    p[1].has_font_identity = false;
+    refused(p, "b.nocpack: the font differs");
+    p = parts;
+    p[1].margin = 6;
+    refused(p, "b.nocpack: the margin differs");
+    p = parts;
+    p[2].spread = 8;
+    refused(p, "c.nocpack: the spread differs");
+    p = parts;
+    p[2].texture_size = 32;
+    refused(p, "c.nocpack: the texture size differs");
     p = parts;
     p[2].storage.precision = ParamPrecision::Fp16;
     refused(p, "the parameter storage differs");

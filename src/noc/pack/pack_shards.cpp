@@ -29,16 +29,22 @@ std::string pack_header_difference(const NocPack& a, const NocPack& b,
     };
     const bool settings = a.has_training == b.has_training &&
                           (!a.has_training || same_training(a.training, b.training));
-    const bool same_font = a.has_font_identity == b.has_font_identity &&
-                           (!a.has_font_identity || (a.font.sha256 == b.font.sha256 &&
-                                                     a.font.file_size == b.font.file_size &&
-                                                     a.font.face_index == b.font.face_index));
+    // Each difference named by its field, the most specific first: two faces of one collection
+    // differ in their names too, two builds of one font in their hash.
+    if (a.has_font_identity != b.has_font_identity)
+        return "the font differs (one pack records its font file, the other does not)";
+    if (a.has_font_identity && a.font.face_index != b.font.face_index)
+        return "the font's face index differs";
+    if (a.has_font_identity &&
+        (a.font.sha256 != b.font.sha256 || a.font.file_size != b.font.file_size))
+        return "the font file's SHA-256 differs";
     if (a.font_name != b.font_name || a.font_family != b.font_family ||
-        a.units_per_em != b.units_per_em || !same_font || a.font_file != b.font_file)
+        a.units_per_em != b.units_per_em || a.font_file != b.font_file)
         return "the font differs";
     if (a.config != b.config) return "the model configuration differs";
-    if (a.texture_size != b.texture_size || a.margin != b.margin || a.spread != b.spread)
-        return "the texture size, margin or spread differs";
+    if (a.texture_size != b.texture_size) return "the texture size differs";
+    if (a.margin != b.margin) return "the margin differs";
+    if (a.spread != b.spread) return "the spread differs";
     if (!settings) return "the training settings differ";
     if (a.storage.precision != b.storage.precision || a.storage.compressed != b.storage.compressed)
         return "the parameter storage differs";
