@@ -241,7 +241,9 @@ add_test(NAME cli.convert COMMAND ${CMAKE_COMMAND}
   -DNOC=$<TARGET_FILE:noc> -DPYTHON=${NOC_SYSTEM_PYTHON} -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-convert -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_convert.cmake)
 add_test(NAME cli.shards COMMAND ${CMAKE_COMMAND}
-  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf
+  -DNOC=$<TARGET_FILE:noc> -DFONT=${NOC_FONT_DIR}/Arimo-Regular.ttf -DPYTHON=${NOC_SYSTEM_PYTHON}
+  -DMAKE_FONTS=${CMAKE_CURRENT_SOURCE_DIR}/support/make_font_variants.py
+  -DSTOP_BAKE=${CMAKE_CURRENT_SOURCE_DIR}/cli/stop_bake.sh
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-shards -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_shards.cmake)
 set_tests_properties(cli.text_lines cli.info_json cli.convert cli.shards PROPERTIES
   ENVIRONMENT "${NOC_TEST_ENV}")
