@@ -4,6 +4,7 @@
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
 #include "noc/cli/scene_options.hpp"
+#include "noc/eval/json_writer.hpp"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/feedback/scene_edit.hpp"
 #include "noc/font/char_set.hpp"
@@ -63,6 +64,23 @@ std::vector<std::uint32_t> read_target_frame(const std::string& path, int width,
     return out;
 }
 
+// --report: what the edit printed, at full precision (JSON numbers of 10 significant digits),
+// for scripts that compare PSNRs.
+std::string edit_report(const char* form, const EditSettings& s, std::uint32_t glyphs,
+                        double psnr_before, double psnr_after, double first_loss, double last_loss,
+                        double seconds, double seconds_per_step) {
+    JsonWriter j;
+    j.begin_object().key("form").value(form);
+    j.key("mode").value(s.mode == EditMode::Cache ? "cache" : "texture");
+    j.key("iterations").value(static_cast<long long>(s.iterations));
+    j.key("glyphs").value(static_cast<long long>(glyphs));
+    j.key("psnr_before").value(psnr_before).key("psnr_after").value(psnr_after);
+    j.key("first_loss").value(first_loss).key("last_loss").value(last_loss);
+    j.key("seconds").value(seconds).key("seconds_per_step").value(seconds_per_step);
+    j.end_object();
+    return j.str() + "\n";
+}
+
 void print_progress(const EditProgress& p) {
     std::printf("  iteration %d/%d: loss %.4g (image %.4g, rec %.4g), %.1f s\n", p.iteration,
                 p.iterations, p.loss, p.image_loss, p.rec_loss, p.elapsed_s);
@@ -70,7 +88,7 @@ void print_progress(const EditProgress& p) {
 }
 
 struct EditArgs {
-    std::string pack, out, target, chars, mode = "cache", device;
+    std::string pack, out, target, chars, mode = "cache", device, report;
     long glyph = 0;
     bool scene = false;
     EditSettings settings;
@@ -80,8 +98,8 @@ struct EditArgs {
 
 // The scene form: a target frame of `noc scene`'s scene with the same options.
 int edit_scene_command(const EditArgs& args, const std::string& pack_path, const std::string& out,
-                       const std::string& target_path, const EditSettings& s,
-                       PendingOutput& output) {
+                       const std::string& target_path, const EditSettings& s, PendingOutput& output,
+                       PendingOutput* report) {
     NocPack pack = read_nocpack(pack_path);
     const Scene scene =
         scene_from_options(args.scene_options, static_cast<std::uint32_t>(pack.glyphs.size()));
@@ -98,6 +116,12 @@ int edit_scene_command(const EditArgs& args, const std::string& pack_path, const
         write_nocpack(output, pack);
     else
         write_png(output, Rgba8Image{scene.width, scene.height, r.frame});
+    if (report) {
+        const std::string text =
+            edit_report("scene", s, r.glyphs, r.psnr_before, r.psnr_after, r.first_loss,
+                        r.last_loss, r.seconds, r.seconds_per_step);
+        report->commit(text.data(), text.size());
+    }
     std::printf("%u glyphs edited; loss %.4g -> %.4g\n", r.glyphs, r.first_loss, r.last_loss);
     std::printf("PSNR of the frame against the target: %.2f dB before, %.2f dB after; %.1f s "
                 "(%.1f ms a feedback step, %.1f ms of it the rasterizer's backward pass)\n",
@@ -144,9 +168,15 @@ int run_edit(const EditArgs& args) {
     if (s.mode == EditMode::Cache && ends_with(".png"))
         fail("cache mode writes a pack: -o OUT.nocpack (texture mode writes PNGs)");
     // Cache mode writes a pack; texture mode (not persistent) the edited render.
-    check_output_set({{"-o", out}}, {{"PACK", pack_path}, {"--target", target_path}});
+    check_output_set({{"-o", out}, {"--report", args.report}},
+                     {{"PACK", pack_path}, {"--target", target_path}});
     PendingOutput output(out, {pack_path, target_path});
-    if (scene) return edit_scene_command(args, pack_path, out, target_path, s, output);
+    std::unique_ptr<PendingOutput> report;
+    if (!args.report.empty())
+        report = std::make_unique<PendingOutput>(args.report,
+                                                 std::vector<std::string>{pack_path, target_path});
+    if (scene)
+        return edit_scene_command(args, pack_path, out, target_path, s, output, report.get());
 
     NocPack pack = read_nocpack(pack_path);
     std::uint32_t glyph = 0;
@@ -173,6 +203,12 @@ int run_edit(const EditArgs& args) {
     } else {
         std::vector<float> render = render_edited_texture(rt, pack, r.texture, s);
         write_png(output, render.data(), s.render_size, s.render_size, 1);
+    }
+    if (report) {
+        const std::string text =
+            edit_report("glyph", s, 1, r.psnr_before, r.psnr_after, r.first_loss, r.last_loss,
+                        r.seconds, r.seconds_per_step);
+        report->commit(text.data(), text.size());
     }
     std::printf("PSNR against the target: %.2f dB before, %.2f dB after; %.1f s (%.1f ms a step)\n",
                 r.psnr_before, r.psnr_after, r.seconds, 1e3 * r.seconds_per_step);
@@ -220,6 +256,8 @@ Command edit_command() {
                 a->grid_option = add_int(app, "--grid", s.grid, 8, 2048,
                                          "the glyph form: texels of the grid the edit infers");
                 add_scene_options(app, a->scene_options);
+                add_text(app, "--report", a->report,
+                         "also write the PSNRs and losses, unrounded, as JSON", "FILE.json");
                 add_device(app, a->device);
                 return [a] { return run_edit(*a); };
             }};
