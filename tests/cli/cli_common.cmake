@@ -43,3 +43,31 @@ function(expect_one_line_error code kind detail)
     endif()
   endif()
 endfunction()
+
+# to_micro(VALUE VAR): the decimal number VALUE (a PSNR as noc prints it, or as string(JSON) reads
+# it back from noc's JSON: digits, an optional sign and point, no exponent) in millionths, an integer that math(EXPR) can subtract (it takes
+# integers only); digits past the sixth decimal are dropped, an error under 1e-6 of a unit. Fails
+# on anything else (an exponent, "null" for a NaN).
+function(to_micro value var)
+  if(NOT value MATCHES "^(-?)([0-9]+)(\\.([0-9]*))?$")
+    message(FATAL_ERROR "to_micro: '${value}' is not a plain decimal number")
+  endif()
+  set(sign "${CMAKE_MATCH_1}")
+  set(whole "${CMAKE_MATCH_2}")
+  string(SUBSTRING "${CMAKE_MATCH_4}000000" 0 6 frac)
+  math(EXPR v "${sign}(${whole} * 1000000 + ${frac})")
+  set(${var} ${v} PARENT_SCOPE)
+endfunction()
+
+# json_number(FILE VAR KEY...): the number at KEY... of the JSON file FILE, as written.
+function(json_number file var)
+  file(READ "${file}" json)
+  string(JSON t ERROR_VARIABLE e TYPE "${json}" ${ARGN})
+  if(e)
+    message(FATAL_ERROR "${file}: ${ARGN}: ${e}")
+  elseif(NOT t STREQUAL "NUMBER")
+    message(FATAL_ERROR "${file}: ${ARGN} is not a number but ${t}")
+  endif()
+  string(JSON v GET "${json}" ${ARGN})
+  set(${var} ${v} PARENT_SCOPE)
+endfunction()

@@ -28,7 +28,8 @@ endif()
 
 # The edit: PSNR before and after, printed; the pack written.
 set(edited "${OUT}/edited.nocpack")
-run_noc(edit "${pack}" --char o --target "${OUT}/bold.png" -o "${edited}" --iterations 60)
+run_noc(edit "${pack}" --char o --target "${OUT}/bold.png" -o "${edited}" --iterations 60
+        --report "${OUT}/report.json")
 if(NOT rc EQUAL 0 OR NOT EXISTS "${edited}")
   message(FATAL_ERROR "noc edit failed\n${log}")
 endif()
@@ -39,6 +40,25 @@ set(before ${CMAKE_MATCH_1})
 set(after ${CMAKE_MATCH_2})
 if(NOT before LESS 25 OR NOT after GREATER 35)
   message(FATAL_ERROR "noc edit: ${before} dB -> ${after} dB (want < 25 before, > 35 after)\n${log}")
+endif()
+# The report holds the same PSNRs unrounded (within the printed half-hundredth), and the gain,
+# compared unrounded, is at least 10 dB: the edit brings 26 here (14.9 -> 40.9 on PoCL); an edit
+# whose steps do not reach the model brings none.
+json_number("${OUT}/report.json" exact_before psnr_before)
+json_number("${OUT}/report.json" exact_after psnr_after)
+to_micro("${exact_before}" b_exact)
+to_micro("${exact_after}" a_exact)
+to_micro("${before}" b_shown)
+to_micro("${after}" a_shown)
+math(EXPR off_before "${b_exact} - ${b_shown}")
+math(EXPR off_after "${a_exact} - ${a_shown}")
+math(EXPR gain "${a_exact} - ${b_exact}")
+if(off_before LESS -5000 OR off_before GREATER 5000 OR off_after LESS -5000 OR off_after GREATER 5000)
+  message(FATAL_ERROR "noc edit printed ${before} -> ${after} dB, its report says "
+                      "${exact_before} -> ${exact_after}")
+endif()
+if(gain LESS 10000000)
+  message(FATAL_ERROR "noc edit gained ${exact_before} -> ${exact_after} dB (want +10 dB)")
 endif()
 message(STATUS "noc edit: ${before} dB -> ${after} dB")
 run_noc(info "${edited}")
@@ -122,11 +142,17 @@ expect_one_line_error(2 "invalid argument" "OUT.nocpack"
 # The output may not be the input; the input pack is untouched by all of the above.
 expect_one_line_error(1 "I/O error" ""
   edit "${pack}" --char o --target "${OUT}/bold.png" -o "${pack}")
+expect_one_line_error(1 "I/O error" "--report"
+  edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/rp.nocpack" --report "${pack}")
+expect_one_line_error(1 "missing glyph" "U+005A"
+  edit "${pack}" --char Z --target "${OUT}/bold.png" -o "${OUT}/z.nocpack"
+  --report "${OUT}/z.json")
 file(SHA256 "${pack}" pack_hash_after)
 if(NOT pack_hash_after STREQUAL pack_hash)
   message(FATAL_ERROR "a refused noc edit changed the input pack")
 endif()
-foreach(f z.nocpack m.nocpack c.nocpack i.nocpack t.nocpack s.nocpack r.nocpack tx.nocpack cx.png)
+foreach(f z.nocpack m.nocpack c.nocpack i.nocpack t.nocpack s.nocpack r.nocpack tx.nocpack cx.png
+        rp.nocpack z.json)
   if(EXISTS "${OUT}/${f}")
     message(FATAL_ERROR "a refused noc edit wrote ${f}")
   endif()

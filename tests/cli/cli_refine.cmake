@@ -35,20 +35,35 @@ if(NOT out MATCHES "image_phase: 150 iterations")
   message(FATAL_ERROR "noc info shows no image phase\n${log}")
 endif()
 
-# The vector PSNR at 512 of each pack (eval's Overall row, the vector column).
+# The vector PSNR at 512 of each pack: eval's Overall row, the vector column, and unrounded
+# from its metrics.json (overall.vector.psnr), which the table shows to two decimals.
 function(vector_psnr p var)
   run_noc(eval --fonts "${FONT}" --packs "${p}" --chars g --infer-size 512
           --out "${OUT}/eval-${var}")
   if(NOT rc EQUAL 0 OR NOT out MATCHES "\\| Overall \\| [0-9.]+ \\| [0-9.]+ \\| [0-9.]+ \\| ([0-9.]+) \\|")
     message(FATAL_ERROR "noc eval failed\n${log}")
   endif()
-  set(${var} ${CMAKE_MATCH_1} PARENT_SCOPE)
+  set(shown ${CMAKE_MATCH_1})
+  json_number("${OUT}/eval-${var}/metrics.json" exact overall vector psnr)
+  to_micro("${exact}" e)
+  to_micro("${shown}" s)
+  math(EXPR off "${e} - ${s}")
+  if(off LESS -5000 OR off GREATER 5000)
+    message(FATAL_ERROR "noc eval's table shows ${shown} dB, its metrics.json ${exact}")
+  endif()
+  set(${var} ${exact} PARENT_SCOPE)
 endfunction()
 vector_psnr("${pack}" before)
 vector_psnr("${refined}" after)
 message(STATUS "vector PSNR at 512: ${before} dB baked, ${after} dB refined")
-if(NOT after GREATER before)
-  message(FATAL_ERROR "the refine did not sharpen the glyph: ${before} -> ${after} dB")
+# At least 1 dB sharper, compared unrounded: the 150 steps bring 1.98 dB on PoCL (the unit test
+# asks 1 dB of the same phase); a phase whose pixels reach the loss at a tenth of their share
+# brings 0.88, which a check of any gain passed.
+to_micro("${before}" b)
+to_micro("${after}" a)
+math(EXPR gain "${a} - ${b}")
+if(gain LESS 1000000)
+  message(FATAL_ERROR "the refine did not sharpen the glyph by 1 dB: ${before} -> ${after} dB")
 endif()
 
 # bake --image-loss: the phase after the SDF steps, recorded too.
