@@ -7,8 +7,10 @@
 
 #include "noc/eval/metrics.hpp"
 #include "noc/feedback/glyph_edit.hpp"
+#include "noc/inference/pack_textures.hpp"
 #include "noc/model/cache_buffer_layout.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/render/render_reference.hpp"
 #include "noc/sdf/sdf_sampler.hpp"
 
 #include <catch2/catch.hpp>
@@ -102,6 +104,74 @@ TEST_CASE("an edit emboldens a glyph, and only that glyph", "[feedback][edit]") 
     edit_glyph(rt, b, 0, bold, settings());
     CHECK(b.params == a.params);
     CHECK(b.masks == a.masks);
+}
+
+TEST_CASE("an edit of a spread-8 pack aims the pack's 64 grid at the target's distance at that "
+          "spread",
+          "[feedback][edit]") {
+    Runtime& rt = test::runtime();
+    BakeOptions o;
+    o.training.iterations = 400;
+    o.training.batch = 4096;
+    o.training.seed = 3;
+    o.measure_accuracy = false;
+    o.spread = 8;
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    const NocPack wide = bake(rt, font, std::vector<char32_t>{U'o', U'l'}, o).pack;
+    REQUIRE(wide.spread == 8);
+    NocPack a = wide;
+    EditResult r = edit_glyph(rt, a, 0, target(U'o', 0.5), settings());
+    INFO("PSNR " << r.psnr_before << " -> " << r.psnr_after);
+    CHECK(r.psnr_after > r.psnr_before + 10);
+    // The edit scored the render a spread-8 pack draws: the texture at the edit's grid,
+    // alpha-tested by the C++ twin with the pack's spread (settings made here, not by the edit);
+    // 1e-3: the twin in double against the float kernel the edit scored with.
+    RenderSettings rs;
+    rs.spread = 8;
+    rs.pixels_per_texel = float(kFrame) / 64;
+    const std::vector<float> render = render_alpha_reference(
+        PackTextures(rt, {&a}, {{0, 0}}, kFrame).read(), kFrame, kFrame, kFrame, rs);
+    CHECK(psnr(render, target(U'o', 0.5)) == Approx(r.psnr_after).epsilon(1e-3));
+
+    // The 'o' at the pack's own 64 texels, inferred before and after the edit, against the
+    // emboldened glyph's exact distance there, normalised at the pack's spread (independent of
+    // the edit: the exact SDF of the outline, 0.5 texels added), and at the default spread 4.
+    PreparedGlyph g = test::prepared_glyphs("Arimo-Regular.ttf", {U'o'})[0];
+    SdfSampler sampler(rt);
+    // Sampled to 16 texels, so that the bold distance is known beyond the pack's spread too.
+    const SdfGrid exact = sampler.sample_grids(sampler.upload({&g.shape}), 64, 16)[0];
+    const std::vector<float> before = PackTextures(rt, {&wide}, {{0, 0}}, 64).read();
+    const std::vector<float> after = PackTextures(rt, {&a}, {{0, 0}}, 64).read();
+    double err_before = 0, err_after = 0, err_spread4 = 0, lo = 1, hi = 0, want_lo = 1, want_hi = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < exact.sdf.size(); ++i) {
+        const double d = (exact.sdf[i] - 0.5) * 2 * 16 + 0.5; // texels, the bold outline
+        const double want = std::clamp(0.5 + d / 16, 0.0, 1.0);
+        lo = std::min(lo, double(after[i])), hi = std::max(hi, double(after[i]));
+        want_lo = std::min(want_lo, want), want_hi = std::max(want_hi, want);
+        // Within 6 texels of the bold outline: inside the spread, and inside the reach of the
+        // target's distance on the edit's frame ((spread + 1) texels).
+        if (std::fabs(d) > 6) continue;
+        err_before += std::fabs(before[i] - want);
+        err_after += std::fabs(after[i] - want);
+        err_spread4 += std::fabs(after[i] - std::clamp(0.5 + d / 8, 0.0, 1.0));
+        ++n;
+    }
+    REQUIRE(n > 300);
+    err_before /= n, err_after /= n, err_spread4 /= n;
+    INFO("mean |error| in the band: " << err_before << " before, " << err_after << " after, "
+                                      << err_spread4 << " against spread 4; range " << lo << ".."
+                                      << hi << ", the bold glyph's " << want_lo << ".." << want_hi);
+    // The SDF's range is the bold glyph's at spread 8 (the stroke's middle is under 8 texels
+    // from the outline, so its top stays well below 1); 0.03: a few times the band's mean error
+    // after the edit, the worst texel of a model's fit.
+    CHECK(std::fabs(lo - want_lo) < 0.03);
+    CHECK(std::fabs(hi - want_hi) < 0.03);
+    // Before: the bake's own fit plus the 0.5 texels of emboldening (0.5 / 16 = 0.031).
+    CHECK(err_before > 0.02);
+    // After: the anchor pulled the 64 grid onto the bold distance at spread 8.
+    CHECK(err_after < 0.5 * err_before);
+    CHECK(err_spread4 > 4 * err_after);
 }
 
 TEST_CASE("an edit grows ink where the mask said exterior, and the mask follows",
