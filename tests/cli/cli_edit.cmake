@@ -88,6 +88,34 @@ if(gap LESS -10 OR gap GREATER 10)
 endif()
 message(STATUS "noc eval --infer-size 512 of the edited glyph: ${scored} dB against the target")
 
+# The anchor on the pack's own grid: the edit also fits the model at the pack's 64 texel centres,
+# because a texture inferred at the pack's size and magnified (noc eval without --infer-size,
+# noc render) shows errors the 512 grid does not. The same edit without it scores lower there:
+# 28.8 dB with the anchor, 26.7 without on PoCL; 1 dB of that difference is required (a pack-size
+# render of the edit that the anchor does not reach is the anchorless one).
+run_noc(edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/unanchored.nocpack"
+        --iterations 60 --anchor-weight 0)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "noc edit --anchor-weight 0 failed\n${log}")
+endif()
+foreach(p edited unanchored)
+  run_noc(eval --fonts "${FONT}" --packs "${OUT}/${p}.nocpack" --chars o --out "${OUT}/eval64-${p}")
+  execute_process(COMMAND "${PSNR}" "${OUT}/eval64-${p}/${stem}/U+006F.png" "${OUT}/bold.png"
+                  RESULT_VARIABLE r OUTPUT_VARIABLE at64_${p} ERROR_VARIABLE e)
+  string(STRIP "${at64_${p}}" at64_${p})
+  if(NOT rc EQUAL 0 OR NOT r EQUAL 0)
+    message(FATAL_ERROR "noc eval at the pack's size or image_psnr failed: ${e}\n${log}")
+  endif()
+endforeach()
+to_micro("${at64_edited}" anchored)
+to_micro("${at64_unanchored}" unanchored)
+math(EXPR anchor_gain "${anchored} - ${unanchored}")
+if(anchor_gain LESS 1000000)
+  message(FATAL_ERROR "at the pack's size the edited glyph scores ${at64_edited} dB with the "
+                      "anchor, ${at64_unanchored} dB without (want 1 dB more with it)")
+endif()
+message(STATUS "at the pack's size: ${at64_edited} dB with the anchor, ${at64_unanchored} without")
+
 # Texture mode: the texels only; a render is written, the pack stays as it was.
 run_noc(edit "${pack}" --char o --target "${OUT}/bold.png" -o "${OUT}/texture.png"
         --mode texture --iterations 40)
