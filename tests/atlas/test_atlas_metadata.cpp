@@ -1,6 +1,7 @@
 // The metadata writers against the documented units: msdf-atlas-gen JSON (em, y up or down)
 // and BMFont text and JSON (integer pixels, y down from the line's top); BMFont JSON's values
 // against the BMFont text of the same atlas and against the font's own tables.
+#include "support/shaped_advance.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/atlas/atlas_builder.hpp"
@@ -183,19 +184,7 @@ struct FontTruth {
         REQUIRE(hb_font_get_nominal_glyph(font, cp, &g));
         return hb_font_get_glyph_h_advance(font, g);
     }
-    double shaped(const std::string& text) const {
-        hb_buffer_t* buf = hb_buffer_create();
-        hb_buffer_add_utf8(buf, text.c_str(), -1, 0, -1);
-        hb_buffer_guess_segment_properties(buf);
-        hb_shape(font, buf, nullptr, 0);
-        unsigned n = 0;
-        hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
-        double total = 0;
-        for (unsigned i = 0; i < n; ++i)
-            total += pos[i].x_advance;
-        hb_buffer_destroy(buf);
-        return total;
-    }
+    double shaped(const std::string& text) const { return test::shaped_advance(font, text); }
     // OpenType: the typographic metrics of OS/2 when its fsSelection has USE_TYPO_METRICS (bit
     // 7), else hhea's ascender, descender and line gap (how HarfBuzz and browsers choose).
     void line(double& ascender, double& descender, double& gap) const {

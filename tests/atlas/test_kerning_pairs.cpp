@@ -1,5 +1,6 @@
 // Kerning pairs against HarfBuzz shaping the pair with the font's default features, and the
 // bound on the glyphs that take part.
+#include "support/shaped_advance.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/atlas/kerning_pairs.hpp"
@@ -21,16 +22,7 @@ double shaped_advance(const std::string& font_path, const std::string& text) {
     hb_font_t* font = hb_font_create(face);
     int upem = static_cast<int>(hb_face_get_upem(face));
     hb_font_set_scale(font, upem, upem);
-    hb_buffer_t* buf = hb_buffer_create();
-    hb_buffer_add_utf8(buf, text.c_str(), -1, 0, -1);
-    hb_buffer_guess_segment_properties(buf);
-    hb_shape(font, buf, nullptr, 0);
-    unsigned n = 0;
-    hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &n);
-    double total = 0;
-    for (unsigned i = 0; i < n; ++i)
-        total += pos[i].x_advance;
-    hb_buffer_destroy(buf);
+    const double total = test::shaped_advance(font, text);
     hb_font_destroy(font);
     hb_face_destroy(face);
     hb_blob_destroy(blob);

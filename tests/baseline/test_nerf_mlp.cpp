@@ -1,6 +1,7 @@
 // The NeRF-MLP baseline: each kernel against its C++ twin, the twin's backward pass against
 // central finite differences, the training step against its twin, and training that learns.
 #include "support/assertions.hpp"
+#include "support/launch_choices.hpp"
 #include "support/test_helpers.hpp"
 
 #include "noc/baseline/nerf_reference.hpp"
@@ -341,7 +342,10 @@ TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin
 TEST_CASE("NeRF-MLP training: both launch shapes give bit-identical gradients whatever their sizes",
           "[baseline][nerf][kernel][train][portable]") {
     Runtime& rt = test::runtime();
-    for (NerfConfig c : {NerfConfig{}, plain_config(), late_skip_config()}) {
+    // The default model and one with its skip at the last layer and 8 octaves (the trainer test
+    // below runs one without a skip in both shapes); two round sizes, since each is another
+    // program variant for some drivers to compile (rusticl: minutes on a fresh machine).
+    for (NerfConfig c : {NerfConfig{}, late_skip_config()}) {
         NerfStepCase k;
         NerfFixture f(c);
         cl::Program prog = nerf_training_program(rt, c);
@@ -352,21 +356,7 @@ TEST_CASE("NeRF-MLP training: both launch shapes give bit-identical gradients wh
         for (float v : want.grads)
             scale = std::max(scale, double(std::fabs(v)));
         REQUIRE(scale > 0); // the comparison sees gradients
-        std::vector<TrainLaunchChoice> choices;
-        TrainLaunchChoice split_tile = tile;
-        split_tile.positions = 8;
-        choices.push_back(split_tile);
-        for (std::size_t local : {1, 7, 64})
-            for (std::uint32_t round : {4u, 12u, 32u})
-                for (std::uint32_t positions : {0u, 24u}) {
-                    TrainLaunchChoice w;
-                    w.shape = TrainShape::WorkGroup;
-                    w.local = local;
-                    w.round = round;
-                    w.positions = positions;
-                    choices.push_back(w);
-                }
-        for (const TrainLaunchChoice& ch : choices) {
+        for (const TrainLaunchChoice& ch : test::launch_choices({1, 7, 64}, {12, 32})) {
             // A work-item alone runs a round's every loop: more than a device with a loop limit
             // completes in one launch.
             if (ch.local == 1 && loop_iteration_limit(rt) > 0) continue;

@@ -3,6 +3,7 @@
 // the loss it reports, with the image phase's pixels in the batch; a glyph without samples gets
 // nothing.
 #include "support/assertions.hpp"
+#include "support/launch_choices.hpp"
 #include "support/random_model.hpp"
 #include "support/test_helpers.hpp"
 
@@ -171,21 +172,7 @@ TEST_CASE("both training launch shapes give bit-identical gradients whatever the
         TrainLaunchChoice tile;
         tile.shape = TrainShape::Tile;
         const StepResult want = run_step(rt, c, k, tile);
-        std::vector<TrainLaunchChoice> choices;
-        TrainLaunchChoice split_tile = tile;
-        split_tile.positions = 8;
-        choices.push_back(split_tile);
-        for (std::size_t local : {1, 7, 64})
-            for (std::uint32_t round : {4u, 12u, 32u})
-                for (std::uint32_t positions : {0u, 24u}) {
-                    TrainLaunchChoice w;
-                    w.shape = TrainShape::WorkGroup;
-                    w.local = local;
-                    w.round = round;
-                    w.positions = positions;
-                    choices.push_back(w);
-                }
-        for (const TrainLaunchChoice& ch : choices) {
+        for (const TrainLaunchChoice& ch : test::launch_choices({1, 7, 64}, {4, 12, 32})) {
             // A work-item alone runs a round's every loop: more than a device with a loop limit
             // completes in one launch (the launcher refuses it: next test).
             if (ch.local == 1 && loop_iteration_limit(rt) > 0) continue;
