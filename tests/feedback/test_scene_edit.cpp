@@ -59,8 +59,7 @@ std::vector<std::uint32_t> bolder_frame(const NocPack& p, const Scene& sc, float
 EditSettings settings(EditMode mode) {
     EditSettings s;
     s.mode = mode;
-    s.iterations = 40;
-    s.lr = 2e-3;
+    s.iterations = 40; // at the scene form's default learning rate
     return s;
 }
 

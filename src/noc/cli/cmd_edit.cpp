@@ -22,10 +22,6 @@ namespace noc::cli {
 
 namespace {
 
-// A scene edit's default learning rate: a frame's glyphs are small (a few pixels per texel at
-// most), so smaller steps than a glyph edit at 512 px.
-constexpr double kSceneLr = 2e-3;
-
 // The target: grayscale (or grayscale + alpha), 8- or 16-bit, 1 = ink, exactly size × size.
 std::vector<float> read_target(const std::string& path, int size) {
     ImageData img = read_image(path);
@@ -153,7 +149,6 @@ int run_edit(const EditArgs& args) {
         if (chars.size() != 1) fail("--char takes exactly one character, not '" + args.chars + "'");
     }
     EditSettings s = args.settings;
-    if (s.lr == 0 && scene) s.lr = kSceneLr;
     if (s.image_weight == 0 && s.rec_weight == 0)
         fail("--image-weight and --rec-weight are both 0: nothing to minimise");
     s.mode = parse_edit_mode(args.mode);

@@ -30,4 +30,11 @@ void EditSettings::validate() const {
     if (report_every < 1) fail("report_every < 1");
 }
 
+LrSchedule EditSettings::schedule(bool scene) const {
+    return LrSchedule::smooth(lr > 0  ? lr
+                              : scene ? kSceneEditLr
+                                      : kGlyphEditLr,
+                              lr_final, iterations);
+}
+
 } // namespace noc

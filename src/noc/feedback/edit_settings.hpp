@@ -2,6 +2,7 @@
 // The settings of an edit (docs/design.md, "Edit feedback"): mode, loss weights, the learning
 // rate's schedule, the grid and frame.
 #include "noc/export/noc_core_export.h"
+#include "noc/model/lr_schedule.hpp"
 #include "noc/model/training_settings.hpp"
 
 #include <string>
@@ -11,6 +12,11 @@ namespace noc {
 enum class EditMode { Cache, Texture };
 // "cache" / "texture"; throws InvalidArgument.
 NOC_CORE_EXPORT EditMode parse_edit_mode(const std::string& name);
+
+// The default learning rates of the two forms of edit: a glyph against its target at 512 px; a
+// scene, whose glyphs are small in its frame (a few pixels per texel at most), smaller steps.
+constexpr double kGlyphEditLr = 1e-2;
+constexpr double kSceneEditLr = 2e-3;
 
 struct NOC_CORE_EXPORT EditSettings {
     EditMode mode = EditMode::Cache;
@@ -22,8 +28,8 @@ struct NOC_CORE_EXPORT EditSettings {
     // drift by what a 512 render cannot see but a 64-texel texture magnified 8× shows.
     double anchor_weight = 1.0;
     // Adam's learning rate, decayed exponentially to lr * lr_final over the iterations (large
-    // steps reach texels far from the old outline, small ones settle the edges); 0: the mode's
-    // default, 1e-2.
+    // steps reach texels far from the old outline, small ones settle the edges); 0: the form's
+    // default (kGlyphEditLr, kSceneEditLr).
     double lr = 0;
     double lr_final = 0.1;
     double huber_beta = 1.0; // both losses (PyTorch's default, as training)
@@ -41,6 +47,8 @@ struct NOC_CORE_EXPORT EditSettings {
     AdamSettings adam;
     int report_every = 25;
     void validate() const; // throws InvalidArgument naming the setting
+    // Adam's learning rate at each step of an edit of that form (a scene edit or a glyph's).
+    LrSchedule schedule(bool scene) const;
 };
 
 } // namespace noc

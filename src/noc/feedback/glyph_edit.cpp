@@ -75,8 +75,7 @@ EditBatchResult edit_glyphs(Runtime& rt, NocPack& pack, const std::vector<EditTa
         check_unit_range(t.field, "field");
     }
     const RenderSettings rs = pack_render_settings(pack, R);
-    const double lr0 = s.lr > 0 ? s.lr : 1e-2;
-    const LrSchedule schedule = LrSchedule::smooth(lr0, s.lr_final, s.iterations);
+    const LrSchedule schedule = s.schedule(false);
     auto lr = [&](int it) { return schedule.at(it - 1); }; // steps count from 1 here
     EditBatchResult result;
     RenderPath path(rt);

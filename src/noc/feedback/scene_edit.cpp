@@ -97,8 +97,7 @@ SceneEditResult edit_scene(Runtime& rt, NocPack& pack, const Scene& scene_in,
     cl::Buffer rec = upload(rt, own, what);
     cl::Buffer dtex = device_buffer(rt, G * texels * sizeof(float), what);
     const double scale = s.image_weight / double(std::size_t(scene.width) * scene.height);
-    const double lr0 = s.lr > 0 ? s.lr : 1e-2;
-    const LrSchedule schedule = LrSchedule::smooth(lr0, s.lr_final, s.iterations);
+    const LrSchedule schedule = s.schedule(true);
     auto lr = [&](int it) { return schedule.at(it - 1); }; // steps count from 1 here
     auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] {
