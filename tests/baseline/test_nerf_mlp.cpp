@@ -339,8 +339,11 @@ TEST_CASE("NeRF-MLP training step: the kernel's loss and gradient match the twin
 
 // Every gradient entry gets the same operations in the same order in both shapes
 // (nerf_train.cl), so work-group size, round size and split change no bit.
+// Not in the portable subset: on rusticl each model and round size is another variant for
+// llvmpipe to compile, about 4 minutes on a fresh machine for these (it passes there: the
+// training-step test above runs both shapes on every device).
 TEST_CASE("NeRF-MLP training: both launch shapes give bit-identical gradients whatever their sizes",
-          "[baseline][nerf][kernel][train][portable]") {
+          "[baseline][nerf][kernel][train]") {
     Runtime& rt = test::runtime();
     // The default model and one with its skip at the last layer and 8 octaves (the trainer test
     // below runs one without a skip in both shapes); two round sizes, since each is another
@@ -442,8 +445,7 @@ TEST_CASE("NeRF-MLP training learns a glyph, whatever glyphs share its batch",
 }
 
 // A short run end to end (samples, steps, Adam): the launch shape changes no parameter.
-TEST_CASE("NeRF-MLP trainer: both launch shapes train the same models",
-          "[baseline][nerf][train][portable]") {
+TEST_CASE("NeRF-MLP trainer: both launch shapes train the same models", "[baseline][nerf][train]") {
     Runtime& rt = test::runtime();
     std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'o', U' '});
     TrainSettings ts;
