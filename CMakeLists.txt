@@ -167,6 +167,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/runtime/runtime.cpp
   ${NOC_SRC}/runtime/loop_limit.cpp
   ${NOC_SRC}/runtime/launch.cpp
+  ${NOC_SRC}/runtime/launch_report.cpp
   ${NOC_SRC}/runtime/launch_params.cpp
   ${NOC_SRC}/runtime/device_memory.cpp
   ${NOC_SRC}/runtime/kernel_sources.cpp
@@ -278,6 +279,7 @@ find_package(CLI11 2.1 REQUIRED CONFIG) # Debian's libcli11-dev (header-only)
 add_library(noc_cli STATIC
   ${NOC_SRC}/cli/dispatch.cpp
   ${NOC_SRC}/cli/options.cpp
+  ${NOC_SRC}/cli/profiled_runtime.cpp
   ${NOC_SRC}/cli/help.cpp
   ${NOC_SRC}/cli/info_json.cpp
   ${NOC_SRC}/cli/progress.cpp

@@ -14,8 +14,14 @@ execute_process(COMMAND "${NOC}" info "${pack}" RESULT_VARIABLE rc OUTPUT_VARIAB
 if(NOT rc EQUAL 0 OR NOT out MATCHES "glyphs: 2" OR NOT out MATCHES "characters: ab")
   message(FATAL_ERROR "noc info: ${out}${err}")
 endif()
-execute_process(COMMAND "${NOC}" infer "${pack}" --out "${OUT}/inferred" RESULT_VARIABLE rc
+execute_process(COMMAND "${NOC}" infer "${pack}" --out "${OUT}/inferred" --profile RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# --profile: the device time per kernel name; infer runs batch-fused inference once for the pack.
+if(NOT rc EQUAL 0 OR NOT err MATCHES "kernel time on"
+   OR NOT err MATCHES "\nbfi_infer +1 +[0-9.]+ +[0-9.]+% +[0-9.]+\n"
+   OR NOT err MATCHES "\n\\(all\\) +[0-9]+ +[0-9.]+ +100\\.0%")
+  message(FATAL_ERROR "noc infer --profile printed no kernel table (${rc}): ${out}${err}")
+endif()
 # The folder is named after the pack file (tiny.nocpack), never after what the pack says.
 set(stem tiny)
 foreach(f U+0061.png U+0061.exr U+0062.png U+0062.exr)
@@ -41,9 +47,10 @@ execute_process(COMMAND "${NOC}" scene --packs "${pack}" --instances 300 --width
 if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/scene.png")
   message(FATAL_ERROR "noc scene failed (${rc}): ${out}${err}")
 endif()
-execute_process(COMMAND "${NOC}" render "${pack}" --text "abc" -o "${OUT}/missing.png"
+execute_process(COMMAND "${NOC}" render "${pack}" --text "abc" -o "${OUT}/missing.png" --profile
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc EQUAL 0 OR NOT err MATCHES "has no glyph")
+# (a command that fails prints its one error, no kernel table)
+if(rc EQUAL 0 OR NOT err MATCHES "has no glyph" OR err MATCHES "kernel time")
   message(FATAL_ERROR "a character missing from the pack was not reported: ${out}${err}")
 endif()
 # The model's capacity per pack: stored in it, read back, inferred and rendered with it; a

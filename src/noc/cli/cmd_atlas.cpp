@@ -6,6 +6,7 @@
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
 #include "noc/cli/pack_files.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pipeline/pack_font.hpp"
@@ -167,7 +168,7 @@ int run_atlas(const AtlasArgs& a) {
     std::vector<std::unique_ptr<PendingOutput>> pages;
     pages.push_back(std::make_unique<PendingOutput>(out, inputs));
 
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     Atlas atlas = from_pack ? atlas_from_pack(rt, *pack, font, chars, options,
                                               parse_pool_backend(a.backend, rt.info()))
                             : atlas_from_font(rt, font, chars, options);
@@ -231,6 +232,7 @@ Command atlas_command() {
                 app.add_flag("--no-kerning", a->no_kerning, "no kerning pairs");
                 add_backend(app, a->backend);
                 add_device(app, a->device);
+                add_profile(app);
                 return [a] { return run_atlas(*a); };
             }};
 }

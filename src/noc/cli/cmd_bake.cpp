@@ -2,6 +2,7 @@
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/cli/progress.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/charset_file.hpp"
@@ -107,6 +108,7 @@ void define_bake(CLI::App& app, BakeArgs& a) {
                                   std::to_string(t.samples.band));
     add_face(app, a.face);
     add_device(app, a.device);
+    add_profile(app);
     app.add_flag("--no-error-report", a.no_error_report, "skip measuring the models' errors");
     add_choice(app, "--precision", a.precision, {"fp32", "fp16"},
                "how the pack stores the parameters (fp16: half the bytes)");
@@ -294,7 +296,7 @@ int run_bake(const BakeArgs& a) {
         glyphs = std::move(slice);
     }
 
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     const TrainSettings& ts = options.training;
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("outline: %.0f texels long on average\n", glyphs.mean_outline_length());

@@ -3,6 +3,7 @@
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/cli/scene_options.hpp"
 #include "noc/eval/json_writer.hpp"
 #include "noc/feedback/glyph_edit.hpp"
@@ -100,7 +101,7 @@ int edit_scene_command(const EditArgs& args, const std::string& pack_path, const
     const Scene scene =
         scene_from_options(args.scene_options, static_cast<std::uint32_t>(pack.glyphs.size()));
     std::vector<std::uint32_t> target = read_target_frame(target_path, scene.width, scene.height);
-    Runtime rt(args.device);
+    ProfiledRuntime rt(args.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("editing the glyphs of %s through a scene of %zu instances, %dx%d (%s mode): %d "
                 "iterations\n",
@@ -186,7 +187,7 @@ int run_edit(const EditArgs& args) {
         throw Error(ErrorKind::MissingGlyph, pack_path + ": the pack has no " + what);
     std::vector<float> target = read_target(target_path, s.render_size);
 
-    Runtime rt(args.device);
+    ProfiledRuntime rt(args.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("editing %s of %s (%s mode): %d iterations at %dx%d\n", what.c_str(),
                 pack_path.c_str(), s.mode == EditMode::Cache ? "cache" : "texture", s.iterations,
@@ -254,6 +255,7 @@ Command edit_command() {
                 add_text(app, "--report", a->report,
                          "also write the PSNRs and losses, unrounded, as JSON", "FILE.json");
                 add_device(app, a->device);
+                add_profile(app);
                 return [a] { return run_edit(*a); };
             }};
 }

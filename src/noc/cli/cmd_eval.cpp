@@ -4,6 +4,7 @@
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/eval/eval_methods.hpp"
 #include "noc/eval/evaluation.hpp"
 #include "noc/font/char_set.hpp"
@@ -97,7 +98,7 @@ int run_eval(const EvalArgs& a) {
         inputs.push_back(p);
     PendingOutput metrics_file((std::filesystem::path(out_dir) / "metrics.json").string(), inputs);
 
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     settings.backend = parse_pool_backend(a.backend, rt.info());
     std::printf("device: %s (%s); texture pool backend: %s\n", rt.info().name.c_str(),
                 rt.info().platform.c_str(), pool_backend_name(settings.backend));
@@ -233,6 +234,7 @@ Command eval_command() {
             add_int(app, "--gauss-train-size", g.train_size, 8, kMaxGaussianImageSide,
                     "the side of the coverage image the Gaussians are fitted to");
             add_device(app, a->device);
+            add_profile(app);
             return [a] { return run_eval(*a); };
         }};
 }

@@ -1,6 +1,7 @@
 // noc infer: a pack's textures, inferred by batch-fused inference, as PNG and EXR files.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/font/font_face.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pipeline/infer.hpp"
@@ -29,7 +30,7 @@ int run_infer(const InferArgs& a) {
     NocPack p = read_nocpack(pack_path);
     check_infer_size(p, size); // before the folder and the device
     check_output_folder(dir.string());
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     InferredTextures tex = infer(rt, p, size);
     const int S = tex.size;
     for (std::size_t g = 0; g < p.glyphs.size(); ++g) {
@@ -61,6 +62,7 @@ Command infer_command() {
                                          "texture size, any N (default: the pack's)");
                 a->size_option->default_str("");
                 add_device(app, a->device);
+                add_profile(app);
                 return [a] { return run_infer(*a); };
             }};
 }

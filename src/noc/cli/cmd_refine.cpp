@@ -2,6 +2,7 @@
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/cli/progress.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/refine.hpp"
@@ -31,7 +32,7 @@ int run_refine(RefineArgs a) {
     PendingOutput pack_file(a.out, inputs);
     const NocPack pack = read_nocpack(a.pack);
     const FontFace font = open_pack_font_face(pack, a.pack, find_pack_font(pack, a.pack, a.font));
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     std::printf("refining %zu glyphs of %s: %s\n", pack.glyphs.size(), pack.font_name.c_str(),
                 image_phase_note(im).c_str());
@@ -77,6 +78,7 @@ Command refine_command() {
                         "glyphs refined per launch set (0: all at once)");
                 add_text(app, "--font", a->font, "the pack's font", "FILE");
                 add_device(app, a->device);
+                add_profile(app);
                 return [a] { return run_refine(*a); };
             }};
 }

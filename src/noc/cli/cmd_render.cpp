@@ -4,6 +4,7 @@
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
 #include "noc/cli/pack_files.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/cli/style_options.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pipeline/pack_font.hpp"
@@ -69,7 +70,7 @@ int run_render(const RenderArgs& a) {
         inputs.push_back(f.path);
     PendingOutput image_file(out, inputs);
     ShapingFont shaping = open_pack_font(packs[0], pack_path, font, a.face);
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     options.backend = parse_pool_backend(a.backend, rt.info());
     TextRenderer renderer(rt, std::move(packs), std::move(shaping), options);
     Rgba8Image image = renderer.render(text, style, frame);
@@ -108,6 +109,7 @@ Command render_command() {
                 add_effect_options(app, a->effects);
                 add_backend(app, a->backend);
                 add_device(app, a->device);
+                add_profile(app);
                 return [a] { return run_render(*a); };
             }};
 }

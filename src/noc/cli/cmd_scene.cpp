@@ -4,6 +4,7 @@
 #include "noc/cli/options.hpp"
 #include "noc/cli/output_set.hpp"
 #include "noc/cli/pack_files.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/cli/scene_options.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/inference/pack_textures.hpp"
@@ -59,7 +60,7 @@ int run_scene(const SceneArgs& a) {
         if (em > 0) g.em_texels = static_cast<float>(em);
     }
 
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     PoolBackend pb = parse_pool_backend(a.backend, rt.info());
     // Every glyph is in the scene; a frame samples at most NOC_FRAME_PAGES pool pages.
     const std::uint64_t most =
@@ -101,6 +102,7 @@ Command scene_command() {
                 add_int(app, "--frames", a->frames, 1, 100000, "frames drawn (the last is timed)");
                 add_backend(app, a->backend);
                 add_device(app, a->device);
+                add_profile(app);
                 return [a] { return run_scene(*a); };
             }};
 }

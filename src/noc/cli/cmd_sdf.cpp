@@ -2,6 +2,7 @@
 // vector (exact coverage) reference.
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
+#include "noc/cli/profiled_runtime.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/geometry/coverage_reference.hpp"
@@ -60,7 +61,7 @@ int run_sdf(const SdfArgs& a) {
             ? (", renders of " + std::to_string(render) + "x" + std::to_string(render)).c_str()
             : "");
     std::fflush(stdout);
-    Runtime rt(a.device);
+    ProfiledRuntime rt(a.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
     SdfSampler sampler(rt);
     std::unique_ptr<RenderPath> renderer;
@@ -117,6 +118,7 @@ Command sdf_command() {
                     "also an alpha-tested render and the vector reference, N x N (0: none)");
             add_face(app, a->face);
             add_device(app, a->device);
+            add_profile(app);
             return [a] { return run_sdf(*a); };
         }};
 }
