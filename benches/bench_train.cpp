@@ -10,6 +10,7 @@
 #include "bench_util.hpp"
 #include "noc/model/trainer.hpp"
 #include "noc/runtime/launch_params.hpp"
+#include "noc/runtime/launch_report.hpp"
 #include "support/test_helpers.hpp"
 #include "support/workloads.hpp"
 
@@ -114,6 +115,33 @@ int main(int argc, char** argv) {
                         100 * sps * fps / 1e9 / peak, sps / base[si], vs_tile);
                     std::fflush(stdout);
                 }
+            }
+        }
+        // Where a step's time goes: one more run of the last row's size per shape, with the
+        // launch layer recording every launch (runtime/launch_report.hpp).
+        if (!batches.empty() && !glyph_counts.empty()) {
+            const int batch = batches.back(), G = glyph_counts.back();
+            std::vector<const PreparedShape*> shapes;
+            std::vector<std::uint32_t> keys;
+            for (int g = 0; g < G; ++g) {
+                shapes.push_back(&glyphs[static_cast<std::size_t>(g)].shape);
+                keys.push_back(glyphs[static_cast<std::size_t>(g)].outline.codepoint);
+            }
+            for (TrainShape shape : shape_list) {
+                TrainSettings s;
+                s.batch = batch;
+                s.report_every = 1000000;
+                s.iterations = iterations;
+                Trainer tr(rt, config, s);
+                tr.set_shape(shape);
+                rt.clear_launch_times();
+                rt.record_launch_times(true);
+                tr.train(shapes, keys);
+                rt.record_launch_times(false);
+                std::printf("\nkernel time, %s shape, batch %d, G = %d, %d iterations:\n%s",
+                            train_shape_name(shape), batch, G, iterations,
+                            launch_time_table(rt.launch_times()).c_str());
+                rt.clear_launch_times();
             }
         }
         std::printf("\nFLOPs per sample (forward + backward): %.0f\n", fps);

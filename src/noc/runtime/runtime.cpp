@@ -214,6 +214,11 @@ void record_launch(Runtime& runtime, const std::string& kernel, const cl::Event&
     if (state.record) state.launches.emplace_back(kernel, event);
 }
 
+void Runtime::clear_launch_times() {
+    std::lock_guard<std::mutex> lock(state_->mutex);
+    state_->launches.clear();
+}
+
 std::map<std::string, LaunchTime> Runtime::launch_times() const {
     std::vector<std::pair<std::string, cl::Event>> launches;
     {

@@ -38,6 +38,8 @@ class NOC_CORE_EXPORT Runtime {
     bool recording_launch_times() const;
     // Per kernel name, the launches recorded so far (waits for them).
     std::map<std::string, LaunchTime> launch_times() const;
+    // Forgets the launches recorded so far (recording stays as it is).
+    void clear_launch_times();
 
     // The device objects, for noc/runtime/runtime_cl.hpp.
     detail::RuntimeState& state() const { return *state_; }
