@@ -181,15 +181,16 @@ void noc_style_span(uint style, float16 sdf, float16 fo, float16 u, float16 v, f
 #endif
 
 // The effect sizes of an instance drawn at kpx pixels per texel, in its texels, clamped to what
-// its SDF of spread r holds (outline r - 1, glow r - 1/2, ramp r - 1; offsets the default
-// 4-texel margin): (outline width, glow radius, shadow dx, dy); *ramp = shadow edge ramp.
+// its SDF of spread r holds (r less the contract's insets: outline r - 1, glow r - 1/2, ramp
+// r - 1; offsets the default 4-texel margin): (outline width, glow radius, shadow dx, dy);
+// *ramp = shadow edge ramp.
 __attribute__((always_inline)) float4 noc_fx_texels(__constant NocEffectParams* fx, float kpx,
                                                     float spread, float* ramp) {
     float4 t =
         (float4)(fx->outline_width, fx->glow_radius, fx->shadow_offset[0], fx->shadow_offset[1]) /
         kpx;
-    *ramp = fmax(fmin(fx->shadow_softness / kpx, spread - 1.0f), 1.0f / kpx);
-    return (float4)(fmin(t.x, spread - 1.0f), fmin(t.y, spread - 0.5f),
+    *ramp = fmax(fmin(fx->shadow_softness / kpx, spread - NOC_FX_SOFTNESS_INSET), 1.0f / kpx);
+    return (float4)(fmin(t.x, spread - NOC_FX_OUTLINE_INSET), fmin(t.y, spread - NOC_FX_GLOW_INSET),
                     clamp(t.z, -NOC_FX_MAX_SHADOW_OFFSET, NOC_FX_MAX_SHADOW_OFFSET),
                     clamp(t.w, -NOC_FX_MAX_SHADOW_OFFSET, NOC_FX_MAX_SHADOW_OFFSET));
 }

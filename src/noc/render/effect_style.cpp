@@ -38,13 +38,14 @@ NocEffectParams EffectStyle::to_params() const {
 
 EffectTexels effect_texels(const EffectStyle& fx, double k, double spread) {
     EffectTexels t;
-    // In float, as the kernel's clamps: r - 1 and r - 1/2 for r = 4 are the contract's limits.
-    t.outline = std::min(fx.outline_width / k, double(float(spread) - 1.0f));
-    t.glow = std::min(fx.glow_radius / k, double(float(spread) - 0.5f));
+    // In float, as the kernel's clamps: r less the contract's insets.
+    t.outline = std::min(fx.outline_width / k, double(float(spread) - NOC_FX_OUTLINE_INSET));
+    t.glow = std::min(fx.glow_radius / k, double(float(spread) - NOC_FX_GLOW_INSET));
     const double s = NOC_FX_MAX_SHADOW_OFFSET;
     t.shadow_dx = std::clamp(fx.shadow_offset[0] / k, -s, s);
     t.shadow_dy = std::clamp(fx.shadow_offset[1] / k, -s, s);
-    t.shadow_ramp = std::max(std::min(fx.shadow_softness / k, double(float(spread) - 1.0f)), 1 / k);
+    t.shadow_ramp = std::max(
+        std::min(fx.shadow_softness / k, double(float(spread) - NOC_FX_SOFTNESS_INSET)), 1 / k);
     return t;
 }
 

@@ -67,9 +67,16 @@ typedef struct {
 
 // --- Procedural effects ------------------------------------------------------------------------
 // How far the fixed effects move a glyph's shadow, in texels: the default 4-texel margin of the
-// glyph fit. (Outlines, glows and ramps are clamped to what the SDF's spread r holds: r - 1,
-// r - 1/2, r - 1.)
+// glyph fit.
 #define NOC_FX_MAX_SHADOW_OFFSET 4.0f
+// How far lengths reach in texels for an SDF of spread r, which saturates r texels from the
+// edge: r less these insets. An outline's one-pixel edge ramp and a shadow's softness ramp end a
+// texel inside, r - 1; a glow's falloff may reach r - 1/2. The fixed effects' kernel
+// (noc_fx_texels) and host twin (effect_texels) read them here; style graphs' generated code and
+// twin through style/style_math.hpp.
+#define NOC_FX_OUTLINE_INSET 1.0f
+#define NOC_FX_GLOW_INSET 0.5f
+#define NOC_FX_SOFTNESS_INSET 1.0f
 
 // One scene's effects as the shading kernel reads them (a __constant buffer holding one
 // struct). Sizes are output pixels; colours straight RGBA. Plain floats only, so the layout is

@@ -1,6 +1,7 @@
 #include "noc/style/style_math.hpp"
 
 #include "noc/model/train_reference.hpp"
+#include "noc/runtime/kernel_contract.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,14 +27,15 @@ std::uint32_t style_lattice_hash(std::int32_t ix, std::int32_t iy, std::uint32_t
                       train_hash(static_cast<std::uint32_t>(iy) ^ seed));
 }
 
+// The fixed effects' limits (the contract's insets), which style graphs share.
 double max_outline_texels(double spread) {
-    return spread - 1;
+    return spread - NOC_FX_OUTLINE_INSET;
 }
 double max_glow_texels(double spread) {
-    return spread - 0.5;
+    return spread - NOC_FX_GLOW_INSET;
 }
 double max_softness_texels(double spread) {
-    return spread - 1;
+    return spread - NOC_FX_SOFTNESS_INSET;
 }
 double max_offset_texels(double margin) {
     return margin;
