@@ -1,7 +1,7 @@
 // style_math against values worked out by hand here (not through style_math or the twin): the
 // fill transform's matrix, the noises' lattice hash, the bands' reach in texels and the bevel's
 // light. Both the generated OpenCL C and its C++ twin take these numbers, so a twin comparison
-// cannot see a wrong one.
+// cannot see a wrong one (tests/style/test_style_examples.cpp checks the kernel's own).
 #include "noc/style/style_math.hpp"
 
 #include <catch2/catch.hpp>
@@ -102,6 +102,30 @@ TEST_CASE("style math: bands reach what the SDF's spread holds", "[style][style-
     CHECK(max_softness_texels(8) == 7);
     CHECK(max_offset_texels(4) == 4);
     CHECK(max_offset_texels(8.5) == 8.5);
+    // A bevel's depth: half a texel at least, and the glow's radius, as far as the SDF holds.
+    CHECK(min_bevel_texels() == 0.5);
+    CHECK(max_bevel_texels(4) == 3.5);
+    CHECK(max_bevel_texels(8) == 7.5);
+    CHECK(min_glow_texels() == 1e-3);
+}
+
+TEST_CASE("style math: each limit of the spread is the spread less a fixed inset",
+          "[style][style-math][portable]") {
+    // The generated code takes the spread at run time and writes each limit as spread - inset,
+    // the inset read off the function (style_codegen.cpp: spread_limit): that is the twin's
+    // limit only while the function keeps this form, at every spread a pack may have (1 to 24).
+    struct Limit {
+        const char* name;
+        double (*f)(double);
+    };
+    for (const Limit& l :
+         {Limit{"outline", max_outline_texels}, Limit{"glow", max_glow_texels},
+          Limit{"softness", max_softness_texels}, Limit{"bevel", max_bevel_texels}}) {
+        INFO(l.name);
+        const double inset = -l.f(0); // as spread_limit reads it
+        for (double r : {1.0, 2.5, 4.0, 8.0, 16.0, 24.0})
+            CHECK(r - l.f(r) == inset);
+    }
 }
 
 TEST_CASE("style math: the bevel's light and half vector", "[style][style-math][portable]") {

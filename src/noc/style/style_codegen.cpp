@@ -18,6 +18,12 @@ std::string lit(double x) {
     return std::string("(") + b + ")";
 }
 
+// A limit of style_math.hpp for the frame's spread r, the generated functions' `spread`: r less
+// the limit's fixed inset, read off the function, so the kernel clamps where the twin does.
+std::string spread_limit(double (*limit)(double spread)) {
+    return "(spread - " + lit(-limit(0)) + ")";
+}
+
 std::string lit_u(std::uint32_t x) {
     return std::to_string(x) + "u";
 }
@@ -264,14 +270,16 @@ class Writer {
             break;
         case NodeKind::Outline: {
             const std::string w = fresh("ow");
-            line("float " + w + " = fmin(" + texels(n.width) + ", spread - 1.0f);");
+            line("float " + w + " = fmin(" + texels(n.width) + ", " +
+                 spread_limit(max_outline_texels) + ");");
             o = "clamp((d + " + w + ") * kpx + 0.5f, 0.0f, 1.0f)";
             break;
         }
         case NodeKind::OuterGlow:
         case NodeKind::InnerGlow: {
             const std::string w = fresh("gw"), gl = fresh("gl");
-            line("float " + w + " = fmax(fmin(" + texels(n.width) + ", spread - 0.5f), 1.0e-3f);");
+            line("float " + w + " = fmax(fmin(" + texels(n.width) + ", " +
+                 spread_limit(max_glow_texels) + "), " + lit(min_glow_texels()) + ");");
             if (n.kind == NodeKind::OuterGlow) {
                 line(T() + " " + gl + " = clamp(1.0f + d / " + w + ", 0.0f, 1.0f);");
                 o = "(" + gl + " * " + gl + ")";
@@ -288,8 +296,8 @@ class Writer {
             const std::string m = lit(max_offset_texels(margin_));
             line("float " + dx + " = clamp(" + texels(n.shift[0]) + ", -" + m + ", " + m + ");");
             line("float " + dy + " = clamp(" + texels(n.shift[1]) + ", -" + m + ", " + m + ");");
-            line("float " + rp + " = fmax(fmin(" + texels(n.width) +
-                 ", spread - 1.0f), 1.0f / kpx);");
+            line("float " + rp + " = fmax(fmin(" + texels(n.width) + ", " +
+                 spread_limit(max_softness_texels) + "), 1.0f / kpx);");
             line(T() + " " + ss + " = clamp((" +
                  sh_.sample("u - " + dx + " / (float)size", "v - " + dy + " / (float)size") +
                  " - threshold) * 2.0f * spread / " + rp + " + 0.5f, 0.0f, 1.0f);");
@@ -321,7 +329,8 @@ class Writer {
         // SDF's central differences one texel apart; light and view in the instance's frame.
         const std::string dp = fresh("bd"), gx = fresh("gx"), gy = fresh("gy"), x = fresh("bx"),
                           m = fresh("bm"), nx = fresh("nx"), ny = fresh("ny"), nl = fresh("nl");
-        line("float " + dp + " = clamp(" + texels(n.width) + ", 0.5f, spread - 0.5f);");
+        line("float " + dp + " = clamp(" + texels(n.width) + ", " + lit(min_bevel_texels()) + ", " +
+             spread_limit(max_bevel_texels) + ");");
         line(T() + " " + gx + " = (" + sh_.sample("u + 1.0f / (float)size", "v") + " - " +
              sh_.sample("u - 1.0f / (float)size", "v") + ") * spread;");
         line(T() + " " + gy + " = (" + sh_.sample("u", "v + 1.0f / (float)size") + " - " +

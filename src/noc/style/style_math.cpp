@@ -37,8 +37,17 @@ double max_glow_texels(double spread) {
 double max_softness_texels(double spread) {
     return spread - NOC_FX_SOFTNESS_INSET;
 }
+double max_bevel_texels(double spread) {
+    return spread - 0.5;
+}
 double max_offset_texels(double margin) {
     return margin;
+}
+double min_glow_texels() {
+    return 1e-3;
+}
+double min_bevel_texels() {
+    return 0.5;
 }
 
 BevelLight bevel_light(const StyleNode& n) {

@@ -156,7 +156,8 @@ double band(const StyleNode& n, const StylePixel& p, double d) {
     }
     case NodeKind::OuterGlow:
     case NodeKind::InnerGlow: {
-        const double w = std::max(std::min(texels(n.width, p), max_glow_texels(r)), 1e-3);
+        const double w =
+            std::max(std::min(texels(n.width, p), max_glow_texels(r)), min_glow_texels());
         if (n.kind == NodeKind::OuterGlow) {
             const double gl = clamp01(1 + d / w);
             return gl * gl;
@@ -189,7 +190,7 @@ void edge_ramp(const StyleNode& n, const StylePixel& p, double d, Rgba& c) {
 
 void bevel(const StyleNode& n, const StylePixel& p, double d, Rgba& c) {
     const double r = p.spread, s = 1.0 / p.size;
-    const double depth = std::clamp(texels(n.width, p), 0.5, r - 0.5);
+    const double depth = std::clamp(texels(n.width, p), min_bevel_texels(), max_bevel_texels(r));
     const double gx = (p.sdf(p.u + s, p.v) - p.sdf(p.u - s, p.v)) * r;
     const double gy = (p.sdf(p.u, p.v + s) - p.sdf(p.u, p.v - s)) * r;
     const double x = clamp01(d / depth);
