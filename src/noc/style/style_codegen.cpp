@@ -91,7 +91,8 @@ __attribute__((always_inline)) $T noc_style_gradient_noise$S($T x, $T y, uint se
 }
 )CL";
 
-// Image sampling: bilinear between texel centres, repeating, straight RGBA.
+// Image sampling: bilinear between texel centres, repeating, straight RGBA; $M: style_math's
+// max_image_coord.
 const char* kImageHelpers = R"CL(
 __attribute__((always_inline)) float4 noc_style_texel(__global const float* img, int w, int h,
                                                       int x, int y) {
@@ -103,8 +104,8 @@ __attribute__((always_inline)) float4 noc_style_texel(__global const float* img,
 }
 __attribute__((always_inline)) float4 noc_style_image(__global const float* img, int w, int h,
                                                       float qx, float qy) {
-    float x = clamp(qx, -1.0e5f, 1.0e5f) * (float)w - 0.5f;
-    float y = clamp(qy, -1.0e5f, 1.0e5f) * (float)h - 0.5f;
+    float x = clamp(qx, -$M, $M) * (float)w - 0.5f;
+    float y = clamp(qy, -$M, $M) * (float)h - 0.5f;
     float x0 = floor(x), y0 = floor(y);
     float tx = x - x0, ty = y - y0;
     int ix = (int)x0, iy = (int)y0;
@@ -143,16 +144,17 @@ __attribute__((always_inline)) void noc_style_image16(__global const float* img,
 }
 )CL";
 
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+    for (std::size_t p = text.find(from); p != std::string::npos;
+         p = text.find(from, p + to.size()))
+        text.replace(p, from.size(), to);
+}
+
 std::string instantiate(std::string text, const Shape& sh) {
-    auto rep = [&](const std::string& from, const std::string& to) {
-        for (std::size_t p = text.find(from); p != std::string::npos;
-             p = text.find(from, p + to.size()))
-            text.replace(p, from.size(), to);
-    };
-    rep("$T", sh.T);
-    rep("$I", sh.I);
-    rep("$U", sh.U);
-    rep("$S", sh.sfx);
+    replace_all(text, "$T", sh.T);
+    replace_all(text, "$I", sh.I);
+    replace_all(text, "$U", sh.U);
+    replace_all(text, "$S", sh.sfx);
     return text;
 }
 
@@ -234,10 +236,10 @@ class Writer {
                 ")";
             break;
         case NodeKind::Checker: {
-            const std::string par = fresh("par");
-            line(sh_.I + " " + par + " = (convert_" + sh_.I + "_sat(floor(clamp(" + qx +
-                 ", -1.0e6f, 1.0e6f))) + convert_" + sh_.I + "_sat(floor(clamp(" + qy +
-                 ", -1.0e6f, 1.0e6f)))) & 1;");
+            const std::string par = fresh("par"), c = lit(max_checker_coord());
+            line(sh_.I + " " + par + " = (convert_" + sh_.I + "_sat(floor(clamp(" + qx + ", -" + c +
+                 ", " + c + "))) + convert_" + sh_.I + "_sat(floor(clamp(" + qy + ", -" + c + ", " +
+                 c + ")))) & 1;");
             const std::string w = fresh("w");
             line(T() + " " + w + " = convert_" + T() + "(" + par + ");");
             const char* ch[4] = {"r", "g", "b", "a"};
@@ -564,7 +566,9 @@ std::string style_program_source(const std::vector<StyleGraph>& styles, double m
                       " style graph(s) by noc/style/style_codegen.cpp.\n";
     src += instantiate(kHelpers, pixel);
     src += instantiate(kHelpers, span);
-    src += kImageHelpers;
+    std::string image_helpers = kImageHelpers;
+    replace_all(image_helpers, "$M", lit(max_image_coord()));
+    src += image_helpers;
     src += shape_function(styles, pixel, margin);
     src += "#if !NOC_POOL_IMAGE && !NOC_FRAME_IMAGE\n";
     src += shape_function(styles, span, margin);

@@ -50,6 +50,13 @@ double min_bevel_texels() {
     return 0.5;
 }
 
+double max_checker_coord() {
+    return 1e6;
+}
+double max_image_coord() {
+    return 1e5;
+}
+
 BevelLight bevel_light(const StyleNode& n) {
     BevelLight b;
     const double l = std::sqrt(double(n.light[0]) * n.light[0] + double(n.light[1]) * n.light[1] +

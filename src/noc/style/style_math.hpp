@@ -41,6 +41,12 @@ NOC_BASE_EXPORT double max_offset_texels(double margin);   // the margin
 NOC_BASE_EXPORT double min_glow_texels();  // 1e-3
 NOC_BASE_EXPORT double min_bevel_texels(); // 1/2
 
+// How far a fill point may lie, each coordinate, before a checker floors it into cells or an
+// image scales it to texels and floors it: clamped to within this of 0, so the conversion to an
+// integer stays in range (literals in the generated code).
+NOC_BASE_EXPORT double max_checker_coord(); // 1e6
+NOC_BASE_EXPORT double max_image_coord();   // 1e5 (times a side of at most kMaxStyleImageSide)
+
 // A bevel's light: its direction L and the half vector H (both unit), and L's z, by which a flat
 // face's diffuse term is divided so that it keeps its colour (at least 1e-3).
 struct NOC_BASE_EXPORT BevelLight {

@@ -78,8 +78,9 @@ Rgba ramp(const std::vector<ColorStop>& stops, double t) {
 }
 
 Rgba image_sample(const StyleImage& im, double qx, double qy) {
-    const double x = std::clamp(qx, -1e5, 1e5) * im.width - 0.5;
-    const double y = std::clamp(qy, -1e5, 1e5) * im.height - 0.5;
+    const double m = max_image_coord();
+    const double x = std::clamp(qx, -m, m) * im.width - 0.5;
+    const double y = std::clamp(qy, -m, m) * im.height - 0.5;
     const double x0 = std::floor(x), y0 = std::floor(y);
     const double tx = x - x0, ty = y - y0;
     auto texel = [&](long ix, long iy, int k) {
@@ -130,8 +131,9 @@ void source(const StyleGraph& g, const StyleNode& n, const StylePixel& p, Rgba& 
         t = gradient_noise(qx, qy, n.seed);
         break;
     case NodeKind::Checker: {
+        const double m = max_checker_coord();
         const std::int32_t par =
-            (floor_int(std::clamp(qx, -1e6, 1e6)) + floor_int(std::clamp(qy, -1e6, 1e6))) & 1;
+            (floor_int(std::clamp(qx, -m, m)) + floor_int(std::clamp(qy, -m, m))) & 1;
         for (int k = 0; k < 4; ++k)
             c.c[k] = par ? n.color2[k] : n.color[k];
         return;
