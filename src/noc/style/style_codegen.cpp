@@ -18,6 +18,12 @@ std::string lit(double x) {
     return std::string("(") + b + ")";
 }
 
+// A limit of style_math.hpp for the frame's spread r, the generated functions' `spread`: r less
+// the limit's fixed inset, read off the function, so the kernel clamps where the twin does.
+std::string spread_limit(double (*limit)(double spread)) {
+    return "(spread - " + lit(-limit(0)) + ")";
+}
+
 std::string lit_u(std::uint32_t x) {
     return std::to_string(x) + "u";
 }
@@ -85,7 +91,8 @@ __attribute__((always_inline)) $T noc_style_gradient_noise$S($T x, $T y, uint se
 }
 )CL";
 
-// Image sampling: bilinear between texel centres, repeating, straight RGBA.
+// Image sampling: bilinear between texel centres, repeating, straight RGBA; $M: style_math's
+// max_image_coord.
 const char* kImageHelpers = R"CL(
 __attribute__((always_inline)) float4 noc_style_texel(__global const float* img, int w, int h,
                                                       int x, int y) {
@@ -97,8 +104,8 @@ __attribute__((always_inline)) float4 noc_style_texel(__global const float* img,
 }
 __attribute__((always_inline)) float4 noc_style_image(__global const float* img, int w, int h,
                                                       float qx, float qy) {
-    float x = clamp(qx, -1.0e5f, 1.0e5f) * (float)w - 0.5f;
-    float y = clamp(qy, -1.0e5f, 1.0e5f) * (float)h - 0.5f;
+    float x = clamp(qx, -$M, $M) * (float)w - 0.5f;
+    float y = clamp(qy, -$M, $M) * (float)h - 0.5f;
     float x0 = floor(x), y0 = floor(y);
     float tx = x - x0, ty = y - y0;
     int ix = (int)x0, iy = (int)y0;
@@ -137,16 +144,17 @@ __attribute__((always_inline)) void noc_style_image16(__global const float* img,
 }
 )CL";
 
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+    for (std::size_t p = text.find(from); p != std::string::npos;
+         p = text.find(from, p + to.size()))
+        text.replace(p, from.size(), to);
+}
+
 std::string instantiate(std::string text, const Shape& sh) {
-    auto rep = [&](const std::string& from, const std::string& to) {
-        for (std::size_t p = text.find(from); p != std::string::npos;
-             p = text.find(from, p + to.size()))
-            text.replace(p, from.size(), to);
-    };
-    rep("$T", sh.T);
-    rep("$I", sh.I);
-    rep("$U", sh.U);
-    rep("$S", sh.sfx);
+    replace_all(text, "$T", sh.T);
+    replace_all(text, "$I", sh.I);
+    replace_all(text, "$U", sh.U);
+    replace_all(text, "$S", sh.sfx);
     return text;
 }
 
@@ -228,10 +236,10 @@ class Writer {
                 ")";
             break;
         case NodeKind::Checker: {
-            const std::string par = fresh("par");
-            line(sh_.I + " " + par + " = (convert_" + sh_.I + "_sat(floor(clamp(" + qx +
-                 ", -1.0e6f, 1.0e6f))) + convert_" + sh_.I + "_sat(floor(clamp(" + qy +
-                 ", -1.0e6f, 1.0e6f)))) & 1;");
+            const std::string par = fresh("par"), c = lit(max_checker_coord());
+            line(sh_.I + " " + par + " = (convert_" + sh_.I + "_sat(floor(clamp(" + qx + ", -" + c +
+                 ", " + c + "))) + convert_" + sh_.I + "_sat(floor(clamp(" + qy + ", -" + c + ", " +
+                 c + ")))) & 1;");
             const std::string w = fresh("w");
             line(T() + " " + w + " = convert_" + T() + "(" + par + ");");
             const char* ch[4] = {"r", "g", "b", "a"};
@@ -264,14 +272,16 @@ class Writer {
             break;
         case NodeKind::Outline: {
             const std::string w = fresh("ow");
-            line("float " + w + " = fmin(" + texels(n.width) + ", spread - 1.0f);");
+            line("float " + w + " = fmin(" + texels(n.width) + ", " +
+                 spread_limit(max_outline_texels) + ");");
             o = "clamp((d + " + w + ") * kpx + 0.5f, 0.0f, 1.0f)";
             break;
         }
         case NodeKind::OuterGlow:
         case NodeKind::InnerGlow: {
             const std::string w = fresh("gw"), gl = fresh("gl");
-            line("float " + w + " = fmax(fmin(" + texels(n.width) + ", spread - 0.5f), 1.0e-3f);");
+            line("float " + w + " = fmax(fmin(" + texels(n.width) + ", " +
+                 spread_limit(max_glow_texels) + "), " + lit(min_glow_texels()) + ");");
             if (n.kind == NodeKind::OuterGlow) {
                 line(T() + " " + gl + " = clamp(1.0f + d / " + w + ", 0.0f, 1.0f);");
                 o = "(" + gl + " * " + gl + ")";
@@ -288,8 +298,8 @@ class Writer {
             const std::string m = lit(max_offset_texels(margin_));
             line("float " + dx + " = clamp(" + texels(n.shift[0]) + ", -" + m + ", " + m + ");");
             line("float " + dy + " = clamp(" + texels(n.shift[1]) + ", -" + m + ", " + m + ");");
-            line("float " + rp + " = fmax(fmin(" + texels(n.width) +
-                 ", spread - 1.0f), 1.0f / kpx);");
+            line("float " + rp + " = fmax(fmin(" + texels(n.width) + ", " +
+                 spread_limit(max_softness_texels) + "), 1.0f / kpx);");
             line(T() + " " + ss + " = clamp((" +
                  sh_.sample("u - " + dx + " / (float)size", "v - " + dy + " / (float)size") +
                  " - threshold) * 2.0f * spread / " + rp + " + 0.5f, 0.0f, 1.0f);");
@@ -321,7 +331,8 @@ class Writer {
         // SDF's central differences one texel apart; light and view in the instance's frame.
         const std::string dp = fresh("bd"), gx = fresh("gx"), gy = fresh("gy"), x = fresh("bx"),
                           m = fresh("bm"), nx = fresh("nx"), ny = fresh("ny"), nl = fresh("nl");
-        line("float " + dp + " = clamp(" + texels(n.width) + ", 0.5f, spread - 0.5f);");
+        line("float " + dp + " = clamp(" + texels(n.width) + ", " + lit(min_bevel_texels()) + ", " +
+             spread_limit(max_bevel_texels) + ");");
         line(T() + " " + gx + " = (" + sh_.sample("u + 1.0f / (float)size", "v") + " - " +
              sh_.sample("u - 1.0f / (float)size", "v") + ") * spread;");
         line(T() + " " + gy + " = (" + sh_.sample("u", "v + 1.0f / (float)size") + " - " +
@@ -555,7 +566,9 @@ std::string style_program_source(const std::vector<StyleGraph>& styles, double m
                       " style graph(s) by noc/style/style_codegen.cpp.\n";
     src += instantiate(kHelpers, pixel);
     src += instantiate(kHelpers, span);
-    src += kImageHelpers;
+    std::string image_helpers = kImageHelpers;
+    replace_all(image_helpers, "$M", lit(max_image_coord()));
+    src += image_helpers;
     src += shape_function(styles, pixel, margin);
     src += "#if !NOC_POOL_IMAGE && !NOC_FRAME_IMAGE\n";
     src += shape_function(styles, span, margin);
