@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -128,4 +129,34 @@ TEST_CASE("gaussian training timing per kernel", "[.gaussian-train-timing]") {
             if (t.seconds > 0)
                 std::cout << "  " << name << " " << t.seconds / s.iterations / 2 * 1e3 << " ms\n";
     }
+}
+
+TEST_CASE("the Gaussian learning rate falls from lr to lr * lr_final over the iterations",
+          "[baseline][gaussian]") {
+    GaussianSettings s;
+    s.iterations = 5;
+    s.lr = 0.02;
+    s.lr_final = 0.05;
+    CHECK(gaussian_learning_rate(s, 0) == Approx(0.02).epsilon(1e-12));
+    CHECK(gaussian_learning_rate(s, 2) == Approx(0.02 * std::sqrt(0.05)).epsilon(1e-12));
+    CHECK(gaussian_learning_rate(s, 4) == Approx(0.001).epsilon(1e-12));
+}
+
+// The trainer steps with the schedule's rate of each step: with a final factor of 1e-30 over two
+// steps, the second moves nothing, so two steps train the models one step does.
+TEST_CASE("gaussian training steps at the schedule's rate of each step", "[baseline][gaussian]") {
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'A'});
+    Runtime& rt = test::runtime();
+    GaussianSettings s = small_settings(1);
+    s.lr_final = 1e-30;
+    const GaussianModels one = GaussianTrainer(rt, small_config(), s).train(test::shapes_of(glyphs), {U'A'});
+    s.iterations = 2;
+    const GaussianModels two = GaussianTrainer(rt, small_config(), s).train(test::shapes_of(glyphs), {U'A'});
+    s.lr_final = 1; // the same two steps at the full rate move on
+    const GaussianModels full = GaussianTrainer(rt, small_config(), s).train(test::shapes_of(glyphs), {U'A'});
+    const double late = test::max_abs_diff(one.params, two.params);
+    const double moved = test::max_abs_diff(one.params, full.params);
+    INFO("second step at lr * 1e-30 moved " << late << ", at lr " << moved);
+    CHECK(late < 1e-6);
+    CHECK(moved > 1e-4);
 }

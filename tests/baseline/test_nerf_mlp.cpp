@@ -529,3 +529,28 @@ TEST_CASE("NeRF-MLP scene kernel matches the twin", "[baseline][nerf][kernel][sc
     bad.instances[5].texture = 2;
     CHECK_THROWS_WITH(renderer.set_scene(bad), Catch::Contains("instance 5"));
 }
+
+// The trainer steps with the schedule's rate of each step: decayed by 1e-30 after the first
+// step, three steps train the models one step does (and at the full rate they move on).
+TEST_CASE("NeRF-MLP trainer: each step at the learning-rate schedule's rate",
+          "[baseline][nerf][train][portable]") {
+    Runtime& rt = test::runtime();
+    std::vector<PreparedGlyph> glyphs = test::prepared_glyphs("Arimo-Regular.ttf", {U'o'});
+    const NerfConfig c = plain_config();
+    TrainSettings ts;
+    ts.batch = 256;
+    ts.report_every = 1;
+    ts.decay_every = 1;
+    ts.lr_decay = 1e-30;
+    auto train = [&](int iterations) {
+        ts.iterations = iterations;
+        return NerfTrainer(rt, c, ts).train(test::shapes_of(glyphs), {U'o'}, 32).params;
+    };
+    const std::vector<float> one = train(1), three = train(3);
+    ts.lr_decay = 1;
+    const std::vector<float> full = train(3);
+    const double late = test::max_abs_diff(one, three), moved = test::max_abs_diff(one, full);
+    INFO("steps 2 and 3 at lr * 1e-30 moved " << late << ", at lr " << moved);
+    CHECK(late < 1e-6);
+    CHECK(moved > 1e-4);
+}

@@ -15,6 +15,17 @@ file(MAKE_DIRECTORY "${OUT}")
 include(${CMAKE_CURRENT_LIST_DIR}/../cli/cli_common.cmake) # must
 
 set(pack "${FRAMES}/capi.nocpack")
+# The settings capi_test baked it with (quick_settings) reached the library: the pack records them.
+must(info "${pack}" --json)
+file(WRITE "${OUT}/info.json" "${out}")
+foreach(kv "iterations;20" "batch;256" "near_samples;2048" "band_samples;1024" "seed;7")
+  list(GET kv 0 key)
+  list(GET kv 1 want)
+  json_number("${OUT}/info.json" got training ${key})
+  if(NOT got EQUAL want)
+    message(FATAL_ERROR "capi.nocpack: training ${key} is ${got}, capi_test baked it with ${want}")
+  endif()
+endforeach()
 # name;text;size;color;background;padding;the text's colour over the background, 0..255
 foreach(case "orange;abba;32;#FF8020;#204060;5;255,128,32"
              "green;baab;27;#10E04080;#C8C8C8;16;108,212,132")

@@ -13,8 +13,10 @@ file(MAKE_DIRECTORY "${OUT}")
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake) # run_noc, expect_one_line_error
 
 set(pack "${OUT}/pack.nocpack")
+# Every training and SDF option off its default, so that each must reach the pack to be read back.
 run_noc(bake "${FONT}" --chars "aé" -o "${pack}" --iterations 20 --batch 256 --seed 7
-        --hidden 32 --no-error-report)
+        --hidden 32 --no-error-report --lr 0.02 --mix 40,25,35 --samples 3000,2000 --spread 6
+        --margin 3)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "noc bake failed:\n${log}")
 endif()
@@ -45,6 +47,13 @@ expect("model hidden", info["model"]["hidden"], 32)
 expect("model levels", info["model"]["levels"], 4)
 expect("training seed", info["training"]["seed"], 7)
 expect("training iterations", info["training"]["iterations"], 20)
+expect("training batch", info["training"]["batch"], 256)
+expect("training lr", info["training"]["lr"], 0.02)
+expect("training mix", [round(v, 9) for v in info["training"]["mix_percent"]], [40, 25, 35])
+expect("near samples", info["training"]["near_samples"], 3000)
+expect("band samples", info["training"]["band_samples"], 2000)
+expect("spread", info["spread"], 6)
+expect("margin", info["margin"], 3)
 font = info["font"]
 expect("font name", font["name"], "Arimo-Regular")
 expect("postscript name", font["postscript_name"], "Arimo-Regular")

@@ -4,6 +4,7 @@
 #include "support/test_helpers.hpp"
 
 #include "noc/eval/evaluation.hpp"
+#include "noc/eval/metrics.hpp"
 #include "noc/pipeline/bake.hpp"
 #include "noc/render/render_reference.hpp"
 #include "noc/runtime/errors.hpp"
@@ -145,4 +146,24 @@ TEST_CASE("a pack of another spread is rendered and referenced with its own",
                                  table_font("Arimo-Regular.ttf", {U'N'})};
     two[1].pack.spread = 8;
     CHECK_THROWS_WITH(match_glyphs(two), Catch::Contains("different spreads (4 and 8"));
+}
+
+TEST_CASE("the cache reference keeps its edge ramp when inferred on a finer grid", "[eval]") {
+    // The exact SDF sampled on a 128 grid for a 64-texel glyph: its spread in that grid's texels
+    // is twice the pack's, so the render at 256 pixels matches the one from the 64 grid but for
+    // the finer sampling. Measured on PoCL: 55.1 dB; with the spread left at the pack's r in the
+    // finer grid's texels (a ramp twice as steep) 34.3 dB.
+    EvalFont f = table_font("Arimo-Regular.ttf", {U'o'});
+    std::vector<EvalGlyph> m = match_glyphs({f});
+    EvalSettings settings;
+    settings.render_size = 256;
+    settings.infer_size = 64;
+    const auto coarse = render_cache_references(test::runtime(), {f}, m, settings);
+    settings.infer_size = 128;
+    const auto fine = render_cache_references(test::runtime(), {f}, m, settings);
+    REQUIRE(coarse.size() == 1);
+    REQUIRE(fine.size() == 1);
+    const double p = psnr(fine[0], coarse[0]);
+    INFO("the 128-grid reference against the 64-grid one: " << p << " dB");
+    CHECK(p > 45.0);
 }

@@ -129,3 +129,56 @@ TEST_CASE("training settings accept the edges of their ranges", "[model][setting
     t.adam.beta1 = 0;
     CHECK_NOTHROW(t.validate());
 }
+
+TEST_CASE("the image phase's learning rate falls smoothly to lr * lr_final at its last step",
+          "[model][settings]") {
+    ImagePhaseSettings im;
+    im.iterations = 3;
+    im.lr = 0.004;
+    im.lr_final = 0.25;
+    CHECK(image_learning_rate(im, 0) == Approx(0.004).epsilon(1e-12));
+    CHECK(image_learning_rate(im, 1) == Approx(0.002).epsilon(1e-12)); // 0.004 * 0.25^(1/2)
+    CHECK(image_learning_rate(im, 2) == Approx(0.001).epsilon(1e-12));
+}
+
+TEST_CASE("training settings that differ in any one value are not the same training",
+          "[model][settings]") {
+    const std::vector<std::pair<const char*, std::function<void(TrainSettings&)>>> changes = {
+        {"iterations", [](TrainSettings& t) { t.iterations += 1; }},
+        {"batch", [](TrainSettings& t) { t.batch *= 2; }},
+        {"lr", [](TrainSettings& t) { t.lr *= 2; }},
+        {"lr_decay", [](TrainSettings& t) { t.lr_decay = 0.5; }},
+        {"decay_every", [](TrainSettings& t) { t.decay_every += 1; }},
+        {"beta1", [](TrainSettings& t) { t.adam.beta1 = 0.8; }},
+        {"beta2", [](TrainSettings& t) { t.adam.beta2 = 0.9; }},
+        {"eps", [](TrainSettings& t) { t.adam.eps *= 2; }},
+        {"huber_beta", [](TrainSettings& t) { t.huber_beta *= 2; }},
+        {"seed", [](TrainSettings& t) { t.seed += 1; }},
+        {"frac_centres", [](TrainSettings& t) { t.frac_centres = 0.3; }},
+        {"frac_near", [](TrainSettings& t) { t.frac_near = 0.2; }},
+        {"near samples", [](TrainSettings& t) { t.samples.near += 1; }},
+        {"band samples", [](TrainSettings& t) { t.samples.band += 1; }},
+        {"near offset", [](TrainSettings& t) { t.samples.near_offset *= 2; }},
+        {"image iterations", [](TrainSettings& t) { t.image.iterations += 1; }},
+        {"image target", [](TrainSettings& t) { t.image.target = ImageTarget::ExactSdf; }},
+        {"image weight", [](TrainSettings& t) { t.image.weight *= 2; }},
+        {"image lr", [](TrainSettings& t) { t.image.lr *= 2; }},
+        {"image lr_final", [](TrainSettings& t) { t.image.lr_final *= 2; }},
+        {"image pixel share", [](TrainSettings& t) { t.image.frac_pixels /= 2; }},
+        {"image display size", [](TrainSettings& t) { t.image.display_size += 1; }},
+        {"image random sizes", [](TrainSettings& t) { t.image.random_sizes += 1; }},
+        {"image sub-scanlines", [](TrainSettings& t) { t.image.subrows += 1; }},
+        {"image max pixels", [](TrainSettings& t) { t.image.max_pixels += 1; }},
+        {"image edge texels", [](TrainSettings& t) { t.image.edge_texels += 1; }},
+        {"image edge weight", [](TrainSettings& t) { t.image.edge_weight += 1; }},
+    };
+    const TrainSettings base;
+    CHECK(same_training(base, base));
+    for (const auto& [what, change] : changes) {
+        INFO(what);
+        TrainSettings t = base;
+        change(t);
+        CHECK_FALSE(same_training(base, t));
+        CHECK_FALSE(same_training(t, base));
+    }
+}

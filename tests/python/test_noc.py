@@ -6,6 +6,7 @@ library's message; the GIL released during a bake.
 
 Environment (set by ctest): PYTHONPATH (the module), NOC_EXE (the noc command), NOC_FONT_DIR,
 NOC_TEST_OUT (a scratch folder)."""
+import json
 import os
 import shutil
 import subprocess
@@ -85,6 +86,13 @@ class NocModule(unittest.TestCase):
         self.assertEqual(p.masks.dtype, np.uint8)
         self.assertTrue(set(np.unique(p.masks)) <= {0, 1, 2})
         np.testing.assert_array_equal(p.masks, self.pack.masks)
+
+    def test_bake_keywords_reach_the_pack(self):
+        # The pack records the settings it was trained with: noc info --json reads them back.
+        info = json.loads(subprocess.run([NOC, "info", self.path, "--json"], check=True,
+                                         capture_output=True, text=True).stdout)
+        for key in ("iterations", "batch", "near_samples", "band_samples", "seed"):
+            self.assertEqual(info["training"][key], QUICK[key], key)
 
     def check_against_noc_infer(self, size):
         args = [NOC, "infer", self.path, "--out", os.path.join(OUT, f"infer{size}")]
