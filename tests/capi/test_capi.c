@@ -143,6 +143,7 @@ static noc_pack* check_bake_and_pack(noc_context* ctx, const char* font, const c
     CHECK(info.embeds_font == 1);
     CHECK(info.config.levels == 4 && info.config.hidden == 64 && info.config.hidden_layers == 2);
     CHECK(info.config.parameters_per_glyph > 0);
+    CHECK(info.units_per_em == 2048.0 && info.spread == 4.0);
     CHECK(noc_pack_codepoints(pack, cps, 2) == NOC_OK);
     CHECK(cps[0] == 'a' && cps[1] == 'b');
     CHECK_FAILS(noc_pack_codepoints(pack, cps, 1), NOC_ERROR_BUFFER_TOO_SMALL, "needs 2");
@@ -377,11 +378,14 @@ static void check_render_without_embedded_font(noc_context* ctx, const char* fon
     noc_pack* pack = NULL;
     noc_renderer* r = NULL;
     noc_bake_settings s = quick_settings();
+    noc_pack_info info;
     int w = 0, h = 0;
     s.iterations = 0; /* untrained models draw too */
     s.embed_font = 0;
     CHECK(noc_bake(ctx, font, "a", &s, &pack) == NOC_OK);
     if (!pack) return;
+    CHECK(noc_pack_get_info(pack, &info) == NOC_OK);
+    CHECK(info.embeds_font == 0);
     CHECK_FAILS(noc_renderer_create(ctx, pack, NULL, &r), NOC_ERROR_FILE_NOT_FOUND,
                 "baked without its font");
     CHECK(r == NULL);

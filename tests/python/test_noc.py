@@ -93,6 +93,36 @@ class NocModule(unittest.TestCase):
                                          capture_output=True, text=True).stdout)
         for key in ("iterations", "batch", "near_samples", "band_samples", "seed"):
             self.assertEqual(info["training"][key], QUICK[key], key)
+        # The Pack's properties and glyph table against the same JSON (noc's own writer).
+        p = noc.read_pack(self.path)
+        self.assertEqual(p.spread, info["spread"])
+        self.assertEqual(p.units_per_em, info["font"]["units_per_em"])
+        self.assertEqual(p.texture_size, info["texture_size"])
+        self.assertEqual(len(p.glyphs), len(info["glyphs"]))
+        for mine, theirs in zip(p.glyphs, info["glyphs"]):
+            self.assertEqual(mine["codepoint"], theirs["codepoint"])
+            self.assertEqual(mine["glyph_index"], theirs["glyph_index"])
+            self.assertAlmostEqual(mine["advance"], theirs["advance"], places=5)
+            for got, want in [((mine["bearing_x"], mine["bearing_y"]), theirs["bearing"]),
+                              ((mine["width"], mine["height"]), theirs["size"]),
+                              (mine["fit"], [theirs["fit_scale"]] + theirs["fit_offset"])]:
+                np.testing.assert_allclose(got, want, rtol=1e-6, atol=1e-6)
+
+    def test_render_keywords_match_noc_render(self):
+        # padding and background reach the frame: the image is noc render's, pixel for pixel.
+        png = os.path.join(OUT, "render-kw.png")
+        subprocess.run([NOC, "render", self.path, "--text", "ab", "--size", "27", "--padding",
+                        "5", "--color", "#FF8020", "--background", "#204060", "-o", png],
+                       check=True, capture_output=True)
+        with Image.open(png) as im:
+            cli = np.asarray(im.convert("RGBA"))
+        mine = noc.render(self.pack, "ab", 27, color=(1, 128 / 255, 32 / 255, 1),
+                          background=(32 / 255, 64 / 255, 96 / 255, 1), padding=5)
+        np.testing.assert_array_equal(mine, cli)
+        r = noc.Renderer(self.pack)
+        np.testing.assert_array_equal(r.render("ab", 27, color=(1, 128 / 255, 32 / 255, 1),
+                                               background=(32 / 255, 64 / 255, 96 / 255, 1),
+                                               padding=5), cli)
 
     def check_against_noc_infer(self, size):
         args = [NOC, "infer", self.path, "--out", os.path.join(OUT, f"infer{size}")]
