@@ -186,6 +186,10 @@ TEST_CASE("the mask follows the three-state band rule", "[sdf][mask][portable]")
     CHECK(mask_state(-5.0, 4.0) == MaskState::Exterior);
     CHECK(mask_state(-4.999, 4.0) == MaskState::Band);
     CHECK(mask_state(5.0, 4.0) == MaskState::Interior);
+    // The band reaches a texel past the spread on both sides: |d| < r + 1.
+    CHECK(mask_state(4.999, 4.0) == MaskState::Band);
+    CHECK(mask_state(4.0, 4.0) == MaskState::Band);
+    CHECK(mask_state(-4.0, 4.0) == MaskState::Band);
 }
 
 TEST_CASE("an empty shape is exterior everywhere", "[sdf][shapes][portable]") {
