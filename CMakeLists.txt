@@ -204,6 +204,9 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/baseline/nerf_scene.cpp
   ${NOC_SRC}/baseline/gaussian_scene.cpp
   ${NOC_EMBEDDED})
+# Most of the core's files include the OpenCL C++ bindings, about 1.5 s of parsing each: parse
+# them once for the target (the one header that configures them, runtime/opencl.hpp).
+target_precompile_headers(noc_core PRIVATE ${NOC_SRC}/runtime/opencl.hpp)
 # No compile definitions reach consumers: noc/runtime/opencl.hpp configures the OpenCL C++
 # bindings for the library's own sources, and no installed header includes it.
 # noc::font: FreeType outlines and metrics (HarfBuzz draws CFF outlines, keeping their fractions).
@@ -318,7 +321,11 @@ set(NOC_CFF_TEST_FONT /usr/share/fonts/opentype/freefont/FreeSans.otf CACHE FILE
     "A CFF-flavoured OpenType font for the cubic-outline tests (Debian: fonts-freefont-otf)")
 set(NOC_TYPE1_TEST_FONT /usr/share/fonts/type1/urw-base35/C059-Roman.t1 CACHE FILEPATH
     "A PostScript Type 1 font, which HarfBuzz reads through FreeType (Debian: fonts-urw-base35)")
-set(NOC_POCL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/pocl-cache)
+# A cache variable so that tools/noc-test's sanitizer build reuses the Release build's kernels:
+# the kernels and their build options are the same, and PoCL compiling them again took a share
+# of that stage.
+set(NOC_POCL_CACHE ${CMAKE_CURRENT_BINARY_DIR}/pocl-cache CACHE PATH
+    "PoCL's kernel cache for the tests and benchmarks")
 
 # The module before the tests: they read the Python and the install folder it sets (on a first
 # configure too).

@@ -16,9 +16,11 @@ target_compile_options(noc_tests PRIVATE ${NOC_WARNINGS})
 # The example style files (tests/style/test_style_examples.cpp renders them).
 target_compile_definitions(noc_tests PRIVATE
   NOC_EXAMPLE_STYLE_DIR="${PROJECT_SOURCE_DIR}/examples/styles")
-# Catch2 v2 is one large header: parse it once for the test files (not for the file that
-# compiles its main, which must see CATCH_CONFIG_MAIN before the header).
-target_precompile_headers(noc_tests PRIVATE <catch2/catch.hpp>)
+# Catch2 v2 is one large header, and most test files include the OpenCL C++ bindings (through
+# runtime/opencl.hpp, their one configuration): parse both once for the test files (not for the
+# file that compiles its main, which must see CATCH_CONFIG_MAIN before the header).
+target_precompile_headers(noc_tests PRIVATE <catch2/catch.hpp>
+  ${PROJECT_SOURCE_DIR}/src/noc/runtime/opencl.hpp)
 set_source_files_properties(support/test_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # The tests' own code (assertions, references over small inputs) at -O1: it compiles in far
 # less time, and the library under test keeps the build type's optimisation.

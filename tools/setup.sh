@@ -41,7 +41,8 @@ if [ "${1:-}" = "--sanitize-only" ]; then
   cmake -S "$NOC_ROOT" -B "$NOC_SANITIZE_BUILD" -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-gline-tables-only \
     -DCMAKE_C_FLAGS=-gline-tables-only \
-    -DNOC_SANITIZE=ON -DNOC_BUILD_FUZZERS=ON -DNOC_BUILD_BENCHES=OFF >/dev/null
+    -DNOC_SANITIZE=ON -DNOC_BUILD_FUZZERS=ON -DNOC_BUILD_BENCHES=OFF \
+    -DNOC_POCL_CACHE="$NOC_BUILD/pocl-cache" >/dev/null
   cmake --build "$NOC_SANITIZE_BUILD" -j"$(nproc)"
 else
   cmake -S "$NOC_ROOT" -B "$NOC_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
