@@ -392,6 +392,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.h
   ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/noc)
+include(cmake/NocComponents.cmake) # each component's dependencies, from its link graph
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/nocConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/nocConfig.cmake

@@ -1,18 +1,11 @@
 # pkg-config files: noc.pc (the whole library) and noc-<component>.pc, installed beside the
-# libraries and relocatable (paths from the file's own place, ${pcfiledir}). A static build
-# requires the external packages publicly, so `pkg-config --libs noc` links them; a shared one
-# privately.
+# libraries and relocatable (paths from the file's own place, ${pcfiledir}). Requires and
+# Requires.private come from the targets' link graph (cmake/NocComponents.cmake): a static
+# build requires publicly everything its library links, so `pkg-config --libs` (with or without
+# --static) links it all, in an order the linker can resolve; a shared one requires its public
+# dependencies and the private ones privately.
 set(NOC_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 file(RELATIVE_PATH pc_to_prefix ${CMAKE_INSTALL_PREFIX}/${NOC_PC_DIR} ${CMAKE_INSTALL_PREFIX})
-set(pc_requires_base "")
-set(pc_requires_pack noc-base zlib)
-set(pc_requires_core noc-base noc-pack OpenCL)
-set(pc_requires_font noc-base freetype2 harfbuzz libcrypto)
-set(pc_requires_text noc-base noc-pack harfbuzz)
-set(pc_requires_image noc-base libpng OpenEXR)
-set(pc_requires_noc noc-core noc-font noc-pack noc-text noc-image)
-set(pc_requires_atlas noc harfbuzz)
-set(pc_requires_capi noc)
 # Static libraries are C++ and need its runtime, which a C program (over noc-capi) does not link
 # by itself: noc-base, below every other component, names it, so it comes after them all.
 if(NOT BUILD_SHARED_LIBS)
@@ -28,12 +21,11 @@ foreach(c IN LISTS NOC_COMPONENTS)
   endif()
   set(pc_requires "")
   set(pc_requires_private "")
-  foreach(r IN LISTS pc_requires_${c})
-    if(r MATCHES "^noc" OR NOT BUILD_SHARED_LIBS)
-      string(APPEND pc_requires " ${r}")
-    else()
-      string(APPEND pc_requires_private " ${r}")
-    endif()
+  foreach(r IN LISTS NOC_PC_REQUIRES_${c})
+    string(APPEND pc_requires " ${r}")
+  endforeach()
+  foreach(r IN LISTS NOC_PC_REQUIRES_PRIVATE_${c})
+    string(APPEND pc_requires_private " ${r}")
   endforeach()
   set(pc_cflags "${pc_cflags_${c}}")
   set(pc_libs "${pc_libs_${c}}")
