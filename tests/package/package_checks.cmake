@@ -2,6 +2,8 @@
 # and, with -DSHARED=ON, a shared build installed and run from its prefix.
 # The C API is consumed from C through find_package and through pkg-config, and the Python module
 # imported from the prefix (-DPYTHON and -DPYTHON_SITE, the install folder, when it is built).
+# Every component is also configured and linked alone, through find_package and pkg-config, in
+# each mode (check_components), and a word shaped and rendered from the prefix.
 #   cmake -DBUILD=<noc build> -DSOURCE=<noc source> -DWORK=<scratch> -DPACK=<a .nocpack>
 #         -DFONT=<its font>
 #         -DGENERATOR=<generator> [-DSHARED=ON] [-DPYTHON=<python3> -DPYTHON_SITE=<lib/...>]
@@ -14,6 +16,73 @@ function(run what)
     message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
   endif()
   set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+# Every component alone, from the prefix `prefix`: the components consumer configured once (a
+# folder per component, each with find_package(noc COMPONENTS <c>) alone) and built, then the
+# same sources compiled and linked from each noc-<c>.pc alone (`pkg-config --static` for a static
+# prefix, whose plain --libs must name the same noc libraries), and all of them run. The text, noc and capi
+# programs shape and render "abc" with FONT and PACK.
+function(check_components prefix label)
+  set(source "${SOURCE}/tests/package/components_consumer")
+  set(work "${WORK}/components-${label}")
+  file(MAKE_DIRECTORY "${work}/out")
+  run("configuring the components consumer (${label})" ${CMAKE_COMMAND} -S "${source}"
+      -B "${work}/cmake" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}")
+  include(ProcessorCount)
+  ProcessorCount(jobs)
+  run("building it (${label})" ${CMAKE_COMMAND} --build "${work}/cmake" -j ${jobs})
+  find_program(PKG_CONFIG pkg-config REQUIRED)
+  find_program(CXX NAMES c++ g++ REQUIRED)
+  find_program(CC NAMES cc gcc REQUIRED)
+  set(ENV{PKG_CONFIG_PATH} "${prefix}/lib/pkgconfig")
+  set(static "")
+  set(rpath "")
+  if(label STREQUAL "static")
+    set(static --static)
+  else()
+    set(rpath "-Wl,-rpath,${prefix}/lib") # pkg-config gives none
+  endif()
+  set(components base pack core font text image noc atlas capi)
+  foreach(c IN LISTS components)
+    if(c STREQUAL "noc")
+      set(module noc)
+    else()
+      set(module noc-${c})
+    endif()
+    run("pkg-config ${static} --cflags --libs ${module} (${label})" ${PKG_CONFIG} ${static}
+        --cflags --libs ${module})
+    string(STRIP "${out}" flags)
+    if(static)
+      # Plain --libs (what a program usually asks) names the same noc libraries, in the same
+      # order: --static adds only the system libraries' own private ones.
+      run("pkg-config --libs ${module} (${label})" ${PKG_CONFIG} --libs ${module})
+      string(REGEX MATCHALL "-lnoc[a-z_]*" plain_noc "${out}")
+      string(REGEX MATCHALL "-lnoc[a-z_]*" static_noc "${flags}")
+      if(NOT plain_noc STREQUAL static_noc)
+        message(FATAL_ERROR "static ${module}.pc: --libs names ${plain_noc}, --static --libs "
+                            "${static_noc} (a static library's consumers link all it links)")
+      endif()
+    endif()
+    separate_arguments(flags UNIX_COMMAND "${flags}")
+    if(c STREQUAL "capi")
+      set(compiler ${CC} -std=c99 "${source}/use_capi.c")
+    else()
+      set(compiler ${CXX} -std=c++17 "-I${source}" "${source}/use_${c}.cpp")
+    endif()
+    run("compiling and linking use_${c} from ${module}.pc alone (${label})" ${compiler} ${flags}
+        ${rpath} -o "${work}/pc_use_${c}")
+    foreach(how find_package pkg-config)
+      if(how STREQUAL "find_package")
+        set(exe "${work}/cmake/one-${c}/use_${c}")
+      else()
+        set(exe "${work}/pc_use_${c}")
+      endif()
+      run("running ${exe}" env -u LD_LIBRARY_PATH "${exe}" "${PACK}" "${FONT}" "${work}/out")
+      string(STRIP "${out}" out)
+      message(STATUS "${label}, ${how}: ${out}")
+    endforeach()
+  endforeach()
 endfunction()
 
 if(SHARED)
@@ -104,6 +173,7 @@ if(SHARED)
         -c "import noc, sys\nprint(noc.__file__, noc.read_pack(sys.argv[1]).glyph_count)" "${PACK}")
     message(STATUS "shared Python module: ${out}")
   endif()
+  check_components("${WORK}/moved" shared)
   message(STATUS "shared: ${libs}; the moved prefix runs")
   return()
 endif()
@@ -201,6 +271,8 @@ separate_arguments(flags UNIX_COMMAND "${flags}")
 run("compiling C with pkg-config's flags" ${CC} -std=c99
     "${SOURCE}/tests/package/capi_consumer/main.c" ${flags} -o "${WORK}/pc_capi_consumer")
 run("running it" "${WORK}/pc_capi_consumer" "${PACK}")
+
+check_components("${prefix}" static)
 
 # The Python module, imported from the prefix's site folder.
 if(PYTHON)

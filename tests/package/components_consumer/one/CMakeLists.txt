@@ -1,0 +1,12 @@
+# noc::${NOC_COMPONENT} alone (its imported targets are this folder's own).
+find_package(noc REQUIRED COMPONENTS ${NOC_COMPONENT})
+if(NOT noc_${NOC_COMPONENT}_FOUND OR NOT TARGET noc::${NOC_COMPONENT})
+  message(FATAL_ERROR "find_package(noc COMPONENTS ${NOC_COMPONENT}) did not load it")
+endif()
+if(NOC_COMPONENT STREQUAL "capi")
+  set(source use_capi.c)
+else()
+  set(source use_${NOC_COMPONENT}.cpp)
+endif()
+add_executable(use_${NOC_COMPONENT} ${CMAKE_CURRENT_SOURCE_DIR}/../${source})
+target_link_libraries(use_${NOC_COMPONENT} PRIVATE noc::${NOC_COMPONENT})
