@@ -45,6 +45,7 @@ NOC_TEST_PACKAGES=(catch2 # the unit tests
   clang libclang-rt-14-dev # the sanitizer and fuzzer builds
   mesa-opencl-icd clinfo   # rusticl (llvmpipe): the portable tests' second OpenCL implementation
   clang-15 libclc-15      # tools/noc-gpu-isa: offline GPU compiles with the OpenCL built-ins
+  stress-ng               # tools/noc-test --beside-load: the suite beside a CPU hog on every core
 )
 NOC_PACKAGES=("${NOC_DEMO_PACKAGES[@]}")
 [ "$NOC_SETUP_PROFILE" = demo ] || NOC_PACKAGES+=("${NOC_TEST_PACKAGES[@]}")

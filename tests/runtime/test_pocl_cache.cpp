@@ -128,3 +128,19 @@ TEST_CASE("a program whose cached PoCL binary is damaged is built again past the
     fs::resize_file(entry / "program.bc", 0);
     CHECK(run_probe(name, source) == 11);
 }
+
+// The ELF reading on an object no cache holds (this test binary, a 64-bit little-endian ELF on
+// the machines noc runs on): it needs no PoCL, so it holds even where the start-up check has
+// turned the cache off, which would make the test above skip.
+TEST_CASE("ELF length fields are read from a whole object and its truncation",
+          "[runtime][pocl-cache]") {
+    const fs::path dir = fs::temp_directory_path() / ("noc-elf-lengths-" + unique_kernel_name());
+    fs::create_directories(dir);
+    RemovedAtEnd cleanup{dir};
+    const fs::path so = dir / "self.so";
+    fs::copy_file("/proc/self/exe", so);
+    CHECK(pocl_cache_file_damage(so.string()).empty());
+    // The last loaded segment ends near the end of the file: half the file cuts it.
+    fs::resize_file(so, fs::file_size(so) / 2);
+    CHECK(pocl_cache_file_damage(so.string()).find("truncated") == 0);
+}

@@ -4,6 +4,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 using namespace noc;
 
 TEST_CASE("plain text is valid UTF-8 without control characters", "[runtime][text]") {
@@ -38,4 +42,20 @@ TEST_CASE("printable escapes control bytes and broken UTF-8", "[runtime][text]")
     CHECK(printable(std::string("a\0b", 3)) == "a\\x00b");
     CHECK(printable("back\\slash") == "back\\\\slash");
     CHECK(printable("\xC3\x28") == "\\xC3(");
+}
+
+// Unicode's bidirectional formatting characters (UAX #9: ALM, LRM, RLM, the embeddings and
+// overrides U+202A-202E, the isolates U+2066-2069) reorder a terminal's line; the code points
+// beside each range are ordinary text and stay as they are.
+TEST_CASE("printable escapes every bidi control and nothing beside them", "[runtime][text]") {
+    const std::vector<std::pair<std::string, std::string>> escaped = {
+        {"\xD8\x9C", "\\u061C"},     {"\xE2\x80\x8E", "\\u200E"}, {"\xE2\x80\x8F", "\\u200F"},
+        {"\xE2\x80\xAA", "\\u202A"}, {"\xE2\x80\xAE", "\\u202E"}, {"\xE2\x81\xA6", "\\u2066"},
+        {"\xE2\x81\xA7", "\\u2067"}, {"\xE2\x81\xA8", "\\u2068"}, {"\xE2\x81\xA9", "\\u2069"}};
+    for (const auto& e : escaped)
+        CHECK(printable("a" + e.first + "b") == "a" + e.second + "b");
+    // U+2029 (paragraph separator), U+202F (narrow no-break space), U+2065 (unassigned) and
+    // U+206A (deprecated, not a bidi control) pass through.
+    for (const char* plain : {"\xE2\x80\xA9", "\xE2\x80\xAF", "\xE2\x81\xA5", "\xE2\x81\xAA"})
+        CHECK(printable(plain) == plain);
 }
