@@ -22,14 +22,20 @@
 // sin; slot = the glyph index, page 0). Splats: sgeo0/sgeo1 ([glyph][count]); cell c of glyph g
 // lists cell_list[cell_offsets[g * cells² + c] .. cell_offsets[g * cells² + c + 1]) (global
 // splat indices); cell (cx, cy) is c = cy * cells + cx with cy counted from the square's bottom.
+// fr: the frame's scalars (kernel_contract.h, NocRasterFrame): size the glyphs' texel side,
+// glyphs and cells the models' count and cells per side.
 __kernel void gaussian_scene_shade(__global const uint* list, __global const uint* offsets,
-                                   uint tiles_x, __global const float4* geo0,
-                                   __global const float4* geo1, __global const float4* color,
-                                   __global const uint* slot, __global const float4* sgeo0,
-                                   __global const float4* sgeo1, __global const uint* cell_offsets,
-                                   __global const uint* cell_list, uint glyphs, uint cells,
-                                   float size, float4 background, uint width, uint height,
+                                   __global const float4* geo0, __global const float4* geo1,
+                                   __global const float4* color, __global const uint* slot,
+                                   __global const float4* sgeo0, __global const float4* sgeo1,
+                                   __global const uint* cell_offsets,
+                                   __global const uint* cell_list, const NocRasterFrame fr,
                                    __global uint* frame) {
+    const uint tiles_x = fr.tiles_x, width = fr.width, height = fr.height;
+    const uint glyphs = fr.glyphs, cells = fr.cells;
+    const float size = (float)fr.size;
+    const float4 background =
+        (float4)(fr.background[0], fr.background[1], fr.background[2], fr.background[3]);
     uint x = get_global_id(0), y = get_global_id(1);
     if (x >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x / NOC_RASTER_TILE;

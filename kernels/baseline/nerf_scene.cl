@@ -11,13 +11,16 @@
 #error "a work-item's pixels must share one screen tile"
 #endif
 
+// fr: the frame's scalars (kernel_contract.h, NocRasterFrame).
 __kernel void nerf_scene_shade(__global const uint* list, __global const uint* offsets,
-                               uint tiles_x, __global const float4* geo0,
-                               __global const float4* geo1, __global const float4* color,
-                               __global const uint* slot, __global const float* P,
-                               __global const uchar* masks, uint size, float threshold,
-                               float spread, float4 background, uint width, uint height,
-                               __global uint* frame) {
+                               __global const float4* geo0, __global const float4* geo1,
+                               __global const float4* color, __global const uint* slot,
+                               __global const float* P, __global const uchar* masks,
+                               const NocRasterFrame fr, __global uint* frame) {
+    const uint tiles_x = fr.tiles_x, size = fr.size, width = fr.width, height = fr.height;
+    const float threshold = fr.threshold, spread = fr.spread;
+    const float4 background =
+        (float4)(fr.background[0], fr.background[1], fr.background[2], fr.background[3]);
     uint x0 = get_global_id(0) * NOC_TILE, y = get_global_id(1);
     if (x0 >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x0 / NOC_RASTER_TILE;

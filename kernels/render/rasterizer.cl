@@ -201,11 +201,15 @@ __attribute__((always_inline)) float4 noc_over(float4 col, float o, float4 acc) 
     return (float4)(col.xyz * a, a) + (1.0f - a) * acc;
 }
 
-__kernel void shade(__global const uint* list, __global const uint* offsets, uint tiles_x,
+// fr: the frame's scalars (kernel_contract.h, NocRasterFrame).
+__kernel void shade(__global const uint* list, __global const uint* offsets,
                     __global const float4* geo0, __global const float4* geo1,
                     __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
-                    uint size, float threshold, float spread, float4 background, NOC_FX_ARG,
-                    uint width, uint height, NOC_FRAME_ARG) {
+                    NOC_FX_ARG, const NocRasterFrame fr, NOC_FRAME_ARG) {
+    const uint tiles_x = fr.tiles_x, size = fr.size, width = fr.width, height = fr.height;
+    const float threshold = fr.threshold, spread = fr.spread;
+    const float4 background =
+        (float4)(fr.background[0], fr.background[1], fr.background[2], fr.background[3]);
     uint x = get_global_id(0), y = get_global_id(1);
     if (x >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x / NOC_RASTER_TILE;
@@ -307,11 +311,14 @@ __attribute__((always_inline)) float16 noc_span_sample(__global const float* tex
 // The CPU shape of `shade`: one work-item per span of 16 pixels of a row, the math vectorised
 // across the span with float16 (PoCL does not vectorise loops across work-items), instances
 // rejected per span by their bounding box before any vector work. Same arithmetic per pixel.
-__kernel void shade_span(__global const uint* list, __global const uint* offsets, uint tiles_x,
+__kernel void shade_span(__global const uint* list, __global const uint* offsets,
                          __global const float4* geo0, __global const float4* geo1,
                          __global const float4* color, __global const uint* slot, NOC_POOL_ARG,
-                         uint size, float threshold, float spread, float4 background, NOC_FX_ARG,
-                         uint width, uint height, NOC_FRAME_ARG) {
+                         NOC_FX_ARG, const NocRasterFrame fr, NOC_FRAME_ARG) {
+    const uint tiles_x = fr.tiles_x, size = fr.size, width = fr.width, height = fr.height;
+    const float threshold = fr.threshold, spread = fr.spread;
+    const float4 background =
+        (float4)(fr.background[0], fr.background[1], fr.background[2], fr.background[3]);
     uint x0 = get_global_id(0) * NOC_SPAN, y = get_global_id(1);
     if (x0 >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x0 / NOC_RASTER_TILE;

@@ -98,15 +98,19 @@ __attribute__((always_inline)) float4 noc_layers_acc(const NocLayers* L, float4*
 
 // Global: (width, height) rounded up. Writes each pixel's loss (scale · Σ_RGBA smoothL1) to
 // pixel_loss and its instances' cells.
+// fr: the frame's scalars (kernel_contract.h, NocRasterFrame), the loss's beta and scale with them.
 __kernel void raster_backward_pixels(__global const uint* list, __global const uint* offsets,
-                                     uint tiles_x, __global const float4* geo0,
-                                     __global const float4* geo1, __global const float4* color,
-                                     __global const uint* slot, NOC_POOL_ARG, uint size,
-                                     float threshold, float spread, float4 background,
-                                     __constant NocEffectParams* fx, uint width, uint height,
-                                     __global const float4* target, float beta, float scale,
+                                     __global const float4* geo0, __global const float4* geo1,
+                                     __global const float4* color, __global const uint* slot,
+                                     NOC_POOL_ARG, __constant NocEffectParams* fx,
+                                     const NocRasterFrame fr, __global const float4* target,
                                      __global const uint* win_offset, __global const int4* win_rect,
                                      __global float2* cells, __global float* pixel_loss) {
+    const uint tiles_x = fr.tiles_x, size = fr.size, width = fr.width, height = fr.height;
+    const float threshold = fr.threshold, spread = fr.spread;
+    const float4 background =
+        (float4)(fr.background[0], fr.background[1], fr.background[2], fr.background[3]);
+    const float beta = fr.beta, scale = fr.scale;
     uint x = get_global_id(0), y = get_global_id(1);
     if (x >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x / NOC_RASTER_TILE;

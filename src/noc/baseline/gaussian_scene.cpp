@@ -183,16 +183,16 @@ RasterTimings GaussianSceneRenderer::render() {
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = im.raster.bin();
     RasterBins b = im.raster.bins();
-    const cl_float4 bg = premultiplied(b.background);
+    NocRasterFrame fr = raster_frame(b, cl_uint(im.size), 0.0f, 0.0f);
+    fr.glyphs = cl_uint(im.glyphs);
+    fr.cells = cl_uint(im.cells);
     // Explicit work-group shape (the rasterizer's pixel shape): PoCL's own choice can overflow
     // its stacks.
     const LaunchShape sh = im.shade.shape(cl::NDRange(std::size_t(b.width), std::size_t(b.height)),
                                           cl::NDRange(im.lp->shade_local_x, im.lp->shade_local_y));
     cl::Event ev =
-        im.shade.launch(sh.global, sh.local, b.list, b.tile_offsets, cl_uint(b.tiles_x), b.geo0,
-                        b.geo1, b.color, b.slot, im.sgeo0, im.sgeo1, im.cell_offsets, im.cell_list,
-                        cl_uint(im.glyphs), cl_uint(im.cells), static_cast<float>(im.size), bg,
-                        cl_uint(b.width), cl_uint(b.height), im.frame);
+        im.shade.launch(sh.global, sh.local, b.list, b.tile_offsets, b.geo0, b.geo1, b.color,
+                        b.slot, im.sgeo0, im.sgeo1, im.cell_offsets, im.cell_list, fr, im.frame);
     t.shade_s = event_seconds(ev);
     const std::size_t tiles =
         std::size_t(b.tiles_x) * ((std::size_t(b.height) + kRasterTile - 1) / kRasterTile);

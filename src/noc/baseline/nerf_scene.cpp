@@ -63,15 +63,14 @@ RasterTimings NerfSceneRenderer::render(float threshold, float spread) {
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = s.raster.bin();
     RasterBins b = s.raster.bins();
-    const cl_float4 bg = premultiplied(b.background);
+    const NocRasterFrame fr =
+        raster_frame(b, static_cast<cl_uint>(s.models.size), threshold, spread);
     // Small work-groups, as the BFI's: each work-item holds a tile of the network's activations.
     const LaunchShape sh = s.shade.shape(
         cl::NDRange((std::size_t(b.width) + NOC_TILE - 1) / NOC_TILE, std::size_t(b.height)),
         cl::NDRange(lp.tile_mlp_local, 1));
-    cl::Event ev = s.shade.launch(
-        sh.global, sh.local, b.list, b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot,
-        s.params, s.masks, static_cast<cl_uint>(s.models.size), threshold, spread, bg,
-        static_cast<cl_uint>(b.width), static_cast<cl_uint>(b.height), s.frame);
+    cl::Event ev = s.shade.launch(sh.global, sh.local, b.list, b.tile_offsets, b.geo0, b.geo1,
+                                  b.color, b.slot, s.params, s.masks, fr, s.frame);
     t.shade_s = event_seconds(ev);
     t.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return t;

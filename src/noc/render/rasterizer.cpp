@@ -214,7 +214,8 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
     auto t0 = std::chrono::steady_clock::now();
     t.bin_s = bin();
     Kernel& shade = styled_ ? shade_style_ : effects_ ? shade_fx_ : shade_;
-    const cl_float4 bg = premultiplied(background_);
+    const NocRasterFrame fr = raster_frame(background_, tiles_x_, width_, height_,
+                                           static_cast<cl_uint>(pool.size()), threshold, spread);
     const LaunchShape sh =
         shape_ == ShadeShape::Span
             ? shade.shape(cl::NDRange((width_ + NOC_SPAN - 1) / NOC_SPAN, height_),
@@ -232,11 +233,9 @@ RasterTimings Rasterizer::render(const TexturePool& pool, float threshold, float
         return pages_.empty() ? 0u : pages_[std::min(j, pages_.size() - 1)];
     };
     auto launch_shade = [&](auto get_page, const auto& frame) {
-        return shade.launch(global, local, list_, tile_offsets_, tiles_x_, geo0_, geo1_, color_,
-                            slot_, get_page(0), get_page(1), get_page(2), get_page(3), get_page(4),
-                            get_page(5), get_page(6), get_page(7),
-                            static_cast<cl_uint>(pool.size()), threshold, spread, bg, fx_,
-                            static_cast<cl_uint>(width_), static_cast<cl_uint>(height_), frame);
+        return shade.launch(global, local, list_, tile_offsets_, geo0_, geo1_, color_, slot_,
+                            get_page(0), get_page(1), get_page(2), get_page(3), get_page(4),
+                            get_page(5), get_page(6), get_page(7), fx_, fr, frame);
     };
     auto image_page = [&](std::size_t j) -> const cl::Image2DArray& {
         return pool.image_page(page(j));

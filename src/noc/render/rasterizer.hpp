@@ -9,6 +9,7 @@
 #include "noc/inference/texture_pool.hpp"
 #include "noc/render/raster_timings.hpp"
 #include "noc/render/scene.hpp"
+#include "noc/runtime/kernel_contract.h"
 #include "noc/runtime/launch.hpp"
 #include "noc/runtime/launch_params.hpp"
 #include "noc/sdf/texel_grid.hpp"
@@ -46,6 +47,28 @@ struct NOC_CORE_EXPORT RasterBins {
 inline cl_float4 premultiplied(const float rgba[4]) {
     const float a = rgba[3];
     return {{rgba[0] * a, rgba[1] * a, rgba[2] * a, a}};
+}
+
+// One frame's scalars as the shading kernels over the tile lists take them (the contract's
+// NocRasterFrame), made here for every such launch: the background premultiplied, size texels
+// on a texture's side, the SDF's threshold and spread; the kernel-specific fields 0.
+inline NocRasterFrame raster_frame(const float background[4], std::uint32_t tiles_x, int width,
+                                   int height, std::uint32_t size, float threshold, float spread) {
+    NocRasterFrame f{};
+    const cl_float4 bg = premultiplied(background);
+    for (int c = 0; c < 4; ++c)
+        f.background[c] = bg.s[c];
+    f.tiles_x = tiles_x;
+    f.width = static_cast<std::uint32_t>(width);
+    f.height = static_cast<std::uint32_t>(height);
+    f.size = size;
+    f.threshold = threshold;
+    f.spread = spread;
+    return f;
+}
+inline NocRasterFrame raster_frame(const RasterBins& b, std::uint32_t size, float threshold,
+                                   float spread) {
+    return raster_frame(b.background, b.tiles_x, b.width, b.height, size, threshold, spread);
 }
 
 class NOC_CORE_EXPORT Rasterizer {

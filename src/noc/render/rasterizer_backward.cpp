@@ -107,17 +107,17 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
         throw Error(ErrorKind::InvalidArgument, "rasterizer backward: texture size out of range");
     Runtime& rt = *runtime_;
     const RasterBins b = raster_.bins();
-    const cl_float4 bg = premultiplied(b.background);
+    NocRasterFrame fr = raster_frame(b, static_cast<cl_uint>(size), threshold, spread);
+    fr.beta = static_cast<float>(beta);
+    fr.scale = static_cast<float>(scale);
     fill_zero(rt, cells_buf_, cells_ * 2 * sizeof(float), "the gradient windows");
     const LaunchParams& lp = launch_params(rt.info());
     const LaunchShape px = pixels().shape(
         cl::NDRange(width_, height_), cl::NDRange(lp.grad_pixel_local_x, lp.grad_pixel_local_y));
-    cl::Event e1 = pixels().launch(
-        px.global, px.local, b.list, b.tile_offsets, b.tiles_x, b.geo0, b.geo1, b.color, b.slot,
-        tex, tex, tex, tex, tex, tex, tex, tex, static_cast<cl_uint>(size), threshold, spread, bg,
-        b.effects_params, static_cast<cl_uint>(width_), static_cast<cl_uint>(height_), target_,
-        static_cast<float>(beta), static_cast<float>(scale), win_offset_, win_rect_, cells_buf_,
-        pixel_loss_);
+    cl::Event e1 =
+        pixels().launch(px.global, px.local, b.list, b.tile_offsets, b.geo0, b.geo1, b.color,
+                        b.slot, tex, tex, tex, tex, tex, tex, tex, tex, b.effects_params, fr,
+                        target_, win_offset_, win_rect_, cells_buf_, pixel_loss_);
     const std::size_t texels = std::size_t(size) * size;
     const std::size_t per_instance = std::max<std::size_t>(b.instances, 1) * texels;
     if (per_instance > kMaxInstanceTexels)

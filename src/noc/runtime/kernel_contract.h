@@ -65,6 +65,38 @@ typedef struct {
 #define NOC_FRAME_PAGES 8
 #define NOC_FRAME_PAGE_SHIFT 24
 
+// One frame's scalars, as every shading kernel over the rasterizer's tile lists takes them (by
+// value): shade and shade_span (render/rasterizer.cpp), raster_backward_pixels
+// (render/rasterizer_backward.cpp), nerf_scene_shade and gaussian_scene_shade
+// (baseline/nerf_scene.cpp, baseline/gaussian_scene.cpp). background: premultiplied RGBA;
+// tiles_x: screen tiles across; width, height: the frame in pixels; size: texels on a texture's
+// (a glyph's) side; threshold, spread: the SDF's edge and spread. beta, scale: the edit-feedback
+// loss's smooth L1 beta and weight (raster_backward_pixels only); glyphs, cells: the Gaussian
+// scene's glyph count and splat cells per glyph side (gaussian_scene_shade only). Fields a
+// kernel does not read are 0. Plain floats and uints only, so the layout is the same in C++ and
+// OpenCL C.
+typedef struct {
+    float background[4];
+    unsigned int tiles_x, width, height, size;
+    float threshold, spread;
+    float beta, scale;
+    unsigned int glyphs, cells;
+    unsigned int unused[2];
+} NocRasterFrame;
+
+// --- Gaussian-splatting baseline (kernels/baseline/gaussian_splat.cl) ------------------------
+// One gaussian_forward launch's scalars (by value; made by baseline/gaussian_render.cpp): count
+// splats per glyph; width × height pixels per glyph image, a size-texel square; the splat tile
+// lists' tile side in pixels, tiles across, tiles per glyph and list capacity per glyph; mode 0
+// (opacity) or 1 (training: smooth L1 of beta against the target). Plain floats and uints only,
+// so the layout is the same in C++ and OpenCL C.
+typedef struct {
+    unsigned int count, width, height;
+    unsigned int tile, tiles_x, tiles, capacity;
+    unsigned int mode;
+    float size, beta;
+} NocSplatForward;
+
 // --- Procedural effects ------------------------------------------------------------------------
 // How far the fixed effects move a glyph's shadow, in texels: the default 4-texel margin of the
 // glyph fit.
