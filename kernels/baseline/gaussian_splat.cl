@@ -116,12 +116,15 @@ __kernel void gaussian_bin_fill(__global const int4* box, uint count, uint tile,
 // One work-item per (pixel, glyph). mode 0: out = the pixel's opacity. mode 1 (training):
 // against target, out = d loss / d O * T (what the backward pass needs of the pixel: dO/dalpha_i
 // = T / (1 - alpha_i)) and loss = the pixel's share of the mean smooth L1.
+// sf: the launch's scalars (kernel_contract.h, NocSplatForward).
 __kernel void gaussian_forward(__global const uint* list, __global const uint* offsets,
                                __global const float4* geo0, __global const float4* geo1,
-                               __global const int4* box, uint count, float size, uint width,
-                               uint height, uint tile, uint tiles_x, uint tiles, uint capacity,
-                               uint mode, __global const float* target, float beta,
-                               __global float* out, __global float* loss) {
+                               __global const int4* box, const NocSplatForward sf,
+                               __global const float* target, __global float* out,
+                               __global float* loss) {
+    const uint count = sf.count, width = sf.width, height = sf.height, tile = sf.tile;
+    const uint tiles_x = sf.tiles_x, tiles = sf.tiles, capacity = sf.capacity, mode = sf.mode;
+    const float size = sf.size, beta = sf.beta;
     int x = (int)get_global_id(0), y = (int)get_global_id(1);
     uint g = get_global_id(2);
     if (x >= (int)width || y >= (int)height) return;

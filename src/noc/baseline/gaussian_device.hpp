@@ -3,6 +3,7 @@
 // shared by render_gaussians and GaussianTrainer; internal (it names OpenCL types).
 #include "noc/baseline/gaussian_config.hpp"
 #include "noc/export/noc_core_export.h"
+#include "noc/runtime/kernel_contract.h"
 #include "noc/runtime/launch.hpp"
 
 #include <cstdint>
@@ -38,6 +39,9 @@ class NOC_CORE_EXPORT GaussianSplatter {
     std::size_t pixels() const { return std::size_t(width_) * height_; }
 
   private:
+    // gaussian_forward's scalars (the contract's NocSplatForward) for mode 0 or 1.
+    NocSplatForward forward_scalars(cl_uint mode, float beta) const;
+
     Runtime* rt_;
     GaussianConfig config_;
     std::uint32_t glyphs_;

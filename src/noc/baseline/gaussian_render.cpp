@@ -129,12 +129,25 @@ LaunchShape pixel_shape(const Runtime& rt, const Kernel& forward, int w, int h,
 }
 } // namespace
 
+NocSplatForward GaussianSplatter::forward_scalars(cl_uint mode, float beta) const {
+    NocSplatForward sf{};
+    sf.count = cl_uint(config_.count);
+    sf.width = cl_uint(width_);
+    sf.height = cl_uint(height_);
+    sf.tile = tile_;
+    sf.tiles_x = tiles_x_;
+    sf.tiles = tiles_;
+    sf.capacity = capacity_;
+    sf.mode = mode;
+    sf.size = static_cast<float>(size_);
+    sf.beta = beta;
+    return sf;
+}
+
 void GaussianSplatter::render() {
     const LaunchShape px = pixel_shape(*rt_, forward_, width_, height_, glyphs_);
     forward_.launch(px.global, px.local, list_, offsets_, geo0_, geo1_, box_,
-                    cl_uint(config_.count), static_cast<float>(size_), cl_uint(width_),
-                    cl_uint(height_), tile_, tiles_x_, tiles_, capacity_, cl_uint(0), out_, 1.0f,
-                    out_, loss_);
+                    forward_scalars(0, 1.0f), out_, out_, loss_);
 }
 
 void GaussianSplatter::loss_and_gradients(const cl::Buffer& params, const cl::Buffer& targets,
@@ -142,9 +155,8 @@ void GaussianSplatter::loss_and_gradients(const cl::Buffer& params, const cl::Bu
     const cl_uint n = static_cast<cl_uint>(config_.count);
     const float s = static_cast<float>(size_);
     const LaunchShape px = pixel_shape(*rt_, forward_, width_, height_, glyphs_);
-    forward_.launch(px.global, px.local, list_, offsets_, geo0_, geo1_, box_, n, s, cl_uint(width_),
-                    cl_uint(height_), tile_, tiles_x_, tiles_, capacity_, cl_uint(1), targets, beta,
-                    out_, loss_);
+    forward_.launch(px.global, px.local, list_, offsets_, geo0_, geo1_, box_,
+                    forward_scalars(1, beta), targets, out_, loss_);
     const LaunchShape back = backward_.shape(
         cl::NDRange(n, glyphs_), cl::NDRange(launch_params(rt_->info()).splat_local, 1));
     backward_.launch(back.global, back.local, params, geo0_, geo1_, box_, n, s, cl_uint(width_),
