@@ -53,6 +53,13 @@ if(NOC_SYSTEM_PYTHON)
            ${PROJECT_SOURCE_DIR}/tools/check-launches
            ${CMAKE_CURRENT_SOURCE_DIR}/support/bad_launches)
   set_tests_properties(launches.bare_size_fails PROPERTIES WILL_FAIL TRUE)
+  # Every kernel takes at most 12 arguments; a 13-argument kernel fails the check.
+  add_test(NAME kernel_args.at_most_12 COMMAND ${NOC_SYSTEM_PYTHON}
+           ${PROJECT_SOURCE_DIR}/tools/check-kernel-args ${PROJECT_SOURCE_DIR}/kernels)
+  add_test(NAME kernel_args.thirteen_fails COMMAND ${NOC_SYSTEM_PYTHON}
+           ${PROJECT_SOURCE_DIR}/tools/check-kernel-args
+           ${CMAKE_CURRENT_SOURCE_DIR}/support/bad_kernels)
+  set_tests_properties(kernel_args.thirteen_fails PROPERTIES WILL_FAIL TRUE)
 endif()
 
 # The CLI: bad input gives one clear message and a non-zero exit.
