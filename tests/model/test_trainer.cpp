@@ -34,6 +34,7 @@ TrainSettings small_settings(int iterations, int batch) {
     s.samples.near = 4096;
     s.samples.band = 2048;
     s.report_every = 10;
+    s.report_seconds = 0; // a report every 10 steps only: 30 of them below
     return s;
 }
 

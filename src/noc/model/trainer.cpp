@@ -127,7 +127,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                            "the training losses");
             const double mean = gather_chunk_losses(losses, keys, done, result.last_loss);
             if (progress) progress(train_progress(done, iters, mean, seconds, batch, G));
-        });
+        },
+        settings_.report_seconds);
     result.params = opt.read_params("the trained parameters");
     result.seconds = clock.elapsed();
     return result;

@@ -50,6 +50,9 @@ class NOC_CORE_EXPORT Trainer {
                       const std::function<void(const TrainProgress&)>& progress = {},
                       const std::vector<float>* initial = nullptr);
 
+    // The steps of a train(): the SDF phase's and the image phase's.
+    int iterations() const { return settings_.iterations + settings_.image.iterations; }
+
     // Launches the steps in `shape` rather than the per-device launch table's choice (benches
     // and tests compare the two; the parameters are the same either way).
     void set_shape(TrainShape shape) { shape_ = shape; }

@@ -33,6 +33,8 @@ void TrainSettings::validate() const {
     if (!(samples.near_offset > 0 && samples.near_offset <= 64))
         bad("near offset must be in (0, 64] texels");
     if (report_every < 1) bad("report interval must be positive");
+    if (!(report_seconds >= 0 && report_seconds <= 86400))
+        bad("report seconds must be in [0, 86400]");
     const ImagePhaseSettings& im = image;
     if (im.iterations < 0 || im.iterations > 10000000) bad("image iterations out of range");
     if (!(im.weight >= 0 && im.weight <= 1e6)) bad("image weight must be in [0, 1e6]");

@@ -66,11 +66,15 @@ struct NOC_BASE_EXPORT TrainSettings {
     SampleSettings samples;
     ImagePhaseSettings image;
     int report_every = 100; // steps between progress reports (each one syncs)
+    // The NOC trainer's reports come also sooner, about this many seconds apart at the measured
+    // pace, the first after the first step (model/training_loop.hpp, ReportSchedule); 0: only
+    // every report_every steps. Changes no result.
+    double report_seconds = 5.0;
     // Throws InvalidArgument naming the first setting out of range.
     void validate() const;
 };
 
-// Every setting equal (report_every aside: it changes no result).
+// Every setting equal (report_every and report_seconds aside: they change no result).
 NOC_BASE_EXPORT bool same_training(const TrainSettings& a, const TrainSettings& b);
 
 // The learning rate of step t (0-based): lr * lr_decay^floor(t / decay_every).
