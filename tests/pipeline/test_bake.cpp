@@ -83,6 +83,81 @@ TEST_CASE("bake fills a pack with the trainer's models and the font's metrics",
     CHECK(b.accuracy.empty()); // not asked for
 }
 
+TEST_CASE("bake progress: the plan first, then every step at a tiny interval, an estimate early",
+          "[pipeline][bake][progress][needs-loops]") {
+    NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
+    Runtime& rt = test::runtime();
+    FontFace font(test::font_path("Arimo-Regular.ttf"));
+    BakeOptions opt = tiny_options();
+    opt.group = 2;                      // glyphs 0..2 and 2..3
+    opt.training.report_seconds = 1e-9; // a report after every step
+    std::vector<BakeProgress> seen;
+    bake(rt, font, std::vector<char32_t>{U'a', U'b', U'c'}, opt,
+         [&](const BakeProgress& p) { seen.push_back(p); });
+    // The plan before any work: glyphs, groups, steps, no estimate.
+    REQUIRE(seen.size() == 1 + 2 * 12);
+    const BakeProgress& plan = seen.front();
+    CHECK(plan.training.iteration == 0);
+    CHECK(plan.training.iterations == 12);
+    CHECK(plan.glyphs == 3);
+    CHECK(plan.groups == 2);
+    CHECK(plan.group_size == 2);
+    CHECK(plan.estimate_s == 0);
+    CHECK(plan.fraction() == 0);
+    // Then each group's steps one by one, in order, each with an estimate of the whole bake.
+    for (std::size_t i = 1; i < seen.size(); ++i) {
+        const BakeProgress& p = seen[i];
+        const std::uint32_t g = i <= 12 ? 0 : 1;
+        INFO("report " << i);
+        CHECK(p.group == g);
+        CHECK(p.first == 2 * g);
+        CHECK(p.last == std::min(3u, 2 * g + 2));
+        CHECK(p.training.iteration == int((i - 1) % 12 + 1));
+        CHECK(p.estimate_s > 0);
+        CHECK(p.fraction() > seen[i - 1].fraction());
+        CHECK(p.elapsed_s >= seen[i - 1].elapsed_s);
+    }
+    CHECK(seen.back().fraction() == 1.0);
+}
+
+TEST_CASE("the bake's estimate: the first group's pace by glyphs, then the groups done",
+          "[pipeline][bake][progress][portable]") {
+    // 10 glyphs in groups of 4; the clock's readings made up.
+    BakeEstimate e(10, 0, 4);
+    BakeProgress plan{0, 4, 10, {}};
+    e.fill(plan);
+    CHECK(plan.groups == 3);
+    CHECK(plan.group_size == 4);
+    CHECK(plan.estimate_s == 0);
+    TrainProgress p;
+    p.iteration = 10;
+    p.iterations = 100;
+    p.elapsed_s = 1.0; // 0.1 s a step
+    // 3 s in: 2 s of setup, 1 s of steps; the group takes 2 + 10 s, 3 s a glyph.
+    e.step(0, p, 3.0);
+    BakeProgress a{0, 4, 10, p};
+    e.fill(a);
+    CHECK(a.elapsed_s == 3.0);
+    CHECK(a.estimate_s == Approx(3 + 9 + 3 * 6));
+    CHECK(a.remaining_s() == Approx(27));
+    CHECK(a.fraction() == Approx(0.04));
+    // The first group took 16 s (its accuracy and checkpoint too): 4 s a glyph from now on.
+    e.group_done(4, 16.0);
+    e.step(4, p, 19.0);
+    BakeProgress b{4, 8, 10, p};
+    e.fill(b);
+    CHECK(b.group == 1);
+    CHECK(b.estimate_s == Approx(19 + 9 + 4 * 2));
+    CHECK(b.fraction() == Approx(0.44));
+    // A resumed bake counts its groups from where it resumed.
+    BakeEstimate r(10, 4, 4);
+    BakeProgress c{8, 10, 10, {}};
+    r.fill(c);
+    CHECK(c.groups == 2);
+    CHECK(c.group == 1);
+    CHECK(c.start == 4);
+}
+
 TEST_CASE("baking in groups gives the same pack", "[pipeline][bake][needs-loops]") {
     NOC_TEST_NEEDS(noc::test::Need::UnlimitedLoops);
     Runtime& rt = test::runtime();

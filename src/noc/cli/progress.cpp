@@ -17,10 +17,23 @@ std::string format_duration(double s) {
     return buf;
 }
 
-ProgressReporter::ProgressReporter(std::string font)
-    : font_(std::move(font)), tty_(isatty(STDERR_FILENO) != 0) {}
+ProgressReporter::ProgressReporter(std::string font, double log_every_s)
+    : font_(std::move(font)), log_every_s_(log_every_s), tty_(isatty(STDERR_FILENO) != 0) {}
+
+void ProgressReporter::plan(const BakeProgress& b) {
+    const std::uint32_t todo = b.glyphs - b.start;
+    std::string groups = b.groups == 1 ? "1 group" : std::to_string(b.groups) + " groups";
+    if (b.groups > 1) groups += " of " + std::to_string(b.group_size);
+    std::string resumed;
+    if (b.start > 0) resumed = " (" + std::to_string(b.start) + " done before)";
+    std::fprintf(stderr, "bake %s: %u glyphs%s in %s, %d steps each; an estimate after the first\n",
+                 font_.c_str(), todo, resumed.c_str(), groups.c_str(), b.training.iterations);
+    std::fflush(stderr);
+}
 
 void ProgressReporter::operator()(const BakeProgress& b) {
+    const TrainProgress& p = b.training;
+    if (p.iteration == 0) return plan(b);
     if (b.first != group_) {
         finish();
         group_ = b.first;
@@ -30,26 +43,48 @@ void ProgressReporter::operator()(const BakeProgress& b) {
             label_ += " [" + std::to_string(b.first + 1) + "-" + std::to_string(b.last) + "/" +
                       std::to_string(b.glyphs) + "]";
     }
-    const TrainProgress& p = b.training;
-    double frac = p.iterations ? double(p.iteration) / p.iterations : 1.0;
+    if (!estimated_ && b.estimate_s > 0) {
+        // The first estimate, on a line of its own: what the whole bake will take.
+        estimated_ = true;
+        finish();
+        std::fprintf(stderr,
+                     "bake %s: estimated %s in all (%s so far, measured over %d step%s of %u "
+                     "glyphs)\n",
+                     font_.c_str(), format_duration(b.estimate_s).c_str(),
+                     format_duration(b.elapsed_s).c_str(), p.iteration, p.iteration == 1 ? "" : "s",
+                     b.last - b.first);
+        last_line_s_ = b.elapsed_s;
+    }
+    const double frac = p.iterations ? double(p.iteration) / p.iterations : 1.0;
+    std::string left;
+    if (b.groups > 1 && b.estimate_s > 0)
+        left = ", bake " + std::to_string(static_cast<int>(b.fraction() * 100)) + "%, about " +
+               format_duration(b.remaining_s()) + " left";
     if (tty_) {
         const int width = 30;
         int filled = static_cast<int>(frac * width);
         std::string bar(static_cast<std::size_t>(filled), '#');
         bar.resize(width, '.');
-        std::fprintf(stderr, "\r%s [%s] %d/%d loss %.3e  %.2f glyphs/s  %.2f Msamples/s  ETA %s  ",
+        std::fprintf(stderr,
+                     "\r%s [%s] %d/%d loss %.3e  %.2f glyphs/s  %.2f Msamples/s  ETA %s%s  ",
                      label_.c_str(), bar.c_str(), p.iteration, p.iterations, p.loss, p.glyphs_per_s,
-                     p.samples_per_s / 1e6, format_duration(p.eta_s).c_str());
+                     p.samples_per_s / 1e6, format_duration(p.eta_s).c_str(), left.c_str());
         std::fflush(stderr);
         drawn_ = true;
         return;
     }
-    int decile = static_cast<int>(frac * 10);
-    if (decile == last_decile_ && p.iteration != p.iterations) return;
+    // A line at each tenth of the group, at its end, and whenever log_every_s have passed.
+    const int decile = static_cast<int>(frac * 10);
+    if (decile == last_decile_ && p.iteration != p.iterations &&
+        b.elapsed_s - last_line_s_ < log_every_s_)
+        return;
     last_decile_ = decile;
-    std::fprintf(stderr, "%s: iteration %d/%d, loss %.3e, %.2f glyphs/s, %.2f Msamples/s, ETA %s\n",
+    last_line_s_ = b.elapsed_s;
+    std::fprintf(stderr,
+                 "%s: iteration %d/%d, loss %.3e, %.2f glyphs/s, %.2f Msamples/s, ETA %s%s\n",
                  label_.c_str(), p.iteration, p.iterations, p.loss, p.glyphs_per_s,
-                 p.samples_per_s / 1e6, format_duration(p.eta_s).c_str());
+                 p.samples_per_s / 1e6, format_duration(p.eta_s).c_str(), left.c_str());
+    std::fflush(stderr);
 }
 
 void ProgressReporter::finish() {

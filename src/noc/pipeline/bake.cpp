@@ -141,6 +141,57 @@ GlyphSurvey survey_glyphs(const FontFace& font, const std::vector<GlyphRef>& gly
     return s;
 }
 
+double BakeProgress::fraction() const {
+    const double steps = double(glyphs - start) * training.iterations;
+    if (steps <= 0) return 1;
+    return std::min(1.0, (double(first - start) * training.iterations +
+                          double(last - first) * training.iteration) /
+                             steps);
+}
+
+BakeEstimate::BakeEstimate(std::uint32_t glyphs, std::uint32_t start, std::uint32_t group_size)
+    : glyphs_(glyphs), start_(start), group_size_(std::max<std::uint32_t>(1, group_size)) {}
+
+void BakeEstimate::step(std::uint32_t first, const TrainProgress& p) {
+    step(first, p, clock_.elapsed());
+}
+
+void BakeEstimate::step(std::uint32_t first, const TrainProgress& p, double now) {
+    elapsed_ = now;
+    if (p.iteration <= 0 || p.iterations <= 0) return;
+    const std::uint32_t last = std::min(glyphs_, first + group_size_);
+    const double per_step = p.elapsed_s / p.iteration;
+    const double left_here = per_step * (p.iterations - p.iteration);
+    // A glyph's share of a whole group: of the groups done when there are any (their setup,
+    // steps and whatever follows them, as measured), else of this one (its setup, before its
+    // first step, and its steps at this pace).
+    const double here_s = (now - group_began_) + left_here;
+    const double per_glyph =
+        done_glyphs_ > 0 ? done_seconds_ / done_glyphs_ : here_s / double(last - first);
+    estimate_ = now + left_here + per_glyph * double(glyphs_ - last);
+}
+
+void BakeEstimate::group_done(std::uint32_t last) {
+    group_done(last, clock_.elapsed());
+}
+
+void BakeEstimate::group_done(std::uint32_t last, double now) {
+    done_seconds_ = now;
+    done_glyphs_ = last - start_;
+    group_began_ = now;
+    elapsed_ = now;
+}
+
+void BakeEstimate::fill(BakeProgress& p) const {
+    const std::uint32_t todo = glyphs_ - std::min(glyphs_, start_);
+    p.groups = (todo + group_size_ - 1) / group_size_;
+    p.group = (std::max(p.first, start_) - start_) / group_size_;
+    p.group_size = std::min(group_size_, glyphs_);
+    p.start = start_;
+    p.elapsed_s = elapsed_;
+    p.estimate_s = estimate_;
+}
+
 namespace {
 // Groups handed out from glyphs prepared already (copies of one group at a time).
 PrepareGroupFn groups_of(const std::vector<PreparedGlyph>& glyphs) {
@@ -177,6 +228,11 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
                                                     " does not start a group of " +
                                                     std::to_string(step));
     double seconds = 0;
+    BakeEstimate estimate(N, start, step);
+    BakeProgress plan{start, std::min(N, start + step), N, {}};
+    estimate.fill(plan);
+    plan.training.iterations = trainer.iterations();
+    if (progress && start < N) progress(plan);
     for (std::uint32_t first = start; first < N; first += step) {
         const std::uint32_t last = std::min(N, first + step);
         const std::string span = "glyphs " + std::to_string(first) + ".." + std::to_string(last) +
@@ -199,7 +255,11 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
                 group_layout.scatter_model(g - first, layout.gather_model(g, *initial), from);
         }
         auto report = [&](const TrainProgress& p) {
-            if (progress) progress({first, last, N, p});
+            if (!progress) return;
+            BakeProgress b{first, last, N, p};
+            estimate.step(first, p);
+            estimate.fill(b);
+            progress(b);
         };
         Activity training("training " + span);
         TrainResult r =
@@ -208,6 +268,7 @@ double train_in_groups(Trainer& trainer, const ModelConfig& config, std::uint32_
         for (std::uint32_t g = first; !params.empty() && g < last; ++g)
             layout.scatter_model(g, r.layout.gather_model(g - first, r.params), params);
         if (done) done(r, shapes);
+        estimate.group_done(last);
     }
     return seconds;
 }

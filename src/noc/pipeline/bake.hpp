@@ -8,6 +8,7 @@
 #include "noc/font/glyph_set.hpp"
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/model/trainer.hpp"
+#include "noc/model/training_loop.hpp"
 #include "noc/model/training_memory.hpp"
 #include "noc/pack/model_spill.hpp"
 #include "noc/pack/nocpack.hpp"
@@ -59,11 +60,46 @@ NOC_API_EXPORT std::pair<std::string, std::string> partial_note(std::uint32_t do
                                                                 std::uint32_t glyphs);
 
 // Where a bake is: the group of glyphs [first, last) of `glyphs`, and its training progress.
+// The first report comes before any work, with training.iteration 0: the plan (glyphs, groups,
+// steps) and no estimate yet. Then each group's reports (TrainSettings::report_every and
+// report_seconds: the first after the group's first step), each with an estimate of the whole
+// bake from the pace measured so far: the first group's from its setup (the training samples)
+// and its steps, extrapolated by glyphs; later ones from the groups done.
 struct NOC_API_EXPORT BakeProgress {
     std::uint32_t first = 0, last = 0, glyphs = 0;
     TrainProgress training;
+    std::uint32_t group = 0, groups = 0; // this group's index among the groups, and their count
+    std::uint32_t group_size = 0;        // glyphs per group (the last may have fewer)
+    std::uint32_t start = 0;             // glyphs done before this bake began (a resumed bake)
+    double elapsed_s = 0;                // since the bake's first group began (setup included)
+    double estimate_s = 0;               // the whole bake's estimated seconds; 0: none yet
+    // The estimate's seconds still to go (0 without an estimate).
+    double remaining_s() const { return estimate_s > elapsed_s ? estimate_s - elapsed_s : 0; }
+    // Of the steps of the glyphs this bake trains (after `start`), the fraction done: 0 .. 1.
+    double fraction() const;
 };
 using BakeProgressFn = std::function<void(const BakeProgress&)>;
+
+// The bookkeeping behind BakeProgress's plan fields and estimate (what train_in_groups fills in):
+// a clock started with the bake, fed each group's training reports and ends. The overloads with
+// `now` take the clock's reading from the caller (tests).
+class NOC_API_EXPORT BakeEstimate {
+  public:
+    BakeEstimate(std::uint32_t glyphs, std::uint32_t start, std::uint32_t group_size);
+    void step(std::uint32_t first, const TrainProgress& p);
+    void step(std::uint32_t first, const TrainProgress& p, double now);
+    void group_done(std::uint32_t last);
+    void group_done(std::uint32_t last, double now);
+    // Sets p's group, groups, group_size, start, elapsed_s and estimate_s (from p.first).
+    void fill(BakeProgress& p) const;
+
+  private:
+    std::uint32_t glyphs_, start_, group_size_;
+    TrainingClock clock_;
+    double elapsed_ = 0, estimate_ = 0;
+    double group_began_ = 0, done_seconds_ = 0;
+    std::uint32_t done_glyphs_ = 0;
+};
 
 struct NOC_API_EXPORT BakeResult {
     NocPack pack;
