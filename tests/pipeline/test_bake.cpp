@@ -141,6 +141,16 @@ TEST_CASE("the bake's estimate: the first group's pace by glyphs, then the group
     CHECK(a.estimate_s == Approx(3 + 9 + 3 * 6));
     CHECK(a.remaining_s() == Approx(27));
     CHECK(a.fraction() == Approx(0.04));
+    CHECK(a.pace_steps == 10);
+    // 10 more steps in 0.5 s: the pace after the first report (a warm-up) is 0.05 s a step.
+    TrainProgress q = p;
+    q.iteration = 20;
+    q.elapsed_s = 1.5;
+    e.step(0, q, 3.5);
+    BakeProgress a2{0, 4, 10, q};
+    e.fill(a2);
+    CHECK(a2.pace_steps == 10);
+    CHECK(a2.estimate_s == Approx(3.5 + 4 + (3.5 + 4) / 4 * 6));
     // The first group took 16 s (its accuracy and checkpoint too): 4 s a glyph from now on.
     e.group_done(4, 16.0);
     e.step(4, p, 19.0);

@@ -26,7 +26,8 @@ void ProgressReporter::plan(const BakeProgress& b) {
     if (b.groups > 1) groups += " of " + std::to_string(b.group_size);
     std::string resumed;
     if (b.start > 0) resumed = " (" + std::to_string(b.start) + " done before)";
-    std::fprintf(stderr, "bake %s: %u glyphs%s in %s, %d steps each; an estimate after the first\n",
+    std::fprintf(stderr,
+                 "bake %s: %u glyphs%s in %s, %d steps each; an estimate after the first step\n",
                  font_.c_str(), todo, resumed.c_str(), groups.c_str(), b.training.iterations);
     std::fflush(stderr);
 }
@@ -43,16 +44,18 @@ void ProgressReporter::operator()(const BakeProgress& b) {
             label_ += " [" + std::to_string(b.first + 1) + "-" + std::to_string(b.last) + "/" +
                       std::to_string(b.glyphs) + "]";
     }
-    if (!estimated_ && b.estimate_s > 0) {
-        // The first estimate, on a line of its own: what the whole bake will take.
-        estimated_ = true;
+    if (estimates_ < 2 && b.estimate_s > 0) {
+        // The first two estimates, on lines of their own: what the whole bake will take, from
+        // the first step and then from the steps after it (the first pays for first launches).
+        ++estimates_;
         finish();
-        std::fprintf(stderr,
-                     "bake %s: estimated %s in all (%s so far, measured over %d step%s of %u "
-                     "glyphs)\n",
+        const std::string over = b.pace_steps == p.iteration
+                                     ? "the first " + std::to_string(p.iteration)
+                                     : std::to_string(b.pace_steps) + " more";
+        std::fprintf(stderr, "bake %s: estimated %s in all (%s so far; the pace of %s step%s)\n",
                      font_.c_str(), format_duration(b.estimate_s).c_str(),
-                     format_duration(b.elapsed_s).c_str(), p.iteration, p.iteration == 1 ? "" : "s",
-                     b.last - b.first);
+                     format_duration(b.elapsed_s).c_str(), over.c_str(),
+                     b.pace_steps == 1 ? "" : "s");
         last_line_s_ = b.elapsed_s;
     }
     const double frac = p.iterations ? double(p.iteration) / p.iterations : 1.0;

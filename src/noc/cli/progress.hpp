@@ -24,7 +24,7 @@ class ProgressReporter {
     std::string label_;
     int last_decile_ = -1;
     double last_line_s_ = 0;
-    bool estimated_ = false;
+    int estimates_ = 0; // estimate lines printed
     bool drawn_ = false;
 };
 

@@ -160,7 +160,16 @@ void BakeEstimate::step(std::uint32_t first, const TrainProgress& p, double now)
     elapsed_ = now;
     if (p.iteration <= 0 || p.iterations <= 0) return;
     const std::uint32_t last = std::min(glyphs_, first + group_size_);
-    const double per_step = p.elapsed_s / p.iteration;
+    // The pace of the steps after the group's first report (its first step, a warm-up that pays
+    // for first launches) once there are any, else that of the steps so far.
+    if (warm_step_ == 0 || p.iteration <= warm_step_) {
+        warm_step_ = p.iteration;
+        warm_s_ = p.elapsed_s;
+    }
+    const int paced = p.iteration > warm_step_ ? p.iteration - warm_step_ : p.iteration;
+    const double per_step =
+        (p.iteration > warm_step_ ? p.elapsed_s - warm_s_ : p.elapsed_s) / paced;
+    pace_steps_ = paced;
     const double left_here = per_step * (p.iterations - p.iteration);
     // A glyph's share of a whole group: of the groups done when there are any (their setup,
     // steps and whatever follows them, as measured), else of this one (its setup, before its
@@ -178,6 +187,7 @@ void BakeEstimate::group_done(std::uint32_t last) {
 void BakeEstimate::group_done(std::uint32_t last, double now) {
     done_seconds_ = now;
     done_glyphs_ = last - start_;
+    warm_step_ = 0;
     group_began_ = now;
     elapsed_ = now;
 }
@@ -190,6 +200,7 @@ void BakeEstimate::fill(BakeProgress& p) const {
     p.start = start_;
     p.elapsed_s = elapsed_;
     p.estimate_s = estimate_;
+    p.pace_steps = pace_steps_;
 }
 
 namespace {

@@ -64,7 +64,8 @@ NOC_API_EXPORT std::pair<std::string, std::string> partial_note(std::uint32_t do
 // steps) and no estimate yet. Then each group's reports (TrainSettings::report_every and
 // report_seconds: the first after the group's first step), each with an estimate of the whole
 // bake from the pace measured so far: the first group's from its setup (the training samples)
-// and its steps, extrapolated by glyphs; later ones from the groups done.
+// and its steps (after the first, a warm-up, once there are more), extrapolated by glyphs; later
+// ones from the groups done.
 struct NOC_API_EXPORT BakeProgress {
     std::uint32_t first = 0, last = 0, glyphs = 0;
     TrainProgress training;
@@ -73,6 +74,7 @@ struct NOC_API_EXPORT BakeProgress {
     std::uint32_t start = 0;             // glyphs done before this bake began (a resumed bake)
     double elapsed_s = 0;                // since the bake's first group began (setup included)
     double estimate_s = 0;               // the whole bake's estimated seconds; 0: none yet
+    int pace_steps = 0; // the steps of this group its pace is measured over (after the first)
     // The estimate's seconds still to go (0 without an estimate).
     double remaining_s() const { return estimate_s > elapsed_s ? estimate_s - elapsed_s : 0; }
     // Of the steps of the glyphs this bake trains (after `start`), the fraction done: 0 .. 1.
@@ -99,6 +101,8 @@ class NOC_API_EXPORT BakeEstimate {
     double elapsed_ = 0, estimate_ = 0;
     double group_began_ = 0, done_seconds_ = 0;
     std::uint32_t done_glyphs_ = 0;
+    int warm_step_ = 0, pace_steps_ = 0;
+    double warm_s_ = 0;
 };
 
 struct NOC_API_EXPORT BakeResult {
