@@ -165,6 +165,86 @@ static noc_pack* check_bake_and_pack(noc_context* ctx, const char* font, const c
     return pack;
 }
 
+/* What a bake's progress callback saw. */
+typedef struct progress_log {
+    int calls, ordered, cancel_at; /* cancel_at: return 1 at this call (0: never) */
+    int plan_first, estimated_early, user_seen;
+    uint32_t group, groups;
+    int step;
+    double fraction;
+} progress_log;
+
+static int log_progress(const noc_bake_progress* p, void* user) {
+    progress_log* log = (progress_log*)user;
+    log->user_seen = 1;
+    ++log->calls;
+    if (log->calls == 1) {
+        log->plan_first = p->step == 0 && p->steps == 20 && p->glyphs == 2 && p->groups == 2 &&
+                          p->fraction == 0.0 && p->estimated_seconds == 0.0;
+    } else {
+        /* Later than the call before: a later group, or a later step of the same one. */
+        if (!(p->group > log->group || (p->group == log->group && p->step > log->step)) ||
+            p->fraction < log->fraction || p->step < 1 || p->step > p->steps ||
+            p->group_last - p->group_first != 1 || p->glyphs_done != p->group)
+            log->ordered = 0;
+        /* An estimate of the whole bake before the first group is done. */
+        if (p->group == 0 && p->step < p->steps && p->estimated_seconds > 0)
+            log->estimated_early = 1;
+    }
+    log->group = p->group;
+    log->groups = p->groups;
+    log->step = p->step;
+    log->fraction = p->fraction;
+    return log->calls == log->cancel_at;
+}
+
+static long file_bytes(const char* path, unsigned char* bytes, long capacity) {
+    long n;
+    FILE* f = fopen(path, "rb");
+    if (!f) return -1;
+    n = (long)fread(bytes, 1, (size_t)capacity, f);
+    fclose(f);
+    return n;
+}
+
+/* noc_bake_with_progress: the plan first, then progress in order, an estimate early; a callback
+ * returning non-zero cancels the bake with its own status, and a pack saved before keeps its
+ * bytes (the bake writes no file). */
+static void check_bake_progress(noc_context* ctx, const char* font, const char* saved) {
+    static unsigned char before[1 << 20], after[1 << 20];
+    noc_pack* pack = NULL;
+    noc_bake_settings s = quick_settings();
+    progress_log log;
+    long n_before, n_after;
+    s.group = 1; /* two groups of one glyph */
+    memset(&log, 0, sizeof log);
+    log.ordered = 1;
+    CHECK(noc_bake_with_progress(ctx, font, "ab", &s, log_progress, &log, &pack) == NOC_OK);
+    CHECK(pack != NULL);
+    noc_pack_destroy(pack);
+    pack = NULL;
+    CHECK(log.user_seen && log.plan_first && log.ordered && log.estimated_early);
+    /* The plan, the first step of each group (the pace measured) and each group's last. */
+    CHECK(log.calls >= 5);
+    CHECK(log.groups == 2 && log.group == 1 && log.step == 20 && log.fraction == 1.0);
+
+    n_before = file_bytes(saved, before, (long)sizeof before);
+    CHECK(n_before > 0 && n_before < (long)sizeof before);
+    memset(&log, 0, sizeof log);
+    log.ordered = 1;
+    log.cancel_at = 2; /* the first step's report */
+    CHECK_FAILS(noc_bake_with_progress(ctx, font, "ab", &s, log_progress, &log, &pack),
+                NOC_ERROR_CANCELLED, "cancelled by the progress callback at step 1 of 20");
+    CHECK(strcmp(noc_status_name(NOC_ERROR_CANCELLED), "cancelled") == 0);
+    CHECK(pack == NULL);
+    CHECK(log.calls == 2); /* none after the cancel */
+    n_after = file_bytes(saved, after, (long)sizeof after);
+    CHECK(n_after == n_before && memcmp(before, after, (size_t)n_before) == 0);
+    /* A NULL callback is noc_bake. */
+    CHECK(noc_bake_with_progress(ctx, font, "a", &s, NULL, NULL, &pack) == NOC_OK);
+    noc_pack_destroy(pack);
+}
+
 static void check_infer(noc_context* ctx, const noc_pack* pack) {
     size_t n = 0, count = 0;
     float* mine;
@@ -417,6 +497,7 @@ int main(int argc, char** argv) {
     CHECK(noc_context_device_name(ctx, &name) == NOC_OK && name && name[0]);
     check_bake_errors(ctx, argv[1]);
     pack = check_bake_and_pack(ctx, argv[1], path);
+    if (pack) check_bake_progress(ctx, argv[1], path);
     if (pack) {
         check_infer(ctx, pack);
         check_render(ctx, pack, argv[2]);

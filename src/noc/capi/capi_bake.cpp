@@ -25,6 +25,24 @@ noc::BakeOptions bake_options(const noc_bake_settings& s) {
     return o;
 }
 
+// The library's progress as the C callback sees it.
+noc_bake_progress c_progress(const noc::BakeProgress& b) {
+    noc_bake_progress c{};
+    c.glyphs = b.glyphs;
+    c.groups = b.groups;
+    c.group = b.group;
+    c.group_first = b.first;
+    c.group_last = b.last;
+    c.glyphs_done = b.first;
+    c.step = b.training.iteration;
+    c.steps = b.training.iterations;
+    c.loss = b.training.loss;
+    c.fraction = b.fraction();
+    c.elapsed_seconds = b.elapsed_s;
+    c.estimated_seconds = b.estimate_s;
+    return c;
+}
+
 } // namespace
 
 extern "C" {
@@ -47,7 +65,13 @@ noc_bake_settings noc_bake_settings_default(void) {
 
 noc_status noc_bake(noc_context* context, const char* font_path, const char* chars,
                     const noc_bake_settings* settings, noc_pack** out) {
-    return noc::capi::guarded("noc_bake", [&] {
+    return noc_bake_with_progress(context, font_path, chars, settings, nullptr, nullptr, out);
+}
+
+noc_status noc_bake_with_progress(noc_context* context, const char* font_path, const char* chars,
+                                  const noc_bake_settings* settings, noc_bake_progress_fn progress,
+                                  void* user, noc_pack** out) {
+    return noc::capi::guarded(progress ? "noc_bake_with_progress" : "noc_bake", [&] {
         using noc::Error;
         using noc::ErrorKind;
         noc::capi::require(out, "out");
@@ -72,7 +96,18 @@ noc_status noc_bake(noc_context* context, const char* font_path, const char* cha
         const std::vector<noc::PreparedGlyph> glyphs = noc::prepare_glyphs(font, codepoints);
         if (s.model == NOC_MODEL_AUTO) options.model = noc::choose_model(glyphs);
         if (s.model == NOC_MODEL_LARGE) options.model = noc::large_model();
-        noc::NocPack pack = noc::bake(context->runtime, font, glyphs, options).pack;
+        noc::BakeProgressFn report;
+        if (progress)
+            report = [progress, user](const noc::BakeProgress& b) {
+                const noc_bake_progress c = c_progress(b);
+                if (progress(&c, user) != 0)
+                    throw noc::capi::Cancelled(
+                        "cancelled by the progress callback at step " + std::to_string(c.step) +
+                        " of " + std::to_string(c.steps) + " of glyphs " +
+                        std::to_string(c.group_first + 1) + ".." + std::to_string(c.group_last) +
+                        " of " + std::to_string(c.glyphs));
+            };
+        noc::NocPack pack = noc::bake(context->runtime, font, glyphs, options, report).pack;
         *out = new noc_pack{std::move(pack), {}};
         return NOC_OK;
     });

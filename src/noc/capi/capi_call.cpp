@@ -66,6 +66,8 @@ noc_status current_exception_status(const char* function) noexcept {
         throw;
     } catch (const Error& e) {
         return keep(status_of(e.kind()), function, e.what());
+    } catch (const Cancelled& e) {
+        return keep(NOC_ERROR_CANCELLED, function, e.what());
     } catch (const BufferTooSmall& e) {
         return keep(NOC_ERROR_BUFFER_TOO_SMALL, function, e.what());
     } catch (const std::bad_alloc&) {

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 namespace noc::capi {
@@ -31,6 +32,11 @@ template <class Enum> int c_enum_value(const Enum& e) {
     std::memcpy(&v, &e, sizeof v);
     return v;
 }
+
+// A caller's callback asked the work to stop: NOC_ERROR_CANCELLED with this message.
+struct Cancelled : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 // Throws InvalidArgument naming `what` when `p` is NULL.
 void require(const void* p, const char* what);

@@ -45,6 +45,8 @@ const char* noc_status_name(noc_status status) {
         return "out of memory";
     case NOC_ERROR_INTERNAL:
         return "internal error";
+    case NOC_ERROR_CANCELLED:
+        return "cancelled";
     }
     return "unknown status";
 }

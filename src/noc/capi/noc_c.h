@@ -57,7 +57,8 @@ typedef enum noc_status {
     NOC_ERROR_IO = 12,
     NOC_ERROR_BUFFER_TOO_SMALL = 13, /* a caller's buffer holds less than the result */
     NOC_ERROR_OUT_OF_MEMORY = 14,
-    NOC_ERROR_INTERNAL = 15
+    NOC_ERROR_INTERNAL = 15,
+    NOC_ERROR_CANCELLED = 16 /* a progress callback stopped the work (noc_bake_with_progress) */
 } noc_status;
 
 typedef struct noc_context noc_context;   /* an OpenCL device opened for work */
@@ -144,6 +145,35 @@ NOC_C_API noc_bake_settings noc_bake_settings_default(void);
  * settings NULL: the defaults. A character the font lacks fails before any training. */
 NOC_C_API noc_status noc_bake(noc_context* context, const char* font_path, const char* chars,
                               const noc_bake_settings* settings, noc_pack** out);
+
+/* Where a bake is, as its progress callback sees it. The library fills it; later versions may add
+ * fields at the end (the callback only reads it). */
+typedef struct noc_bake_progress {
+    uint32_t glyphs;                  /* the bake's */
+    uint32_t groups;                  /* groups the glyphs train in (noc_bake_settings.group) */
+    uint32_t group;                   /* the group training now, 0 .. groups - 1 */
+    uint32_t group_first, group_last; /* its glyphs [first, last) */
+    uint32_t glyphs_done;             /* glyphs of the groups before this one */
+    int step, steps;                  /* of this group's training (0: the plan, before any) */
+    double loss;                      /* mean over the group's glyphs at this step (0 at step 0) */
+    double fraction;                  /* of the whole bake's steps, 0 .. 1 */
+    double elapsed_seconds;           /* since the training began */
+    double estimated_seconds;         /* the whole bake's, from the pace so far; 0: none yet */
+} noc_bake_progress;
+
+/* Called once with step 0 before any training (the plan: glyphs, groups, steps), then at least
+ * every 100 steps of each group and about every 5 seconds, the first after the first step. The
+ * progress is valid during the call only. Returning non-zero cancels the bake: noc_bake_with_
+ * progress then returns NOC_ERROR_CANCELLED (the message says at which glyphs and step), sets
+ * *out to NULL and writes no file. Called on the thread that called the bake; it must not call
+ * the library with the bake's context. */
+typedef int (*noc_bake_progress_fn)(const noc_bake_progress* progress, void* user);
+
+/* noc_bake with a progress callback (NULL: none, as noc_bake); `user` is handed to it. */
+NOC_C_API noc_status noc_bake_with_progress(noc_context* context, const char* font_path,
+                                            const char* chars, const noc_bake_settings* settings,
+                                            noc_bake_progress_fn progress, void* user,
+                                            noc_pack** out);
 
 /* --- textures ------------------------------------------------------------------------------- */
 
