@@ -7,20 +7,19 @@
 // model/batch_samples.cl, model/train_chunk.cl, model/vector_sum.cl and baseline/nerf.cl before
 // it.
 //
-// P: G models of NERF_PARAMS floats; Gr: G * NOC_CHUNKS blocks. pool, pool_info and glyph_seed
-// as train_step reads them; st: the step (its pixels unused: the baseline learns the SDF only),
+// P: G models of NERF_PARAMS floats; Gr: G * NOC_CHUNKS blocks. pool and glyphs as train_step
+// reads them; st: the step (its pixels unused: the baseline learns the SDF only),
 // with the range [chunk_begin, chunk_end) of each chunk's positions this launch runs.
 
 // The tile shape (CPUs): a work-item per (chunk, glyph), NDRange(NOC_CHUNKS, G) in work-groups
 // of one, walking its positions in tiles of NOC_TILE samples.
 __kernel void nerf_train_step(__global const float* P, __global float* Gr,
-                              __global const float4* pool, __global const uint* pool_info,
-                              __global const uint* glyph_seed, const NocTrainStep st,
-                              __global float* loss_out) {
+                              __global const float4* pool, __global const NocGlyphInfo* glyphs,
+                              const NocTrainStep st, __global float* loss_out) {
     uint c = get_global_id(0), g = get_global_id(1);
     if (c >= NOC_CHUNKS) return;
     uint per = st.batch / NOC_CHUNKS;
-    NocGlyphPool q = noc_glyph_pool(pool_info, pool_info, g, st);
+    NocGlyphPool q = noc_glyph_pool(glyphs, g, st);
     uint gmodel = g * NOC_CHUNKS + c;
     if (q.nc + q.nn + q.nb == 0) {
         loss_out[gmodel] = 0.0f; // nothing to learn (a space); Adam leaves it as is
@@ -28,7 +27,7 @@ __kernel void nerf_train_step(__global const float* P, __global float* Gr,
     }
     __global const float* W = P + (size_t)g * NERF_PARAMS;
     __global float* G = Gr + (size_t)gmodel * NERF_PARAMS;
-    uint seed = noc_step_seed(glyph_seed[g], st.step);
+    uint seed = noc_step_seed(q.seed, st.step);
     float loss = noc_chunk_loss_begin(loss_out, gmodel, st), inv_batch = 1.0f / (float)st.batch;
     for (uint s0 = c * per + st.chunk_begin; s0 < c * per + st.chunk_end; s0 += NOC_TILE) {
         float enc[NOC_TILE * NERF_INPUTS];
@@ -59,8 +58,8 @@ __kernel void nerf_train_step(__global const float* P, __global float* Gr,
 // [NERF_HIDDEN_LAYERS][R][NERF_HIDDEN] the post-ReLU activations, each layer then its deltas;
 // dout [R]; lsum [R] the samples' losses.
 __kernel void nerf_train_step_group(__global const float* P, __global float* Gr,
-                                    __global const float4* pool, __global const uint* pool_info,
-                                    __global const uint* glyph_seed, const NocTrainStep st,
+                                    __global const float4* pool,
+                                    __global const NocGlyphInfo* glyphs, const NocTrainStep st,
                                     __global float* loss_out, __local float4* smp,
                                     __local float* scratch) {
     const uint c = get_group_id(0), g = get_group_id(1);
@@ -70,7 +69,7 @@ __kernel void nerf_train_step_group(__global const float* P, __global float* Gr,
     __local float* dout = act + NERF_HIDDEN_LAYERS * R * NERF_HIDDEN;
     __local float* lsum = dout + R;
     uint per = st.batch / NOC_CHUNKS;
-    NocGlyphPool q = noc_glyph_pool(pool_info, pool_info, g, st);
+    NocGlyphPool q = noc_glyph_pool(glyphs, g, st);
     uint gmodel = g * NOC_CHUNKS + c;
     if (q.nc + q.nn + q.nb == 0) { // the whole work-group leaves: no barrier is left waiting
         if (lid == 0) loss_out[gmodel] = 0.0f;
@@ -78,7 +77,7 @@ __kernel void nerf_train_step_group(__global const float* P, __global float* Gr,
     }
     __global const float* W = P + (size_t)g * NERF_PARAMS;
     __global float* G = Gr + (size_t)gmodel * NERF_PARAMS;
-    uint seed = noc_step_seed(glyph_seed[g], st.step);
+    uint seed = noc_step_seed(q.seed, st.step);
     float loss = noc_chunk_loss_begin(loss_out, gmodel, st), inv_batch = 1.0f / (float)st.batch;
     for (uint r0 = st.chunk_begin; r0 < st.chunk_end; r0 += R) {
         const uint n = min(R, st.chunk_end - r0);

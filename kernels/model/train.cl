@@ -8,28 +8,26 @@
 // NOC_CHUNKS blocks of a glyph in a fixed order and zeroes them for the next step. A glyph's
 // result therefore does not depend on which other glyphs train beside it.
 
-// pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square.
-// pool_info per glyph: begin, n_centres, n_near, n_band (the three sections, in order).
+// pool: float4 (x, y, target sdf, unused) per sample, positions in the unit square; each glyph's
+// sections of it (centres, near, band, in order) and of the pixels, and its seed, in glyphs.
 // pixels: the image phase's samples (docs/design.md, "Image-space training"), float4 (x, y,
 // target coverage, slope) per pixel centre, where slope = 2 r k turns the network's normalised
 // output into the pixel's opacity at k pixels per texel, or (x, y, target sdf, -weight) for a
-// texel centre near the outline, an SDF sample of that weight; pixel_info per glyph: begin,
-// count. Batch positions [take_centres + take_near, ... + take_pixels) take pixels;
-// take_pixels = 0 is the SDF training alone.
+// texel centre near the outline, an SDF sample of that weight. Batch positions [take_centres +
+// take_near, ... + take_pixels) take pixels; take_pixels = 0 is the SDF training alone.
 //
 // The tile shape (CPUs): a work-item per (chunk, glyph), NDRange(NOC_CHUNKS, G) in work-groups
 // of one, walking its positions in tiles of NOC_TILE samples.
 __kernel void train_step(__global const float* P, __global const float* PT,
                          __global const uint* dir, __global float* Gr, __global const uint* gdir,
-                         __global const float4* pool, __global const uint* pool_info,
-                         __global const float4* pixels, __global const uint* pixel_info,
-                         __global const uint* glyph_seed, const NocTrainStep st,
+                         __global const float4* pool, __global const float4* pixels,
+                         __global const NocGlyphInfo* glyphs, const NocTrainStep st,
                          __global float* loss_out) {
     uint c = get_global_id(0);
     uint g = get_global_id(1);
     if (c >= NOC_CHUNKS) return;
     uint per = st.batch / NOC_CHUNKS;
-    NocGlyphPool q = noc_glyph_pool(pool_info, pixel_info, g, st);
+    NocGlyphPool q = noc_glyph_pool(glyphs, g, st);
     uint gmodel = g * NOC_CHUNKS + c;
     if (q.nc + q.nn + q.nb == 0) {
         // A glyph without band texels (a space, a degenerate outline): nothing to learn, and
@@ -37,7 +35,7 @@ __kernel void train_step(__global const float* P, __global const float* PT,
         loss_out[gmodel] = 0.0f;
         return;
     }
-    uint seed = noc_step_seed(glyph_seed[g], st.step);
+    uint seed = noc_step_seed(q.seed, st.step);
     float loss = noc_chunk_loss_begin(loss_out, gmodel, st);
     float inv_batch = 1.0f / (float)st.batch;
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS];
@@ -248,20 +246,19 @@ __attribute__((always_inline)) void noc_group_backward(__global const float* P,
 __kernel void train_step_group(__global const float* P, __global const float* PT,
                                __global const uint* dir, __global float* Gr,
                                __global const uint* gdir, __global const float4* pool,
-                               __global const uint* pool_info, __global const float4* pixels,
-                               __global const uint* pixel_info, __global const uint* glyph_seed,
+                               __global const float4* pixels, __global const NocGlyphInfo* glyphs,
                                const NocTrainStep st, __global float* loss_out, __local float4* smp,
                                __local float* scratch) {
     const uint c = get_group_id(0), g = get_group_id(1);
     NocGroupScratch w = noc_group_scratch(smp, scratch, st.round);
     uint per = st.batch / NOC_CHUNKS;
-    NocGlyphPool q = noc_glyph_pool(pool_info, pixel_info, g, st);
+    NocGlyphPool q = noc_glyph_pool(glyphs, g, st);
     uint gmodel = g * NOC_CHUNKS + c;
     if (q.nc + q.nn + q.nb == 0) { // the whole work-group leaves: no barrier is left waiting
         if (w.lid == 0) loss_out[gmodel] = 0.0f;
         return;
     }
-    uint seed = noc_step_seed(glyph_seed[g], st.step);
+    uint seed = noc_step_seed(q.seed, st.step);
     float inv_batch = 1.0f / (float)st.batch;
     float loss = noc_chunk_loss_begin(loss_out, gmodel, st);
     uint level_off[NOC_LEVELS], glevel_off[NOC_LEVELS], off[NOC_LAYERS], goff[NOC_LAYERS];

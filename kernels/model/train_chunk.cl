@@ -35,25 +35,26 @@ __attribute__((always_inline)) float noc_chunk_loss_end(float loss, NocTrainStep
     return st.chunk_end == st.batch / NOC_CHUNKS ? loss * (1.0f / (float)st.batch) : loss;
 }
 
-// Glyph g's sections of the sample pool (begin, centres, near, band) and of the image phase's
-// pixels (begin, count; none outside the image phase).
+// Glyph g's sections of the sample pool (begin, centres, near, band), of the image phase's
+// pixels (begin, count; none outside the image phase) and its seed, from its NocGlyphInfo.
 typedef struct {
-    uint begin, nc, nn, nb, pbegin, np;
+    uint begin, nc, nn, nb, pbegin, np, seed;
 } NocGlyphPool;
 
-__attribute__((always_inline)) NocGlyphPool noc_glyph_pool(__global const uint* pool_info,
-                                                           __global const uint* pixel_info, uint g,
-                                                           NocTrainStep st) {
+__attribute__((always_inline)) NocGlyphPool noc_glyph_pool(__global const NocGlyphInfo* info,
+                                                           uint g, NocTrainStep st) {
+    const NocGlyphInfo i = info[g];
     NocGlyphPool q;
-    q.begin = pool_info[4 * g];
-    q.nc = pool_info[4 * g + 1];
-    q.nn = pool_info[4 * g + 2];
-    q.nb = pool_info[4 * g + 3];
+    q.begin = i.begin;
+    q.nc = i.n_centres;
+    q.nn = i.n_near;
+    q.nb = i.n_band;
     q.pbegin = 0;
     q.np = 0;
     if (st.take_pixels > 0) {
-        q.pbegin = pixel_info[2 * g];
-        q.np = pixel_info[2 * g + 1];
+        q.pbegin = i.pixel_begin;
+        q.np = i.n_pixels;
     }
+    q.seed = i.seed;
     return q;
 }

@@ -249,8 +249,7 @@ NerfStepResult run_nerf_step(Runtime& rt, const NerfFixture& f, const cl::Progra
     b.params = upload(rt, params, "test");
     b.gradients = upload(rt, start, "test", Access::ReadWrite);
     b.pool = upload(rt, k.samples, "test");
-    b.pool_info = upload(rt, k.info, "test");
-    b.seeds = upload(rt, k.seeds, "test");
+    b.glyphs = upload(rt, glyph_step_info(k.info, {}, k.seeds), "test");
     b.losses = device_buffer(rt, std::size_t(k.G) * NOC_CHUNKS * 4, "test");
     NerfStepLauncher launcher(rt, prog, f.config, int(k.batch), choice);
     NocTrainStep st{};

@@ -88,10 +88,8 @@ StepResult run_step(Runtime& rt, const ModelConfig& c, const StepCase& k,
                        up(zeros),
                        up(glayout.directory()),
                        up(k.samples),
-                       up(k.info),
                        up(k.pixels),
-                       up(k.pixel_info),
-                       up(k.seed32),
+                       up(glyph_step_info(k.info, k.pixel_info, k.seed32)),
                        device_buffer(rt, k.G * NOC_CHUNKS * 4, "losses")};
     TrainStepLauncher launcher(rt, training_program(rt, c), c, static_cast<int>(k.batch), choice);
     launcher.run(b, k.G, k.st);

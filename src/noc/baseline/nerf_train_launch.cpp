@@ -93,11 +93,11 @@ void NerfStepLauncher::run(const NerfStepBuffers& b, std::uint32_t glyphs, NocTr
         if (plan_.shape == TrainShape::Tile) {
             // launch-table: exempt (the tile shape train_work_groups chose: work-groups of one)
             kernel_.launch(cl::NDRange(NOC_CHUNKS, glyphs), cl::NDRange(1, 1), b.params,
-                           b.gradients, b.pool, b.pool_info, b.seeds, one, b.losses);
+                           b.gradients, b.pool, b.glyphs, one, b.losses);
         } else {
             kernel_.launch(
                 cl::NDRange(plan_.local * NOC_CHUNKS, glyphs), cl::NDRange(plan_.local, 1),
-                b.params, b.gradients, b.pool, b.pool_info, b.seeds, one, b.losses,
+                b.params, b.gradients, b.pool, b.glyphs, one, b.losses,
                 cl::Local(plan_.round * 4 * sizeof(float)),
                 cl::Local(nerf_group_scratch_floats(config_, plan_.round) * sizeof(float)));
         }

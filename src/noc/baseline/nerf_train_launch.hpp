@@ -27,10 +27,11 @@ NOC_CORE_EXPORT double nerf_loop_iterations_per_position(const NerfConfig& confi
 NOC_CORE_EXPORT std::size_t nerf_group_scratch_floats(const NerfConfig& config,
                                                       std::uint32_t round);
 
-// The buffers of one step: the G models, their NOC_CHUNKS gradient blocks each, the sample pool
-// with its per-glyph info, the glyphs' seeds and the per-(glyph, chunk) losses.
+// The buffers of one step: the G models, their NOC_CHUNKS gradient blocks each, the sample pool,
+// each glyph's NocGlyphInfo (model/train_launch.hpp, glyph_step_info) and the per-(glyph, chunk)
+// losses.
 struct NerfStepBuffers {
-    cl::Buffer params, gradients, pool, pool_info, seeds, losses;
+    cl::Buffer params, gradients, pool, glyphs, losses;
 };
 
 class NOC_CORE_EXPORT NerfStepLauncher {

@@ -69,14 +69,13 @@ NerfModels NerfTrainer::train(const std::vector<const PreparedShape*>& shapes,
     const std::string what = "the training state of " + std::to_string(G) + " NeRF-MLP models";
     cl::Buffer bp = upload(rt, params, what, Access::ReadWrite);
     cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
-    cl::Buffer binfo = upload(rt, samples.info, "training samples");
-    cl::Buffer bseed = upload(rt, seed32, what);
+    cl::Buffer bglyphs = upload(rt, glyph_step_info(samples.info, {}, seed32), "training samples");
     std::vector<float> losses(std::size_t(G) * NOC_CHUNKS);
     cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
 
     // Gradients in NOC_CHUNKS blocks per model, one per (glyph, chunk).
     FlatAdam adam(rt, prog, bp, P, G, NOC_CHUNKS, settings_.adam, what);
-    const NerfStepBuffers buffers{bp, adam.gradients(), bsamples, binfo, bseed, bloss};
+    const NerfStepBuffers buffers{bp, adam.gradients(), bsamples, bglyphs, bloss};
     const int batch = settings_.batch, iters = settings_.iterations;
     NocTrainStep st{};
     st.take_centres = static_cast<cl_uint>(std::lround(batch * settings_.frac_centres));

@@ -169,6 +169,30 @@ TrainStepLauncher::TrainStepLauncher(Runtime& runtime, const cl::Program& progra
                                 choice, plan_);
 }
 
+std::vector<NocGlyphInfo> glyph_step_info(const std::vector<std::uint32_t>& pool_info,
+                                          const std::vector<std::uint32_t>& pixel_info,
+                                          const std::vector<std::uint32_t>& seeds) {
+    const std::size_t G = seeds.size();
+    if (pool_info.size() != 4 * G || (!pixel_info.empty() && pixel_info.size() != 2 * G))
+        throw Error(ErrorKind::InvalidArgument,
+                    "training step: per-glyph pool (" + std::to_string(pool_info.size()) +
+                        " values) and pixel (" + std::to_string(pixel_info.size()) +
+                        " values) sections do not match " + std::to_string(G) + " glyphs");
+    std::vector<NocGlyphInfo> info(G);
+    for (std::size_t g = 0; g < G; ++g) {
+        NocGlyphInfo& i = info[g];
+        i.begin = pool_info[4 * g];
+        i.n_centres = pool_info[4 * g + 1];
+        i.n_near = pool_info[4 * g + 2];
+        i.n_band = pool_info[4 * g + 3];
+        i.pixel_begin = pixel_info.empty() ? 0u : pixel_info[2 * g];
+        i.n_pixels = pixel_info.empty() ? 0u : pixel_info[2 * g + 1];
+        i.seed = seeds[g];
+        i.unused = 0;
+    }
+    return info;
+}
+
 void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, NocTrainStep st) {
     if (glyphs == 0) return;
     st.batch = batch_;
@@ -177,13 +201,12 @@ void TrainStepLauncher::run(const TrainStepBuffers& b, std::uint32_t glyphs, Noc
             // launch-table: exempt (the tile shape train_work_groups chose: work-groups of one)
             kernel_.launch(cl::NDRange(NOC_CHUNKS, glyphs), cl::NDRange(1, 1), b.params,
                            b.transposed, b.directory, b.gradients, b.gradient_directory, b.pool,
-                           b.pool_info, b.pixels, b.pixel_info, b.seeds, one, b.losses);
+                           b.pixels, b.glyphs, one, b.losses);
         } else {
             kernel_.launch(cl::NDRange(plan_.local * NOC_CHUNKS, glyphs),
                            cl::NDRange(plan_.local, 1), b.params, b.transposed, b.directory,
-                           b.gradients, b.gradient_directory, b.pool, b.pool_info, b.pixels,
-                           b.pixel_info, b.seeds, one, b.losses,
-                           cl::Local(plan_.round * 4 * sizeof(float)),
+                           b.gradients, b.gradient_directory, b.pool, b.pixels, b.glyphs, one,
+                           b.losses, cl::Local(plan_.round * 4 * sizeof(float)),
                            cl::Local(group_scratch_floats(config_, plan_.round) * sizeof(float)));
         }
     });

@@ -17,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace noc {
 
@@ -30,12 +31,20 @@ struct NOC_CORE_EXPORT TrainLaunchPlan {
 };
 
 // The buffers of one step: parameters, their transposed copy and directory, the gradient blocks
-// and theirs (model_optimizer.hpp), the sample pool and pixels with their per-glyph info, the
-// glyphs' seeds and the per-(glyph, chunk) losses.
+// and theirs (model_optimizer.hpp), the sample pool and pixels, each glyph's NocGlyphInfo
+// (glyph_step_info) and the per-(glyph, chunk) losses.
 struct TrainStepBuffers {
     cl::Buffer params, transposed, directory, gradients, gradient_directory;
-    cl::Buffer pool, pool_info, pixels, pixel_info, seeds, losses;
+    cl::Buffer pool, pixels, glyphs, losses;
 };
+
+// Each glyph's NocGlyphInfo from the sample pool's per-glyph sections (4 values each: begin,
+// centres, near, band), the image phase's per-glyph pixels (2 each: begin, count; empty for
+// none) and the glyphs' 32-bit seeds. Throws InvalidArgument when the counts disagree.
+NOC_CORE_EXPORT std::vector<NocGlyphInfo>
+glyph_step_info(const std::vector<std::uint32_t>& pool_info,
+                const std::vector<std::uint32_t>& pixel_info,
+                const std::vector<std::uint32_t>& seeds);
 
 // What a caller may choose instead of the launch table (benches and tests; 0: the table's).
 // local and round are capped by what the device has; positions (a multiple of the round or

@@ -60,7 +60,6 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     PixelSamples pixels;
     if (image.iterations > 0) pixels = build_pixel_samples(shapes, size, spread, seeds, image);
     if (pixels.pixels.empty()) pixels.pixels.assign(4, 0.0f); // a buffer the kernel never reads
-    if (pixels.info.empty()) pixels.info.assign(2 * std::size_t(G), 0u);
     std::vector<std::uint32_t> seed32(G);
     for (std::uint32_t g = 0; g < G; ++g)
         seed32[g] = static_cast<std::uint32_t>(seeds[g] >> 32);
@@ -81,10 +80,9 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
     cl::Program prog = training_program(rt, config_);
     ModelOptimizer opt(rt, prog, layout, params, settings_.adam, what);
     cl::Buffer bsamples = upload(rt, samples.samples, "training samples");
-    cl::Buffer binfo = upload(rt, samples.info, "training samples");
     cl::Buffer bpixels = upload(rt, pixels.pixels, "the image phase's pixels");
-    cl::Buffer bpinfo = upload(rt, pixels.info, "the image phase's pixels");
-    cl::Buffer bseed = upload(rt, seed32, what);
+    cl::Buffer bglyphs =
+        upload(rt, glyph_step_info(samples.info, pixels.info, seed32), "training samples");
     cl::Buffer bloss = device_buffer(rt, losses.size() * sizeof(float), what, Access::WriteOnly);
     // The device holds them now: a group's host memory is its grids and parameters.
     samples = TrainingSamples{};
@@ -100,10 +98,8 @@ TrainResult Trainer::train(const std::vector<const PreparedShape*>& shapes,
                                    opt.gradients(),
                                    opt.gradient_directory(),
                                    bsamples,
-                                   binfo,
                                    bpixels,
-                                   bpinfo,
-                                   bseed,
+                                   bglyphs,
                                    bloss};
     const int sdf_iters = settings_.iterations, iters = sdf_iters + image.iterations;
     TrainingClock clock;

@@ -57,6 +57,17 @@ typedef struct {
     float huber_beta, image_weight;
 } NocTrainStep;
 
+// One glyph's share of a training step, as every training kernel reads it from one buffer
+// (made by model/train_launch.cpp, glyph_step_info): the glyph's sample pool sections in
+// order (its first sample, then how many texel centres, near-surface and band samples), its
+// image-phase pixels (first, count; zero outside the phase or for a baseline) and its 32-bit
+// seed. Plain unsigned ints, so the layout is the same in C++ and OpenCL C.
+typedef struct {
+    unsigned int begin, n_centres, n_near, n_band;
+    unsigned int pixel_begin, n_pixels;
+    unsigned int seed, unused;
+} NocGlyphInfo;
+
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 #define NOC_RASTER_TILE 32 // screen tile side, pixels
 #define NOC_SPAN 16        // pixels per work-item in the span shading shape (CPU devices)
