@@ -233,6 +233,8 @@ endif()
 # noc::noc: the library API (bake a font, infer a pack, render text, evaluate) over all of them.
 noc_add_library(api PUBLIC noc_core noc_font noc_pack noc_text noc_image SOURCES
   ${NOC_SRC}/pipeline/bake.cpp
+  ${NOC_SRC}/pipeline/bake_job.cpp
+  ${NOC_SRC}/pipeline/evaluate_fonts.cpp
   ${NOC_SRC}/pipeline/pack_font.cpp
   ${NOC_SRC}/pipeline/infer.cpp
   ${NOC_SRC}/pipeline/refine.cpp

@@ -7,6 +7,8 @@
 #include "noc/image/image_io.hpp"
 #include "noc/pack/nocpack.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/pipeline/bake_job.hpp"
+#include "noc/pipeline/evaluate_fonts.hpp"
 #include "noc/pipeline/exact_sdf.hpp"
 #include "noc/pipeline/infer.hpp"
 #include "noc/pipeline/refine.hpp"

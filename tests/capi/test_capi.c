@@ -245,6 +245,92 @@ static void check_bake_progress(noc_context* ctx, const char* font, const char* 
     noc_pack_destroy(pack);
 }
 
+/* Cancels at the first report of the second group: the first group's models are then in
+ * OUT.partial. */
+static int cancel_in_second_group(const noc_bake_progress* p, void* user) {
+    (void)user;
+    return p->group == 1 && p->step >= 1;
+}
+
+/* The first glyph of the first group that trained a step (user: an int, -1 before any). */
+static int first_group_trained(const noc_bake_progress* p, void* user) {
+    int* first = (int*)user;
+    if (p->step >= 1 && *first < 0) *first = (int)p->group_first;
+    return 0;
+}
+
+static int file_exists(const char* path) {
+    FILE* f = fopen(path, "rb");
+    if (f) fclose(f);
+    return f != NULL;
+}
+
+/* noc_bake_to_file: a grouped bake stopped in its second group leaves no pack and a partial; a
+ * resume writes the same bytes as an uninterrupted bake, and those are noc_bake's pack saved; a
+ * shard holds its slice; a pack over the font or a bad shard is refused before any work. */
+static void check_bake_to_file(noc_context* ctx, const char* font, const char* dir) {
+    static unsigned char whole[1 << 20], resumed[1 << 20], saved[1 << 20];
+    char out[4096], partial[4200], again[4096], mem[4096], part[4096];
+    noc_bake_settings s = quick_settings();
+    noc_bake_file_options o = noc_bake_file_options_default();
+    noc_pack* pack = NULL;
+    noc_pack_info info;
+    uint32_t cp = 0;
+    int first_group = -1;
+    long n_whole, n_resumed, n_saved;
+    snprintf(out, sizeof out, "%s/to_file.nocpack", dir);
+    snprintf(partial, sizeof partial, "%s.partial", out);
+    snprintf(again, sizeof again, "%s/to_file_whole.nocpack", dir);
+    snprintf(mem, sizeof mem, "%s/to_file_memory.nocpack", dir);
+    snprintf(part, sizeof part, "%s/to_file_part2.nocpack", dir);
+    remove(out);
+    remove(partial);
+    s.group = 1; /* two groups of one glyph */
+    CHECK(o.resume == 0 && o.shard_index == 0 && o.shard_count == 0 && o.fp16 == 0);
+    CHECK_FAILS(noc_bake_to_file(ctx, font, "ab", &s, &o, out, cancel_in_second_group, NULL),
+                NOC_ERROR_CANCELLED, "of glyphs 2..2 of 2");
+    CHECK(!file_exists(out));
+    CHECK(file_exists(partial));
+    o.resume = 1;
+    CHECK(noc_bake_to_file(ctx, font, "ab", &s, &o, out, first_group_trained, &first_group) ==
+          NOC_OK);
+    CHECK(first_group == 1); /* glyph 0's group came from the partial */
+    CHECK(!file_exists(partial));
+    o.resume = 0;
+    CHECK(noc_bake_to_file(ctx, font, "ab", &s, &o, again, NULL, NULL) == NOC_OK);
+    CHECK(noc_bake(ctx, font, "ab", &s, &pack) == NOC_OK);
+    CHECK(pack && noc_pack_save(pack, mem) == NOC_OK);
+    noc_pack_destroy(pack);
+    pack = NULL;
+    n_resumed = file_bytes(out, resumed, (long)sizeof resumed);
+    n_whole = file_bytes(again, whole, (long)sizeof whole);
+    n_saved = file_bytes(mem, saved, (long)sizeof saved);
+    CHECK(n_whole > 0 && n_whole < (long)sizeof whole);
+    CHECK(n_resumed == n_whole && memcmp(resumed, whole, (size_t)n_whole) == 0);
+    CHECK(n_saved == n_whole && memcmp(saved, whole, (size_t)n_whole) == 0);
+
+    o.shard_index = 2;
+    o.shard_count = 2;
+    o.fp16 = 1;
+    CHECK(noc_bake_to_file(ctx, font, "ab", &s, &o, part, NULL, NULL) == NOC_OK);
+    CHECK(noc_pack_open(part, &pack) == NOC_OK);
+    if (pack) {
+        CHECK(noc_pack_get_info(pack, &info) == NOC_OK && info.glyph_count == 1);
+        CHECK(noc_pack_codepoints(pack, &cp, 1) == NOC_OK && cp == 'b');
+        noc_pack_destroy(pack);
+        pack = NULL;
+    }
+    o.shard_index = 3;
+    CHECK_FAILS(noc_bake_to_file(ctx, font, "ab", &s, &o, part, NULL, NULL),
+                NOC_ERROR_INVALID_ARGUMENT, "shard 3 of 2");
+    o.shard_index = 0;
+    o.shard_count = 0;
+    CHECK_FAILS(noc_bake_to_file(ctx, font, "ab", &s, &o, font, NULL, NULL), NOC_ERROR_IO,
+                "is also an input");
+    CHECK_FAILS(noc_bake_to_file(ctx, font, "ab", &s, &o, NULL, NULL, NULL),
+                NOC_ERROR_INVALID_ARGUMENT, "out_path");
+}
+
 static void check_infer(noc_context* ctx, const noc_pack* pack) {
     size_t n = 0, count = 0;
     float* mine;
@@ -498,6 +584,7 @@ int main(int argc, char** argv) {
     check_bake_errors(ctx, argv[1]);
     pack = check_bake_and_pack(ctx, argv[1], path);
     if (pack) check_bake_progress(ctx, argv[1], path);
+    check_bake_to_file(ctx, argv[1], argv[2]);
     if (pack) {
         check_infer(ctx, pack);
         check_render(ctx, pack, argv[2]);

@@ -128,7 +128,7 @@ typedef enum noc_model_choice {
 
 typedef struct noc_bake_settings {
     int iterations;       /* training steps, 0..10^7 (default 3000) */
-    int batch;            /* samples per glyph per step, a multiple of 256 (default 16384) */
+    int batch;            /* samples per glyph per step, a multiple of 32 (default 16384) */
     double learning_rate; /* default 0.01 */
     uint64_t seed;        /* default 1 */
     int near_samples;     /* points near the outline per glyph (default 32768) */
@@ -174,6 +174,29 @@ NOC_C_API noc_status noc_bake_with_progress(noc_context* context, const char* fo
                                             const char* chars, const noc_bake_settings* settings,
                                             noc_bake_progress_fn progress, void* user,
                                             noc_pack** out);
+
+/* How noc_bake_to_file writes its pack and what it goes on from (noc bake's -o, --resume,
+ * --shard, --precision and --compress). */
+typedef struct noc_bake_file_options {
+    int resume; /* go on from OUT.partial, the glyphs a stopped bake of the same settings finished
+                   (a grouped bake writes it after every group); 0: bake from the first glyph */
+    uint32_t shard_index, shard_count; /* bake only slice shard_index (1-based) of shard_count
+                                          (noc merge joins the parts); 0 and 0: the whole set */
+    int fp16;                          /* store the parameters as fp16 (half the bytes) */
+    int compress;                      /* zlib-compress the parameters */
+} noc_bake_file_options;
+
+NOC_C_API noc_bake_file_options noc_bake_file_options_default(void);
+/* Bakes the characters of `chars` into the pack file `out_path`, as noc bake -o does: the path is
+ * reserved first (a second bake to it is refused while this one runs, and it may not be the font),
+ * a grouped bake's finished models wait in a scratch file rather than in memory and OUT.partial is
+ * written after each group, and the pack is written whole or not at all. options NULL: the
+ * defaults; progress as noc_bake_with_progress (NULL: none). On any error, a cancel included, an
+ * existing file at out_path is left as it was; OUT.partial stays for a later resume. */
+NOC_C_API noc_status noc_bake_to_file(noc_context* context, const char* font_path,
+                                      const char* chars, const noc_bake_settings* settings,
+                                      const noc_bake_file_options* options, const char* out_path,
+                                      noc_bake_progress_fn progress, void* user);
 
 /* --- textures ------------------------------------------------------------------------------- */
 

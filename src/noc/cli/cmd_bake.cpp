@@ -8,9 +8,7 @@
 #include "noc/font/charset_file.hpp"
 #include "noc/font/glyph_set.hpp"
 #include "noc/pack/pack_shards.hpp"
-#include "noc/pipeline/bake.hpp"
-#include "noc/pipeline/refine.hpp"
-#include "noc/runtime/atomic_file.hpp"
+#include "noc/pipeline/bake_job.hpp"
 #include "noc/runtime/errors.hpp"
 
 #include <algorithm>
@@ -183,21 +181,21 @@ TrainSettings training_options(const BakeArgs& a) {
     return ts;
 }
 
-// The model's capacity, per pack (stored in it; packs of one configuration render together).
-ModelConfig model_options(const BakeArgs& a, double mean_outline) {
+// The model's capacity, per pack (stored in it; packs of one configuration render together):
+// --model chooses it, or the capacity options give it.
+ModelChoice model_options(const BakeArgs& a) {
     if (a.model != "default") {
         for (const CLI::Option* f : a.capacity)
             if (given(f))
                 fail("--model " + a.model + " chooses the model; leave out " + f->get_name());
-        return a.model == "large" ? large_model() : choose_model(mean_outline);
+        return parse_model_choice(a.model);
     }
-    ModelConfig m = a.config;
     try {
-        m.validate();
+        a.config.validate();
     } catch (const Error& e) {
         fail(e.what());
     }
-    return m;
+    return ModelChoice::Given;
 }
 
 // What --chars, --charset, --closure, --glyphs and --all-glyphs ask for (--chars A-Za-z0-9
@@ -227,23 +225,6 @@ GlyphSetSpec glyph_set_options(const BakeArgs& a) {
     return spec;
 }
 
-// "U+0378-U+0379, U+0380": consecutive code points as ranges.
-std::string codepoint_ranges(std::vector<char32_t> cps) {
-    std::sort(cps.begin(), cps.end());
-    cps.erase(std::unique(cps.begin(), cps.end()), cps.end());
-    std::string out;
-    for (std::size_t i = 0; i < cps.size();) {
-        std::size_t j = i;
-        while (j + 1 < cps.size() && cps[j + 1] == cps[j] + 1)
-            ++j;
-        if (!out.empty()) out += ", ";
-        out += codepoint_label(cps[i]);
-        if (j > i) out += "-" + codepoint_label(cps[j]);
-        i = j + 1;
-    }
-    return out;
-}
-
 // --group: a count, or "auto" (kAutoGroup).
 int parse_group(const std::string& v) {
     if (v == "auto") return kAutoGroup;
@@ -256,117 +237,48 @@ int parse_group(const std::string& v) {
 }
 
 int run_bake(const BakeArgs& a) {
-    const std::string& out = a.out;
-    const GlyphSetSpec spec = glyph_set_options(a);
-    PackShard shard;
-    if (!a.shard.empty()) shard = parse_pack_shard(a.shard);
-    BakeOptions options;
+    BakeJob job;
+    job.font = a.font;
+    job.face = a.face;
+    job.out = a.out;
+    job.glyphs = glyph_set_options(a);
+    if (!a.shard.empty()) job.shard = parse_pack_shard(a.shard);
+    job.resume = a.resume;
+    job.model = model_options(a);
+    job.storage.precision = parse_param_precision(a.precision);
+    job.storage.compressed = a.compress;
+    BakeOptions& options = job.options;
+    options.model = a.config;
     options.embed_font = !a.no_embed_font;
     options.training = training_options(a);
     options.group = parse_group(a.group);
     options.spread = a.spread;
     options.margin = a.margin;
     options.measure_accuracy = !a.no_error_report;
-    // The output is reserved before the font is read or anything trained.
-    std::vector<std::string> inputs = {a.font};
-    if (given(a.charset_option)) inputs.push_back(a.charset);
+    if (given(a.charset_option)) job.inputs.push_back(a.charset);
     // OUT.partial too: a grouped bake writes its checkpoints there (and --resume reads it).
-    check_output_set({{"-o", out}, {"-o's checkpoint", out + ".partial"}},
+    check_output_set({{"-o", a.out}, {"-o's checkpoint", bake_partial_path(a.out)}},
                      {{"FONT", a.font}, {"--charset", given(a.charset_option) ? a.charset : ""}});
-    PendingOutput pack_file(out, inputs);
 
-    FontFace font(a.font, a.face);
-    const GlyphSet set = select_glyphs(font, spec);
-    if (!set.skipped.empty())
-        std::printf("skipped %zu characters %s lacks: %s\n", set.skipped.size(),
-                    font.stem().c_str(), codepoint_ranges(set.skipped).c_str());
-    // Every glyph checked and measured now; each is prepared again when its group trains.
-    check_sdf_range(a.spread, a.margin);
-    GlyphSurvey glyphs = survey_glyphs(font, set.glyphs, a.margin);
-    // The model is chosen from the whole set, so every slice of a sharded bake agrees on it.
-    options.model = model_options(a, glyphs.mean_outline_length());
-    if (!a.shard.empty()) {
-        GlyphSurvey slice =
-            glyphs.subset(shard_positions(static_cast<std::uint32_t>(glyphs.size()), shard));
-        if (slice.size() == 0)
-            fail("--shard " + pack_shard_name(shard) + ": the set has only " +
-                 std::to_string(glyphs.size()) + " glyphs; use at most that many shards");
-        std::printf("slice %s of the set: %zu of %zu glyphs\n", pack_shard_name(shard).c_str(),
-                    slice.size(), glyphs.size());
-        glyphs = std::move(slice);
-    }
-
-    ProfiledRuntime rt(a.device);
-    const TrainSettings& ts = options.training;
-    std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
-    std::printf("outline: %.0f texels long on average\n", glyphs.mean_outline_length());
-    std::printf("model: %s\n", options.model.describe().c_str());
-    std::printf("training %zu glyphs of %s: %d iterations, batch %d, seed %llu\n", glyphs.size(),
-                font.stem().c_str(), ts.iterations, ts.batch,
-                static_cast<unsigned long long>(ts.seed));
-    if (ts.image.iterations > 0)
-        std::printf("then the image phase: %s\n", image_phase_note(ts.image).c_str());
-    std::fflush(stdout);
-
-    // With groups, the glyphs done so far after each one: a checksummed pack beside the output,
-    // removed once the output is written (what --resume goes on from).
-    const std::string partial_path = out + ".partial";
-    NocPack partial;
-    if (a.resume) {
-        if (std::filesystem::exists(partial_path)) {
-            partial = read_nocpack(partial_path);
-            options.resume = &partial;
-            std::printf("resuming from %s: %zu of %zu glyphs done, training the rest\n",
-                        partial_path.c_str(), partial.glyphs.size(), glyphs.size());
-        } else {
-            std::printf("no %s to resume from: baking from the first glyph\n",
-                        partial_path.c_str());
-        }
-    }
-    options.group = bake_group_size(rt.info(), options, static_cast<std::uint32_t>(glyphs.size()));
-    // With several groups, the finished models wait on disk beside the output (a scratch file
-    // with no name, gone with the process), so memory does not grow with the glyphs.
-    std::unique_ptr<ModelSpill> spill;
-    ParamReader from_spill;
-    if (options.group > 0 && static_cast<std::size_t>(options.group) < glyphs.size()) {
-        spill = std::make_unique<ModelSpill>(out, options.model);
-        options.spill = spill.get();
-        from_spill = [&spill](std::size_t c, std::uint32_t first, std::uint32_t n, float* dst) {
-            spill->read(c, first, n, dst);
-        };
-        const TrainingMemory m = training_memory(options.model, ts);
-        std::printf("in groups of %d glyphs: %.1f MiB of training state each (%s)\n", options.group,
-                    double(options.group) * double(m.device_bytes + m.host_bytes) / (1 << 20),
-                    a.group == "auto" ? "chosen from the device's memory" : "--group");
-        options.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
-            PendingOutput file(partial_path);
-            write_nocpack_prefix(file, pack, done,
-                                 {partial_note(done, static_cast<std::uint32_t>(glyphs.size()))},
-                                 from_spill);
-        };
-    }
-    std::fflush(stdout);
-    ProgressReporter reporter(font.stem());
-    BakeResult b = bake(rt, font, glyphs, options, std::ref(reporter));
+    std::unique_ptr<ProfiledRuntime> rt;
+    const std::string stem = std::filesystem::path(a.font).stem().string(); // FontFace::stem
+    ProgressReporter reporter(stem);
+    const BakeJobResult r = bake_to_file(
+        job,
+        [&]() -> Runtime& {
+            rt = std::make_unique<ProfiledRuntime>(a.device);
+            return *rt;
+        },
+        [](const std::string& line) {
+            std::printf("%s\n", line.c_str());
+            std::fflush(stdout);
+        },
+        std::ref(reporter));
     reporter.finish();
-    if (!a.shard.empty()) b.pack.notes.push_back({kShardNote, pack_shard_name(shard)});
-    b.pack.storage.precision = parse_param_precision(a.precision);
-    b.pack.storage.compressed = a.compress;
-    write_nocpack_prefix(pack_file, b.pack, static_cast<std::uint32_t>(b.pack.glyphs.size()), {},
-                         from_spill);
-    // The partial this bake wrote or went on from is done with; one it never touched (another
-    // bake's, of other options) stays for that bake's --resume.
-    if (spill || options.resume) {
-        std::error_code ec;
-        std::filesystem::remove(partial_path, ec);
-    }
-    spill.reset();
-    CacheBufferLayout layout(b.pack.config, static_cast<std::uint32_t>(b.pack.glyphs.size()));
-    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s), trained in %s\n", out.c_str(),
-                b.pack.glyphs.size(), double(layout.total_bytes()) / (1 << 20),
-                param_storage_name(b.pack.storage).c_str(),
-                format_duration(b.train_seconds).c_str());
-    if (!b.accuracy.empty()) print_accuracy(font.stem().c_str(), merge_accuracy(b.accuracy));
+    std::printf("wrote %s: %zu glyphs, %.1f MiB of parameters (%s), trained in %s\n", a.out.c_str(),
+                r.glyphs, double(r.param_bytes) / (1 << 20),
+                param_storage_name(job.storage).c_str(), format_duration(r.train_seconds).c_str());
+    if (!r.accuracy.empty()) print_accuracy(stem.c_str(), merge_accuracy(r.accuracy));
     return 0;
 }
 

@@ -9,14 +9,12 @@
 #include "noc/eval/evaluation.hpp"
 #include "noc/font/char_set.hpp"
 #include "noc/font/font_face.hpp"
-#include "noc/pipeline/bake.hpp"
-#include "noc/pipeline/pack_font.hpp"
+#include "noc/pipeline/evaluate_fonts.hpp"
 #include "noc/runtime/atomic_file.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 
 namespace noc::cli {
@@ -103,42 +101,11 @@ int run_eval(const EvalArgs& a) {
     std::printf("device: %s (%s); texture pool backend: %s\n", rt.info().name.c_str(),
                 rt.info().platform.c_str(), pool_backend_name(settings.backend));
 
-    // Packs by font name, when given.
-    std::map<std::string, NocPack> packs;
-    std::map<std::string, std::string> pack_paths;
-    for (const std::string& p : a.packs) {
-        NocPack pack = read_nocpack(p);
-        pack_paths[pack.font_name] = p;
-        packs[pack.font_name] = std::move(pack);
-    }
-    std::vector<EvalFont> runs;
-    for (const std::string& path : fonts) {
-        FontFace font(path);
-        EvalFont run;
-        run.stem = font.stem();
-        auto it = packs.find(run.stem);
-        if (it != packs.end()) {
-            // The references are fitted as the pack's models were, from the same font file.
-            check_pack_font(it->second, pack_paths[run.stem], font.bytes(), path);
-            run.pack = it->second;
-            run.glyphs = prepare_glyphs(font, chars, static_cast<int>(run.pack.texture_size),
-                                        run.pack.margin);
-        } else {
-            run.glyphs = prepare_glyphs(font, chars);
-            if (!noc) {
-                runs.push_back(std::move(run)); // the baselines need no pack
-                continue;
-            }
-            if (!packs.empty())
-                throw Error(ErrorKind::InvalidArgument, "no pack for font " + run.stem);
-            std::printf("baking %s (%zu glyphs, %d iterations)\n", run.stem.c_str(),
-                        run.glyphs.size(), ts.iterations);
-            std::fflush(stdout);
-            run.pack = bake(rt, font, run.glyphs, bake_options).pack;
-        }
-        runs.push_back(std::move(run));
-    }
-
+    const std::vector<EvalFont> runs = evaluation_fonts(rt, fonts, a.packs, chars, methods,
+                                                        bake_options, [](const std::string& l) {
+                                                            std::printf("%s\n", l.c_str());
+                                                            std::fflush(stdout);
+                                                        });
     if (settings.infer_size == 0)
         settings.infer_size =
             noc ? static_cast<int>(runs[0].pack.texture_size) : runs[0].glyphs.at(0).fit.size;

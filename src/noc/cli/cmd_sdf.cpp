@@ -7,14 +7,12 @@
 #include "noc/font/prepared_glyph.hpp"
 #include "noc/geometry/coverage_reference.hpp"
 #include "noc/image/image_io.hpp"
-#include "noc/render/render_path.hpp"
+#include "noc/pipeline/exact_sdf.hpp"
 #include "noc/runtime/atomic_file.hpp"
-#include "noc/sdf/sdf_sampler.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 
 namespace noc::cli {
 
@@ -63,16 +61,11 @@ int run_sdf(const SdfArgs& a) {
     std::fflush(stdout);
     ProfiledRuntime rt(a.device);
     std::printf("device: %s (%s)\n", rt.info().name.c_str(), rt.info().platform.c_str());
-    SdfSampler sampler(rt);
-    std::unique_ptr<RenderPath> renderer;
-    if (render > 0) renderer = std::make_unique<RenderPath>(rt);
 
     for (const FontJob& job : jobs) {
         auto t0 = std::chrono::steady_clock::now();
-        std::vector<const PreparedShape*> shapes;
-        for (const PreparedGlyph& g : job.glyphs)
-            shapes.push_back(&g.shape);
-        std::vector<SdfGrid> grids = sampler.sample_grids(sampler.upload(shapes), size);
+        const std::vector<float> sdf = exact_sdf(rt, job.glyphs, size);
+        const std::size_t texels = std::size_t(size) * size;
         std::filesystem::path dir = std::filesystem::path(out_dir) / job.stem;
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
@@ -81,10 +74,12 @@ int run_sdf(const SdfArgs& a) {
         for (std::size_t i = 0; i < job.glyphs.size(); ++i) {
             const PreparedGlyph& g = job.glyphs[i];
             std::string base = (dir / codepoint_label(g.outline.codepoint)).string();
-            write_png(base + ".png", grids[i].sdf.data(), size, size, 1, PngDepth::Bits16);
-            write_exr(base + ".exr", grids[i].sdf.data(), size, size, 1);
-            if (renderer) {
-                std::vector<float> img = renderer->render(grids[i].sdf, size, render, render);
+            const std::vector<float> tex(sdf.begin() + std::ptrdiff_t(i * texels),
+                                         sdf.begin() + std::ptrdiff_t((i + 1) * texels));
+            write_png(base + ".png", tex.data(), size, size, 1, PngDepth::Bits16);
+            write_exr(base + ".exr", tex.data(), size, size, 1);
+            if (render > 0) {
+                std::vector<float> img = alpha_tested_render(rt, tex, size, render, render);
                 write_png(base + ".render.png", img.data(), render, render, 1, PngDepth::Bits16);
                 std::vector<float> vec = coverage_reference(g.shape, size, render, render);
                 write_png(base + ".vector.png", vec.data(), render, render, 1, PngDepth::Bits16);

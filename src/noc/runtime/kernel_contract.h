@@ -1,9 +1,10 @@
 // The host/kernel contract: every constant that both the C++ host code and the OpenCL kernels
 // rely on, in one header that is valid C++17 and valid OpenCL C 1.2. The build embeds it in
-// front of every OpenCL program (Runtime::program); C++ code reads it through the stage
-// headers that give the values types and names (sdf/texel_grid.hpp, render/effect_style.hpp,
-// model/training_settings.hpp, render/rasterizer.hpp). Plain macros, because the kernels need
-// some of them as array sizes and in #if. docs/design.md explains what each one means.
+// front of every OpenCL program (build_program, runtime/runtime_cl.hpp); C++ code reads it
+// through the stage headers that give the values types and names (sdf/texel_grid.hpp,
+// render/effect_style.hpp, model/training_settings.hpp, render/rasterizer.hpp). Plain macros,
+// because the kernels need some of them as array sizes and in #if. docs/design.md explains what
+// each one means.
 #ifndef NOC_KERNEL_CONTRACT_H
 #define NOC_KERNEL_CONTRACT_H
 
