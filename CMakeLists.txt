@@ -122,6 +122,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/geometry/prepared_shape.cpp
   ${NOC_SRC}/geometry/winding.cpp
   ${NOC_SRC}/geometry/shape_preprocess.cpp
+  ${NOC_SRC}/geometry/edge_colouring.cpp
   ${NOC_SRC}/geometry/glyph_fit.cpp
   ${NOC_SRC}/font/char_set.cpp
   ${NOC_SRC}/font/charset_file.cpp
@@ -129,6 +130,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/font/font_file.cpp
   ${NOC_SRC}/sdf/texel_grid.cpp
   ${NOC_SRC}/sdf/sdf_reference.cpp
+  ${NOC_SRC}/sdf/msdf_reference.cpp
   ${NOC_SRC}/sdf/coverage_distance.cpp
   ${NOC_SRC}/model/model_config.cpp
   ${NOC_SRC}/model/cache_buffer_layout.cpp
@@ -172,6 +174,7 @@ noc_add_library(core PUBLIC noc_base noc_pack OpenCL::OpenCL SOURCES
   ${NOC_SRC}/runtime/device_memory.cpp
   ${NOC_SRC}/runtime/kernel_sources.cpp
   ${NOC_SRC}/sdf/sdf_sampler.cpp
+  ${NOC_SRC}/sdf/msdf_sampler.cpp
   ${NOC_SRC}/model/model_program.cpp
   ${NOC_SRC}/model/training_samples.cpp
   ${NOC_SRC}/model/adam_state.cpp
@@ -257,6 +260,7 @@ noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
   ${NOC_SRC}/atlas/atlas_layout.cpp
   ${NOC_SRC}/atlas/rect_packing.cpp
   ${NOC_SRC}/atlas/atlas_fields.cpp
+  ${NOC_SRC}/atlas/msdf_fields.cpp
   ${NOC_SRC}/atlas/line_metrics.cpp
   ${NOC_SRC}/atlas/kerning_pairs.cpp
   ${NOC_SRC}/atlas/atlas_builder.cpp

@@ -12,5 +12,9 @@ foreach(bench bench_sdf bench_train bench_bfi bench_render bench_preprocess benc
   target_link_libraries(${bench} PRIVATE noc_bench_util)
   target_compile_options(${bench} PRIVATE ${NOC_WARNINGS})
 endforeach()
+# Atlas corners: SDF against MSDF atlases (docs/measurements.md, "Atlas types").
+add_executable(bench_atlas_corners bench_atlas_corners.cpp)
+target_link_libraries(bench_atlas_corners PRIVATE noc_bench_util noc_atlas)
+target_compile_options(bench_atlas_corners PRIVATE ${NOC_WARNINGS})
 # The example styles bench_render draws.
 target_compile_definitions(bench_render PRIVATE NOC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""Draws a line of text from an SDF atlas (atlas.png + msdf-atlas-gen atlas.json) alone, the
-way an engine's shader does: one quad per glyph from planeBounds (em) and atlasBounds (atlas
-pixels), advances and kerning pairs (em) moving the pen, bilinear samples of the atlas, and
+"""Draws a line of text from an atlas (atlas.png + msdf-atlas-gen atlas.json) alone, the way
+an engine's shader does: one quad per glyph from planeBounds (em) and atlasBounds (atlas
+pixels), advances and kerning pairs (em) moving the pen, bilinear samples of the atlas, the
+distance reconstructed as atlas.type says (sdf and psdf: the one channel; msdf: the median of
+R, G and B; mtsdf: the median of R, G and B, its alpha being the true SDF for effects), and
 noc's alpha test: the sample's distance in screen pixels, d = (v - 0.5) * distanceRange *
 (screen pixels per atlas pixel), gives the opacity clamp(d + 0.5, 0, 1). White text on black,
 composited glyph over glyph. NumPy and Pillow only.
@@ -28,25 +30,40 @@ def load_pages(json_path, info, image_path):
     out = []
     for p in range(pages):
         path = image_path if p == 0 else "%s-%d%s" % (stem, p, ext)
-        img = Image.open(path)
-        a = np.asarray(img).astype(np.float64)
-        if a.ndim == 3:
-            a = a[..., 0]
-        a /= 65535.0 if img.mode.startswith("I") else 255.0
-        out.append(a)
+        out.append(read_image(path))
     return out
+
+
+def read_image(path):
+    """Pixels as floats 0..1, rows top first, channels last (h, w, c)."""
+    img = Image.open(path)
+    a = np.asarray(img).astype(np.float64)
+    # Pillow opens a 16-bit grey PNG as mode I;16 (16-bit RGB(A) as 8-bit RGB(A)).
+    depth = 65535.0 if img.mode.startswith("I") else 255.0
+    if a.ndim == 2:
+        a = a[..., None]
+    return a / depth
+
+
+def reconstruct(sample, kind):
+    """The distance value (0.5 on the edge) from filtered texels (..., channels)."""
+    if kind in ("msdf", "mtsdf"):
+        r, g, b = sample[..., 0], sample[..., 1], sample[..., 2]
+        return np.maximum(np.minimum(r, g), np.minimum(np.maximum(r, g), b))
+    return sample[..., 0]
 
 
 def bilinear(page, x, y):
     """Samples page (rows top first) at (x, y) in pixel units with pixel i's centre at
     i + 0.5, clamped to the edge: what a GPU's linear filter does."""
-    h, w = page.shape
+    h, w = page.shape[:2]
     fx, fy = x - 0.5, y - 0.5
     x0, y0 = np.floor(fx), np.floor(fy)
     tx, ty = fx - x0, fy - y0
     x0, y0 = x0.astype(int), y0.astype(int)
     xa, xb = np.clip(x0, 0, w - 1), np.clip(x0 + 1, 0, w - 1)
     ya, yb = np.clip(y0, 0, h - 1), np.clip(y0 + 1, 0, h - 1)
+    tx, ty = tx[..., None], ty[..., None]
     top = page[ya, xa] * (1 - tx) + page[ya, xb] * tx
     bottom = page[yb, xa] * (1 - tx) + page[yb, xb] * tx
     return top * (1 - ty) + bottom * ty
@@ -105,7 +122,7 @@ def render(info, pages, text, size, origin, canvas):
         else:
             ay = ph - (ab["top"] + v * (ab["bottom"] - ab["top"]))
         gx, gy = np.meshgrid(ax, ay)
-        sdf = bilinear(page, gx, gy)
+        sdf = reconstruct(bilinear(page, gx, gy), atlas["type"])
         alpha = np.clip((sdf - 0.5) * atlas["distanceRange"] * scale + 0.5, 0.0, 1.0)
         region = frame[cy0:cy1 + 1, cx0:cx1 + 1]
         region[:] = alpha + (1 - alpha) * region

@@ -41,18 +41,23 @@ __attribute__((always_inline)) int noc_winding(float8 s, uint flags, float2 p) {
     return 0;
 }
 
-__attribute__((always_inline)) float noc_dist2_line(float2 a, float2 b, float2 p) {
+// (squared distance, parameter) of the closest point of a line from a to b.
+__attribute__((always_inline)) float2 noc_closest_line(float2 a, float2 b, float2 p) {
     float2 d = b - a;
     float dd = dot(d, d);
     float t = dd > 0.0f ? clamp(dot(p - a, d) / dd, 0.0f, 1.0f) : 0.0f;
     float2 e = a + t * d - p;
-    return dot(e, e);
+    return (float2)(dot(e, e), t);
+}
+
+__attribute__((always_inline)) float noc_dist2_line(float2 a, float2 b, float2 p) {
+    return noc_closest_line(a, b, p).x;
 }
 
 // One candidate parameter of the closest point, polished by Newton steps on
-// f(t) = (q + 2tA + t^2 C).(A + tC), then the squared distance there.
-__attribute__((always_inline)) float noc_quad_candidate(float t, float k3, float k2, float k1,
-                                                        float k0, float2 q, float2 A, float2 C) {
+// f(t) = (q + 2tA + t^2 C).(A + tC), then (the squared distance there, t).
+__attribute__((always_inline)) float2 noc_quad_candidate(float t, float k3, float k2, float k1,
+                                                         float k0, float2 q, float2 A, float2 C) {
     t = clamp(t, 0.0f, 1.0f);
     for (int it = 0; it < 3; ++it) {
         float f = ((k3 * t + k2) * t + k1) * t + k0;
@@ -61,23 +66,28 @@ __attribute__((always_inline)) float noc_quad_candidate(float t, float k3, float
         t = clamp(t - f / df, 0.0f, 1.0f);
     }
     float2 e = q + (2.0f * t) * A + (t * t) * C;
-    return dot(e, e);
+    return (float2)(dot(e, e), t);
 }
 
-// Squared distance from p to a quadratic Bézier: the ends, the projection on the chord (the
-// start that matters for flat curves, where the closed form loses precision) and the
-// closed-form roots of the cubic f(t) = 0. No private arrays: PoCL keeps those per work-item
-// on the stack of the work-group function, which large work-groups overflow.
-__attribute__((always_inline)) float noc_dist2_quad(float2 p0, float2 p1, float2 p2, float2 p) {
+// The nearer of two (squared distance, parameter) candidates, the first on a tie.
+__attribute__((always_inline)) float2 noc_nearer(float2 best, float2 c) {
+    return c.x < best.x ? c : best;
+}
+
+// (squared distance, parameter) of the closest point of a quadratic Bézier to p: the ends, the
+// projection on the chord (the start that matters for flat curves, where the closed form loses
+// precision) and the closed-form roots of the cubic f(t) = 0. No private arrays: PoCL keeps those
+// per work-item on the stack of the work-group function, which large work-groups overflow.
+__attribute__((always_inline)) float2 noc_closest_quad(float2 p0, float2 p1, float2 p2, float2 p) {
     float2 A = p1 - p0;
     float2 C = p0 - 2.0f * p1 + p2;
     float2 q = p0 - p;
     float k3 = dot(C, C), k2 = 3.0f * dot(A, C), k1 = 2.0f * dot(A, A) + dot(q, C), k0 = dot(q, A);
     float2 chord = p2 - p0;
-    float best = noc_quad_candidate(0.0f, k3, k2, k1, k0, q, A, C);
-    best = fmin(best, noc_quad_candidate(1.0f, k3, k2, k1, k0, q, A, C));
-    best = fmin(best, noc_quad_candidate(dot(p - p0, chord) / fmax(dot(chord, chord), 1e-30f), k3,
-                                         k2, k1, k0, q, A, C));
+    float2 best = noc_quad_candidate(0.0f, k3, k2, k1, k0, q, A, C);
+    best = noc_nearer(best, noc_quad_candidate(1.0f, k3, k2, k1, k0, q, A, C));
+    best = noc_nearer(best, noc_quad_candidate(dot(p - p0, chord) / fmax(dot(chord, chord), 1e-30f),
+                                               k3, k2, k1, k0, q, A, C));
     if (k3 > 1e-6f * dot(A, A)) {
         float a = k2 / k3, b = k1 / k3, c = k0 / k3;
         float a2 = a * a;
@@ -88,18 +98,23 @@ __attribute__((always_inline)) float noc_dist2_quad(float2 p0, float2 p1, float2
         if (R2 < Q3) {
             float th = acos(clamp(R / sqrt(Q3), -1.0f, 1.0f));
             float m = -2.0f * sqrt(Q);
-            best = fmin(best, noc_quad_candidate(m * cos(th / 3.0f) - a3, k3, k2, k1, k0, q, A, C));
-            best = fmin(best, noc_quad_candidate(m * cos((th + 2.0f * M_PI_F) / 3.0f) - a3, k3, k2,
-                                                 k1, k0, q, A, C));
-            best = fmin(best, noc_quad_candidate(m * cos((th - 2.0f * M_PI_F) / 3.0f) - a3, k3, k2,
-                                                 k1, k0, q, A, C));
+            best = noc_nearer(best,
+                              noc_quad_candidate(m * cos(th / 3.0f) - a3, k3, k2, k1, k0, q, A, C));
+            best = noc_nearer(best, noc_quad_candidate(m * cos((th + 2.0f * M_PI_F) / 3.0f) - a3,
+                                                       k3, k2, k1, k0, q, A, C));
+            best = noc_nearer(best, noc_quad_candidate(m * cos((th - 2.0f * M_PI_F) / 3.0f) - a3,
+                                                       k3, k2, k1, k0, q, A, C));
         } else {
             float Aa = -copysign(cbrt(fabs(R) + sqrt(R2 - Q3)), R);
             float Bb = Aa == 0.0f ? 0.0f : Q / Aa;
-            best = fmin(best, noc_quad_candidate((Aa + Bb) - a3, k3, k2, k1, k0, q, A, C));
+            best = noc_nearer(best, noc_quad_candidate((Aa + Bb) - a3, k3, k2, k1, k0, q, A, C));
         }
     }
     return best;
+}
+
+__attribute__((always_inline)) float noc_dist2_quad(float2 p0, float2 p1, float2 p2, float2 p) {
+    return noc_closest_quad(p0, p1, p2, p).x;
 }
 
 // Signed distance (texels, positive inside) from p to glyph g's filled region's boundary.

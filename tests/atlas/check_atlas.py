@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Checks of `noc atlas` output for tests/cli/cli_atlas.cmake (NumPy and Pillow only).
 
-  check_atlas.py json ATLAS.json IMAGE SIZE PXRANGE YORIGIN
+  check_atlas.py json ATLAS.json IMAGE SIZE PXRANGE YORIGIN [TYPE]
       msdf-atlas-gen's field names and units: planeBounds and advance in em, atlasBounds in
       pixels inside the page (y measured as yOrigin says), the quad's em extent times the size
-      equal to its pixel extent, and the page's pixels: the SDF ramp where the boxes are.
+      equal to its pixel extent, and the page's pixels: the SDF ramp where the boxes are (of
+      the median for msdf and mtsdf, whose pages have 3 and 4 channels; TYPE default sdf), the
+      space listed with an advance and no box.
   check_atlas.py flip BOTTOM.json TOP.json
       the same atlas with yOrigin bottom and top: every y mirrored, x unchanged.
   check_atlas.py fnt ATLAS.fnt ATLAS.json    BMFont text: required lines and fields, agreeing
@@ -42,13 +44,28 @@ def gray(path):
     return a / (65535.0 if img.mode.startswith("I") else 255.0)
 
 
-def check_json(path, image, size, pxrange, yorigin):
+def field(path, kind):
+    """The page's distance values (0.5 on the edge) as the reader reconstructs them, after
+    checking its channel count against the type."""
+    img = Image.open(path)
+    a = np.asarray(img).astype(np.float64) / (65535.0 if img.mode.startswith("I") else 255.0)
+    channels = 1 if a.ndim == 2 else a.shape[2]
+    want = {"sdf": 1, "psdf": 1, "msdf": 3, "mtsdf": 4}[kind]
+    if channels != want:
+        fail("a %s page has %d channels, not %d" % (kind, channels, want))
+    if want == 1:
+        return a
+    r, g, b = a[..., 0], a[..., 1], a[..., 2]
+    return np.maximum(np.minimum(r, g), np.minimum(np.maximum(r, g), b))
+
+
+def check_json(path, image, size, pxrange, yorigin, kind="sdf"):
     d = load(path)
     need(d, ["atlas", "metrics", "glyphs", "kerning"], "the JSON")
     a = d["atlas"]
     need(a, ["type", "distanceRange", "distanceRangeMiddle", "size", "width", "height", "yOrigin"],
          "atlas")
-    if a["type"] != "sdf" or a["distanceRange"] != pxrange or a["size"] != size:
+    if a["type"] != kind or a["distanceRange"] != pxrange or a["size"] != size:
         fail("atlas type/range/size: %r" % a)
     if a["yOrigin"] != yorigin:
         fail("yOrigin %r, expected %r" % (a["yOrigin"], yorigin))
@@ -61,7 +78,7 @@ def check_json(path, image, size, pxrange, yorigin):
         fail("metrics not in em with y %s: %r" % ("up" if sign > 0 else "down", m))
     if not 0.9 < m["lineHeight"] < 1.6 or not 0 < m["underlineThickness"] < 0.2:
         fail("metrics: %r" % m)
-    page = gray(image)
+    page = field(image, kind)
     if page.shape != (a["height"], a["width"]):
         fail("page is %r, JSON says %dx%d" % (page.shape, a["width"], a["height"]))
     W, H = a["width"], a["height"]
@@ -108,6 +125,9 @@ def check_json(path, image, size, pxrange, yorigin):
             fail("a box holds no inside: %r" % g)
     if boxes == 0:
         fail("no glyph boxes")
+    space = [g for g in d["glyphs"] if g.get("unicode") == 32]
+    if len(space) != 1 or "planeBounds" in space[0] or not space[0]["advance"] > 0:
+        fail("the space is not listed once with an advance and no box: %r" % space)
     if page[~covered].max(initial=0) != 0:
         fail("pixels outside every box are not 0")
     for k in d["kerning"]:
@@ -191,7 +211,7 @@ def check_bmjson(path, json_path):
     d, a = load(path), load(json_path)
     need(d, ["pages", "chars", "info", "common", "distanceField", "kernings"], "BMFont JSON")
     need(d["distanceField"], ["fieldType", "distanceRange"], "distanceField")
-    if d["distanceField"]["fieldType"] != "sdf" or \
+    if d["distanceField"]["fieldType"] != a["atlas"]["type"] or \
        d["distanceField"]["distanceRange"] != a["atlas"]["distanceRange"]:
         fail("distanceField: %r" % d["distanceField"])
     need(d["common"], ["lineHeight", "base", "scaleW", "scaleH", "pages"], "common")
@@ -233,7 +253,7 @@ def check_rms(a_path, b_path, limit):
 def main():
     cmd, args = sys.argv[1], sys.argv[2:]
     if cmd == "json":
-        check_json(args[0], args[1], float(args[2]), float(args[3]), args[4])
+        check_json(args[0], args[1], float(args[2]), float(args[3]), args[4], *args[5:6])
     elif cmd == "flip":
         check_flip(args[0], args[1])
     elif cmd == "fnt":

@@ -236,7 +236,8 @@ TEST_CASE("BMFont JSON: xadvance, kerning, lineHeight and base are the font's, i
             CHECK(line == pixels(asc - desc + gap, size, truth.upem));
             CHECK(base == pixels(asc, size, truth.upem));
 
-            REQUIRE(bm["chars"].size() == chars.size());
+            REQUIRE(bm["chars"].size() == chars.size() + 1); // the space, always added
+            CHECK(bm["chars"].back()["id"] == 32);
             for (const auto& ch : bm["chars"]) {
                 const long long id = ch["id"], xadvance = ch["xadvance"];
                 INFO("U+" << std::hex << id);

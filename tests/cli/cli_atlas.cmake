@@ -71,24 +71,52 @@ if(NOT pj MATCHES "\"pages\":[3-9]" OR NOT pj MATCHES "\"page\":2")
   message(FATAL_ERROR "the JSON does not name the pages: ${pj}")
 endif()
 
+# msdf-atlas-gen's other types: msdf (RGB) and mtsdf (RGBA) from the font, --charset as bake
+# reads it (the space is added though the file does not list it), mtsdf from the pack too.
+file(WRITE "${OUT}/chars.txt" "'A', 'V', \"STWaveot!.\"\n")
+foreach(type msdf mtsdf psdf)
+  run("noc atlas font ${type}" "${NOC}" atlas "${FONT}" --charset "${OUT}/chars.txt" --type ${type}
+      -o "${OUT}/f-${type}.png" --json "${OUT}/f-${type}.json" --bmfont-json "${OUT}/f-${type}.bm.json"
+      --size 32)
+  run("check font ${type} json" "${PYTHON}" "${CHECK}" json "${OUT}/f-${type}.json"
+      "${OUT}/f-${type}.png" 32 4 bottom ${type})
+  run("check ${type} bmfont json" "${PYTHON}" "${CHECK}" bmjson "${OUT}/f-${type}.bm.json"
+      "${OUT}/f-${type}.json")
+endforeach()
+run("noc atlas pack mtsdf" "${NOC}" atlas "${pack}" --font "${FONT}" --type mtsdf
+    -o "${OUT}/a32-mtsdf.png" --json "${OUT}/a32-mtsdf.json" --size 32 --yorigin top)
+run("check pack mtsdf json" "${PYTHON}" "${CHECK}" json "${OUT}/a32-mtsdf.json"
+    "${OUT}/a32-mtsdf.png" 32 4 top mtsdf)
+
 # The reader against noc render, same sentence, same size, same frame (the 16-pixel padding):
 # "render size;atlas;the per-pixel RMS (of 255) it keeps to". Measured (Arimo, 200 iterations):
 # 2.41 at 32 from the 32 px/em atlas, 1.65 at 128 from the 128 px/em atlas, 1.02 at 32 from the
 # 128 one. 32 px/em is the format's own limit, not the models': the font's exact atlas at 32
 # px/em gives 2.20 against noc render and 2.67 against the exact 128 px/em atlas at 32 px.
-foreach(case "32;a32;2.6" "128;a128;1.9" "32;a128;1.3")
+# The font's msdf and mtsdf atlases at 32 px/em give 1.63 (their corners stay sharp), and so
+# does the pack's mtsdf (its colour channels are the font's; the median ignores the alpha).
+foreach(case "32;a32;2.6" "128;a128;1.9" "32;a128;1.3" "32;f-msdf;1.9" "32;f-mtsdf;1.9"
+        "32;a32-mtsdf;1.9")
   list(GET case 0 size)
   list(GET case 1 atlas)
   list(GET case 2 limit)
   if(NOT EXISTS "${OUT}/render${size}.png")
     run("noc render ${size}" "${NOC}" render "${pack}" --font "${FONT}" --text "${text}"
         --size ${size} -o "${OUT}/render${size}.png")
+    if(NOT last_out MATCHES "baseline origin ([-0-9.]+),([-0-9.]+)")
+      message(FATAL_ERROR "noc render does not say where the baseline starts: ${last_out}")
+    endif()
+    set(render_origin_${size} "${CMAKE_MATCH_1} ${CMAKE_MATCH_2}")
   endif()
   run("text origin" "${ORIGIN}" "${pack}" "${FONT}" "${text}" ${size} 16)
   string(STRIP "${last_out}" o)
   string(REPLACE " " ";" o "${o}")
   list(GET o 0 ox)
   list(GET o 1 oy)
+  # The origin noc render prints is the one its layout used (text_origin recomputes it).
+  if(NOT "${ox} ${oy}" STREQUAL "${render_origin_${size}}")
+    message(FATAL_ERROR "noc render's baseline origin ${render_origin_${size}} is not ${ox} ${oy}")
+  endif()
   list(GET o 2 w)
   list(GET o 3 h)
   run("atlas reader ${size} from ${atlas}" "${PYTHON}" "${READER}" "${OUT}/${atlas}.json" "${text}"
@@ -107,6 +135,10 @@ refused("format vs name" "does not match" "${NOC}" atlas "${FONT}" -o "${OUT}/x.
 refused("yorigin" "yorigin" "${NOC}" atlas "${FONT}" -o "${OUT}/x.png" --json "${OUT}/x.json"
         --yorigin sideways)
 refused("no json" "--json" "${NOC}" atlas "${FONT}" -o "${OUT}/x.png")
+refused("type" "--type" "${NOC}" atlas "${FONT}" -o "${OUT}/x.png" --json "${OUT}/x.json"
+        --type rgb)
+refused("no charset file" "nothing\\.txt" "${NOC}" atlas "${FONT}" -o "${OUT}/x.png"
+        --json "${OUT}/x.json" --charset "${OUT}/nothing.txt")
 refused("font missing char" "no glyph for U\\+3041" "${NOC}" atlas "${FONT}" --chars "Aぁ"
         -o "${OUT}/x.png" --json "${OUT}/x.json")
 refused("missing char" "no glyph" "${NOC}" atlas "${pack}" --font "${FONT}" --chars "Q"

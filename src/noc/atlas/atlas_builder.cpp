@@ -1,5 +1,7 @@
 #include "noc/atlas/atlas_builder.hpp"
 
+#include "noc/atlas/msdf_fields.hpp"
+
 #include "noc/text/shaping_font.hpp"
 
 #include "noc/runtime/errors.hpp"
@@ -50,12 +52,33 @@ std::vector<char32_t> unique_chars(const std::vector<char32_t>& chars) {
     return out;
 }
 
+// The characters asked for and the space (when the font has one and it was not asked for):
+// text needs its advance, and it costs no box.
+std::vector<char32_t> with_space(const FontFace& font, std::vector<char32_t> chars) {
+    bool has = false;
+    for (char32_t c : chars)
+        has = has || c == U' ';
+    if (!has && font.has_char(U' ')) chars.push_back(U' ');
+    return chars;
+}
+
+// The multi-channel fields of glyphs with boxes from their outlines (font units).
+AtlasImages coloured_fields(Runtime& rt, const AtlasLayout& layout,
+                            const std::vector<Shape>& outlines) {
+    std::vector<ColouredBoxShape> shapes(outlines.size());
+    const bool white = layout.settings.type == AtlasType::Psdf;
+    for (std::size_t i = 0; i < outlines.size(); ++i)
+        if (layout.glyphs[i].has_box())
+            shapes[i] = coloured_box_shape(layout, layout.glyphs[i], outlines[i], white);
+    return msdf_atlas_fields(rt, layout, shapes);
+}
+
 } // namespace
 
 Atlas atlas_from_font(Runtime& rt, const FontFace& font, const std::vector<char32_t>& chars_in,
                       const AtlasOptions& options) {
     check_atlas_settings(options.settings);
-    std::vector<char32_t> chars = unique_chars(chars_in);
+    std::vector<char32_t> chars = with_space(font, unique_chars(chars_in));
     check_count(chars.size());
     std::vector<GlyphOutline> outlines;
     std::vector<AtlasGlyph> glyphs;
@@ -65,11 +88,18 @@ Atlas atlas_from_font(Runtime& rt, const FontFace& font, const std::vector<char3
     }
     Atlas a;
     a.layout = layout_atlas(std::move(glyphs), font.units_per_em(), options.settings);
-    std::vector<PreparedShape> shapes(outlines.size());
-    for (std::size_t i = 0; i < outlines.size(); ++i)
-        if (a.layout.glyphs[i].has_box())
-            shapes[i] = box_shape(a.layout, a.layout.glyphs[i], outlines[i].shape);
-    a.images = exact_atlas_fields(rt, a.layout, shapes);
+    if (options.settings.type == AtlasType::Sdf) {
+        std::vector<PreparedShape> shapes(outlines.size());
+        for (std::size_t i = 0; i < outlines.size(); ++i)
+            if (a.layout.glyphs[i].has_box())
+                shapes[i] = box_shape(a.layout, a.layout.glyphs[i], outlines[i].shape);
+        a.images = exact_atlas_fields(rt, a.layout, shapes);
+    } else {
+        std::vector<Shape> shapes;
+        for (const GlyphOutline& o : outlines)
+            shapes.push_back(o.shape);
+        a.images = coloured_fields(rt, a.layout, shapes);
+    }
     add_metrics_and_kerning(a, font, options);
     return a;
 }
@@ -101,7 +131,7 @@ Atlas atlas_from_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
             blanks.push_back(U' ');
         }
     } else {
-        for (char32_t c : unique_chars(chars_in)) {
+        for (char32_t c : with_space(font, unique_chars(chars_in))) {
             auto it = by_cp.find(static_cast<std::uint32_t>(c));
             if (it != by_cp.end()) {
                 picked.push_back(it->second);
@@ -116,10 +146,12 @@ Atlas atlas_from_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
     }
     check_count(picked.size());
     std::vector<AtlasGlyph> glyphs;
+    std::vector<Shape> outlines; // font units, for the multi-channel types
     std::size_t next_blank = 0;
     for (std::uint32_t& i : picked) {
         if (i == kBlank) {
             glyphs.push_back(glyph_of(font.load_char(blanks[next_blank++])));
+            outlines.emplace_back();
             i = 0; // no box: its field is never read
             continue;
         }
@@ -137,10 +169,25 @@ Atlas atlas_from_pack(Runtime& rt, const NocPack& pack, const FontFace& font,
                         font.path() + ": not the font the pack was baked from (" + buf + ")");
         }
         glyphs.push_back(glyph_of(o));
+        outlines.push_back(o.shape);
     }
     Atlas a;
     a.layout = layout_atlas(std::move(glyphs), pack.units_per_em, options.settings);
-    a.images = pack_atlas_fields(rt, a.layout, pack, picked, backend);
+    const AtlasType type = options.settings.type;
+    if (type == AtlasType::Sdf) {
+        a.images = pack_atlas_fields(rt, a.layout, pack, picked, backend);
+    } else {
+        // The pack's models hold one channel, the true distance: the colour channels come from
+        // the font's outlines (which the font must match, checked above), mtsdf's alpha from
+        // the models.
+        a.images = coloured_fields(rt, a.layout, outlines);
+        if (type == AtlasType::Mtsdf) {
+            AtlasImages alpha = pack_atlas_fields(rt, a.layout, pack, picked, backend);
+            for (std::size_t p = 0; p < a.images.pages.size(); ++p)
+                for (std::size_t k = 0; k < alpha.pages[p].size(); ++k)
+                    a.images.pages[p][4 * k + 3] = alpha.pages[p][k];
+        }
+    }
     add_metrics_and_kerning(a, font, options);
     return a;
 }

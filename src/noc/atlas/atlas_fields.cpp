@@ -15,6 +15,11 @@ namespace noc {
 
 namespace {
 
+void check_shapes(const AtlasLayout& layout, const std::vector<PreparedShape>& shapes) {
+    if (shapes.size() != layout.glyphs.size())
+        throw Error(ErrorKind::InvalidArgument, "atlas fields: one shape per glyph");
+}
+
 AtlasImages blank_pages(const AtlasLayout& layout) {
     AtlasImages out;
     for (const AtlasPage& p : layout.pages)
@@ -22,12 +27,15 @@ AtlasImages blank_pages(const AtlasLayout& layout) {
     return out;
 }
 
-void check_shapes(const AtlasLayout& layout, const std::vector<PreparedShape>& shapes) {
-    if (shapes.size() != layout.glyphs.size())
-        throw Error(ErrorKind::InvalidArgument, "atlas fields: one shape per glyph");
-}
-
 } // namespace
+
+AtlasImages blank_atlas_pages(const AtlasLayout& layout) {
+    AtlasImages out;
+    out.channels = atlas_channels(layout.settings.type);
+    for (const AtlasPage& p : layout.pages)
+        out.pages.emplace_back(std::size_t(p.width) * p.height * std::size_t(out.channels), 0.0f);
+    return out;
+}
 
 PreparedShape box_shape(const AtlasLayout& layout, const AtlasGlyph& g, const Shape& font_shape) {
     GlyphFit fit;
@@ -43,10 +51,13 @@ void place_box(const AtlasLayout& layout, const AtlasGlyph& g, const std::vector
     if (!g.has_box()) return;
     const AtlasPage& page = layout.pages.at(static_cast<std::size_t>(g.page));
     std::vector<float>& dst = images.pages.at(static_cast<std::size_t>(g.page));
+    const std::ptrdiff_t c = images.channels;
+    if (box.size() != std::size_t(g.width) * g.height * std::size_t(c))
+        throw Error(ErrorKind::InvalidArgument, "place_box: the box's size");
     for (int row = 0; row < g.height; ++row)
-        std::copy(box.begin() + std::ptrdiff_t(row) * g.width,
-                  box.begin() + std::ptrdiff_t(row + 1) * g.width,
-                  dst.begin() + std::ptrdiff_t(g.y + row) * page.width + g.x);
+        std::copy(box.begin() + std::ptrdiff_t(row) * g.width * c,
+                  box.begin() + std::ptrdiff_t(row + 1) * g.width * c,
+                  dst.begin() + (std::ptrdiff_t(g.y + row) * page.width + g.x) * c);
 }
 
 AtlasImages exact_atlas_fields(Runtime& rt, const AtlasLayout& layout,

@@ -13,10 +13,14 @@
 
 namespace noc {
 
-// One float page per layout page (width × height, top row first), 0 where no box lies.
+// One float page per layout page (width × height pixels of `channels` interleaved values, top
+// row first), 0 where no box lies.
 struct NOC_ATLAS_EXPORT AtlasImages {
     std::vector<std::vector<float>> pages;
+    int channels = 1;
 };
+// Pages of zeros for the layout, with its type's channels.
+NOC_ATLAS_EXPORT AtlasImages blank_atlas_pages(const AtlasLayout& layout);
 
 // The outline of glyph g in its box's pixel units: x right from the box's left edge, y up
 // from its bottom edge (so box pixel (col, row from top) has its centre at
@@ -59,7 +63,7 @@ NOC_ATLAS_EXPORT void resample_model_box(const AtlasLayout& layout, const AtlasG
                                          const PackGlyph& pg, const NocPack& pack,
                                          const float* texture, int N, float* box);
 
-// Copies a box (width × height, top row first) into its page.
+// Copies a box (width × height pixels of images.channels values, top row first) into its page.
 NOC_ATLAS_EXPORT void place_box(const AtlasLayout& layout, const AtlasGlyph& g,
                                 const std::vector<float>& box, AtlasImages& images);
 

@@ -49,7 +49,34 @@ std::vector<std::size_t> fill_page(std::vector<AtlasGlyph>& glyphs,
 
 } // namespace
 
+const char* atlas_type_name(AtlasType type) {
+    switch (type) {
+    case AtlasType::Sdf:
+        return "sdf";
+    case AtlasType::Psdf:
+        return "psdf";
+    case AtlasType::Msdf:
+        return "msdf";
+    case AtlasType::Mtsdf:
+        return "mtsdf";
+    }
+    return "sdf";
+}
+
+AtlasType parse_atlas_type(const std::string& name) {
+    for (AtlasType t : {AtlasType::Sdf, AtlasType::Psdf, AtlasType::Msdf, AtlasType::Mtsdf})
+        if (name == atlas_type_name(t)) return t;
+    bad("type '" + name + "' is not one of sdf, psdf, msdf, mtsdf");
+}
+
+int atlas_channels(AtlasType type) {
+    return type == AtlasType::Msdf ? 3 : type == AtlasType::Mtsdf ? 4 : 1;
+}
+
 void check_atlas_settings(const AtlasSettings& s) {
+    const int channels = atlas_channels(s.type); // an out-of-range enum is refused here
+    if (channels == 1 && s.type != AtlasType::Sdf && s.type != AtlasType::Psdf)
+        bad("unknown atlas type");
     if (!(s.size >= kMinAtlasSize && s.size <= kMaxAtlasSize))
         bad("size " + num(s.size) + " px/em is outside " + num(kMinAtlasSize) + ".." +
             num(kMaxAtlasSize));
@@ -140,10 +167,10 @@ AtlasLayout layout_atlas(std::vector<AtlasGlyph> glyphs, double units_per_em,
     }
     double pixels = 0;
     for (const AtlasPage& p : out.pages)
-        pixels += double(p.width) * p.height;
+        pixels += double(p.width) * p.height * atlas_channels(settings.type);
     if (pixels > kMaxAtlasPixels)
-        bad("the pages would hold " + num(pixels) + " pixels, more than " + num(kMaxAtlasPixels) +
-            "; lower --size or use fewer glyphs");
+        bad("the pages would hold " + num(pixels) + " channel values, more than " +
+            num(kMaxAtlasPixels) + "; lower --size or use fewer glyphs");
     out.glyphs = std::move(glyphs);
     return out;
 }

@@ -7,11 +7,25 @@
 #include "noc/geometry/shape.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace noc {
 
+// msdf-atlas-gen's atlas types (its names, JSON `atlas.type`; docs/design.md, "Atlas types"):
+// sdf the true signed distance (one channel); psdf the signed pseudo-distance (one channel, the
+// nearest edge extended along its tangents); msdf three channels of pseudo-distance to edges
+// coloured so that every corner separates two channels (edge_colouring.hpp), the median
+// reconstructing sharp corners; mtsdf msdf plus the true signed distance as alpha.
+enum class AtlasType { Sdf, Psdf, Msdf, Mtsdf };
+NOC_ATLAS_EXPORT const char* atlas_type_name(AtlasType type);
+// InvalidArgument naming the value unless it is one of the names above.
+NOC_ATLAS_EXPORT AtlasType parse_atlas_type(const std::string& name);
+// 1, 1, 3, 4: the channels of each pixel, interleaved in AtlasImages and in the page files.
+NOC_ATLAS_EXPORT int atlas_channels(AtlasType type);
+
 struct NOC_ATLAS_EXPORT AtlasSettings {
+    AtlasType type = AtlasType::Sdf;
     double size = 32;    // atlas pixels per em
     double pxrange = 4;  // distance range in atlas pixels: values 0..1 span ±pxrange/2
     int padding = 0;     // extra pixels around each box beyond the range
@@ -24,7 +38,8 @@ constexpr double kMinPxRange = 0.5, kMaxPxRange = 64;
 constexpr int kMaxPadding = 64;
 constexpr int kMinPageSide = 64, kMaxPageSide = 8192;
 constexpr int kMaxAtlasPages = 64;
-// All pages together (the field is held as floats while it is made: 256 MiB).
+// All pages together, pixels times channels (the field is held as floats while it is made:
+// 256 MiB).
 constexpr double kMaxAtlasPixels = double(1 << 26);
 NOC_ATLAS_EXPORT void check_atlas_settings(const AtlasSettings& settings);
 

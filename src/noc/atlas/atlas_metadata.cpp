@@ -58,13 +58,15 @@ std::string msdf_atlas_json(const Atlas& a, YOrigin y_origin,
     JsonWriter w;
     w.begin_object();
     w.key("atlas").begin_object();
-    w.key("type").value("sdf");
+    w.key("type").value(atlas_type_name(L.settings.type));
     w.key("distanceRange").value(L.settings.pxrange);
     w.key("distanceRangeMiddle").value(0.0);
     w.key("size").value(L.settings.size);
     w.key("width").value(static_cast<long long>(L.pages[0].width));
     w.key("height").value(static_cast<long long>(L.pages[0].height));
     w.key("yOrigin").value(up ? "bottom" : "top");
+    // noc's addition: each glyph's origin (planeBounds' zero) lies on a pixel corner of its box.
+    w.key("glyphOrigin").value("pixelCorner");
     if (several) w.key("pages").value(static_cast<long long>(L.pages.size()));
     w.end_object();
     if (!a.font_family.empty()) w.key("name").value(a.font_family);
@@ -227,7 +229,7 @@ std::string bmfont_json(const Atlas& a, const std::vector<std::string>& pages) {
     w.key("greenChnl").value(0LL).key("blueChnl").value(0LL);
     w.end_object();
     w.key("distanceField").begin_object();
-    w.key("fieldType").value("sdf");
+    w.key("fieldType").value(atlas_type_name(L.settings.type));
     w.key("distanceRange").value(L.settings.pxrange);
     w.end_object();
     w.key("kernings").begin_array();

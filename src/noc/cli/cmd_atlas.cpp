@@ -8,6 +8,7 @@
 #include "noc/cli/pack_files.hpp"
 #include "noc/cli/profiled_runtime.hpp"
 #include "noc/font/char_set.hpp"
+#include "noc/font/charset_file.hpp"
 #include "noc/image/image_io.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/runtime/atomic_file.hpp"
@@ -33,12 +34,12 @@ std::string extension(const std::string& path) {
 }
 
 struct AtlasArgs {
-    std::string input, out, json, fnt, bmfont_json, format, yorigin = "bottom", chars, font, device,
-                                                            backend;
+    std::string input, out, json, fnt, bmfont_json, format, yorigin = "bottom", chars, charset,
+                                                            font, device, backend, type = "sdf";
     double size = 32, pxrange = 4;
     int padding = 0, max_page = 2048, face = 0;
     bool no_kerning = false;
-    CLI::Option* chars_option = nullptr;
+    CLI::Option *chars_option = nullptr, *charset_option = nullptr;
 };
 
 AtlasFormat parse_format(const AtlasArgs& a) {
@@ -93,13 +94,13 @@ std::size_t page_number(const std::string& out, const std::string& path) {
 }
 
 void write_page(PendingOutput& out, const std::vector<float>& pixels, const AtlasPage& page,
-                AtlasFormat format) {
+                int channels, AtlasFormat format) {
     if (format == AtlasFormat::Exr)
         out.commit_with([&](const std::string& tmp) {
-            write_exr(tmp, pixels.data(), page.width, page.height, 1);
+            write_exr(tmp, pixels.data(), page.width, page.height, channels);
         });
     else
-        write_png(out, pixels.data(), page.width, page.height, 1,
+        write_png(out, pixels.data(), page.width, page.height, channels,
                   format == AtlasFormat::Png8 ? PngDepth::Bits8 : PngDepth::Bits16);
 }
 
@@ -108,6 +109,7 @@ int run_atlas(const AtlasArgs& a) {
     const std::string& out = a.out;
     const AtlasFormat format = parse_format(a);
     AtlasOptions options;
+    options.settings.type = parse_atlas_type(a.type);
     options.settings.size = a.size;
     options.settings.pxrange = a.pxrange;
     options.settings.padding = a.padding;
@@ -119,6 +121,11 @@ int run_atlas(const AtlasArgs& a) {
     if (given(a.chars_option)) {
         chars = parse_char_set(a.chars);
         if (chars.empty()) fail("--chars is empty");
+    }
+    if (given(a.charset_option)) {
+        std::vector<char32_t> more = read_charset_file(a.charset);
+        if (more.empty()) fail("the --charset file lists no character");
+        chars.insert(chars.end(), more.begin(), more.end());
     }
 
     // Inputs read and outputs reserved before any device work.
@@ -147,6 +154,7 @@ int run_atlas(const AtlasArgs& a) {
                             font_path + ": no glyph for " + codepoint_label(c));
     std::vector<std::string> inputs{input};
     if (!font_path.empty() && font_path != input) inputs.push_back(font_path);
+    if (given(a.charset_option)) inputs.push_back(a.charset);
     // Every output distinct from the inputs and from each other, the later pages included
     // (a metadata file named like "<stem>-<i><ext>" beside -o would be page i).
     std::vector<NamedFile> outputs{
@@ -154,7 +162,9 @@ int run_atlas(const AtlasArgs& a) {
     for (std::size_t m = 1; m < 4; ++m)
         if (const std::size_t page = page_number(out, outputs[m].path))
             outputs.push_back({"-o's page " + std::to_string(page), page_path(out, page)});
-    check_output_set(outputs, {{"INPUT", input}, {"--font", font_path}});
+    check_output_set(outputs, {{"INPUT", input},
+                               {"--font", font_path},
+                               {"--charset", given(a.charset_option) ? a.charset : ""}});
     std::vector<std::unique_ptr<PendingOutput>> meta;
     std::vector<std::string> meta_kinds;
     for (const auto& [flag, path] : {std::pair<std::string, std::string>{"--json", a.json},
@@ -178,7 +188,8 @@ int run_atlas(const AtlasArgs& a) {
         names.push_back(std::filesystem::path(page_path(out, i)).filename().string());
     }
     for (std::size_t i = 0; i < pages.size(); ++i)
-        write_page(*pages[i], atlas.images.pages[i], atlas.layout.pages[i], format);
+        write_page(*pages[i], atlas.images.pages[i], atlas.layout.pages[i], atlas.images.channels,
+                   format);
     for (std::size_t i = 0; i < meta.size(); ++i) {
         std::string text = meta_kinds[i] == "--json"  ? msdf_atlas_json(atlas, y_origin, names)
                            : meta_kinds[i] == "--fnt" ? bmfont_text(atlas, names)
@@ -188,10 +199,11 @@ int run_atlas(const AtlasArgs& a) {
     std::size_t boxes = 0;
     for (const AtlasGlyph& g : atlas.layout.glyphs)
         boxes += g.has_box();
-    std::printf("device: %s\n%zu glyphs (%zu boxes) at %g px/em, range %g px -> %zu page(s) of "
-                "%dx%d, %zu kerning pairs%s\n",
-                rt.info().name.c_str(), atlas.layout.glyphs.size(), boxes, options.settings.size,
-                options.settings.pxrange, atlas.layout.pages.size(), atlas.layout.pages[0].width,
+    std::printf("device: %s\n%s: %zu glyphs (%zu boxes) at %g px/em, range %g px -> %zu page(s) "
+                "of %dx%d, %zu kerning pairs%s\n",
+                rt.info().name.c_str(), atlas_type_name(options.settings.type),
+                atlas.layout.glyphs.size(), boxes, options.settings.size, options.settings.pxrange,
+                atlas.layout.pages.size(), atlas.layout.pages[0].width,
                 atlas.layout.pages[0].height, atlas.kerning.size(),
                 atlas.kerning_truncated ? " (kerning: first 512 glyphs only)" : "");
     return 0;
@@ -200,7 +212,7 @@ int run_atlas(const AtlasArgs& a) {
 } // namespace
 
 Command atlas_command() {
-    return {"atlas", "an SDF glyph atlas with msdf-atlas-gen JSON and BMFont metadata",
+    return {"atlas", "an SDF or MSDF glyph atlas with msdf-atlas-gen JSON and BMFont metadata",
             "From a pack every glyph is re-inferred at the atlas's scale; from a font the SDF is\n"
             "exact. A pack's font (for bounds, metrics and kerning) is found as noc render finds\n"
             "it. Pages beyond the first are written beside it: atlas-1.png, atlas-2.png, ...\n",
@@ -221,10 +233,16 @@ Command atlas_command() {
                            "the page's pixels (default: png8, exr for an .exr name)");
                 add_choice(app, "--yorigin", a->yorigin, {"bottom", "top"},
                            "where y = 0 is, and which way y grows");
+                add_choice(app, "--type", a->type, {"sdf", "psdf", "msdf", "mtsdf"},
+                           "msdf-atlas-gen's atlas type: one channel (sdf, psdf), RGB (msdf) or "
+                           "RGBA (mtsdf, alpha the true SDF)");
                 a->chars_option = add_text(app, "--chars", a->chars,
                                            "the characters (default: a pack's glyphs, a font's "
-                                           "printable ASCII)",
+                                           "printable ASCII); the space is always added",
                                            "CHARS");
+                a->charset_option = add_text(
+                    app, "--charset", a->charset,
+                    "more characters from a file in msdf-atlas-gen's charset syntax", "FILE");
                 add_int(app, "--max-page", a->max_page, kMinPageSide, kMaxPageSide,
                         "the largest page side", "PX");
                 add_text(app, "--font", a->font, "a pack's font", "FILE");

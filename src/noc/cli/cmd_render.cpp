@@ -76,9 +76,11 @@ int run_render(const RenderArgs& a) {
     Rgba8Image image = renderer.render(text, style, frame);
     write_image(image_file, image);
     const TextRenderTimings& t = renderer.timings();
-    std::printf("device: %s\n%zu glyphs, %dx%d -> %s (inference %.1f ms, frame %.1f ms)\n",
+    std::printf("device: %s\n%zu glyphs, %dx%d -> %s (inference %.1f ms, frame %.1f ms)\n"
+                "baseline origin %.6f,%.6f\n",
                 rt.info().name.c_str(), renderer.glyphs().glyphs.size(), image.width, image.height,
-                out.c_str(), t.inference_s * 1e3, t.frame.total_s * 1e3);
+                out.c_str(), t.inference_s * 1e3, t.frame.total_s * 1e3, renderer.origin_x(),
+                renderer.origin_y());
     return 0;
 }
 

@@ -5,6 +5,7 @@
 #include "noc/export/noc_base_export.h"
 #include "noc/geometry/shape.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace noc {
@@ -13,6 +14,11 @@ struct NOC_BASE_EXPORT PreparedSegment {
     Vec2 p0, p1, p2;        // a line has p1 = (p0 + p2) / 2
     bool quadratic = false; // false: a line from p0 to p2
     bool visible = true;    // on the boundary of the filled region
+    // The segment of the source Shape it was cut from (its index counting every contour's
+    // segments in order), and whether the filled region lies on its left (looking from p0
+    // towards p2, y up): what a multi-channel field needs (atlas/msdf_fields.hpp).
+    std::uint32_t source = 0;
+    bool fill_left = false;
 };
 
 struct NOC_BASE_EXPORT PreparedShape {

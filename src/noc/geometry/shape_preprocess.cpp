@@ -26,6 +26,7 @@ constexpr int kMaxCallsPerPair = 4096;
 
 struct Piece {
     Segment seg; // Line or Quadratic
+    std::uint32_t source = 0;
 };
 
 double length2(Vec2 v) {
@@ -42,10 +43,10 @@ bool degenerate_quadratic_is_line(const Segment& q) {
     return t >= 0 && t <= 1; // control point between the ends: the curve is the chord
 }
 
-void push_piece(std::vector<Piece>& out, const Segment& s) {
+void push_piece(std::vector<Piece>& out, const Segment& s, std::uint32_t source) {
     if (s.kind == SegmentKind::Line) {
         if (s.p[0].x == s.p[1].x && s.p[0].y == s.p[1].y) return; // zero length
-        out.push_back({s});
+        out.push_back({s, source});
         return;
     }
     // Quadratic
@@ -53,7 +54,7 @@ void push_piece(std::vector<Piece>& out, const Segment& s) {
         s.p[1].y == s.p[0].y)
         return;
     if (degenerate_quadratic_is_line(s)) {
-        push_piece(out, make_line(s.p[0], s.p[2]));
+        push_piece(out, make_line(s.p[0], s.p[2]), source);
         return;
     }
     // Split at the y extremum so every piece is monotone in y.
@@ -66,12 +67,12 @@ void push_piece(std::vector<Piece>& out, const Segment& s) {
             // The tangent is horizontal at the split: make the control points' y exact.
             a.p[1].y = a.p[2].y;
             b.p[1].y = b.p[0].y;
-            out.push_back({a});
-            out.push_back({b});
+            out.push_back({a, source});
+            out.push_back({b, source});
             return;
         }
     }
-    out.push_back({s});
+    out.push_back({s, source});
 }
 
 Bounds hull(const Segment& s) {
@@ -259,14 +260,16 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options,
 
     // 1. Lines and y-monotone quadratics.
     std::vector<Piece> pieces;
+    std::uint32_t source = 0;
     for (const Contour& c : shape.contours)
         for (const Segment& s : c.segments) {
             if (s.kind == SegmentKind::Cubic) {
                 for (const Segment& q : cubic_to_quadratics(s, options.cubic_tolerance))
-                    push_piece(pieces, q);
+                    push_piece(pieces, q, source);
             } else {
-                push_piece(pieces, s);
+                push_piece(pieces, s, source);
             }
+            ++source;
             if (pieces.size() > options.max_pieces)
                 too_complex("curve pieces", pieces.size(), options.max_pieces);
         }
@@ -324,6 +327,7 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options,
 
     // 3. Split.
     std::vector<Segment> split;
+    std::vector<std::uint32_t> split_source;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         std::vector<double>& c = cuts[i];
         std::sort(c.begin(), c.end());
@@ -331,13 +335,17 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options,
         for (double t : c) {
             if (t - prev <= kParamEps) continue;
             split.push_back(segment_subrange(pieces[i].seg, prev, t));
+            split_source.push_back(pieces[i].source);
             prev = t;
         }
         split.push_back(segment_subrange(pieces[i].seg, prev, 1));
+        split_source.push_back(pieces[i].source);
     }
     out.segments.reserve(split.size());
-    for (const Segment& s : split)
-        out.segments.push_back(to_prepared(s));
+    for (std::size_t i = 0; i < split.size(); ++i) {
+        out.segments.push_back(to_prepared(split[i]));
+        out.segments.back().source = split_source[i];
+    }
 
     // 4. A piece is on the filled region's boundary when the fill differs on its two sides.
     double eps = 1e-7 * size;
@@ -354,6 +362,7 @@ PreparedShape prepare_shape(const Shape& shape, const PrepareOptions& options,
         int wr = winding.winding(m - eps * n);
         stats.winding_tests += winding.cost(m + eps * n) + winding.cost(m - eps * n);
         out.segments[i].visible = is_filled(wl, out.fill_rule) != is_filled(wr, out.fill_rule);
+        out.segments[i].fill_left = is_filled(wl, out.fill_rule);
     }
     return out;
 }

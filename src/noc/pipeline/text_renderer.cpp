@@ -72,9 +72,11 @@ Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
     if (!frame.style.empty()) sc.styles = {frame.style};
     sc.margin = static_cast<float>(all_.margin);
     sc.instances = lay.instances;
+    origin_x_ = frame.padding - lay.x0;
+    origin_y_ = frame.padding - lay.y0;
     for (GlyphInstance& g : sc.instances) {
-        g.x += frame.padding - lay.x0;
-        g.y += frame.padding - lay.y0;
+        g.x += origin_x_;
+        g.y += origin_y_;
     }
 
     // The rasterizer samples up to NOC_FRAME_PAGES pool pages a frame; a text whose glyphs sit

@@ -60,6 +60,11 @@ class NOC_API_EXPORT TextRenderer {
     Rgba8Image render(const std::string& text, const TextStyle& style = {},
                       const FrameStyle& frame = {});
     const TextRenderTimings& timings() const { return timings_; }
+    // Where the last render started the first line's baseline: pixels from the image's
+    // top-left corner, y down, fractional (the frame is the text's extent plus the padding).
+    // An atlas reader that starts there draws the text where this renderer did.
+    float origin_x() const { return origin_x_; }
+    float origin_y() const { return origin_y_; }
     // The packs' glyphs as one pack (texture t of the layouts is glyph t of this).
     const NocPack& glyphs() const { return all_; }
 
@@ -71,6 +76,7 @@ class NOC_API_EXPORT TextRenderer {
     std::unique_ptr<PackTextures> textures_;
     std::unique_ptr<Rasterizer> rasterizer_;
     TextRenderTimings timings_;
+    float origin_x_ = 0, origin_y_ = 0;
 };
 
 } // namespace noc

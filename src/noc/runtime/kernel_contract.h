@@ -22,6 +22,14 @@
 #define NOC_SEGMENT_FLOATS 8
 #define NOC_SEGMENT_QUADRATIC 1u
 #define NOC_SEGMENT_VISIBLE 2u
+// Multi-channel fields (sdf/msdf_sampler.cpp -> kernels/sdf/msdf.cl): one uint per segment,
+// bits 0-2 the channels of its edge colour (geometry/edge_colouring.hpp: red 1, green 2,
+// blue 4) and NOC_EDGE_FILL_LEFT when the filled region lies on its left.
+#define NOC_EDGE_CHANNELS 7u
+#define NOC_EDGE_FILL_LEFT 8u
+// Two edges whose distances from a point differ by at most this (shape units: atlas pixels)
+// tie, and the one the point lies more squarely beside wins (msdfgen's rule).
+#define NOC_MSDF_TIE 1e-4f
 
 // --- Model kernels (kernels/model, kernels/inference) ----------------------------------------
 // Samples (or texels) per work-item step: independent FMA chains over float16 hidden units.

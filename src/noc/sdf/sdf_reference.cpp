@@ -34,12 +34,16 @@ int solve_cubic_normed(double a, double b, double c, double r[3]) {
 } // namespace
 
 double segment_distance(const PreparedSegment& s, Vec2 p) {
+    return segment_closest(s, p).distance;
+}
+
+SegmentClosest segment_closest(const PreparedSegment& s, Vec2 p) {
     if (!s.quadratic) {
         Vec2 d = s.p2 - s.p0;
         double dd = dot(d, d);
         double t = dd > 0 ? std::clamp(dot(p - s.p0, d) / dd, 0.0, 1.0) : 0.0;
         Vec2 e = s.p0 + t * d - p;
-        return std::sqrt(dot(e, e));
+        return {std::sqrt(dot(e, e)), t};
     }
     // |B(t) - p|^2 is stationary where (q + 2 t A + t^2 C) . (A + t C) = 0.
     Vec2 A = s.p1 - s.p0;
@@ -60,7 +64,7 @@ double segment_distance(const PreparedSegment& s, Vec2 p) {
         for (int i = 0; i < m; ++i)
             cand[n++] = r[i];
     }
-    double best = std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity(), best_t = 0;
     for (int i = 0; i < n; ++i) {
         double t = std::clamp(cand[i], 0.0, 1.0);
         // Newton polish guards against cancellation in the closed form.
@@ -71,9 +75,9 @@ double segment_distance(const PreparedSegment& s, Vec2 p) {
             t = std::clamp(t - f / df, 0.0, 1.0);
         }
         Vec2 e = q + (2 * t) * A + (t * t) * C;
-        best = std::min(best, dot(e, e));
+        if (dot(e, e) < best) best = dot(e, e), best_t = t; // the first on a tie, as the kernel
     }
-    return std::sqrt(best);
+    return {std::sqrt(best), best_t};
 }
 
 double boundary_distance(const PreparedShape& shape, Vec2 p) {

@@ -12,6 +12,11 @@ namespace noc {
 
 // Distance from p to one segment.
 NOC_BASE_EXPORT double segment_distance(const PreparedSegment& s, Vec2 p);
+// The same and the parameter of the closest point (the kernel's noc_closest_line/_quad).
+struct NOC_BASE_EXPORT SegmentClosest {
+    double distance = 0, t = 0;
+};
+NOC_BASE_EXPORT SegmentClosest segment_closest(const PreparedSegment& s, Vec2 p);
 // Distance from p to the boundary of the filled region (the visible pieces); +inf if none.
 NOC_BASE_EXPORT double boundary_distance(const PreparedShape& shape, Vec2 p);
 // Positive inside. An empty shape gives -inf everywhere.
