@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
                     "coverage\n\n",
                     rt.info().name.c_str(), font_file.c_str(), chars_text.c_str(), size, pxrange,
                     mag);
-        std::printf("| type  | PSNR all (dB) | PSNR corners (dB) | RMS corners (/255) | corner px "
-                    "| build (s) |\n|---|---|---|---|---|---|\n");
+        std::printf("| type  | PSNR all (dB) | PSNR corners (dB) | RMS corners (/255) | quad px "
+                    "| corner px | build (s) |\n|---|---|---|---|---|---|---|\n");
         for (AtlasType type :
              {AtlasType::Sdf, AtlasType::Psdf, AtlasType::Msdf, AtlasType::Mtsdf}) {
             AtlasOptions options;
@@ -129,9 +129,10 @@ int main(int argc, char** argv) {
                         }
                     }
             }
-            std::printf("| %-5s | %.2f | %.2f | %.2f | %zu | %.2f |\n", atlas_type_name(type),
+            std::printf("| %-5s | %.2f | %.2f | %.2f | %zu | %zu | %.2f |\n", atlas_type_name(type),
                         psnr(s.all_got, s.all_ref), psnr(s.corner_got, s.corner_ref),
-                        255 * rmse(s.corner_got, s.corner_ref), s.corner_ref.size(), build_s);
+                        255 * rmse(s.corner_got, s.corner_ref), s.all_ref.size(),
+                        s.corner_ref.size(), build_s);
         }
         return 0;
     } catch (const std::exception& e) {
