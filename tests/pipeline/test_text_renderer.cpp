@@ -54,6 +54,9 @@ TEST_CASE("text renders as its layout through the scene reference", "[pipeline][
         g.x += 5 - lay.x0, g.y += 5 - lay.y0;
     CHECK(image.width == sc.width);
     CHECK(image.height == sc.height);
+    // The baseline origin the renderer reports is where the layout's pen started.
+    CHECK(renderer.origin_x() == 5 - lay.x0);
+    CHECK(renderer.origin_y() == 5 - lay.y0);
     InferredTextures tex = infer(rt, p, 0, PoolBackend::Buffer);
     std::vector<std::vector<float>> textures;
     for (std::size_t g = 0; g < tex.count; ++g)
