@@ -123,6 +123,7 @@ noc_add_library(base SOURCES
   ${NOC_SRC}/geometry/winding.cpp
   ${NOC_SRC}/geometry/shape_preprocess.cpp
   ${NOC_SRC}/geometry/edge_colouring.cpp
+  ${NOC_SRC}/geometry/visible_outline.cpp
   ${NOC_SRC}/geometry/glyph_fit.cpp
   ${NOC_SRC}/font/char_set.cpp
   ${NOC_SRC}/font/charset_file.cpp

@@ -2,10 +2,13 @@
 // two channels, smooth contours are white, one- and two-edge teardrops are cut in thirds.
 #include "noc/geometry/edge_colouring.hpp"
 #include "noc/geometry/segment_math.hpp"
+#include "noc/geometry/shape_preprocess.hpp"
+#include "noc/geometry/visible_outline.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
 
 using namespace noc;
 
@@ -139,4 +142,58 @@ TEST_CASE("two corners on two edges: a lens", "[geometry][edge-colouring]") {
     ColouredShape cs = colour_edges(s);
     REQUIRE(cs.colour.size() == 2);
     check_corners(cs);
+}
+
+TEST_CASE("overlapping contours: the visible outline's crossings are coloured corners",
+          "[geometry][edge-colouring]") {
+    // Two overlapping squares: their union's boundary (nonzero) is one contour of eight pieces,
+    // two of its corners where the squares' edges cross.
+    Shape s;
+    add_polygon(s, {{0, 0}, {2, 0}, {2, 2}, {0, 2}});
+    add_polygon(s, {{1, 1}, {3, 1}, {3, 3}, {1, 3}});
+    std::optional<Shape> outline = visible_outline(prepare_shape(s), 1e-9);
+    REQUIRE(outline);
+    REQUIRE(outline->contours.size() == 1);
+    CHECK(outline->contours[0].segments.size() == 8);
+    ColouredShape cs = colour_edges(*outline);
+    check_corners(cs);
+    // Fill on the left: the union runs counter-clockwise (positive area).
+    double area = 0;
+    for (const Segment& seg : outline->contours[0].segments)
+        area += cross(seg.start(), seg.end());
+    CHECK(area / 2 == Approx(7));
+    // A ring keeps its hole as a second contour, turned clockwise.
+    Shape ring;
+    add_polygon(ring, {{0, 0}, {4, 0}, {4, 4}, {0, 4}});
+    add_polygon(ring, {{1, 1}, {3, 1}, {3, 3}, {1, 3}}); // same direction: even-odd makes the hole
+    ring.fill_rule = FillRule::EvenOdd;
+    std::optional<Shape> r = visible_outline(prepare_shape(ring), 1e-9);
+    REQUIRE(r);
+    REQUIRE(r->contours.size() == 2);
+    double total = 0;
+    for (const Contour& c : r->contours)
+        for (const Segment& seg : c.segments)
+            total += cross(seg.start(), seg.end()) / 2;
+    CHECK(total == Approx(16 - 4));
+    // A clockwise square (TrueType's direction) stays clockwise, from the same start.
+    Shape cw;
+    add_polygon(cw, {{0, 0}, {0, 2}, {2, 2}, {2, 0}});
+    std::optional<Shape> c = visible_outline(prepare_shape(cw), 1e-9);
+    REQUIRE(c);
+    REQUIRE(c->contours.size() == 1);
+    REQUIRE(c->contours[0].segments.size() == 4);
+    for (std::size_t i = 0; i < 4; ++i) {
+        CHECK(c->contours[0].segments[i].start().x == cw.contours[0].segments[i].start().x);
+        CHECK(c->contours[0].segments[i].start().y == cw.contours[0].segments[i].start().y);
+        CHECK(c->contours[0].segments[i].end().x == cw.contours[0].segments[i].end().x);
+        CHECK(c->contours[0].segments[i].end().y == cw.contours[0].segments[i].end().y);
+    }
+    // Pieces that do not chain: no outline.
+    PreparedShape open;
+    PreparedSegment piece;
+    piece.p0 = {0, 0}, piece.p1 = {0.5, 0}, piece.p2 = {1, 0}, piece.fill_left = true;
+    open.segments.push_back(piece);
+    open.segments.push_back(piece);
+    open.segments.back().p0 = {5, 5};
+    CHECK_FALSE(visible_outline(open, 1e-9));
 }

@@ -3,12 +3,14 @@
 // rounds them, and the median's sign is the true inside/outside.
 #include "noc/geometry/edge_colouring.hpp"
 #include "noc/geometry/shape_preprocess.hpp"
+#include "noc/geometry/visible_outline.hpp"
 #include "noc/sdf/msdf_reference.hpp"
 #include "noc/sdf/sdf_reference.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
 
 using namespace noc;
 
@@ -106,6 +108,48 @@ TEST_CASE("a square's corners reconstruct sharp from msdf texels, not from one c
     CHECK(tested > 3600);
     CHECK(msdf_wrong == 0);
     CHECK(sdf_wrong > 8);
+}
+
+// Signs wrong of the median reconstructed from texels (1 pixel apart, bilinear) on a 1/32-pixel
+// grid over [x0, x0 + 2]², more than 0.02 pixels from the outline.
+int wrong_near(const Coloured& c, double x0, double y0) {
+    const int n = 14;
+    std::vector<double> r(n * n), g(n * n), b(n * n);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            auto v = msdf_reference(c.shape, c.channels, {x + 0.5, y + 0.5});
+            const std::size_t i = std::size_t(y) * n + x;
+            r[i] = v[0], g[i] = v[1], b[i] = v[2];
+        }
+    int wrong = 0;
+    for (int j = 0; j < 64; ++j)
+        for (int i = 0; i < 64; ++i) {
+            Vec2 p{x0 + i / 32.0, y0 + j / 32.0};
+            const double d = signed_distance(c.shape, p);
+            if (std::fabs(d) < 0.02) continue;
+            wrong +=
+                (median3(bilinear(r, n, p), bilinear(g, n, p), bilinear(b, n, p)) > 0) != (d > 0);
+        }
+    return wrong;
+}
+
+TEST_CASE("overlapping contours: coloured as the visible outline, their crossings stay sharp",
+          "[sdf][msdf]") {
+    // A plus sign of two overlapping bars; its four inner corners are where the bars cross.
+    // Coloured bar by bar, the horizontal bar's top edge and the vertical bar's right edge are
+    // both yellow: the inner corner (8.7, 8.7) between them separates no channel.
+    Shape plus;
+    add_polygon(plus, {{1.3, 5.3}, {12.7, 5.3}, {12.7, 8.7}, {1.3, 8.7}});
+    add_polygon(plus, {{5.3, 12.7}, {5.3, 1.3}, {8.7, 1.3}, {8.7, 12.7}});
+    const ColouredShape by_bar = colour_edges(plus);
+    CHECK(by_bar.colour[2] == kEdgeYellow);
+    CHECK(by_bar.colour[6] == kEdgeYellow);
+    std::optional<Shape> outline = visible_outline(prepare_shape(plus), 1e-9);
+    REQUIRE(outline);
+    Coloured visible = coloured(*outline), source = coloured(plus);
+    // Around the inner corner (8.7, 8.7).
+    CHECK(wrong_near(visible, 7.7, 7.7) == 0);
+    CHECK(wrong_near(source, 7.7, 7.7) > 0);
 }
 
 TEST_CASE("the median's sign is the true inside and outside", "[sdf][msdf]") {

@@ -3,11 +3,13 @@
 #include "noc/geometry/edge_colouring.hpp"
 #include "noc/geometry/glyph_fit.hpp"
 #include "noc/geometry/shape_preprocess.hpp"
+#include "noc/geometry/visible_outline.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/sdf/msdf_sampler.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 namespace noc {
@@ -16,6 +18,9 @@ namespace {
 
 // msdfgen's edge threshold: a channel may change by at most 1.001 pixels of distance per pixel.
 constexpr double kClashPixels = 1.001;
+// Ends of visible pieces closer than this (atlas pixels) are one point of the outline: pieces
+// cut where contours cross end within about 1e-8 pixels of each other.
+constexpr double kChainTolerance = 1e-6;
 
 void check(const AtlasLayout& layout, const std::vector<ColouredBoxShape>& shapes) {
     if (shapes.size() != layout.glyphs.size())
@@ -74,10 +79,15 @@ ColouredBoxShape coloured_box_shape(const AtlasLayout& layout, const AtlasGlyph&
     GlyphFit fit;
     fit.scale = layout.scale();
     fit.offset = {-double(g.left), -double(g.bottom)};
-    ColouredShape coloured = colour_edges(transform_shape(font_shape, fit));
-    if (white) std::fill(coloured.colour.begin(), coloured.colour.end(), kEdgeWhite);
     PrepareOptions options;
     options.cubic_tolerance = 1e-3; // atlas pixels, as box_shape
+    const Shape boxed = transform_shape(font_shape, fit);
+    // Coloured as the filled region's boundary, so that where contours overlap their crossings
+    // are corners too; the source contours when the visible pieces do not chain.
+    const std::optional<Shape> outline =
+        visible_outline(prepare_shape(boxed, options), kChainTolerance);
+    ColouredShape coloured = colour_edges(outline ? *outline : boxed);
+    if (white) std::fill(coloured.colour.begin(), coloured.colour.end(), kEdgeWhite);
     ColouredBoxShape out;
     out.shape = prepare_shape(coloured.shape, options);
     out.channels = segment_channels(out.shape, coloured.colour);

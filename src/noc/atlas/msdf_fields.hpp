@@ -18,7 +18,10 @@ struct NOC_ATLAS_EXPORT ColouredBoxShape {
     std::vector<std::uint32_t> channels; // segment_channels, one per segment
 };
 
-// Glyph g's outline in box pixels, coloured (every edge white when `white`) and prepared.
+// Glyph g's outline in box pixels, coloured (every edge white when `white`) and prepared: the
+// outline is first prepared and its visible pieces chained into the filled region's boundary
+// (geometry/visible_outline.hpp), which is coloured and prepared again, so overlapping
+// contours' crossings are corners; when the pieces do not chain, the source contours.
 NOC_ATLAS_EXPORT ColouredBoxShape coloured_box_shape(const AtlasLayout& layout, const AtlasGlyph& g,
                                                      const Shape& font_shape, bool white);
 
