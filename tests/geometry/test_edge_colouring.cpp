@@ -196,4 +196,17 @@ TEST_CASE("overlapping contours: the visible outline's crossings are coloured co
     open.segments.push_back(piece);
     open.segments.back().p0 = {5, 5};
     CHECK_FALSE(visible_outline(open, 1e-9));
+    CHECK_FALSE(visible_outline(prepare_shape(cw), 0));
+    // Many pieces at one point (a fan of 100 thin triangles about the origin): past 64 starts
+    // near one end the chaining gives up rather than search them all.
+    auto fan = [](int n) {
+        Shape f;
+        for (int k = 0; k < n; ++k) {
+            const double a = 2 * M_PI * k / n, b = a + 0.01;
+            add_polygon(f, {{std::cos(a), std::sin(a)}, {std::cos(b), std::sin(b)}, {0, 0}});
+        }
+        return f;
+    };
+    CHECK(visible_outline(prepare_shape(fan(20)), 1e-9));
+    CHECK_FALSE(visible_outline(prepare_shape(fan(100)), 1e-9));
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace noc {
@@ -17,6 +18,7 @@ struct Piece {
 } // namespace
 
 std::optional<Shape> visible_outline(const PreparedShape& shape, double tolerance) {
+    if (!(tolerance > 0)) return std::nullopt;
     std::vector<Piece> pieces;
     for (const PreparedSegment& s : shape.segments) {
         if (!s.visible) continue;
@@ -33,23 +35,43 @@ std::optional<Shape> visible_outline(const PreparedShape& shape, double toleranc
     Shape out;
     out.fill_rule = FillRule::NonZero;
     if (pieces.empty()) return out;
-    // Starts sorted by x: an end's candidates lie within the tolerance of its x.
-    std::vector<std::uint32_t> by_x(pieces.size());
-    for (std::uint32_t i = 0; i < by_x.size(); ++i)
-        by_x[i] = i;
-    std::sort(by_x.begin(), by_x.end(),
-              [&](std::uint32_t i, std::uint32_t j) { return pieces[i].a.x < pieces[j].a.x; });
+    // Starts hashed by cells of twice the tolerance: an end's candidates lie in the 3×3 cells
+    // about it. A lookup that meets more than kMaxCandidates starts there (many pieces at one
+    // point: degenerate or hostile outlines) gives up, so the work stays linear.
+    constexpr int kMaxCandidates = 64;
+    const double cell = 2 * tolerance;
+    auto key = [](long long cx, long long cy) {
+        return (std::uint64_t(cx) * 0x9E3779B97F4A7C15ull) ^ std::uint64_t(cy);
+    };
+    // Clamped so that no coordinate overflows the conversion (NaN goes to one end).
+    auto cell_of = [&](double v) {
+        const double c = std::floor(v / cell);
+        return static_cast<long long>(c >= -1e15 && c <= 1e15 ? c : (c > 0 ? 1e15 : -1e15));
+    };
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> starts;
+    for (std::uint32_t i = 0; i < pieces.size(); ++i)
+        starts[key(cell_of(pieces[i].a.x), cell_of(pieces[i].a.y))].push_back(i);
     std::vector<bool> used(pieces.size(), false);
+    bool gave_up = false;
     auto next_of = [&](Vec2 end) -> long {
-        auto lo = std::lower_bound(by_x.begin(), by_x.end(), end.x - tolerance,
-                                   [&](std::uint32_t i, double x) { return pieces[i].a.x < x; });
         long best = -1;
         double best_d = tolerance;
-        for (auto it = lo; it != by_x.end() && pieces[*it].a.x <= end.x + tolerance; ++it) {
-            if (used[*it]) continue;
-            const double d = std::hypot(pieces[*it].a.x - end.x, pieces[*it].a.y - end.y);
-            if (d <= best_d) best = *it, best_d = d;
-        }
+        int seen = 0;
+        const long long cx = cell_of(end.x), cy = cell_of(end.y);
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy) {
+                auto it = starts.find(key(cx + dx, cy + dy));
+                if (it == starts.end()) continue;
+                for (std::uint32_t j : it->second) {
+                    if (++seen > kMaxCandidates) {
+                        gave_up = true;
+                        return -1;
+                    }
+                    if (used[j]) continue;
+                    const double d = std::hypot(pieces[j].a.x - end.x, pieces[j].a.y - end.y);
+                    if (d <= best_d) best = j, best_d = d;
+                }
+            }
         return best;
     };
     auto segment = [](const Piece& p, Vec2 start) {
@@ -71,6 +93,7 @@ std::optional<Shape> visible_outline(const PreparedShape& shape, double toleranc
                 break;
             }
             const long next = next_of(end);
+            if (gave_up) return std::nullopt;
             if (next < 0) {
                 // A one-piece loop closes on itself; anything else failed to chain.
                 if (c.segments.size() == 1 &&

@@ -12,9 +12,9 @@
 
 namespace noc {
 
-// Pieces' ends are matched within `tolerance` (shape units) and snapped together. Empty when
-// some visible piece's end meets no unused start within it (the caller falls back to the
-// source contours).
+// Pieces' ends are matched within `tolerance` (shape units, > 0) and snapped together. Empty
+// when some visible piece's end meets no unused start within it, or more than 64 starts lie
+// near one end (the caller falls back to the source contours). Linear in the pieces.
 NOC_BASE_EXPORT std::optional<Shape> visible_outline(const PreparedShape& shape, double tolerance);
 
 } // namespace noc
