@@ -3,6 +3,7 @@
 // the atlas's median reconstructing the true field's sign.
 #include "support/test_helpers.hpp"
 
+#include "noc/atlas/atlas_builder.hpp"
 #include "noc/atlas/msdf_fields.hpp"
 #include "noc/font/font_face.hpp"
 #include "noc/sdf/msdf_sampler.hpp"
@@ -147,4 +148,41 @@ TEST_CASE("an msdf atlas's median has the true field's sign away from the edge",
             }
     CHECK(tested > 1000);
     CHECK(wrong == 0);
+}
+
+TEST_CASE("a pack's msdf channels come from its font, an mtsdf's alpha from its models",
+          "[atlas][msdf]") {
+    const std::string font_file = "Arimo-Regular.ttf";
+    const std::u32string chars = U"aW";
+    std::vector<PreparedGlyph> glyphs =
+        test::prepared_glyphs(font_file, {chars.begin(), chars.end()});
+    NocPack pack = test::random_glyph_pack(font_file, glyphs, 71);
+    FontFace font(test::font_path(font_file));
+    auto atlas = [&](AtlasType type, bool from_pack) {
+        AtlasOptions o;
+        o.settings.type = type;
+        o.settings.size = 24;
+        o.kerning = false;
+        const std::vector<char32_t> c(chars.begin(), chars.end());
+        return from_pack ? atlas_from_pack(test::runtime(), pack, font, c, o, PoolBackend::Buffer)
+                         : atlas_from_font(test::runtime(), font, c, o);
+    };
+    const Atlas sdf = atlas(AtlasType::Sdf, true), msdf = atlas(AtlasType::Msdf, true),
+                mtsdf = atlas(AtlasType::Mtsdf, true), font_msdf = atlas(AtlasType::Msdf, false);
+    REQUIRE(sdf.layout.glyphs.size() == 3); // a, W and the space
+    CHECK_FALSE(sdf.layout.glyphs[2].has_box());
+    REQUIRE(mtsdf.images.channels == 4);
+    const std::vector<float>& s = sdf.images.pages[0];
+    const std::vector<float>& m3 = msdf.images.pages[0];
+    const std::vector<float>& m4 = mtsdf.images.pages[0];
+    REQUIRE(m4.size() == 4 * s.size());
+    REQUIRE(m3 == font_msdf.images.pages[0]);
+    std::size_t ramp = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        CHECK(m4[4 * i + 3] == s[i]);
+        for (std::size_t c = 0; c < 3; ++c)
+            CHECK(m4[4 * i + c] == m3[3 * i + c]);
+        ramp += s[i] > 0 && s[i] < 1;
+    }
+    CHECK(ramp > 50);
 }
