@@ -215,7 +215,9 @@ Command atlas_command() {
     return {"atlas", "an SDF or MSDF glyph atlas with msdf-atlas-gen JSON and BMFont metadata",
             "From a pack every glyph is re-inferred at the atlas's scale; from a font the SDF is\n"
             "exact. A pack's font (for bounds, metrics and kerning) is found as noc render finds\n"
-            "it. Pages beyond the first are written beside it: atlas-1.png, atlas-2.png, ...\n",
+            "it. Pages beyond the first are written beside it: atlas-1.png, atlas-2.png, ...\n"
+            "psdf, msdf and mtsdf are measured from the font's outlines, edge-coloured so that\n"
+            "every corner separates two channels (mtsdf's alpha: the pack's field, or exact).\n",
             [](CLI::App& app) -> std::function<int()> {
                 auto a = std::make_shared<AtlasArgs>();
                 app.add_option("INPUT", a->input, "a pack, or a font file")->required();
