@@ -260,7 +260,8 @@ noc_add_library(atlas PUBLIC noc_api PRIVATE PkgConfig::NOC_HARFBUZZ SOURCES
   ${NOC_SRC}/atlas/line_metrics.cpp
   ${NOC_SRC}/atlas/kerning_pairs.cpp
   ${NOC_SRC}/atlas/atlas_builder.cpp
-  ${NOC_SRC}/atlas/atlas_metadata.cpp)
+  ${NOC_SRC}/atlas/atlas_metadata.cpp
+  ${NOC_SRC}/atlas/atlas_files.cpp)
 target_include_directories(noc_atlas SYSTEM PRIVATE ${NOC_STB_INCLUDE})
 # noc::capi: the C API (noc/capi/noc_c.h) over noc::noc. Only its entry points are exported
 # from a shared build; noc::noc stays a private dependency (linked, never included).

@@ -162,14 +162,22 @@ if(NOC_BUILD_PYTHON)
            ${CMAKE_CURRENT_SOURCE_DIR}/python/test_noc.py)
   set_tests_properties(python.module PROPERTIES ENVIRONMENT
     "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python;NOC_EXE=$<TARGET_FILE:noc>;NOC_FONT_DIR=${NOC_FONT_DIR};NOC_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/python-out")
-  # The README's Python example, with a quicker bake.
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python-example)
-  add_test(NAME python.example COMMAND ${NOC_PYTHON_EXECUTABLE}
-           ${PROJECT_SOURCE_DIR}/examples/python_bindings.py ${NOC_FONT_DIR}/Arimo-Regular.ttf
-           ${CMAKE_CURRENT_BINARY_DIR}/python-example 30)
-  set_tests_properties(python.example PROPERTIES
-    ENVIRONMENT "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python"
-    PASS_REGULAR_EXPRESSION "rendered [0-9]+ x [0-9]+")
+  # The stubs (noc/_noc.pyi) name what the module has, no more, no less.
+  add_test(NAME python.stubs COMMAND ${NOC_PYTHON_EXECUTABLE}
+           ${CMAKE_CURRENT_SOURCE_DIR}/python/test_stubs.py)
+  set_tests_properties(python.stubs PROPERTIES ENVIRONMENT
+    "${NOC_TEST_ENV};PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # pip install of the repository into a fresh venv (reusing this build: only the module target
+  # is brought up to date), then the examples run from there, without PYTHONPATH. A static
+  # Release build's: the wheel holds the module alone.
+  if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT BUILD_SHARED_LIBS)
+    add_test(NAME python.venv_install COMMAND ${NOC_PYTHON_EXECUTABLE}
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/venv_install.py ${PROJECT_SOURCE_DIR}
+             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python-venv
+             ${NOC_FONT_DIR}/Arimo-Regular.ttf)
+    set_tests_properties(python.venv_install PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+      TIMEOUT 600 PASS_REGULAR_EXPRESSION "installed into .* and ran from")
+  endif()
 endif()
 
 # The installed package: `cmake --install` into a temporary prefix, then examples/ built

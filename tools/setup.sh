@@ -40,6 +40,7 @@ NOC_TEST_PACKAGES=(catch2 # the unit tests
   fonts-urw-base35    # C059-Roman.t1: the Type 1 font the tests load
   python3-fonttools   # crafted fonts for the hardening tests
   pybind11-dev python3-dev # the Python module
+  python3-pip python3-venv # python.venv_install: pip install of the repository into a venv
   python3-numpy python3-pil # examples/atlas_render.py, run by the atlas tests
   slurm-wlm munge     # the single-node Slurm of the sharded-bake test (tools/slurm/)
   clang libclang-rt-14-dev # the sanitizer and fuzzer builds

@@ -166,9 +166,10 @@ if(SHARED)
     message(STATUS "${name}: ${exported} symbols exported")
   endforeach()
   # The shared Python module loads its libraries from the moved prefix too.
-  file(GLOB_RECURSE module "${WORK}/moved/lib/python*/noc.cpython*.so")
+  file(GLOB_RECURSE module "${WORK}/moved/lib/python*/noc/_noc.cpython*.so")
   if(PYTHON AND module)
-    get_filename_component(site "${module}" DIRECTORY)
+    get_filename_component(package "${module}" DIRECTORY)
+    get_filename_component(site "${package}" DIRECTORY)
     run("importing the moved shared module" env -u LD_LIBRARY_PATH "PYTHONPATH=${site}" ${PYTHON}
         -c "import noc, sys\nprint(noc.__file__, noc.read_pack(sys.argv[1]).glyph_count)" "${PACK}")
     message(STATUS "shared Python module: ${out}")
@@ -274,7 +275,7 @@ run("running it" "${WORK}/pc_capi_consumer" "${PACK}")
 
 check_components("${prefix}" static)
 
-# The Python module, imported from the prefix's site folder.
+# The Python package, imported from the prefix's site folder, its stubs beside it.
 if(PYTHON)
   if(NOT EXISTS "${prefix}/${PYTHON_SITE}")
     message(FATAL_ERROR "the install lacks the Python module's folder ${PYTHON_SITE}")
@@ -283,8 +284,13 @@ if(PYTHON)
   run("importing noc from the prefix" env "PYTHONPATH=${prefix}/${PYTHON_SITE}" ${PYTHON} -c
       "import noc, sys\nprint(noc.__file__)\nprint(noc.__version__, noc.read_pack(sys.argv[1]).glyph_count)"
       "${PACK}")
-  if(NOT out MATCHES "^${prefix}/${PYTHON_SITE}/noc\\.cpython[^\n]*\\.so\n[0-9.]+ [0-9]+")
+  if(NOT out MATCHES "^${prefix}/${PYTHON_SITE}/noc/__init__\\.py\n[0-9.]+ [0-9]+")
     message(FATAL_ERROR "import noc from the prefix printed: ${out}")
   endif()
+  foreach(f __main__.py _noc.pyi py.typed)
+    if(NOT EXISTS "${prefix}/${PYTHON_SITE}/noc/${f}")
+      message(FATAL_ERROR "the install lacks the Python package's ${f}")
+    endif()
+  endforeach()
 endif()
 message(STATUS "package checks passed")

@@ -2,12 +2,16 @@
 """The Python module against the library's own outputs: a pack baked from Python (with few
 iterations) and saved; noc.infer compared with the PNGs `noc infer` writes for that pack and
 noc.exact_sdf with those of `noc sdf`; text rendered; errors raised as noc.Error with the
-library's message; the GIL released during a bake.
+library's message; the GIL released during a bake; the bake's progress callable (reports,
+cancelling, exceptions); noc.convert, noc.atlas, noc.edit and noc.refine against the files
+`noc convert`, `noc atlas`, `noc edit` and `noc refine` write; Pack.from_arrays; noc.devices
+against `noc devices`.
 
 Environment (set by ctest): PYTHONPATH (the module), NOC_EXE (the noc command), NOC_FONT_DIR,
 NOC_TEST_OUT (a scratch folder)."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import threading
@@ -234,6 +238,277 @@ class NocModule(unittest.TestCase):
             noc.read_pack(self.path + "\0.x")
         with self.assertRaises(ValueError):
             noc.bake(FONT + "\0.x", "a", **QUICK)
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def run_noc(*args):
+    return subprocess.run([NOC] + [str(a) for a in args], check=True, capture_output=True,
+                          text=True).stdout
+
+
+class Progress(unittest.TestCase):
+    """noc.bake's progress callable."""
+
+    ONE = dict(QUICK, iterations=12)
+
+    def test_reports_the_bake(self):
+        seen = []
+        pack = noc.bake(FONT, "ab", **self.ONE, progress=seen.append)
+        self.assertGreaterEqual(len(seen), 2)
+        self.assertIsInstance(seen[0], noc.BakeProgress)
+        self.assertEqual(seen[0].step, 0)  # the plan, before any work
+        self.assertEqual(seen[0].estimated_seconds, 0)
+        for p in seen:
+            self.assertEqual((p.glyphs, p.steps, p.groups), (2, 12, 1))
+            self.assertEqual((p.group, p.group_first, p.group_last), (0, 0, 2))
+            self.assertGreaterEqual(p.elapsed_seconds, 0)
+        self.assertEqual(seen[-1].step, 12)
+        self.assertAlmostEqual(seen[-1].fraction, 1.0)
+        self.assertEqual([p.fraction for p in seen], sorted(p.fraction for p in seen))
+        self.assertGreater(seen[-1].loss, 0)
+        # Reporting changes nothing: the models of a bake without a callable.
+        np.testing.assert_array_equal(pack.params, noc.bake(FONT, "ab", **self.ONE).params)
+
+    def test_true_cancels_and_leaves_the_output(self):
+        path = os.path.join(OUT, "kept.nocpack")
+        kept = noc.bake(FONT, "a", **dict(self.ONE, iterations=0))
+        kept.save(path)
+        before = read_bytes(path)
+        seen = []
+
+        def cancel(p):
+            seen.append(p.step)
+            return p.step > 0
+
+        pack = kept
+        with self.assertRaises(noc.Cancelled) as e:
+            pack = noc.bake(FONT, "ab", **self.ONE, progress=cancel)
+        self.assertIsInstance(e.exception, noc.Error)
+        self.assertEqual(e.exception.kind, "cancelled")
+        self.assertIn("cancelled by the progress callback at step", str(e.exception))
+        self.assertEqual(seen[0], 0)
+        self.assertLess(seen[-1], 12)  # stopped at its first report after a step
+        self.assertIs(pack, kept)
+        self.assertEqual(read_bytes(path), before)
+        # A false or None return goes on.
+        self.assertEqual(len(noc.bake(FONT, "a", **self.ONE, progress=lambda p: None)), 1)
+
+    def test_an_exception_stops_the_bake_and_is_raised(self):
+        class Stop(Exception):
+            pass
+
+        def boom(p):
+            raise Stop("from the callable at %d" % p.step)
+
+        with self.assertRaises(Stop) as e:
+            noc.bake(FONT, "a", **self.ONE, progress=boom)
+        self.assertEqual(str(e.exception), "from the callable at 0")
+        with self.assertRaises(TypeError):
+            noc.bake(FONT, "a", **self.ONE, progress=lambda: None)  # takes no argument
+
+    def test_the_gil_is_free_between_reports(self):
+        # The bake (in a thread) takes the GIL only for its reports: this thread counts on.
+        calls, ticks = [], 0
+        worker = threading.Thread(target=lambda: noc.bake(FONT, "ab", **self.ONE,
+                                                          progress=calls.append))
+        start = time.monotonic()
+        worker.start()
+        while worker.is_alive():
+            ticks += 1
+            time.sleep(0.001)
+        worker.join()
+        seconds = time.monotonic() - start
+        self.assertGreaterEqual(len(calls), 2)
+        self.assertGreater(ticks, min(20, seconds * 200))
+
+
+class LibraryCalls(unittest.TestCase):
+    """The bindings of convert, atlas, edit, refine, from_arrays and devices against the CLI."""
+
+    @classmethod
+    def setUpClass(cls):
+        os.makedirs(OUT, exist_ok=True)
+        cls.path = os.path.join(OUT, "lib-ab.nocpack")
+        noc.bake(FONT, "ab", **QUICK).save(cls.path)
+        cls.pack = noc.read_pack(cls.path)
+
+    def test_convert_matches_noc_convert(self):
+        for precision, compress, flags in [("fp16", True, ["--precision", "fp16", "--compress"]),
+                                           (None, True, ["--compress"]),
+                                           ("fp16", None, ["--precision", "fp16"])]:
+            with self.subTest(flags=flags):
+                cli = os.path.join(OUT, "convert-cli.nocpack")
+                mine = os.path.join(OUT, "convert-py.nocpack")
+                run_noc("convert", self.path, "-o", cli, *flags)
+                converted = noc.convert(self.pack, precision, compress)
+                converted.save(mine)
+                self.assertEqual(read_bytes(mine), read_bytes(cli))
+                # In memory, the parameters the file holds (fp16 rounds them).
+                np.testing.assert_array_equal(converted.params, noc.read_pack(cli).params)
+                self.assertEqual(converted.storage, noc.read_pack(cli).storage)
+        self.assertEqual(self.pack.storage, "fp32")
+        self.assertEqual(noc.convert(self.pack).storage, "fp32")
+        with self.assertRaises(noc.Error):
+            noc.convert(self.pack, "fp8")
+
+    def check_atlas(self, source, py_source, extra):
+        cli_dir, py_dir = os.path.join(OUT, "atlas-cli"), os.path.join(OUT, "atlas-py")
+        for d in (cli_dir, py_dir):
+            shutil.rmtree(d, ignore_errors=True)
+            os.makedirs(d)
+        names = ["atlas.png", "atlas.json", "atlas.fnt", "bm.json"]
+        run_noc("atlas", source, "-o", os.path.join(cli_dir, "atlas.png"), "--json",
+                os.path.join(cli_dir, "atlas.json"), "--fnt", os.path.join(cli_dir, "atlas.fnt"),
+                "--bmfont-json", os.path.join(cli_dir, "bm.json"), "--size", "24",
+                "--max-page", "64", *extra)
+        kwargs = dict(size=24, max_page=64)
+        if "--chars" in extra:
+            kwargs["chars"] = extra[extra.index("--chars") + 1]
+        a = noc.atlas(py_source, **kwargs)
+        a.save(os.path.join(py_dir, "atlas.png"), json=os.path.join(py_dir, "atlas.json"),
+               fnt=os.path.join(py_dir, "atlas.fnt"), bmfont_json=os.path.join(py_dir, "bm.json"))
+        written = sorted(os.listdir(cli_dir))
+        self.assertEqual(sorted(os.listdir(py_dir)), written)
+        for name in written:
+            self.assertEqual(read_bytes(os.path.join(py_dir, name)),
+                             read_bytes(os.path.join(cli_dir, name)), name)
+        self.assertEqual(a.json("atlas.png"), read_bytes(os.path.join(cli_dir, "atlas.json"))
+                         .decode())
+        self.assertEqual(a.fnt("atlas.png"), read_bytes(os.path.join(cli_dir, "atlas.fnt"))
+                         .decode())
+        # The pages as arrays: what the PNGs quantise.
+        for i, page in enumerate(a.pages):
+            name = "atlas.png" if i == 0 else "atlas-%d.png" % i
+            with Image.open(os.path.join(cli_dir, name)) as im:
+                png = np.asarray(im)
+            self.assertEqual(page.dtype, np.float32)
+            self.assertEqual(page.shape, png.shape)
+            q = np.floor(np.clip(page, 0, 1).astype(np.float32) * np.float32(255) + 0.5)
+            np.testing.assert_array_equal(q.astype(np.uint8), png)
+        return a, written
+
+    def test_atlas_of_a_pack_matches_noc_atlas(self):
+        a, written = self.check_atlas(self.path, self.pack, [])
+        self.assertEqual(a.glyph_count, 3)  # a, b and the space
+        self.assertIn("atlas.png", written)
+
+    def test_atlas_of_a_font_matches_noc_atlas(self):
+        a, written = self.check_atlas(FONT, FONT, ["--chars", "A-Za-z"])
+        self.assertGreater(len(a.pages), 1)  # 64-pixel pages: atlas-1.png and on
+        self.assertIn("atlas-1.png", written)
+        self.assertGreater(a.kerning_pairs, 0)
+        with self.assertRaises(noc.Error) as e:
+            noc.atlas(FONT, chars="a\u3041")
+        self.assertEqual(e.exception.kind, "missing glyph")
+        with self.assertRaises(noc.Error):
+            a.save(os.path.join(OUT, "atlas.jpg"))
+
+    def target(self):
+        """A 512x512 8-bit target: a ring, saved as the PNG noc edit reads."""
+        y, x = np.mgrid[0:512, 0:512]
+        r = np.hypot(x - 256.0, y - 280.0)
+        ring = np.where((r > 90) & (r < 170), 255, 0).astype(np.uint8)
+        path = os.path.join(OUT, "edit-target.png")
+        Image.fromarray(ring, "L").save(path)
+        return ring, path
+
+    def test_edit_with_an_array_matches_noc_edit(self):
+        bold, png = self.target()
+        cli = os.path.join(OUT, "edit-cli.nocpack")
+        report = os.path.join(OUT, "edit-cli.json")
+        run_noc("edit", self.path, "--char", "a", "--target", png, "-o", cli, "--iterations", 4,
+                "--grid", 64, "--report", report)
+        seen = []
+        r = noc.edit(self.pack, bold, char="a", iterations=4, grid=64, progress=seen.append)
+        self.assertIsNone(r.render)
+        np.testing.assert_array_equal(r.pack.params, noc.read_pack(cli).params)
+        np.testing.assert_array_equal(r.pack.masks, noc.read_pack(cli).masks)
+        with open(report) as f:
+            rep = json.load(f)
+        self.assertAlmostEqual(r.psnr_before, rep["psnr_before"], places=6)
+        self.assertAlmostEqual(r.psnr_after, rep["psnr_after"], places=6)
+        self.assertEqual([p.iterations for p in seen], [4] * len(seen))
+        self.assertIsInstance(seen[0], noc.EditProgress)
+        # The same target as floats, and the texture mode's render as noc edit writes it.
+        r2 = noc.edit(self.pack, bold.astype(np.float32) / np.float32(255), char="a",
+                      iterations=4, grid=64)
+        np.testing.assert_array_equal(r2.pack.params, r.pack.params)
+        cli_png = os.path.join(OUT, "edit-cli.png")
+        run_noc("edit", self.path, "--char", "a", "--target", png, "-o", cli_png,
+                "--iterations", 3, "--grid", 64, "--mode", "texture")
+        t = noc.edit(self.pack, bold, char="a", iterations=3, grid=64, mode="texture")
+        self.assertIsNone(t.pack)
+        np.testing.assert_array_equal(quantised16(t.render), png16(cli_png))
+        # The pack handed in is untouched.
+        np.testing.assert_array_equal(self.pack.params, noc.read_pack(self.path).params)
+
+    def test_edit_errors(self):
+        with self.assertRaises(ValueError):
+            noc.edit(self.pack, np.zeros((512, 512)), iterations=1)  # neither char nor glyph
+        with self.assertRaises(noc.Error) as e:
+            noc.edit(self.pack, np.zeros((512, 512)), char="z", iterations=1)
+        self.assertEqual(e.exception.kind, "missing glyph")
+        self.assertIn("the pack has no U+007A", str(e.exception))
+        with self.assertRaises(noc.Error) as e:
+            noc.edit(self.pack, np.zeros((100, 100)), char="a", iterations=1)
+        self.assertIn("512x512", str(e.exception))
+        with self.assertRaises(ValueError):
+            noc.edit(self.pack, np.zeros((512, 512, 3)), char="a", iterations=1)
+        with self.assertRaises(noc.Cancelled):
+            noc.edit(self.pack, np.zeros((512, 512)), char="a", iterations=30, grid=64,
+                     progress=lambda p: True)
+
+    def test_refine_matches_noc_refine(self):
+        cli = os.path.join(OUT, "refine-cli.nocpack")
+        run_noc("refine", self.path, "-o", cli, "--iterations", 3, "--size", 64,
+                "--random-sizes", 0)
+        seen = []
+        mine = noc.refine(self.pack, iterations=3, size=64, random_sizes=0, progress=seen.append)
+        theirs = noc.read_pack(cli)
+        np.testing.assert_array_equal(mine.params, theirs.params)
+        np.testing.assert_array_equal(mine.masks, theirs.masks)
+        self.assertEqual(seen[-1].steps, 3)
+        with self.assertRaises(noc.Error):
+            noc.refine(self.pack, iterations=0)
+
+    def test_from_arrays(self):
+        same = noc.Pack.from_arrays(self.pack, params=self.pack.params, masks=self.pack.masks)
+        np.testing.assert_array_equal(noc.infer(same), noc.infer(self.pack))
+        # New parameters reach inference and the file.
+        scaled = noc.Pack.from_arrays(self.pack, params=self.pack.params * np.float32(0.5))
+        self.assertFalse(np.array_equal(noc.infer(scaled), noc.infer(self.pack)))
+        path = os.path.join(OUT, "from-arrays.nocpack")
+        scaled.save(path)
+        np.testing.assert_array_equal(noc.read_pack(path).params, self.pack.params * 0.5)
+        masks = self.pack.masks.copy()
+        masks[0] = 2
+        np.testing.assert_array_equal(noc.Pack.from_arrays(self.pack, masks=masks).masks, masks)
+        with self.assertRaises(noc.Error):
+            noc.Pack.from_arrays(self.pack, params=self.pack.params[:-1])
+        bad = self.pack.params.copy()
+        bad[5] = np.nan
+        with self.assertRaises(noc.Error) as e:
+            noc.Pack.from_arrays(self.pack, params=bad)
+        self.assertIn("param 5 is not finite", str(e.exception))
+        masks[1, 0, 0] = 3
+        with self.assertRaises(noc.Error):
+            noc.Pack.from_arrays(self.pack, masks=masks)
+        with self.assertRaises(ValueError):
+            noc.Pack.from_arrays(self.pack, masks=masks[:1])
+
+    def test_devices_match_noc_devices(self):
+        listed = run_noc("devices")
+        rows = re.findall(r"^  \[(\d+)\]([* ]) (.*) \(", listed, re.M)
+        found = noc.devices()
+        self.assertEqual([(str(d["index"]), "*" if d["default"] else " ") for d in found],
+                         [(i, star) for i, star, _ in rows])
+        for d, (_, _, name) in zip(found, rows):
+            self.assertEqual(d["name"], name)
+        self.assertEqual(sum(d["default"] for d in found), 1)
 
 
 if __name__ == "__main__":

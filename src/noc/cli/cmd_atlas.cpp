@@ -1,6 +1,7 @@
 // noc atlas: an SDF glyph atlas of a pack (re-inferred at any size) or a font (exact), with
 // msdf-atlas-gen JSON and BMFont metadata (atlas/atlas_metadata.hpp).
 #include "noc/atlas/atlas_builder.hpp"
+#include "noc/atlas/atlas_files.hpp"
 #include "noc/atlas/atlas_metadata.hpp"
 #include "noc/cli/commands.hpp"
 #include "noc/cli/options.hpp"
@@ -22,8 +23,6 @@
 namespace noc::cli {
 
 namespace {
-
-enum class AtlasFormat { Png8, Png16, Exr };
 
 std::string extension(const std::string& path) {
     std::string e = std::filesystem::path(path).extension().string();
@@ -67,15 +66,6 @@ bool starts_like_pack(const std::string& path) {
     return in.read(magic, 8) && std::memcmp(magic, "NOCPACK", 8) == 0;
 }
 
-// Page 0 is the -o file; page i > 0 is "<stem>-<i><ext>" beside it.
-std::string page_path(const std::string& out, std::size_t page) {
-    if (page == 0) return out;
-    std::filesystem::path p(out);
-    return (p.parent_path() /
-            (p.stem().string() + "-" + std::to_string(page) + p.extension().string()))
-        .string();
-}
-
 // i when `path` is named as page i > 0 of `out` would be, else 0.
 std::size_t page_number(const std::string& out, const std::string& path) {
     const std::filesystem::path o(out), p(path);
@@ -89,18 +79,7 @@ std::size_t page_number(const std::string& out, const std::string& path) {
         digits.find_first_not_of("0123456789") != std::string::npos)
         return 0;
     const std::size_t page = std::stoul(digits);
-    return same_file(page_path(out, page), path) ? page : 0;
-}
-
-void write_page(PendingOutput& out, const std::vector<float>& pixels, const AtlasPage& page,
-                AtlasFormat format) {
-    if (format == AtlasFormat::Exr)
-        out.commit_with([&](const std::string& tmp) {
-            write_exr(tmp, pixels.data(), page.width, page.height, 1);
-        });
-    else
-        write_png(out, pixels.data(), page.width, page.height, 1,
-                  format == AtlasFormat::Png8 ? PngDepth::Bits8 : PngDepth::Bits16);
+    return same_file(atlas_page_path(out, page), path) ? page : 0;
 }
 
 int run_atlas(const AtlasArgs& a) {
@@ -153,38 +132,17 @@ int run_atlas(const AtlasArgs& a) {
         {"-o", out}, {"--json", a.json}, {"--fnt", a.fnt}, {"--bmfont-json", a.bmfont_json}};
     for (std::size_t m = 1; m < 4; ++m)
         if (const std::size_t page = page_number(out, outputs[m].path))
-            outputs.push_back({"-o's page " + std::to_string(page), page_path(out, page)});
+            outputs.push_back({"-o's page " + std::to_string(page), atlas_page_path(out, page)});
     check_output_set(outputs, {{"INPUT", input}, {"--font", font_path}});
-    std::vector<std::unique_ptr<PendingOutput>> meta;
-    std::vector<std::string> meta_kinds;
-    for (const auto& [flag, path] : {std::pair<std::string, std::string>{"--json", a.json},
-                                     {"--fnt", a.fnt},
-                                     {"--bmfont-json", a.bmfont_json}})
-        if (!path.empty()) {
-            meta.push_back(std::make_unique<PendingOutput>(path, inputs));
-            meta_kinds.push_back(flag);
-        }
-    // Page 0 now; further pages, known once the boxes are packed, beside it after the work.
-    std::vector<std::unique_ptr<PendingOutput>> pages;
-    pages.push_back(std::make_unique<PendingOutput>(out, inputs));
+    // Page 0 and the metadata now; further pages, known once the boxes are packed, beside it
+    // after the work.
+    AtlasOutputs files({out, a.json, a.fnt, a.bmfont_json, format, y_origin}, inputs);
 
     ProfiledRuntime rt(a.device);
     Atlas atlas = from_pack ? atlas_from_pack(rt, *pack, font, chars, options,
                                               parse_pool_backend(a.backend, rt.info()))
                             : atlas_from_font(rt, font, chars, options);
-    std::vector<std::string> names;
-    for (std::size_t i = 0; i < atlas.layout.pages.size(); ++i) {
-        if (i > 0) pages.push_back(std::make_unique<PendingOutput>(page_path(out, i), inputs));
-        names.push_back(std::filesystem::path(page_path(out, i)).filename().string());
-    }
-    for (std::size_t i = 0; i < pages.size(); ++i)
-        write_page(*pages[i], atlas.images.pages[i], atlas.layout.pages[i], format);
-    for (std::size_t i = 0; i < meta.size(); ++i) {
-        std::string text = meta_kinds[i] == "--json"  ? msdf_atlas_json(atlas, y_origin, names)
-                           : meta_kinds[i] == "--fnt" ? bmfont_text(atlas, names)
-                                                      : bmfont_json(atlas, names);
-        meta[i]->commit(text.data(), text.size());
-    }
+    files.write(atlas);
     std::size_t boxes = 0;
     for (const AtlasGlyph& g : atlas.layout.glyphs)
         boxes += g.has_box();

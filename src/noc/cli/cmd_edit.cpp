@@ -175,16 +175,10 @@ int run_edit(const EditArgs& args) {
         return edit_scene_command(args, pack_path, out, target_path, s, output, report.get());
 
     NocPack pack = read_nocpack(pack_path);
-    std::uint32_t glyph = 0;
-    auto wanted = [&](const PackGlyph& g) {
-        return chars.empty() ? g.glyph_index == glyph_index : g.codepoint == chars[0];
-    };
-    while (glyph < pack.glyphs.size() && !wanted(pack.glyphs[glyph]))
-        ++glyph;
+    const std::uint32_t glyph =
+        find_edit_glyph(pack, chars.empty() ? 0 : chars[0], glyph_index, pack_path);
     const std::string what =
         chars.empty() ? "glyph " + std::to_string(glyph_index) : codepoint_label(chars[0]);
-    if (glyph == pack.glyphs.size())
-        throw Error(ErrorKind::MissingGlyph, pack_path + ": the pack has no " + what);
     std::vector<float> target = read_target(target_path, s.render_size);
 
     ProfiledRuntime rt(args.device);

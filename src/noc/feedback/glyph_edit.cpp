@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace noc {
 
@@ -27,6 +28,24 @@ void check_unit_range(const std::vector<float>& values, const char* what) {
                         std::string("edit: a ") + what + " value outside [0, 1]");
 }
 } // namespace
+
+std::uint32_t find_edit_glyph(const NocPack& pack, char32_t codepoint, long glyph_index,
+                              const std::string& pack_label) {
+    std::uint32_t glyph = 0;
+    auto wanted = [&](const PackGlyph& g) {
+        return glyph_index >= 0 ? g.glyph_index == glyph_index : g.codepoint == codepoint;
+    };
+    while (glyph < pack.glyphs.size() && !wanted(pack.glyphs[glyph]))
+        ++glyph;
+    if (glyph == pack.glyphs.size()) {
+        char label[16];
+        std::snprintf(label, sizeof label, "U+%04X", static_cast<unsigned>(codepoint));
+        const std::string what =
+            glyph_index >= 0 ? "glyph " + std::to_string(glyph_index) : std::string(label);
+        throw Error(ErrorKind::MissingGlyph, pack_label + ": the pack has no " + what);
+    }
+    return glyph;
+}
 
 EditResult edit_glyph(Runtime& rt, NocPack& pack, std::uint32_t glyph,
                       const std::vector<float>& target, const EditSettings& s,

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace noc {
@@ -49,6 +50,12 @@ struct NOC_CORE_EXPORT EditBatchResult {
     double first_loss = 0, last_loss = 0; // means over the glyphs
     std::vector<float> textures;          // texture mode: targets × grid², top row first
 };
+
+// The glyph of `pack` an edit of one glyph means: the one for `codepoint`, or with
+// glyph_index >= 0 the one with that glyph index (a ligature baked with --closure has no
+// character). Throws MissingGlyph ("<pack_label>: the pack has no U+0041") when there is none.
+NOC_CORE_EXPORT std::uint32_t find_edit_glyph(const NocPack& pack, char32_t codepoint,
+                                              long glyph_index, const std::string& pack_label);
 
 // Edits model `glyph` of `pack` towards `target` (render_size² coverage values, 1 = ink, top
 // row first). Cache mode rewrites that glyph's parameters and mask in `pack` (every other glyph

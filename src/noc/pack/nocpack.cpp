@@ -342,7 +342,54 @@ void check_header(const Fail& fail, const std::uint8_t* h, std::uint64_t size) {
              std::to_string(section_count(version)));
 }
 
+// What the writer checks of a pack's fields before it writes the first `count` glyphs (with
+// `notes`, in format `version`): everything but the parameters.
+void check_fields(const Fail& fail, const NocPack& pack, std::uint32_t count,
+                  const std::vector<std::pair<std::string, std::string>>& notes,
+                  std::uint32_t version) {
+    const std::size_t all = pack.glyphs.size();
+    check_config(fail, pack.config);
+    check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em, count);
+    check_font_name(fail, pack.font_name);
+    check_text(fail, "font family", pack.font_family);
+    if (notes.size() > kMaxSettings)
+        fail(std::to_string(notes.size()) + " notes, at most " + std::to_string(kMaxSettings) +
+             " allowed");
+    for (const auto& kv : notes) {
+        check_text(fail, "note key", kv.first);
+        check_text(fail, "note value", kv.second);
+    }
+    if (pack.has_training) check_training(fail, pack.training);
+    check_font_identity(fail, pack);
+    for (std::size_t i = 0; i < count; ++i)
+        check_glyph(fail, i, pack.glyphs[i], version);
+    const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
+    // A pack's own masks are N x S x S; a checkpoint's may end after the glyphs trained so far.
+    if (pack.masks.size() % texels != 0 || pack.masks.size() < count * texels ||
+        pack.masks.size() > all * texels || (count == all && pack.masks.size() != all * texels))
+        fail("masks hold " + std::to_string(pack.masks.size()) + " bytes, " +
+             std::to_string(count) + " glyphs x " + std::to_string(texels) + " texels expected");
+    check_masks(fail, pack.masks.data(), count * texels);
+}
+
 } // namespace
+
+void check_nocpack(const NocPack& pack, const std::string& label) {
+    const Fail fail{ErrorKind::InvalidArgument, label};
+    const bool plain = pack.storage == ParamStorage{};
+    check_fields(fail, pack, static_cast<std::uint32_t>(pack.glyphs.size()), pack.notes,
+                 plain ? kPlainVersion : kVersion);
+    const CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(pack.glyphs.size()));
+    if (pack.params.size() != layout.total_floats())
+        fail("params hold " + std::to_string(pack.params.size()) +
+             " floats, the cache buffer layout of " + std::to_string(pack.glyphs.size()) +
+             " models needs " + std::to_string(layout.total_floats()));
+    for (std::size_t i = 0; i < pack.params.size(); ++i) {
+        if (!std::isfinite(pack.params[i])) fail("param " + std::to_string(i) + " is not finite");
+        if (pack.storage.precision == ParamPrecision::Fp16 && std::fabs(pack.params[i]) > kHalfMax)
+            fail("param " + std::to_string(i) + " is beyond fp16's range: store it as fp32");
+    }
+}
 
 void write_nocpack(const std::string& path, const NocPack& pack) {
     PendingOutput out(path);
@@ -452,28 +499,8 @@ void write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t
     std::vector<std::pair<std::string, std::string>> notes = pack.notes;
     notes.insert(notes.end(), extra_notes.begin(), extra_notes.end());
     // Refuse anything read_nocpack would reject, so every written file can be read back.
-    check_config(fail, pack.config);
-    check_scalars(fail, pack.texture_size, pack.margin, pack.spread, pack.units_per_em, count);
-    check_font_name(fail, pack.font_name);
-    check_text(fail, "font family", pack.font_family);
-    if (notes.size() > kMaxSettings)
-        fail(std::to_string(notes.size()) + " notes, at most " + std::to_string(kMaxSettings) +
-             " allowed");
-    for (const auto& kv : notes) {
-        check_text(fail, "note key", kv.first);
-        check_text(fail, "note value", kv.second);
-    }
-    if (pack.has_training) check_training(fail, pack.training);
-    check_font_identity(fail, pack);
-    for (std::size_t i = 0; i < count; ++i)
-        check_glyph(fail, i, pack.glyphs[i], version);
+    check_fields(fail, pack, count, notes, version);
     const std::uint64_t texels = std::uint64_t{pack.texture_size} * pack.texture_size;
-    // A pack's own masks are N x S x S; a checkpoint's may end after the glyphs trained so far.
-    if (pack.masks.size() % texels != 0 || pack.masks.size() < count * texels ||
-        pack.masks.size() > all * texels || (count == all && pack.masks.size() != all * texels))
-        fail("masks hold " + std::to_string(pack.masks.size()) + " bytes, " +
-             std::to_string(count) + " glyphs x " + std::to_string(texels) + " texels expected");
-    check_masks(fail, pack.masks.data(), count * texels);
     const CacheBufferLayout layout(pack.config, static_cast<std::uint32_t>(all));
     if (reader && !pack.params.empty()) fail("params both in the pack and from a reader");
     if (!reader && pack.params.size() != layout.total_floats())

@@ -115,6 +115,10 @@ NOC_PACK_EXPORT void
 write_nocpack_prefix(PendingOutput& out, const NocPack& pack, std::uint32_t count,
                      const std::vector<std::pair<std::string, std::string>>& extra_notes,
                      const ParamReader& params);
+// Checks a pack made in memory as the writer would (its fields, masks and parameters: a pack
+// that passes can be inferred, and written and read back); throws InvalidArgument naming
+// `label` and what is wrong.
+NOC_PACK_EXPORT void check_nocpack(const NocPack& pack, const std::string& label);
 // Validates everything before use; throws noc::Error (ErrorKind::PackFormat) naming the file
 // and what is wrong.
 NOC_PACK_EXPORT NocPack read_nocpack(const std::string& path);

@@ -4,6 +4,8 @@
 
 #include <pybind11/stl.h>
 
+#include <optional>
+
 namespace noc::python {
 
 namespace {
@@ -60,6 +62,43 @@ py::str chars_of(const NocPack& p) {
     return text_of(s);
 }
 
+// Pack.from_arrays: `like` with the parameters and masks given (each as it was when None),
+// checked as the writer checks a pack.
+Pack with_arrays(
+    const Pack& like,
+    const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& params,
+    const std::optional<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>>&
+        masks) {
+    NocPack p = *like.pack;
+    if (params) {
+        if (params->ndim() != 1)
+            throw py::value_error("params: a 1-D float32 array (the cache buffer layout)");
+        p.params.assign(params->data(), params->data() + params->size());
+    }
+    if (masks) {
+        const py::ssize_t g = py::ssize_t(p.glyphs.size()), s = py::ssize_t(p.texture_size);
+        if (masks->ndim() != 3 || masks->shape(0) != g || masks->shape(1) != s ||
+            masks->shape(2) != s)
+            throw py::value_error("masks: a uint8 array of shape (" + std::to_string(g) + ", " +
+                                  std::to_string(s) + ", " + std::to_string(s) + ")");
+        p.masks.assign(masks->data(), masks->data() + masks->size());
+    }
+    check_nocpack(p, "Pack.from_arrays");
+    return Pack{std::make_shared<const NocPack>(std::move(p)), like.path};
+}
+
+// noc.convert: the pack with its parameters stored otherwise (noc convert), its parameters
+// those the written file holds (fp16 rounds each one).
+Pack converted(const Pack& pack, const std::optional<std::string>& precision,
+               std::optional<bool> compress) {
+    NocPack p = *pack.pack;
+    if (precision) p.storage.precision = parse_param_precision(*precision);
+    if (compress) p.storage.compressed = *compress;
+    p.params = stored_params(p.params, p.storage.precision);
+    check_nocpack(p, "convert");
+    return Pack{std::make_shared<const NocPack>(std::move(p)), pack.path};
+}
+
 } // namespace
 
 void bind_pack(py::module_& m) {
@@ -101,6 +140,14 @@ void bind_pack(py::module_& m) {
                 return to_array(std::move(v), {g, s, s});
             },
             "uint8 (glyphs, S, S): 0 exterior, 1 band, 2 interior, top row first")
+        .def_property_readonly(
+            "storage", [](const Pack& p) { return param_storage_name(p.pack->storage); },
+            "how save() stores the parameters: fp32, fp16, fp32+zlib or fp16+zlib")
+        .def_static("from_arrays", &with_arrays, py::arg("like"), py::arg("params") = py::none(),
+                    py::arg("masks") = py::none(),
+                    "a copy of `like` with these parameters (float32, the cache buffer layout, "
+                    "as Pack.params) and masks (uint8 (glyphs, S, S), as Pack.masks), checked "
+                    "as save() checks a pack")
         .def_property_readonly("texture_size", [](const Pack& p) { return p.pack->texture_size; })
         .def_property_readonly("spread", [](const Pack& p) { return p.pack->spread; })
         .def_property_readonly("units_per_em", [](const Pack& p) { return p.pack->units_per_em; })
@@ -121,6 +168,12 @@ void bind_pack(py::module_& m) {
                    " glyphs, " + std::to_string(p.pack->texture_size) + "x" +
                    std::to_string(p.pack->texture_size) + ">";
         });
+
+    m.def("convert", &converted, py::arg("pack"), py::arg("precision") = py::none(),
+          py::arg("compress") = py::none(),
+          "the pack with its parameters stored otherwise, as noc convert writes it: precision "
+          "'fp32' or 'fp16' (rounds each parameter), compress True (zlib) or False; None keeps "
+          "what the pack has. Nothing is retrained.");
 
     m.def(
         "read_pack",

@@ -33,7 +33,8 @@ std::vector<char32_t> chars_arg(const std::string& spec) {
 }
 
 Pack bake_pack(const std::string& font_path, const std::string& chars, BakeOptions options,
-               const std::string& model, int face, const std::string& spec) {
+               const std::string& model, int face, const std::string& spec,
+               const BakeProgressFn& progress) {
     if (model != "default" && model != "auto" && model != "large")
         throw Error(ErrorKind::InvalidArgument,
                     "model '" + model + "' is not one of default, auto, large");
@@ -45,7 +46,8 @@ Pack bake_pack(const std::string& font_path, const std::string& chars, BakeOptio
     if (model == "large") options.model = large_model();
     Device& d = device(spec);
     std::lock_guard<std::mutex> hold(d.lock);
-    return Pack{std::make_shared<const NocPack>(bake(d.runtime, font, glyphs, options).pack), {}};
+    return Pack{
+        std::make_shared<const NocPack>(bake(d.runtime, font, glyphs, options, progress).pack), {}};
 }
 
 // A pack's text renderer: its textures inferred once on a device, then any text drawn.
@@ -99,20 +101,61 @@ class Renderer {
     std::unique_ptr<TextRenderer> renderer_;
 };
 
+} // namespace
+
 std::string spec_of(const std::optional<std::string>& device) {
     return device ? *device : std::string();
 }
 
-} // namespace
+BakeProgressFn bake_progress(PythonProgress& progress) {
+    if (!progress) return {};
+    return [&progress](const BakeProgress& b) {
+        progress.report(b, "at step " + std::to_string(b.training.iteration) + " of " +
+                               std::to_string(b.training.iterations) + " of glyphs " +
+                               std::to_string(b.first + 1) + ".." + std::to_string(b.last) +
+                               " of " + std::to_string(b.glyphs));
+    };
+}
 
 void bind_work(py::module_& m) {
+    py::class_<BakeProgress>(m, "BakeProgress",
+                             "where a bake (or refine) is: what its progress callable receives")
+        .def_property_readonly("glyphs", [](const BakeProgress& b) { return b.glyphs; })
+        .def_property_readonly("groups", [](const BakeProgress& b) { return b.groups; })
+        .def_property_readonly(
+            "group", [](const BakeProgress& b) { return b.group; },
+            "this group's index among the groups")
+        .def_property_readonly(
+            "group_first", [](const BakeProgress& b) { return b.first; },
+            "the group's glyphs: [group_first, group_last)")
+        .def_property_readonly("group_last", [](const BakeProgress& b) { return b.last; })
+        .def_property_readonly(
+            "step", [](const BakeProgress& b) { return b.training.iteration; },
+            "the group's steps done (0: the report before any work)")
+        .def_property_readonly("steps", [](const BakeProgress& b) { return b.training.iterations; })
+        .def_property_readonly("loss", [](const BakeProgress& b) { return b.training.loss; })
+        .def_property_readonly(
+            "fraction", [](const BakeProgress& b) { return b.fraction(); },
+            "of the whole bake's steps, done: 0 .. 1")
+        .def_property_readonly("elapsed_seconds", [](const BakeProgress& b) { return b.elapsed_s; })
+        .def_property_readonly(
+            "estimated_seconds", [](const BakeProgress& b) { return b.estimate_s; },
+            "the whole bake's estimated seconds (0: no estimate yet)")
+        .def("__repr__", [](const BakeProgress& b) {
+            return "<noc.BakeProgress glyphs " + std::to_string(b.first + 1) + ".." +
+                   std::to_string(b.last) + " of " + std::to_string(b.glyphs) + ", step " +
+                   std::to_string(b.training.iteration) + "/" +
+                   std::to_string(b.training.iterations) + ">";
+        });
+
     const BakeOptions defaults;
     m.def(
         "bake",
         [](const std::string& font, const std::string& chars, int iterations, int batch, double lr,
            std::uint64_t seed, int near_samples, int band_samples, int group,
            const std::string& model, int face, bool embed_font,
-           const std::optional<std::string>& device) {
+           const std::optional<std::string>& device,
+           const std::optional<py::function>& progress_fn) {
             checked_path(font, "font");
             BakeOptions o;
             o.training.iterations = iterations;
@@ -124,8 +167,11 @@ void bind_work(py::module_& m) {
             o.group = group;
             o.embed_font = embed_font;
             o.measure_accuracy = false;
-            py::gil_scoped_release release;
-            return bake_pack(font, chars, o, model, face, spec_of(device));
+            PythonProgress progress(progress_fn);
+            return progress.run([&] {
+                return bake_pack(font, chars, o, model, face, spec_of(device),
+                                 bake_progress(progress));
+            });
         },
         py::arg("font"), py::arg("chars"), py::arg("iterations") = defaults.training.iterations,
         py::arg("batch") = defaults.training.batch, py::arg("lr") = defaults.training.lr,
@@ -134,7 +180,10 @@ void bind_work(py::module_& m) {
         py::arg("band_samples") = defaults.training.samples.band, py::arg("group") = defaults.group,
         py::arg("model") = "default", py::arg("face") = 0,
         py::arg("embed_font") = defaults.embed_font, py::arg("device") = py::none(),
-        "bakes the characters of `chars` (UTF-8, \"A-Z\" ranges) from a font file into a Pack");
+        py::arg("progress") = py::none(),
+        "bakes the characters of `chars` (UTF-8, \"A-Z\" ranges) from a font file into a Pack; "
+        "progress(noc.BakeProgress) is called before the work and as it trains: returning True "
+        "(or raising) stops the bake (noc.Cancelled, or that exception)");
 
     m.def(
         "infer",
