@@ -500,6 +500,30 @@ class LibraryCalls(unittest.TestCase):
         with self.assertRaises(ValueError):
             noc.Pack.from_arrays(self.pack, masks=masks[:1])
 
+    def test_textures_into_a_renderer(self):
+        # Another bake's textures drawn by this pack's renderer: that bake's own render.
+        other = noc.bake(FONT, "ab", **dict(QUICK, seed=11))
+        r = noc.Renderer(self.pack)
+        np.testing.assert_array_equal(r.textures, noc.infer(self.pack))
+        mine = r.render("abba", 40)
+        plain_a = r.render("a", 40)
+        theirs = noc.Renderer(other).render("abba", 40)
+        self.assertFalse(np.array_equal(mine, theirs))
+        r.set_textures(noc.infer(other))
+        np.testing.assert_array_equal(r.textures, noc.infer(other))
+        np.testing.assert_array_equal(r.render("abba", 40), theirs)
+        # Any array of the shape: all inside is solid ink over each glyph's texture square.
+        r.set_textures(np.ones_like(r.textures))
+        solid = r.render("a", 40)
+        self.assertEqual(solid.shape, plain_a.shape)
+        self.assertGreater(int((solid[..., 0] > 250).sum()), int((plain_a[..., 0] > 250).sum()))
+        with self.assertRaises(ValueError):
+            r.set_textures(np.zeros((1, 64, 64), np.float32))
+        bad = np.zeros_like(r.textures)
+        bad[1, 2, 3] = np.inf
+        with self.assertRaises(noc.Error):
+            r.set_textures(bad)
+
     def test_devices_match_noc_devices(self):
         listed = run_noc("devices")
         rows = re.findall(r"^  \[(\d+)\]([* ]) (.*) \(", listed, re.M)

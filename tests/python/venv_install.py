@@ -32,7 +32,9 @@ def run(what, args, cwd=work, extra_env=None):
     return r.stdout
 
 
-run("venv", [sys.executable, "-m", "venv", "--system-site-packages", venv])
+# --without-pip: the venv runs Debian's pip, which it sees with the system's site packages
+# (ensurepip would copy another into it, 5 s of the test's 12), and installs into the venv.
+run("venv", [sys.executable, "-m", "venv", "--system-site-packages", "--without-pip", venv])
 run("pip install", [python, "-m", "pip", "install", "--no-build-isolation", "--no-index",
                     "--disable-pip-version-check", "--no-input", "--no-cache-dir", source],
     extra_env={"NOC_PYTHON_BUILD_DIR": build})

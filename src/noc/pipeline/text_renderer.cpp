@@ -52,6 +52,28 @@ TextRenderer::~TextRenderer() = default;
 TextRenderer::TextRenderer(TextRenderer&&) noexcept = default;
 TextRenderer& TextRenderer::operator=(TextRenderer&&) noexcept = default;
 
+std::vector<float> TextRenderer::textures() const {
+    return textures_->read();
+}
+
+void TextRenderer::set_textures(const std::vector<float>& texels) {
+    const std::size_t s = static_cast<std::size_t>(textures_->size()), texels_each = s * s;
+    if (texels.size() != textures_->count() * texels_each)
+        throw Error(ErrorKind::InvalidArgument,
+                    "text renderer: " + std::to_string(texels.size()) + " texels for " +
+                        std::to_string(textures_->count()) + " textures of " + std::to_string(s) +
+                        "x" + std::to_string(s));
+    for (std::size_t i = 0; i < texels.size(); ++i)
+        if (!std::isfinite(texels[i]))
+            throw Error(ErrorKind::InvalidArgument,
+                        "text renderer: texel " + std::to_string(i) + " is not finite");
+    for (std::size_t t = 0; t < textures_->count(); ++t)
+        textures_->pool().write(
+            textures_->slots()[t],
+            std::vector<float>(texels.begin() + std::ptrdiff_t(t * texels_each),
+                               texels.begin() + std::ptrdiff_t((t + 1) * texels_each)));
+}
+
 Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
                                 const FrameStyle& frame) {
     if (!(frame.padding >= 0 && frame.padding <= 4096))

@@ -60,6 +60,12 @@ class NOC_API_EXPORT TextRenderer {
     Rgba8Image render(const std::string& text, const TextStyle& style = {},
                       const FrameStyle& frame = {});
     const TextRenderTimings& timings() const { return timings_; }
+    // The textures drawn: glyphs().glyphs.size() × S² floats (S the packs' texture size),
+    // texture t of glyph t, top row first — as inferred, or as set.
+    std::vector<float> textures() const;
+    // Draws these textures instead (the same layout: an edit's texels, arrays made elsewhere);
+    // throws InvalidArgument, before any upload, on another size or a value that is not finite.
+    void set_textures(const std::vector<float>& texels);
     // The packs' glyphs as one pack (texture t of the layouts is glyph t of this).
     const NocPack& glyphs() const { return all_; }
 

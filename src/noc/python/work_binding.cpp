@@ -96,6 +96,31 @@ class Renderer {
         return to_array(std::move(bytes), {image.height, image.width, 4});
     }
 
+    // float32 (glyphs, S, S): what the renderer draws.
+    py::array_t<float> textures() {
+        std::vector<float> t;
+        {
+            py::gil_scoped_release release;
+            std::lock_guard<std::mutex> hold(device_->lock);
+            t = renderer_->textures();
+        }
+        const py::ssize_t g = py::ssize_t(renderer_->glyphs().glyphs.size()),
+                          s = py::ssize_t(renderer_->glyphs().texture_size);
+        return to_array(std::move(t), {g, s, s});
+    }
+
+    void set_textures(const py::array_t<float, py::array::c_style | py::array::forcecast>& a) {
+        const py::ssize_t g = py::ssize_t(renderer_->glyphs().glyphs.size()),
+                          s = py::ssize_t(renderer_->glyphs().texture_size);
+        if (a.ndim() != 3 || a.shape(0) != g || a.shape(1) != s || a.shape(2) != s)
+            throw py::value_error("textures: a float32 array of shape (" + std::to_string(g) +
+                                  ", " + std::to_string(s) + ", " + std::to_string(s) + ")");
+        std::vector<float> t(a.data(), a.data() + a.size());
+        py::gil_scoped_release release;
+        std::lock_guard<std::mutex> hold(device_->lock);
+        renderer_->set_textures(t);
+    }
+
   private:
     Device* device_;
     std::unique_ptr<TextRenderer> renderer_;
@@ -237,7 +262,14 @@ void bind_work(py::module_& m) {
              py::arg("color") = Color{1, 1, 1, 1}, py::arg("background") = Color{0, 0, 0, 1},
              py::arg("padding") = 16.0f, py::arg("style") = py::none(),
              "uint8 (height, width, 4): straight RGBA, top row first; style: a style graph's "
-             "JSON file (docs/style-graphs.md)");
+             "JSON file (docs/style-graphs.md)")
+        .def_property_readonly("textures", &Renderer::textures,
+                               "float32 (glyphs, S, S): the textures it draws, as inferred "
+                               "(noc.infer's) or as set")
+        .def("set_textures", &Renderer::set_textures, py::arg("textures"),
+             "draws these textures instead: float32 (glyphs, S, S) in the pack's glyph order, "
+             "0.5 on the outline (an edit's, noc.infer's of another pack, arrays made "
+             "elsewhere)");
 
     m.def(
         "render",
