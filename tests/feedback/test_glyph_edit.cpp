@@ -237,6 +237,21 @@ TEST_CASE("an edit refuses bad input before any work", "[feedback][edit]") {
     CHECK(test::error_kind_of([] { parse_edit_mode("pixels"); }) == ErrorKind::InvalidArgument);
 }
 
+TEST_CASE("the glyph an edit means is found by character or glyph index", "[feedback][edit]") {
+    const NocPack& p = pack(); // o, l
+    CHECK(find_edit_glyph(p, U'o', -1, "p.nocpack") == 0);
+    CHECK(find_edit_glyph(p, U'l', -1, "p.nocpack") == 1);
+    CHECK(find_edit_glyph(p, 0, p.glyphs[1].glyph_index, "p.nocpack") == 1);
+    // By index, the character is not looked at.
+    CHECK(find_edit_glyph(p, U'z', p.glyphs[0].glyph_index, "p.nocpack") == 0);
+    CHECK_THROWS_WITH(find_edit_glyph(p, U'z', -1, "p.nocpack"),
+                      "p.nocpack: the pack has no U+007A");
+    CHECK_THROWS_WITH(find_edit_glyph(p, 0, 99999, "p.nocpack"),
+                      "p.nocpack: the pack has no glyph 99999");
+    CHECK(test::error_kind_of([&] { find_edit_glyph(p, U'z', -1, "x"); }) ==
+          ErrorKind::MissingGlyph);
+}
+
 TEST_CASE("a batch edit gives each glyph what its own edit gives", "[feedback][edit]") {
     Runtime& rt = test::runtime();
     std::vector<float> o = target(U'o', 0.5), l = target(U'l', 0.5);

@@ -676,7 +676,7 @@ TEST_CASE("nocpack: hostile files are rejected without crashing", "[nocpack]") {
     }
 }
 
-TEST_CASE("nocpack: write_nocpack rejects inconsistent packs", "[nocpack]") {
+TEST_CASE("nocpack: write_nocpack and check_nocpack reject inconsistent packs", "[nocpack]") {
     fs::path d = test::scratch_dir("nocpack-invalid");
     std::string file = (d / "x.nocpack").string();
     auto check_invalid = [&](NocPack p, const std::string& mentions) {
@@ -688,8 +688,25 @@ TEST_CASE("nocpack: write_nocpack rejects inconsistent packs", "[nocpack]") {
             CHECK(e.kind() == ErrorKind::InvalidArgument);
             CHECK_THAT(std::string(e.what()), Catch::Contains(file) && Catch::Contains(mentions));
         }
+        // The same pack in memory (Python's Pack.from_arrays), named by its label.
+        try {
+            check_nocpack(p, "in memory");
+            FAIL_CHECK("check_nocpack: no error");
+        } catch (const Error& e) {
+            CHECK(e.kind() == ErrorKind::InvalidArgument);
+            CHECK_THAT(std::string(e.what()),
+                       Catch::StartsWith("in memory: ") && Catch::Contains(mentions));
+        }
     };
     NocPack p = sample_pack();
+    CHECK_NOTHROW(check_nocpack(p, "in memory"));
+    NocPack half = p;
+    half.storage.precision = ParamPrecision::Fp16;
+    CHECK_NOTHROW(check_nocpack(half, "in memory"));
+    half.params[2] = 70000.0f; // beyond fp16's range: fine as fp32, refused as fp16
+    CHECK_THROWS_WITH(check_nocpack(half, "in memory"), Catch::Contains("fp16's range"));
+    half.storage.precision = ParamPrecision::Fp32;
+    CHECK_NOTHROW(check_nocpack(half, "in memory"));
     NocPack q = p;
     q.masks.pop_back();
     check_invalid(q, "masks");

@@ -67,6 +67,35 @@ TEST_CASE("text renders as its layout through the scene reference", "[pipeline][
     CHECK(ink > 100);
 }
 
+TEST_CASE("a renderer draws the textures it is given", "[pipeline][text]") {
+    Runtime& rt = test::runtime();
+    const NocPack p = glyph_pack(U"ab");
+    NocPack q = test::random_glyph_pack(kFont, test::prepared_glyphs(kFont, {U'a', U'b'}), 41);
+    TextRendererOptions opt;
+    opt.backend = PoolBackend::Buffer;
+    TextRenderer renderer(rt, {p}, test::font_path(kFont), opt);
+    TextRenderer theirs(rt, {q}, test::font_path(kFont), opt);
+    InferredTextures tp = infer(rt, p, 0, PoolBackend::Buffer);
+    InferredTextures tq = infer(rt, q, 0, PoolBackend::Buffer);
+    CHECK(renderer.textures() == tp.texels);
+    TextStyle style;
+    style.size_px = 32;
+    const Rgba8Image before = renderer.render("abba", style);
+    renderer.set_textures(tq.texels);
+    CHECK(renderer.textures() == tq.texels);
+    const Rgba8Image after = renderer.render("abba", style);
+    CHECK(after.pixels == theirs.render("abba", style).pixels);
+    CHECK(after.pixels != before.pixels);
+    std::vector<float> short_by_one = tq.texels;
+    short_by_one.pop_back();
+    CHECK(test::error_kind_of([&] { renderer.set_textures(short_by_one); }) ==
+          ErrorKind::InvalidArgument);
+    std::vector<float> nan = tq.texels;
+    nan[7] = std::nanf("");
+    CHECK(test::error_kind_of([&] { renderer.set_textures(nan); }) == ErrorKind::InvalidArgument);
+    CHECK(renderer.textures() == tq.texels); // a refused set changes nothing
+}
+
 TEST_CASE("glyphs on several pool pages render as from one", "[pipeline][text][pool]") {
     Runtime& rt = test::runtime();
     // Ten glyphs, each on a page of its own when a page holds one slot: "zyx" samples three

@@ -208,7 +208,8 @@ void bind_work(py::module_& m) {
         py::arg("progress") = py::none(),
         "bakes the characters of `chars` (UTF-8, \"A-Z\" ranges) from a font file into a Pack; "
         "progress(noc.BakeProgress) is called before the work and as it trains: returning True "
-        "(or raising) stops the bake (noc.Cancelled, or that exception)");
+        "(or raising) stops the bake (noc.Cancelled, or that exception); it runs while the bake "
+        "holds its device, so it must not start noc work on that device itself");
 
     m.def(
         "infer",
