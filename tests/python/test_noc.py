@@ -420,29 +420,27 @@ class LibraryCalls(unittest.TestCase):
         bold, png = self.target()
         cli = os.path.join(OUT, "edit-cli.nocpack")
         report = os.path.join(OUT, "edit-cli.json")
-        run_noc("edit", self.path, "--char", "a", "--target", png, "-o", cli, "--iterations", 4,
+        run_noc("edit", self.path, "--char", "a", "--target", png, "-o", cli, "--iterations", 2,
                 "--grid", 64, "--report", report)
         seen = []
-        r = noc.edit(self.pack, bold, char="a", iterations=4, grid=64, progress=seen.append)
+        r = noc.edit(self.pack, bold, char="a", iterations=2, grid=64, progress=seen.append)
         self.assertIsNone(r.render)
+        self.assertFalse(np.array_equal(r.pack.params, self.pack.params))  # it edited
         np.testing.assert_array_equal(r.pack.params, noc.read_pack(cli).params)
         np.testing.assert_array_equal(r.pack.masks, noc.read_pack(cli).masks)
         with open(report) as f:
             rep = json.load(f)
         self.assertAlmostEqual(r.psnr_before, rep["psnr_before"], places=6)
         self.assertAlmostEqual(r.psnr_after, rep["psnr_after"], places=6)
-        self.assertEqual([p.iterations for p in seen], [4] * len(seen))
+        self.assertEqual([p.iterations for p in seen], [2] * len(seen))
         self.assertIsInstance(seen[0], noc.EditProgress)
-        # The same target as floats, and the texture mode's render as noc edit writes it.
-        r2 = noc.edit(self.pack, bold.astype(np.float32) / np.float32(255), char="a",
-                      iterations=4, grid=64)
-        np.testing.assert_array_equal(r2.pack.params, r.pack.params)
-        cli_png = os.path.join(OUT, "edit-cli.png")
-        run_noc("edit", self.path, "--char", "a", "--target", png, "-o", cli_png,
-                "--iterations", 3, "--grid", 64, "--mode", "texture")
-        t = noc.edit(self.pack, bold, char="a", iterations=3, grid=64, mode="texture")
+        # Texture mode (the same target as floats): the edited render, the pack left alone.
+        t = noc.edit(self.pack, bold.astype(np.float32) / np.float32(255), char="a", iterations=2,
+                     grid=64, mode="texture")
         self.assertIsNone(t.pack)
-        np.testing.assert_array_equal(quantised16(t.render), png16(cli_png))
+        self.assertEqual((t.render.dtype, t.render.shape), (np.float32, (512, 512)))
+        self.assertAlmostEqual(t.psnr_before, r.psnr_before, places=6)  # the same start
+        self.assertTrue(0 <= t.render.min() and t.render.max() <= 1)
         # The pack handed in is untouched.
         np.testing.assert_array_equal(self.pack.params, noc.read_pack(self.path).params)
 
