@@ -9,9 +9,7 @@
 #include "noc/cli/pack_files.hpp"
 #include "noc/cli/profiled_runtime.hpp"
 #include "noc/font/char_set.hpp"
-#include "noc/image/image_io.hpp"
 #include "noc/pipeline/pack_font.hpp"
-#include "noc/runtime/atomic_file.hpp"
 
 #include <cstdio>
 #include <cstring>
