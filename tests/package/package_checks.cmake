@@ -166,8 +166,11 @@ if(SHARED)
     message(STATUS "${name}: ${exported} symbols exported")
   endforeach()
   # The shared Python module loads its libraries from the moved prefix too.
-  file(GLOB_RECURSE module "${WORK}/moved/lib/python*/noc/_noc.cpython*.so")
-  if(PYTHON AND module)
+  file(GLOB_RECURSE module "${WORK}/moved/lib/python*/_noc.cpython*.so")
+  if(PYTHON AND NOT module)
+    message(FATAL_ERROR "the shared install holds no Python module (lib/python*/.../noc/_noc*.so)")
+  endif()
+  if(PYTHON)
     get_filename_component(package "${module}" DIRECTORY)
     get_filename_component(site "${package}" DIRECTORY)
     run("importing the moved shared module" env -u LD_LIBRARY_PATH "PYTHONPATH=${site}" ${PYTHON}
