@@ -277,6 +277,32 @@ if(NOT BUILD_SHARED_LIBS)
   set_property(TARGET noc_capi APPEND PROPERTY INTERFACE_LINK_LIBRARIES stdc++ m)
 endif()
 
+# --- noc studio: the procedural editor, a local web page over noc::noc (docs/studio.md) -------
+# cpp-httplib (Debian: libcpp-httplib-dev) serves it; without it noc builds without `noc studio`.
+pkg_check_modules(NOC_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+if(NOC_HTTPLIB_FOUND)
+  set(NOC_WITH_STUDIO ON)
+  # The page (web/studio/), embedded at build time by the kernels' embedder.
+  file(GLOB NOC_STUDIO_WEB CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/web/studio/*)
+  list(SORT NOC_STUDIO_WEB)
+  noc_embed_kernels(NOC_STUDIO_WEB_CPP FUNCTION noc::studio::web_files
+    ROOT ${PROJECT_SOURCE_DIR}/web/studio SOURCES ${NOC_STUDIO_WEB})
+  add_library(noc_studio STATIC
+    ${NOC_SRC}/studio/studio_guard.cpp
+    ${NOC_SRC}/studio/job_worker.cpp
+    ${NOC_SRC}/studio/studio_session.cpp
+    ${NOC_SRC}/studio/studio_api.cpp
+    ${NOC_SRC}/studio/studio_server.cpp
+    ${NOC_STUDIO_WEB_CPP})
+  target_link_libraries(noc_studio PUBLIC noc_api PRIVATE PkgConfig::NOC_HTTPLIB)
+  target_include_directories(noc_studio SYSTEM PRIVATE ${NOC_JSON_INCLUDE})
+  target_compile_options(noc_studio PRIVATE ${NOC_WARNINGS})
+else()
+  set(NOC_WITH_STUDIO OFF)
+  message(STATUS "noc: building without `noc studio` (cpp-httplib not found; Debian: "
+                 "libcpp-httplib-dev)")
+endif()
+
 # --- the noc command-line tool: a thin layer over noc::noc ---------------------------------
 find_package(CLI11 2.1 REQUIRED CONFIG) # Debian's libcli11-dev (header-only)
 add_library(noc_cli STATIC
@@ -304,6 +330,13 @@ add_library(noc_cli STATIC
   ${NOC_SRC}/cli/cmd_merge.cpp
   ${NOC_SRC}/cli/cmd_atlas.cpp)
 target_link_libraries(noc_cli PUBLIC noc_api noc_atlas CLI11::CLI11)
+if(NOC_WITH_STUDIO)
+  target_sources(noc_cli PRIVATE ${NOC_SRC}/cli/cmd_studio.cpp)
+  target_link_libraries(noc_cli PUBLIC noc_studio)
+  # dispatch.cpp lists the command (only its flags change: the other files keep their cache).
+  set_property(SOURCE ${NOC_SRC}/cli/dispatch.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    NOC_WITH_STUDIO=1)
+endif()
 target_compile_options(noc_cli PRIVATE ${NOC_WARNINGS})
 # CLI11 is header-only and costs ~5 s a file to parse: parse it once for the command files.
 target_precompile_headers(noc_cli PRIVATE <CLI/CLI.hpp>)
@@ -392,6 +425,7 @@ foreach(h IN LISTS NOC_INTERNAL_HEADERS)
 endforeach()
 install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
   FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE
+  PATTERN "studio" EXCLUDE
   ${NOC_INTERNAL_HEADER_PATTERNS})
 install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/export
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc)

@@ -12,5 +12,11 @@ foreach(bench bench_sdf bench_train bench_bfi bench_render bench_preprocess benc
   target_link_libraries(${bench} PRIVATE noc_bench_util)
   target_compile_options(${bench} PRIVATE ${NOC_WARNINGS})
 endforeach()
+# noc studio's live render (where noc has the studio).
+if(NOC_WITH_STUDIO)
+  add_executable(bench_studio bench_studio.cpp)
+  target_link_libraries(bench_studio PRIVATE noc_bench_util noc_studio)
+  target_compile_options(bench_studio PRIVATE ${NOC_WARNINGS})
+endif()
 # The example styles bench_render draws.
 target_compile_definitions(bench_render PRIVATE NOC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -7,7 +7,7 @@
 #   cmake -DROOT=<dir holding the stage folders> -P cmake/check_layers.cmake
 cmake_minimum_required(VERSION 3.20) # IN_LIST
 set(NOC_LAYERS runtime image geometry font sdf model pack inference style render baseline text eval
-    feedback pipeline atlas)
+    feedback pipeline atlas studio)
 set(NOC_TOP_LAYERS cli capi python)
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=src/noc -P check_layers.cmake")

@@ -6,6 +6,9 @@ find_program(NOC_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 # The unit tests mirror src/noc/<stage>/: tests/<stage>/test_*.cpp.
 file(GLOB NOC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
 list(SORT NOC_TEST_SOURCES)
+if(NOT NOC_WITH_STUDIO)
+  list(FILTER NOC_TEST_SOURCES EXCLUDE REGEX "/studio/test_[^/]*$")
+endif()
 add_executable(noc_tests support/test_main.cpp support/assertions.cpp ${NOC_TEST_SOURCES})
 # HarfBuzz: the kerning and BMFont tests' independent reference; noc_capi: the C API's frames
 # against the C++ renderer's (tests/capi/test_capi_frames.cpp).
@@ -293,4 +296,20 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME gpu.isa COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/noc-gpu-isa
     --build ${CMAKE_BINARY_DIR} --targets gfx1030,nvptx64
     --programs sdf,training-default,bfi-default-pool0,rasterizer-pool0-frame0)
+endif()
+
+# noc studio in a real browser (tests/studio/studio_browser.py: headless Chromium through
+# Selenium; skipped, exit 77, where neither is installed).
+if(NOC_WITH_STUDIO)
+  add_test(NAME studio.browser COMMAND ${NOC_SYSTEM_PYTHON}
+    ${CMAKE_CURRENT_SOURCE_DIR}/studio/studio_browser.py --noc $<TARGET_FILE:noc>
+    --font ${NOC_FONT_DIR}/Arimo-Regular.ttf --out ${CMAKE_CURRENT_BINARY_DIR}/studio-browser)
+  set_tests_properties(studio.browser PROPERTIES ENVIRONMENT "${NOC_TEST_ENV}"
+    SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # Its files are checked before it serves: an output that is an input is one error line.
+  add_test(NAME studio.output_is_input COMMAND noc studio
+    ${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack --font ${NOC_FONT_DIR}/Arimo-Regular.ttf
+    -o ${CMAKE_CURRENT_BINARY_DIR}/package-test.nocpack)
+  set_tests_properties(studio.output_is_input PROPERTIES FIXTURES_REQUIRED package_pack
+    PASS_REGULAR_EXPRESSION "noc studio: error \\(I/O error\\): -o .* is also an input")
 endif()

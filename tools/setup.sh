@@ -33,6 +33,7 @@ NOC_DEMO_PACKAGES=(build-essential cmake pkg-config
   libstb-dev          # stb_rect_pack.h: noc atlas packs its glyph boxes with it
   libcli11-dev        # the command line's parser
   nlohmann-json3-dev  # style files (JSON)
+  libcpp-httplib-dev  # noc studio's local HTTP server (without it noc builds without the command)
 )
 # What the tests, the benchmarks' Python module and the instrumented builds add.
 NOC_TEST_PACKAGES=(catch2 # the unit tests
@@ -46,6 +47,7 @@ NOC_TEST_PACKAGES=(catch2 # the unit tests
   mesa-opencl-icd clinfo   # rusticl (llvmpipe): the portable tests' second OpenCL implementation
   clang-15 libclc-15      # tools/noc-gpu-isa: offline GPU compiles with the OpenCL built-ins
   stress-ng               # tools/noc-test --beside-load: the suite beside a CPU hog on every core
+  chromium chromium-driver python3-selenium # noc studio's browser test (tests/studio/)
 )
 NOC_PACKAGES=("${NOC_DEMO_PACKAGES[@]}")
 [ "$NOC_SETUP_PROFILE" = demo ] || NOC_PACKAGES+=("${NOC_TEST_PACKAGES[@]}")

@@ -19,11 +19,29 @@
 
 namespace noc::cli {
 
+#ifdef NOC_WITH_STUDIO
+Command studio_command(); // cmd_studio.cpp, where noc is built with cpp-httplib
+#endif
+
 const std::vector<Command>& all_commands() {
-    static const std::vector<Command> commands = {
-        devices_command(), sdf_command(),    bake_command(),  info_command(), infer_command(),
-        eval_command(),    render_command(), scene_command(), edit_command(), refine_command(),
-        convert_command(), merge_command(),  atlas_command()};
+    static const std::vector<Command> commands = {devices_command(),
+                                                  sdf_command(),
+                                                  bake_command(),
+                                                  info_command(),
+                                                  infer_command(),
+                                                  eval_command(),
+                                                  render_command(),
+                                                  scene_command(),
+                                                  edit_command(),
+                                                  refine_command(),
+                                                  convert_command(),
+                                                  merge_command(),
+                                                  atlas_command()
+#ifdef NOC_WITH_STUDIO
+                                                      ,
+                                                  studio_command()
+#endif
+    };
     return commands;
 }
 

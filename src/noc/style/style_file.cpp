@@ -4,8 +4,10 @@
 #include "noc/runtime/bounded_file.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/text_checks.hpp"
+#include "noc/style/bevel_limits.hpp"
 #include "noc/style/style_codegen.hpp"
 #include "noc/style/style_json.hpp"
+#include "noc/style/style_schema.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -57,48 +59,71 @@ constexpr NodeType kNodeTypes[] = {
     {"bevel", NodeKind::Bevel},
 };
 
-// The keys a node of `kind` takes besides "type" (and comments).
-std::vector<std::string> node_keys(NodeKind kind) {
-    std::vector<std::string> keys;
+// The parameters a node of `kind` takes besides "type" (and comments), with their JSON types,
+// ranges and defaults: the reader's key check and the schema (style_schema_json, which the
+// studio's controls are made from) both come from this table, and the ranges are
+// StyleGraph::validate's own constants.
+struct ParamSpec {
+    const char* key;
+    const char* type;        // color, stops, file, length, offset (2 signed lengths), unit, number,
+                             // scale (a number or 2), vec2, vec3, seed, space
+    double min = 0, max = 0; // what the reader and StyleGraph::validate accept (lengths: px)
+    double value = 0;        // the default (lengths: pixels)
+    double lo = 0, hi = 0;   // a slider's range within [min, max] (0, 0: min and max)
+};
+
+std::vector<ParamSpec> own_params(NodeKind kind) {
     switch (kind) {
     case NodeKind::Solid:
-        keys = {"color"};
-        break;
+        return {{"color", "color"}};
     case NodeKind::LinearGradient:
     case NodeKind::RadialGradient:
     case NodeKind::ValueNoise:
     case NodeKind::GradientNoise:
-        keys = {"stops"};
-        break;
+        return {{"stops", "stops"}};
     case NodeKind::Checker:
-        keys = {"color", "color2"};
-        break;
+        return {{"color", "color"}, {"color2", "color"}};
     case NodeKind::Image:
-        keys = {"file"};
-        break;
+        return {{"file", "file"}};
     case NodeKind::Fill:
-        break;
+        return {};
     case NodeKind::Outline:
-        keys = {"width"};
-        break;
+        return {{"width", "length", 0, kMaxStylePixels, 2, 0, 32}};
     case NodeKind::OuterGlow:
     case NodeKind::InnerGlow:
-        keys = {"radius"};
-        break;
+        return {{"radius", "length", 0, kMaxStylePixels, 4, 0, 64}};
     case NodeKind::DropShadow:
     case NodeKind::InnerShadow:
-        keys = {"offset", "softness"};
-        break;
+        return {{"offset", "offset", -kMaxStylePixels, kMaxStylePixels, 0, -32, 32},
+                {"softness", "length", 0, kMaxStylePixels, 1, 0, 32}};
     case NodeKind::EdgeRamp:
-        keys = {"stops", "unit"};
-        break;
+        return {{"stops", "stops"}, {"unit", "unit"}};
     case NodeKind::Bevel:
-        keys = {"depth", "light", "ambient", "specular", "shininess"};
-        break;
+        return {{"depth", "length", 0, kMaxStylePixels, 3, 0, 32},
+                {"light", "vec3", -1e6, 1e6, 0, -2, 2},
+                {"ambient", "number", 0, kMaxBevelAmbient, 0.3},
+                {"specular", "number", 0, kMaxBevelSpecular, 0.5},
+                {"shininess", "number", kMinBevelShininess, kMaxBevelShininess, 16}};
     }
-    if (is_fill_source(kind))
-        for (const char* k : {"space", "scale", "offset", "rotation", "seed"})
-            keys.push_back(k);
+    return {};
+}
+
+std::vector<ParamSpec> node_params(NodeKind kind) {
+    std::vector<ParamSpec> p = own_params(kind);
+    if (is_fill_source(kind)) {
+        p.push_back({"space", "space"});
+        p.push_back({"scale", "scale", -1e6, 1e6, 1, 0, 16});
+        p.push_back({"offset", "vec2", -1e6, 1e6, 0, -1, 1});
+        p.push_back({"rotation", "number", -1e6, 1e6, 0, -180, 180});
+        p.push_back({"seed", "seed", 0, 4294967295.0, 0, 0, 1000});
+    }
+    return p;
+}
+
+std::vector<std::string> node_keys(NodeKind kind) {
+    std::vector<std::string> keys;
+    for (const ParamSpec& p : node_params(kind))
+        keys.push_back(p.key);
     return keys;
 }
 
@@ -517,6 +542,49 @@ StyleGraph parse_style(const std::string& json_text, const std::string& name,
     graph.validate();
     check_style_code_size(graph, label); // counts and lengths bound nothing of its build time
     return graph;
+}
+
+std::string style_schema_json() {
+    json kinds = json::array();
+    for (const NodeType& nt : kNodeTypes) {
+        json params = json::array();
+        for (const ParamSpec& p : node_params(nt.kind)) {
+            const std::string type = p.type;
+            const std::string key = p.key;
+            // What read_node takes with required(): ramps' stops, an image's file, an outline's
+            // width and a glow's radius.
+            const bool required =
+                type == "stops" || type == "file" || key == "width" || key == "radius";
+            json q = {{"key", p.key}, {"type", p.type}, {"required", required}};
+            if (type == "number" || type == "length" || type == "offset" || type == "scale" ||
+                type == "vec2" || type == "vec3" || type == "seed")
+                q.update({{"min", p.min},
+                          {"max", p.max},
+                          {"default", p.value},
+                          {"slider", {p.lo == p.hi ? p.min : p.lo, p.lo == p.hi ? p.max : p.hi}}});
+            if (type == "length" || type == "offset") q.update({{"max_em", double(kMaxStyleEms)}});
+            if (type == "unit") q["values"] = {"px", "em"};
+            if (type == "space") q["values"] = {"glyph", "screen"};
+            params.push_back(std::move(q));
+        }
+        const char* role = is_fill_source(nt.kind)         ? "source"
+                           : is_band(nt.kind)              ? "band"
+                           : nt.kind == NodeKind::EdgeRamp ? "ramp"
+                                                           : "light";
+        kinds.push_back({{"type", nt.name}, {"role", role}, {"params", std::move(params)}});
+    }
+    json blends = json::array();
+    for (BlendMode m : {BlendMode::Over, BlendMode::Multiply, BlendMode::Screen, BlendMode::Add})
+        blends.push_back(blend_mode_name(m));
+    json doc = {{"nodes", std::move(kinds)},
+                {"blend", std::move(blends)},
+                {"opacity", {{"min", 0}, {"max", 1}, {"default", 1}}},
+                {"max_layers", kMaxStyleLayers},
+                {"max_nodes", kMaxLayerNodes},
+                {"max_stops", kMaxColorStops},
+                {"max_images", kMaxStyleImages},
+                {"max_bytes", kMaxStyleFileBytes}};
+    return doc.dump();
 }
 
 StyleGraph read_style_file(const std::string& path) {

@@ -1,6 +1,7 @@
 #include "noc/style/style_graph.hpp"
 
 #include "noc/runtime/errors.hpp"
+#include "noc/style/bevel_limits.hpp"
 
 #include <cmath>
 #include <string>
@@ -149,8 +150,9 @@ void StyleGraph::validate() const {
             if (n.kind == NodeKind::Bevel &&
                 (n.light[0] == 0 && n.light[1] == 0 && n.light[2] == 0))
                 throw Error(ErrorKind::InvalidArgument, where + ": light must not be zero");
-            if (!(n.ambient >= 0 && n.ambient <= 1) || !(n.specular >= 0 && n.specular <= 4) ||
-                !(n.shininess >= 1 && n.shininess <= 512))
+            if (!(n.ambient >= 0 && n.ambient <= kMaxBevelAmbient) ||
+                !(n.specular >= 0 && n.specular <= kMaxBevelSpecular) ||
+                !(n.shininess >= kMinBevelShininess && n.shininess <= kMaxBevelShininess))
                 throw Error(ErrorKind::InvalidArgument,
                             where + ": ambient in [0, 1], specular in [0, 4], shininess in "
                                     "[1, 512]");

@@ -1,0 +1,203 @@
+#include "noc/studio/studio_session.hpp"
+
+#include "noc/feedback/edit_frame.hpp"
+#include "noc/feedback/glyph_edit.hpp"
+#include "noc/pipeline/pack_font.hpp"
+#include "noc/pipeline/text_renderer.hpp"
+#include "noc/runtime/atomic_file.hpp"
+#include "noc/runtime/errors.hpp"
+#include "noc/runtime/runtime.hpp"
+#include "noc/style/style_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <utility>
+
+namespace noc::studio {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+[[noreturn]] void bad(const std::string& what) {
+    throw Error(ErrorKind::InvalidArgument, what);
+}
+
+// Image nodes name files; a page may name only plain relative paths, read from the --style
+// file's folder (the one place the command line named), and none without --style.
+void check_image_files(const json& doc, bool have_folder) {
+    const json* layers = doc.is_object() && doc.contains("layers") ? &doc["layers"] : nullptr;
+    if (!layers || !layers->is_array()) return; // parse_style says what is wrong
+    for (std::size_t l = 0; l < layers->size(); ++l) {
+        const json& layer = (*layers)[l];
+        if (!layer.is_object() || !layer.contains("nodes") || !layer["nodes"].is_array()) continue;
+        const json& nodes = layer["nodes"];
+        for (std::size_t n = 0; n < nodes.size(); ++n) {
+            if (!nodes[n].is_object() || !nodes[n].contains("file")) continue;
+            const json& f = nodes[n]["file"];
+            if (!f.is_string()) continue;
+            const std::string where =
+                "style: layer " + std::to_string(l + 1) + ", node " + std::to_string(n + 1);
+            if (!have_folder)
+                bad(where + ": image files need a --style file (they are read from its folder)");
+            const fs::path p = fs::u8path(f.get<std::string>());
+            bool up = false;
+            for (const fs::path& part : p)
+                up = up || part == "..";
+            if (p.is_absolute() || up || p.has_root_name())
+                bad(where + ": an image file must be a path inside the --style file's folder");
+        }
+    }
+}
+
+} // namespace
+
+Session::Session(StudioConfig config) : config_(std::move(config)) {
+    if (config_.pack.glyphs.empty()) bad(config_.pack_path + ": the pack has no glyphs");
+    if (!config_.style_path.empty())
+        style_dir_ = fs::u8path(config_.style_path).parent_path().u8string();
+    if (!config_.style_path.empty() && style_dir_.empty()) style_dir_ = ".";
+    pack_ = config_.pack;
+    render_rt_ = std::make_unique<Runtime>(config_.device);
+}
+
+Session::~Session() = default;
+
+NocPack Session::pack() const {
+    std::lock_guard<std::mutex> lock(state_mu_);
+    return pack_;
+}
+
+std::uint64_t Session::pack_generation() const {
+    std::lock_guard<std::mutex> lock(state_mu_);
+    return generation_;
+}
+
+StyleGraph Session::parse_page_style(const std::string& text) const {
+    if (text.size() > kMaxStyleFileBytes)
+        bad("style: larger than " + std::to_string(kMaxStyleFileBytes) + " bytes");
+    // A first look for image files, before parse_style reads any; a document nlohmann cannot
+    // read is left to parse_style's message (which names the byte).
+    int depth_seen = 0;
+    json::parser_callback_t depth = [&](int d, json::parse_event_t, json&) {
+        depth_seen = std::max(depth_seen, d);
+        return d <= 64;
+    };
+    json doc = json::parse(text, depth, /*allow_exceptions=*/false);
+    if (!doc.is_discarded()) check_image_files(doc, !style_dir_.empty());
+    return parse_style(text, "style", style_dir_);
+}
+
+RenderResult Session::render(const RenderRequest& r) {
+    if (r.text.empty()) bad("text: empty");
+    if (r.text.size() > kMaxTextBytes)
+        bad("text: longer than " + std::to_string(kMaxTextBytes) + " bytes");
+    if (!(r.size >= 1 && r.size <= 512)) bad("size: must be in [1, 512] pixels");
+    if (!(r.padding >= 0 && r.padding <= 256)) bad("padding: must be in [0, 256] pixels");
+    for (int c = 0; c < 4; ++c)
+        if (!(r.color[c] >= 0 && r.color[c] <= 1) ||
+            !(r.background[c] >= 0 && r.background[c] <= 1))
+            bad("color: components must be in [0, 1]");
+    FrameStyle frame;
+    if (!r.style_json.empty()) frame.style = parse_page_style(r.style_json);
+    std::copy(r.background, r.background + 4, frame.background);
+    frame.padding = r.padding;
+    TextStyle style;
+    style.size_px = r.size;
+    std::copy(r.color, r.color + 4, style.color);
+
+    std::lock_guard<std::mutex> lock(render_mu_);
+    const std::uint64_t gen = pack_generation();
+    if (!renderer_ || renderer_generation_ != gen) {
+        NocPack p = pack();
+        ShapingFont font = open_pack_font(p, config_.pack_path, config_.font_path, config_.face);
+        std::vector<NocPack> packs;
+        packs.push_back(std::move(p));
+        renderer_.reset(); // the old one's textures freed first
+        renderer_ = std::make_unique<TextRenderer>(*render_rt_, std::move(packs), std::move(font));
+        renderer_generation_ = gen;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    RenderResult out;
+    out.image = renderer_->render(r.text, style, frame);
+    out.render_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.frame_ms = renderer_->timings().frame.total_s * 1e3;
+    if (styles_seen_.size() > 1024) styles_seen_.clear();
+    out.new_style = styles_seen_.insert(r.style_json).second;
+    return out;
+}
+
+std::vector<float> Session::glyph_frame(std::uint32_t glyph) {
+    const NocPack p = pack();
+    if (glyph >= p.glyphs.size())
+        bad("glyph: " + std::to_string(glyph) + " is past the pack's " +
+            std::to_string(p.glyphs.size()) + " glyphs");
+    std::lock_guard<std::mutex> lock(render_mu_);
+    return render_pack_glyph(*render_rt_, p, glyph, kEditFrame, kEditFrame);
+}
+
+std::uint64_t Session::start_edit(EditRequest req) {
+    const std::size_t glyphs = pack().glyphs.size();
+    if (req.glyph >= glyphs)
+        bad("glyph: " + std::to_string(req.glyph) + " is past the pack's " +
+            std::to_string(glyphs) + " glyphs");
+    if (req.target.size() != std::size_t(kEditFrame) * kEditFrame)
+        bad("target: " + std::to_string(req.target.size()) + " values, not " +
+            std::to_string(kEditFrame) + "²");
+    if (req.iterations < 1 || req.iterations > kMaxEditIterations)
+        bad("iterations: must be in [1, " + std::to_string(kMaxEditIterations) + "]");
+    EditSettings s;
+    s.mode = req.mode;
+    s.iterations = req.iterations;
+    s.report_every = std::max(1, std::min(10, req.iterations / 20));
+    s.validate();
+    return jobs_.submit("edit", [this, req = std::move(req), s](JobControl& control) {
+        if (!edit_rt_) edit_rt_ = std::make_unique<Runtime>(config_.device);
+        NocPack p = pack();
+        const EditResult r =
+            edit_glyph(*edit_rt_, p, req.glyph, req.target, s, [&](const EditProgress& e) {
+                control.progress(e.iteration, e.iterations, e.loss);
+            });
+        if (s.mode == EditMode::Texture) {
+            std::vector<float> render = render_edited_texture(*edit_rt_, p, r.texture, s);
+            std::lock_guard<std::mutex> lock(state_mu_);
+            texture_result_ = std::move(render);
+        } else {
+            std::lock_guard<std::mutex> lock(state_mu_);
+            pack_ = std::move(p);
+            ++generation_;
+        }
+        control.finish(r.psnr_before, r.psnr_after, r.seconds);
+    });
+}
+
+std::vector<float> Session::texture_result() const {
+    std::lock_guard<std::mutex> lock(state_mu_);
+    return texture_result_;
+}
+
+std::string Session::save_pack() {
+    if (config_.pack_out.empty())
+        throw Error(ErrorKind::Io, "no -o OUT.nocpack was given to noc studio: nowhere to save");
+    std::lock_guard<std::mutex> lock(save_mu_);
+    PendingOutput out(config_.pack_out, config_.inputs);
+    write_nocpack(out, pack());
+    return config_.pack_out;
+}
+
+std::string Session::save_style(const std::string& text) {
+    if (config_.style_out.empty())
+        throw Error(ErrorKind::Io, "no --style-out FILE was given to noc studio: nowhere to save");
+    parse_page_style(text); // what is saved reads back
+    std::lock_guard<std::mutex> lock(save_mu_);
+    PendingOutput out(config_.style_out, config_.inputs);
+    out.commit(text.data(), text.size());
+    return config_.style_out;
+}
+
+} // namespace noc::studio
