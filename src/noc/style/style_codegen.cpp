@@ -161,9 +161,15 @@ std::string instantiate(std::string text, const Shape& sh) {
 // Generated statements for one graph, in one shape.
 class Writer {
   public:
-    Writer(const Shape& sh, const std::vector<std::size_t>& image_offsets, double margin)
-        : sh_(sh), offsets_(image_offsets), margin_(margin) {}
+    // The node's numbers are read from the data buffer at `values_at` onwards (after the
+    // images), in the order the writer meets them, so graphs of the same shape share their code
+    // (and its build) whatever their numbers; with `values`, the writer also collects them.
+    Writer(const Shape& sh, const std::vector<std::size_t>& image_offsets, double margin,
+           std::size_t values_at = 0, std::vector<float>* values = nullptr)
+        : sh_(sh), offsets_(image_offsets), margin_(margin), values_at_(values_at),
+          values_(values) {}
     std::string out;
+    std::size_t values_read() const { return value_count_; }
 
     void graph(const StyleGraph& g) {
         for (std::size_t li = 0; li < g.layers.size(); ++li)
@@ -174,50 +180,59 @@ class Writer {
     const Shape& sh_;
     const std::vector<std::size_t>& offsets_;
     double margin_;
+    std::size_t values_at_;
+    std::vector<float>* values_;
+    std::size_t value_count_ = 0;
     int tmp_ = 0;
+
+    // A node's number: the float the literal would be, read from the data buffer.
+    std::string num(double x) {
+        if (values_) values_->push_back(static_cast<float>(x));
+        return "(sdata[" + std::to_string(values_at_ + value_count_++) + "])";
+    }
 
     std::string T() const { return sh_.T; }
     std::string fresh(const char* base) { return std::string(base) + std::to_string(tmp_++); }
     void line(const std::string& s) { out += "        " + s + "\n"; }
 
     // A length in texels, clamped to [lo, hi] (lo may be the pixel floor 1 / kpx).
-    std::string texels(const StyleLength& l) const {
-        return l.unit == StyleUnit::Em ? "(" + lit(l.value) + " * emt)"
-                                       : "(" + lit(l.value) + " / kpx)";
+    std::string texels(const StyleLength& l) {
+        return l.unit == StyleUnit::Em ? "(" + num(l.value) + " * emt)"
+                                       : "(" + num(l.value) + " / kpx)";
     }
 
     // A ramp over t into (r, g, b, a) variables named by prefix.
     void ramp(const std::vector<ColorStop>& stops, const std::string& t, const std::string& p) {
         const float* c0 = stops[0].color;
-        line(T() + " " + p + "r = " + lit(c0[0]) + ", " + p + "g = " + lit(c0[1]) + ", " + p +
-             "b = " + lit(c0[2]) + ", " + p + "a = " + lit(c0[3]) + ";");
+        line(T() + " " + p + "r = " + num(c0[0]) + ", " + p + "g = " + num(c0[1]) + ", " + p +
+             "b = " + num(c0[2]) + ", " + p + "a = " + num(c0[3]) + ";");
         for (std::size_t i = 1; i < stops.size(); ++i) {
             const double gap =
                 std::max(double(stops[i].position) - double(stops[i - 1].position), 1e-6);
             const std::string w = fresh("w");
-            line(T() + " " + w + " = clamp((" + t + " - " + lit(stops[i - 1].position) + ") * " +
-                 lit(1.0 / gap) + ", 0.0f, 1.0f);");
+            line(T() + " " + w + " = clamp((" + t + " - " + num(stops[i - 1].position) + ") * " +
+                 num(1.0 / gap) + ", 0.0f, 1.0f);");
             const char* ch[4] = {"r", "g", "b", "a"};
             for (int k = 0; k < 4; ++k)
-                line(p + ch[k] + " = " + p + ch[k] + " + (" + lit(stops[i].color[k]) + " - " + p +
+                line(p + ch[k] + " = " + p + ch[k] + " + (" + num(stops[i].color[k]) + " - " + p +
                      ch[k] + ") * " + w + ";");
         }
     }
 
     void source(const StyleGraph& g, const StyleNode& n) {
         if (n.kind == NodeKind::Solid) {
-            line("cr = " + lit(n.color[0]) + "; cg = " + lit(n.color[1]) +
-                 "; cb = " + lit(n.color[2]) + "; ca = " + lit(n.color[3]) + ";");
+            line("cr = " + num(n.color[0]) + "; cg = " + num(n.color[1]) +
+                 "; cb = " + num(n.color[2]) + "; ca = " + num(n.color[3]) + ";");
             return;
         }
         const FillTransform ft = fill_transform(n);
         const std::string x = n.space == FillSpace::Glyph ? "u" : "px";
         const std::string y = n.space == FillSpace::Glyph ? "v" : "((" + T() + ")(py))";
         const std::string qx = fresh("qx"), qy = fresh("qy");
-        line(T() + " " + qx + " = " + lit(ft.m[0]) + " * " + x + " + " + lit(ft.m[1]) + " * " + y +
-             " + " + lit(ft.m[2]) + ";");
-        line(T() + " " + qy + " = " + lit(ft.m[3]) + " * " + x + " + " + lit(ft.m[4]) + " * " + y +
-             " + " + lit(ft.m[5]) + ";");
+        line(T() + " " + qx + " = " + num(ft.m[0]) + " * " + x + " + " + num(ft.m[1]) + " * " + y +
+             " + " + num(ft.m[2]) + ";");
+        line(T() + " " + qy + " = " + num(ft.m[3]) + " * " + x + " + " + num(ft.m[4]) + " * " + y +
+             " + " + num(ft.m[5]) + ";");
         std::string t;
         switch (n.kind) {
         case NodeKind::LinearGradient:
@@ -244,8 +259,8 @@ class Writer {
             line(T() + " " + w + " = convert_" + T() + "(" + par + ");");
             const char* ch[4] = {"r", "g", "b", "a"};
             for (int k = 0; k < 4; ++k)
-                line(std::string("c") + ch[k] + " = " + lit(n.color[k]) + " + (" +
-                     lit(n.color2[k]) + " - " + lit(n.color[k]) + ") * " + w + ";");
+                line(std::string("c") + ch[k] + " = " + num(n.color[k]) + " + (" +
+                     num(n.color2[k]) + " - " + num(n.color[k]) + ") * " + w + ";");
             return;
         }
         case NodeKind::Image: {
@@ -346,12 +361,12 @@ class Writer {
         const BevelLight bl = bevel_light(n);
         const double *L = bl.L, *H = bl.H, flat = bl.flat;
         const std::string dif = fresh("dif"), sp = fresh("sp"), sh = fresh("shd");
-        line(T() + " " + dif + " = fmax((" + lit(L[0]) + " * " + nx + " + " + lit(L[1]) + " * " +
-             ny + " + " + lit(L[2]) + ") * " + nl + ", 0.0f) * " + lit(1.0 / flat) + ";");
-        line(T() + " " + sp + " = pow(fmax((" + lit(H[0]) + " * " + nx + " + " + lit(H[1]) + " * " +
-             ny + " + " + lit(H[2]) + ") * " + nl + ", 0.0f), (" + T() + ")" + lit(n.shininess) +
-             ") * " + lit(n.specular) + ";");
-        line(T() + " " + sh + " = " + lit(n.ambient) + " + " + lit(1.0 - n.ambient) + " * " + dif +
+        line(T() + " " + dif + " = fmax((" + num(L[0]) + " * " + nx + " + " + num(L[1]) + " * " +
+             ny + " + " + num(L[2]) + ") * " + nl + ", 0.0f) * " + num(1.0 / flat) + ";");
+        line(T() + " " + sp + " = pow(fmax((" + num(H[0]) + " * " + nx + " + " + num(H[1]) + " * " +
+             ny + " + " + num(H[2]) + ") * " + nl + ", 0.0f), (" + T() + ")" + num(n.shininess) +
+             ") * " + num(n.specular) + ";");
+        line(T() + " " + sh + " = " + num(n.ambient) + " + " + num(1.0 - n.ambient) + " * " + dif +
              ";");
         line("cr = clamp(cr * " + sh + " + " + sp + ", 0.0f, 1.0f);");
         line("cg = clamp(cg * " + sh + " + " + sp + ", 0.0f, 1.0f);");
@@ -380,7 +395,7 @@ class Writer {
                 bevel(n);
         }
         if (sh_.span) line("cov = select((float16)(0.0f), cov, inside);");
-        line(T() + " a_ = ca * cov" + (L.opacity == 1 ? std::string() : " * " + lit(L.opacity)) +
+        line(T() + " a_ = ca * cov" + (L.opacity == 1 ? std::string() : " * " + num(L.opacity)) +
              ";");
         const char* ch[3] = {"r", "g", "b"};
         if (L.blend == BlendMode::Over) {
@@ -452,8 +467,30 @@ void check(const std::vector<StyleGraph>& styles) {
                     "styles: the graphs' images hold more than 256 MiB of texels");
 }
 
-std::string shape_function(const std::vector<StyleGraph>& styles, const Shape& sh, double margin) {
+std::size_t image_floats(const std::vector<StyleGraph>& styles) {
+    std::size_t n = 0;
+    for (const StyleGraph& g : styles)
+        for (const StyleImage& im : g.images)
+            n += im.rgba.size();
+    return n;
+}
+
+// Each graph's numbers, in the order its writer reads them (the same in both shapes; the margin
+// is a literal, not one of them).
+std::vector<std::vector<float>> graph_values(const std::vector<StyleGraph>& styles) {
     const auto offsets = image_offsets(styles);
+    std::vector<std::vector<float>> values(styles.size());
+    for (std::size_t s = 0; s < styles.size(); ++s) {
+        Writer w(kPixel, offsets[s], 0, 0, &values[s]);
+        w.graph(styles[s]);
+    }
+    return values;
+}
+
+std::string shape_function(const std::vector<StyleGraph>& styles, const Shape& sh, double margin,
+                           const std::vector<std::vector<float>>& values) {
+    const auto offsets = image_offsets(styles);
+    std::size_t values_at = image_floats(styles);
     std::string f;
     if (sh.span)
         f += "void noc_style_span(uint style, float16 sdf, float16 fo, float16 u, float16 v, "
@@ -470,8 +507,13 @@ std::string shape_function(const std::vector<StyleGraph>& styles, const Shape& s
              "    float d = (sdf - threshold) * 2.0f * spread;\n";
     f += "    switch (style) {\n";
     for (std::size_t s = 0; s < styles.size(); ++s) {
-        Writer w(sh, offsets[s], margin);
+        Writer w(sh, offsets[s], margin, values_at);
         w.graph(styles[s]);
+        if (w.values_read() != values[s].size())
+            throw Error(ErrorKind::InvalidArgument,
+                        "styles: the generated code reads " + std::to_string(w.values_read()) +
+                            " numbers of a graph that has " + std::to_string(values[s].size()));
+        values_at += values[s].size();
         f +=
             s + 1 == styles.size() ? "    default: {\n" : "    case " + std::to_string(s) + ": {\n";
         f += w.out;
@@ -569,9 +611,10 @@ std::string style_program_source(const std::vector<StyleGraph>& styles, double m
     std::string image_helpers = kImageHelpers;
     replace_all(image_helpers, "$M", lit(max_image_coord()));
     src += image_helpers;
-    src += shape_function(styles, pixel, margin);
+    const auto values = graph_values(styles);
+    src += shape_function(styles, pixel, margin, values);
     src += "#if !NOC_POOL_IMAGE && !NOC_FRAME_IMAGE\n";
-    src += shape_function(styles, span, margin);
+    src += shape_function(styles, span, margin, values);
     src += "#endif\n";
     return src;
 }
@@ -582,6 +625,8 @@ std::vector<float> style_program_data(const std::vector<StyleGraph>& styles) {
     for (const StyleGraph& g : styles)
         for (const StyleImage& im : g.images)
             data.insert(data.end(), im.rgba.begin(), im.rgba.end());
+    for (const std::vector<float>& v : graph_values(styles))
+        data.insert(data.end(), v.begin(), v.end());
     if (data.empty()) data.push_back(0);
     return data;
 }

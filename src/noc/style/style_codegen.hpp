@@ -1,9 +1,11 @@
 #pragma once
 // Style graphs compiled into OpenCL C for the tiled rasterizer (kernels/render/rasterizer.cl,
 // built with NOC_STYLED=1): one function per shading shape that draws instance `style`'s layers
-// into premultiplied RGBA, with every node's numbers as literals, so a frame pays only for the
-// nodes its graphs hold. The program cache keys on the text, so each set of graphs builds once
-// per runtime. Twin: style_reference.hpp; the math both share: style_math.hpp.
+// into premultiplied RGBA, so a frame pays only for the nodes its graphs hold. The nodes' numbers
+// (colours, stops, lengths, transforms, lighting, opacities) are read from the data buffer after
+// the images, so the text depends only on the graphs' shape: the program cache keys on it, and
+// graphs that differ only in their numbers (an editor's slider, noc studio) share one build.
+// Twin: style_reference.hpp; the math both share: style_math.hpp.
 #include "noc/export/noc_base_export.h"
 #include "noc/style/style_graph.hpp"
 
@@ -21,7 +23,7 @@ NOC_BASE_EXPORT std::string style_program_source(const std::vector<StyleGraph>& 
                                                  double margin);
 
 // The floats the generated code reads from its data buffer: every graph's images, RGBA, in the
-// order style_program_source numbers them (at least one float).
+// order style_program_source numbers them, then every graph's numbers (at least one float).
 NOC_BASE_EXPORT std::vector<float> style_program_data(const std::vector<StyleGraph>& styles);
 
 // Bytes of image data a set of graphs holds, bounded before anything is uploaded.
