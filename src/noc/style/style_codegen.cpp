@@ -185,7 +185,8 @@ class Writer {
     std::size_t value_count_ = 0;
     int tmp_ = 0;
 
-    // A node's number: the float the literal would be, read from the data buffer.
+    // A node's number: the float the literal would be, read from the data buffer. (A bevel's
+    // shininess stays a literal, as seeds do: pow with a constant exponent compiles to far less.)
     std::string num(double x) {
         if (values_) values_->push_back(static_cast<float>(x));
         return "(sdata[" + std::to_string(values_at_ + value_count_++) + "])";
@@ -364,7 +365,7 @@ class Writer {
         line(T() + " " + dif + " = fmax((" + num(L[0]) + " * " + nx + " + " + num(L[1]) + " * " +
              ny + " + " + num(L[2]) + ") * " + nl + ", 0.0f) * " + num(1.0 / flat) + ";");
         line(T() + " " + sp + " = pow(fmax((" + num(H[0]) + " * " + nx + " + " + num(H[1]) + " * " +
-             ny + " + " + num(H[2]) + ") * " + nl + ", 0.0f), (" + T() + ")" + num(n.shininess) +
+             ny + " + " + num(H[2]) + ") * " + nl + ", 0.0f), (" + T() + ")" + lit(n.shininess) +
              ") * " + num(n.specular) + ";");
         line(T() + " " + sh + " = " + num(n.ambient) + " + " + num(1.0 - n.ambient) + " * " + dif +
              ";");

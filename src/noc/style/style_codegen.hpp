@@ -2,10 +2,10 @@
 // Style graphs compiled into OpenCL C for the tiled rasterizer (kernels/render/rasterizer.cl,
 // built with NOC_STYLED=1): one function per shading shape that draws instance `style`'s layers
 // into premultiplied RGBA, so a frame pays only for the nodes its graphs hold. The nodes' numbers
-// (colours, stops, lengths, transforms, lighting, opacities) are read from the data buffer after
-// the images, so the text depends only on the graphs' shape: the program cache keys on it, and
-// graphs that differ only in their numbers (an editor's slider, noc studio) share one build.
-// Twin: style_reference.hpp; the math both share: style_math.hpp.
+// (colours, stops, lengths, transforms, lighting, opacities; not seeds and a bevel's shininess)
+// are read from the data buffer after the images, so the text depends only on the graphs' shape:
+// the program cache keys on it, and graphs that differ only in their numbers (an editor's slider,
+// noc studio) share one build. Twin: style_reference.hpp; the math both share: style_math.hpp.
 #include "noc/export/noc_base_export.h"
 #include "noc/style/style_graph.hpp"
 
