@@ -64,19 +64,28 @@ int main(int argc, char** argv) {
             3);
         c.font_path = test::font_path(font);
         Session s(std::move(c));
-        const std::string text = "noc studio noc studio noc studio noc studio noc stud"; // 44
-        const double first = render_ms(s, text, style(3, 1)); // the renderer, the first build
+        const std::string text = "noc studio noc studio noc studio noc studio noc stud";
+        int glyphs = 0;
+        for (char ch : text)
+            glyphs += ch != ' ';
+        // The renderer, the first build; then the layer's opacity below 1 (a new shape of graph:
+        // one more build), and after it new numbers only.
+        const double first = render_ms(s, text, style(3, 1));
+        const double reshaped = render_ms(s, text, style(3, 0.9));
         std::vector<double> cached, fresh;
         for (int i = 0; i < runs; ++i)
-            fresh.push_back(render_ms(s, text, style(3 + 0.125 * (i + 1), 0.9)));
+            fresh.push_back(render_ms(s, text, style(3 + 0.125 * (i + 1), 0.9 - 0.01 * i)));
         for (int i = 0; i < runs; ++i)
             cached.push_back(render_ms(s, text, style(3 + 0.125 * (i % 4 + 1), 0.9)));
-        std::printf("noc studio: a parameter change on a 44-glyph text at 64 px, /api/render "
-                    "(layout, frame, read-back)\n");
+        std::printf("noc studio: a parameter change on a %d-glyph text at 64 px, /api/render "
+                    "(layout, frame, read-back)\n",
+                    glyphs);
         std::printf("device: %s; median of %d runs\n\n", test::runtime().info().name.c_str(), runs);
         std::printf("| style | ms (median) | ms (max) |\n|---|---|---|\n");
         std::printf("| first render (the renderer made, inference, first build) | %.1f | %.1f |\n",
                     first, first);
+        std::printf("| a new shape of graph (an opacity below 1: one more build) | %.1f | %.1f |\n",
+                    reshaped, reshaped);
         std::printf("| a new parameter value | %.1f | %.1f |\n", bench::median(fresh),
                     bench::maximum(fresh));
         std::printf("| a value rendered before | %.1f | %.1f |\n", bench::median(cached),

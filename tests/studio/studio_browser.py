@@ -278,14 +278,38 @@ def main():
                                   "e.dispatchEvent(new Event('input'));", sel, width)
             wait(driver, "window.studio.renders > %d" % n, "a render")
             last = driver.execute_script("return window.studio.last")
-            lat["new" if last["new_style"] else "cached"].append(last["latency_ms"])
+            lat["new" if last["built"] else "cached"].append(last["latency_ms"])
             time.sleep(0.05)
         med = lambda v: sorted(v)[len(v) // 2] if v else float("nan")
-        print("figure: a parameter change on a %d-glyph text, change to canvas: %.1f ms median "
-              "over %d renders of a style built before (%.1f ms max); %.1f ms median over %d "
-              "renders of a new style (its kernel built then)" %
-              (visible, med(lat["cached"]), len(lat["cached"]), max(lat["cached"] or [0]),
-               med(lat["new"]), len(lat["new"])))
+        print("figure: a parameter change on a %d-glyph text, change to canvas: %.1f ms median, "
+              "%.1f ms max over %d renders that built no kernel; %d renders built one" %
+              (visible, med(lat["cached"]), max(lat["cached"] or [0]), len(lat["cached"]),
+               len(lat["new"])))
+        if lat["new"]:
+            sys.exit("FAIL: a parameter change built a kernel (%s ms)" % lat["new"])
+
+        # ---- the scene view: noc scene's instances with the page's style ----------------------
+        page_style = driver.execute_script("return window.studio.style")
+        scene_style = os.path.join(out, "scene-style.json")
+        with open(scene_style, "w") as f:
+            json.dump(page_style, f)
+        driver.execute_script("""
+          const set = (id, v) => { document.getElementById(id).value = v; };
+          set('scene-instances', 500); set('scene-width', 640); set('scene-height', 360);
+          document.getElementById('scene-render').click();""")
+        wait(driver, "(window.studio.scenes || 0) > 0", "the scene")
+        ref = os.path.join(out, "scene.png")
+        run([noc, "scene", pack, "--instances", "500", "--width", "640", "--height", "360",
+             "--seed", "1", "--style", scene_style, "-o", ref])
+        rw, rh, rb = png_rgba(ref)
+        w, h, b = canvas_rgba(driver, "scene")
+        differ = sum(1 for i in range(0, len(b), 4) if b[i:i + 4] != rb[i:i + 4]) if (w, h) == (rw, rh) else -1
+        if differ:
+            sys.exit("FAIL: the scene view (%dx%d) differs from noc scene's frame (%dx%d) in %d pixels" % (w, h, rw, rh, differ))
+        timing = driver.find_element(By.ID, "scene-timing").text
+        if not re.search(r"frame [0-9.]+ ms", timing):
+            sys.exit("FAIL: the scene view shows no frame time: %r" % timing)
+        print("ok: the scene view equals noc scene's frame; the page shows: %s" % timing)
 
         # ---- paint a disc beside a glyph, edit, save -------------------------------------------
         driver.execute_script("const t = document.getElementById('text'); t.value = 'noc studio';"

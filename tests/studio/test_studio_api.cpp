@@ -58,7 +58,7 @@ std::string render_body(const std::string& text, const std::string& style) {
 }
 
 const char* kOutline = R"({"layers": [{"nodes": [{"type": "solid", "color": "#FF0000"},
-    {"type": "outline", "width": "3px"}]}, {"nodes": [{"type": "solid", "color": "#FFFFFF"}]}]})";
+    {"type": "outline", "width": "1px"}]}, {"nodes": [{"type": "solid", "color": "#FFFFFF"}]}]})";
 
 } // namespace
 
@@ -135,12 +135,26 @@ TEST_CASE("studio API: a render is TextRenderer's frame, byte for byte", "[studi
             differ += static_cast<unsigned char>(r.body[4 * i + c]) !=
                       static_cast<unsigned char>(im.pixels[i] >> (8 * c));
     CHECK(differ == 0);
-    // The same text and style again is no new style (its kernel is built).
-    const ApiResponse again = call(s, "POST", "/api/render", render_body("ab oa", kOutline));
-    bool new_style = true;
+    // Another outline width is the same shape of graph: no program is built for it, and its
+    // frame is TextRenderer's of that style.
+    std::string wider = kOutline;
+    wider.replace(wider.find("1px"), 3, "2px");
+    const ApiResponse again = call(s, "POST", "/api/render", render_body("ab oa", wider));
+    REQUIRE(again.status == 200);
+    std::string built;
     for (const auto& [k, v] : again.headers)
-        if (k == "X-Noc-New-Style") new_style = v == "1";
-    CHECK_FALSE(new_style);
+        if (k == "X-Noc-Built") built = v;
+    CHECK(built == "0");
+    frame.style = parse_style(wider, "style", "");
+    const Rgba8Image im2 = direct.render("ab oa", style, frame);
+    REQUIRE(again.body.size() == im2.pixels.size() * 4);
+    differ = 0;
+    for (std::size_t i = 0; i < im2.pixels.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            differ += static_cast<unsigned char>(again.body[4 * i + c]) !=
+                      static_cast<unsigned char>(im2.pixels[i] >> (8 * c));
+    CHECK(differ == 0);
+    CHECK(again.body != r.body);
 }
 
 TEST_CASE("studio API: bad styles and requests are one-line errors", "[studio]") {
@@ -174,6 +188,16 @@ TEST_CASE("studio API: bad styles and requests are one-line errors", "[studio]")
                {{"glyph", "0"}, {"mode", "paint"}})
               .status == 400);
     CHECK(json::parse(call(s, "GET", "/api/job").body)["state"] == "none");
+    // Scenes are bounded; a small one is its frame's RGBA.
+    CHECK(call(s, "POST", "/api/scene", json{{"instances", 0}}.dump()).status == 400);
+    CHECK(call(s, "POST", "/api/scene", json{{"width", 100000}}.dump()).status == 400);
+    CHECK(call(s, "POST", "/api/scene", json{{"min_size", 70}, {"max_size", 60}}.dump()).status ==
+          400);
+    const ApiResponse scene =
+        call(s, "POST", "/api/scene",
+             json{{"instances", 40}, {"width", 64}, {"height", 48}, {"style", kOutline}}.dump());
+    REQUIRE(scene.status == 200);
+    CHECK(scene.body.size() == std::size_t(64) * 48 * 4);
 }
 
 TEST_CASE("studio API: image files only from the --style file's folder", "[studio]") {

@@ -56,13 +56,13 @@
           width: w, height: h, latency_ms: ms,
           render_ms: Number(r.headers.get("X-Noc-Render-Ms")),
           frame_ms: Number(r.headers.get("X-Noc-Frame-Ms")),
-          new_style: r.headers.get("X-Noc-New-Style") === "1",
+          built: Number(r.headers.get("X-Noc-Built")),
         };
         studio.renders++;
         showRenderError("");
         $("timing").textContent = `${w}x${h}: ${ms.toFixed(1)} ms from the change to the canvas ` +
           `(server ${studio.last.render_ms.toFixed(1)} ms, frame ${studio.last.frame_ms.toFixed(2)} ms` +
-          (studio.last.new_style ? "; a new style: its kernel built in this render" : "") + ")";
+          (studio.last.built ? "; a new shape of style graph: its kernel built in this render" : "") + ")";
       }
     } catch (e) {
       showRenderError(String(e.message || e));
@@ -109,7 +109,7 @@
     for (const k of kids) e.append(k);
     return e;
   }
-  function changed() { requestRender(); syncJson(); }
+  function changed() { requestRender(); syncJson(); if ($("scene-live").checked) requestScene(); }
   function rebuild() { renderLayers(); changed(); }
 
   function numberControl(value, range, step, set) {
@@ -284,6 +284,41 @@
       showRenderError(String(e.message || e));
     }
   }
+
+  // ---- the scene view: noc scene's instances with the style, and its frame time ------------
+  let sceneBusy = false, sceneDirty = false;
+  function requestScene() { if (sceneBusy) { sceneDirty = true; return; } renderScene(); }
+  async function renderScene() {
+    sceneBusy = true;
+    sceneDirty = false;
+    const num = (id) => Number($(id).value);
+    const body = JSON.stringify({
+      instances: num("scene-instances"), seed: num("scene-seed"), width: num("scene-width"),
+      height: num("scene-height"), min_size: num("scene-min"), max_size: num("scene-max"),
+      rotate: $("scene-rotate").checked, style: JSON.stringify(studio.style),
+    });
+    try {
+      const r = await api("POST", "/api/scene", body);
+      if (!r.ok) { $("scene-error").textContent = (await r.json()).error; }
+      else {
+        const w = Number(r.headers.get("X-Noc-Width")), h = Number(r.headers.get("X-Noc-Height"));
+        const bytes = new Uint8ClampedArray(await r.arrayBuffer());
+        const c = $("scene");
+        if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+        c.getContext("2d").putImageData(new ImageData(bytes, w, h), 0, 0);
+        const f = Number(r.headers.get("X-Noc-Frame-Ms")), b = Number(r.headers.get("X-Noc-Bin-Ms"));
+        studio.scene = { width: w, height: h, frame_ms: f, built: Number(r.headers.get("X-Noc-Built")) };
+        studio.scenes = (studio.scenes || 0) + 1;
+        $("scene-error").textContent = "";
+        $("scene-timing").textContent = `${num("scene-instances")} instances, ${w}x${h}: frame ${f.toFixed(2)} ms ` +
+          `(binning ${b.toFixed(2)} ms, shading ${(f - b).toFixed(2)} ms; ${(1000 / f).toFixed(1)} FPS)` +
+          (studio.scene.built ? `; the style's kernel built in this request (${Number(r.headers.get("X-Noc-Render-Ms")).toFixed(0)} ms)` : "");
+      }
+    } catch (e) { $("scene-error").textContent = String(e.message || e); }
+    sceneBusy = false;
+    if (sceneDirty) renderScene();
+  }
+  $("scene-render").addEventListener("click", requestScene);
 
   // ---- painting and the edit -------------------------------------------------------------
   const N = 512;

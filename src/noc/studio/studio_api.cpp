@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -163,7 +164,54 @@ ApiResponse render(Session& s, const ApiRequest& req) {
     a.headers.push_back({"X-Noc-Render-Ms", ms});
     std::snprintf(ms, sizeof ms, "%.3f", out.frame_ms);
     a.headers.push_back({"X-Noc-Frame-Ms", ms});
-    a.headers.push_back({"X-Noc-New-Style", out.new_style ? "1" : "0"});
+    a.headers.push_back({"X-Noc-Built", std::to_string(out.programs_built)});
+    return a;
+}
+
+ApiResponse rgba_answer(const Rgba8Image& im) {
+    ApiResponse a;
+    a.content_type = "application/octet-stream";
+    a.body.resize(im.pixels.size() * 4);
+    for (std::size_t i = 0; i < im.pixels.size(); ++i)
+        for (int c = 0; c < 4; ++c)
+            a.body[4 * i + c] =
+                static_cast<char>(static_cast<unsigned char>(im.pixels[i] >> (8 * c)));
+    a.headers.push_back({"X-Noc-Width", std::to_string(im.width)});
+    a.headers.push_back({"X-Noc-Height", std::to_string(im.height)});
+    return a;
+}
+
+std::string ms_text(double ms) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", ms);
+    return t;
+}
+
+ApiResponse scene(Session& s, const ApiRequest& req) {
+    const json j = body_object(req.body);
+    SceneRequest r;
+    const double instances = number_field(j, "instances", 500);
+    const double seed = number_field(j, "seed", 1);
+    if (!(instances >= 1 && instances <= kMaxSceneInstances))
+        bad("instances: must be in [1, " + std::to_string(kMaxSceneInstances) + "]");
+    if (!(seed >= 0 && seed <= 9.0e15)) bad("seed: must be a whole number >= 0");
+    r.instances = static_cast<std::uint32_t>(instances);
+    r.seed = static_cast<std::uint64_t>(seed);
+    r.width = static_cast<int>(std::clamp(number_field(j, "width", 960), -1.0, 1e6));
+    r.height = static_cast<int>(std::clamp(number_field(j, "height", 540), -1.0, 1e6));
+    r.min_size = static_cast<float>(number_field(j, "min_size", 8));
+    r.max_size = static_cast<float>(number_field(j, "max_size", 64));
+    if (j.contains("rotate")) {
+        if (!j["rotate"].is_boolean()) bad("rotate: must be true or false");
+        r.rotate = j["rotate"].get<bool>();
+    }
+    r.style_json = string_field(j, "style", "");
+    const SceneResult out = s.scene(r);
+    ApiResponse a = rgba_answer(out.image);
+    a.headers.push_back({"X-Noc-Render-Ms", ms_text(out.render_ms)});
+    a.headers.push_back({"X-Noc-Frame-Ms", ms_text(out.frame_ms)});
+    a.headers.push_back({"X-Noc-Bin-Ms", ms_text(out.bin_ms)});
+    a.headers.push_back({"X-Noc-Built", std::to_string(out.programs_built)});
     return a;
 }
 
@@ -256,6 +304,7 @@ ApiResponse route(Session& s, const ApiRequest& r) {
     }
     if (post && p == "/api/style/check") return style_check(s, r);
     if (post && p == "/api/render") return render(s, r);
+    if (post && p == "/api/scene") return scene(s, r);
     if (get && p == "/api/glyph") return glyph_frame(s, r);
     if (post && p == "/api/edit") return edit(s, r);
     if (get && p == "/api/job")

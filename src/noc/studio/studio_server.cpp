@@ -62,9 +62,10 @@ StudioServer::StudioServer(Session& session, int port, std::string token)
         res.status = r.status;
         for (const auto& [k, val] : r.headers)
             res.set_header(k.c_str(), val);
-        res.set_header("Access-Control-Expose-Headers", "X-Noc-Width, X-Noc-Height, "
-                                                        "X-Noc-Render-Ms, X-Noc-Frame-Ms, "
-                                                        "X-Noc-New-Style");
+        res.set_header("Access-Control-Expose-Headers",
+                       "X-Noc-Width, X-Noc-Height, "
+                       "X-Noc-Render-Ms, X-Noc-Frame-Ms, X-Noc-Bin-Ms, "
+                       "X-Noc-Built");
         res.set_content(r.body, r.content_type.c_str());
     };
     svr.Get(".*", handler);

@@ -2,8 +2,11 @@
 
 #include "noc/feedback/edit_frame.hpp"
 #include "noc/feedback/glyph_edit.hpp"
+#include "noc/inference/pack_textures.hpp"
 #include "noc/pipeline/pack_font.hpp"
 #include "noc/pipeline/text_renderer.hpp"
+#include "noc/render/rasterizer.hpp"
+#include "noc/render/scene.hpp"
 #include "noc/runtime/atomic_file.hpp"
 #include "noc/runtime/errors.hpp"
 #include "noc/runtime/runtime.hpp"
@@ -121,14 +124,71 @@ RenderResult Session::render(const RenderRequest& r) {
         renderer_ = std::make_unique<TextRenderer>(*render_rt_, std::move(packs), std::move(font));
         renderer_generation_ = gen;
     }
+    const std::size_t built = render_rt_->programs_built();
     const auto t0 = std::chrono::steady_clock::now();
     RenderResult out;
     out.image = renderer_->render(r.text, style, frame);
     out.render_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     out.frame_ms = renderer_->timings().frame.total_s * 1e3;
-    if (styles_seen_.size() > 1024) styles_seen_.clear();
-    out.new_style = styles_seen_.insert(r.style_json).second;
+    out.programs_built = static_cast<int>(render_rt_->programs_built() - built);
+    return out;
+}
+
+SceneResult Session::scene(const SceneRequest& r) {
+    if (r.instances < 1 || r.instances > kMaxSceneInstances)
+        bad("instances: must be in [1, " + std::to_string(kMaxSceneInstances) + "]");
+    if (r.width < 16 || r.height < 16 || r.width > kMaxSceneSide || r.height > kMaxSceneSide)
+        bad("width, height: must be in [16, " + std::to_string(kMaxSceneSide) + "] pixels");
+    if (!(r.min_size >= 1 && r.min_size <= r.max_size && r.max_size <= 512))
+        bad("min_size, max_size: 1 <= min <= max <= 512 pixels");
+    Scene sc;
+    {
+        SceneSettings s;
+        s.instances = r.instances;
+        s.seed = r.seed;
+        s.width = r.width;
+        s.height = r.height;
+        s.min_size = r.min_size;
+        s.max_size = r.max_size;
+        s.rotate = r.rotate;
+        sc = generate_scene(s, static_cast<std::uint32_t>(pack().glyphs.size()));
+    }
+    if (!r.style_json.empty()) sc.styles = {parse_page_style(r.style_json)};
+
+    std::lock_guard<std::mutex> lock(render_mu_);
+    const PoolBackend backend = default_pool_backend(render_rt_->info());
+    const std::uint64_t gen = pack_generation();
+    if (!scene_textures_ || scene_generation_ != gen) {
+        scene_textures_.reset();
+        scene_pack_ = pack();
+        const std::vector<const NocPack*> ptrs = {&scene_pack_};
+        scene_textures_ =
+            std::make_unique<PackTextures>(*render_rt_, ptrs, all_pack_glyphs(ptrs), 0, backend);
+        scene_generation_ = gen;
+    }
+    if (!scene_raster_)
+        scene_raster_ = std::make_unique<Rasterizer>(
+            *render_rt_, backend,
+            backend == PoolBackend::Image ? FrameBackend::Image : FrameBackend::Buffer);
+    // As noc scene: the packs' margin, each instance's texels per em from its glyph.
+    sc.margin = static_cast<float>(scene_pack_.margin);
+    for (GlyphInstance& g : sc.instances) {
+        const double em = scene_pack_.glyphs[g.texture].fit_scale * scene_pack_.units_per_em;
+        if (em > 0) g.em_texels = static_cast<float>(em);
+    }
+    const std::size_t built = render_rt_->programs_built();
+    const auto t0 = std::chrono::steady_clock::now();
+    scene_raster_->set_scene(sc, scene_textures_->slots());
+    const RasterTimings t = scene_raster_->render(scene_textures_->pool(), 0.5f,
+                                                  static_cast<float>(scene_pack_.spread));
+    SceneResult out;
+    out.image = Rgba8Image{sc.width, sc.height, scene_raster_->read_frame()};
+    out.render_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.frame_ms = t.total_s * 1e3;
+    out.bin_ms = t.bin_s * 1e3;
+    out.programs_built = static_cast<int>(render_rt_->programs_built() - built);
     return out;
 }
 

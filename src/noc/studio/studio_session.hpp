@@ -14,13 +14,14 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <string>
 #include <vector>
 
 namespace noc {
 class Runtime;
 class TextRenderer;
+class PackTextures;
+class Rasterizer;
 } // namespace noc
 
 namespace noc::studio {
@@ -52,9 +53,28 @@ struct RenderResult {
     Rgba8Image image;
     double render_ms = 0;   // the whole call: layout, any kernel build, the frame, the read-back
     double frame_ms = 0;    // the rasterizer's device time
-    bool new_style = false; // the first render of this style's text in the session (a build)
+    int programs_built = 0; // OpenCL programs built in this render (a new shape of style graph)
     std::size_t instances = 0;
 };
+
+// `noc scene`'s generated scene (render/scene.hpp) of the pack's glyphs, drawn with the style.
+struct SceneRequest {
+    std::uint32_t instances = 500;
+    std::uint64_t seed = 1;
+    int width = 960, height = 540;
+    float min_size = 8, max_size = 64;
+    bool rotate = true;
+    std::string style_json; // "" : no style
+};
+
+struct SceneResult {
+    Rgba8Image image;
+    double render_ms = 0;            // the whole call
+    double frame_ms = 0, bin_ms = 0; // the rasterizer's device time, and binning's share
+    int programs_built = 0;
+};
+constexpr std::uint32_t kMaxSceneInstances = 200000;
+constexpr int kMaxSceneSide = 4096;
 
 struct EditRequest {
     std::uint32_t glyph = 0;
@@ -85,6 +105,9 @@ class Session {
     // --style file's folder; throws InvalidArgument with one line naming the place.
     StyleGraph parse_page_style(const std::string& json) const;
     RenderResult render(const RenderRequest& request);
+    // The scene `noc scene --instances N --seed S --width W --height H --min-size A --max-size B
+    // [--no-rotation] --style FILE` draws, with the pack as edited so far.
+    SceneResult scene(const SceneRequest& request);
     // Glyph `glyph`'s render in its edit frame (kEditFrame², as `noc eval --infer-size 512`).
     std::vector<float> glyph_frame(std::uint32_t glyph);
 
@@ -111,7 +134,10 @@ class Session {
     std::unique_ptr<Runtime> render_rt_;
     std::unique_ptr<TextRenderer> renderer_;
     std::uint64_t renderer_generation_ = 0;
-    std::set<std::string> styles_seen_;
+    NocPack scene_pack_; // what scene_textures_ were inferred from
+    std::unique_ptr<PackTextures> scene_textures_;
+    std::unique_ptr<Rasterizer> scene_raster_;
+    std::uint64_t scene_generation_ = 0;
 
     std::unique_ptr<Runtime> edit_rt_; // made on the worker's thread by the first edit
     std::mutex save_mu_;
