@@ -401,6 +401,15 @@ def main():
         edits = driver.execute_script("return window.studio.edits")
         driver.find_element(By.ID, "run-edit").click()
         wait(driver, "window.studio.job && window.studio.job.state === 'running' && window.studio.job.iteration > 0 && window.studio.edits === %d" % edits, "a running edit")
+        # A render while the edit runs: answered from the render device, the edit still running.
+        t0 = time.time()
+        status, body = studio.request("/api/render", data=json.dumps({"text": "noc", "style": json.dumps(STYLE)}).encode(),
+                                      headers={"Content-Type": "application/json"})
+        took = time.time() - t0
+        status_job, job_body = studio.request("/api/job")
+        if status != 200 or json.loads(job_body)["state"] != "running":
+            sys.exit("FAIL: a render during the edit answered %d (the job %s)" % (status, job_body[:200]))
+        print("ok: a render during the running edit answered in %.0f ms" % (took * 1e3))
         studio.stop(signal.SIGKILL)
         after_files = sorted(os.listdir(out))
         if after_files != files or any(sha(os.path.join(out, f)) != hashes[f] for f in hashes):

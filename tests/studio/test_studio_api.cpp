@@ -13,9 +13,12 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace noc;
 using namespace noc::studio;
@@ -273,4 +276,52 @@ TEST_CASE("studio API: info lists the pack's glyphs, the page has the token", "[
     CHECK(page.find("<canvas id=\"frame\"") != std::string::npos);
     CHECK(page.find("/*STUDIO_JS*/") == std::string::npos); // the script is written in
     CHECK(page.find("X-Noc-Token") != std::string::npos);
+}
+
+TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and a cancel does not",
+          "[studio]") {
+    const NocPack pack = small_pack();
+    Session s(config(pack));
+    // A target: the glyph's own frame with a square of ink beside it.
+    const std::vector<float> own = s.glyph_frame(0);
+    std::string target(std::size_t(kEditFrame) * kEditFrame, '\0');
+    for (std::size_t i = 0; i < own.size(); ++i)
+        target[i] = static_cast<char>(static_cast<unsigned char>(
+            std::lround(std::min(1.0f, std::max(0.0f, own[i])) * 255.0f)));
+    for (int y = 240; y < 272; ++y)
+        for (int x = 440; x < 472; ++x)
+            target[std::size_t(y) * kEditFrame + x] = static_cast<char>(255);
+    const std::uint64_t generation = s.pack_generation();
+
+    // Texture mode: a render of the edited texture, the pack as it was.
+    ApiResponse r = call(s, "POST", "/api/edit", target,
+                         {{"glyph", "0"}, {"mode", "texture"}, {"iterations", "4"}});
+    REQUIRE(r.status == 202);
+    s.jobs().wait_idle();
+    json job = json::parse(call(s, "GET", "/api/job").body);
+    CHECK(job["state"] == "done");
+    CHECK(job["psnr_after"].get<double>() > 0);
+    CHECK(call(s, "GET", "/api/job/texture").body.size() == own.size());
+    CHECK(s.pack_generation() == generation);
+
+    // A long edit cancelled while it runs leaves the pack as it was.
+    r = call(s, "POST", "/api/edit", target, {{"glyph", "0"}, {"iterations", "5000"}});
+    REQUIRE(r.status == 202);
+    const std::uint64_t id = json::parse(r.body)["job"];
+    while (s.jobs().status(id).iteration == 0 && s.jobs().status(id).state != "failed")
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    CHECK(json::parse(call(s, "POST", "/api/job/cancel").body)["cancelled"] == true);
+    s.jobs().wait_idle();
+    CHECK(s.jobs().status(id).state == "cancelled");
+    CHECK(s.pack_generation() == generation);
+    CHECK(s.pack().params == pack.params);
+
+    // Cache mode: the pack the session renders is the edited one.
+    r = call(s, "POST", "/api/edit", target, {{"glyph", "0"}, {"iterations", "4"}});
+    REQUIRE(r.status == 202);
+    s.jobs().wait_idle();
+    CHECK(s.jobs().status().state == "done");
+    CHECK(s.pack_generation() == generation + 1);
+    CHECK(s.pack().params != pack.params);
+    CHECK(s.pack().glyphs.size() == pack.glyphs.size());
 }
