@@ -417,6 +417,21 @@ def main():
         print("ok: killed mid-edit, the %d files are as they were" % len(hashes))
         if a.screenshot:
             shutil.copyfile(os.path.join(out, "studio.png"), a.screenshot)
+
+        # ---- a font instead of a pack: its --chars baked first, saved by the API ---------------
+        font_pack = os.path.join(out, "from-font.nocpack")
+        quick = Studio(noc, [a.font, "--chars", "ab", "--iterations", "50", "-o", font_pack,
+                             "--port", "0"], env)
+        try:
+            status, body = quick.request("/api/info")
+            glyphs = [g["text"] for g in json.loads(body)["glyphs"]] if status == 200 else []
+            status_save, _ = quick.request("/api/save/pack", data=b"")
+        finally:
+            quick.stop()
+        info = run([noc, "info", font_pack]) if os.path.exists(font_pack) else ""
+        if glyphs != ["a", "b"] or status_save != 200 or "glyphs: 2" not in info:
+            sys.exit("FAIL: noc studio FONT: glyphs %r, save %d, noc info: %s" % (glyphs, status_save, info))
+        print("ok: noc studio FONT --chars ab baked and saved a pack of 2 glyphs")
     finally:
         if driver:
             driver.quit()
