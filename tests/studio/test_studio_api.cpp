@@ -223,6 +223,8 @@ TEST_CASE("studio API: image files only from the --style file's folder", "[studi
     c.style_path = (dir / "canvas.json").string();
     Session s(std::move(c));
     CHECK(call(s, "POST", "/api/style/check", with_file("canvas.png")).status == 200);
+    CHECK(json::parse(call(s, "GET", "/api/style/images").body)["images"] ==
+          json::array({"canvas.png"}));
     for (const std::string& f : {std::string("../canvas.png"), (dir / "canvas.png").string(),
                                  std::string("sub/../../x.png")}) {
         INFO(f);

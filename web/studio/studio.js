@@ -199,10 +199,14 @@
         break;
       }
       case "file": {
+        // The images of the --style file's folder (the one place the page may read from).
+        const pick = el("select", {}, el("option", { value: "" }, "(image)"),
+          ...(studio.images || []).map((f) => el("option", { value: f }, f)));
         const box = el("input", { type: "text", placeholder: "image in the --style folder" });
-        box.value = has ? node[p.key] : "";
+        box.value = pick.value = has ? node[p.key] : "";
+        pick.addEventListener("change", () => { box.value = pick.value; set(pick.value); });
         box.addEventListener("change", () => set(box.value));
-        row.append(box);
+        row.append(pick, box);
         break;
       }
       case "stops": {
@@ -431,6 +435,7 @@
       studio.schema = await apiJson("GET", "/api/style/schema");
       studio.info = await apiJson("GET", "/api/info");
       studio.style = await apiJson("GET", "/api/style");
+      studio.images = (await apiJson("GET", "/api/style/images")).images;
       if (!Array.isArray(studio.style.layers)) studio.style.layers = [];
     } catch (e) { $("render-error").textContent = String(e.message || e); return; }
     $("pack-name").textContent = studio.info.pack;

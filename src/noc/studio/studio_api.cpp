@@ -303,6 +303,7 @@ ApiResponse route(Session& s, const ApiRequest& r) {
         return a;
     }
     if (post && p == "/api/style/check") return style_check(s, r);
+    if (get && p == "/api/style/images") return json_answer({{"images", s.style_images()}});
     if (post && p == "/api/render") return render(s, r);
     if (post && p == "/api/scene") return scene(s, r);
     if (get && p == "/api/glyph") return glyph_frame(s, r);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <utility>
@@ -93,6 +94,23 @@ StyleGraph Session::parse_page_style(const std::string& text) const {
     json doc = json::parse(text, depth, /*allow_exceptions=*/false);
     if (!doc.is_discarded()) check_image_files(doc, !style_dir_.empty());
     return parse_style(text, "style", style_dir_);
+}
+
+std::vector<std::string> Session::style_images() const {
+    std::vector<std::string> names;
+    if (style_dir_.empty()) return names;
+    std::error_code ec;
+    for (fs::directory_iterator it(fs::u8path(style_dir_), ec), end; !ec && it != end;
+         it.increment(ec)) {
+        std::string ext = it->path().extension().u8string();
+        for (char& ch : ext)
+            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if ((ext == ".png" || ext == ".exr") && it->is_regular_file(ec))
+            names.push_back(it->path().filename().u8string());
+        if (names.size() >= kMaxListedImages) break;
+    }
+    std::sort(names.begin(), names.end());
+    return names;
 }
 
 RenderResult Session::render(const RenderRequest& r) {

@@ -87,6 +87,7 @@ struct EditRequest {
 constexpr int kEditFrame = 512;
 constexpr int kMaxEditIterations = 5000;
 constexpr std::size_t kMaxTextBytes = 4096;
+constexpr std::size_t kMaxListedImages = 256;
 
 class Session {
   public:
@@ -105,6 +106,9 @@ class Session {
     // --style file's folder; throws InvalidArgument with one line naming the place.
     StyleGraph parse_page_style(const std::string& json) const;
     RenderResult render(const RenderRequest& request);
+    // The images an image node may name: the PNG and EXR files of the --style file's folder
+    // (at most kMaxListedImages, sorted; none without --style).
+    std::vector<std::string> style_images() const;
     // The scene `noc scene --instances N --seed S --width W --height H --min-size A --max-size B
     // [--no-rotation] --style FILE` draws, with the pack as edited so far.
     SceneResult scene(const SceneRequest& request);
