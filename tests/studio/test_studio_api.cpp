@@ -303,6 +303,7 @@ TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and 
     json job = json::parse(call(s, "GET", "/api/job").body);
     CHECK(job["state"] == "done");
     CHECK(job["psnr_after"].get<double>() > 0);
+    const double edit_psnr_before = job["psnr_before"];
     CHECK(call(s, "GET", "/api/job/texture").body.size() == own.size());
     CHECK(s.pack_generation() == generation);
 
@@ -312,6 +313,9 @@ TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and 
     const std::uint64_t id = json::parse(r.body)["job"];
     while (s.jobs().status(id).iteration == 0 && s.jobs().status(id).state != "failed")
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // The PSNR before is known while it runs: what the texture-mode edit of the same pack and
+    // target reported at its end.
+    CHECK(s.jobs().status(id).psnr_before == Approx(edit_psnr_before).epsilon(1e-6));
     CHECK(json::parse(call(s, "POST", "/api/job/cancel").body)["cancelled"] == true);
     s.jobs().wait_idle();
     CHECK(s.jobs().status(id).state == "cancelled");

@@ -388,7 +388,8 @@
       studio.job = s;
       $("edit-status").textContent = s.state === "done"
         ? `done in ${s.seconds.toFixed(1)} s: PSNR against the painted target ${s.psnr_before.toFixed(2)} dB before, ${s.psnr_after.toFixed(2)} dB after`
-        : `${s.state}: iteration ${s.iteration}/${s.iterations}, loss ${s.loss.toPrecision(4)}`;
+        : `${s.state}: iteration ${s.iteration}/${s.iterations}, loss ${s.loss.toPrecision(4)}` +
+          (s.psnr_before ? `; PSNR against the painted target before: ${s.psnr_before.toFixed(2)} dB` : "");
       if (s.state === "failed") $("edit-error").textContent = s.error;
       if (!["queued", "running"].includes(s.state)) break;
       await new Promise((r) => setTimeout(r, 200));

@@ -20,6 +20,11 @@ void JobControl::progress(int iteration, int iterations, double loss) {
     if (worker_->cancel_[id_]) throw JobCancelled{};
 }
 
+void JobControl::start(double psnr_before) {
+    std::lock_guard<std::mutex> lock(worker_->mu_);
+    worker_->status_[id_].psnr_before = psnr_before;
+}
+
 void JobControl::finish(double psnr_before, double psnr_after, double seconds) {
     std::lock_guard<std::mutex> lock(worker_->mu_);
     JobStatus& s = worker_->status_[id_];

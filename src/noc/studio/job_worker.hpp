@@ -36,6 +36,8 @@ class JobControl {
   public:
     // Records progress; throws JobCancelled once the job is cancelled.
     void progress(int iteration, int iterations, double loss);
+    // The PSNR before the work, known as it starts (shown while it runs).
+    void start(double psnr_before);
     void finish(double psnr_before, double psnr_after, double seconds);
 
   private:

@@ -1,5 +1,6 @@
 #include "noc/studio/studio_session.hpp"
 
+#include "noc/eval/metrics.hpp"
 #include "noc/feedback/edit_frame.hpp"
 #include "noc/feedback/glyph_edit.hpp"
 #include "noc/inference/pack_textures.hpp"
@@ -237,6 +238,9 @@ std::uint64_t Session::start_edit(EditRequest req) {
     return jobs_.submit("edit", [this, req = std::move(req), s](JobControl& control) {
         if (!edit_rt_) edit_rt_ = std::make_unique<Runtime>(config_.device);
         NocPack p = pack();
+        // The PSNR before, shown while the edit runs: the glyph's frame as the edit renders it.
+        control.start(
+            psnr(render_pack_glyph(*edit_rt_, p, req.glyph, s.grid, s.render_size), req.target));
         const EditResult r =
             edit_glyph(*edit_rt_, p, req.glyph, req.target, s, [&](const EditProgress& e) {
                 control.progress(e.iteration, e.iterations, e.loss);
