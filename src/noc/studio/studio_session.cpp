@@ -87,11 +87,8 @@ StyleGraph Session::parse_page_style(const std::string& text) const {
         bad("style: larger than " + std::to_string(kMaxStyleFileBytes) + " bytes");
     // A first look for image files, before parse_style reads any; a document nlohmann cannot
     // read is left to parse_style's message (which names the byte).
-    int depth_seen = 0;
-    json::parser_callback_t depth = [&](int d, json::parse_event_t, json&) {
-        depth_seen = std::max(depth_seen, d);
-        return d <= 64;
-    };
+    // (Nesting past 64 levels is dropped from this look; parse_style refuses it.)
+    json::parser_callback_t depth = [](int d, json::parse_event_t, json&) { return d <= 64; };
     json doc = json::parse(text, depth, /*allow_exceptions=*/false);
     if (!doc.is_discarded()) check_image_files(doc, !style_dir_.empty());
     return parse_style(text, "style", style_dir_);
