@@ -295,7 +295,10 @@ TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and 
             target[std::size_t(y) * kEditFrame + x] = static_cast<char>(255);
     const std::uint64_t generation = s.pack_generation();
 
-    // Texture mode: a render of the edited texture, the pack as it was.
+    // Texture mode: a render of the edited texture, the pack as it was, and the text drawn with
+    // the edited texture.
+    const std::string text_body = json{{"text", "a"}, {"size", 64}}.dump();
+    const ApiResponse text_before = call(s, "POST", "/api/render", text_body);
     ApiResponse r = call(s, "POST", "/api/edit", target,
                          {{"glyph", "0"}, {"mode", "texture"}, {"iterations", "4"}});
     REQUIRE(r.status == 202);
@@ -303,9 +306,11 @@ TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and 
     json job = json::parse(call(s, "GET", "/api/job").body);
     CHECK(job["state"] == "done");
     CHECK(job["psnr_after"].get<double>() > 0);
-    const double edit_psnr_before = job["psnr_before"];
     CHECK(call(s, "GET", "/api/job/texture").body.size() == own.size());
     CHECK(s.pack_generation() == generation);
+    const ApiResponse text_after = call(s, "POST", "/api/render", text_body);
+    REQUIRE(text_after.status == 200);
+    CHECK(text_after.body != text_before.body);
 
     // A long edit cancelled while it runs leaves the pack as it was.
     r = call(s, "POST", "/api/edit", target, {{"glyph", "0"}, {"iterations", "5000"}});
@@ -313,9 +318,9 @@ TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and 
     const std::uint64_t id = json::parse(r.body)["job"];
     while (s.jobs().status(id).iteration == 0 && s.jobs().status(id).state != "failed")
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    // The PSNR before is known while it runs: what the texture-mode edit of the same pack and
-    // target reported at its end.
-    CHECK(s.jobs().status(id).psnr_before == Approx(edit_psnr_before).epsilon(1e-6));
+    // The PSNR before is known while it runs (checked below against the end of an edit of the
+    // same pack and target).
+    const double early_psnr_before = s.jobs().status(id).psnr_before;
     CHECK(json::parse(call(s, "POST", "/api/job/cancel").body)["cancelled"] == true);
     s.jobs().wait_idle();
     CHECK(s.jobs().status(id).state == "cancelled");
@@ -327,6 +332,7 @@ TEST_CASE("studio API: edits run on the worker; cache mode changes the pack and 
     REQUIRE(r.status == 202);
     s.jobs().wait_idle();
     CHECK(s.jobs().status().state == "done");
+    CHECK(s.jobs().status().psnr_before == Approx(early_psnr_before).epsilon(1e-6));
     CHECK(s.pack_generation() == generation + 1);
     CHECK(s.pack().params != pack.params);
     CHECK(s.pack().glyphs.size() == pack.glyphs.size());

@@ -52,6 +52,17 @@ TextRenderer::~TextRenderer() = default;
 TextRenderer::TextRenderer(TextRenderer&&) noexcept = default;
 TextRenderer& TextRenderer::operator=(TextRenderer&&) noexcept = default;
 
+void TextRenderer::replace_texture(std::uint32_t glyph, const std::vector<float>& texels) {
+    const std::size_t size = static_cast<std::size_t>(textures_->pool().size());
+    if (glyph >= textures_->slots().size() || texels.size() != size * size)
+        throw Error(ErrorKind::InvalidArgument,
+                    "text renderer: a replaced texture names glyph " + std::to_string(glyph) +
+                        " of " + std::to_string(textures_->slots().size()) + " with " +
+                        std::to_string(texels.size()) + " texels (want " +
+                        std::to_string(size * size) + ")");
+    textures_->pool().write(textures_->slots()[glyph], texels);
+}
+
 Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
                                 const FrameStyle& frame) {
     if (!(frame.padding >= 0 && frame.padding <= 4096))

@@ -60,6 +60,10 @@ class NOC_API_EXPORT TextRenderer {
     Rgba8Image render(const std::string& text, const TextStyle& style = {},
                       const FrameStyle& frame = {});
     const TextRenderTimings& timings() const { return timings_; }
+    // Replaces glyph `glyph`'s texture (texture t of glyphs()) in the pool with `texels`
+    // (texture size² values, top row first) until the renderer is made again: a texture-mode
+    // edit (feedback/glyph_edit.hpp) shown in the text. Throws InvalidArgument.
+    void replace_texture(std::uint32_t glyph, const std::vector<float>& texels);
     // The packs' glyphs as one pack (texture t of the layouts is glyph t of this).
     const NocPack& glyphs() const { return all_; }
 

@@ -139,6 +139,14 @@ RenderResult Session::render(const RenderRequest& r) {
         renderer_.reset(); // the old one's textures freed first
         renderer_ = std::make_unique<TextRenderer>(*render_rt_, std::move(packs), std::move(font));
         renderer_generation_ = gen;
+        renderer_override_ = 0;
+    }
+    {
+        std::lock_guard<std::mutex> state(state_mu_);
+        if (override_.version != renderer_override_ && override_.generation == gen) {
+            renderer_->replace_texture(override_.glyph, override_.texels);
+            renderer_override_ = override_.version;
+        }
     }
     const std::size_t built = render_rt_->programs_built();
     const auto t0 = std::chrono::steady_clock::now();
@@ -182,6 +190,15 @@ SceneResult Session::scene(const SceneRequest& r) {
         scene_textures_ =
             std::make_unique<PackTextures>(*render_rt_, ptrs, all_pack_glyphs(ptrs), 0, backend);
         scene_generation_ = gen;
+        scene_override_ = 0;
+    }
+    {
+        std::lock_guard<std::mutex> state(state_mu_);
+        if (override_.version != scene_override_ && override_.generation == gen) {
+            scene_textures_->pool().write(scene_textures_->slots()[override_.glyph],
+                                          override_.texels);
+            scene_override_ = override_.version;
+        }
     }
     if (!scene_raster_)
         scene_raster_ = std::make_unique<Rasterizer>(
@@ -231,10 +248,13 @@ std::uint64_t Session::start_edit(EditRequest req) {
     s.mode = req.mode;
     s.iterations = req.iterations;
     s.report_every = std::max(1, std::min(10, req.iterations / 20));
+    // Texture mode edits the texture the text samples: at the pack's texture size.
+    if (req.mode == EditMode::Texture) s.grid = static_cast<int>(pack().texture_size);
     s.validate();
     return jobs_.submit("edit", [this, req = std::move(req), s](JobControl& control) {
         if (!edit_rt_) edit_rt_ = std::make_unique<Runtime>(config_.device);
         NocPack p = pack();
+        const std::uint64_t from = pack_generation();
         // The PSNR before, shown while the edit runs: the glyph's frame as the edit renders it.
         control.start(
             psnr(render_pack_glyph(*edit_rt_, p, req.glyph, s.grid, s.render_size), req.target));
@@ -246,6 +266,10 @@ std::uint64_t Session::start_edit(EditRequest req) {
             std::vector<float> render = render_edited_texture(*edit_rt_, p, r.texture, s);
             std::lock_guard<std::mutex> lock(state_mu_);
             texture_result_ = std::move(render);
+            override_.glyph = req.glyph;
+            override_.texels = r.texture;
+            override_.generation = from;
+            ++override_.version;
         } else {
             std::lock_guard<std::mutex> lock(state_mu_);
             pack_ = std::move(p);

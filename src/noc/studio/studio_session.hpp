@@ -118,7 +118,9 @@ class Session {
     // Queues an edit; its job id. Throws InvalidArgument before queueing for a bad request.
     std::uint64_t start_edit(EditRequest request);
     JobWorker& jobs() { return jobs_; }
-    // Texture mode's last result: its render in the glyph's frame (empty before one).
+    // Texture mode's last result: its render in the glyph's frame (empty before one). The
+    // texture itself (at the pack's texture size) replaces the glyph's in the text and scene
+    // renders until the next cache-mode edit; saves write the pack without it.
     std::vector<float> texture_result() const;
 
     // Writes the pack to the command line's -o; its path. Throws when there is none.
@@ -133,6 +135,13 @@ class Session {
     NocPack pack_;
     std::uint64_t generation_ = 1;
     std::vector<float> texture_result_;
+    struct TextureOverride {
+        std::uint32_t glyph = 0;
+        std::vector<float> texels;
+        std::uint64_t generation = 0; // of the pack it was edited from
+        std::uint64_t version = 0;    // each texture-mode edit's
+    } override_;
+    std::uint64_t renderer_override_ = 0, scene_override_ = 0; // the versions applied
 
     std::mutex render_mu_; // the render device and everything on it
     std::unique_ptr<Runtime> render_rt_;
