@@ -16,5 +16,11 @@ endforeach()
 add_executable(bench_atlas_corners bench_atlas_corners.cpp)
 target_link_libraries(bench_atlas_corners PRIVATE noc_bench_util noc_atlas)
 target_compile_options(bench_atlas_corners PRIVATE ${NOC_WARNINGS})
+# noc studio's live render (where noc has the studio).
+if(NOC_WITH_STUDIO)
+  add_executable(bench_studio bench_studio.cpp)
+  target_link_libraries(bench_studio PRIVATE noc_bench_util noc_studio)
+  target_compile_options(bench_studio PRIVATE ${NOC_WARNINGS})
+endif()
 # The example styles bench_render draws.
 target_compile_definitions(bench_render PRIVATE NOC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -56,6 +56,22 @@ std::vector<float> TextRenderer::textures() const {
     return textures_->read();
 }
 
+void TextRenderer::replace_texture(std::uint32_t glyph, const std::vector<float>& texels) {
+    const std::size_t size = static_cast<std::size_t>(textures_->pool().size());
+    if (glyph >= textures_->slots().size() || texels.size() != size * size)
+        throw Error(ErrorKind::InvalidArgument,
+                    "text renderer: a replaced texture names glyph " + std::to_string(glyph) +
+                        " of " + std::to_string(textures_->slots().size()) + " with " +
+                        std::to_string(texels.size()) + " texels (want " +
+                        std::to_string(size * size) + ")");
+    for (std::size_t i = 0; i < texels.size(); ++i)
+        if (!std::isfinite(texels[i]))
+            throw Error(ErrorKind::InvalidArgument,
+                        "text renderer: texel " + std::to_string(i) + " of glyph " +
+                            std::to_string(glyph) + "'s texture is not finite");
+    textures_->pool().write(textures_->slots()[glyph], texels);
+}
+
 void TextRenderer::set_textures(const std::vector<float>& texels) {
     const std::size_t s = static_cast<std::size_t>(textures_->size()), texels_each = s * s;
     if (texels.size() != textures_->count() * texels_each)
@@ -63,15 +79,15 @@ void TextRenderer::set_textures(const std::vector<float>& texels) {
                     "text renderer: " + std::to_string(texels.size()) + " texels for " +
                         std::to_string(textures_->count()) + " textures of " + std::to_string(s) +
                         "x" + std::to_string(s));
+    // Every value checked before any upload, so a bad array changes nothing.
     for (std::size_t i = 0; i < texels.size(); ++i)
         if (!std::isfinite(texels[i]))
             throw Error(ErrorKind::InvalidArgument,
                         "text renderer: texel " + std::to_string(i) + " is not finite");
     for (std::size_t t = 0; t < textures_->count(); ++t)
-        textures_->pool().write(
-            textures_->slots()[t],
-            std::vector<float>(texels.begin() + std::ptrdiff_t(t * texels_each),
-                               texels.begin() + std::ptrdiff_t((t + 1) * texels_each)));
+        replace_texture(static_cast<std::uint32_t>(t),
+                        std::vector<float>(texels.begin() + std::ptrdiff_t(t * texels_each),
+                                           texels.begin() + std::ptrdiff_t((t + 1) * texels_each)));
 }
 
 Rgba8Image TextRenderer::render(const std::string& text, const TextStyle& style,
