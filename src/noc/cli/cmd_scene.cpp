@@ -55,8 +55,7 @@ int run_scene(const SceneArgs& a) {
     sc.margin = static_cast<float>(packs[0].margin);
     // Style lengths in em: each instance's glyph knows its texels per em.
     for (GlyphInstance& g : sc.instances) {
-        const NocPack& p = packs[glyphs[g.texture].pack];
-        const double em = p.glyphs[glyphs[g.texture].glyph].fit_scale * p.units_per_em;
+        const double em = glyph_em_texels(packs[glyphs[g.texture].pack], glyphs[g.texture].glyph);
         if (em > 0) g.em_texels = static_cast<float>(em);
     }
 

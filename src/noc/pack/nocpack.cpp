@@ -1005,4 +1005,9 @@ NocPack read_nocpack(const std::string& path) {
     return parse_nocpack(file.data(), file.size(), path);
 }
 
+double glyph_em_texels(const NocPack& pack, std::size_t glyph) {
+    const double em = pack.glyphs.at(glyph).fit_scale * pack.units_per_em;
+    return em > 0 ? em : 0.0;
+}
+
 } // namespace noc

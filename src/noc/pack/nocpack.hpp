@@ -88,6 +88,11 @@ struct NOC_PACK_EXPORT NocPack {
     ParamStorage storage;
 };
 
+// Texels of the pack's grid per em for its glyph `glyph` (the glyph's fit scale times the font's
+// units per em): what style lengths in em are measured in (GlyphInstance::em_texels); 0 when the
+// pack records no units per em.
+NOC_PACK_EXPORT double glyph_em_texels(const NocPack& pack, std::size_t glyph);
+
 // The bytes of a pack's parameter section as `storage` writes them (before any compression),
 // and read back: the parameters a pack written that way holds (fp16 rounds each one).
 NOC_PACK_EXPORT std::vector<float> stored_params(const std::vector<float>& params,

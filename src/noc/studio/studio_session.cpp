@@ -207,7 +207,7 @@ SceneResult Session::scene(const SceneRequest& r) {
     // As noc scene: the packs' margin, each instance's texels per em from its glyph.
     sc.margin = static_cast<float>(scene_pack_.margin);
     for (GlyphInstance& g : sc.instances) {
-        const double em = scene_pack_.glyphs[g.texture].fit_scale * scene_pack_.units_per_em;
+        const double em = glyph_em_texels(scene_pack_, g.texture);
         if (em > 0) g.em_texels = static_cast<float>(em);
     }
     const std::size_t built = render_rt_->programs_built();

@@ -173,8 +173,8 @@ TextLayout layout_text(const ShapingFont& shaping, const NocPack& pack, const st
             inst.x = static_cast<float>(x + (ox + cx) * k);
             inst.y = static_cast<float>(baseline - (oy + cy) * k);
             inst.size = static_cast<float>(S / pg.fit_scale * k);
-            if (pg.fit_scale * pack.units_per_em > 0)
-                inst.em_texels = static_cast<float>(pg.fit_scale * pack.units_per_em);
+            if (const double em = glyph_em_texels(pack, it->second); em > 0)
+                inst.em_texels = static_cast<float>(em);
             inst.depth = style.depth;
             std::copy(style.color, style.color + 4, inst.color);
             float h = 0.5f * inst.size;
