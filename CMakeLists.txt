@@ -416,7 +416,8 @@ set(NOC_INTERNAL_HEADERS
   baseline/gaussian_device.hpp baseline/nerf_train_launch.hpp
   runtime/opencl.hpp runtime/runtime_cl.hpp runtime/device_memory.hpp runtime/launch.hpp
   runtime/loop_limit.hpp
-  runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp model/model_program.hpp
+  runtime/kernel_sources.hpp runtime/cl_error.hpp sdf/sdf_sampler.hpp sdf/msdf_sampler.hpp
+  model/model_program.hpp
   model/training_samples.hpp model/fine_tuner.hpp model/adam_state.hpp model/model_optimizer.hpp
   model/train_launch.hpp
   inference/cache_buffer.hpp
@@ -433,6 +434,7 @@ foreach(h IN LISTS NOC_INTERNAL_HEADERS)
 endforeach()
 install(DIRECTORY ${NOC_SRC}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/noc
   FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h" PATTERN "cli" EXCLUDE PATTERN "python" EXCLUDE
+  PATTERN "studio" EXCLUDE
   PATTERN "studio" EXCLUDE
   ${NOC_INTERNAL_HEADER_PATTERNS})
 install(DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/generated/noc/export
