@@ -297,6 +297,40 @@ class Progress(unittest.TestCase):
         # A false or None return goes on.
         self.assertEqual(len(noc.bake(FONT, "a", **self.ONE, progress=lambda p: None)), 1)
 
+    def test_bake_to_file_resumes_and_shards(self):
+        out = os.path.join(OUT, "to_file.nocpack")
+        whole = os.path.join(OUT, "to_file_whole.nocpack")
+        for p in (out, out + ".partial"):
+            if os.path.exists(p):
+                os.remove(p)
+        grouped = dict(self.ONE, group=1)  # two groups of one glyph
+        with self.assertRaises(noc.Cancelled):
+            noc.bake_to_file(FONT, out, "ab", **grouped,
+                             progress=lambda p: p.group == 1 and p.step > 0)
+        self.assertFalse(os.path.exists(out))
+        self.assertTrue(os.path.exists(out + ".partial"))  # the first group's models
+        first = []
+        self.assertEqual(noc.bake_to_file(FONT, out, "ab", **grouped, resume=True,
+                                          progress=lambda p: first.append(p.group_first)
+                                          if p.step > 0 else None), 2)
+        self.assertEqual(first[0], 1)  # glyph 0 came from the partial
+        self.assertFalse(os.path.exists(out + ".partial"))
+        noc.bake_to_file(FONT, whole, "ab", **grouped)
+        self.assertEqual(read_bytes(out), read_bytes(whole))
+        # What noc.bake makes of the same settings, saved.
+        mem = os.path.join(OUT, "to_file_memory.nocpack")
+        noc.bake(FONT, "ab", **grouped).save(mem)
+        self.assertEqual(read_bytes(mem), read_bytes(whole))
+        part = os.path.join(OUT, "to_file_part.nocpack")
+        self.assertEqual(noc.bake_to_file(FONT, part, "ab", **grouped, shard="2/2",
+                                          precision="fp16"), 1)
+        self.assertEqual(list(noc.read_pack(part).codepoints), [ord("b")])
+        self.assertEqual(noc.read_pack(part).storage, "fp16")
+        with self.assertRaises(noc.Error):
+            noc.bake_to_file(FONT, FONT, "a", **self.ONE)  # never over the font
+        with self.assertRaises(noc.Error):
+            noc.bake_to_file(FONT, part, "a", **self.ONE, shard="3/2")
+
     def test_an_exception_stops_the_bake_and_is_raised(self):
         class Stop(Exception):
             pass

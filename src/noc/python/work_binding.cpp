@@ -3,7 +3,9 @@
 #include "noc/font/char_set.hpp"
 #include "noc/font/font_face.hpp"
 #include "noc/font/glyph_ranges.hpp"
+#include "noc/pack/pack_shards.hpp"
 #include "noc/pipeline/bake.hpp"
+#include "noc/pipeline/bake_job.hpp"
 #include "noc/pipeline/exact_sdf.hpp"
 #include "noc/pipeline/infer.hpp"
 #include "noc/pipeline/pack_font.hpp"
@@ -35,15 +37,12 @@ std::vector<char32_t> chars_arg(const std::string& spec) {
 Pack bake_pack(const std::string& font_path, const std::string& chars, BakeOptions options,
                const std::string& model, int face, const std::string& spec,
                const BakeProgressFn& progress) {
-    if (model != "default" && model != "auto" && model != "large")
-        throw Error(ErrorKind::InvalidArgument,
-                    "model '" + model + "' is not one of default, auto, large");
+    const ModelChoice choice = parse_model_choice(model);
     options.training.validate();
     const std::vector<char32_t> codepoints = chars_arg(chars);
     FontFace font(font_path, face);
     const std::vector<PreparedGlyph> glyphs = prepare_glyphs(font, codepoints);
-    if (model == "auto") options.model = choose_model(glyphs);
-    if (model == "large") options.model = large_model();
+    options.model = resolve_model(choice, options.model, mean_outline_length(glyphs));
     Device& d = device(spec);
     std::lock_guard<std::mutex> hold(d.lock);
     return Pack{
@@ -174,24 +173,31 @@ void bind_work(py::module_& m) {
         });
 
     const BakeOptions defaults;
+    // The keyword arguments both bakes share, as the library's options.
+    auto bake_options = [](int iterations, int batch, double lr, std::uint64_t seed,
+                           int near_samples, int band_samples, int group, bool embed_font) {
+        BakeOptions o;
+        o.training.iterations = iterations;
+        o.training.batch = batch;
+        o.training.lr = lr;
+        o.training.seed = seed;
+        o.training.samples.near = near_samples;
+        o.training.samples.band = band_samples;
+        o.group = group;
+        o.embed_font = embed_font;
+        o.measure_accuracy = false;
+        return o;
+    };
     m.def(
         "bake",
-        [](const std::string& font, const std::string& chars, int iterations, int batch, double lr,
-           std::uint64_t seed, int near_samples, int band_samples, int group,
-           const std::string& model, int face, bool embed_font,
-           const std::optional<std::string>& device,
-           const std::optional<py::function>& progress_fn) {
+        [bake_options](const std::string& font, const std::string& chars, int iterations, int batch,
+                       double lr, std::uint64_t seed, int near_samples, int band_samples, int group,
+                       const std::string& model, int face, bool embed_font,
+                       const std::optional<std::string>& device,
+                       const std::optional<py::function>& progress_fn) {
             checked_path(font, "font");
-            BakeOptions o;
-            o.training.iterations = iterations;
-            o.training.batch = batch;
-            o.training.lr = lr;
-            o.training.seed = seed;
-            o.training.samples.near = near_samples;
-            o.training.samples.band = band_samples;
-            o.group = group;
-            o.embed_font = embed_font;
-            o.measure_accuracy = false;
+            const BakeOptions o = bake_options(iterations, batch, lr, seed, near_samples,
+                                               band_samples, group, embed_font);
             PythonProgress progress(progress_fn);
             return progress.run([&] {
                 return bake_pack(font, chars, o, model, face, spec_of(device),
@@ -210,6 +216,58 @@ void bind_work(py::module_& m) {
         "progress(noc.BakeProgress) is called before the work and as it trains: returning True "
         "(or raising) stops the bake (noc.Cancelled, or that exception); it runs while the bake "
         "holds its device, so it must not start noc work on that device itself");
+
+    m.def(
+        "bake_to_file",
+        [bake_options](const std::string& font, const std::string& out, const std::string& chars,
+                       int iterations, int batch, double lr, std::uint64_t seed, int near_samples,
+                       int band_samples, int group, const std::string& model, int face,
+                       bool embed_font, bool resume, const std::optional<std::string>& shard,
+                       const std::string& precision, bool compress,
+                       const std::optional<std::string>& device,
+                       const std::optional<py::function>& progress_fn) {
+            BakeJob job;
+            job.font = checked_path(font, "font");
+            job.out = checked_path(out, "out");
+            job.face = face;
+            job.glyphs.chars = chars_arg(chars);
+            job.options = bake_options(iterations, batch, lr, seed, near_samples, band_samples,
+                                       group, embed_font);
+            job.model = parse_model_choice(model);
+            job.resume = resume;
+            if (shard) job.shard = parse_pack_shard(*shard);
+            job.storage.precision = parse_param_precision(precision);
+            job.storage.compressed = compress;
+            const std::string spec = spec_of(device);
+            PythonProgress progress(progress_fn);
+            return progress.run([&] {
+                std::unique_lock<std::mutex> hold;
+                const BakeJobResult r = bake_to_file(
+                    job,
+                    [&]() -> Runtime& {
+                        Device& d = noc::python::device(spec);
+                        hold = std::unique_lock<std::mutex>(d.lock);
+                        return d.runtime;
+                    },
+                    {}, bake_progress(progress));
+                return r.glyphs;
+            });
+        },
+        py::arg("font"), py::arg("out"), py::arg("chars"),
+        py::arg("iterations") = defaults.training.iterations,
+        py::arg("batch") = defaults.training.batch, py::arg("lr") = defaults.training.lr,
+        py::arg("seed") = defaults.training.seed,
+        py::arg("near_samples") = defaults.training.samples.near,
+        py::arg("band_samples") = defaults.training.samples.band, py::arg("group") = defaults.group,
+        py::arg("model") = "default", py::arg("face") = 0,
+        py::arg("embed_font") = defaults.embed_font, py::arg("resume") = false,
+        py::arg("shard") = py::none(), py::arg("precision") = "fp32", py::arg("compress") = false,
+        py::arg("device") = py::none(), py::arg("progress") = py::none(),
+        "bakes into the pack file `out` as noc bake -o does (returns the glyphs written): the "
+        "file reserved first and never over the font, a grouped bake's OUT.partial after each "
+        "group (resume=True goes on from it), shard=\"K/N\" for the K-th slice (noc merge joins "
+        "them), precision fp32 or fp16, compress for zlib; progress as bake's. On any error or "
+        "cancel an existing `out` is left as it was");
 
     m.def(
         "infer",
