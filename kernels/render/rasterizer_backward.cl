@@ -8,9 +8,10 @@
 // effects) before it. Twin:
 // src/noc/render/scene_backward_reference.cpp.
 //
-// Instance i's window: the pixels of its bounding box on the frame, win_rect[i] = (x0, y0, x1, y1)
-// inclusive, win_offset[i] its first cell in `cells`; a cell holds d(loss)/d(sdf) of the
-// instance's two samples at that pixel: (at the pixel's point, at the shadow's point).
+// Instance i's window win[i] (NocGradWindow): the pixels of its bounding box on the frame and its
+// first cell in `cells`; a cell holds d(loss)/d(sdf) of the instance's two samples at that pixel:
+// (at the pixel's point, at the shadow's point). bins: the scene's tile lists as one buffer, the
+// tiles' offsets (tiles + 1 of them) and then the instances they index.
 
 // Layers of one instance at one pixel, back to front, as `shade` draws them: colour, opacity and
 // the opacity's derivative with respect to the main and the shadow sample (0 where a clamp
@@ -99,13 +100,13 @@ __attribute__((always_inline)) float4 noc_layers_acc(const NocLayers* L, float4*
 // Global: (width, height) rounded up. Writes each pixel's loss (scale · Σ_RGBA smoothL1) to
 // pixel_loss and its instances' cells.
 // fr: the frame's scalars (kernel_contract.h, NocRasterFrame), the loss's beta and scale with them.
-__kernel void raster_backward_pixels(__global const uint* list, __global const uint* offsets,
-                                     __global const float4* geo0, __global const float4* geo1,
-                                     __global const float4* color, __global const uint* slot,
-                                     NOC_POOL_ARG, __constant NocEffectParams* fx,
-                                     const NocRasterFrame fr, __global const float4* target,
-                                     __global const uint* win_offset, __global const int4* win_rect,
-                                     __global float2* cells, __global float* pixel_loss) {
+__kernel void raster_backward_pixels(__global const uint* bins, __global const float4* geo0,
+                                     __global const float4* geo1, __global const float4* color,
+                                     __global const uint* slot, NOC_POOL_ARG,
+                                     __constant NocEffectParams* fx, const NocRasterFrame fr,
+                                     __global const float4* target,
+                                     __global const NocGradWindow* win, __global float2* cells,
+                                     __global float* pixel_loss) {
     const uint tiles_x = fr.tiles_x, size = fr.size, width = fr.width, height = fr.height;
     const float threshold = fr.threshold, spread = fr.spread;
     const float4 background =
@@ -115,7 +116,9 @@ __kernel void raster_backward_pixels(__global const uint* list, __global const u
     if (x >= width || y >= height) return;
     uint tile = (y / NOC_RASTER_TILE) * tiles_x + x / NOC_RASTER_TILE;
     float2 p = (float2)((float)x + 0.5f, (float)y + 0.5f);
-    const uint k0 = offsets[tile], k1 = offsets[tile + 1];
+    __global const uint* list =
+        bins + tiles_x * ((height + NOC_RASTER_TILE - 1) / NOC_RASTER_TILE) + 1;
+    const uint k0 = bins[tile], k1 = bins[tile + 1];
     NocLayers L;
     float4 acc[4];
     // Forward: the frame and the number of covering instances; the frames behind the last
@@ -182,8 +185,8 @@ __kernel void raster_backward_pixels(__global const uint* list, __global const u
                 gm += dop * L.dm[l];
                 gs += dop * L.ds[l];
             }
-            int4 r = win_rect[i];
-            cells[win_offset[i] + (uint)(((int)y - r.y) * (r.z - r.x + 1) + ((int)x - r.x))] =
+            const NocGradWindow r = win[i];
+            cells[r.first + (uint)(((int)y - r.y0) * (r.x1 - r.x0 + 1) + ((int)x - r.x0))] =
                 (float2)(gm, gs);
         }
         hi = lo;
@@ -210,27 +213,26 @@ __attribute__((always_inline)) void noc_scatter_bilinear(__global float* acc, in
 // (one work-item: a fixed order, no atomics). Most cells are 0 (saturated opacity) and skipped.
 __kernel void raster_backward_scatter(uint n, uint size, __global const float4* geo0,
                                       __global const float4* geo1, __constant NocEffectParams* fx,
-                                      __global const uint* win_offset,
-                                      __global const int4* win_rect, __global const float2* cells,
-                                      __global float* dinst) {
+                                      __global const NocGradWindow* win,
+                                      __global const float2* cells, __global float* dinst) {
     uint i = get_global_id(0);
     if (i >= n) return;
     __global float* acc = dinst + (size_t)i * size * size;
     for (uint t = 0; t < size * size; ++t)
         acc[t] = 0.0f;
     float4 g0 = geo0[i], g1 = geo1[i];
-    int4 r = win_rect[i];
-    int rw = r.z - r.x + 1;
-    __global const float2* win = cells + win_offset[i];
+    const NocGradWindow r = win[i];
+    int rw = r.x1 - r.x0 + 1;
+    __global const float2* window = cells + r.first;
     float2 shift = (float2)(0.0f);
 #if NOC_EFFECTS
     float ramp; // only the offsets are used here, and they do not depend on the spread
     float4 ft = noc_fx_texels(fx, 2.0f * g0.z / (float)size, 4.0f, &ramp);
     shift = (float2)(ft.z, ft.w) / (float)size;
 #endif
-    for (int y = r.y; y <= r.w; ++y)
-        for (int x = r.x; x <= r.z; ++x) {
-            float2 cell = win[(y - r.y) * rw + (x - r.x)];
+    for (int y = r.y0; y <= r.y1; ++y)
+        for (int x = r.x0; x <= r.x1; ++x) {
+            float2 cell = window[(y - r.y0) * rw + (x - r.x0)];
             if (cell.x == 0.0f && cell.y == 0.0f) continue;
             // The pixel's sample point, as the pixel pass computed it.
             float2 d = (float2)((float)x + 0.5f, (float)y + 0.5f) - g0.xy;

@@ -47,8 +47,8 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
     textures_ = textures;
     // Each instance's window: its bounding box on the frame with a pixel of margin.
     const std::size_t n = scene.instances.size();
-    std::vector<cl_int4> rect(std::max<std::size_t>(n, 1), cl_int4{{0, 0, -1, -1}});
-    std::vector<cl_uint> offset(std::max<std::size_t>(n, 1), 0);
+    std::vector<NocGradWindow> windows(std::max<std::size_t>(n, 1),
+                                       NocGradWindow{0, 0, -1, -1, 0, {}});
     std::uint64_t cells = 0;
     std::vector<std::vector<cl_uint>> by_texture(textures);
     for (std::size_t i = 0; i < n; ++i) {
@@ -60,8 +60,8 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
         double x1 = std::min(width_ - 1.0, std::ceil(g.x + e) + 1),
                y1 = std::min(height_ - 1.0, std::ceil(g.y + e) + 1);
         if (x1 >= x0 && y1 >= y0) {
-            rect[i] = {{int(x0), int(y0), int(x1), int(y1)}};
-            offset[i] = static_cast<cl_uint>(cells);
+            windows[i] = NocGradWindow{
+                int(x0), int(y0), int(x1), int(y1), static_cast<unsigned int>(cells), {}};
             cells += std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1);
             if (cells > (std::uint64_t{1} << 27))
                 throw Error(ErrorKind::InvalidArgument,
@@ -78,8 +78,17 @@ void RasterizerBackward::set_scene(const Scene& scene, std::uint32_t textures) {
     if (tex_instances.empty()) tex_instances.push_back(0);
     cells_ = std::max<std::uint64_t>(cells, 1);
     const std::string what = "the backward pass of a scene of " + std::to_string(n) + " instances";
-    win_rect_ = upload(rt, rect, what);
-    win_offset_ = upload(rt, offset, what);
+    windows_ = upload(rt, windows, what);
+    // The tile lists as one buffer, offsets then instances (the kernel's `bins`): the instances
+    // do not move while the scene is set.
+    const RasterBins b = raster_.bins();
+    const std::size_t offsets_bytes =
+        (std::size_t(b.tiles_x) * ((height_ + kRasterTile - 1) / kRasterTile) + 1) *
+        sizeof(cl_uint);
+    const std::size_t list_bytes = b.list.getInfo<CL_MEM_SIZE>();
+    bins_ = device_buffer(rt, offsets_bytes + list_bytes, what);
+    copy_bytes(rt, b.tile_offsets, 0, bins_, 0, offsets_bytes, what);
+    copy_bytes(rt, b.list, 0, bins_, offsets_bytes, list_bytes, what);
     tex_offsets_ = upload(rt, tex_offsets, what);
     tex_instances_ = upload(rt, tex_instances, what);
     cells_buf_ = device_buffer(rt, cells_ * 2 * sizeof(float), what);
@@ -114,10 +123,9 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
     const LaunchParams& lp = launch_params(rt.info());
     const LaunchShape px = pixels().shape(
         cl::NDRange(width_, height_), cl::NDRange(lp.grad_pixel_local_x, lp.grad_pixel_local_y));
-    cl::Event e1 =
-        pixels().launch(px.global, px.local, b.list, b.tile_offsets, b.geo0, b.geo1, b.color,
-                        b.slot, tex, tex, tex, tex, tex, tex, tex, tex, b.effects_params, fr,
-                        target_, win_offset_, win_rect_, cells_buf_, pixel_loss_);
+    cl::Event e1 = pixels().launch(px.global, px.local, bins_, b.geo0, b.geo1, b.color, b.slot, tex,
+                                   tex, tex, tex, tex, tex, tex, tex, b.effects_params, fr, target_,
+                                   windows_, cells_buf_, pixel_loss_);
     const std::size_t texels = std::size_t(size) * size;
     const std::size_t per_instance = std::max<std::size_t>(b.instances, 1) * texels;
     if (per_instance > kMaxInstanceTexels)
@@ -134,9 +142,8 @@ double RasterizerBackward::loss_gradient(const cl::Buffer& tex, int size, const 
                                          cl::NDRange(lp.grad_scatter_local));
     const LaunchShape re =
         reduce_.shape(cl::NDRange(texels, textures_), cl::NDRange(lp.grad_reduce_local, 1));
-    cl::Event e2 =
-        scatter.launch(sc.global, sc.local, b.instances, static_cast<cl_uint>(size), b.geo0, b.geo1,
-                       b.effects_params, win_offset_, win_rect_, cells_buf_, dinst_);
+    cl::Event e2 = scatter.launch(sc.global, sc.local, b.instances, static_cast<cl_uint>(size),
+                                  b.geo0, b.geo1, b.effects_params, windows_, cells_buf_, dinst_);
     cl::Event e3 = reduce_.launch(re.global, re.local, static_cast<cl_uint>(size), tex_offsets_,
                                   tex_instances_, dinst_, dtex);
     std::vector<float> losses =

@@ -56,8 +56,8 @@ class NOC_CORE_EXPORT RasterizerBackward {
     std::uint64_t cells_ = 0;
     double seconds_ = 0;
     std::size_t dinst_bytes_ = 0;
-    cl::Buffer target_, win_offset_, win_rect_, cells_buf_, pixel_loss_, tex_offsets_,
-        tex_instances_, dinst_;
+    cl::Buffer target_, windows_, bins_, cells_buf_, pixel_loss_, tex_offsets_, tex_instances_,
+        dinst_;
 };
 
 } // namespace noc

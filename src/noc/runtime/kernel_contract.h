@@ -77,6 +77,15 @@ typedef struct {
     unsigned int seed, unused;
 } NocGlyphInfo;
 
+// One instance's gradient window in the rasterizer's backward pass (made by
+// render/rasterizer_backward.cpp): the pixels of its bounding box on the frame, x0..x1 and
+// y0..y1 inclusive (x1 < x0: none), and its first cell in the windows' cells. Plain ints, so the
+// layout is the same in C++ and OpenCL C.
+typedef struct {
+    int x0, y0, x1, y1;
+    unsigned int first, unused[3];
+} NocGradWindow;
+
 // --- Real-time rasterizer (kernels/render/rasterizer.cl) -------------------------------------
 #define NOC_RASTER_TILE 32 // screen tile side, pixels
 #define NOC_SPAN 16        // pixels per work-item in the span shading shape (CPU devices)
