@@ -153,7 +153,7 @@ BakeJobResult bake_to_file(const BakeJob& job, const std::function<Runtime&()>& 
                     double(options.group) * double(m.device_bytes + m.host_bytes) / (1 << 20),
                     auto_group ? "chosen from the device's memory" : "the group size given"));
         const std::uint32_t total = static_cast<std::uint32_t>(glyphs.size());
-        options.checkpoint = [&](const NocPack& pack, std::uint32_t done) {
+        options.checkpoint = [&, total](const NocPack& pack, std::uint32_t done) {
             PendingOutput file(partial_path);
             write_nocpack_prefix(file, pack, done, {partial_note(done, total)}, from_spill);
         };
