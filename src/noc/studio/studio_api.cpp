@@ -215,6 +215,20 @@ ApiResponse scene(Session& s, const ApiRequest& req) {
     return a;
 }
 
+// An edit frame (kEditFrame² coverage values, top row first) as 8-bit grey bytes.
+ApiResponse grey_frame_answer(const std::vector<float>& frame) {
+    ApiResponse a;
+    a.content_type = "application/octet-stream";
+    a.body.resize(frame.size());
+    for (std::size_t i = 0; i < frame.size(); ++i) {
+        const float v = frame[i] < 0 ? 0.0f : frame[i] > 1 ? 1.0f : frame[i];
+        a.body[i] = static_cast<char>(static_cast<unsigned char>(std::lround(v * 255.0f)));
+    }
+    a.headers.push_back({"X-Noc-Width", std::to_string(kEditFrame)});
+    a.headers.push_back({"X-Noc-Height", std::to_string(kEditFrame)});
+    return a;
+}
+
 ApiResponse style_check(Session& s, const ApiRequest& req) {
     const StyleGraph g = s.parse_page_style(req.body);
     std::size_t nodes = 0;
@@ -227,16 +241,7 @@ ApiResponse glyph_frame(Session& s, const ApiRequest& req) {
     const long glyph = query_int(req, "glyph", -1, 0, 0x7FFFFFFF);
     if (glyph < 0) bad("glyph: give ?glyph=INDEX");
     const std::vector<float> frame = s.glyph_frame(static_cast<std::uint32_t>(glyph));
-    ApiResponse a;
-    a.content_type = "application/octet-stream";
-    a.body.resize(frame.size());
-    for (std::size_t i = 0; i < frame.size(); ++i) {
-        const float v = frame[i] < 0 ? 0.0f : frame[i] > 1 ? 1.0f : frame[i];
-        a.body[i] = static_cast<char>(static_cast<unsigned char>(std::lround(v * 255.0f)));
-    }
-    a.headers.push_back({"X-Noc-Width", std::to_string(kEditFrame)});
-    a.headers.push_back({"X-Noc-Height", std::to_string(kEditFrame)});
-    return a;
+    return grey_frame_answer(frame);
 }
 
 ApiResponse edit(Session& s, const ApiRequest& req) {
@@ -275,16 +280,7 @@ json job_json(const JobStatus& j) {
 ApiResponse texture_result(Session& s) {
     const std::vector<float> frame = s.texture_result();
     if (frame.empty()) return error_answer(404, "no texture-mode edit has ended yet");
-    ApiResponse a;
-    a.content_type = "application/octet-stream";
-    a.body.resize(frame.size());
-    for (std::size_t i = 0; i < frame.size(); ++i) {
-        const float v = frame[i] < 0 ? 0.0f : frame[i] > 1 ? 1.0f : frame[i];
-        a.body[i] = static_cast<char>(static_cast<unsigned char>(std::lround(v * 255.0f)));
-    }
-    a.headers.push_back({"X-Noc-Width", std::to_string(kEditFrame)});
-    a.headers.push_back({"X-Noc-Height", std::to_string(kEditFrame)});
-    return a;
+    return grey_frame_answer(frame);
 }
 
 ApiResponse route(Session& s, const ApiRequest& r) {
